@@ -1,0 +1,21 @@
+//! Exact arithmetic: integers and rationals (one type each, backend chosen at build time),
+//! polynomials over $\mathbb{Q}$, and the function class of the thin-layer expansion.
+
+mod backend;
+mod fmt;
+pub mod gap_function;
+pub mod integer;
+mod kronecker;
+mod ops;
+pub mod poly;
+pub mod rational;
+
+pub use gap_function::{ClassError, GapFunction, Parity};
+pub use integer::Integer;
+pub use poly::Poly;
+pub use rational::Rational;
+
+/// A string that is not an integer or a rational `n/d`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("not an exact number: {0:?}")]
+pub struct ParseError(pub String);

@@ -1,0 +1,144 @@
+//! Exact rationals in canonical form.
+
+use super::integer::{ratio_to_f64, Integer};
+
+/// A rational number $n/d$ in canonical form: $d > 0$ and $\gcd(n, d) = 1$.
+///
+/// The fields are private and every constructor normalises, so equal numbers are equal
+/// values (and print equally) by construction.
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub struct Rational {
+    num: Integer,
+    den: Integer,
+}
+
+impl Default for Rational {
+    fn default() -> Self {
+        Rational::zero()
+    }
+}
+
+impl Rational {
+    /// $n/d$, normalised.
+    ///
+    /// # Panics
+    /// If $d = 0$ (a division by zero is a bug in the caller, never user input).
+    pub fn new(num: Integer, den: Integer) -> Self {
+        assert!(!den.is_zero(), "Rational::new: zero denominator");
+        let g = num.gcd(&den);
+        let (mut num, mut den) = if g.is_one() {
+            (num, den)
+        } else {
+            (num.div_exact(&g), den.div_exact(&g))
+        };
+        if den.is_negative() {
+            num.neg_in_place();
+            den.neg_in_place();
+        }
+        Rational { num, den }
+    }
+    /// $n/d$ for parts already known to be canonical (checked in debug builds).
+    pub(crate) fn from_canonical(num: Integer, den: Integer) -> Self {
+        debug_assert!(den.signum() > 0 && num.gcd(&den).is_one());
+        Rational { num, den }
+    }
+    pub fn from_integer(n: Integer) -> Self {
+        Rational {
+            num: n,
+            den: Integer::one(),
+        }
+    }
+    /// $n/d$ from machine integers.
+    pub fn ratio(n: i64, d: i64) -> Self {
+        Rational::new(Integer::from(n), Integer::from(d))
+    }
+    pub fn zero() -> Self {
+        Rational::from_integer(Integer::zero())
+    }
+    pub fn one() -> Self {
+        Rational::from_integer(Integer::one())
+    }
+    pub fn numer(&self) -> &Integer {
+        &self.num
+    }
+    pub fn denom(&self) -> &Integer {
+        &self.den
+    }
+    pub fn into_parts(self) -> (Integer, Integer) {
+        (self.num, self.den)
+    }
+    pub fn is_zero(&self) -> bool {
+        self.num.is_zero()
+    }
+    pub fn is_integer(&self) -> bool {
+        self.den.is_one()
+    }
+    pub fn signum(&self) -> i32 {
+        self.num.signum()
+    }
+    pub fn is_negative(&self) -> bool {
+        self.num.is_negative()
+    }
+    pub fn abs(&self) -> Self {
+        Rational {
+            num: self.num.abs(),
+            den: self.den.clone(),
+        }
+    }
+    /// $1/q$.
+    ///
+    /// # Panics
+    /// If $q = 0$.
+    pub fn recip(&self) -> Self {
+        Rational::new(self.den.clone(), self.num.clone())
+    }
+    /// $q^e$ for $e \ge 0$.
+    pub fn pow(&self, e: u32) -> Self {
+        Rational::from_canonical(self.num.pow(e), self.den.pow(e))
+    }
+    /// Nearest `f64` (correctly rounded, identical on both backends).
+    pub fn to_f64(&self) -> f64 {
+        ratio_to_f64(&self.num, &self.den)
+    }
+}
+
+impl From<Integer> for Rational {
+    fn from(n: Integer) -> Self {
+        Rational::from_integer(n)
+    }
+}
+impl From<i64> for Rational {
+    fn from(n: i64) -> Self {
+        Rational::from_integer(Integer::from(n))
+    }
+}
+
+impl PartialOrd for Rational {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Rational {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        // Denominators are positive, so cross-multiplication preserves order.
+        (&self.num * &other.den).cmp(&(&other.num * &self.den))
+    }
+}
+
+impl std::str::FromStr for Rational {
+    type Err = super::ParseError;
+    /// Parses `n` or `n/d`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let err = || super::ParseError(s.to_string());
+        match s.split_once('/') {
+            None => Ok(Rational::from_integer(s.parse()?)),
+            Some((n, d)) => {
+                let d: Integer = d.parse()?;
+                if d.is_zero() {
+                    return Err(err());
+                }
+                Ok(Rational::new(n.parse()?, d))
+            }
+        }
+    }
+}

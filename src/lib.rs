@@ -1,0 +1,4 @@
+//! asym
+pub mod exact;
+pub mod numeric;
+pub mod perturb;

@@ -1,0 +1,5 @@
+//! Order-by-order perturbation engines in the softness $\eta$.
+
+pub mod thin_layer;
+
+pub use thin_layer::{ThinLayerSeries, MAX_ORDER};
