@@ -1,4 +1,31 @@
-//! asym
+//! # asym
+//!
+//! Exact small-softness asymptotics of soft lubrication (Skotheim & Mahadevan 2005), with
+//! error-bounded numerics where no closed form exists.
+//!
+//! A body slides past a soft solid through a viscous fluid; the steady Reynolds equation,
+//! integrated once, is $h^3 p' = C - 6h$ with the gap $h = h_0(x) + \eta\,H[p](x)$. The crate
+//! expands it order by order in the softness $\eta$ and carries every coefficient exactly.
+//!
+//! - [`exact`]: integers and rationals (num-bigint, or GMP with feature `gmp`), polynomials,
+//!   and [`exact::GapFunction`], the class $E(t) + x\,O(t)$, $t = 1/(1+x^2)$, in which every
+//!   thin-layer pressure term lives, with its calculus and exact integrals ($\mathbb{Q}\pi$).
+//! - [`perturb`]: the order-by-order engines ([`perturb::ThinLayerSeries`]).
+//! - [`numeric`]: the independent full nonlinear solver (spectral in $\theta = \arctan x$) and
+//!   Taylor coefficients by Cauchy integrals at complex $\eta$.
+//! - [`scene`]: a scene's results, with its dimensional form, as an [`export::Report`].
+//! - [`export`]: text, markdown, LaTeX and JSON, all rendered from one report.
+//!
+//! ```
+//! use asym::perturb::ThinLayerSeries;
+//! use asym::exact::Rational;
+//! let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+//! assert_eq!(s.lift_over_pi[1], Rational::ratio(3, 8)); // L = 3π/8 η + …
+//! ```
+
+pub mod cli;
 pub mod exact;
+pub mod export;
 pub mod numeric;
 pub mod perturb;
+pub mod scene;

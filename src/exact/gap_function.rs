@@ -226,6 +226,11 @@ impl GapFunction {
         GapFunction::new(even, odd)
     }
 
+    /// $f(0)$ exactly ($x = 0$ is $t = 1$).
+    pub fn value_at_origin(&self) -> Rational {
+        self.even.eval(&Rational::one())
+    }
+
     /// $f(x)$ in floating point (coefficients rounded once; for plots and cross-checks).
     pub fn eval_f64(&self, x: f64) -> f64 {
         let t = 1.0 / (1.0 + x * x);

@@ -5,6 +5,7 @@ mod backend;
 mod fmt;
 pub mod gap_function;
 pub mod integer;
+pub mod pi_multiple;
 mod kronecker;
 mod ops;
 pub mod poly;
@@ -12,6 +13,7 @@ pub mod rational;
 
 pub use gap_function::{ClassError, GapFunction, Parity};
 pub use integer::Integer;
+pub use pi_multiple::PiMultiple;
 pub use poly::Poly;
 pub use rational::Rational;
 

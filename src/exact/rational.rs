@@ -70,6 +70,9 @@ impl Rational {
     pub fn is_zero(&self) -> bool {
         self.num.is_zero()
     }
+    pub fn is_one(&self) -> bool {
+        self.num.is_one() && self.den.is_one()
+    }
     pub fn is_integer(&self) -> bool {
         self.den.is_one()
     }

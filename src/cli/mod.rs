@@ -1,0 +1,101 @@
+//! Command-line interface: one definition per flag, driving `--help`.
+
+mod output;
+
+use crate::export::Format;
+use crate::perturb::{ThinLayerSeries, MAX_ORDER};
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+const VERSION: &str = if cfg!(feature = "gmp") {
+    concat!(env!("CARGO_PKG_VERSION"), " (exact arithmetic: GMP via rug)")
+} else {
+    concat!(env!("CARGO_PKG_VERSION"), " (exact arithmetic: num-bigint)")
+};
+
+/// Exact small-softness asymptotics of soft lubrication.
+#[derive(Parser, Debug)]
+#[command(name = "asym", version = VERSION, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Derive the small-η expansion of a scene exactly.
+    Derive {
+        #[command(subcommand)]
+        scene: Scene,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Scene {
+    /// Thin compressible (Winkler) layer, h = 1 + x² + η p (paper §3).
+    ThinLayer(ThinLayerArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct ThinLayerArgs {
+    /// Highest order K of the expansion in η (the lift through η^K).
+    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_negative_numbers = true)]
+    pub orders: usize,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Args, Debug)]
+pub struct OutputArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: Format,
+    /// Write to FILE (atomically) instead of standard output.
+    #[arg(long, short = 'o', value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+fn parse_orders(s: &str) -> Result<usize, String> {
+    let range = format!("an integer from 1 to {MAX_ORDER}");
+    match s.trim().parse::<i64>() {
+        Ok(k) if (1..=MAX_ORDER as i64).contains(&k) => Ok(k as usize),
+        Ok(k) => Err(format!("{k} is out of range: --orders accepts {range}")),
+        Err(_) => Err(format!("{s:?} is not an integer: --orders accepts {range}")),
+    }
+}
+
+/// A failure at the edge, sorted by exit code.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// Exit code 2: the input was wrong.
+    #[error("{0}")]
+    BadInput(String),
+    /// Exit code 1: a computation failed or could not be written.
+    #[error(transparent)]
+    Failed(#[from] anyhow::Error),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::BadInput(_) => 2,
+            CliError::Failed(_) => 1,
+        }
+    }
+}
+
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Derive { scene } => match scene {
+            Scene::ThinLayer(a) => {
+                let bar = output::progress(a.orders as u64 + 1, "thin-layer");
+                let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))
+                    .map_err(|e| CliError::Failed(e.into()))?;
+                bar.finish_and_clear();
+                let report = crate::scene::thin_layer::report(&series);
+                output::emit(&report.render(a.output.format), a.output.output.as_deref())
+            }
+        },
+    }
+}

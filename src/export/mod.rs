@@ -1,0 +1,135 @@
+//! Every output format is rendered from one [`Report`]: the scene's results, exact or numeric.
+
+pub mod formula;
+mod json;
+mod latex;
+mod markdown;
+mod text;
+
+use crate::exact::{GapFunction, PiMultiple};
+
+/// One computed quantity: an exact number, an exact function of $x$, or a number with an
+/// absolute error bound and the method that produced it.
+#[derive(Clone, Debug)]
+pub enum Quantity {
+    Number(PiMultiple),
+    Function(GapFunction),
+    Numeric {
+        value: f64,
+        error: f64,
+        method: String,
+    },
+}
+
+impl Quantity {
+    pub fn text(&self) -> String {
+        match self {
+            Quantity::Number(c) => c.to_text(),
+            Quantity::Function(f) => formula::text(f),
+            Quantity::Numeric { value, error, .. } => format!("{value} ± {error:.1e}"),
+        }
+    }
+    pub fn latex(&self) -> String {
+        match self {
+            Quantity::Number(c) => c.to_latex(),
+            Quantity::Function(f) => formula::latex(f),
+            Quantity::Numeric { value, error, .. } => format!("{value} \\pm {error:.1e}"),
+        }
+    }
+    /// SymPy syntax, or `None` for a numeric result.
+    pub fn sympy(&self) -> Option<String> {
+        match self {
+            Quantity::Number(c) => Some(c.to_sympy()),
+            Quantity::Function(f) => Some(formula::sympy(f)),
+            Quantity::Numeric { .. } => None,
+        }
+    }
+    /// The `f64` value of a number (`None` for a function of $x$).
+    pub fn value(&self) -> Option<f64> {
+        match self {
+            Quantity::Number(c) => Some(c.to_f64()),
+            Quantity::Function(_) => None,
+            Quantity::Numeric { value, .. } => Some(*value),
+        }
+    }
+    /// Absolute error bound: zero for exact results.
+    pub fn error(&self) -> f64 {
+        match self {
+            Quantity::Numeric { error, .. } => *error,
+            _ => 0.0,
+        }
+    }
+    pub fn is_zero(&self) -> bool {
+        match self {
+            Quantity::Number(c) => c.is_zero(),
+            Quantity::Function(f) => f.is_zero(),
+            Quantity::Numeric { value, .. } => *value == 0.0,
+        }
+    }
+}
+
+/// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// JSON key: `lift`, `pressure`, `load`, `torque`.
+    pub key: &'static str,
+    /// Heading for people.
+    pub title: String,
+    /// Plain-text symbol of the coefficient (`L`, `p`, `C`, `Γ`).
+    pub symbol: &'static str,
+    pub latex_symbol: &'static str,
+    /// What the coefficients are, in LaTeX (e.g. `L = \int p\,dx = \sum_k L_k \eta^k`).
+    pub definition: String,
+    pub entries: Vec<Quantity>,
+}
+
+/// A derived statement with a closed form, e.g. the dimensional lift or the pressure zero.
+#[derive(Clone, Debug)]
+pub struct Fact {
+    pub key: &'static str,
+    pub title: String,
+    pub text: String,
+    pub latex: String,
+    pub sympy: String,
+    /// What the fact is checked against (e.g. the paper's value), and whether it agrees.
+    pub check: Option<String>,
+}
+
+/// Everything a scene reports, in the order it is read.
+#[derive(Clone, Debug)]
+pub struct Report {
+    /// Scene name as on the command line (`thin-layer`).
+    pub scene: &'static str,
+    pub title: String,
+    pub parameters: Vec<(&'static str, serde_json::Value)>,
+    /// The model, as display equations (LaTeX) with a plain-text twin.
+    pub model: Vec<(String, String)>,
+    /// The method, paragraph by paragraph (markdown with `$…$`).
+    pub method: Vec<String>,
+    pub series: Vec<Series>,
+    pub facts: Vec<Fact>,
+    pub notes: Vec<String>,
+}
+
+/// Output formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    Text,
+    Markdown,
+    Latex,
+    Json,
+}
+
+impl Report {
+    pub fn render(&self, format: Format) -> String {
+        match format {
+            Format::Text => text::render(self),
+            Format::Markdown => markdown::render(self),
+            Format::Latex => latex::render(self),
+            Format::Json => json::render(self),
+        }
+    }
+    pub fn series(&self, key: &str) -> Option<&Series> {
+        self.series.iter().find(|s| s.key == key)
+    }
+}

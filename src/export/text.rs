@@ -1,0 +1,60 @@
+//! What a person reads in a terminal.
+
+use super::Report;
+use std::fmt::Write;
+
+pub(super) fn render(r: &Report) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "{}", r.title);
+    for (_, text) in &r.model {
+        let _ = writeln!(o, "  {text}");
+    }
+    let params: Vec<String> = r.parameters.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+    let _ = writeln!(o, "  ({})", params.join(", "));
+    for s in &r.series {
+        let _ = writeln!(o, "\n{}", s.title);
+        let width = s
+            .entries
+            .iter()
+            .map(|q| q.text().chars().count())
+            .filter(|&w| w <= 60)
+            .max()
+            .unwrap_or(0);
+        for (k, q) in s.entries.iter().enumerate() {
+            let lhs = format!("{}_{k}", s.symbol);
+            let t = q.text();
+            match q.value() {
+                Some(v) => {
+                    let pad = width.saturating_sub(t.chars().count());
+                    let _ = writeln!(o, "  {lhs:<5} = {t}{}  ≈ {}", " ".repeat(pad), decimal(v));
+                }
+                None => {
+                    let _ = writeln!(o, "  {lhs:<5} = {t}");
+                }
+            }
+        }
+    }
+    for f in &r.facts {
+        let _ = writeln!(o, "\n{}\n  {}", f.title, f.text);
+        if let Some(c) = &f.check {
+            let _ = writeln!(o, "  {c}");
+        }
+    }
+    if !r.notes.is_empty() {
+        let _ = writeln!(o);
+        for n in &r.notes {
+            let _ = writeln!(o, "note: {n}");
+        }
+    }
+    o
+}
+
+/// Shortest round-trip decimal, in scientific notation outside $[10^{-4}, 10^{8})$.
+pub(super) fn decimal(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || (1e-4..1e8).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}

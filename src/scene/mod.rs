@@ -1,0 +1,6 @@
+//! Scenes: a contact, a response and the questions asked, turned into a [`Report`].
+//!
+//! [`Report`]: crate::export::Report
+
+pub mod dimensional;
+pub mod thin_layer;

@@ -1,0 +1,186 @@
+//! The thin compressible layer (paper §3): exact series to any order, as a report.
+
+use super::dimensional::{Monomial, Symbol};
+use crate::exact::{PiMultiple, Rational};
+use crate::export::{Fact, Quantity, Report, Series};
+use crate::perturb::ThinLayerSeries;
+
+/// Scalings of §2–3: pressure $p_0 = \sqrt{2R}\,\mu V / h_0^{3/2}$, contact length
+/// $l_c = \sqrt{2 h_0 R}$, softness $\eta = \sqrt2\,\mu V H_l R^{1/2} / ((2G+\lambda) h_0^{5/2})$
+/// (eq. 3.3), with $V$ standing for $V - \omega R$.
+fn lift_scale() -> Monomial {
+    let half = Rational::ratio(1, 2);
+    let r = |n: i64, d: i64| Rational::ratio(n, d);
+    let pressure = Monomial::new(
+        Rational::one(),
+        0,
+        1,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::Speed, Rational::one()),
+            (Symbol::Radius, half.clone()),
+            (Symbol::Gap, r(-3, 2)),
+        ],
+    );
+    let length = Monomial::new(
+        Rational::one(),
+        0,
+        1,
+        &[(Symbol::Gap, half.clone()), (Symbol::Radius, half.clone())],
+    );
+    let softness = Monomial::new(
+        Rational::one(),
+        0,
+        1,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::Speed, Rational::one()),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::Radius, half),
+            (Symbol::Gap, r(-5, 2)),
+            (Symbol::LayerModulus, Rational::from(-1)),
+        ],
+    );
+    pressure.mul(&length).mul(&softness)
+}
+
+/// Table 1, row "thin layer, compressible", as printed in the paper.
+fn paper_table_1() -> Monomial {
+    Monomial::new(
+        Rational::ratio(3, 4),
+        1,
+        1,
+        &[
+            (Symbol::Viscosity, Rational::from(2)),
+            (Symbol::Speed, Rational::from(2)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::Radius, Rational::ratio(3, 2)),
+            (Symbol::Gap, Rational::ratio(-7, 2)),
+            (Symbol::LayerModulus, Rational::from(-1)),
+        ],
+    )
+}
+
+fn numbers(v: &[Rational], pi_power: u32) -> Vec<Quantity> {
+    v.iter()
+        .map(|q| Quantity::Number(PiMultiple::new(q.clone(), pi_power)))
+        .collect()
+}
+
+/// The report for `asym derive thin-layer --orders K`.
+pub fn report(s: &ThinLayerSeries) -> Report {
+    let k_max = s.orders();
+    let mut facts = Vec::new();
+
+    // Zero of the pressure near the origin: p₀(x) + η p₁(x) = 0 at x₀ = −η p₁(0)/p₀′(0).
+    let slope = s.pressure[0].derivative().value_at_origin();
+    let x0 = -(&s.pressure[1].value_at_origin() / &slope);
+    let x0_text = PiMultiple::rational(x0.clone());
+    facts.push(Fact {
+        key: "pressure_zero",
+        title: "Zero of the pressure near the contact".into(),
+        text: format!("p(x₀) = 0 at x₀ = ({})·η + O(η²)", x0_text.to_text()),
+        latex: format!("p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)", x0_text.to_latex()),
+        sympy: format!("({})*eta", x0_text.to_sympy()),
+        check: Some(if x0 == Rational::ratio(-9, 10) {
+            "agrees with the paper (§3): p(−9η/10) = 0".into()
+        } else {
+            format!("DIFFERS from the paper's −9η/10 (§3): derived {}", x0_text.to_text())
+        }),
+    });
+
+    let l1 = PiMultiple::new(s.lift_over_pi[1].clone(), 1);
+    let dim = lift_scale().times(&l1);
+    let agrees = dim == paper_table_1();
+    facts.push(Fact {
+        key: "dimensional_lift",
+        title: "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)".into(),
+        text: format!("L = {}", dim.to_text()),
+        latex: format!("L = {}", dim.to_latex()),
+        sympy: dim.to_sympy(),
+        check: Some(if agrees {
+            "agrees with Table 1 of the paper and eq. (3.20); V stands for V − ωR".into()
+        } else {
+            format!("DIFFERS from Table 1 of the paper: {}", paper_table_1().to_text())
+        }),
+    });
+
+    // The symmetry x → −x, η → −η forces these zeros; they are computed, and checked here.
+    let violations: Vec<String> = (0..=k_max)
+        .flat_map(|k| {
+            let mut v = Vec::new();
+            if k % 2 == 0 && !s.lift_over_pi[k].is_zero() {
+                v.push(format!("L_{k}"));
+            }
+            if k % 2 == 1 && !s.torque_over_pi[k].is_zero() {
+                v.push(format!("Γ_{k}"));
+            }
+            if k % 2 == 1 && !s.load_constant[k].is_zero() {
+                v.push(format!("C_{k}"));
+            }
+            v
+        })
+        .collect();
+    let mut notes = vec![if violations.is_empty() {
+        format!("the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) were computed, not assumed, and hold exactly through order {k_max}")
+    } else {
+        format!("SYMMETRY VIOLATED: {} should vanish but do not", violations.join(", "))
+    }];
+    notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
+
+    Report {
+        scene: "thin-layer",
+        title: "Thin compressible layer (Winkler): h = 1 + x² + η p".into(),
+        parameters: vec![("orders", serde_json::json!(k_max))],
+        model: vec![
+            (
+                "\\frac{d}{dx}\\left(6h + h^3 \\frac{dp}{dx}\\right) = 0,\\quad h = 1 + x^2 + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
+                "Reynolds: (6h + h³ p′)′ = 0, h = 1 + x² + η p, p(±∞) = 0".into(),
+            ),
+            (
+                "h^3 p' = C - 6h,\\qquad p = \\sum_k \\eta^k p_k,\\quad C = \\sum_k \\eta^k C_k".into(),
+                "integrated once: h³ p′ = C − 6h, expanded p = Σ η^k p_k, C = Σ η^k C_k".into(),
+            ),
+        ],
+        method: vec![
+            "With $t = 1/(1+x^2)$ and $g = 1 + \\eta\\, t p$ (so $h = g/t$), order $k$ of $g^3 p' = t^3 C - 6t^2 g$ reads $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$ with $g_0 = 1$, $g_k = t\\,p_{k-1}$ and $G = g^3 = \\sum_k G_k \\eta^k$ from $k G_k = \\sum_{j=1}^{k}(4j-k)\\,g_j G_{k-j}$.".into(),
+            "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The load constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
+        ],
+        series: vec![
+            Series {
+                key: "lift",
+                title: "Lift coefficients".into(),
+                symbol: "L",
+                latex_symbol: "L",
+                definition: "L = \\int_{-\\infty}^{\\infty} p\\,dx = \\sum_k L_k\\,\\eta^k".into(),
+                entries: numbers(&s.lift_over_pi, 1),
+            },
+            Series {
+                key: "pressure",
+                title: "Pressure terms".into(),
+                symbol: "p",
+                latex_symbol: "p",
+                definition: "p(x) = \\sum_k p_k(x)\\,\\eta^k".into(),
+                entries: s.pressure.iter().cloned().map(Quantity::Function).collect(),
+            },
+            Series {
+                key: "load",
+                title: "Load constants".into(),
+                symbol: "C",
+                latex_symbol: "C",
+                definition: "h^3 p' = C - 6h,\\qquad C = \\sum_k C_k\\,\\eta^k".into(),
+                entries: numbers(&s.load_constant, 0),
+            },
+            Series {
+                key: "torque",
+                title: "Pressure-torque coefficients".into(),
+                symbol: "Γ",
+                latex_symbol: "\\Gamma",
+                definition: "\\Gamma = \\int_{-\\infty}^{\\infty} x\\,p\\,dx = \\sum_k \\Gamma_k\\,\\eta^k".into(),
+                entries: numbers(&s.torque_over_pi, 1),
+            },
+        ],
+        facts,
+        notes,
+    }
+}
