@@ -136,6 +136,10 @@ impl std::str::FromStr for Rational {
         match s.split_once('/') {
             None => Ok(Rational::from_integer(s.parse()?)),
             Some((n, d)) => {
+                // The sign belongs in front of the numerator only.
+                if !d.trim().starts_with(|c: char| c.is_ascii_digit()) {
+                    return Err(err());
+                }
                 let d: Integer = d.parse()?;
                 if d.is_zero() {
                     return Err(err());

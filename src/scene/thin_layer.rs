@@ -1,7 +1,9 @@
 //! The thin compressible layer (paper §3): exact series to any order, as a report.
 
 use super::dimensional::{Monomial, Symbol};
+use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
+use crate::export::formula;
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::perturb::ThinLayerSeries;
 
@@ -89,6 +91,33 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         }),
     });
 
+    // The lift series itself, nonzero terms through order K.
+    let terms: Vec<(String, String, String)> = s
+        .lift_over_pi
+        .iter()
+        .enumerate()
+        .filter(|(_, q)| !q.is_zero())
+        .map(|(k, q)| {
+            let c = PiMultiple::new(q.clone(), 1);
+            let eta = if k == 1 { "η".to_string() } else { format!("η{}", superscript(k as u32)) };
+            let eta_tex = if k == 1 { "\\eta".to_string() } else { format!("\\eta^{{{k}}}") };
+            (format!("({}) {eta}", c.to_text()), format!("{}\\,{eta_tex}", c.to_latex()), format!("({})*eta**{k}", c.to_sympy()))
+        })
+        .collect();
+    let join = |i: usize, sep: &str| terms.iter().map(|t| match i { 0 => t.0.clone(), 1 => t.1.clone(), _ => t.2.clone() }).collect::<Vec<_>>().join(sep);
+    facts.push(Fact {
+        key: "lift_series",
+        title: format!("Lift series through order {k_max}"),
+        text: format!("L(η) = {} + O(η{})", join(0, " + "), superscript(k_max as u32 + 1)),
+        latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1).replace("+ -", "- "),
+        sympy: join(2, " + "),
+        check: Some(if s.lift_over_pi[1] == Rational::ratio(3, 8) {
+            "L_1 = 3π/8 agrees with the paper (§3)".into()
+        } else {
+            format!("L_1 DIFFERS from the paper's 3π/8 (§3): derived {}", PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_text())
+        }),
+    });
+
     let l1 = PiMultiple::new(s.lift_over_pi[1].clone(), 1);
     let dim = lift_scale().times(&l1);
     let agrees = dim == paper_table_1();
@@ -145,6 +174,17 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         method: vec![
             "With $t = 1/(1+x^2)$ and $g = 1 + \\eta\\, t p$ (so $h = g/t$), order $k$ of $g^3 p' = t^3 C - 6t^2 g$ reads $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$ with $g_0 = 1$, $g_k = t\\,p_{k-1}$ and $G = g^3 = \\sum_k G_k \\eta^k$ from $k G_k = \\sum_{j=1}^{k}(4j-k)\\,g_j G_{k-j}$.".into(),
             "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The load constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
+            format!(
+                "Order $\\eta^0$: $(1+x^2)^3 p_0' = C_0 - 6(1+x^2)$; solvability gives $C_0 = {}$ and $p_0 = {}$.",
+                s.load_constant[0],
+                formula::latex(&s.pressure[0])
+            ),
+            format!(
+                "Order $\\eta^1$: $(1+x^2)^3 p_1' = C_1 - 6p_0 - 3(1+x^2)^2 p_0\\,p_0'$; solvability gives $C_1 = {}$ and $p_1 = {}$, so $L_1 = \\int p_1\\,dx = {}$.",
+                s.load_constant[1],
+                formula::latex(&s.pressure[1]),
+                PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_latex()
+            ),
         ],
         series: vec![
             Series {

@@ -1,0 +1,22 @@
+//! Floating-point numerics where no closed form exists: the full nonlinear
+//! thin-layer problem at finite (real or complex) softness, and Taylor
+//! coefficients in the softness extracted from it by Cauchy integrals.
+//!
+//! These serve as independent checks of the exact small-softness series and
+//! as the way to evaluate lift, load constant and torque beyond the series'
+//! radius of convergence.
+
+mod grid;
+
+pub mod cauchy;
+pub mod thin_layer;
+
+pub use cauchy::{
+    lift_taylor_coefficients, load_constant_taylor_coefficients, taylor_coefficients,
+    taylor_from_circle, torque_taylor_coefficients, CauchyCircle, TaylorCoefficients,
+    ThinLayerTaylor,
+};
+pub use thin_layer::{
+    refinement_estimate, solve, RefinementEstimate, Softness, SolveError, SolverParams,
+    ThinLayerSolution,
+};

@@ -1,0 +1,94 @@
+//! The command line: bad input exits 2 with a message naming the value and the range.
+
+use insta_cmd::get_cargo_bin;
+use std::process::Command;
+
+fn asym(args: &[&str]) -> std::process::Output {
+    Command::new(get_cargo_bin("asym")).args(args).output().unwrap()
+}
+
+#[test]
+fn bad_orders_exit_2_naming_value_and_range() {
+    for (bad, needle) in [
+        ("0", "0 is out of range"),
+        ("-3", "-3 is out of range"),
+        ("2.5", "\"2.5\" is not an integer"),
+        ("abc", "\"abc\" is not an integer"),
+        ("151", "151 is out of range"),
+        ("99999999999999999999", "is not an integer"),
+    ] {
+        let out = asym(&["derive", "thin-layer", "--orders", bad]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--orders {bad}: {err}");
+        assert!(err.contains(needle), "--orders {bad}: {err}");
+        assert!(err.contains("from 1 to 150"), "--orders {bad}: {err}");
+        assert!(!err.contains("panicked"));
+    }
+}
+
+#[test]
+fn unknown_scene_and_format_exit_2() {
+    let out = asym(&["derive", "thin-shell"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("thin-shell"));
+    let out = asym(&["derive", "thin-layer", "--format", "pdf"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("pdf") && err.contains("text, markdown, latex, json"), "{err}");
+}
+
+#[test]
+fn output_file_is_written_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("series.json");
+    let out = asym(&["derive", "thin-layer", "--orders", "3", "--format", "json", "-o"])
+        .status;
+    assert_eq!(out.code(), Some(2), "-o without a file is bad input");
+    let out = asym(&[
+        "derive",
+        "thin-layer",
+        "--orders",
+        "3",
+        "--format",
+        "json",
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(out.stdout.is_empty(), "nothing on stdout when writing a file");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["lift"][1]["exact"], "3*pi/8");
+    // No temporary file is left behind.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    // A directory that does not exist: a clear failure, exit 1, no panic.
+    let out = asym(&["derive", "thin-layer", "-o", "/nonexistent/dir/x.md"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/dir/x.md"));
+}
+
+#[test]
+fn no_progress_bar_when_stderr_is_not_a_terminal() {
+    let out = asym(&["derive", "thin-layer", "--orders", "30"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn json_contract() {
+    let out = asym(&["derive", "thin-layer", "--orders", "4", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["scene"], "thin-layer");
+    assert_eq!(v["parameters"]["orders"], 4);
+    for key in ["lift", "pressure", "load", "torque"] {
+        let a = v[key].as_array().unwrap();
+        assert_eq!(a.len(), 5, "{key}: one entry per order 0..=4, zeros included");
+        for (k, e) in a.iter().enumerate() {
+            assert_eq!(e["order"], k);
+            assert!(e["exact"].is_string() && e["latex"].is_string());
+            assert_eq!(e["error"], 0.0);
+            assert_eq!(e.get("value").is_some(), key != "pressure", "{key}");
+        }
+    }
+    assert_eq!(v["lift"][2]["exact"], "0");
+    assert_eq!(v["lift"][3]["value"], -3.502078138742919);
+}

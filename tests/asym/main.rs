@@ -1,0 +1,37 @@
+//! Integration tests: one binary, one module per topic.
+
+mod cli;
+mod derivations;
+mod exact;
+mod gap_function;
+mod independent;
+mod snapshots;
+mod thin_layer;
+
+/// Snapshots live in the top-level `snapshots/` folder, named without the module prefix.
+#[macro_export]
+macro_rules! in_snapshots {
+    ($body:block) => {
+        insta::with_settings!({
+            snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+            prepend_module_to_snapshot => false,
+        }, $body)
+    };
+}
+
+/// Trapezoid rule in $\theta$ for $\int_{\mathbb{R}} f\,dx$ with $x = \tan\theta$.
+///
+/// For the rational functions of this crate, $f(\tan\theta)\sec^2\theta$ is a smooth periodic
+/// trigonometric polynomial, so the rule is exact up to rounding once $n$ exceeds its degree:
+/// an independent check of the exact Beta-function integrals.
+pub fn quadrature(f: impl Fn(f64) -> f64, n: usize) -> f64 {
+    let h = std::f64::consts::PI / n as f64;
+    (0..n)
+        .map(|i| {
+            let th = -std::f64::consts::FRAC_PI_2 + (i as f64 + 0.5) * h;
+            let c = th.cos();
+            f(th.tan()) / (c * c)
+        })
+        .sum::<f64>()
+        * h
+}
