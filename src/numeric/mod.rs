@@ -16,6 +16,7 @@ pub use cauchy::{
     taylor_from_circle, torque_taylor_coefficients, CauchyCircle, TaylorCoefficients,
     ThinLayerTaylor,
 };
+pub use faer::c64;
 pub use thin_layer::{
     refinement_estimate, solve, RefinementEstimate, Softness, SolveError, SolverParams,
     ThinLayerSolution,

@@ -135,7 +135,7 @@ pub struct SolverParams {
     pub tolerance: f64,
     /// Newton iterations allowed per solve (per continuation step).
     pub max_iterations: usize,
-    /// Continuation steps allowed along the ray $t\eta$, $t \in [0,1]$, when
+    /// Continuation steps allowed along the ray $t\eta$, $0 \le t \le 1$, when
     /// Newton from the rigid solution fails; 0 disables continuation.
     pub max_continuation_steps: usize,
     /// Largest accepted [`ThinLayerSolution::spectral_tail`]; a solution
@@ -1010,5 +1010,16 @@ mod timing {
                 println!("N {n} {label}: {:.3} ms ({it} Newton iterations)", dt * 1e3);
             }
         }
+        let t0 = Instant::now();
+        let circle = crate::numeric::CauchyCircle {
+            radius: 0.15,
+            points: 64,
+            conjugate_symmetry: true,
+        };
+        crate::numeric::taylor_coefficients(&circle, &SolverParams::default()).unwrap();
+        println!(
+            "Cauchy M = 64 (33 solves), N = 129: {:.1} ms",
+            t0.elapsed().as_secs_f64() * 1e3
+        );
     }
 }
