@@ -60,7 +60,9 @@ criterion_group!(benches, small_orders);
 
 fn main() {
     benches();
-    criterion::Criterion::default().configure_from_args().final_summary();
+    criterion::Criterion::default()
+        .configure_from_args()
+        .final_summary();
     // `cargo test --benches` runs this binary in test mode: keep that quick.
     if !std::env::args().any(|a| a == "--bench") {
         return;

@@ -8,7 +8,10 @@ use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
 const VERSION: &str = if cfg!(feature = "gmp") {
-    concat!(env!("CARGO_PKG_VERSION"), " (exact arithmetic: GMP via rug)")
+    concat!(
+        env!("CARGO_PKG_VERSION"),
+        " (exact arithmetic: GMP via rug)"
+    )
 } else {
     concat!(env!("CARGO_PKG_VERSION"), " (exact arithmetic: num-bigint)")
 };

@@ -28,7 +28,9 @@ pub(super) fn emit(content: &str, path: Option<&Path>) -> Result<(), CliError> {
         return match out.write_all(content.as_bytes()).and_then(|_| out.flush()) {
             // A closed pipe (`asym … | head`) is the reader's choice, not an error.
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-            r => r.context("writing to standard output").map_err(CliError::Failed),
+            r => r
+                .context("writing to standard output")
+                .map_err(CliError::Failed),
         };
     };
     write_atomically(path, content).map_err(CliError::Failed)

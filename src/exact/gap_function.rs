@@ -90,7 +90,10 @@ impl GapFunction {
     }
     /// Highest power of $t$.
     pub fn t_degree(&self) -> usize {
-        self.even.degree().unwrap_or(0).max(self.odd.degree().unwrap_or(0))
+        self.even
+            .degree()
+            .unwrap_or(0)
+            .max(self.odd.degree().unwrap_or(0))
     }
 
     pub fn add(&self, g: &Self) -> Self {
@@ -171,7 +174,11 @@ impl GapFunction {
 
     // d/dx E(t) = −2x t² E′(t);   d/dx [x O(t)] = O(t) − 2t(1 − t) O′(t).
     pub fn derivative(&self) -> Self {
-        let odd = self.even.derivative().shift_up(2).scale(&Rational::from(-2));
+        let odd = self
+            .even
+            .derivative()
+            .shift_up(2)
+            .scale(&Rational::from(-2));
         let od = self.odd.derivative().shift_up(1);
         let even = self
             .odd
@@ -259,19 +266,20 @@ fn even_integral_over_pi(e: &Poly) -> Result<Rational, ClassError> {
         return Ok(Rational::zero());
     };
     let a = e.primitive();
-    // binom(2m−2, m−1)·4^(deg−m), updated from m to m+1 by the factor (2m−1)·2/(m)·/4 ... kept
-    // exact by carrying the binomial and the power of four separately.
+    // Σ a_m binom(2m−2, m−1)·4^(deg−m) over 4^(deg−1): the binomial is updated in place and
+    // the power of four is a shift.
     let mut sum = Integer::zero();
     let mut binom = Integer::one(); // binom(0, 0)
-    for m in 1..=deg {
+    for (m, a_m) in a.iter().enumerate().skip(1) {
         if m > 1 {
             // binom(2m−2, m−1) = binom(2m−4, m−2)·(2m−2)(2m−3)/(m−1)²
             let k = (m - 1) as i64;
-            binom = (&binom * &Integer::from((2 * k) * (2 * k - 1))).div_exact(&Integer::from(k * k));
+            binom =
+                (&binom * &Integer::from((2 * k) * (2 * k - 1))).div_exact(&Integer::from(k * k));
         }
-        if !a[m].is_zero() {
+        if !a_m.is_zero() {
             let w = &binom * &Integer::one().shl(2 * (deg - m) as u64);
-            sum += &(&a[m] * &w);
+            sum += &(a_m * &w);
         }
     }
     let den = Integer::one().shl(2 * (deg - 1) as u64);

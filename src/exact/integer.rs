@@ -1,7 +1,6 @@
 //! Arbitrary-precision integers: the ground ring of every exact computation.
 
 use super::backend::{self as b, Big};
-use std::cmp::Ordering;
 
 /// An arbitrary-precision signed integer.
 ///
@@ -56,7 +55,10 @@ impl Integer {
     }
     /// `self / d`, for a `d` known to divide `self` exactly (cheaper than general division).
     pub fn div_exact(&self, d: &Self) -> Self {
-        debug_assert!(self.is_divisible_by(d), "div_exact: {self} / {d} is not exact");
+        debug_assert!(
+            self.is_divisible_by(d),
+            "div_exact: {self} / {d} is not exact"
+        );
         Integer(b::div_exact(&self.0, &d.0))
     }
     pub fn is_divisible_by(&self, d: &Self) -> bool {
@@ -150,17 +152,6 @@ impl std::str::FromStr for Integer {
     }
 }
 
-impl PartialEq<i64> for Integer {
-    fn eq(&self, other: &i64) -> bool {
-        *self == Integer::from(*other)
-    }
-}
-
-impl PartialOrd<i64> for Integer {
-    fn partial_cmp(&self, other: &i64) -> Option<Ordering> {
-        Some(self.cmp(&Integer::from(*other)))
-    }
-}
 
 /// Correctly rounded (round-half-to-even) value of $n / d$ as `f64`, for $d > 0$.
 ///

@@ -176,7 +176,13 @@ mod tests {
         let b = ints(&[5, -1, 0, 0, 2, i64::MIN + 1, 9]);
         assert_eq!(kronecker(&a, &b), schoolbook(&a, &b));
         let big = Integer::from(3).pow(400);
-        let a = vec![big.clone(), -&big, Integer::zero(), Integer::one(), -Integer::one()];
+        let a = vec![
+            big.clone(),
+            -&big,
+            Integer::zero(),
+            Integer::one(),
+            -Integer::one(),
+        ];
         let b = vec![-&big, Integer::from(-1), big.clone(), big.clone()];
         assert_eq!(kronecker(&a, &b), schoolbook(&a, &b));
     }

@@ -5,9 +5,9 @@ mod backend;
 mod fmt;
 pub mod gap_function;
 pub mod integer;
-pub mod pi_multiple;
 mod kronecker;
 mod ops;
+pub mod pi_multiple;
 pub mod poly;
 pub mod rational;
 

@@ -218,10 +218,7 @@ impl Poly {
             .zip(&multipliers)
             .map(|((p, q, _), m)| (p.prim.as_slice(), q.prim.as_slice(), m))
             .collect();
-        Poly::from_integer_scaled(
-            kronecker::dot(&int_terms),
-            Rational::new(Integer::one(), l),
-        )
+        Poly::from_integer_scaled(kronecker::dot(&int_terms), Rational::new(Integer::one(), l))
     }
     /// $y^k P(y)$.
     pub fn shift_up(&self, k: usize) -> Poly {

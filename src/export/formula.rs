@@ -30,7 +30,11 @@ fn terms(f: &GapFunction) -> Vec<Term> {
         }
         let mut content = n.content().clone();
         let mut poly = n.primitive().to_vec();
-        if poly.iter().find(|c| !c.is_zero()).is_some_and(Integer::is_negative) {
+        if poly
+            .iter()
+            .find(|c| !c.is_zero())
+            .is_some_and(Integer::is_negative)
+        {
             content = -content;
             poly = poly.iter().map(|c| -c).collect();
         }
@@ -132,7 +136,10 @@ fn render_term(st: &Style, t: &Term, gap: &str) -> (bool, String) {
     let bare_number = single && poly.chars().all(|c| c.is_ascii_digit());
     // The numerator as a product, with the sum in parentheses when it needs them.
     let (num, num_is_sum) = if bare_number {
-        ((&n * &poly.parse::<Integer>().expect("integer")).to_string(), false)
+        (
+            (&n * &poly.parse::<Integer>().expect("integer")).to_string(),
+            false,
+        )
     } else if n.is_one() {
         (poly, !single)
     } else if single {
@@ -158,7 +165,11 @@ fn render_term(st: &Style, t: &Term, gap: &str) -> (bool, String) {
         (st.frac)(&num, &den)
     } else {
         let num = if num_is_sum { (st.paren)(&num) } else { num };
-        let den = if den_is_product { (st.paren)(&den) } else { den };
+        let den = if den_is_product {
+            (st.paren)(&den)
+        } else {
+            den
+        };
         (st.frac)(&num, &den)
     };
     (q.is_negative(), body)

@@ -30,12 +30,19 @@ pub(super) fn render(r: &Report) -> String {
         let _ = writeln!(o, "\\end{{align*}}");
     }
     for f in &r.facts {
-        let _ = writeln!(o, "\\subsection*{{{}}}\n\\[ {} \\]", escape(&f.title), f.latex);
+        let _ = writeln!(
+            o,
+            "\\subsection*{{{}}}\n\\[ {} \\]",
+            escape(&f.title),
+            f.latex
+        );
     }
     let _ = writeln!(o, "\\end{{document}}");
     o
 }
 
 fn escape(s: &str) -> String {
-    s.replace('&', "\\&").replace('%', "\\%").replace('#', "\\#")
+    s.replace('&', "\\&")
+        .replace('%', "\\%")
+        .replace('#', "\\#")
 }

@@ -9,7 +9,11 @@ pub(super) fn render(r: &Report) -> String {
     for (_, text) in &r.model {
         let _ = writeln!(o, "  {text}");
     }
-    let params: Vec<String> = r.parameters.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+    let params: Vec<String> = r
+        .parameters
+        .iter()
+        .map(|(k, v)| format!("{k} = {v}"))
+        .collect();
     let _ = writeln!(o, "  ({})", params.join(", "));
     for s in &r.series {
         let _ = writeln!(o, "\n{}", s.title);

@@ -52,6 +52,9 @@ impl Symbol {
     }
 }
 
+/// Symbols with their exponents.
+type Factors = Vec<(Symbol, Rational)>;
+
 /// $q\,\pi^a\,\sqrt{2}^{\,b} \prod_i s_i^{e_i}$ with rational exponents $e_i$.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Monomial {
@@ -64,7 +67,12 @@ pub struct Monomial {
 
 impl Monomial {
     /// $q\,\pi^a\,\sqrt2^{\,b}\prod s_i^{e_i}$.
-    pub fn new(q: Rational, pi_power: u32, sqrt2_power: u32, factors: &[(Symbol, Rational)]) -> Self {
+    pub fn new(
+        q: Rational,
+        pi_power: u32,
+        sqrt2_power: u32,
+        factors: &[(Symbol, Rational)],
+    ) -> Self {
         let mut m = Monomial {
             coeff: q,
             pi_power,
@@ -109,8 +117,13 @@ impl Monomial {
         self.mul(&Monomial::new(c.coeff().clone(), c.pi_power(), 0, &[]))
     }
 
-    fn split(&self) -> (Vec<(Symbol, Rational)>, Vec<(Symbol, Rational)>) {
-        let up = self.factors.iter().filter(|(_, e)| !e.is_negative()).cloned();
+    /// Factors with non-negative exponents, and the others with their exponents negated.
+    fn split(&self) -> (Factors, Factors) {
+        let up = self
+            .factors
+            .iter()
+            .filter(|(_, e)| !e.is_negative())
+            .cloned();
         let down = self
             .factors
             .iter()
@@ -122,7 +135,11 @@ impl Monomial {
     /// Plain text, e.g. `(3√2π/4) μ²V²H_l R^(3/2) / ((2G + λ) h₀^(7/2))`.
     pub fn to_text(&self) -> String {
         let c = PiMultiple::new(self.coeff.clone(), self.pi_power).to_text();
-        let c = if self.sqrt2 { insert_sqrt2(&c, "√2") } else { c };
+        let c = if self.sqrt2 {
+            insert_sqrt2(&c, "√2")
+        } else {
+            c
+        };
         let power = |s: Symbol, e: &Rational| {
             if e.is_one() {
                 s.text().to_string()
@@ -150,7 +167,11 @@ impl Monomial {
             (s, k) => format!(
                 "{}{}",
                 if s { "\\sqrt{2}" } else { "" },
-                if k == 1 { "\\pi".to_string() } else { format!("\\pi^{{{k}}}") }
+                if k == 1 {
+                    "\\pi".to_string()
+                } else {
+                    format!("\\pi^{{{k}}}")
+                }
             ),
         };
         let c = latex_fraction(&self.coeff, &sym);
@@ -162,8 +183,16 @@ impl Monomial {
             }
         };
         let (up, down) = self.split();
-        let up: String = up.iter().map(|(s, e)| power(*s, e)).collect::<Vec<_>>().join(" ");
-        let down: String = down.iter().map(|(s, e)| power(*s, e)).collect::<Vec<_>>().join(" ");
+        let up: String = up
+            .iter()
+            .map(|(s, e)| power(*s, e))
+            .collect::<Vec<_>>()
+            .join(" ");
+        let down: String = down
+            .iter()
+            .map(|(s, e)| power(*s, e))
+            .collect::<Vec<_>>()
+            .join(" ");
         if down.is_empty() {
             format!("{c}\\,{up}")
         } else {

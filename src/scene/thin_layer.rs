@@ -82,12 +82,18 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         key: "pressure_zero",
         title: "Zero of the pressure near the contact".into(),
         text: format!("p(x₀) = 0 at x₀ = ({})·η + O(η²)", x0_text.to_text()),
-        latex: format!("p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)", x0_text.to_latex()),
+        latex: format!(
+            "p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)",
+            x0_text.to_latex()
+        ),
         sympy: format!("({})*eta", x0_text.to_sympy()),
         check: Some(if x0 == Rational::ratio(-9, 10) {
             "agrees with the paper (§3): p(−9η/10) = 0".into()
         } else {
-            format!("DIFFERS from the paper's −9η/10 (§3): derived {}", x0_text.to_text())
+            format!(
+                "DIFFERS from the paper's −9η/10 (§3): derived {}",
+                x0_text.to_text()
+            )
         }),
     });
 
@@ -99,22 +105,52 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         .filter(|(_, q)| !q.is_zero())
         .map(|(k, q)| {
             let c = PiMultiple::new(q.clone(), 1);
-            let eta = if k == 1 { "η".to_string() } else { format!("η{}", superscript(k as u32)) };
-            let eta_tex = if k == 1 { "\\eta".to_string() } else { format!("\\eta^{{{k}}}") };
-            (format!("({}) {eta}", c.to_text()), format!("{}\\,{eta_tex}", c.to_latex()), format!("({})*eta**{k}", c.to_sympy()))
+            let eta = if k == 1 {
+                "η".to_string()
+            } else {
+                format!("η{}", superscript(k as u32))
+            };
+            let eta_tex = if k == 1 {
+                "\\eta".to_string()
+            } else {
+                format!("\\eta^{{{k}}}")
+            };
+            (
+                format!("({}) {eta}", c.to_text()),
+                format!("{}\\,{eta_tex}", c.to_latex()),
+                format!("({})*eta**{k}", c.to_sympy()),
+            )
         })
         .collect();
-    let join = |i: usize, sep: &str| terms.iter().map(|t| match i { 0 => t.0.clone(), 1 => t.1.clone(), _ => t.2.clone() }).collect::<Vec<_>>().join(sep);
+    let join = |i: usize, sep: &str| {
+        terms
+            .iter()
+            .map(|t| match i {
+                0 => t.0.clone(),
+                1 => t.1.clone(),
+                _ => t.2.clone(),
+            })
+            .collect::<Vec<_>>()
+            .join(sep)
+    };
     facts.push(Fact {
         key: "lift_series",
         title: format!("Lift series through order {k_max}"),
-        text: format!("L(η) = {} + O(η{})", join(0, " + "), superscript(k_max as u32 + 1)),
-        latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1).replace("+ -", "- "),
+        text: format!(
+            "L(η) = {} + O(η{})",
+            join(0, " + "),
+            superscript(k_max as u32 + 1)
+        ),
+        latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1)
+            .replace("+ -", "- "),
         sympy: join(2, " + "),
         check: Some(if s.lift_over_pi[1] == Rational::ratio(3, 8) {
             "L_1 = 3π/8 agrees with the paper (§3)".into()
         } else {
-            format!("L_1 DIFFERS from the paper's 3π/8 (§3): derived {}", PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_text())
+            format!(
+                "L_1 DIFFERS from the paper's 3π/8 (§3): derived {}",
+                PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_text()
+            )
         }),
     });
 
@@ -123,14 +159,19 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     let agrees = dim == paper_table_1();
     facts.push(Fact {
         key: "dimensional_lift",
-        title: "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)".into(),
+        title:
+            "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)"
+                .into(),
         text: format!("L = {}", dim.to_text()),
         latex: format!("L = {}", dim.to_latex()),
         sympy: dim.to_sympy(),
         check: Some(if agrees {
             "agrees with Table 1 of the paper and eq. (3.20); V stands for V − ωR".into()
         } else {
-            format!("DIFFERS from Table 1 of the paper: {}", paper_table_1().to_text())
+            format!(
+                "DIFFERS from Table 1 of the paper: {}",
+                paper_table_1().to_text()
+            )
         }),
     });
 
@@ -153,7 +194,10 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     let mut notes = vec![if violations.is_empty() {
         format!("the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) were computed, not assumed, and hold exactly through order {k_max}")
     } else {
-        format!("SYMMETRY VIOLATED: {} should vanish but do not", violations.join(", "))
+        format!(
+            "SYMMETRY VIOLATED: {} should vanish but do not",
+            violations.join(", ")
+        )
     }];
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
 

@@ -4,7 +4,10 @@ use insta_cmd::get_cargo_bin;
 use std::process::Command;
 
 fn asym(args: &[&str]) -> std::process::Output {
-    Command::new(get_cargo_bin("asym")).args(args).output().unwrap()
+    Command::new(get_cargo_bin("asym"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]
@@ -34,15 +37,26 @@ fn unknown_scene_and_format_exit_2() {
     let out = asym(&["derive", "thin-layer", "--format", "pdf"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("pdf") && err.contains("text, markdown, latex, json"), "{err}");
+    assert!(
+        err.contains("pdf") && err.contains("text, markdown, latex, json"),
+        "{err}"
+    );
 }
 
 #[test]
 fn output_file_is_written_whole() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("series.json");
-    let out = asym(&["derive", "thin-layer", "--orders", "3", "--format", "json", "-o"])
-        .status;
+    let out = asym(&[
+        "derive",
+        "thin-layer",
+        "--orders",
+        "3",
+        "--format",
+        "json",
+        "-o",
+    ])
+    .status;
     assert_eq!(out.code(), Some(2), "-o without a file is bad input");
     let out = asym(&[
         "derive",
@@ -55,8 +69,12 @@ fn output_file_is_written_whole() {
         path.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0));
-    assert!(out.stdout.is_empty(), "nothing on stdout when writing a file");
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert!(
+        out.stdout.is_empty(),
+        "nothing on stdout when writing a file"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     assert_eq!(v["lift"][1]["exact"], "3*pi/8");
     // No temporary file is left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
@@ -70,7 +88,11 @@ fn output_file_is_written_whole() {
 fn no_progress_bar_when_stderr_is_not_a_terminal() {
     let out = asym(&["derive", "thin-layer", "--orders", "30"]);
     assert_eq!(out.status.code(), Some(0));
-    assert!(out.stderr.is_empty(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -81,7 +103,11 @@ fn json_contract() {
     assert_eq!(v["parameters"]["orders"], 4);
     for key in ["lift", "pressure", "load", "torque"] {
         let a = v[key].as_array().unwrap();
-        assert_eq!(a.len(), 5, "{key}: one entry per order 0..=4, zeros included");
+        assert_eq!(
+            a.len(),
+            5,
+            "{key}: one entry per order 0..=4, zeros included"
+        );
         for (k, e) in a.iter().enumerate() {
             assert_eq!(e["order"], k);
             assert!(e["exact"].is_string() && e["latex"].is_string());

@@ -5,14 +5,24 @@ use std::process::Command;
 
 /// The command that regenerates each file, and the file.
 pub const DERIVATIONS: &[(&[&str], &str)] = &[(
-    &["derive", "thin-layer", "--orders", "9", "--format", "markdown"],
+    &[
+        "derive",
+        "thin-layer",
+        "--orders",
+        "9",
+        "--format",
+        "markdown",
+    ],
     "derivations/thin-layer.md",
 )];
 
 #[test]
 fn derivation_files_are_fresh() {
     for (args, file) in DERIVATIONS {
-        let out = Command::new(get_cargo_bin("asym")).args(*args).output().unwrap();
+        let out = Command::new(get_cargo_bin("asym"))
+            .args(*args)
+            .output()
+            .unwrap();
         assert_eq!(out.status.code(), Some(0));
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
         let on_disk = std::fs::read_to_string(&path).unwrap_or_default();

@@ -35,7 +35,10 @@ fn refuses_what_it_cannot_integrate() {
         xt.decaying_antiderivative(),
         Err(ClassError::OddPartNotIntegrable(_))
     ));
-    assert!(matches!(xt.integral_over_pi(), Err(ClassError::OddPartNotIntegrable(_))));
+    assert!(matches!(
+        xt.integral_over_pi(),
+        Err(ClassError::OddPartNotIntegrable(_))
+    ));
     // A constant does not decay; x·1 is not even in the class.
     let one = GapFunction::t_power(Rational::one(), 0);
     assert!(matches!(

@@ -24,7 +24,11 @@ fn lift_load_and_torque_through_order_9_agree_with_cauchy_integrals_of_full_solv
     let tol = |k: usize, scale: f64| 1e-13 / circle.radius.powi(k as i32) + 1e-10 * scale;
     for k in 0..=9 {
         let cases = [
-            ("L", exact.lift_over_pi[k].to_f64() * PI, numeric.lift.coefficients[k]),
+            (
+                "L",
+                exact.lift_over_pi[k].to_f64() * PI,
+                numeric.lift.coefficients[k],
+            ),
             (
                 "C",
                 exact.load_constant[k].to_f64(),

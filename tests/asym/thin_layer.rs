@@ -76,7 +76,13 @@ fn every_order_solves_its_equation_exactly() {
     let t = |k: usize| GapFunction::t_power(Rational::one(), k);
     // h_k as class functions times t (h = g/t): g_0 = 1, g_k = t p_{k−1}.
     let g: Vec<GapFunction> = (0..=k_max)
-        .map(|k| if k == 0 { t(0) } else { s.pressure[k - 1].times_t_power(1) })
+        .map(|k| {
+            if k == 0 {
+                t(0)
+            } else {
+                s.pressure[k - 1].times_t_power(1)
+            }
+        })
         .collect();
     let dp: Vec<GapFunction> = s.pressure.iter().map(GapFunction::derivative).collect();
     for k in 0..=k_max {
@@ -114,7 +120,10 @@ fn exact_integrals_match_quadrature_of_the_terms() {
     for k in 0..=9 {
         let lift = s.lift_over_pi[k].to_f64() * std::f64::consts::PI;
         let q = crate::quadrature(|x| s.pressure[k].eval_f64(x), 400);
-        assert!((lift - q).abs() <= 1e-11 * (1.0 + lift.abs()), "L_{k}: {lift} vs {q}");
+        assert!(
+            (lift - q).abs() <= 1e-11 * (1.0 + lift.abs()),
+            "L_{k}: {lift} vs {q}"
+        );
         let torque = s.torque_over_pi[k].to_f64() * std::f64::consts::PI;
         let q = crate::quadrature(|x| x * s.pressure[k].eval_f64(x), 400);
         assert!((torque - q).abs() <= 1e-11 * (1.0 + torque.abs()), "Γ_{k}");

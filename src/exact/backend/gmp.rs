@@ -58,7 +58,7 @@ pub(crate) fn abs(a: &Big) -> Big {
 /// Quotient and remainder of truncating division (remainder has the sign of `a`).
 pub(crate) fn div_rem(a: &Big, b: &Big) -> (Big, Big) {
     let q = Integer::from(a.div_trunc(b));
-    let r = Integer::from(a - &q * b.clone());
+    let r: Integer = a - &q * b.clone();
     (q, r)
 }
 /// `a / b` where `b` is known to divide `a`.
