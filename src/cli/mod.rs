@@ -41,7 +41,7 @@ pub enum Scene {
 
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
-    /// Highest order K of the expansion in η (the lift through η^K).
+    /// Highest order K of the expansion in η (the lift through η^K): an integer from 1 to 150.
     #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_negative_numbers = true)]
     pub orders: usize,
     #[command(flatten)]

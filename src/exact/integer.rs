@@ -152,7 +152,6 @@ impl std::str::FromStr for Integer {
     }
 }
 
-
 /// Correctly rounded (round-half-to-even) value of $n / d$ as `f64`, for $d > 0$.
 ///
 /// Computed from integer operations only, so that both backends print identical decimals.

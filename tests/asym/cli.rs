@@ -30,6 +30,14 @@ fn bad_orders_exit_2_naming_value_and_range() {
 }
 
 #[test]
+fn help_states_the_order_limit() {
+    let out = asym(&["derive", "thin-layer", "--help"]);
+    let help = String::from_utf8_lossy(&out.stdout);
+    let limit = format!("from 1 to {}", asym::perturb::MAX_ORDER);
+    assert!(help.contains(&limit), "{help}");
+}
+
+#[test]
 fn unknown_scene_and_format_exit_2() {
     let out = asym(&["derive", "thin-shell"]);
     assert_eq!(out.status.code(), Some(2));
