@@ -6,10 +6,12 @@ mod fmt;
 pub mod gap_function;
 pub mod integer;
 mod kronecker;
+pub(crate) mod modular;
 mod ops;
 pub mod pi_multiple;
 pub mod poly;
 pub mod rational;
+pub mod spectral;
 
 pub use gap_function::{ClassError, GapFunction, Parity};
 pub use integer::Integer;

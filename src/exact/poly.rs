@@ -197,28 +197,41 @@ impl Poly {
     }
     /// $\sum_i w_i P_i Q_i$, normalised once at the end (see [`kronecker::dot`]).
     pub fn dot(terms: &[(&Poly, &Poly, &Rational)]) -> Poly {
-        let live: Vec<_> = terms
-            .iter()
-            .filter(|(p, q, w)| !p.is_zero() && !q.is_zero() && !w.is_zero())
-            .map(|(p, q, w)| (*p, *q, &(*w * &p.content) * &q.content))
-            .collect();
-        if live.is_empty() {
+        let Some((live, multipliers, l)) = Poly::dot_multipliers(terms) else {
             return Poly::zero();
-        }
-        let mut l = Integer::one();
-        for (_, _, c) in &live {
-            l = l.lcm(c.denom());
-        }
-        let multipliers: Vec<Integer> = live
-            .iter()
-            .map(|(_, _, c)| c.numer() * &l.div_exact(c.denom()))
-            .collect();
+        };
         let int_terms: Vec<(&[Integer], &[Integer], &Integer)> = live
             .iter()
             .zip(&multipliers)
-            .map(|((p, q, _), m)| (p.prim.as_slice(), q.prim.as_slice(), m))
+            .map(|(&i, m)| (terms[i].0.prim.as_slice(), terms[i].1.prim.as_slice(), m))
             .collect();
         Poly::from_integer_scaled(kronecker::dot(&int_terms), Rational::new(Integer::one(), l))
+    }
+
+    /// For $\sum_i w_i P_i Q_i$ over a common denominator $\ell$: the indices of the
+    /// non-zero terms, their integer multipliers $m_i$ (so that the sum is
+    /// $\ell^{-1}\sum_i m_i\,\mathrm{prim}(P_i)\,\mathrm{prim}(Q_i)$), and $\ell$.
+    pub(crate) fn dot_multipliers(
+        terms: &[(&Poly, &Poly, &Rational)],
+    ) -> Option<(Vec<usize>, Vec<Integer>, Integer)> {
+        let live: Vec<(usize, Rational)> = terms
+            .iter()
+            .enumerate()
+            .filter(|(_, (p, q, w))| !p.is_zero() && !q.is_zero() && !w.is_zero())
+            .map(|(i, (p, q, w))| (i, &(*w * &p.content) * &q.content))
+            .collect();
+        if live.is_empty() {
+            return None;
+        }
+        let mut l = Integer::one();
+        for (_, c) in &live {
+            l = l.lcm(c.denom());
+        }
+        let multipliers = live
+            .iter()
+            .map(|(_, c)| c.numer() * &l.div_exact(c.denom()))
+            .collect();
+        Some((live.into_iter().map(|(i, _)| i).collect(), multipliers, l))
     }
     /// $y^k P(y)$.
     pub fn shift_up(&self, k: usize) -> Poly {

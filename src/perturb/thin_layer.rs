@@ -10,8 +10,12 @@
 //! solvability, $\int p_k'\,dx = 0$ (using $\int t^3 dx = 3\pi/8$), and $p_k$ is the decaying
 //! antiderivative. The powers $G_k$ come from J.C.P. Miller's recurrence for $g^3$,
 //! $k G_k = \sum_{j=1}^k (4j - k)\, g_j G_{k-j}$, so each order costs $2k$ products of
-//! class functions rather than the $O(k^2)$ of re-expanding $h^3$.
+//! class functions rather than the $O(k^2)$ of re-expanding $h^3$. Each convolution is one
+//! fraction-free dot product with a single normalisation: Kronecker substitution, or with
+//! the default backend at higher orders, transforms cached across orders
+//! ([`crate::exact::spectral`]).
 
+use crate::exact::spectral::{cached_gap_dot, GapSpectra};
 use crate::exact::{ClassError, GapFunction, Rational};
 
 /// Highest order accepted (the lift through $\eta^{K}$); the cost grows like $K^5$.
@@ -63,9 +67,17 @@ impl ThinLayerSeries {
         let t3 = GapFunction::t_power(Rational::one(), 3);
         let t3_weight = t3.integral_over_pi().map_err(class(0, "∫t³"))?;
 
-        let mut g: Vec<GapFunction> = vec![GapFunction::t_power(Rational::one(), 0)];
-        let mut cube: Vec<GapFunction> = vec![GapFunction::t_power(Rational::one(), 0)];
-        let mut dp: Vec<GapFunction> = Vec::with_capacity(orders + 1);
+        let one = || {
+            (
+                GapFunction::t_power(Rational::one(), 0),
+                GapSpectra::default(),
+            )
+        };
+        let mut conv = Series {
+            g: vec![one()],
+            cube: vec![one()],
+            dp: Vec::with_capacity(orders + 1),
+        };
         let mut series = ThinLayerSeries {
             pressure: Vec::with_capacity(orders + 1),
             load_constant: Vec::with_capacity(orders + 1),
@@ -73,18 +85,22 @@ impl ThinLayerSeries {
             torque_over_pi: Vec::with_capacity(orders + 1),
         };
         for k in 0..=orders {
-            if k > 0 {
-                g.push(series.pressure[k - 1].times_t_power(1));
-                cube.push(miller_cube_term(&g, &cube, k));
-            }
+            let convolution = if k == 0 {
+                GapFunction::zero()
+            } else {
+                let g_k = series.pressure[k - 1].times_t_power(1);
+                conv.g.push((g_k, GapSpectra::default()));
+                let (cube_k, older) = miller_and_older_terms(&conv, k);
+                let convolution = older.add(&cube_k.mul(&conv.dp[0].0));
+                conv.cube.push((cube_k, GapSpectra::default()));
+                convolution
+            };
             // Everything in p_k′ but the unknown C_k t³.
-            let convolution: Vec<_> = (1..=k)
-                .map(|j| (&cube[j], &dp[k - j], Rational::one()))
-                .collect();
-            let known = g[k]
+            let known = conv.g[k]
+                .0
                 .times_t_power(2)
                 .scale(&Rational::from(-6))
-                .sub(&GapFunction::dot(&convolution));
+                .sub(&convolution);
             let c_k = -(&known.integral_over_pi().map_err(class(k, "solvability"))? / &t3_weight);
             let dp_k = known.add(&t3.scale(&c_k));
             let p_k = dp_k
@@ -98,7 +114,7 @@ impl ThinLayerSeries {
                 .push(p_k.moment_over_pi().map_err(class(k, "torque"))?);
             series.load_constant.push(c_k);
             series.pressure.push(p_k);
-            dp.push(dp_k);
+            conv.dp.push((dp_k, GapSpectra::default()));
             progress(k);
         }
         Ok(series)
@@ -110,13 +126,56 @@ impl ThinLayerSeries {
     }
 }
 
-/// $G_k = \frac1k \sum_{j=1}^k (4j - k)\, g_j\, G_{k-j}$ for $G = g^3$, $g_0 = 1$.
-fn miller_cube_term(g: &[GapFunction], cube: &[GapFunction], k: usize) -> GapFunction {
-    let terms: Vec<_> = (1..=k)
-        .map(|j| {
-            let w = Rational::ratio(4 * j as i64 - k as i64, k as i64);
-            (&g[j], &cube[k - j], w)
-        })
+/// $G_k$ and $\sum_{j=1}^{k-1} G_j\, p_{k-j}'$, the two convolutions of order $k$ (the
+/// second needs only $G_1, \dots, G_{k-1}$; the engine adds $G_k\,p_0'$ itself).
+fn miller_and_older_terms(s: &Series, k: usize) -> (GapFunction, GapFunction) {
+    let miller_weight = |j: usize| Rational::ratio(4 * j as i64 - k as i64, k as i64);
+    if k >= SPECTRAL_FROM {
+        // Cached transforms: each term's spectrum is computed once and reused by every later
+        // order, and the work inside each sum is split over two threads.
+        let miller: Vec<_> = (1..=k)
+            .map(|j| {
+                (
+                    &s.g[j].0,
+                    &s.g[j].1,
+                    &s.cube[k - j].0,
+                    &s.cube[k - j].1,
+                    miller_weight(j),
+                )
+            })
+            .collect();
+        let older: Vec<_> = (1..k)
+            .map(|j| {
+                (
+                    &s.cube[j].0,
+                    &s.cube[j].1,
+                    &s.dp[k - j].0,
+                    &s.dp[k - j].1,
+                    Rational::one(),
+                )
+            })
+            .collect();
+        return (cached_gap_dot(&miller), cached_gap_dot(&older));
+    }
+    let miller: Vec<_> = (1..=k)
+        .map(|j| (&s.g[j].0, &s.cube[k - j].0, miller_weight(j)))
         .collect();
-    GapFunction::dot(&terms)
+    let older: Vec<_> = (1..k)
+        .map(|j| (&s.cube[j].0, &s.dp[k - j].0, Rational::one()))
+        .collect();
+    (GapFunction::dot(&miller), GapFunction::dot(&older))
+}
+
+/// From this order on, convolutions use cached transforms ([`cached_gap_dot`]); below it the
+/// Kronecker products are cheaper. Both give identical results (tested). With GMP, whose FFT
+/// multiplication is fast, the Kronecker products win at every order measured (`cargo bench`),
+/// so the `gmp` build never switches.
+pub const SPECTRAL_FROM: usize = if cfg!(feature = "gmp") { 1000 } else { 12 };
+
+/// The series the convolutions read, each term with its cached spectra.
+#[derive(Default)]
+struct Series {
+    g: Vec<(GapFunction, GapSpectra)>,
+    cube: Vec<(GapFunction, GapSpectra)>,
+    dp: Vec<(GapFunction, GapSpectra)>,
 }

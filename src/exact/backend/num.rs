@@ -63,8 +63,19 @@ pub(crate) fn div_rem(a: &Big, b: &Big) -> (Big, Big) {
 pub(crate) fn div_exact(a: &Big, b: &Big) -> Big {
     a / b
 }
+/// num-bigint's binary gcd shifts the larger operand bit by bit, which is quadratic in its
+/// length even when the other operand is tiny (a content numerator against a denominator of
+/// thousands of digits). One Euclidean step first brings both to the smaller size.
 pub(crate) fn gcd(a: &Big, b: &Big) -> Big {
-    a.gcd(b)
+    let (a, b) = (a.magnitude(), b.magnitude());
+    let (big, small) = if a.bits() >= b.bits() { (a, b) } else { (b, a) };
+    if small.is_zero() {
+        return BigInt::from(big.clone());
+    }
+    if big.bits() > small.bits() + 64 {
+        return BigInt::from((big % small).gcd(small));
+    }
+    BigInt::from(big.gcd(small))
 }
 pub(crate) fn is_divisible(a: &Big, b: &Big) -> bool {
     a.is_multiple_of(b)
