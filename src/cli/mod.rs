@@ -37,6 +37,31 @@ pub enum Command {
 pub enum Scene {
     /// Thin compressible (Winkler) layer, h = 1 + x² + η p (paper §3).
     ThinLayer(ThinLayerArgs),
+    /// Degenerate contact on a thin layer, h = 1 + x^(2n) + η p: exact first order (paper §4).
+    Degenerate(DegenerateArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct DegenerateArgs {
+    /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 200 (n = 1 is the
+    /// parabolic thin layer).
+    #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_negative_numbers = true)]
+    pub n: i64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+fn parse_n(s: &str) -> Result<i64, String> {
+    let max = crate::perturb::degenerate::MAX_N as i64;
+    match s.trim().parse::<i64>() {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        Ok(n) => Err(format!(
+            "{n} is out of range: --n accepts an integer from 1 to {max}"
+        )),
+        Err(_) => Err(format!(
+            "{s:?} is not an integer: --n accepts an integer from 1 to {max}"
+        )),
+    }
 }
 
 #[derive(Args, Debug)]
@@ -97,6 +122,12 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                     .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
                 let report = crate::scene::thin_layer::report(&series);
+                output::emit(&report.render(a.output.format), a.output.output.as_deref())
+            }
+            Scene::Degenerate(a) => {
+                let d = crate::perturb::degenerate::DegenerateFirstOrder::derive(a.n)
+                    .map_err(|e| CliError::Failed(e.into()))?;
+                let report = crate::scene::degenerate::report(&d);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
         },

@@ -2,6 +2,7 @@
 //! polynomials over $\mathbb{Q}$, and the function class of the thin-layer expansion.
 
 mod backend;
+pub mod csc;
 mod fmt;
 pub mod gap_function;
 pub mod integer;

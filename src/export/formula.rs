@@ -8,18 +8,35 @@
 use crate::exact::pi_multiple::superscript;
 use crate::exact::{GapFunction, Integer, Poly, Rational};
 
-/// One part $c \cdot x^s P(x^2) / (1+x^2)^M$.
+/// One part $c \cdot x^s P(x^{2n}) / (1+x^{2n})^M$.
 struct Term {
     content: Rational,
     x_power: u32,
+    two_n: u32,
     /// Primitive integer coefficients of $P(u)$, lowest first.
     poly: Vec<Integer>,
     gap_power: u32,
 }
 
-fn terms(f: &GapFunction) -> Vec<Term> {
+/// The parts $x^s A_s(t)$ of a function, with $t = 1/(1+x^{2n})$.
+pub struct Parts<'a> {
+    /// $2n$: the power of $x$ in the rigid gap.
+    pub two_n: u32,
+    pub parts: Vec<(u32, &'a Poly)>,
+}
+
+impl<'a> Parts<'a> {
+    fn of_gap_function(f: &'a GapFunction) -> Self {
+        Parts {
+            two_n: 2,
+            parts: vec![(0, f.even()), (1, f.odd())],
+        }
+    }
+}
+
+fn terms(f: &Parts) -> Vec<Term> {
     let mut out = Vec::new();
-    for (part, s) in [(f.even(), 0u32), (f.odd(), 1u32)] {
+    for &(s, part) in &f.parts {
         let (Some(v), Some(m)) = (part.valuation(), part.degree()) else {
             continue;
         };
@@ -41,6 +58,7 @@ fn terms(f: &GapFunction) -> Vec<Term> {
         out.push(Term {
             content,
             x_power: s,
+            two_n: f.two_n,
             poly,
             gap_power: m as u32,
         });
@@ -55,7 +73,6 @@ struct Style {
     frac: fn(&str, &str) -> String,
     paren: fn(&str) -> String,
     minus: &'static str,
-    gap: &'static str,
     is_latex: bool,
 }
 
@@ -65,7 +82,6 @@ const TEXT: Style = Style {
     frac: |n, d| format!("{n}/{d}"),
     paren: |s| format!("({s})"),
     minus: "−",
-    gap: "1 + x²",
     is_latex: false,
 };
 const SYMPY: Style = Style {
@@ -74,7 +90,6 @@ const SYMPY: Style = Style {
     frac: |n, d| format!("{n}/{d}"),
     paren: |s| format!("({s})"),
     minus: "-",
-    gap: "1 + x**2",
     is_latex: false,
 };
 const LATEX: Style = Style {
@@ -83,7 +98,6 @@ const LATEX: Style = Style {
     frac: |n, d| format!("\\frac{{{n}}}{{{d}}}"),
     paren: |s| format!("\\left({s}\\right)"),
     minus: "-",
-    gap: "1 + x^{2}",
     is_latex: true,
 };
 
@@ -105,7 +119,7 @@ fn numerator_poly(st: &Style, t: &Term) -> (String, bool) {
         .filter(|(_, c)| !c.is_zero())
         .collect();
     for (idx, (j, c)) in nonzero.iter().enumerate() {
-        let xp = x_pow(st, 2 * *j as u32 + t.x_power);
+        let xp = x_pow(st, t.two_n * *j as u32 + t.x_power);
         let a = c.abs();
         let mag = match (a.is_one(), xp.is_empty()) {
             (true, false) => xp,
@@ -129,7 +143,8 @@ fn numerator_poly(st: &Style, t: &Term) -> (String, bool) {
     (s, nonzero.len() == 1)
 }
 
-fn render_term(st: &Style, t: &Term, gap: &str) -> (bool, String) {
+fn render_term(st: &Style, t: &Term) -> (bool, String) {
+    let gap = &format!("1 + {}", x_pow(st, t.two_n));
     let (poly, single) = numerator_poly(st, t);
     let q = &t.content;
     let n = q.numer().abs();
@@ -175,14 +190,14 @@ fn render_term(st: &Style, t: &Term, gap: &str) -> (bool, String) {
     (q.is_negative(), body)
 }
 
-fn render(st: &Style, f: &GapFunction) -> String {
+fn render(st: &Style, f: &Parts) -> String {
     let ts = terms(f);
     if ts.is_empty() {
         return "0".to_string();
     }
     let mut out = String::new();
     for (i, t) in ts.iter().enumerate() {
-        let (neg, body) = render_term(st, t, st.gap);
+        let (neg, body) = render_term(st, t);
         match (i, neg) {
             (0, true) => out.push_str(st.minus),
             (0, false) => {}
@@ -196,14 +211,26 @@ fn render(st: &Style, f: &GapFunction) -> String {
 
 /// Plain text, e.g. `3(3 − 5x²)/(5(1 + x²)⁵)`.
 pub fn text(f: &GapFunction) -> String {
-    render(&TEXT, f)
+    render(&TEXT, &Parts::of_gap_function(f))
 }
 /// SymPy syntax, e.g. `3*(3 - 5*x**2)/(5*(1 + x**2)**5)`.
 pub fn sympy(f: &GapFunction) -> String {
-    render(&SYMPY, f)
+    render(&SYMPY, &Parts::of_gap_function(f))
 }
 /// LaTeX, e.g. `\frac{3\left(3 - 5x^{2}\right)}{5\left(1 + x^{2}\right)^{5}}`.
 pub fn latex(f: &GapFunction) -> String {
+    render(&LATEX, &Parts::of_gap_function(f))
+}
+/// Plain text of $\sum_s x^s A_s(t)$, $t = 1/(1+x^{2n})$.
+pub fn parts_text(f: &Parts) -> String {
+    render(&TEXT, f)
+}
+/// SymPy syntax of $\sum_s x^s A_s(t)$.
+pub fn parts_sympy(f: &Parts) -> String {
+    render(&SYMPY, f)
+}
+/// LaTeX of $\sum_s x^s A_s(t)$.
+pub fn parts_latex(f: &Parts) -> String {
     render(&LATEX, f)
 }
 

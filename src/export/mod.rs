@@ -6,6 +6,7 @@ mod latex;
 mod markdown;
 mod text;
 
+use crate::exact::csc::PiCsc;
 use crate::exact::{GapFunction, PiMultiple};
 
 /// One computed quantity: an exact number, an exact function of $x$, or a number with an
@@ -13,7 +14,16 @@ use crate::exact::{GapFunction, PiMultiple};
 #[derive(Clone, Debug)]
 pub enum Quantity {
     Number(PiMultiple),
+    /// An exact $q\,\pi\csc(r\pi)$ (degenerate contacts).
+    Csc(PiCsc),
     Function(GapFunction),
+    /// An exact function of $x$ with no closed form in the class, given as an expression
+    /// (e.g. an integral).
+    Expression {
+        text: String,
+        latex: String,
+        sympy: String,
+    },
     Numeric {
         value: f64,
         error: f64,
@@ -25,14 +35,18 @@ impl Quantity {
     pub fn text(&self) -> String {
         match self {
             Quantity::Number(c) => c.to_text(),
+            Quantity::Csc(c) => c.to_text(),
             Quantity::Function(f) => formula::text(f),
+            Quantity::Expression { text, .. } => text.clone(),
             Quantity::Numeric { value, error, .. } => format!("{value} ± {error:.1e}"),
         }
     }
     pub fn latex(&self) -> String {
         match self {
             Quantity::Number(c) => c.to_latex(),
+            Quantity::Csc(c) => c.to_latex(),
             Quantity::Function(f) => formula::latex(f),
+            Quantity::Expression { latex, .. } => latex.clone(),
             Quantity::Numeric { value, error, .. } => format!("{value} \\pm {error:.1e}"),
         }
     }
@@ -40,7 +54,9 @@ impl Quantity {
     pub fn sympy(&self) -> Option<String> {
         match self {
             Quantity::Number(c) => Some(c.to_sympy()),
+            Quantity::Csc(c) => Some(c.to_sympy()),
             Quantity::Function(f) => Some(formula::sympy(f)),
+            Quantity::Expression { sympy, .. } => Some(sympy.clone()),
             Quantity::Numeric { .. } => None,
         }
     }
@@ -48,7 +64,8 @@ impl Quantity {
     pub fn value(&self) -> Option<f64> {
         match self {
             Quantity::Number(c) => Some(c.to_f64()),
-            Quantity::Function(_) => None,
+            Quantity::Csc(c) => Some(c.to_f64()),
+            Quantity::Function(_) | Quantity::Expression { .. } => None,
             Quantity::Numeric { value, .. } => Some(*value),
         }
     }
@@ -62,7 +79,9 @@ impl Quantity {
     pub fn is_zero(&self) -> bool {
         match self {
             Quantity::Number(c) => c.is_zero(),
+            Quantity::Csc(c) => c.is_zero(),
             Quantity::Function(f) => f.is_zero(),
+            Quantity::Expression { .. } => false,
             Quantity::Numeric { value, .. } => *value == 0.0,
         }
     }

@@ -140,6 +140,10 @@ impl Monomial {
         } else {
             c
         };
+        format!("({c}) {}", self.symbols_text())
+    }
+    /// The symbols only, e.g. `μ² V² H_l R^(3/2) / (h₀^(7/2) (2G + λ))`.
+    pub fn symbols_text(&self) -> String {
         let power = |s: Symbol, e: &Rational| {
             if e.is_one() {
                 s.text().to_string()
@@ -153,7 +157,7 @@ impl Monomial {
         let (up, down) = self.split();
         let up: Vec<String> = up.iter().map(|(s, e)| power(*s, e)).collect();
         let down: Vec<String> = down.iter().map(|(s, e)| power(*s, e)).collect();
-        let mut out = format!("({c}) {}", up.join(" "));
+        let mut out = up.join(" ");
         if !down.is_empty() {
             out.push_str(&format!(" / ({})", down.join(" ")));
         }
@@ -175,6 +179,10 @@ impl Monomial {
             ),
         };
         let c = latex_fraction(&self.coeff, &sym);
+        format!("{c}\\,{}", self.symbols_latex())
+    }
+    /// The symbols only, in LaTeX.
+    pub fn symbols_latex(&self) -> String {
         let power = |s: Symbol, e: &Rational| {
             if e.is_one() {
                 s.latex().to_string()
@@ -194,9 +202,9 @@ impl Monomial {
             .collect::<Vec<_>>()
             .join(" ");
         if down.is_empty() {
-            format!("{c}\\,{up}")
+            up
         } else {
-            format!("{c}\\,\\frac{{{up}}}{{{down}}}")
+            format!("\\frac{{{up}}}{{{down}}}")
         }
     }
     /// SymPy syntax.
@@ -205,6 +213,12 @@ impl Monomial {
         if self.sqrt2 {
             parts.push("sqrt(2)".into());
         }
+        parts.push(self.symbols_sympy());
+        parts.join("*")
+    }
+    /// The symbols only, in SymPy syntax.
+    pub fn symbols_sympy(&self) -> String {
+        let mut parts = Vec::new();
         for (s, e) in &self.factors {
             parts.push(if e.is_one() {
                 s.sympy().to_string()

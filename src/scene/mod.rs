@@ -2,5 +2,6 @@
 //!
 //! [`Report`]: crate::export::Report
 
+pub mod degenerate;
 pub mod dimensional;
 pub mod thin_layer;

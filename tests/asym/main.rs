@@ -1,6 +1,7 @@
 //! Integration tests: one binary, one module per topic.
 
 mod cli;
+mod degenerate;
 mod derivations;
 mod exact;
 mod gap_function;

@@ -47,3 +47,17 @@ fn lift_series_through_order_25_is_backend_independent() {
         .collect();
     in_snapshots!({ insta::assert_snapshot!("lift_through_25", lines.join("\n")) });
 }
+
+fn degenerate(n: &str, format: &str) -> Command {
+    let mut c = Command::new(get_cargo_bin("asym"));
+    c.args(["derive", "degenerate", "--n", n, "--format", format]);
+    c
+}
+
+#[test]
+fn degenerate_n2_text_and_latex() {
+    in_snapshots!({
+        assert_cmd_snapshot!("degenerate_n2_text", degenerate("2", "text"));
+        assert_cmd_snapshot!("degenerate_n2_latex", degenerate("2", "latex"));
+    });
+}

@@ -1,0 +1,258 @@
+//! Exact constants $q\,\pi \csc(r\pi)$: the first-order results of degenerate contacts.
+//!
+//! $\int_{\mathbb{R}} x^{2j} (1+x^{2n})^{-m} dx = \frac1n B(a, m-a)$ with $a = \frac{2j+1}{2n}$,
+//! and $B(a, m-a) = \frac{\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\,\pi\csc(\pi a)$ by the reflection
+//! formula, so every such integral is a rational multiple of $\pi\csc(\pi a)$.
+
+use super::pi_multiple::latex_fraction;
+use super::rational::Rational;
+use super::Integer;
+
+/// $q\,\pi\csc(r\pi)$ in canonical form: $0 < r \le \tfrac12$ (using $\csc(\pi - \theta) =
+/// \csc\theta$ and $\csc(\theta + \pi) = -\csc\theta$), and the known radical values of
+/// $\csc$ folded in, so equal numbers are equal values and print equally.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PiCsc {
+    coeff: Rational,
+    surd: Surd,
+}
+
+/// $\csc(r\pi)$ for canonical $r$: a radical where one is simple, else kept as a cosecant.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Surd {
+    One,
+    /// $\sqrt{k}$.
+    Root(u32),
+    /// $\sqrt{4 + 2\sqrt2}$ ($r = 1/8$) or $\sqrt{4 - 2\sqrt2}$ ($r = 3/8$).
+    Nested {
+        plus: bool,
+    },
+    /// $\sqrt6 + \sqrt2$ ($r = 1/12$) or $\sqrt6 - \sqrt2$ ($r = 5/12$).
+    SumOfRoots {
+        plus: bool,
+    },
+    /// $\csc(r\pi)$ itself.
+    Csc(Rational),
+}
+
+impl PiCsc {
+    /// $q\,\pi\csc(r\pi)$.
+    ///
+    /// # Panics
+    /// If $r$ is an integer (the cosecant is infinite: a caller's bug).
+    pub fn new(q: Rational, r: &Rational) -> Self {
+        // r mod 2 in [0, 2).
+        let two = Rational::from(2);
+        let k = (r.numer() * &Integer::one())
+            .div_rem(&(r.denom() * &Integer::from(2)))
+            .0;
+        let mut r = r - &(&two * &Rational::from_integer(k));
+        if r.is_negative() {
+            r = &r + &two;
+        }
+        assert!(!r.is_integer(), "csc({r}π) is infinite");
+        let mut q = q;
+        if r > Rational::one() {
+            q = -q;
+            r = &r - &Rational::one();
+        }
+        if r > Rational::ratio(1, 2) {
+            r = &Rational::one() - &r;
+        }
+        let (factor, surd) = match (r.numer().to_i64(), r.denom().to_i64()) {
+            (Some(1), Some(2)) => (Rational::one(), Surd::One),
+            (Some(1), Some(3)) => (Rational::ratio(2, 3), Surd::Root(3)),
+            (Some(1), Some(4)) => (Rational::one(), Surd::Root(2)),
+            (Some(1), Some(6)) => (Rational::from(2), Surd::One),
+            (Some(1), Some(8)) => (Rational::one(), Surd::Nested { plus: true }),
+            (Some(3), Some(8)) => (Rational::one(), Surd::Nested { plus: false }),
+            (Some(1), Some(12)) => (Rational::one(), Surd::SumOfRoots { plus: true }),
+            (Some(5), Some(12)) => (Rational::one(), Surd::SumOfRoots { plus: false }),
+            _ => (Rational::one(), Surd::Csc(r)),
+        };
+        let coeff = &q * &factor;
+        let surd = if coeff.is_zero() { Surd::One } else { surd };
+        PiCsc { coeff, surd }
+    }
+    /// $\lambda \cdot$ self.
+    pub fn scaled(&self, lambda: &Rational) -> Self {
+        let coeff = &self.coeff * lambda;
+        let surd = if coeff.is_zero() {
+            Surd::One
+        } else {
+            self.surd.clone()
+        };
+        PiCsc { coeff, surd }
+    }
+    pub fn coeff(&self) -> &Rational {
+        &self.coeff
+    }
+    pub fn is_zero(&self) -> bool {
+        self.coeff.is_zero()
+    }
+    /// The value in floating point (the radicals and $\csc$ evaluated in `f64`).
+    pub fn to_f64(&self) -> f64 {
+        let s2 = std::f64::consts::SQRT_2;
+        let surd = match &self.surd {
+            Surd::One => 1.0,
+            Surd::Root(k) => f64::from(*k).sqrt(),
+            Surd::Nested { plus } => (4.0 + if *plus { 2.0 * s2 } else { -2.0 * s2 }).sqrt(),
+            Surd::SumOfRoots { plus } => 6f64.sqrt() + if *plus { s2 } else { -s2 },
+            Surd::Csc(r) => 1.0 / (r.to_f64() * std::f64::consts::PI).sin(),
+        };
+        self.coeff.to_f64() * std::f64::consts::PI * surd
+    }
+    fn surd_forms(&self) -> (String, String, String) {
+        match &self.surd {
+            Surd::One => (String::new(), String::new(), String::new()),
+            Surd::Root(k) => (
+                format!("√{k}"),
+                format!("\\sqrt{{{k}}}"),
+                format!("sqrt({k})"),
+            ),
+            Surd::Nested { plus } => {
+                let (t, l, s) = if *plus {
+                    ("+", "+", "+")
+                } else {
+                    ("−", "-", "-")
+                };
+                (
+                    format!("√(4 {t} 2√2)"),
+                    format!("\\sqrt{{4 {l} 2\\sqrt{{2}}}}"),
+                    format!("sqrt(4 {s} 2*sqrt(2))"),
+                )
+            }
+            Surd::SumOfRoots { plus } => {
+                let (t, l, s) = if *plus {
+                    ("+", "+", "+")
+                } else {
+                    ("−", "-", "-")
+                };
+                (
+                    format!("(√6 {t} √2)"),
+                    format!("\\left(\\sqrt{{6}} {l} \\sqrt{{2}}\\right)"),
+                    format!("(sqrt(6) {s} sqrt(2))"),
+                )
+            }
+            Surd::Csc(r) => {
+                let n = r.numer();
+                let d = r.denom();
+                let pi_t = if n.is_one() {
+                    "π".to_string()
+                } else {
+                    format!("{n}π")
+                };
+                let pi_s = if n.is_one() {
+                    "pi".to_string()
+                } else {
+                    format!("{n}*pi")
+                };
+                let pi_l = if n.is_one() {
+                    "\\pi".to_string()
+                } else {
+                    format!("{n}\\pi")
+                };
+                (
+                    format!("csc({pi_t}/{d})"),
+                    format!("\\csc\\frac{{{pi_l}}}{{{d}}}"),
+                    format!("csc({pi_s}/{d})"),
+                )
+            }
+        }
+    }
+    /// Plain text, e.g. `351√2π/1568`.
+    pub fn to_text(&self) -> String {
+        let (s, _, _) = self.surd_forms();
+        let q = &self.coeff;
+        if q.is_zero() {
+            return "0".into();
+        }
+        let sign = if q.is_negative() { "−" } else { "" };
+        let n = q.numer().abs();
+        let num = if n.is_one() {
+            String::new()
+        } else {
+            n.to_string()
+        };
+        let body = if s.starts_with("csc") {
+            format!("{num}π·{s}")
+        } else {
+            format!("{num}{s}π")
+        };
+        if q.is_integer() {
+            format!("{sign}{body}")
+        } else {
+            format!("{sign}{body}/{}", q.denom())
+        }
+    }
+    /// LaTeX, e.g. `\frac{351\sqrt{2}\pi}{1568}`.
+    pub fn to_latex(&self) -> String {
+        let (_, l, _) = self.surd_forms();
+        latex_fraction(&self.coeff, &format!("{l}\\pi"))
+    }
+    /// SymPy, e.g. `351*sqrt(2)*pi/1568`.
+    pub fn to_sympy(&self) -> String {
+        let (_, _, s) = self.surd_forms();
+        let q = &self.coeff;
+        if q.is_zero() {
+            return "0".into();
+        }
+        let mut parts = vec![q.numer().to_string()];
+        if !s.is_empty() {
+            parts.push(s);
+        }
+        parts.push("pi".into());
+        let num = parts.join("*");
+        if q.is_integer() {
+            num
+        } else {
+            format!("{num}/{}", q.denom())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn canonical_forms_make_equal_numbers_equal() {
+        // csc(3π/4) = csc(π/4) = √2; csc(3π/2) = −1; csc(5π/4) = −√2.
+        let q = Rational::ratio(351, 1568);
+        assert_eq!(
+            PiCsc::new(q.clone(), &Rational::ratio(3, 4)),
+            PiCsc::new(q.clone(), &Rational::ratio(1, 4))
+        );
+        assert_eq!(
+            PiCsc::new(q.clone(), &Rational::ratio(3, 4)).to_text(),
+            "351√2π/1568"
+        );
+        assert_eq!(
+            PiCsc::new(Rational::ratio(3, 8), &Rational::ratio(3, 2)).to_text(),
+            "−3π/8"
+        );
+        assert_eq!(
+            PiCsc::new(Rational::one(), &Rational::ratio(5, 4)).to_sympy(),
+            "-1*sqrt(2)*pi"
+        );
+        for (r, v) in [
+            (1, 3),
+            (1, 6),
+            (1, 8),
+            (3, 8),
+            (1, 12),
+            (5, 12),
+            (3, 10),
+            (7, 9),
+        ] {
+            let c = PiCsc::new(Rational::ratio(3, 7), &Rational::ratio(r, v));
+            let direct = 3.0 / 7.0 * std::f64::consts::PI
+                / (r as f64 / v as f64 * std::f64::consts::PI).sin();
+            assert!(
+                (c.to_f64() - direct).abs() < 1e-14,
+                "{r}/{v}: {} vs {direct}",
+                c.to_f64()
+            );
+        }
+    }
+}

@@ -1,0 +1,302 @@
+//! Degenerate contacts $h_0 = 1 + x^{2n}$ on a thin compressible layer (paper §4): the exact
+//! first-order expansion for every $n \ge 1$.
+//!
+//! With $t = 1/(1+x^{2n})$ the first two orders of $h^3 p' = C - 6h$, $h = h_0 + \eta p$, are
+//! $$ p_0' = C_0 t^3 - 6t^2, \qquad p_1' = C_1 t^3 - 6 t^3 p_0 - 3 t\, p_0\, p_0' . $$
+//! Both live in the class $\sum_{s<2n} x^s A_s(t)$ ([`DegenerateFn`]); $C_0$ and $C_1$ follow
+//! from solvability, $p_0$ is the decaying antiderivative, and the lift needs only $p_1'$:
+//! $L_1 = \int p_1\,dx = -\int x\,p_1'\,dx$. For $n \ge 2$, $p_1$ itself leaves the class
+//! (its antiderivative is hypergeometric), which is why the adjoint form is used.
+
+use crate::exact::csc::PiCsc;
+use crate::exact::{Poly, Rational};
+
+/// Accepted exponents: $1 \le n \le$ `MAX_N`.
+pub const MAX_N: u32 = 200;
+
+/// $f(x) = \sum_{s=0}^{2n-1} x^s A_s(t)$, $t = 1/(1+x^{2n})$, $A_s \in \mathbb{Q}[t]$.
+///
+/// Closed under products (using $x^{2n} = (1-t)/t$) and $d/dx$ (using
+/// $dt/dx = -2n\,x^{2n-1}t^2$).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DegenerateFn {
+    n: u32,
+    parts: Vec<Poly>,
+}
+
+/// Where a first-order derivation left the class or lost solvability.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DegenerateError {
+    #[error("n = {0} is out of range: --n accepts an integer from 1 to {MAX_N}")]
+    OutOfRange(i64),
+    #[error("{0}")]
+    Class(&'static str),
+}
+
+impl DegenerateFn {
+    pub fn zero(n: u32) -> Self {
+        DegenerateFn {
+            n,
+            parts: vec![Poly::zero(); 2 * n as usize],
+        }
+    }
+    /// $c\,x^s t^m$.
+    pub fn monomial(n: u32, c: Rational, s: usize, m: usize) -> Self {
+        let mut f = DegenerateFn::zero(n);
+        f.parts[s] = Poly::monomial(c, m);
+        f
+    }
+    /// The parts $(s, A_s)$ that are not zero.
+    pub fn parts(&self) -> impl Iterator<Item = (u32, &Poly)> {
+        self.parts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| !p.is_zero())
+            .map(|(s, p)| (s as u32, p))
+    }
+    pub fn n(&self) -> u32 {
+        self.n
+    }
+    pub fn add(&self, g: &Self) -> Self {
+        DegenerateFn {
+            n: self.n,
+            parts: self
+                .parts
+                .iter()
+                .zip(&g.parts)
+                .map(|(a, b)| a.add(b))
+                .collect(),
+        }
+    }
+    pub fn scale(&self, c: &Rational) -> Self {
+        DegenerateFn {
+            n: self.n,
+            parts: self.parts.iter().map(|a| a.scale(c)).collect(),
+        }
+    }
+
+    // x^a A · x^b B = x^(a+b) AB, and x^(2n) = (1 − t)/t when a + b ≥ 2n.
+    pub fn mul(&self, g: &Self) -> Result<Self, DegenerateError> {
+        let two_n = 2 * self.n as usize;
+        let mut out = DegenerateFn::zero(self.n);
+        for (a, pa) in self.parts.iter().enumerate().filter(|(_, p)| !p.is_zero()) {
+            for (b, pb) in g.parts.iter().enumerate().filter(|(_, p)| !p.is_zero()) {
+                let prod = pa.mul(pb);
+                let (s, term) = if a + b < two_n {
+                    (a + b, prod)
+                } else {
+                    let over_t = prod.shift_down(1).ok_or(DegenerateError::Class(
+                        "a product left the class (no factor t)",
+                    ))?;
+                    (a + b - two_n, over_t.sub(&prod))
+                };
+                out.parts[s] = out.parts[s].add(&term);
+            }
+        }
+        Ok(out)
+    }
+
+    // d/dx x^s A(t) = x^(s−1) [s A − 2n t A′ + 2n t² A′] for s ≥ 1, and −2n x^(2n−1) t² A′ for s = 0.
+    pub fn derivative(&self) -> Self {
+        let two_n = Rational::from(2 * self.n as i64);
+        let mut out = DegenerateFn::zero(self.n);
+        for (s, a) in self.parts.iter().enumerate().filter(|(_, p)| !p.is_zero()) {
+            let da = a.derivative();
+            if s == 0 {
+                let last = out.parts.len() - 1;
+                out.parts[last] = out.parts[last].sub(&da.shift_up(2).scale(&two_n));
+            } else {
+                let t_da = da.shift_up(1);
+                let term = a
+                    .scale(&Rational::from(s as i64))
+                    .sub(&t_da.scale(&two_n))
+                    .add(&t_da.shift_up(1).scale(&two_n));
+                out.parts[s - 1] = out.parts[s - 1].add(&term);
+            }
+        }
+        out
+    }
+
+    /// $x f$.
+    pub fn times_x(&self) -> Result<Self, DegenerateError> {
+        self.mul(&DegenerateFn::monomial(self.n, Rational::one(), 1, 0))
+    }
+
+    /// $\int_{\mathbb{R}} f\,dx$ as $\sum_r q_r\,\pi\csc(r\pi)$, grouped by canonical constant.
+    ///
+    /// Odd parts integrate to zero; even parts use
+    /// $\int x^{s} t^m dx = \frac1n \frac{\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\pi\csc(\pi a)$,
+    /// $a = \frac{s+1}{2n}$, which needs $0 < a < m$ (decay faster than $1/|x|$).
+    pub fn integral(&self) -> Result<Vec<PiCsc>, DegenerateError> {
+        let n = self.n as i64;
+        let mut out: Vec<PiCsc> = Vec::new();
+        let mut by_arg: Vec<(Rational, Rational)> = Vec::new();
+        for (s, part) in self.parts.iter().enumerate() {
+            if s % 2 == 1 {
+                continue;
+            }
+            for m in 0..part.len() {
+                let c = part.coeff(m);
+                if c.is_zero() {
+                    continue;
+                }
+                let a = Rational::ratio(s as i64 + 1, 2 * n);
+                if m == 0 || a >= Rational::from(m as i64) {
+                    return Err(DegenerateError::Class(
+                        "an integrand does not decay fast enough",
+                    ));
+                }
+                // (1/n) Π_{i=1}^{m−1} (i − a) / (m−1)!
+                let mut w = Rational::ratio(1, n);
+                for i in 1..m as i64 {
+                    w = &w * &(&(&Rational::from(i) - &a) / &Rational::from(i));
+                }
+                let term = &c * &w;
+                match by_arg.iter_mut().find(|(r, _)| *r == a) {
+                    Some((_, q)) => *q = &*q + &term,
+                    None => by_arg.push((a, term)),
+                }
+            }
+        }
+        for (r, q) in by_arg {
+            if !q.is_zero() {
+                out.push(PiCsc::new(q, &r));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The antiderivative vanishing at $\pm\infty$ of an even $E(t)$ (the only case the first
+    /// order needs): $F = x\sum_m f_m t^m$ with $(1-2nm) f_m + 2n(m-1) f_{m-1} = e_m$.
+    pub fn antiderivative_of_even(&self) -> Result<Self, DegenerateError> {
+        if self.parts.iter().skip(1).any(|p| !p.is_zero()) {
+            return Err(DegenerateError::Class(
+                "only even functions E(t) are integrated here",
+            ));
+        }
+        let e = &self.parts[0];
+        let two_n = 2 * self.n as i64;
+        let Some(deg) = e.degree() else {
+            return Ok(DegenerateFn::zero(self.n));
+        };
+        if !e.coeff(0).is_zero() || deg < 2 {
+            return Err(DegenerateError::Class(
+                "the integrand does not decay or has a nonzero integral",
+            ));
+        }
+        let mut f = vec![Rational::zero(); deg + 1];
+        for m in (2..=deg).rev() {
+            // f_{m−1} = (e_m − (1 − 2nm) f_m) / (2n(m − 1))
+            let lhs = &e.coeff(m) - &(&Rational::from(1 - two_n * m as i64) * &f[m]);
+            f[m - 1] = &lhs / &Rational::from(two_n * (m as i64 - 1));
+        }
+        if &Rational::from(1 - two_n) * &f[1] != e.coeff(1) {
+            return Err(DegenerateError::Class(
+                "nonzero integral: no decaying antiderivative",
+            ));
+        }
+        let mut out = DegenerateFn::zero(self.n);
+        out.parts[1] = Poly::from_coeffs(&f[..deg]);
+        Ok(out)
+    }
+}
+
+/// The exact first-order results for $h_0 = 1 + x^{2n}$.
+#[derive(Clone, Debug)]
+pub struct DegenerateFirstOrder {
+    pub n: u32,
+    /// $C_0$, $C_1$.
+    pub load_constant: [Rational; 2],
+    /// $p_0$ and $p_1'$ ($p_1$ is not in the class for $n \ge 2$).
+    pub pressure: DegenerateFn,
+    pub pressure_slope_1: DegenerateFn,
+    /// $L_0 = \int p_0$, $L_1 = \int p_1$.
+    pub lift: [Vec<PiCsc>; 2],
+    /// $\Gamma_0 = \int x p_0$, $\Gamma_1 = \int x p_1 = -\tfrac12\int x^2 p_1'$.
+    pub torque: [Vec<PiCsc>; 2],
+}
+
+/// The single-constant value of a sum that must have one term (or none).
+fn single(v: &[PiCsc], what: &'static str) -> Result<Option<PiCsc>, DegenerateError> {
+    match v {
+        [] => Ok(None),
+        [c] => Ok(Some(c.clone())),
+        _ => Err(DegenerateError::Class(what)),
+    }
+}
+
+impl DegenerateFirstOrder {
+    pub fn derive(n: i64) -> Result<Self, DegenerateError> {
+        if !(1..=MAX_N as i64).contains(&n) {
+            return Err(DegenerateError::OutOfRange(n));
+        }
+        let n = n as u32;
+        let t = |c: i64, m: usize| DegenerateFn::monomial(n, Rational::from(c), 0, m);
+        // Solvability of p₀′ = C₀t³ − 6t²: C₀ = 6∫t² / ∫t³ (the same constant π csc(π/2n)).
+        let i2 = single(&t(1, 2).integral()?, "∫t²")?.expect("∫t² > 0");
+        let i3 = single(&t(1, 3).integral()?, "∫t³")?.expect("∫t³ > 0");
+        let c0 = &(&Rational::from(6) * i2.coeff()) / i3.coeff();
+        let dp0 = t(0, 0).add(&t(1, 3).scale(&c0)).add(&t(-6, 2));
+        let p0 = dp0.antiderivative_of_even()?;
+        // p₁′ without C₁: −6t³p₀ − 3t p₀ p₀′; its even part fixes C₁ by solvability.
+        let rest = t(1, 3)
+            .mul(&p0)?
+            .scale(&Rational::from(-6))
+            .add(&t(1, 1).mul(&p0)?.mul(&dp0)?.scale(&Rational::from(-3)));
+        let c1 = match single(&rest.integral()?, "∫p₁′")? {
+            None => Rational::zero(),
+            Some(v) => -(v.coeff() / i3.coeff()),
+        };
+        let dp1 = rest.add(&t(1, 3).scale(&c1));
+        let lift1 = dp1
+            .times_x()?
+            .integral()?
+            .into_iter()
+            .map(|c| c.scaled(&Rational::from(-1)))
+            .collect();
+        let torque1 = dp1
+            .times_x()?
+            .times_x()?
+            .integral()?
+            .into_iter()
+            .map(|c| c.scaled(&Rational::ratio(-1, 2)))
+            .collect();
+        Ok(DegenerateFirstOrder {
+            n,
+            load_constant: [c0, c1],
+            lift: [p0.integral()?, lift1],
+            torque: [p0.times_x()?.integral()?, torque1],
+            pressure: p0,
+            pressure_slope_1: dp1,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_values_section_4() {
+        let d2 = DegenerateFirstOrder::derive(2).unwrap();
+        assert_eq!(d2.load_constant[0], Rational::ratio(48, 7));
+        // L = 351π/(784√2) η = 351√2π/1568 η.
+        assert_eq!(
+            d2.lift[1],
+            vec![PiCsc::new(
+                Rational::ratio(351, 1568),
+                &Rational::ratio(1, 4)
+            )]
+        );
+        assert_eq!(d2.lift[1][0].to_text(), "351√2π/1568");
+        // Γ = 3π/(14√2) = 3√2π/28.
+        assert_eq!(
+            d2.torque[0],
+            vec![PiCsc::new(Rational::ratio(3, 28), &Rational::ratio(1, 4))]
+        );
+        let d3 = DegenerateFirstOrder::derive(3).unwrap();
+        assert_eq!(d3.lift[1][0].to_text(), "273π/968");
+        assert_eq!(d3.torque[0][0].to_text(), "π/11");
+        assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.load_constant[1].is_zero());
+    }
+}

@@ -1,0 +1,188 @@
+//! Degenerate contacts $h_0 = 1 + x^{2n}$ (paper §4): the exact first order as a report.
+
+use super::dimensional::{Monomial, Symbol};
+use crate::exact::csc::PiCsc;
+use crate::exact::pi_multiple::superscript;
+use crate::exact::Rational;
+use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
+use crate::export::{Fact, Quantity, Report, Series};
+use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn};
+
+fn parts(f: &DegenerateFn) -> Parts<'_> {
+    Parts {
+        two_n: 2 * f.n(),
+        parts: f.parts().collect(),
+    }
+}
+
+fn constant(v: &[PiCsc]) -> Quantity {
+    Quantity::Csc(
+        v.first()
+            .cloned()
+            .unwrap_or_else(|| PiCsc::new(Rational::zero(), &Rational::ratio(1, 2))),
+    )
+}
+
+/// Table 1, degenerate rows: $L = L_1\,p^{*2} H_l l^* / ((2G+\lambda) h_0)$ with
+/// $p^* = \mu V R^{1-1/2n} h_0^{-2+1/2n}$ and $l^* = h_0^{1/2n} R^{1-1/2n}$ (§4).
+fn lift_symbols(n: u32) -> Monomial {
+    let n = n as i64;
+    let r = |a: i64, b: i64| Rational::ratio(a, b);
+    Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::from(2)),
+            (Symbol::Speed, Rational::from(2)),
+            (Symbol::LayerThickness, Rational::one()),
+            // R: 2(1 − 1/2n) + (1 − 1/2n) = 3 − 3/(2n); h₀: 2(−2 + 1/2n) + 1/2n − 1 = −5 + 3/(2n).
+            (Symbol::Radius, &Rational::from(3) - &r(3, 2 * n)),
+            (Symbol::Gap, &r(3, 2 * n) - &Rational::from(5)),
+            (Symbol::LayerModulus, Rational::from(-1)),
+        ],
+    )
+}
+
+/// The report for `asym derive degenerate --n N`.
+pub fn report(d: &DegenerateFirstOrder) -> Report {
+    let n = d.n;
+    let p0 = parts(&d.pressure);
+    let dp1 = parts(&d.pressure_slope_1);
+    let p1 = Quantity::Expression {
+        text: format!("∫_{{−∞}}^x [{}] dx", parts_text(&dp1)),
+        latex: format!("\\int_{{-\\infty}}^{{x}} {}\\,dx", parts_latex(&dp1)),
+        sympy: format!(
+            "Integral({}, (s, -oo, x))",
+            parts_sympy(&dp1).replace('x', "s")
+        ),
+    };
+    let l1 = d.lift[1]
+        .first()
+        .cloned()
+        .unwrap_or_else(|| PiCsc::new(Rational::zero(), &Rational::ratio(1, 2)));
+    let mut facts = Vec::new();
+
+    // The paper's claims, checked.
+    let paper_torque = PiCsc::new(
+        Rational::ratio(
+            3 * (2 * n as i64 - 3),
+            (n as i64).pow(2) * (4 * n as i64 - 1),
+        ),
+        &Rational::ratio(3, 2 * n as i64),
+    );
+    let torque_ok = d.torque[0].first() == Some(&paper_torque)
+        || (paper_torque.is_zero() && d.torque[0].is_empty());
+    let mut checks = vec![if torque_ok {
+        "Γ₀ agrees with the paper's general formula 3π(2n−3)csc(3π/2n)/(n²(4n−1)) (§4)".to_string()
+    } else {
+        format!(
+            "Γ₀ DIFFERS from the paper's general formula, which gives {}",
+            paper_torque.to_text()
+        )
+    }];
+    match n {
+        2 => {
+            let paper = PiCsc::new(Rational::ratio(351, 784), &Rational::ratio(1, 4))
+                .scaled(&Rational::ratio(1, 2));
+            checks.push(if l1 == paper {
+                "L₁ agrees with the paper's 351π/(784√2) (§4)".into()
+            } else {
+                format!(
+                    "L₁ DIFFERS from the paper's 351π/(784√2) = {}",
+                    paper.to_text()
+                )
+            });
+        }
+        3 => {
+            let v = l1.to_f64();
+            checks.push(format!(
+                "the paper's L₁ = 0.8859 (§4, numeric) differs from the exact {} = {v:.8} by {:.1e}; rounded to four places it reads {v:.4}",
+                l1.to_text(),
+                (v - 0.8859).abs()
+            ));
+        }
+        _ => {}
+    }
+    facts.push(Fact {
+        key: "paper_checks",
+        title: "Against the paper".into(),
+        text: checks.join("\n  "),
+        latex: checks.join("\\\\ ").replace('π', "\\pi "),
+        sympy: String::new(),
+        check: None,
+    });
+
+    let sym = lift_symbols(n);
+    facts.push(Fact {
+        key: "dimensional_lift",
+        title: format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
+        text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
+        latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
+        sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
+        check: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
+    });
+
+    Report {
+        scene: "degenerate",
+        title: format!(
+            "Degenerate contact on a thin compressible layer: h = 1 + x{} + η p (n = {n})",
+            superscript(2 * n)
+        ),
+        parameters: vec![("n", serde_json::json!(n))],
+        model: vec![(
+            format!("h^3 p' = C - 6h,\\quad h = 1 + x^{{{}}} + \\eta\\, p,\\quad p(\\pm\\infty) = 0", 2 * n),
+            format!("h³ p′ = C − 6h, h = 1 + x{} + η p, p(±∞) = 0", superscript(2 * n)),
+        )],
+        method: vec![
+            format!("With $t = 1/(1+x^{{{}}})$: $p_0' = C_0 t^3 - 6t^2$ and $p_1' = C_1 t^3 - 6t^3 p_0 - 3t\\,p_0 p_0'$, in the class $\\sum_s x^s A_s(t)$ with $x^{{{}}} = (1-t)/t$.", 2 * n, 2 * n),
+            "Integrals are Beta functions: $\\int x^{2j} t^m dx = \\frac1n B(a, m-a) = \\frac1n\\frac{\\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\\,\\pi\\csc\\pi a$, $a = \\frac{2j+1}{2n}$. The lift uses the adjoint form $L_1 = -\\int x\\,p_1'\\,dx$, since $p_1$ leaves the class for $n \\ge 2$.".into(),
+        ],
+        series: vec![
+            Series {
+                key: "lift",
+                title: "Lift coefficients".into(),
+                symbol: "L",
+                latex_symbol: "L",
+                definition: "L = \\int p\\,dx = L_0 + L_1\\eta + O(\\eta^2)".into(),
+                entries: vec![constant(&d.lift[0]), constant(&d.lift[1])],
+            },
+            Series {
+                key: "pressure",
+                title: "Pressure terms".into(),
+                symbol: "p",
+                latex_symbol: "p",
+                definition: "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)".into(),
+                entries: vec![
+                    Quantity::Expression {
+                        text: parts_text(&p0),
+                        latex: parts_latex(&p0),
+                        sympy: parts_sympy(&p0),
+                    },
+                    p1,
+                ],
+            },
+            Series {
+                key: "load",
+                title: "Load constants".into(),
+                symbol: "C",
+                latex_symbol: "C",
+                definition: "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + O(\\eta^2)".into(),
+                entries: d.load_constant.iter().map(|c| Quantity::Number(crate::exact::PiMultiple::rational(c.clone()))).collect(),
+            },
+            Series {
+                key: "torque",
+                title: "Pressure-torque coefficients".into(),
+                symbol: "Γ",
+                latex_symbol: "\\Gamma",
+                definition: "\\Gamma = \\int x\\,p\\,dx = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)".into(),
+                entries: vec![constant(&d.torque[0]), constant(&d.torque[1])],
+            },
+        ],
+        facts,
+        notes: vec![
+            "first order only: L₃ and the closed form in n (`--n general`) are not derived yet".into(),
+            "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
+        ],
+    }
+}

@@ -1,0 +1,157 @@
+//! Degenerate contacts h₀ = 1 + x^{2n}: exact first order against the paper, the thin layer,
+//! a closed form in n derived by hand, and direct quadrature of the defining integrals.
+
+use asym::exact::csc::PiCsc;
+use asym::exact::Rational;
+use asym::perturb::degenerate::DegenerateFirstOrder;
+use asym::perturb::ThinLayerSeries;
+use std::f64::consts::PI;
+
+fn lift1(n: i64) -> PiCsc {
+    DegenerateFirstOrder::derive(n).unwrap().lift[1][0].clone()
+}
+
+#[test]
+fn n_equal_1_is_the_thin_layer() {
+    let d = DegenerateFirstOrder::derive(1).unwrap();
+    let s = ThinLayerSeries::derive(1, |_| {}).unwrap();
+    assert_eq!(d.load_constant[0], s.load_constant[0]);
+    assert_eq!(d.load_constant[1], s.load_constant[1]);
+    assert_eq!(lift1(1).to_text(), "3π/8");
+    assert_eq!(d.torque[0][0].to_f64(), s.torque_over_pi[0].to_f64() * PI);
+    assert_eq!(
+        asym::export::formula::parts_text(&asym::export::formula::Parts {
+            two_n: 2,
+            parts: d.pressure.parts().collect()
+        }),
+        asym::export::formula::text(&s.pressure[0])
+    );
+}
+
+#[test]
+fn paper_values_n2_exact() {
+    // 351π/(784√2) = (351/1568)·π·√2 and csc(π/4) = √2.
+    assert_eq!(
+        lift1(2),
+        PiCsc::new(Rational::ratio(351, 1568), &Rational::ratio(1, 4))
+    );
+}
+
+/// Closed forms in n, derived by hand from the same Beta integrals (independently of the
+/// engine's class arithmetic):
+/// L₁ = 3(5n−2)(2n−3)(4n−3)(6n−3)(8n−3) π csc(3π/2n) / (40 n⁵ (4n−1)²),
+/// Γ₀ = 3(2n−3) π csc(3π/2n) / (n²(4n−1)) (the paper's formula), C₀ = 24n/(4n−1).
+#[test]
+fn closed_forms_in_n_match_the_engine_for_n_1_to_60() {
+    for n in 1..=60i64 {
+        let d = DegenerateFirstOrder::derive(n).unwrap();
+        let arg = Rational::ratio(3, 2 * n);
+        let l = Rational::new(
+            (3 * (5 * n - 2) * (2 * n - 3) * (4 * n - 3) * (6 * n - 3) * (8 * n - 3)).into(),
+            (40 * n.pow(5) * (4 * n - 1).pow(2)).into(),
+        );
+        assert_eq!(d.lift[1], vec![PiCsc::new(l, &arg)], "L₁, n = {n}");
+        let g = Rational::ratio(3 * (2 * n - 3), n * n * (4 * n - 1));
+        assert_eq!(d.torque[0], vec![PiCsc::new(g, &arg)], "Γ₀, n = {n}");
+        assert_eq!(
+            d.load_constant[0],
+            Rational::ratio(24 * n, 4 * n - 1),
+            "C₀, n = {n}"
+        );
+    }
+}
+
+/// Adaptive Simpson on [a, b] to absolute tolerance `tol`.
+fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
+    /// One panel: its ends and midpoint as (x, f(x)), and its Simpson estimate.
+    fn rec(f: &dyn Fn(f64) -> f64, p: [(f64, f64); 3], whole: f64, tol: f64, depth: u32) -> f64 {
+        let [(a, fa), (m, fm), (b, fb)] = p;
+        let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
+        let (flm, frm) = (f(lm), f(rm));
+        let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+        let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+        if depth == 0 || (left + right - whole).abs() <= 15.0 * tol {
+            return left + right + (left + right - whole) / 15.0;
+        }
+        rec(f, [(a, fa), (lm, flm), (m, fm)], left, tol / 2.0, depth - 1)
+            + rec(
+                f,
+                [(m, fm), (rm, frm), (b, fb)],
+                right,
+                tol / 2.0,
+                depth - 1,
+            )
+    }
+    let m = 0.5 * (a + b);
+    let (fa, fm, fb) = (f(a), f(m), f(b));
+    rec(
+        f,
+        [(a, fa), (m, fm), (b, fb)],
+        (b - a) / 6.0 * (fa + 4.0 * fm + fb),
+        tol,
+        50,
+    )
+}
+
+/// ∫₀^∞ by [0, 1] plus x = 1/u on (0, 1], where the wall of 1 + x^{2n} at x = 1 is resolved
+/// adaptively.
+fn half_line(f: &dyn Fn(f64) -> f64, tol: f64) -> f64 {
+    let g = |u: f64| if u == 0.0 { 0.0 } else { f(1.0 / u) / (u * u) };
+    simpson(f, 0.0, 1.0, tol) + simpson(&g, 0.0, 1.0, tol)
+}
+
+#[test]
+fn first_order_confirmed_by_quadrature_including_steep_walls() {
+    // p₀ = α x t², p₀′ = α((1−4n)t² + 4n t³), p₁′ = −6t³p₀ − 3t p₀p₀′ written directly from
+    // the equations (the paper's p₀), evaluated in floating point; L₁ = −∫x p₁′, Γ₀ = ∫x p₀.
+    for n in (1..=12).chain([25, 50]) {
+        let nf = n as f64;
+        let alpha = 6.0 / (4.0 * nf - 1.0);
+        let t = move |x: f64| 1.0 / (1.0 + x.powi(2 * n));
+        let p0 = move |x: f64| alpha * x * t(x).powi(2);
+        let dp0 = move |x: f64| alpha * ((1.0 - 4.0 * nf) * t(x).powi(2) + 4.0 * nf * t(x).powi(3));
+        let dp1 = move |x: f64| -6.0 * t(x).powi(3) * p0(x) - 3.0 * t(x) * p0(x) * dp0(x);
+        // Both integrands are even: twice the half line.
+        let l1 = -2.0 * half_line(&|x| x * dp1(x), 1e-15);
+        let g0 = 2.0 * half_line(&|x| x * p0(x), 1e-15);
+        let d = DegenerateFirstOrder::derive(n as i64).unwrap();
+        let (el, eg) = (d.lift[1][0].to_f64(), d.torque[0][0].to_f64());
+        assert!(
+            (l1 - el).abs() <= 1e-12 * el.abs(),
+            "n = {n}: L₁ exact {el}, quadrature {l1}"
+        );
+        assert!(
+            (g0 - eg).abs() <= 1e-12 * eg.abs(),
+            "n = {n}: Γ₀ exact {eg}, quadrature {g0}"
+        );
+    }
+}
+
+#[test]
+fn bad_n_exits_2() {
+    for bad in ["0", "-2", "2.5", "201", "x"] {
+        let out = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+            .args(["derive", "degenerate", "--n", bad])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--n {bad}: {err}");
+        assert!(err.contains("from 1 to 200"), "--n {bad}: {err}");
+    }
+}
+
+#[test]
+fn n3_text_says_where_the_paper_differs() {
+    let out = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+        .args(["derive", "degenerate", "--n", "3"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = text.lines().filter(|l| l.contains("0.8859")).collect();
+    assert_eq!(lines.len(), 1, "{text}");
+    assert!(
+        lines[0].contains("273π/968") && lines[0].contains("0.8860"),
+        "{}",
+        lines[0]
+    );
+}
