@@ -44,22 +44,32 @@ pub enum Scene {
 #[derive(Args, Debug)]
 pub struct DegenerateArgs {
     /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 200 (n = 1 is the
-    /// parabolic thin layer).
+    /// parabolic thin layer), or `general` for the formulas in n.
     #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_negative_numbers = true)]
-    pub n: i64,
+    pub n: Exponent,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
-fn parse_n(s: &str) -> Result<i64, String> {
+/// `--n N` or `--n general`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exponent {
+    Value(i64),
+    General,
+}
+
+fn parse_n(s: &str) -> Result<Exponent, String> {
     let max = crate::perturb::degenerate::MAX_N as i64;
+    if s.trim() == "general" {
+        return Ok(Exponent::General);
+    }
     match s.trim().parse::<i64>() {
-        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        Ok(n) if (1..=max).contains(&n) => Ok(Exponent::Value(n)),
         Ok(n) => Err(format!(
-            "{n} is out of range: --n accepts an integer from 1 to {max}"
+            "{n} is out of range: --n accepts an integer from 1 to {max}, or `general`"
         )),
         Err(_) => Err(format!(
-            "{s:?} is not an integer: --n accepts an integer from 1 to {max}"
+            "{s:?} is not an integer: --n accepts an integer from 1 to {max}, or `general`"
         )),
     }
 }
@@ -125,9 +135,17 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::Degenerate(a) => {
-                let d = crate::perturb::degenerate::DegenerateFirstOrder::derive(a.n)
-                    .map_err(|e| CliError::Failed(e.into()))?;
-                let report = crate::scene::degenerate::report(&d);
+                use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
+                let failed =
+                    |e: crate::perturb::degenerate::DegenerateError| CliError::Failed(e.into());
+                let report = match a.n {
+                    Exponent::Value(n) => crate::scene::degenerate::report(
+                        &DegenerateFirstOrder::derive(n).map_err(failed)?,
+                    ),
+                    Exponent::General => crate::scene::degenerate::general_report(
+                        &DegenerateGeneral::derive().map_err(failed)?,
+                    ),
+                };
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
         },

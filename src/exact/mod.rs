@@ -11,6 +11,7 @@ pub(crate) mod modular;
 mod ops;
 pub mod pi_multiple;
 pub mod poly;
+pub mod ratfun;
 pub mod rational;
 pub mod spectral;
 

@@ -9,6 +9,7 @@
 //! (its antiderivative is hypergeometric), which is why the adjoint form is used.
 
 use crate::exact::csc::PiCsc;
+use crate::exact::ratfun::RationalFunction;
 use crate::exact::{Poly, Rational};
 
 /// Accepted exponents: $1 \le n \le$ `MAX_N`.
@@ -128,8 +129,17 @@ impl DegenerateFn {
     /// $\int x^{s} t^m dx = \frac1n \frac{\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\pi\csc(\pi a)$,
     /// $a = \frac{s+1}{2n}$, which needs $0 < a < m$ (decay faster than $1/|x|$).
     pub fn integral(&self) -> Result<Vec<PiCsc>, DegenerateError> {
+        Ok(self
+            .integral_raw()?
+            .into_iter()
+            .map(|(r, q)| PiCsc::new(q, &r))
+            .collect())
+    }
+
+    /// The integral as pairs $(a, q)$ meaning $q\,\pi\csc(a\pi)$ with $a = (s+1)/2n$ as it
+    /// arises, before the constants are brought to canonical form (for formulas in $n$).
+    pub fn integral_raw(&self) -> Result<Vec<(Rational, Rational)>, DegenerateError> {
         let n = self.n as i64;
-        let mut out: Vec<PiCsc> = Vec::new();
         let mut by_arg: Vec<(Rational, Rational)> = Vec::new();
         for (s, part) in self.parts.iter().enumerate() {
             if s % 2 == 1 {
@@ -158,12 +168,8 @@ impl DegenerateFn {
                 }
             }
         }
-        for (r, q) in by_arg {
-            if !q.is_zero() {
-                out.push(PiCsc::new(q, &r));
-            }
-        }
-        Ok(out)
+        by_arg.retain(|(_, q)| !q.is_zero());
+        Ok(by_arg)
     }
 
     /// The antiderivative vanishing at $\pm\infty$ of an even $E(t)$ (the only case the first
@@ -214,6 +220,10 @@ pub struct DegenerateFirstOrder {
     pub lift: [Vec<PiCsc>; 2],
     /// $\Gamma_0 = \int x p_0$, $\Gamma_1 = \int x p_1 = -\tfrac12\int x^2 p_1'$.
     pub torque: [Vec<PiCsc>; 2],
+    /// $L_1$ and $\Gamma_0$ as $q\,\pi\csc(a\pi)$ with $a$ as it arises ($a = 3/2n$), before
+    /// canonical reduction: the input of the closed forms in $n$.
+    pub lift1_raw: Vec<(Rational, Rational)>,
+    pub torque0_raw: Vec<(Rational, Rational)>,
 }
 
 /// The single-constant value of a sum that must have one term (or none).
@@ -248,12 +258,17 @@ impl DegenerateFirstOrder {
             Some(v) => -(v.coeff() / i3.coeff()),
         };
         let dp1 = rest.add(&t(1, 3).scale(&c1));
-        let lift1 = dp1
+        let lift1_raw: Vec<(Rational, Rational)> = dp1
             .times_x()?
-            .integral()?
+            .integral_raw()?
             .into_iter()
-            .map(|c| c.scaled(&Rational::from(-1)))
+            .map(|(a, q)| (a, -q))
             .collect();
+        let lift1 = lift1_raw
+            .iter()
+            .map(|(a, q)| PiCsc::new(q.clone(), a))
+            .collect();
+        let torque0_raw = p0.times_x()?.integral_raw()?;
         let torque1 = dp1
             .times_x()?
             .times_x()?
@@ -266,6 +281,8 @@ impl DegenerateFirstOrder {
             load_constant: [c0, c1],
             lift: [p0.integral()?, lift1],
             torque: [p0.times_x()?.integral()?, torque1],
+            lift1_raw,
+            torque0_raw,
             pressure: p0,
             pressure_slope_1: dp1,
         })
@@ -298,5 +315,74 @@ mod tests {
         assert_eq!(d3.lift[1][0].to_text(), "273π/968");
         assert_eq!(d3.torque[0][0].to_text(), "π/11");
         assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.load_constant[1].is_zero());
+    }
+}
+
+/// Formulas in $n$, recovered exactly from the per-$n$ results.
+///
+/// Every first-order coefficient is a rational function of $n$: $\alpha = 6/(4n-1)$, the
+/// factors $2nm$ of $d/dx$, and the Beta ratios $\prod_i (i - a)/(m-1)!$ with $a = 3/2n$ are
+/// all rational in $n$, with numerator and denominator degrees below 12 for the terms that
+/// occur ($m \le 6$). [`RationalFunction::reconstruct`] finds the lowest-degree function
+/// through the exact values at `SAMPLES` consecutive $n \ge 2$ and checks it against every one of them;
+/// with 60 samples and degrees below 12 the agreement proves the identity.
+#[derive(Clone, Debug)]
+pub struct DegenerateGeneral {
+    /// $C_0(n)$.
+    pub load0: RationalFunction,
+    /// $c(n)$ in $p_0 = c(n)\,x\,t^2$.
+    pub pressure0: RationalFunction,
+    /// $R(n)$ in $L_1 = R(n)\,\pi\csc\frac{3\pi}{2n}$.
+    pub lift1: RationalFunction,
+    /// $G(n)$ in $\Gamma_0 = G(n)\,\pi\csc\frac{3\pi}{2n}$.
+    pub torque0: RationalFunction,
+    pub samples: u32,
+}
+
+impl DegenerateGeneral {
+    pub const SAMPLES: u32 = 60;
+
+    pub fn derive() -> Result<Self, DegenerateError> {
+        let mut c0 = Vec::new();
+        let mut pc = Vec::new();
+        let mut l1 = Vec::new();
+        let mut g0 = Vec::new();
+        // n = 1 is left out: there x·x wraps to (1 − t)/t and the same numbers arise through
+        // csc(π/2) instead of csc(3π/2); the formulas are checked at n = 1 by evaluation.
+        for n in 2..=Self::SAMPLES as i64 + 1 {
+            let d = DegenerateFirstOrder::derive(n)?;
+            let x = Rational::from(n);
+            let arg = Rational::ratio(3, 2 * n);
+            let single_at = |v: &[(Rational, Rational)], what: &'static str| match v {
+                [(a, q)] if *a == arg => Ok(q.clone()),
+                _ => Err(DegenerateError::Class(what)),
+            };
+            l1.push((
+                x.clone(),
+                single_at(&d.lift1_raw, "L₁ is not a multiple of π csc(3π/2n)")?,
+            ));
+            g0.push((
+                x.clone(),
+                single_at(&d.torque0_raw, "Γ₀ is not a multiple of π csc(3π/2n)")?,
+            ));
+            c0.push((x.clone(), d.load_constant[0].clone()));
+            let parts: Vec<(u32, &Poly)> = d.pressure.parts().collect();
+            match parts.as_slice() {
+                [(1, p)] if p.degree() == Some(2) && p.valuation() == Some(2) => {
+                    pc.push((x, p.coeff(2)));
+                }
+                _ => return Err(DegenerateError::Class("p₀ is not c(n)·x·t²")),
+            }
+        }
+        let fit = |v: &[(Rational, Rational)], what: &'static str| {
+            RationalFunction::reconstruct(v, 24).ok_or(DegenerateError::Class(what))
+        };
+        Ok(DegenerateGeneral {
+            load0: fit(&c0, "no rational function of n fits C₀")?,
+            pressure0: fit(&pc, "no rational function of n fits p₀")?,
+            lift1: fit(&l1, "no rational function of n fits L₁")?,
+            torque0: fit(&g0, "no rational function of n fits Γ₀")?,
+            samples: Self::SAMPLES,
+        })
     }
 }

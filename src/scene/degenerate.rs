@@ -3,10 +3,11 @@
 use super::dimensional::{Monomial, Symbol};
 use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
+use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
 use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
-use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn};
+use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
     Parts {
@@ -181,8 +182,106 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         ],
         facts,
         notes: vec![
-            "first order only: L₃ and the closed form in n (`--n general`) are not derived yet".into(),
+            "first order only: L₃ is not derived yet; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
         ],
+    }
+}
+
+/// `f(n)·π csc(3π/2n)` as an exact expression in n.
+fn csc_formula(f: &RationalFunction) -> Quantity {
+    Quantity::Expression {
+        text: format!("{} · π csc(3π/(2n))", f.to_text("n")),
+        latex: format!("{}\\,\\pi\\csc\\frac{{3\\pi}}{{2n}}", f.to_latex("n")),
+        sympy: format!("({})*pi*csc(3*pi/(2*n))", f.to_sympy("n")),
+    }
+}
+
+fn rational_formula(f: &RationalFunction) -> Quantity {
+    Quantity::Expression {
+        text: f.to_text("n"),
+        latex: f.to_latex("n"),
+        sympy: f.to_sympy("n"),
+    }
+}
+
+/// The report for `asym derive degenerate --n general`: $C_0$, $p_0$, $L_1$ and $\Gamma_0$ as
+/// formulas in $n$.
+pub fn general_report(g: &DegenerateGeneral) -> Report {
+    let zero = || Quantity::Number(crate::exact::PiMultiple::rational(Rational::zero()));
+    let p0 = Quantity::Expression {
+        text: format!("{} · x/(1 + x^(2n))²", g.pressure0.to_text("n")),
+        latex: format!(
+            "{}\\,\\frac{{x}}{{\\left(1 + x^{{2n}}\\right)^{{2}}}}",
+            g.pressure0.to_latex("n")
+        ),
+        sympy: format!("({})*x/(1 + x**(2*n))**2", g.pressure0.to_sympy("n")),
+    };
+    // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range.
+    let paper_ok = (2..=g.samples as i64 + 1).all(|n| {
+        g.torque0.eval(&Rational::from(n)) == Rational::ratio(3 * (2 * n - 3), n * n * (4 * n - 1))
+    });
+    let check = if paper_ok {
+        "Γ₀(n) agrees with the paper's general formula 3π(2m−3)csc(3π/2m)/(m²(4m−1)) (§4)"
+            .to_string()
+    } else {
+        "Γ₀(n) DIFFERS from the paper's general formula 3π(2m−3)csc(3π/2m)/(m²(4m−1)) (§4)"
+            .to_string()
+    };
+    Report {
+        scene: "degenerate",
+        title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),
+        parameters: vec![("n", serde_json::json!("general"))],
+        model: vec![(
+            "h^3 p' = C - 6h,\\quad h = 1 + x^{2n} + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
+            "h³ p′ = C − 6h, h = 1 + x^(2n) + η p, p(±∞) = 0".into(),
+        )],
+        method: vec![format!(
+            "Each coefficient is a rational function of $n$ (of degree below 12); it is recovered exactly from the per-$n$ results at {} consecutive $n \\ge 2$ by rational reconstruction and checked against all of them, which proves the identity. Valid for every integer $n \\ge 1$ (at $n = 1$ by evaluation: $\\csc(3\\pi/2) = -1$).",
+            g.samples
+        )],
+        series: vec![
+            Series {
+                key: "lift",
+                title: "Lift coefficients".into(),
+                symbol: "L",
+                latex_symbol: "L",
+                definition: "L = L_1\\eta + O(\\eta^2)".into(),
+                entries: vec![zero(), csc_formula(&g.lift1)],
+            },
+            Series {
+                key: "pressure",
+                title: "Pressure terms".into(),
+                symbol: "p",
+                latex_symbol: "p",
+                definition: "p = p_0 + O(\\eta)".into(),
+                entries: vec![p0],
+            },
+            Series {
+                key: "load",
+                title: "Load constants".into(),
+                symbol: "C",
+                latex_symbol: "C",
+                definition: "C = C_0 + C_1\\eta + O(\\eta^2)".into(),
+                entries: vec![rational_formula(&g.load0), zero()],
+            },
+            Series {
+                key: "torque",
+                title: "Pressure-torque coefficients".into(),
+                symbol: "Γ",
+                latex_symbol: "\\Gamma",
+                definition: "\\Gamma = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)".into(),
+                entries: vec![csc_formula(&g.torque0), zero()],
+            },
+        ],
+        facts: vec![Fact {
+            key: "paper_checks",
+            title: "Against the paper".into(),
+            text: check.clone(),
+            latex: check.replace('π', "\\pi "),
+            sympy: String::new(),
+            check: None,
+        }],
+        notes: vec!["p₁ has no closed form in the class for n ≥ 2; see `--n N` for its integral form".into()],
     }
 }

@@ -155,3 +155,29 @@ fn n3_text_says_where_the_paper_differs() {
         lines[0]
     );
 }
+
+#[test]
+fn general_closed_forms_are_derived_and_print_factored() {
+    let g = asym::perturb::degenerate::DegenerateGeneral::derive().unwrap();
+    assert_eq!(g.load0.to_text("n"), "24n/(4n − 1)");
+    assert_eq!(g.pressure0.to_text("n"), "6/(4n − 1)");
+    assert_eq!(g.torque0.to_text("n"), "3(2n − 3)/(n²(4n − 1))");
+    println!("{}", g.lift1.to_text("n"));
+    // At each tested n, the formulas reproduce the per-n results (beyond the fitted range too).
+    for n in [1i64, 2, 3, 4, 7, 12, 25, 50, 75, 200] {
+        let d = DegenerateFirstOrder::derive(n).unwrap();
+        let arg = Rational::ratio(3, 2 * n);
+        let x = Rational::from(n);
+        assert_eq!(
+            d.lift[1],
+            vec![PiCsc::new(g.lift1.eval(&x), &arg)],
+            "L₁, n = {n}"
+        );
+        assert_eq!(
+            d.torque[0],
+            vec![PiCsc::new(g.torque0.eval(&x), &arg)],
+            "Γ₀, n = {n}"
+        );
+        assert_eq!(d.load_constant[0], g.load0.eval(&x), "C₀, n = {n}");
+    }
+}

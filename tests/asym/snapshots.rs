@@ -59,5 +59,6 @@ fn degenerate_n2_text_and_latex() {
     in_snapshots!({
         assert_cmd_snapshot!("degenerate_n2_text", degenerate("2", "text"));
         assert_cmd_snapshot!("degenerate_n2_latex", degenerate("2", "latex"));
+        assert_cmd_snapshot!("degenerate_general_text", degenerate("general", "text"));
     });
 }
