@@ -9,6 +9,7 @@
 mod grid;
 
 pub mod cauchy;
+pub mod dd;
 pub mod thin_layer;
 
 pub use cauchy::{

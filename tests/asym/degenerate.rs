@@ -3,6 +3,7 @@
 
 use asym::exact::csc::PiCsc;
 use asym::exact::Rational;
+use asym::numeric::dd::{gauss_legendre, integrate, Dd};
 use asym::perturb::degenerate::DegenerateFirstOrder;
 use asym::perturb::ThinLayerSeries;
 use std::f64::consts::PI;
@@ -179,5 +180,122 @@ fn general_closed_forms_are_derived_and_print_factored() {
             "Γ₀, n = {n}"
         );
         assert_eq!(d.load_constant[0], g.load0.eval(&x), "C₀, n = {n}");
+    }
+}
+
+/// The exact rational nearest an `f64`, without rounding.
+fn rational_from_f64(x: f64) -> Rational {
+    if x == 0.0 {
+        return Rational::zero();
+    }
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let mant = bits & ((1u64 << 52) - 1);
+    let (m, e) = if exp == 0 {
+        (mant, -1074)
+    } else {
+        (mant | (1 << 52), exp - 1075)
+    };
+    let m = asym::exact::Integer::from(m);
+    let two = asym::exact::Integer::from(2);
+    let q = if e >= 0 {
+        Rational::from_integer(&m * &two.pow(e as u32))
+    } else {
+        Rational::new(m, two.pow((-e) as u32))
+    };
+    if x < 0.0 {
+        -q
+    } else {
+        q
+    }
+}
+
+fn to_dd(q: &Rational) -> Dd {
+    let hi = q.to_f64();
+    Dd::new(hi) + Dd::new((q - &rational_from_f64(hi)).to_f64())
+}
+
+/// q π csc(aπ) in double-double.
+fn pi_csc_dd(a: &Rational, q: &Rational) -> Dd {
+    let two = Rational::from(2);
+    let mut b = a.clone();
+    while b >= two {
+        b = &b - &two;
+    }
+    let mut sign = 1.0;
+    if b > Rational::one() {
+        b = &b - &Rational::one();
+        sign = -1.0;
+    }
+    if b > Rational::ratio(1, 2) {
+        b = &Rational::one() - &b;
+    }
+    let s = (to_dd(&b) * Dd::PI).sin_small() * Dd::new(sign);
+    to_dd(q) * Dd::PI / s
+}
+
+#[test]
+fn first_order_confirmed_to_25_digits_by_double_double_quadrature() {
+    // Gauss–Legendre in double-double (~32 digits) on panels no wider than the distance to the
+    // complex poles of 1/(1 + x^{2n}) near x = 1 (about π/2n), on [0, 1] and, with x = 1/u, on
+    // (0, 1] again. The integrands are written from the equations, not from the engine.
+    let rule = gauss_legendre(30);
+    for n in (1..=12).chain([25, 50]) {
+        let d = DegenerateFirstOrder::derive(n as i64).unwrap();
+        let alpha = Dd::new(6.0) / Dd::new(4.0 * n as f64 - 1.0);
+        let nf = Dd::new(n as f64);
+        // Integrands as functions of x and t = 1/(1 + x^{2n}); t is formed stably on each side
+        // of the wall (x^{2n} overflows for x = 1/u at n = 50).
+        let p0 = move |x: Dd, t: Dd| alpha * x * t.powi(2);
+        let dp0 = move |t: Dd| {
+            alpha * ((Dd::ONE - Dd::new(4.0) * nf) * t.powi(2) + Dd::new(4.0) * nf * t.powi(3))
+        };
+        let dp1 = move |x: Dd, t: Dd| {
+            Dd::new(-6.0) * t.powi(3) * p0(x, t) - Dd::new(3.0) * t * p0(x, t) * dp0(t)
+        };
+        let panels = (2 * n as usize).max(8);
+        let whole_line = |f: &dyn Fn(Dd, Dd) -> Dd| {
+            let near = integrate(
+                &|x: Dd| f(x, Dd::ONE / (Dd::ONE + x.powi(2 * n))),
+                Dd::ZERO,
+                Dd::ONE,
+                panels,
+                &rule,
+            );
+            let far = integrate(
+                &|u: Dd| {
+                    let y = u.powi(2 * n);
+                    f(Dd::ONE / u, y / (Dd::ONE + y)) / (u * u)
+                },
+                Dd::ZERO,
+                Dd::ONE,
+                panels,
+                &rule,
+            );
+            Dd::new(2.0) * (near + far)
+        };
+        let l1 = -whole_line(&|x, t| x * dp1(x, t));
+        let g0 = whole_line(&|x, t| x * p0(x, t));
+        let sum =
+            |v: &[(Rational, Rational)]| v.iter().fold(Dd::ZERO, |s, (a, q)| s + pi_csc_dd(a, q));
+        let (el, eg) = (sum(&d.lift1_raw), sum(&d.torque0_raw));
+        let rel = |x: Dd, y: Dd| ((x - y) / y).abs().to_f64();
+        eprintln!(
+            "n = {n}: L₁ = {:.16e} {:+.3e}; relative differences L₁ {:.1e}, Γ₀ {:.1e}",
+            el.hi,
+            el.lo,
+            rel(l1, el),
+            rel(g0, eg)
+        );
+        assert!(
+            rel(l1, el) < 1e-25,
+            "n = {n}: L₁ relative difference {:e}",
+            rel(l1, el)
+        );
+        assert!(
+            rel(g0, eg) < 1e-25,
+            "n = {n}: Γ₀ relative difference {:e}",
+            rel(g0, eg)
+        );
     }
 }
