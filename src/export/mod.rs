@@ -38,7 +38,9 @@ impl Quantity {
             Quantity::Csc(c) => c.to_text(),
             Quantity::Function(f) => formula::text(f),
             Quantity::Expression { text, .. } => text.clone(),
-            Quantity::Numeric { value, error, .. } => format!("{value} ± {error:.1e}"),
+            Quantity::Numeric { value, error, .. } => {
+                format!("{} ± {error:.1e}", digits_within(*value, *error))
+            }
         }
     }
     pub fn latex(&self) -> String {
@@ -47,7 +49,9 @@ impl Quantity {
             Quantity::Csc(c) => c.to_latex(),
             Quantity::Function(f) => formula::latex(f),
             Quantity::Expression { latex, .. } => latex.clone(),
-            Quantity::Numeric { value, error, .. } => format!("{value} \\pm {error:.1e}"),
+            Quantity::Numeric { value, error, .. } => {
+                format!("{} \\pm {error:.1e}", digits_within(*value, *error))
+            }
         }
     }
     /// SymPy syntax, or `None` for a numeric result.
@@ -85,6 +89,16 @@ impl Quantity {
             Quantity::Numeric { value, .. } => *value == 0.0,
         }
     }
+}
+
+/// `value` with the decimals its error bound supports (one guard digit).
+fn digits_within(value: f64, error: f64) -> String {
+    let decimals = if error > 0.0 {
+        ((-error.log10()).ceil() as i64 + 1).clamp(0, 17) as usize
+    } else {
+        17
+    };
+    format!("{value:.decimals$}")
 }
 
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.

@@ -28,6 +28,12 @@ pub(super) fn render(r: &Report) -> String {
             let lhs = format!("{}_{k}", s.symbol);
             let t = q.text();
             match q.value() {
+                Some(_) if matches!(q, super::Quantity::Numeric { .. }) => {
+                    let super::Quantity::Numeric { method, .. } = q else {
+                        unreachable!()
+                    };
+                    let _ = writeln!(o, "  {lhs:<5} = {t}  [{method}]");
+                }
                 Some(v) => {
                     let pad = width.saturating_sub(t.chars().count());
                     let _ = writeln!(o, "  {lhs:<5} = {t}{}  ≈ {}", " ".repeat(pad), decimal(v));

@@ -10,6 +10,7 @@ mod grid;
 
 pub mod cauchy;
 pub mod dd;
+pub mod degenerate;
 pub mod thin_layer;
 
 pub use cauchy::{

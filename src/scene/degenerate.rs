@@ -7,6 +7,7 @@ use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
 use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
+use crate::numeric::degenerate::{higher_orders_adaptive, Estimate};
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
@@ -45,9 +46,19 @@ fn lift_symbols(n: u32) -> Monomial {
     )
 }
 
+fn numeric(e: &Estimate) -> Quantity {
+    Quantity::Numeric {
+        value: e.value,
+        error: e.error,
+        method: e.method.clone(),
+    }
+}
+
 /// The report for `asym derive degenerate --n N`.
 pub fn report(d: &DegenerateFirstOrder) -> Report {
     let n = d.n;
+    // Beyond first order the terms leave the exact class: L₂, L₃, C₂ numerically, bounded.
+    let higher = higher_orders_adaptive(n);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
     let p1 = Quantity::Expression {
@@ -145,8 +156,13 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                 title: "Lift coefficients".into(),
                 symbol: "L",
                 latex_symbol: "L",
-                definition: "L = \\int p\\,dx = L_0 + L_1\\eta + O(\\eta^2)".into(),
-                entries: vec![constant(&d.lift[0]), constant(&d.lift[1])],
+                definition: "L = \\int p\\,dx = L_0 + L_1\\eta + L_2\\eta^2 + L_3\\eta^3 + O(\\eta^4)".into(),
+                entries: vec![
+                    constant(&d.lift[0]),
+                    constant(&d.lift[1]),
+                    numeric(&higher.lift2),
+                    numeric(&higher.lift3),
+                ],
             },
             Series {
                 key: "pressure",
@@ -168,8 +184,13 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                 title: "Load constants".into(),
                 symbol: "C",
                 latex_symbol: "C",
-                definition: "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + O(\\eta^2)".into(),
-                entries: d.load_constant.iter().map(|c| Quantity::Number(crate::exact::PiMultiple::rational(c.clone()))).collect(),
+                definition: "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + C_2\\eta^2 + O(\\eta^3)".into(),
+                entries: d
+                    .load_constant
+                    .iter()
+                    .map(|c| Quantity::Number(crate::exact::PiMultiple::rational(c.clone())))
+                    .chain([numeric(&higher.load2)])
+                    .collect(),
             },
             Series {
                 key: "torque",
@@ -182,7 +203,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         ],
         facts,
         notes: vec![
-            "first order only: L₃ is not derived yet; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
+            "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an absolute error bound and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
         ],
     }

@@ -56,9 +56,19 @@ fn degenerate(n: &str, format: &str) -> Command {
 
 #[test]
 fn degenerate_n2_text_and_latex() {
-    in_snapshots!({
+    // The numeric second and third orders carry rounding-level digits and bounds; those are
+    // tested against tolerances elsewhere, so the snapshot masks them and keeps the exact rest.
+    insta::with_settings!({
+        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+        prepend_module_to_snapshot => false,
+        filters => vec![
+            (r"[-0-9.]+ (±|\\pm) [0-9.]+e-[0-9]+", "[numeric ± bound]"),
+        ],
+    }, {
         assert_cmd_snapshot!("degenerate_n2_text", degenerate("2", "text"));
         assert_cmd_snapshot!("degenerate_n2_latex", degenerate("2", "latex"));
+    });
+    in_snapshots!({
         assert_cmd_snapshot!("degenerate_general_text", degenerate("general", "text"));
     });
 }
