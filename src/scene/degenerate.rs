@@ -132,7 +132,35 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
         latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
         sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
-        check: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
+        check: Some(match n {
+            // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
+            2 | 3 => {
+                let (r, h) = if n == 2 {
+                    (Rational::ratio(9, 4), Rational::ratio(-17, 4))
+                } else {
+                    (Rational::ratio(5, 2), Rational::ratio(-9, 2))
+                };
+                let table = Monomial::new(
+                    Rational::one(),
+                    0,
+                    0,
+                    &[
+                        (Symbol::Viscosity, Rational::from(2)),
+                        (Symbol::Speed, Rational::from(2)),
+                        (Symbol::LayerThickness, Rational::one()),
+                        (Symbol::Radius, r),
+                        (Symbol::Gap, h),
+                        (Symbol::LayerModulus, Rational::from(-1)),
+                    ],
+                );
+                if table == sym {
+                    "the powers agree with Table 1 of the paper; V is the sliding speed (ω = 0, §4)".into()
+                } else {
+                    format!("the powers DIFFER from Table 1 of the paper: {}", table.symbols_text())
+                }
+            }
+            _ => "V is the sliding speed (pure sliding, ω = 0, §4)".into(),
+        }),
     });
 
     Report {

@@ -276,6 +276,10 @@ fn first_order_confirmed_to_25_digits_by_double_double_quadrature() {
         };
         let l1 = -whole_line(&|x, t| x * dp1(x, t));
         let g0 = whole_line(&|x, t| x * p0(x, t));
+        // C₀ = 6∫t²/∫t³ by the same quadrature, against the engine's exact rational.
+        let c0 = Dd::new(6.0) * whole_line(&|_, t| t.powi(2)) / whole_line(&|_, t| t.powi(3));
+        let c0_rel = ((c0 - to_dd(&d.load_constant[0])) / c0).abs().to_f64();
+        assert!(c0_rel < 1e-25, "n = {n}: C₀ relative difference {c0_rel:e}");
         let sum =
             |v: &[(Rational, Rational)]| v.iter().fold(Dd::ZERO, |s, (a, q)| s + pi_csc_dd(a, q));
         let (el, eg) = (sum(&d.lift1_raw), sum(&d.torque0_raw));
