@@ -339,3 +339,35 @@ fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
         );
     }
 }
+
+#[test]
+fn json_contract_for_n_and_general() {
+    for arg in ["4", "general"] {
+        let out = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+            .args(["derive", "degenerate", "--n", arg, "--format", "json"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["scene"], "degenerate");
+        for key in ["lift", "pressure", "load", "torque"] {
+            let a = v[key]
+                .as_array()
+                .unwrap_or_else(|| panic!("{key} for --n {arg}"));
+            for (k, e) in a.iter().enumerate() {
+                assert_eq!(e["order"], k);
+                assert!(e["latex"].is_string() && e["error"].is_number());
+            }
+        }
+        // L₁ is exact in both; numeric entries have "exact": null and a method.
+        assert!(v["lift"][1]["exact"].as_str().unwrap().contains("pi"));
+        if arg == "4" {
+            assert!(v["lift"][3]["exact"].is_null());
+            assert!(v["lift"][3]["method"]
+                .as_str()
+                .unwrap()
+                .contains("spectral"));
+            assert!(v["lift"][3]["error"].as_f64().unwrap() > 0.0);
+        }
+    }
+}
