@@ -74,6 +74,13 @@ impl PiCsc {
         let surd = if coeff.is_zero() { Surd::One } else { surd };
         PiCsc { coeff, surd }
     }
+    /// $0$.
+    pub fn zero() -> Self {
+        PiCsc {
+            coeff: Rational::zero(),
+            surd: Surd::One,
+        }
+    }
     /// $\lambda \cdot$ self.
     pub fn scaled(&self, lambda: &Rational) -> Self {
         let coeff = &self.coeff * lambda;

@@ -84,11 +84,6 @@ impl Integer {
     pub fn bits(&self) -> u64 {
         b::bits(&self.0)
     }
-    /// Number of decimal digits of $|a|$ (1 for 0).
-    pub fn decimal_digits(&self) -> usize {
-        let s = self.abs().to_string();
-        s.len()
-    }
     pub fn to_i64(&self) -> Option<i64> {
         b::to_i64(&self.0)
     }

@@ -116,6 +116,43 @@ pub struct Series {
     pub entries: Vec<Quantity>,
 }
 
+impl Series {
+    /// The four series every scene reports, each with its one key, heading and symbol.
+    fn standard(key: &'static str, definition: &str, entries: Vec<Quantity>) -> Series {
+        let (title, symbol, latex_symbol) = match key {
+            "lift" => ("Lift coefficients", "L", "L"),
+            "pressure" => ("Pressure terms", "p", "p"),
+            "load" => ("Load constants", "C", "C"),
+            "torque" => ("Pressure-torque coefficients", "Γ", "\\Gamma"),
+            _ => unreachable!("not a standard series: {key}"),
+        };
+        Series {
+            key,
+            title: title.into(),
+            symbol,
+            latex_symbol,
+            definition: definition.into(),
+            entries,
+        }
+    }
+    /// $L_k$, the lift coefficients.
+    pub fn lift(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("lift", definition, entries)
+    }
+    /// $p_k(x)$, the pressure terms.
+    pub fn pressure(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("pressure", definition, entries)
+    }
+    /// $C_k$, the load constants.
+    pub fn load(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("load", definition, entries)
+    }
+    /// $\Gamma_k$, the pressure-torque coefficients.
+    pub fn torque(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("torque", definition, entries)
+    }
+}
+
 /// A derived statement with a closed form, e.g. the dimensional lift or the pressure zero.
 #[derive(Clone, Debug)]
 pub struct Fact {

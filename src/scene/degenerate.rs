@@ -18,11 +18,7 @@ fn parts(f: &DegenerateFn) -> Parts<'_> {
 }
 
 fn constant(v: &[PiCsc]) -> Quantity {
-    Quantity::Csc(
-        v.first()
-            .cloned()
-            .unwrap_or_else(|| PiCsc::new(Rational::zero(), &Rational::ratio(1, 2))),
-    )
+    Quantity::Csc(v.first().cloned().unwrap_or_else(PiCsc::zero))
 }
 
 /// Table 1, degenerate rows: $L = L_1\,p^{*2} H_l l^* / ((2G+\lambda) h_0)$ with
@@ -69,10 +65,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             parts_sympy(&dp1).replace('x', "s")
         ),
     };
-    let l1 = d.lift[1]
-        .first()
-        .cloned()
-        .unwrap_or_else(|| PiCsc::new(Rational::zero(), &Rational::ratio(1, 2)));
+    let l1 = d.lift[1].first().cloned().unwrap_or_else(PiCsc::zero);
     let mut facts = Vec::new();
 
     // The paper's claims, checked.
@@ -179,26 +172,18 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             "Integrals are Beta functions: $\\int x^{2j} t^m dx = \\frac1n B(a, m-a) = \\frac1n\\frac{\\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\\,\\pi\\csc\\pi a$, $a = \\frac{2j+1}{2n}$. The lift uses the adjoint form $L_1 = -\\int x\\,p_1'\\,dx$, since $p_1$ leaves the class for $n \\ge 2$.".into(),
         ],
         series: vec![
-            Series {
-                key: "lift",
-                title: "Lift coefficients".into(),
-                symbol: "L",
-                latex_symbol: "L",
-                definition: "L = \\int p\\,dx = L_0 + L_1\\eta + L_2\\eta^2 + L_3\\eta^3 + O(\\eta^4)".into(),
-                entries: vec![
+            Series::lift(
+                "L = \\int p\\,dx = L_0 + L_1\\eta + L_2\\eta^2 + L_3\\eta^3 + O(\\eta^4)",
+                vec![
                     constant(&d.lift[0]),
                     constant(&d.lift[1]),
                     numeric(&higher.lift2),
                     numeric(&higher.lift3),
                 ],
-            },
-            Series {
-                key: "pressure",
-                title: "Pressure terms".into(),
-                symbol: "p",
-                latex_symbol: "p",
-                definition: "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)".into(),
-                entries: vec![
+            ),
+            Series::pressure(
+                "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)",
+                vec![
                     Quantity::Expression {
                         text: parts_text(&p0),
                         latex: parts_latex(&p0),
@@ -206,28 +191,20 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                     },
                     p1,
                 ],
-            },
-            Series {
-                key: "load",
-                title: "Load constants".into(),
-                symbol: "C",
-                latex_symbol: "C",
-                definition: "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + C_2\\eta^2 + O(\\eta^3)".into(),
-                entries: d
+            ),
+            Series::load(
+                "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + C_2\\eta^2 + O(\\eta^3)",
+                d
                     .load_constant
                     .iter()
                     .map(|c| Quantity::Number(crate::exact::PiMultiple::rational(c.clone())))
                     .chain([numeric(&higher.load2)])
                     .collect(),
-            },
-            Series {
-                key: "torque",
-                title: "Pressure-torque coefficients".into(),
-                symbol: "Γ",
-                latex_symbol: "\\Gamma",
-                definition: "\\Gamma = \\int x\\,p\\,dx = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)".into(),
-                entries: vec![constant(&d.torque[0]), constant(&d.torque[1])],
-            },
+            ),
+            Series::torque(
+                "\\Gamma = \\int x\\,p\\,dx = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)",
+                vec![constant(&d.torque[0]), constant(&d.torque[1])],
+            ),
         ],
         facts,
         notes: vec![
@@ -290,38 +267,22 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
             g.samples
         )],
         series: vec![
-            Series {
-                key: "lift",
-                title: "Lift coefficients".into(),
-                symbol: "L",
-                latex_symbol: "L",
-                definition: "L = L_1\\eta + O(\\eta^2)".into(),
-                entries: vec![zero(), csc_formula(&g.lift1)],
-            },
-            Series {
-                key: "pressure",
-                title: "Pressure terms".into(),
-                symbol: "p",
-                latex_symbol: "p",
-                definition: "p = p_0 + O(\\eta)".into(),
-                entries: vec![p0],
-            },
-            Series {
-                key: "load",
-                title: "Load constants".into(),
-                symbol: "C",
-                latex_symbol: "C",
-                definition: "C = C_0 + C_1\\eta + O(\\eta^2)".into(),
-                entries: vec![rational_formula(&g.load0), zero()],
-            },
-            Series {
-                key: "torque",
-                title: "Pressure-torque coefficients".into(),
-                symbol: "Γ",
-                latex_symbol: "\\Gamma",
-                definition: "\\Gamma = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)".into(),
-                entries: vec![csc_formula(&g.torque0), zero()],
-            },
+            Series::lift(
+                "L = L_1\\eta + O(\\eta^2)",
+                vec![zero(), csc_formula(&g.lift1)],
+            ),
+            Series::pressure(
+                "p = p_0 + O(\\eta)",
+                vec![p0],
+            ),
+            Series::load(
+                "C = C_0 + C_1\\eta + O(\\eta^2)",
+                vec![rational_formula(&g.load0), zero()],
+            ),
+            Series::torque(
+                "\\Gamma = \\Gamma_0 + \\Gamma_1\\eta + O(\\eta^2)",
+                vec![csc_formula(&g.torque0), zero()],
+            ),
         ],
         facts: vec![Fact {
             key: "paper_checks",
