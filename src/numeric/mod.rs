@@ -11,6 +11,7 @@ mod grid;
 pub mod cauchy;
 pub mod dd;
 pub mod degenerate;
+pub mod nonlinear;
 pub mod thin_layer;
 
 pub use cauchy::{
@@ -20,6 +21,6 @@ pub use cauchy::{
 };
 pub use faer::c64;
 pub use thin_layer::{
-    refinement_estimate, solve, RefinementEstimate, Softness, SolveError, SolverParams,
-    ThinLayerSolution,
+    refinement_estimate, sensitivity, solve, solve_from, GapMinimum, Mapping, RefinementEstimate,
+    RigidGap, Sensitivity, Softness, SolveError, SolverParams, ThinLayerSolution,
 };

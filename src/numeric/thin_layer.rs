@@ -1,41 +1,54 @@
-//! Full nonlinear solver for the thin compressible (Winkler) layer under a
-//! sliding cylinder.
+//! Full nonlinear solver for a thin compressible (Winkler) layer under a
+//! sliding body with rigid gap $h_0 = 1 + x^{2n}$ ($n = 1$: the cylinder).
 //!
 //! # Equations
 //!
 //! The dimensionless steady Reynolds equation on the line is
-//! $$ h^3 p'(x) = C - 6h, \qquad h(x) = 1 + x^2 + \eta\, p(x), \qquad p(\pm\infty) = 0, $$
+//! $$ h^3 p'(x) = C - 6h, \qquad h(x) = 1 + x^{2n} + \eta\, p(x), \qquad p(\pm\infty) = 0, $$
 //! with softness $\eta$ (real or complex) and load constant $C$ fixed by
 //! solvability. The outputs are the lift $L = \int_{\mathbb R} p\,dx$ and the
 //! torque $\Gamma = \int_{\mathbb R} x\,p\,dx$.
 //!
-//! With $x = \tan\theta$, $c = \cos\theta$, $s = \sin\theta$ and
-//! $g = 1 + \eta c^2 p$ (so $h = g/c^2$) the equation becomes
-//! $$ \frac{dp}{d\theta} = f(\theta, p, C) = \frac{C c^4 - 6 c^2 g}{g^3}, $$
-//! whose solution is a smooth $\pi$-periodic function of $\theta$; both ends
-//! $x = \pm\infty$ map to $\theta = \pm\pi/2$, where $p = 0$.
+//! The line is mapped onto a period, $x = b + a\tan\theta$ ([`Mapping`]: scale
+//! $a > 0$, shift $b$), so that both ends $x = \pm\infty$ are the one point
+//! $\theta = \pm\pi/2$ and nothing is truncated. With $c = \cos\theta$,
+//! $s = \sin\theta$, $X = bc + as$ ($x = X/c$) and
+//! $g = c^{2n} h = g_0 + \eta c^{2n} p$, $g_0 = c^{2n} + X^{2n}$,
+//! $$ \frac{dp}{d\theta} = f(\theta, p, C) = a\,\frac{C c^{6n-2} - 6 c^{4n-2} g}{g^3}, $$
+//! whose solution is a smooth $\pi$-periodic function of $\theta$, zero at
+//! $\theta = \pm\pi/2$.
 //!
 //! # Discretisation
 //!
 //! The unknowns are the deviations from the rigid solution
-//! $p_0 = 2 s c^3$, $C_0 = 8$:
+//! $p_0 = \alpha x/h_0^2 = \alpha X c^{4n-1}/g_0^2$, $C_0 = 24n/(4n-1)$,
+//! $\alpha = 6/(4n-1)$ ($p_0 = 2x/(1+x^2)^2$, $C_0 = 8$ for $n = 1$):
 //! $q = p - p_0$ at the $N$ nodes of an equispaced periodic grid (odd $N$) and
-//! $\delta C = C - 8$. Because $p_0' = f_0 = 8c^4 - 6c^2$ holds exactly, the
+//! $\delta C = C - C_0$. Because $p_0' = f_0 = f(\theta, p_0, C_0)$ holds exactly, the
 //! collocation equations are written as
-//! $$ D q = f - f_0 = c^4 K, \quad
-//!    K = \frac{\delta C}{g^3} - \eta p \left( \frac{8 c^2 (1+g+g^2)}{g^3} - \frac{6(1+g)}{g^2} \right), $$
+//! $$ D q = f - f_0 = a\,c^{6n-2} K, \quad
+//!    K = \frac{\delta C}{g^3} - \eta p \left( \frac{C_0 c^{2n} (g^2+g g_0+g_0^2)}{g^3 g_0^3}
+//!        - \frac{6(g+g_0)}{g^2 g_0^2} \right), $$
 //! where $D$ is the Fourier spectral derivative. $K$ contains no
 //! cancellation, so $q$ and $\delta C$ keep full relative accuracy however
 //! small $\eta$ is. The node $\theta = -\pi/2$ carries $q = 0$; the remaining
 //! $N - 1$ nodal values and $\delta C$ are the $N$ Newton unknowns (the mean of
 //! the $N$ equations is the solvability condition that fixes $\delta C$).
 //!
-//! Integrating by parts ($x p \to 0$, $x^2 p \to 0$ at infinity) gives
+//! Integrating by parts ($\int p_0\,dx = 0$; $x q \to 0$, $x^2 q \to 0$ at infinity) gives
 //! integrands that are trigonometric-polynomial multiples of $K$ and need no
-//! division by $\cos\theta$:
-//! $$ L = -\int_{-\pi/2}^{\pi/2} \tan\theta\, p_\theta \, d\theta = -\int s c^3 K \, d\theta, \qquad
-//!    \Gamma = \pi - \tfrac12 \int s^2 c^2 K \, d\theta , $$
-//! evaluated with the (spectrally accurate) periodic trapezoid rule.
+//! division by $\cos\theta$, so the lift of a tiny softness is not a difference of large numbers:
+//! $$ L = -\int (x-b)\, q'\,dx = -a^2\int_{-\pi/2}^{\pi/2} s c^{6n-3} K \, d\theta, \qquad
+//!    \Gamma = \Gamma_0 - \tfrac{a}{2} \int X^2 c^{6n-4} K \, d\theta , $$
+//! evaluated with the (spectrally accurate) periodic trapezoid rule;
+//! $\Gamma_0 = \int x p_0\,dx = \tfrac{\alpha}{n}(1 - \tfrac{3}{2n})\,\pi/\sin\tfrac{3\pi}{2n}$ ($\pi$ for $n = 1$).
+//!
+//! # Sensitivities
+//!
+//! At a solution $R(z, \eta) = 0$ the derivative $\dot z = dz/d\eta$ solves
+//! $J \dot z = -\partial_\eta R$ with the Newton Jacobian $J$ (implicit differentiation), so
+//! $dL/d\eta$ and $dC/d\eta$ cost one more factorisation: they drive the tangent predictor
+//! of the continuation and the optimiser that locates the maximum lift.
 
 use std::fmt::Debug;
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
@@ -51,11 +64,10 @@ use super::grid::PeriodicGrid;
 /// (until the tolerance is reached); slower progress is treated as failure.
 const CONTRACTION: f64 = 0.5;
 
-/// Rigid-limit load constant $C(0)$.
+/// Rigid-limit load constant $C(0)$ of the parabolic gap.
 pub const RIGID_LOAD_CONSTANT: f64 = 8.0;
-/// Rigid-limit torque $\Gamma(0) = \int x\, p_0\, dx = \pi$.
+/// Rigid-limit torque $\Gamma(0) = \int x\, p_0\, dx = \pi$ of the parabolic gap.
 pub const RIGID_TORQUE: f64 = std::f64::consts::PI;
-
 mod sealed {
     pub trait Sealed {}
     impl Sealed for f64 {}
@@ -121,6 +133,116 @@ impl Softness for c64 {
     }
 }
 
+
+/// The rigid gap $h_0 = 1 + x^{2n}$: $n = 1$ is the parabolic (cylinder) contact, $n \ge 2$
+/// the degenerate contacts of the paper's §4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct RigidGap {
+    exponent: u32,
+}
+
+impl RigidGap {
+    /// Largest exponent accepted: $c^{6n}$ underflows near the ends beyond this.
+    pub const MAX_EXPONENT: u32 = 12;
+    /// $h_0 = 1 + x^2$.
+    pub const PARABOLIC: RigidGap = RigidGap { exponent: 1 };
+
+    /// $h_0 = 1 + x^{2n}$ for $1 \le n \le$ [`Self::MAX_EXPONENT`].
+    pub fn degenerate(n: u32) -> Result<RigidGap, SolveError> {
+        if (1..=Self::MAX_EXPONENT).contains(&n) {
+            Ok(RigidGap { exponent: n })
+        } else {
+            Err(SolveError::InvalidParameter {
+                name: "n",
+                reason: format!("must be an integer from 1 to {}, got {n}", Self::MAX_EXPONENT),
+            })
+        }
+    }
+    pub fn exponent(&self) -> u32 {
+        self.exponent
+    }
+    /// $\alpha = 6/(4n-1)$ in $p_0 = \alpha x / h_0^2$.
+    pub fn rigid_pressure_amplitude(&self) -> f64 {
+        6.0 / (4.0 * self.exponent as f64 - 1.0)
+    }
+    /// $C_0 = 24n/(4n-1)$ (8 for $n = 1$).
+    pub fn rigid_load_constant(&self) -> f64 {
+        let n = self.exponent as f64;
+        24.0 * n / (4.0 * n - 1.0)
+    }
+    /// $\Gamma_0 = \int x p_0\,dx = \frac{\alpha}{n} (1 - \tfrac{3}{2n})\,\pi / \sin\tfrac{3\pi}{2n}$
+    /// ($\pi$ for $n = 1$), from $\int x^2 h_0^{-2} dx = \tfrac1n B(\tfrac{3}{2n}, 2 - \tfrac{3}{2n})$.
+    pub fn rigid_torque(&self) -> f64 {
+        if self.exponent == 1 {
+            return RIGID_TORQUE;
+        }
+        let n = self.exponent as f64;
+        let a = 3.0 / (2.0 * n);
+        self.rigid_pressure_amplitude() / n * (1.0 - a) * std::f64::consts::PI
+            / (a * std::f64::consts::PI).sin()
+    }
+    /// $h_0(x)$.
+    pub fn at(&self, x: f64) -> f64 {
+        1.0 + x.powi(2 * self.exponent as i32)
+    }
+}
+
+impl Default for RigidGap {
+    fn default() -> Self {
+        RigidGap::PARABOLIC
+    }
+}
+
+/// The map $x = b + a \tan\theta$ of the line onto one period: nodes are densest (spacing
+/// $a\pi/N$) around $x = b$. Stretching ($a > 1$) and shifting the centre towards the
+/// inlet resolve the wide, asymmetric pressure of large softness with far fewer nodes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Mapping {
+    /// $a > 0$.
+    pub scale: f64,
+    /// $b$.
+    pub shift: f64,
+}
+
+impl Default for Mapping {
+    fn default() -> Self {
+        Mapping {
+            scale: 1.0,
+            shift: 0.0,
+        }
+    }
+}
+
+impl Mapping {
+    /// A map suited to real softness $\eta$ and gap exponent $n$: for large $\eta$ the
+    /// pressure spreads over $|x| \sim \eta^{1/5}$ (from $h \sim x^2 \sim \eta p$ and
+    /// $h^2 p \sim x$) and develops an inlet boundary layer near $x \approx -1.1\,\eta^{1/5}$;
+    /// the map, $a = \max(1, 0.8\,\eta^{1/5})$, $b = -0.6\,\eta^{1/5}$, is centred towards
+    /// the inlet (the constants come from a scan of the spectral tail at $\eta = 1$ to $10^3$:
+    /// at $\eta = 10^3$ it needs 257 nodes for $10^{-13}$ where $x = \tan\theta$ needs over
+    /// 1000). Small softness ($|\eta| \le 0.3$) keeps the symmetric map $x = \tan\theta$, for
+    /// which odd integrands cancel exactly.
+    pub fn for_softness(gap: RigidGap, eta: f64) -> Mapping {
+        let e = eta.abs();
+        if gap.exponent != 1 || e <= 0.3 || !e.is_finite() {
+            return Mapping::default();
+        }
+        let spread = e.powf(0.2);
+        Mapping {
+            scale: (0.8 * spread).max(1.0),
+            shift: -eta.signum() * 0.6 * spread,
+        }
+    }
+    /// $x(\theta)$ (infinite at $\theta = \pm\pi/2$).
+    pub fn x(&self, theta: f64) -> f64 {
+        self.shift + self.scale * theta.tan()
+    }
+    /// $\theta(x) \in (-\pi/2, \pi/2)$.
+    pub fn theta(&self, x: f64) -> f64 {
+        ((x - self.shift) / self.scale).atan()
+    }
+}
+
 /// Discretisation and iteration controls.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SolverParams {
@@ -129,14 +251,16 @@ pub struct SolverParams {
     /// resolves Fourier modes $e^{2ik\theta}$ with $|k| \le K$.
     pub nodes: usize,
     /// Newton stops once the max-norm of the collocation residual
-    /// $D q - c^4 K$ is below this (absolute; the residual is $O(1)$ for
+    /// $D q - f + f_0$ is below this (absolute; the residual is $O(1)$ for
     /// $|\eta| = O(1)$, and a polishing step is always taken after the
     /// threshold is crossed so that tiny $|\eta|$ is not under-resolved).
     pub tolerance: f64,
     /// Newton iterations allowed per solve (per continuation step).
     pub max_iterations: usize,
-    /// Continuation steps allowed along the ray $t\eta$, $0 \le t \le 1$, when
-    /// Newton from the rigid solution fails; 0 disables continuation.
+    /// Continuation steps allowed when Newton from the start fails; 0 disables
+    /// continuation. From the rigid solution the path is $\eta\,\phi(u)/|\eta|$ with
+    /// $\phi(u) = u$ up to $|\eta| = 1$ and $\phi = e^{u-1}$ beyond (geometric steps in
+    /// $|\eta|$); from another solution it is the segment between the two softnesses.
     pub max_continuation_steps: usize,
     /// Largest accepted [`ThinLayerSolution::spectral_tail`]; a solution
     /// (or continuation step) above it is reported as
@@ -144,6 +268,10 @@ pub struct SolverParams {
     /// are typically 1-10 % of the tail, so the default $10^{-8}$ keeps them
     /// near $10^{-9}$ or below; use `f64::INFINITY` to accept anything.
     pub max_spectral_tail: f64,
+    /// The map of the line onto the period.
+    pub mapping: Mapping,
+    /// The rigid gap $h_0$.
+    pub rigid_gap: RigidGap,
 }
 
 impl Default for SolverParams {
@@ -154,6 +282,8 @@ impl Default for SolverParams {
             max_iterations: 25,
             max_continuation_steps: 200,
             max_spectral_tail: 1e-8,
+            mapping: Mapping::default(),
+            rigid_gap: RigidGap::PARABOLIC,
         }
     }
 }
@@ -179,7 +309,7 @@ pub enum SolveError {
     )]
     ContinuationStalled {
         target: c64,
-        /// Last softness on the ray at which a converged solution exists.
+        /// Last softness on the path at which a converged solution exists.
         reached: c64,
         steps: usize,
         residual: f64,
@@ -193,6 +323,19 @@ pub enum SolveError {
         nodes: usize,
         spectral_tail: f64,
     },
+    #[error("the Jacobian at softness {softness} is singular (a fold of the solution branch)")]
+    Singular { softness: c64 },
+}
+
+impl SolveError {
+    /// The residual the iteration reached, where one was reached.
+    pub fn residual(&self) -> Option<f64> {
+        match self {
+            SolveError::NoConvergence { residual, .. }
+            | SolveError::ContinuationStalled { residual, .. } => Some(*residual),
+            _ => None,
+        }
+    }
 }
 
 /// A converged solution.
@@ -203,13 +346,13 @@ pub struct ThinLayerSolution<T> {
     pub lift: T,
     /// $C$ in $h^3 p' = C - 6h$.
     pub load_constant: T,
-    /// $C - 8$, computed directly (no cancellation against 8; its absolute
+    /// $C - C_0$, computed directly (no cancellation against $C_0$; its absolute
     /// error is $10^{-16}$ to $10^{-13}$ times $|\eta|$, as it is $O(\eta^2)$ beneath
     /// $O(\eta)$ odd terms that cancel only to rounding).
     pub load_constant_shift: T,
     /// $\Gamma = \int x\,p\,dx$.
     pub torque: T,
-    /// $\Gamma - \pi$, computed directly (accuracy as for
+    /// $\Gamma - \Gamma_0$, computed directly (accuracy as for
     /// `load_constant_shift`).
     pub torque_shift: T,
     /// Max-norm of the collocation residual at the returned iterate.
@@ -217,23 +360,161 @@ pub struct ThinLayerSolution<T> {
     /// Linear solves (Newton steps plus the final chord polishing step),
     /// summed over continuation steps and abandoned attempts.
     pub iterations: usize,
-    /// Successful continuation steps (0: Newton converged from $p_0$).
+    /// Successful continuation steps (0: Newton converged from the start).
     pub continuation_steps: usize,
     /// $\max_{|k| > 3K/4} |\hat p_k| / \max_j |p_j|$ for the discrete Fourier
     /// coefficients $\hat p_k$ of the nodal pressure ($N = 2K+1$): the size of
     /// the highest resolved modes, an a-posteriori resolution indicator
     /// (rounding level, $\sim 10^{-16}$, when fully resolved).
     pub spectral_tail: f64,
-    /// Nodes $\theta_j = -\pi/2 + j\pi/N$; $x_j = \tan\theta_j$ ($x_0 = \pm\infty$).
+    /// Nodes $\theta_j = -\pi/2 + j\pi/N$; $x_j = b + a\tan\theta_j$ ($x_0 = \pm\infty$).
     pub theta: Vec<f64>,
     /// $p(\theta_j)$.
     pub pressure: Vec<T>,
+    /// The map $x(\theta)$ of this solution.
+    pub mapping: Mapping,
+    /// The rigid gap.
+    pub rigid_gap: RigidGap,
 }
 
 impl<T: Softness> ThinLayerSolution<T> {
     pub fn nodes(&self) -> usize {
         self.theta.len()
     }
+
+    /// The pressure at angle $\theta$ by trigonometric interpolation of the nodal values
+    /// (the periodic Dirichlet kernel $\sin N\phi / (N \sin\phi)$), exact for the modes
+    /// the grid resolves.
+    pub fn pressure_at_angle(&self, theta: f64) -> T {
+        let n = self.nodes();
+        let nf = n as f64;
+        let mut sum = T::from_real(0.0);
+        for (tj, &pj) in self.theta.iter().zip(&self.pressure) {
+            let phi = theta - tj;
+            let sp = phi.sin();
+            let w = if sp.abs() < 1e-14 {
+                // phi is a multiple of pi: the kernel is (+-1)^{N-1} = 1 (N odd).
+                1.0
+            } else {
+                (nf * phi).sin() / (nf * sp)
+            };
+            sum += pj * w;
+        }
+        sum
+    }
+
+    /// The pressure at $x$ (by [`Self::pressure_at_angle`]).
+    pub fn pressure_at(&self, x: f64) -> T {
+        self.pressure_at_angle(self.mapping.theta(x))
+    }
+}
+
+/// Where the gap $h = h_0 + \eta p$ of a real solution is narrowest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GapMinimum {
+    /// $x$ at the minimum.
+    pub position: f64,
+    /// $h_{\min}$.
+    pub gap: f64,
+}
+
+impl ThinLayerSolution<f64> {
+    /// The minimum of $h(x) = h_0(x) + \eta p(x)$: the smallest nodal gap, refined by
+    /// Newton's method on $dh/d\theta = 0$ with the Fourier interpolant of $p$ (so the
+    /// position is as accurate as the pressure, not the square root of it).
+    pub fn gap_minimum(&self) -> GapMinimum {
+        let n = self.nodes();
+        let eta = self.softness;
+        let gap = self.rigid_gap;
+        let m = self.mapping;
+        let k_max = n / 2;
+        // Real Fourier series p(theta) = sum_k A_k cos(2k phi) + B_k sin(2k phi),
+        // phi = theta + pi/2, from the nodal values.
+        let mut a = vec![0.0; k_max + 1];
+        let mut b = vec![0.0; k_max + 1];
+        for (j, &pj) in self.pressure.iter().enumerate() {
+            let phi = std::f64::consts::PI * j as f64 / n as f64;
+            for k in 0..=k_max {
+                let (s, c) = (2.0 * k as f64 * phi).sin_cos();
+                a[k] += pj * c;
+                b[k] += pj * s;
+            }
+        }
+        for k in 0..=k_max {
+            let f = if k == 0 { 1.0 } else { 2.0 } / n as f64;
+            a[k] *= f;
+            b[k] *= f;
+        }
+        let derivatives = |theta: f64| -> (f64, f64, f64) {
+            let phi = theta + std::f64::consts::FRAC_PI_2;
+            let (mut p, mut dp, mut ddp) = (0.0, 0.0, 0.0);
+            for k in 0..=k_max {
+                let w = 2.0 * k as f64;
+                let (s, c) = (w * phi).sin_cos();
+                p += a[k] * c + b[k] * s;
+                dp += w * (-a[k] * s + b[k] * c);
+                ddp -= w * w * (a[k] * c + b[k] * s);
+            }
+            (p, dp, ddp)
+        };
+        let h_of = |theta: f64| -> (f64, f64, f64) {
+            let x = m.x(theta);
+            let sec2 = 1.0 + theta.tan().powi(2);
+            let xt = m.scale * sec2;
+            let xtt = 2.0 * m.scale * sec2 * theta.tan();
+            let e = 2 * gap.exponent as i32;
+            let h0 = gap.at(x);
+            let h0x = e as f64 * x.powi(e - 1);
+            let h0xx = (e * (e - 1)) as f64 * x.powi(e - 2);
+            let (p, dp, ddp) = derivatives(theta);
+            (
+                h0 + eta * p,
+                h0x * xt + eta * dp,
+                h0xx * xt * xt + h0x * xtt + eta * ddp,
+            )
+        };
+        let (mut j_best, mut h_best) = (1, f64::INFINITY);
+        for j in 1..n {
+            let h = gap.at(m.x(self.theta[j])) + eta * self.pressure[j];
+            if h < h_best {
+                (j_best, h_best) = (j, h);
+            }
+        }
+        let step = std::f64::consts::PI / n as f64;
+        let (lo, hi) = (self.theta[j_best] - step, self.theta[j_best] + step);
+        let mut theta = self.theta[j_best];
+        for _ in 0..30 {
+            let (_, d1, d2) = h_of(theta);
+            if d2 <= 0.0 {
+                break;
+            }
+            let next = (theta - d1 / d2).clamp(lo, hi);
+            let done = (next - theta).abs() < 1e-15;
+            theta = next;
+            if done {
+                break;
+            }
+        }
+        let (h, _, _) = h_of(theta);
+        if h <= h_best {
+            GapMinimum {
+                position: m.x(theta),
+                gap: h,
+            }
+        } else {
+            GapMinimum {
+                position: m.x(self.theta[j_best]),
+                gap: h_best,
+            }
+        }
+    }
+}
+
+/// $dL/d\eta$ and $dC/d\eta$ at a solution, by implicit differentiation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sensitivity<T> {
+    pub lift: T,
+    pub load_constant: T,
 }
 
 /// Difference between the solutions on $N$ and $2N - 1$ nodes (doubling the
@@ -252,21 +533,22 @@ pub struct RefinementEstimate<T> {
 /// Solve the thin-layer problem at softness $\eta$ (real `f64` or complex
 /// [`c64`]).
 ///
-/// Newton starts from the rigid solution $(p_0, C = 8)$; if it does not
-/// converge, the solution is continued along the ray $t\eta$, $0 \le t \le 1$,
-/// with adaptive steps and a secant predictor. The discrete problem has
+/// Newton starts from the rigid solution $(p_0, C_0)$; if it does not
+/// converge, the solution is continued along the path described at
+/// [`SolverParams::max_continuation_steps`], with adaptive steps and a tangent predictor
+/// (implicit differentiation). The discrete problem has
 /// spurious solutions (for real $\eta = 2$ and $N \le 65$, undamped Newton
 /// from $p_0$ finds one with a negative gap), so a Newton run is accepted
 /// only if
 /// - its residual shrinks by at least a factor 2 per iteration until the
 ///   tolerance is met (a wandering iterate is abandoned, and continuation
 ///   takes shorter steps),
-/// - for real $\eta$, the gap $g = 1 + \eta c^2 p$ is positive at every node,
+/// - for real $\eta$, the gap $g = c^{2n} h$ is positive at every node,
 /// - the [`spectral_tail`](ThinLayerSolution::spectral_tail) of the result,
 ///   and of every continuation step, is below
 ///   [`max_spectral_tail`](SolverParams::max_spectral_tail).
 ///
-/// The solution returned is thus the one connected to $p_0$ along the ray.
+/// The solution returned is thus the one connected to $p_0$ along the path.
 /// Close to the imaginary axis the solution loses smoothness in $\theta$
 /// as $|\eta|$ approaches about $0.28$ (the Taylor series in $\eta$ has
 /// square-root branch points at $\pm 0.299\,i$); there the solve fails
@@ -276,6 +558,25 @@ pub fn solve<T: Softness>(
     softness: T,
     params: &SolverParams,
 ) -> Result<ThinLayerSolution<T>, SolveError> {
+    solve_impl(softness, params, None)
+}
+
+/// As [`solve`], but Newton starts from `start` (a solution at any softness, on any grid
+/// and map: its pressure is interpolated onto this grid), and continuation, if needed,
+/// runs from `start.softness` to `softness` in a straight line.
+pub fn solve_from<T: Softness>(
+    softness: T,
+    params: &SolverParams,
+    start: &ThinLayerSolution<T>,
+) -> Result<ThinLayerSolution<T>, SolveError> {
+    solve_impl(softness, params, Some(start))
+}
+
+fn solve_impl<T: Softness>(
+    softness: T,
+    params: &SolverParams,
+    start: Option<&ThinLayerSolution<T>>,
+) -> Result<ThinLayerSolution<T>, SolveError> {
     validate(params)?;
     let sc = softness.to_complex();
     if !(sc.re.is_finite() && sc.im.is_finite()) {
@@ -284,21 +585,32 @@ pub fn solve<T: Softness>(
             reason: format!("must be finite, got {sc}"),
         });
     }
+    if let Some(s) = start {
+        if s.rigid_gap != params.rigid_gap {
+            return Err(SolveError::InvalidParameter {
+                name: "start",
+                reason: "the starting solution has a different rigid gap".into(),
+            });
+        }
+    }
     let grid = PeriodicGrid::new(params.nodes);
-    let problem = Problem::new(&grid);
-    let zero = vec![T::from_real(0.0); params.nodes];
+    let problem = Problem::new(&grid, params.mapping, params.rigid_gap);
+    let initial = match start {
+        None => vec![T::from_real(0.0); params.nodes],
+        Some(s) => problem.interpolate(s),
+    };
     let underresolved = |spectral_tail| SolveError::Underresolved {
         softness: sc,
         nodes: params.nodes,
         spectral_tail,
     };
 
-    // For real |eta| >~ 1.93 the rigid gap 1 + 2 eta s c^5 already changes
-    // sign and Newton from there only wanders (~20 iterations to fail), so
-    // go straight to continuation unless that is disabled.
+    // From the rigid solution at large real softness the rigid gap
+    // g0 + eta c^2 p0 already changes sign and Newton only wanders (~20 iterations
+    // to fail), so go straight to continuation unless that is disabled.
     let mut iterations = 0;
-    if params.max_continuation_steps == 0 || problem.is_physical(softness, &zero) {
-        match problem.newton(softness, zero.clone(), params) {
+    if params.max_continuation_steps == 0 || problem.is_physical(softness, &initial) {
+        match problem.newton(softness, initial.clone(), params) {
             Ok(ok) => {
                 let tail = problem.spectral_tail(&ok.z);
                 if tail <= params.max_spectral_tail {
@@ -328,7 +640,14 @@ pub fn solve<T: Softness>(
             Err(fail) => iterations = fail.iterations,
         }
     }
-    let c = problem.continuation(softness, zero, iterations, params)?;
+    let path = match start {
+        None => Path::cold(softness),
+        Some(s) => Path::Segment {
+            from: s.softness,
+            to: softness,
+        },
+    };
+    let c = problem.continuation(&path, initial, iterations, params)?;
     Ok(problem.solution(
         softness,
         &c.z,
@@ -337,6 +656,27 @@ pub fn solve<T: Softness>(
         c.steps,
         c.spectral_tail,
     ))
+}
+
+/// $dL/d\eta$ and $dC/d\eta$ at a solution (on its own grid and map), by implicit
+/// differentiation: one Jacobian factorisation at the solution.
+pub fn sensitivity<T: Softness>(
+    solution: &ThinLayerSolution<T>,
+) -> Result<Sensitivity<T>, SolveError> {
+    let grid = PeriodicGrid::new(solution.nodes());
+    let problem = Problem::new(&grid, solution.mapping, solution.rigid_gap);
+    let z = problem.unknowns(solution);
+    let lu = problem.jacobian(solution.softness, &z).partial_piv_lu();
+    let (dz, dl) = problem.tangent(solution.softness, &z, &lu);
+    if !(dz[0].modulus().is_finite() && dl.modulus().is_finite()) {
+        return Err(SolveError::Singular {
+            softness: solution.softness.to_complex(),
+        });
+    }
+    Ok(Sensitivity {
+        lift: dl,
+        load_constant: dz[0],
+    })
 }
 
 /// Solve on $N$ and $2N - 1$ nodes and report the differences.
@@ -349,7 +689,7 @@ pub fn refinement_estimate<T: Softness>(
         nodes: 2 * params.nodes - 1,
         ..params.clone()
     };
-    let fine = solve(softness, &fine_params)?;
+    let fine = solve_from(softness, &fine_params, &coarse)?;
     Ok(RefinementEstimate {
         lift_error: (fine.lift - coarse.lift).modulus(),
         load_constant_error: (fine.load_constant_shift - coarse.load_constant_shift).modulus(),
@@ -384,13 +724,26 @@ fn validate(params: &SolverParams) -> Result<(), SolveError> {
             reason: "must be at least 1".into(),
         });
     }
+    let m = params.mapping;
+    if !(m.scale.is_finite() && m.scale > 0.0 && m.shift.is_finite()) {
+        return Err(SolveError::InvalidParameter {
+            name: "mapping",
+            reason: format!(
+                "scale must be positive and finite and shift finite, got scale {} shift {}",
+                m.scale, m.shift
+            ),
+        });
+    }
+    RigidGap::degenerate(params.rigid_gap.exponent)?;
     Ok(())
 }
 
-struct NewtonOk<T> {
+struct NewtonOk<T: Softness> {
     z: Vec<T>,
     residual: f64,
     iterations: usize,
+    /// The last full Jacobian factorisation (at the iterate before the polishing step).
+    lu: PartialPivLu<T>,
 }
 
 struct NewtonFail {
@@ -406,34 +759,114 @@ struct Continued<T> {
     spectral_tail: f64,
 }
 
-/// Grid-dependent, softness-independent data.
+/// A continuation path $\eta(\tau)$, $\tau \in [0, 1]$.
+enum Path<T> {
+    /// From 0: $|\eta|$ linear up to 1, then geometric. `unit` is $\eta/|\eta|$ and `span`
+    /// the parameter length $u_{\max}$ of $\phi(u)$.
+    Cold { unit: T, span: f64 },
+    /// The segment between two softnesses.
+    Segment { from: T, to: T },
+}
+
+impl<T: Softness> Path<T> {
+    fn cold(eta: T) -> Self {
+        let r = eta.modulus();
+        if r == 0.0 {
+            return Path::Segment {
+                from: eta,
+                to: eta,
+            };
+        }
+        let span = if r <= 1.0 { r } else { 1.0 + r.ln() };
+        Path::Cold {
+            unit: eta * (1.0 / r),
+            span,
+        }
+    }
+    /// $\eta(\tau)$ and $d\eta/d\tau$.
+    fn at(&self, tau: f64) -> (T, T) {
+        match *self {
+            Path::Cold { unit, span } => {
+                let u = tau * span;
+                if u <= 1.0 {
+                    (unit * u, unit * span)
+                } else {
+                    let e = (u - 1.0).exp();
+                    (unit * e, unit * (e * span))
+                }
+            }
+            Path::Segment { from, to } => (from + (to - from) * tau, to - from),
+        }
+    }
+}
+
+/// Grid-, map- and gap-dependent, softness-independent data.
 struct Problem<'a> {
     grid: &'a PeriodicGrid,
-    /// $\cos^2\theta_j$.
-    c2: Vec<f64>,
-    /// $p_0(\theta_j) = 2 s c^3$.
+    mapping: Mapping,
+    gap: RigidGap,
+    c0: f64,
+    /// $c^{2n}$.
+    c2n: Vec<f64>,
+    /// $c^{6n-2}$ (weight of $K$ and of $C$ in $f$).
+    wf: Vec<f64>,
+    /// $c^{4n-2}$.
+    wg: Vec<f64>,
+    /// $g_0 = c^{2n} + X^{2n}$.
+    g0: Vec<f64>,
+    /// $p_0(\theta_j)$.
     p0: Vec<f64>,
+    /// $a^2 s c^{6n-3} \cdot \pi/N$: lift weight of $K$.
+    lift_w: Vec<f64>,
+    /// $\tfrac a2 X^2 c^{6n-4} \cdot \pi/N$: torque weight of $K$.
+    torque_w: Vec<f64>,
     /// $e^{-2\pi i m/N}$, $m = 0..N$.
     twiddle: Vec<c64>,
 }
 
 impl<'a> Problem<'a> {
-    fn new(grid: &'a PeriodicGrid) -> Self {
-        let c2: Vec<f64> = grid.cos().iter().map(|c| c * c).collect();
-        let p0 = grid
-            .sin()
-            .iter()
-            .zip(grid.cos())
-            .map(|(s, c)| 2.0 * s * c * c * c)
-            .collect();
+    fn new(grid: &'a PeriodicGrid, mapping: Mapping, gap: RigidGap) -> Self {
         let n = grid.len();
+        let e = gap.exponent as i32;
+        let (a, b) = (mapping.scale, mapping.shift);
+        let w = grid.weight();
+        let alpha = gap.rigid_pressure_amplitude();
+        let mut c2n = Vec::with_capacity(n);
+        let mut wf = Vec::with_capacity(n);
+        let mut wg = Vec::with_capacity(n);
+        let mut g0 = Vec::with_capacity(n);
+        let mut p0 = Vec::with_capacity(n);
+        let mut lift_w = Vec::with_capacity(n);
+        let mut torque_w = Vec::with_capacity(n);
+        for i in 0..n {
+            let (s, c) = (grid.sin()[i], grid.cos()[i]);
+            // b c vanishes exactly for b = 0, keeping the symmetric map mirror-exact.
+            let xc = if b == 0.0 { a * s } else { b * c + a * s };
+            let cc = c.powi(2 * e);
+            let gg = cc + xc.powi(2 * e);
+            c2n.push(cc);
+            wf.push(c.powi(6 * e - 2));
+            wg.push(c.powi(4 * e - 2));
+            g0.push(gg);
+            p0.push(alpha * xc * c.powi(4 * e - 1) / (gg * gg));
+            lift_w.push(a * a * s * c.powi(6 * e - 3) * w);
+            torque_w.push(0.5 * a * xc * xc * c.powi(6 * e - 4) * w);
+        }
         let twiddle = (0..n)
             .map(|m| c64::from_polar(1.0, -2.0 * std::f64::consts::PI * m as f64 / n as f64))
             .collect();
         Problem {
             grid,
-            c2,
+            mapping,
+            gap,
+            c0: gap.rigid_load_constant(),
+            c2n,
+            wf,
+            wg,
+            g0,
             p0,
+            lift_w,
+            torque_w,
             twiddle,
         }
     }
@@ -452,27 +885,70 @@ impl<'a> Problem<'a> {
         }
     }
 
+    /// The unknowns of a solution on this grid (same map and gap).
+    fn unknowns<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
+        let mut z: Vec<T> = (0..self.n())
+            .map(|i| s.pressure[i] - T::from_real(self.p0[i]))
+            .collect();
+        z[0] = s.load_constant_shift;
+        z
+    }
+
+    /// Initial unknowns from a solution on another grid or map.
+    fn interpolate<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
+        let same_grid = s.mapping == self.mapping && s.nodes() == self.n();
+        let mut z: Vec<T> = (0..self.n())
+            .map(|i| {
+                if i == 0 {
+                    return T::from_real(0.0);
+                }
+                let p = if same_grid {
+                    s.pressure[i]
+                } else {
+                    let x = self.mapping.x(self.grid.theta()[i]);
+                    s.pressure_at(x)
+                };
+                p - T::from_real(self.p0[i])
+            })
+            .collect();
+        z[0] = s.load_constant_shift;
+        z
+    }
+
+    /// $g$, $1/g$ at node `i`.
+    #[inline]
+    fn gap_at<T: Softness>(&self, eta: T, p: T, i: usize) -> T {
+        eta * p * self.c2n[i] + self.g0[i]
+    }
+
     /// $K_i$ (see module docs) at every node.
     fn kernel<T: Softness>(&self, eta: T, z: &[T]) -> Vec<T> {
         let delta_c = z[0];
         (0..self.n())
             .map(|i| {
-                let c2 = self.c2[i];
+                let g0 = self.g0[i];
                 let p = self.pressure(z, i);
-                let g = eta * p * c2 + 1.0;
+                let g = self.gap_at(eta, p, i);
                 let ig = T::from_real(1.0) / g;
                 let ig2 = ig * ig;
                 let ig3 = ig2 * ig;
-                let one_g_g2 = g * g + g + 1.0;
-                delta_c * ig3 - eta * p * (one_g_g2 * ig3 * (8.0 * c2) - (g + 1.0) * ig2 * 6.0)
+                let ig0 = 1.0 / g0;
+                let ig02 = ig0 * ig0;
+                let sum3 = g * g + g * g0 + g0 * g0;
+                delta_c * ig3
+                    - eta
+                        * p
+                        * (sum3 * ig3 * (self.c0 * self.c2n[i] * ig02 * ig0)
+                            - (g + g0) * ig2 * (6.0 * ig02))
             })
             .collect()
     }
 
-    /// Collocation residual $R = D q - c^4 K$ and its max-norm.
+    /// Collocation residual $R = D q - a c^{6n-2} K$ and its max-norm.
     fn residual<T: Softness>(&self, eta: T, z: &[T]) -> (Vec<T>, f64) {
         let n = self.n();
         let k = self.kernel(eta, z);
+        let a = self.mapping.scale;
         let mut r = Vec::with_capacity(n);
         let mut norm = 0.0f64;
         for (i, &ki) in k.iter().enumerate() {
@@ -481,8 +957,7 @@ impl<'a> Problem<'a> {
             for (&zj, &d) in z.iter().zip(self.grid.diff_row(i)).skip(1) {
                 dq += zj * d;
             }
-            let c4 = self.c2[i] * self.c2[i];
-            let ri = dq - ki * c4;
+            let ri = dq - ki * (a * self.wf[i]);
             let m = ri.modulus();
             // NaN must poison the norm (f64::max would drop it).
             norm = if m.is_nan() { f64::NAN } else { norm.max(m) };
@@ -491,23 +966,32 @@ impl<'a> Problem<'a> {
         (r, norm)
     }
 
+    /// $\partial f/\partial p$, $\partial f/\partial C$, $\partial f/\partial \eta$ at each node.
+    fn partials<T: Softness>(&self, eta: T, z: &[T]) -> (Vec<T>, Vec<T>, Vec<T>) {
+        let n = self.n();
+        let a = self.mapping.scale;
+        let load = z[0] + self.c0;
+        let mut dfdp = Vec::with_capacity(n);
+        let mut dfdc = Vec::with_capacity(n);
+        let mut dfde = Vec::with_capacity(n);
+        for i in 0..n {
+            let p = self.pressure(z, i);
+            let g = self.gap_at(eta, p, i);
+            let ig = T::from_real(1.0) / g;
+            let ig3 = ig * ig * ig;
+            // df/dg = a (12 c^{4n-2}/g^3 - 3 C c^{6n-2}/g^4); dg/dp = eta c^{2n}, dg/deta = c^{2n} p.
+            let dfdg = (ig3 * (12.0 * self.wg[i]) - load * ig3 * ig * (3.0 * self.wf[i])) * a;
+            dfdc.push(ig3 * (a * self.wf[i]));
+            dfdp.push(dfdg * eta * self.c2n[i]);
+            dfde.push(dfdg * p * self.c2n[i]);
+        }
+        (dfdp, dfdc, dfde)
+    }
+
     /// Jacobian of the residual with respect to `z`.
     fn jacobian<T: Softness>(&self, eta: T, z: &[T]) -> Mat<T> {
         let n = self.n();
-        let load = z[0] + RIGID_LOAD_CONSTANT;
-        // d f / d p = eta c^4 (12/g^3 - 3 C c^2 / g^4); d f / d C = c^4 / g^3.
-        let mut dfdp = Vec::with_capacity(n);
-        let mut dfdc = Vec::with_capacity(n);
-        for i in 0..n {
-            let c2 = self.c2[i];
-            let c4 = c2 * c2;
-            let p = self.pressure(z, i);
-            let g = eta * p * c2 + 1.0;
-            let ig = T::from_real(1.0) / g;
-            let ig3 = ig * ig * ig;
-            dfdc.push(ig3 * c4);
-            dfdp.push(eta * c4 * (ig3 * 12.0 - load * ig3 * ig * (3.0 * c2)));
-        }
+        let (dfdp, dfdc, _) = self.partials(eta, z);
         Mat::from_fn(n, n, |i, j| {
             if j == 0 {
                 -dfdc[i]
@@ -519,6 +1003,27 @@ impl<'a> Problem<'a> {
                 T::from_real(-self.grid.diff_row(j)[i])
             }
         })
+    }
+
+    /// $dz/d\eta$ and $dL/d\eta$ with the factorised Jacobian `lu`.
+    fn tangent<T: Softness>(&self, eta: T, z: &[T], lu: &PartialPivLu<T>) -> (Vec<T>, T) {
+        let n = self.n();
+        let (dfdp, dfdc, dfde) = self.partials(eta, z);
+        // R = D q - (f - f0): J dz = -dR/deta = df/deta.
+        let mut rhs = Mat::from_fn(n, 1, |i, _| dfde[i]);
+        lu.solve_in_place(&mut rhs);
+        let dz: Vec<T> = (0..n).map(|i| rhs[(i, 0)]).collect();
+        // L = -a sum_i w tan(theta_i) (f_i - f0_i); every df carries c^{4n-2}, so the
+        // division by c is harmless (node 0, c = 0, contributes nothing).
+        let a = self.mapping.scale;
+        let w = self.grid.weight();
+        let mut dl = T::from_real(0.0);
+        for i in 1..n {
+            let df = dfde[i] + dfdp[i] * dz[i] + dfdc[i] * dz[0];
+            let t = self.grid.sin()[i] / self.grid.cos()[i];
+            dl -= df * (a * w * t);
+        }
+        (dz, dl)
     }
 
     fn newton<T: Softness>(
@@ -542,15 +1047,19 @@ impl<'a> Problem<'a> {
             }
             if norm <= params.tolerance {
                 if polished || norm == 0.0 {
-                    return if self.is_physical(eta, &z) {
-                        Ok(NewtonOk {
-                            z,
-                            residual: norm,
-                            iterations,
-                        })
-                    } else {
-                        Err(fail(norm))
+                    if !self.is_physical(eta, &z) {
+                        return Err(fail(norm));
+                    }
+                    let lu = match lu {
+                        Some(f) => f,
+                        None => self.jacobian(eta, &z).partial_piv_lu(),
                     };
+                    return Ok(NewtonOk {
+                        z,
+                        residual: norm,
+                        iterations,
+                        lu,
+                    });
                 }
                 // One step past the threshold keeps tiny-eta solutions
                 // (residual O(eta^2) after one step) accurate in the relative
@@ -586,7 +1095,7 @@ impl<'a> Problem<'a> {
         }
     }
 
-    /// For real softness the physical gap $h = g/c^2$ is positive; a discrete
+    /// For real softness the physical gap $h = g/c^{2n}$ is positive; a discrete
     /// solution with $g \le 0$ at a node has jumped across the singularity
     /// $h = 0$ of the continuous problem between nodes.
     fn is_physical<T: Softness>(&self, eta: T, z: &[T]) -> bool {
@@ -596,47 +1105,56 @@ impl<'a> Problem<'a> {
         }
         (0..self.n()).all(|i| {
             let p = self.pressure(z, i).to_complex().re;
-            1.0 + eta.re * self.c2[i] * p > 0.0
+            self.g0[i] + eta.re * self.c2n[i] * p > 0.0
         })
     }
 
-    /// Continue from $t = 0$ to $t = 1$ along $t\eta$.
+    /// Continue along `path` from $\tau = 0$ (where `start` solves the problem) to $\tau = 1$,
+    /// with a tangent predictor from implicit differentiation.
     fn continuation<T: Softness>(
         &self,
-        eta: T,
+        path: &Path<T>,
         start: Vec<T>,
         mut iterations: usize,
         params: &SolverParams,
     ) -> Result<Continued<T>, SolveError> {
         const MIN_STEP: f64 = 1.0 / 4096.0;
+        let target = path.at(1.0).0.to_complex();
         let mut t = 0.0f64;
         let mut z = start;
-        let mut previous: Option<(f64, Vec<T>)> = None;
         let mut dt = 0.25f64;
         let mut residual = 0.0;
         let mut attempts = 0usize;
         let mut successes = 0usize;
         let mut last_fail = f64::NAN;
         let mut spectral_tail = 0.0;
+        // dz/dtau at the current point (None until a factorisation is at hand).
+        let mut slope: Option<Vec<T>> = None;
+        if t == 0.0 {
+            let (eta0, deta) = path.at(0.0);
+            let lu = self.jacobian(eta0, &z).partial_piv_lu();
+            let (dz, _) = self.tangent(eta0, &z, &lu);
+            if dz.iter().all(|v| v.modulus().is_finite()) {
+                slope = Some(dz.into_iter().map(|v| v * deta).collect());
+            }
+        }
         while t < 1.0 {
             if attempts >= params.max_continuation_steps || dt < MIN_STEP {
                 return Err(SolveError::ContinuationStalled {
-                    target: eta.to_complex(),
-                    reached: eta.to_complex() * t,
+                    target,
+                    reached: path.at(t).0.to_complex(),
                     steps: successes,
                     residual: last_fail,
                 });
             }
             attempts += 1;
             let t_new = (t + dt).min(1.0);
-            let guess = match &previous {
-                Some((tp, zp)) => {
-                    let w = (t_new - t) / (t - tp);
-                    z.iter().zip(zp).map(|(&a, &b)| a + (a - b) * w).collect()
-                }
+            let guess: Vec<T> = match &slope {
+                Some(s) => z.iter().zip(s).map(|(&a, &d)| a + d * (t_new - t)).collect(),
                 None => z.clone(),
             };
-            match self.newton(eta * t_new, guess, params) {
+            let (eta_new, deta) = path.at(t_new);
+            match self.newton(eta_new, guess, params) {
                 Ok(ok) => {
                     iterations += ok.iterations;
                     // Every point of the path must be resolved: an
@@ -645,17 +1163,23 @@ impl<'a> Problem<'a> {
                     spectral_tail = self.spectral_tail(&ok.z);
                     if spectral_tail > params.max_spectral_tail {
                         return Err(SolveError::Underresolved {
-                            softness: eta.to_complex() * t_new,
+                            softness: eta_new.to_complex(),
                             nodes: self.n(),
                             spectral_tail,
                         });
                     }
                     successes += 1;
-                    previous = Some((t, std::mem::replace(&mut z, ok.z)));
+                    let (dz, _) = self.tangent(eta_new, &ok.z, &ok.lu);
+                    slope = if dz.iter().all(|v| v.modulus().is_finite()) {
+                        Some(dz.into_iter().map(|v| v * deta).collect())
+                    } else {
+                        None
+                    };
+                    z = ok.z;
                     t = t_new;
                     residual = ok.residual;
                     // Few iterations mean the predictor was good: lengthen.
-                    if ok.iterations <= 5 {
+                    if ok.iterations <= 4 {
                         dt *= 2.0;
                     }
                 }
@@ -709,23 +1233,19 @@ impl<'a> Problem<'a> {
         spectral_tail: f64,
     ) -> ThinLayerSolution<T> {
         let k = self.kernel(eta, z);
-        let w = self.grid.weight();
         let mut lift = T::from_real(0.0);
         let mut torque_shift = T::from_real(0.0);
         for (i, &ki) in k.iter().enumerate() {
-            let s = self.grid.sin()[i];
-            let c2 = self.c2[i];
-            let c = self.grid.cos()[i];
-            lift -= ki * (s * c * c2 * w);
-            torque_shift -= ki * (0.5 * s * s * c2 * w);
+            lift -= ki * self.lift_w[i];
+            torque_shift -= ki * self.torque_w[i];
         }
         let pressure = (0..self.n()).map(|i| self.pressure(z, i)).collect();
         ThinLayerSolution {
             softness: eta,
             lift,
-            load_constant: z[0] + RIGID_LOAD_CONSTANT,
+            load_constant: z[0] + self.c0,
             load_constant_shift: z[0],
-            torque: torque_shift + RIGID_TORQUE,
+            torque: torque_shift + self.gap.rigid_torque(),
             torque_shift,
             residual,
             iterations,
@@ -733,6 +1253,8 @@ impl<'a> Problem<'a> {
             spectral_tail,
             theta: self.grid.theta().to_vec(),
             pressure,
+            mapping: self.mapping,
+            rigid_gap: self.gap,
         }
     }
 }
@@ -747,7 +1269,7 @@ mod tests {
         // c^4 K must equal f(p, C) - f0 computed naively (at moderate eta,
         // where the naive form has no damaging cancellation).
         let grid = PeriodicGrid::new(15);
-        let pb = Problem::new(&grid);
+        let pb = Problem::new(&grid, Mapping::default(), RigidGap::PARABOLIC);
         let eta = c64::new(0.4, -0.3);
         let z: Vec<c64> = (0..15)
             .map(|j| c64::new(0.1 * (j as f64).sin(), 0.05 * (j as f64).cos()))
@@ -768,7 +1290,7 @@ mod tests {
     #[test]
     fn jacobian_matches_finite_differences() {
         let grid = PeriodicGrid::new(11);
-        let pb = Problem::new(&grid);
+        let pb = Problem::new(&grid, Mapping::default(), RigidGap::PARABOLIC);
         let eta = c64::new(0.7, 0.2);
         let z: Vec<c64> = (0..11)
             .map(|j| c64::new(0.2 * (j as f64 * 0.7).sin(), 0.1 * (j as f64).cos()))

@@ -1,0 +1,565 @@
+//! The full nonlinear problem at real softness with error estimates: nested grids,
+//! continuation in $\eta$, sweeps, and the maximum of the lift.
+//!
+//! A solve runs on a ladder of grids $N_0, 2N_0 - 1, 4N_0 - 3, \dots$ (each level starts
+//! Newton from the previous level's pressure, interpolated), so the cold start — continuation
+//! from the rigid solution where it is needed — happens on the cheap coarsest grid. With
+//! exponential convergence $e_N \approx C\rho^N$ the differences $d_k$ between successive
+//! levels satisfy $d_k \approx e_{k-1}$ and $e_k/e_{k-1} \le e_{k-1}/e_{k-2}$ (doubling
+//! $N$ squares the ratio), so
+//! $$ \operatorname{err}_k = \frac{d_k^2}{d_{k-1}} \quad (d_k < d_{k-1}), $$
+//! else $d_k$, is an upper estimate of the error of the finest level; a rounding floor of
+//! $10^{-15}$ relative is added. Levels are added until the estimate meets the requested
+//! relative tolerance for the lift.
+
+use serde::Serialize;
+
+use super::thin_layer::{
+    sensitivity, solve, solve_from, GapMinimum, Mapping, RigidGap, SolveError, SolverParams,
+    ThinLayerSolution,
+};
+
+/// Relative rounding floor of every error estimate.
+const ROUNDING: f64 = 1e-15;
+
+/// A value with an estimated absolute error.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Refined {
+    pub value: f64,
+    pub error: f64,
+}
+
+impl Refined {
+    /// The finest of a sequence of refinements with the estimate of the module docs.
+    pub fn from_levels(values: &[f64]) -> Refined {
+        let v = *values.last().expect("at least one level");
+        let floor = ROUNDING * v.abs();
+        let d: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
+        let error = match d.as_slice() {
+            [] => f64::INFINITY,
+            [only] => *only,
+            [.., prev, last] if last < prev => last * last / prev,
+            [.., last] => *last,
+        };
+        Refined {
+            value: v,
+            error: error + floor,
+        }
+    }
+    pub fn relative_error(&self) -> f64 {
+        self.error / self.value.abs()
+    }
+}
+
+/// Controls of [`solve_refined`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RefinedParams {
+    /// Target relative error of the lift (estimated).
+    pub relative_tolerance: f64,
+    /// Nodes of the coarsest level (odd).
+    pub coarsest_nodes: usize,
+    /// No level beyond this many nodes.
+    pub max_nodes: usize,
+    /// At least this many levels (3 gives the first real error estimate).
+    pub min_levels: usize,
+    /// `None`: [`Mapping::for_softness`].
+    pub mapping: Option<Mapping>,
+    pub rigid_gap: RigidGap,
+    /// Newton residual tolerance (absolute).
+    pub newton_tolerance: f64,
+}
+
+impl Default for RefinedParams {
+    fn default() -> Self {
+        RefinedParams {
+            relative_tolerance: 1e-10,
+            coarsest_nodes: 33,
+            max_nodes: 1025,
+            min_levels: 3,
+            mapping: None,
+            rigid_gap: RigidGap::PARABOLIC,
+            newton_tolerance: 1e-12,
+        }
+    }
+}
+
+/// One grid of the ladder.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Level {
+    pub nodes: usize,
+    pub lift: f64,
+    pub load_constant: f64,
+    pub gap_minimum: GapMinimum,
+    pub spectral_tail: f64,
+    pub residual: f64,
+    pub iterations: usize,
+    pub continuation_steps: usize,
+}
+
+/// A solve with error estimates from the ladder of grids.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RefinedSolution {
+    pub softness: f64,
+    /// $L$.
+    pub lift: Refined,
+    /// $C$.
+    pub load_constant: Refined,
+    /// $C - C_0$ (full relative accuracy at small $\eta$).
+    pub load_constant_shift: Refined,
+    /// $\Gamma$.
+    pub torque: Refined,
+    /// $\min_x h$.
+    pub minimum_gap: Refined,
+    /// Where $h$ is smallest.
+    pub minimum_gap_position: Refined,
+    pub levels: Vec<Level>,
+    /// The finest level's solution.
+    #[serde(skip)]
+    pub finest: ThinLayerSolution<f64>,
+    /// All levels' solutions, coarsest first (warm starts for a neighbouring softness).
+    #[serde(skip)]
+    pub ladder: Vec<ThinLayerSolution<f64>>,
+}
+
+impl RefinedSolution {
+    pub fn mapping(&self) -> Mapping {
+        self.finest.mapping
+    }
+    pub fn nodes(&self) -> usize {
+        self.finest.nodes()
+    }
+}
+
+/// Where a refined computation failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NonlinearError {
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+    #[error(
+        "at softness {softness} the estimated relative lift error {reached:e} on {nodes} nodes \
+         did not reach the tolerance {target:e} (residual {residual:e})"
+    )]
+    Tolerance {
+        softness: f64,
+        nodes: usize,
+        reached: f64,
+        target: f64,
+        residual: f64,
+    },
+    #[error("invalid parameter `{name}`: {reason}")]
+    InvalidParameter { name: &'static str, reason: String },
+    #[error("the lift has no interior maximum in [{from}, {to}]: {reason}")]
+    NoMaximum { from: f64, to: f64, reason: String },
+}
+
+impl NonlinearError {
+    /// Bad input (exit code 2) rather than a failed computation.
+    pub fn is_bad_input(&self) -> bool {
+        matches!(
+            self,
+            NonlinearError::InvalidParameter { .. }
+                | NonlinearError::Solve(SolveError::InvalidParameter { .. })
+        )
+    }
+    /// The residual reached by a failed iteration, if any.
+    pub fn residual(&self) -> Option<f64> {
+        match self {
+            NonlinearError::Solve(e) => e.residual(),
+            NonlinearError::Tolerance { residual, .. } => Some(*residual),
+            _ => None,
+        }
+    }
+}
+
+fn validate(eta: f64, params: &RefinedParams) -> Result<(), NonlinearError> {
+    let bad = |name, reason: String| Err(NonlinearError::InvalidParameter { name, reason });
+    if !eta.is_finite() {
+        return bad("eta", format!("must be finite, got {eta}"));
+    }
+    if !(params.relative_tolerance > 0.0 && params.relative_tolerance < 1.0) {
+        return bad(
+            "relative_tolerance",
+            format!("must lie in (0, 1), got {}", params.relative_tolerance),
+        );
+    }
+    if params.coarsest_nodes < 9 || params.coarsest_nodes % 2 == 0 {
+        return bad(
+            "coarsest_nodes",
+            format!("must be odd and at least 9, got {}", params.coarsest_nodes),
+        );
+    }
+    if params.max_nodes < params.coarsest_nodes {
+        return bad(
+            "max_nodes",
+            format!(
+                "must be at least coarsest_nodes = {}, got {}",
+                params.coarsest_nodes, params.max_nodes
+            ),
+        );
+    }
+    Ok(())
+}
+
+fn level_params(params: &RefinedParams, mapping: Mapping, nodes: usize) -> SolverParams {
+    SolverParams {
+        nodes,
+        tolerance: params.newton_tolerance,
+        // The coarse levels only seed the fine ones, and their differences are the error
+        // estimate: accept rough ones (positivity still guards against spurious branches).
+        max_spectral_tail: f64::INFINITY,
+        mapping,
+        rigid_gap: params.rigid_gap,
+        ..SolverParams::default()
+    }
+}
+
+fn summary(s: &ThinLayerSolution<f64>) -> Level {
+    Level {
+        nodes: s.nodes(),
+        lift: s.lift,
+        load_constant: s.load_constant,
+        gap_minimum: s.gap_minimum(),
+        spectral_tail: s.spectral_tail,
+        residual: s.residual,
+        iterations: s.iterations,
+        continuation_steps: s.continuation_steps,
+    }
+}
+
+/// Solve at real softness $\eta$ to the relative lift tolerance, from the rigid solution.
+pub fn solve_refined(eta: f64, params: &RefinedParams) -> Result<RefinedSolution, NonlinearError> {
+    solve_refined_impl(eta, params, None)
+}
+
+/// As [`solve_refined`], each level warm-started from the matching level of `previous`
+/// (a solution at a nearby softness): continuation along a sweep.
+pub fn solve_refined_from(
+    eta: f64,
+    params: &RefinedParams,
+    previous: &RefinedSolution,
+) -> Result<RefinedSolution, NonlinearError> {
+    solve_refined_impl(eta, params, Some(previous))
+}
+
+fn solve_refined_impl(
+    eta: f64,
+    params: &RefinedParams,
+    previous: Option<&RefinedSolution>,
+) -> Result<RefinedSolution, NonlinearError> {
+    validate(eta, params)?;
+    let mapping = params
+        .mapping
+        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, eta));
+    let mut ladder: Vec<ThinLayerSolution<f64>> = Vec::new();
+    let mut nodes = params.coarsest_nodes;
+    loop {
+        let lp = level_params(params, mapping, nodes);
+        let warm = previous.and_then(|p| p.ladder.iter().find(|s| s.nodes() == nodes));
+        let solved = match (ladder.last(), warm) {
+            // The same softness on a coarser grid is the better start.
+            (Some(coarser), _) => solve_from(eta, &lp, coarser),
+            (None, Some(w)) => solve_from(eta, &lp, w).or_else(|_| solve(eta, &lp)),
+            (None, None) => solve(eta, &lp),
+        };
+        match solved {
+            Ok(s) => ladder.push(s),
+            // A cold start too coarse to follow the branch: begin on a finer grid.
+            Err(_) if ladder.is_empty() && 2 * nodes - 1 <= params.max_nodes => {
+                nodes = 2 * nodes - 1;
+                continue;
+            }
+            Err(e) => return Err(e.into()),
+        }
+        let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
+        let estimate = Refined::from_levels(&lifts);
+        let converged = ladder.len() >= params.min_levels
+            && estimate.error <= params.relative_tolerance * estimate.value.abs();
+        if converged {
+            break;
+        }
+        if 2 * nodes - 1 > params.max_nodes {
+            let last = ladder.last();
+            return Err(NonlinearError::Tolerance {
+                softness: eta,
+                nodes,
+                reached: if last.is_some() {
+                    estimate.relative_error()
+                } else {
+                    f64::INFINITY
+                },
+                target: params.relative_tolerance,
+                residual: last.map_or(f64::NAN, |s| s.residual),
+            });
+        }
+        nodes = 2 * nodes - 1;
+    }
+    let levels: Vec<Level> = ladder.iter().map(summary).collect();
+    let pick = |f: &dyn Fn(&Level) -> f64| {
+        Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>())
+    };
+    let finest = ladder.last().expect("converged ladder").clone();
+    Ok(RefinedSolution {
+        softness: eta,
+        lift: pick(&|l| l.lift),
+        load_constant: pick(&|l| l.load_constant),
+        load_constant_shift: Refined::from_levels(
+            &ladder
+                .iter()
+                .map(|s| s.load_constant_shift)
+                .collect::<Vec<_>>(),
+        ),
+        torque: Refined::from_levels(&ladder.iter().map(|s| s.torque).collect::<Vec<_>>()),
+        minimum_gap: pick(&|l| l.gap_minimum.gap),
+        minimum_gap_position: pick(&|l| l.gap_minimum.position),
+        levels,
+        finest,
+        ladder,
+    })
+}
+
+/// Solve at each softness in order, each warm-started from the previous one.
+pub fn sweep(etas: &[f64], params: &RefinedParams) -> Result<Vec<RefinedSolution>, NonlinearError> {
+    let mut out: Vec<RefinedSolution> = Vec::with_capacity(etas.len());
+    for &eta in etas {
+        let s = match out.last() {
+            Some(prev) => solve_refined_from(eta, params, prev)?,
+            None => solve_refined(eta, params)?,
+        };
+        out.push(s);
+    }
+    Ok(out)
+}
+
+/// The maximum of $L(\eta)$ on one grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MaximumLevel {
+    pub nodes: usize,
+    pub eta: f64,
+    pub lift: f64,
+    /// Evaluations of $dL/d\eta$ (one Newton solve and one factorisation each).
+    pub evaluations: usize,
+}
+
+/// The maximum of the lift with error estimates from a ladder of grids.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LiftMaximum {
+    pub eta: Refined,
+    pub lift: Refined,
+    /// $d^2L/d\eta^2$ at the maximum (finest grid, by the secant of the last two
+    /// derivative evaluations).
+    pub curvature: f64,
+    pub levels: Vec<MaximumLevel>,
+}
+
+/// Controls of [`maximize_lift`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MaximumParams {
+    /// Grids of the ladder (odd, increasing); the finest value is reported.
+    pub nodes: Vec<usize>,
+    /// Absolute tolerance on $\eta$ of the root-finder on each grid.
+    pub eta_tolerance: f64,
+    /// Map for every solve (`None`: [`Mapping::for_softness`] at the bracket's midpoint).
+    pub mapping: Option<Mapping>,
+    pub rigid_gap: RigidGap,
+}
+
+impl Default for MaximumParams {
+    fn default() -> Self {
+        MaximumParams {
+            nodes: vec![33, 65, 129],
+            eta_tolerance: 1e-13,
+            mapping: None,
+            rigid_gap: RigidGap::PARABOLIC,
+        }
+    }
+}
+
+/// $dL/d\eta$ at $\eta$ on a fixed grid, continuing from `state`.
+struct DerivativeOracle {
+    params: SolverParams,
+    state: ThinLayerSolution<f64>,
+    evaluations: usize,
+}
+
+impl DerivativeOracle {
+    fn eval(&mut self, eta: f64) -> Result<f64, NonlinearError> {
+        let s = solve_from(eta, &self.params, &self.state)?;
+        let d = sensitivity(&s)?;
+        self.state = s;
+        self.evaluations += 1;
+        Ok(d.lift)
+    }
+}
+
+/// Locate $\max_\eta L(\eta)$ inside `[from, to]`: on each grid of the ladder, Brent's
+/// method on $dL/d\eta = 0$, with $dL/d\eta$ by implicit differentiation of the discrete
+/// equations (exact for the discretisation, so the root is the discrete maximum to the
+/// root-finder's tolerance). Each grid's bracket is narrowed around the coarser grid's root.
+pub fn maximize_lift(
+    from: f64,
+    to: f64,
+    params: &MaximumParams,
+) -> Result<LiftMaximum, NonlinearError> {
+    if !(from.is_finite() && to.is_finite() && 0.0 < from && from < to) {
+        return Err(NonlinearError::InvalidParameter {
+            name: "bracket",
+            reason: format!("need 0 < from < to, both finite; got [{from}, {to}]"),
+        });
+    }
+    if params.nodes.is_empty() || params.nodes.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(NonlinearError::InvalidParameter {
+            name: "nodes",
+            reason: format!("need an increasing, non-empty ladder, got {:?}", params.nodes),
+        });
+    }
+    let mid = 0.5 * (from + to);
+    let mapping = params
+        .mapping
+        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, mid));
+    let mut levels: Vec<MaximumLevel> = Vec::new();
+    let mut curvature = f64::NAN;
+    let mut seed: Option<ThinLayerSolution<f64>> = None;
+    let (mut lo, mut hi) = (from, to);
+    for &nodes in &params.nodes {
+        let sp = SolverParams {
+            nodes,
+            max_spectral_tail: f64::INFINITY,
+            mapping,
+            rigid_gap: params.rigid_gap,
+            ..SolverParams::default()
+        };
+        let start = match &seed {
+            Some(s) => solve_from(lo, &sp, s)?,
+            None => solve(lo, &sp)?,
+        };
+        let mut oracle = DerivativeOracle {
+            params: sp,
+            state: start,
+            evaluations: 0,
+        };
+        let (root, slope) = brent_root(&mut oracle, lo, hi, params.eta_tolerance, from, to)?;
+        curvature = slope;
+        let at_max = solve_from(root, &oracle.params, &oracle.state)?;
+        levels.push(MaximumLevel {
+            nodes,
+            eta: root,
+            lift: at_max.lift,
+            evaluations: oracle.evaluations,
+        });
+        // The next grid's root lies within a few times this grid's change of it.
+        let change = match levels.len() {
+            1 => 0.05 * root,
+            _ => (levels[levels.len() - 1].eta - levels[levels.len() - 2].eta).abs(),
+        };
+        let half = (4.0 * change).max(1e-6 * root);
+        lo = (root - half).max(from);
+        hi = (root + half).min(to);
+        seed = Some(at_max);
+    }
+    Ok(LiftMaximum {
+        eta: Refined::from_levels(&levels.iter().map(|l| l.eta).collect::<Vec<_>>()),
+        lift: Refined::from_levels(&levels.iter().map(|l| l.lift).collect::<Vec<_>>()),
+        curvature,
+        levels,
+    })
+}
+
+/// Brent's root-finder (inverse quadratic interpolation safeguarded by bisection) for
+/// $L'(\eta) = 0$ with $L' > 0$ at `lo` and $< 0$ at `hi`; the bracket is widened towards
+/// `[min, max]` if needed. Returns the root and the secant slope $L''$ near it.
+fn brent_root(
+    f: &mut DerivativeOracle,
+    lo: f64,
+    hi: f64,
+    tol: f64,
+    min: f64,
+    max: f64,
+) -> Result<(f64, f64), NonlinearError> {
+    let no_max = |reason: String| NonlinearError::NoMaximum {
+        from: min,
+        to: max,
+        reason,
+    };
+    let (mut a, mut b) = (lo, hi);
+    let mut fa = f.eval(a)?;
+    if fa <= 0.0 && a > min {
+        a = min;
+        fa = f.eval(a)?;
+    }
+    let mut fb = f.eval(b)?;
+    if fb >= 0.0 && b < max {
+        b = max;
+        fb = f.eval(b)?;
+    }
+    if !(fa > 0.0 && fb < 0.0) {
+        return Err(no_max(format!(
+            "dL/dη = {fa:e} at η = {a} and {fb:e} at η = {b} (need + then −)"
+        )));
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    let mut slope = (fb - fa) / (b - a);
+    for _ in 0..100 {
+        if (fb > 0.0) == (fc > 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if xm.abs() <= tol1 || fb == 0.0 {
+            return Ok((b, slope));
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            let min1 = 3.0 * xm * q - (tol1 * q).abs();
+            let min2 = (e * q).abs();
+            if 2.0 * p < min1.min(min2) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 {
+            d
+        } else {
+            tol1.copysign(xm)
+        };
+        fb = f.eval(b)?;
+        if b != a {
+            slope = (fb - fa) / (b - a);
+        }
+    }
+    Err(no_max("Brent's method did not converge in 100 steps".into()))
+}
