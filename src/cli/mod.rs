@@ -1,6 +1,7 @@
 //! Command-line interface: one definition per flag, driving `--help`.
 
 mod output;
+pub mod range;
 
 use crate::export::Format;
 use crate::perturb::{ThinLayerSeries, MAX_ORDER};

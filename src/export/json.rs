@@ -42,6 +42,17 @@ pub(super) fn render(r: &Report) -> String {
             json!({"exact": f.sympy, "latex": f.latex, "text": f.text, "check": f.check}),
         );
     }
+    for t in &r.tables {
+        root.insert(t.key.into(), t.json());
+    }
+    for rec in &r.records {
+        match rec.key {
+            Some(key) => {
+                root.insert(key.into(), Value::Object(rec.json_fields()));
+            }
+            None => root.extend(rec.json_fields()),
+        }
+    }
     root.insert("notes".into(), json!(r.notes));
     serde_json::to_string_pretty(&Value::Object(root)).expect("JSON of plain values") + "\n"
 }

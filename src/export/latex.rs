@@ -37,6 +37,22 @@ pub(super) fn render(r: &Report) -> String {
             f.latex
         );
     }
+    for rec in &r.records {
+        let _ = writeln!(
+            o,
+            "\\subsection*{{{}}}\n\\begin{{align*}}",
+            escape(&rec.title)
+        );
+        let rows: Vec<String> = rec
+            .fields
+            .iter()
+            .map(|(c, cell)| format!("{} &= {}", c.latex, cell.latex()))
+            .collect();
+        let _ = writeln!(o, "{}\n\\end{{align*}}", rows.join(" \\\\\n"));
+    }
+    for t in &r.tables {
+        let _ = writeln!(o, "\\subsection*{{{}}}\n{}", escape(&t.title), t.latex());
+    }
     let _ = writeln!(o, "\\end{{document}}");
     o
 }

@@ -4,7 +4,11 @@ pub mod formula;
 mod json;
 mod latex;
 mod markdown;
+pub mod plot;
+mod table;
 mod text;
+
+pub use table::{Cell, Column, Record, Table};
 
 use crate::exact::csc::PiCsc;
 use crate::exact::{GapFunction, PiMultiple};
@@ -178,7 +182,14 @@ pub struct Report {
     pub method: Vec<String>,
     pub series: Vec<Series>,
     pub facts: Vec<Fact>,
+    /// Sweeps over a parameter, one row per point.
+    pub tables: Vec<Table>,
+    /// Named sets of values (e.g. the maximum of a sweep).
+    pub records: Vec<Record>,
     pub notes: Vec<String>,
+    /// The command that produced the report, without options (`derive`, `solve`, …), named
+    /// in the header of generated files.
+    pub command: &'static str,
 }
 
 /// Output formats.
@@ -191,6 +202,22 @@ pub enum Format {
 }
 
 impl Report {
+    /// An empty report of `asym derive <scene>`, to be filled field by field.
+    pub fn new(scene: &'static str, title: impl Into<String>) -> Report {
+        Report {
+            scene,
+            title: title.into(),
+            parameters: Vec::new(),
+            model: Vec::new(),
+            method: Vec::new(),
+            series: Vec::new(),
+            facts: Vec::new(),
+            tables: Vec::new(),
+            records: Vec::new(),
+            notes: Vec::new(),
+            command: "derive",
+        }
+    }
     pub fn render(&self, format: Format) -> String {
         match format {
             Format::Text => text::render(self),

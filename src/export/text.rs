@@ -50,6 +50,22 @@ pub(super) fn render(r: &Report) -> String {
             let _ = writeln!(o, "  {c}");
         }
     }
+    for rec in &r.records {
+        let _ = writeln!(o, "\n{}", rec.title);
+        let width = rec
+            .fields
+            .iter()
+            .map(|(c, _)| c.heading.chars().count())
+            .max()
+            .unwrap_or(0);
+        for (c, cell) in &rec.fields {
+            let pad = width - c.heading.chars().count();
+            let _ = writeln!(o, "  {}{} = {}", c.heading, " ".repeat(pad), cell.text());
+        }
+    }
+    for t in &r.tables {
+        let _ = write!(o, "\n{}\n{}", t.title, t.text());
+    }
     if !r.notes.is_empty() {
         let _ = writeln!(o);
         for n in &r.notes {

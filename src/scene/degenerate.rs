@@ -207,6 +207,9 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             ),
         ],
         facts,
+        tables: Vec::new(),
+        records: Vec::new(),
+        command: "derive",
         notes: vec![
             "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an absolute error bound and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
@@ -292,6 +295,9 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
             sympy: String::new(),
             check: None,
         }],
+        tables: Vec::new(),
+        records: Vec::new(),
+        command: "derive",
         notes: vec!["p₁ has no closed form in the class for n ≥ 2; see `--n N` for its integral form".into()],
     }
 }

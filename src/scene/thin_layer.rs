@@ -249,6 +249,9 @@ pub fn report(s: &ThinLayerSeries) -> Report {
             ),
         ],
         facts,
+        tables: Vec::new(),
+        records: Vec::new(),
+        command: "derive",
         notes,
     }
 }

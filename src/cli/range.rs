@@ -1,0 +1,272 @@
+//! Parameter values and sweeps from the command line: `--zeta 0.5` or `--zeta 1e-3..1e3`.
+//!
+//! Every message names the flag, the value as typed and the accepted range, so that a user
+//! never has to guess what went wrong.
+
+/// One end of a parameter's domain.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bound {
+    None,
+    /// The end itself is excluded (e.g. $\zeta > 0$).
+    Open(f64),
+    /// The end itself is allowed (e.g. $\gamma \ge 0$).
+    Closed(f64),
+}
+
+/// Where a real parameter may lie, and how to say so.
+#[derive(Clone, Copy, Debug)]
+pub struct Domain {
+    /// The flag, e.g. `--zeta`.
+    pub flag: &'static str,
+    /// What the parameter is, e.g. `relative layer thickness ζ`.
+    pub what: &'static str,
+    pub lower: Bound,
+    pub upper: Bound,
+}
+
+/// A single value or a closed interval to sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sweep {
+    Single(f64),
+    Range { from: f64, to: f64 },
+}
+
+/// How the points of a range are spaced.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Spacing {
+    /// Equal ratios: the range must be positive.
+    Log,
+    Linear,
+}
+
+/// The accepted number of points of a sweep.
+pub const POINTS: std::ops::RangeInclusive<usize> = 2..=10_000;
+
+impl Domain {
+    /// The accepted range in words, e.g. `a number > 0` or `a number in [0, 1)`.
+    pub fn accepted(&self) -> String {
+        let lo = |b: Bound| match b {
+            Bound::Open(v) => Some(format!("({v}")),
+            Bound::Closed(v) => Some(format!("[{v}")),
+            Bound::None => None,
+        };
+        let hi = |b: Bound| match b {
+            Bound::Open(v) => Some(format!("{v})")),
+            Bound::Closed(v) => Some(format!("{v}]")),
+            Bound::None => None,
+        };
+        match (lo(self.lower), hi(self.upper), self.lower, self.upper) {
+            (Some(l), Some(h), _, _) => format!("a number in {l}, {h}"),
+            (Some(_), None, Bound::Open(v), _) => format!("a number > {v}"),
+            (Some(_), None, _, _) => format!("a number ≥ {}", bound_value(self.lower)),
+            (None, Some(_), _, Bound::Open(v)) => format!("a number < {v}"),
+            (None, Some(_), _, _) => format!("a number ≤ {}", bound_value(self.upper)),
+            (None, None, _, _) => "a finite number".into(),
+        }
+    }
+
+    fn contains(&self, v: f64) -> bool {
+        let above = match self.lower {
+            Bound::None => true,
+            Bound::Open(l) => v > l,
+            Bound::Closed(l) => v >= l,
+        };
+        let below = match self.upper {
+            Bound::None => true,
+            Bound::Open(u) => v < u,
+            Bound::Closed(u) => v <= u,
+        };
+        above && below
+    }
+
+    /// One value, finite and inside the domain.
+    pub fn parse_value(&self, s: &str) -> Result<f64, String> {
+        let t = s.trim();
+        let v: f64 = t.parse().map_err(|_| {
+            format!(
+                "{t:?} is not a number: {} ({}) accepts {}",
+                self.flag,
+                self.what,
+                self.accepted()
+            )
+        })?;
+        if !v.is_finite() {
+            return Err(format!(
+                "{t} is not finite: {} ({}) accepts {}",
+                self.flag,
+                self.what,
+                self.accepted()
+            ));
+        }
+        if !self.contains(v) {
+            return Err(format!(
+                "{t} is out of range: {} ({}) accepts {}",
+                self.flag,
+                self.what,
+                self.accepted()
+            ));
+        }
+        Ok(v)
+    }
+
+    /// `V`, or `A..B` with `A < B`, both ends in the domain.
+    pub fn parse_sweep(&self, s: &str) -> Result<Sweep, String> {
+        let t = s.trim();
+        let Some((a, b)) = t.split_once("..") else {
+            return self.parse_value(t).map(Sweep::Single);
+        };
+        let form = format!(
+            "{} accepts {} or a range A..B of them with A < B",
+            self.flag,
+            self.accepted()
+        );
+        if a.trim().is_empty() || b.trim().is_empty() || b.contains("..") {
+            return Err(format!("{t:?} is not a range: {form}"));
+        }
+        let (from, to) = (
+            self.parse_value(a).map_err(|e| format!("in {t:?}: {e}"))?,
+            self.parse_value(b).map_err(|e| format!("in {t:?}: {e}"))?,
+        );
+        if from >= to {
+            return Err(format!(
+                "{t:?} is {}: {form}",
+                if from == to { "empty" } else { "reversed" }
+            ));
+        }
+        Ok(Sweep::Range { from, to })
+    }
+}
+
+fn bound_value(b: Bound) -> f64 {
+    match b {
+        Bound::Open(v) | Bound::Closed(v) => v,
+        Bound::None => f64::NAN,
+    }
+}
+
+impl Sweep {
+    /// The values to evaluate: the single value, or `n ≥ 2` points from `from` to `to`
+    /// inclusive. Log spacing of a range that reaches zero or below falls back to linear,
+    /// since equal ratios do not exist there.
+    pub fn points(&self, n: usize, spacing: Spacing) -> Vec<f64> {
+        match *self {
+            Sweep::Single(v) => vec![v],
+            Sweep::Range { from, to } => {
+                let n = n.max(2);
+                let last = (n - 1) as f64;
+                if spacing == Spacing::Log && from > 0.0 {
+                    let (a, b) = (from.ln(), to.ln());
+                    (0..n)
+                        .map(|i| match i {
+                            0 => from,
+                            _ if i == n - 1 => to,
+                            _ => (a + (b - a) * i as f64 / last).exp(),
+                        })
+                        .collect()
+                } else {
+                    (0..n)
+                        .map(|i| match i {
+                            _ if i == n - 1 => to,
+                            _ => from + (to - from) * i as f64 / last,
+                        })
+                        .collect()
+                }
+            }
+        }
+    }
+    pub fn is_range(&self) -> bool {
+        matches!(self, Sweep::Range { .. })
+    }
+}
+
+/// `--points N`: an integer from 2 to 10 000.
+pub fn parse_points(s: &str) -> Result<usize, String> {
+    let t = s.trim();
+    let (lo, hi) = (POINTS.start(), POINTS.end());
+    match t.parse::<i64>() {
+        Ok(n) if (*lo as i64..=*hi as i64).contains(&n) => Ok(n as usize),
+        Ok(n) => Err(format!(
+            "{n} is out of range: --points accepts an integer from {lo} to {hi}"
+        )),
+        Err(_) => Err(format!(
+            "{t:?} is not an integer: --points accepts an integer from {lo} to {hi}"
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ZETA: Domain = Domain {
+        flag: "--zeta",
+        what: "relative layer thickness ζ",
+        lower: Bound::Open(0.0),
+        upper: Bound::None,
+    };
+    const ALPHA: Domain = Domain {
+        flag: "--alpha",
+        what: "α",
+        lower: Bound::Closed(0.0),
+        upper: Bound::Open(1.0),
+    };
+
+    #[test]
+    fn values_and_ranges_parse() {
+        assert_eq!(ZETA.parse_sweep("0.5"), Ok(Sweep::Single(0.5)));
+        assert_eq!(
+            ZETA.parse_sweep("1e-3..1e3"),
+            Ok(Sweep::Range {
+                from: 1e-3,
+                to: 1e3
+            })
+        );
+        assert_eq!(ALPHA.parse_value("0"), Ok(0.0));
+    }
+
+    #[test]
+    fn bad_values_name_the_flag_value_and_range() {
+        for (d, s, want) in [
+            (ZETA, "0", "\"0\" is out of range: --zeta"),
+            (ZETA, "-1", "-1 is out of range"),
+            (ZETA, "abc", "\"abc\" is not a number"),
+            (ZETA, "NaN", "NaN is not finite"),
+            (ZETA, "inf", "inf is not finite"),
+            (ALPHA, "1", "a number in [0, 1)"),
+            (ZETA, "10..1", "is reversed"),
+            (ZETA, "1..1", "is empty"),
+            (ZETA, "1..", "is not a range"),
+            (ZETA, "1..2..3", "is not a range"),
+            (ZETA, "0..1", "in \"0..1\""),
+        ] {
+            let e = d.parse_sweep(s).unwrap_err();
+            assert!(
+                e.contains(want.trim_start_matches("\"0\" ")),
+                "{s}: {e} should contain {want}"
+            );
+            assert!(e.contains(d.flag), "{e}");
+        }
+        assert!(ZETA.parse_value("0").unwrap_err().contains("a number > 0"));
+    }
+
+    #[test]
+    fn log_points_hit_both_ends_exactly() {
+        let p = Sweep::Range {
+            from: 1e-3,
+            to: 1e3,
+        }
+        .points(7, Spacing::Log);
+        assert_eq!(p.len(), 7);
+        assert_eq!((p[0], p[6]), (1e-3, 1e3));
+        assert!((p[3] - 1.0).abs() < 1e-14);
+        let lin = Sweep::Range { from: 0.0, to: 1.0 }.points(5, Spacing::Log);
+        assert_eq!(lin, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    }
+
+    #[test]
+    fn points_outside_the_limit_are_refused() {
+        assert!(parse_points("1").unwrap_err().contains("from 2 to 10000"));
+        assert!(parse_points("x").unwrap_err().contains("not an integer"));
+        assert_eq!(parse_points("50"), Ok(50));
+    }
+}

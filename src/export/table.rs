@@ -1,0 +1,231 @@
+//! Tabulated results: a sweep over a parameter ([`Table`]) or one set of named values
+//! ([`Record`]), each cell a plain number, a number with its absolute error bound, or text.
+
+use super::text::decimal;
+
+/// One column (or field): its JSON key and its headings for people.
+#[derive(Clone, Debug)]
+pub struct Column {
+    pub key: &'static str,
+    pub heading: String,
+    /// Heading in LaTeX (math mode content, e.g. `\eta`).
+    pub latex: String,
+}
+
+impl Column {
+    pub fn new(key: &'static str, heading: impl Into<String>, latex: impl Into<String>) -> Column {
+        Column {
+            key,
+            heading: heading.into(),
+            latex: latex.into(),
+        }
+    }
+}
+
+/// One value in a table.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Cell {
+    /// A value known to rounding (an input, or an exact result's `f64`).
+    Value(f64),
+    /// A computed value with an absolute error bound.
+    Estimate {
+        value: f64,
+        error: f64,
+    },
+    Text(String),
+}
+
+impl Cell {
+    /// Plain text: an estimate shows the digits its bound supports.
+    pub fn text(&self) -> String {
+        match self {
+            Cell::Value(v) => decimal(*v),
+            Cell::Estimate { value, error } => {
+                format!("{} ± {error:.1e}", super::digits_within(*value, *error))
+            }
+            Cell::Text(t) => t.clone(),
+        }
+    }
+    pub fn latex(&self) -> String {
+        match self {
+            Cell::Value(v) => latex_number(&decimal(*v)),
+            Cell::Estimate { value, error } => format!(
+                "{} \\pm {}",
+                latex_number(&super::digits_within(*value, *error)),
+                latex_number(&format!("{error:.1e}"))
+            ),
+            Cell::Text(t) => format!("\\text{{{t}}}"),
+        }
+    }
+    /// The `(key, value)` pairs this cell contributes to a JSON object: an estimate adds
+    /// `"<key>_error"` beside its value.
+    pub(super) fn json(&self, key: &str) -> Vec<(String, serde_json::Value)> {
+        use serde_json::json;
+        match self {
+            Cell::Value(v) => vec![(key.into(), json_number(*v))],
+            Cell::Estimate { value, error } => vec![
+                (key.into(), json_number(*value)),
+                (format!("{key}_error"), json_number(*error)),
+            ],
+            Cell::Text(t) => vec![(key.into(), json!(t))],
+        }
+    }
+}
+
+/// JSON has no NaN or infinity: such a value is written as `null`, never silently as a number.
+fn json_number(v: f64) -> serde_json::Value {
+    serde_json::Number::from_f64(v)
+        .map(serde_json::Value::Number)
+        .unwrap_or(serde_json::Value::Null)
+}
+
+/// `1.5e-3` → `1.5\times10^{-3}`.
+fn latex_number(s: &str) -> String {
+    match s.split_once('e') {
+        Some((m, e)) => format!("{m}\\times10^{{{}}}", e.trim_start_matches('+')),
+        None => s.to_string(),
+    }
+}
+
+/// Rows of values over a sweep, e.g. $C_i(\zeta)$ at log-spaced $\zeta$.
+#[derive(Clone, Debug)]
+pub struct Table {
+    /// JSON key of the list of rows.
+    pub key: &'static str,
+    pub title: String,
+    pub columns: Vec<Column>,
+    pub rows: Vec<Vec<Cell>>,
+}
+
+/// One set of named values, e.g. the maximum of a sweep. With `key: None` the fields go to
+/// the top level of the JSON object (for results that are the whole point of a command).
+#[derive(Clone, Debug)]
+pub struct Record {
+    pub key: Option<&'static str>,
+    pub title: String,
+    pub fields: Vec<(Column, Cell)>,
+}
+
+impl Table {
+    pub(super) fn json(&self) -> serde_json::Value {
+        let rows = self
+            .rows
+            .iter()
+            .map(|row| {
+                let object: serde_json::Map<String, serde_json::Value> = self
+                    .columns
+                    .iter()
+                    .zip(row)
+                    .flat_map(|(c, cell)| cell.json(c.key))
+                    .collect();
+                serde_json::Value::Object(object)
+            })
+            .collect();
+        serde_json::Value::Array(rows)
+    }
+    /// Columns padded to their widest cell, for a terminal.
+    pub(super) fn text(&self) -> String {
+        let cells: Vec<Vec<String>> = self
+            .rows
+            .iter()
+            .map(|r| r.iter().map(Cell::text).collect())
+            .collect();
+        let widths: Vec<usize> = self
+            .columns
+            .iter()
+            .enumerate()
+            .map(|(j, c)| {
+                cells
+                    .iter()
+                    .map(|r| r.get(j).map_or(0, |s| s.chars().count()))
+                    .chain([c.heading.chars().count()])
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        let line = |items: Vec<&str>| {
+            let padded: Vec<String> = items
+                .iter()
+                .zip(&widths)
+                .map(|(s, w)| format!("{s}{}", " ".repeat(w - s.chars().count())))
+                .collect();
+            format!("  {}\n", padded.join("  ").trim_end())
+        };
+        let mut o = line(self.columns.iter().map(|c| c.heading.as_str()).collect());
+        for r in &cells {
+            o += &line(r.iter().map(String::as_str).collect());
+        }
+        o
+    }
+    pub(super) fn markdown(&self) -> String {
+        let mut o = format!(
+            "| {} |\n|{}\n",
+            self.columns
+                .iter()
+                .map(|c| format!("${}$", c.latex))
+                .collect::<Vec<_>>()
+                .join(" | "),
+            "---|".repeat(self.columns.len())
+        );
+        for r in &self.rows {
+            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.latex())).collect();
+            o += &format!("| {} |\n", cells.join(" | "));
+        }
+        o
+    }
+    pub(super) fn latex(&self) -> String {
+        let mut o = format!(
+            "\\begin{{tabular}}{{{}}}\n{} \\\\ \\hline\n",
+            "r".repeat(self.columns.len()),
+            self.columns
+                .iter()
+                .map(|c| format!("${}$", c.latex))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        );
+        for r in &self.rows {
+            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.latex())).collect();
+            o += &format!("{} \\\\\n", cells.join(" & "));
+        }
+        o + "\\end{tabular}\n"
+    }
+}
+
+impl Record {
+    pub(super) fn json_fields(&self) -> serde_json::Map<String, serde_json::Value> {
+        self.fields
+            .iter()
+            .flat_map(|(c, cell)| cell.json(c.key))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_estimate_carries_its_bound_into_json() {
+        let pairs = Cell::Estimate {
+            value: 0.5,
+            error: 1e-9,
+        }
+        .json("lift");
+        assert_eq!(pairs[0].0, "lift");
+        assert_eq!(pairs[1].0, "lift_error");
+        assert_eq!(pairs[1].1, serde_json::json!(1e-9));
+    }
+
+    #[test]
+    fn a_non_finite_value_is_null_in_json() {
+        assert_eq!(
+            Cell::Value(f64::NAN).json("x")[0].1,
+            serde_json::Value::Null
+        );
+    }
+
+    #[test]
+    fn latex_numbers_use_times_ten() {
+        assert_eq!(Cell::Value(1.5e-9).latex(), "1.5\\times10^{-9}");
+    }
+}
