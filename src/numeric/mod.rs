@@ -12,6 +12,7 @@ pub mod cauchy;
 pub mod dd;
 pub mod degenerate;
 pub mod nonlinear;
+pub mod pade;
 pub mod thin_layer;
 
 pub use cauchy::{

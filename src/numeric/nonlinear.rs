@@ -437,7 +437,14 @@ pub fn maximize_lift(
             state: start,
             evaluations: 0,
         };
-        let (root, slope) = brent_root(&mut oracle, lo, hi, params.eta_tolerance, from, to)?;
+        let (root, slope) = brent_root(
+            &mut |eta| oracle.eval(eta),
+            lo,
+            hi,
+            params.eta_tolerance,
+            from,
+            to,
+        )?;
         curvature = slope;
         let at_max = solve_from(root, &oracle.params, &oracle.state)?;
         levels.push(MaximumLevel {
@@ -467,8 +474,8 @@ pub fn maximize_lift(
 /// Brent's root-finder (inverse quadratic interpolation safeguarded by bisection) for
 /// $L'(\eta) = 0$ with $L' > 0$ at `lo` and $< 0$ at `hi`; the bracket is widened towards
 /// `[min, max]` if needed. Returns the root and the secant slope $L''$ near it.
-fn brent_root(
-    f: &mut DerivativeOracle,
+pub fn brent_root(
+    f: &mut dyn FnMut(f64) -> Result<f64, NonlinearError>,
     lo: f64,
     hi: f64,
     tol: f64,
@@ -481,15 +488,15 @@ fn brent_root(
         reason,
     };
     let (mut a, mut b) = (lo, hi);
-    let mut fa = f.eval(a)?;
+    let mut fa = f(a)?;
     if fa <= 0.0 && a > min {
         a = min;
-        fa = f.eval(a)?;
+        fa = f(a)?;
     }
-    let mut fb = f.eval(b)?;
+    let mut fb = f(b)?;
     if fb >= 0.0 && b < max {
         b = max;
-        fb = f.eval(b)?;
+        fb = f(b)?;
     }
     if !(fa > 0.0 && fb < 0.0) {
         return Err(no_max(format!(
@@ -556,7 +563,7 @@ fn brent_root(
         } else {
             tol1.copysign(xm)
         };
-        fb = f.eval(b)?;
+        fb = f(b)?;
         if b != a {
             slope = (fb - fa) / (b - a);
         }
