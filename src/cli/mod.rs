@@ -2,6 +2,7 @@
 
 mod output;
 pub mod range;
+pub mod solve;
 
 use crate::export::Format;
 use crate::perturb::{ThinLayerSeries, MAX_ORDER};
@@ -31,6 +32,26 @@ pub enum Command {
     Derive {
         #[command(subcommand)]
         scene: Scene,
+    },
+    /// Solve the full nonlinear problem at one softness (no expansion in η).
+    Solve {
+        #[command(subcommand)]
+        scene: solve::SolveScene,
+    },
+    /// The full solution over a range of softness, and the maximum of the lift.
+    Sweep {
+        #[command(subcommand)]
+        scene: solve::SweepScene,
+    },
+    /// Resum the exact series: Padé approximants and the nearest singularity.
+    Resum {
+        #[command(subcommand)]
+        scene: solve::ResumScene,
+    },
+    /// Error and measured cost of each method (series, Padé, full solve) across η.
+    Tradeoff {
+        #[command(subcommand)]
+        scene: solve::TradeoffScene,
     },
 }
 
@@ -126,6 +147,10 @@ impl CliError {
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
+        Command::Solve { scene } => solve::run_solve(scene),
+        Command::Sweep { scene } => solve::run_sweep(scene),
+        Command::Resum { scene } => solve::run_resum(scene),
+        Command::Tradeoff { scene } => solve::run_tradeoff(scene),
         Command::Derive { scene } => match scene {
             Scene::ThinLayer(a) => {
                 let bar = output::progress(a.orders as u64 + 1, "thin-layer");

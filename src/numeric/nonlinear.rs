@@ -294,9 +294,8 @@ fn solve_refined_impl(
         nodes = 2 * nodes - 1;
     }
     let levels: Vec<Level> = ladder.iter().map(summary).collect();
-    let pick = |f: &dyn Fn(&Level) -> f64| {
-        Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>())
-    };
+    let pick =
+        |f: &dyn Fn(&Level) -> f64| Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>());
     let finest = ladder.last().expect("converged ladder").clone();
     Ok(RefinedSolution {
         softness: eta,
@@ -409,7 +408,10 @@ pub fn maximize_lift(
     if params.nodes.is_empty() || params.nodes.windows(2).any(|w| w[1] <= w[0]) {
         return Err(NonlinearError::InvalidParameter {
             name: "nodes",
-            reason: format!("need an increasing, non-empty ladder, got {:?}", params.nodes),
+            reason: format!(
+                "need an increasing, non-empty ladder, got {:?}",
+                params.nodes
+            ),
         });
     }
     let mid = 0.5 * (from + to);
@@ -558,15 +560,13 @@ pub fn brent_root(
         }
         a = b;
         fa = fb;
-        b += if d.abs() > tol1 {
-            d
-        } else {
-            tol1.copysign(xm)
-        };
+        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
         fb = f(b)?;
         if b != a {
             slope = (fb - fa) / (b - a);
         }
     }
-    Err(no_max("Brent's method did not converge in 100 steps".into()))
+    Err(no_max(
+        "Brent's method did not converge in 100 steps".into(),
+    ))
 }

@@ -4,10 +4,13 @@
 //! The lift is odd in $\eta$ ($p(x; -\eta) = -p(-x; \eta)$), so
 //! $$ L(\eta) = \pi\,\eta\,F(w), \qquad F(w) = \sum_{j \ge 0} f_j w^j, \quad
 //!    w = \eta^2, \quad f_j = L_{2j+1}/\pi \in \mathbb{Q}. $$
-//! The diagonal Padé approximant $[m/m]$ of $F$ is $P_m(w)/Q_m(w)$ with $Q_m(0) = 1$ and
-//! $Q_m F - P_m = O(w^{2m+1})$: the $m$ coefficients of $Q_m$ solve the exact linear system
-//! $\sum_{i=0}^m q_i f_{k-i} = 0$, $k = m+1, \dots, 2m$ (Gaussian elimination over
-//! $\mathbb{Q}$), and $p_k = \sum_{i \le k} q_i f_{k-i}$. It uses $L_1, L_3, \dots, L_{4m+1}$.
+//! The Padé approximant $[l/m]$ of $F$ is $P(w)/Q(w)$, $\deg P = l$, $\deg Q = m$, $Q(0) = 1$,
+//! $Q F - P = O(w^{l+m+1})$: the $m$ coefficients of $Q$ solve the exact linear system
+//! $\sum_{i=0}^m q_i f_{k-i} = 0$, $k = l+1, \dots, l+m$ (fraction-free elimination over
+//! $\mathbb{Z}$), and $p_k = \sum_{i \le k} q_i f_{k-i}$. The diagonal $[m/m]$ uses
+//! $L_1, L_3, \dots, L_{4m+1}$. At large $w$, $[m/m]$ makes $L \propto \eta$ and $[m-1/m]$
+//! makes $L \propto 1/\eta$; the true lift decays like $\eta^{-2/5}$, so only the
+//! subdiagonal sequence can turn over into a maximum at low order.
 //!
 //! A square-root branch point at $w_0$, $F \sim (1 - w/w_0)^{\nu}$, makes the ratios
 //! $r_j = f_j/f_{j-1} = w_0^{-1}\,(1 - (1+\nu)/j + O(j^{-2}))$ linear in $1/j$ (the Domb–Sykes
@@ -19,7 +22,7 @@ use serde::Serialize;
 
 use crate::exact::{Integer, Rational};
 
-/// A diagonal Padé approximant of $F(w)$, exact coefficients.
+/// A Padé approximant $[l/m]$ of $F(w)$, exact coefficients.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pade {
     /// $p_0..p_m$.
@@ -31,35 +34,42 @@ pub struct Pade {
 /// Why an approximant could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PadeError {
-    #[error("Padé [{m}/{m}] needs {needed} coefficients of F, got {given}")]
+    #[error("Padé [{l}/{m}] needs {needed} coefficients of F, got {given}")]
     TooFewCoefficients {
+        l: usize,
         m: usize,
         needed: usize,
         given: usize,
     },
-    #[error("Padé [{m}/{m}] does not exist: the Toeplitz system is singular")]
-    Singular { m: usize },
+    #[error("Padé [{l}/{m}] does not exist: the Toeplitz system is singular")]
+    Singular { l: usize, m: usize },
 }
 
 impl Pade {
     /// $[m/m]$ of $\sum_j f_j w^j$ from $f_0..f_{2m}$, exactly.
     pub fn diagonal(f: &[Rational], m: usize) -> Result<Pade, PadeError> {
-        if f.len() < 2 * m + 1 {
+        Pade::new(f, m, m)
+    }
+
+    /// $[l/m]$ (numerator degree $l$, denominator degree $m$) from $f_0..f_{l+m}$, exactly.
+    pub fn new(f: &[Rational], l: usize, m: usize) -> Result<Pade, PadeError> {
+        if f.len() < l + m + 1 {
             return Err(PadeError::TooFewCoefficients {
+                l,
                 m,
-                needed: 2 * m + 1,
+                needed: l + m + 1,
                 given: f.len(),
             });
         }
-        // Rows k = m+1..2m: sum_{i=1}^m q_i f_{k-i} = -f_k, scaled by the common
+        // Rows k = l+1..l+m: sum_{i=1}^m q_i f_{k-i} = -f_k, scaled by the common
         // denominator D to integers and solved by fraction-free (Bareiss) elimination: every
         // intermediate is a minor of the matrix, so the numbers stay as small as the
         // determinants (plain rational elimination is ~100 times slower at m = 15).
         let mut d = Integer::one();
-        for v in &f[..=2 * m] {
+        for v in &f[..=l + m] {
             d = d.lcm(v.denom());
         }
-        let scaled: Vec<Integer> = f[..=2 * m]
+        let scaled: Vec<Integer> = f[..=l + m]
             .iter()
             .map(|v| v.numer() * &d.div_exact(v.denom()))
             .collect();
@@ -72,7 +82,7 @@ impl Pade {
         };
         let mut a: Vec<Vec<Integer>> = (0..m)
             .map(|r| {
-                let k = (m + 1 + r) as isize;
+                let k = (l + 1 + r) as isize;
                 let mut row: Vec<Integer> = (1..=m).map(|i| entry(k - i as isize)).collect();
                 row.push(-&entry(k));
                 row
@@ -82,7 +92,7 @@ impl Pade {
         for k in 0..m {
             let pivot = (k..m)
                 .find(|&r| !a[r][k].is_zero())
-                .ok_or(PadeError::Singular { m })?;
+                .ok_or(PadeError::Singular { l, m })?;
             a.swap(k, pivot);
             let (top, rest) = a.split_at_mut(k + 1);
             let pivot_row = &top[k];
@@ -105,7 +115,7 @@ impl Pade {
         }
         let mut q = vec![Rational::one()];
         q.extend(solution);
-        let p = (0..=m)
+        let p = (0..=l)
             .map(|k| {
                 let mut s = Rational::zero();
                 for (i, qi) in q.iter().enumerate().take(k + 1) {
@@ -120,8 +130,9 @@ impl Pade {
         })
     }
 
-    pub fn order(&self) -> usize {
-        self.denominator.len() - 1
+    /// $(l, m)$.
+    pub fn degrees(&self) -> (usize, usize) {
+        (self.numerator.len() - 1, self.denominator.len() - 1)
     }
 
     fn floats(v: &[Rational]) -> Vec<f64> {
@@ -180,8 +191,7 @@ impl PadeF64 {
             return None;
         }
         let mut slope = |eta: f64| Ok(self.lift_slope(eta));
-        let (eta, _) =
-            super::nonlinear::brent_root(&mut slope, from, to, 1e-14, from, to).ok()?;
+        let (eta, _) = super::nonlinear::brent_root(&mut slope, from, to, 1e-14, from, to).ok()?;
         Some((eta, self.lift(eta)))
     }
     /// Whether $Q$ has a positive real root below `w` (a spurious pole on the physical axis).
@@ -210,11 +220,21 @@ pub fn polynomial_roots(c: &[f64]) -> Vec<num_complex::Complex64> {
     let n = deg - 1;
     let lead = c[n];
     let monic: Vec<f64> = c[..=n].iter().map(|v| v / lead).collect();
-    let eval = |z: C| monic.iter().rev().fold(C::new(0.0, 0.0), |acc, &a| acc * z + a);
+    let eval = |z: C| {
+        monic
+            .iter()
+            .rev()
+            .fold(C::new(0.0, 0.0), |acc, &a| acc * z + a)
+    };
     // Start on a circle of the Cauchy bound's radius.
     let radius = 1.0 + monic[..n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut z: Vec<C> = (0..n)
-        .map(|k| C::from_polar(radius.min(10.0), 0.4 + 2.0 * std::f64::consts::PI * k as f64 / n as f64))
+        .map(|k| {
+            C::from_polar(
+                radius.min(10.0),
+                0.4 + 2.0 * std::f64::consts::PI * k as f64 / n as f64,
+            )
+        })
         .collect();
     for _ in 0..2000 {
         let mut change = 0.0f64;
@@ -242,8 +262,8 @@ pub fn polynomial_roots(c: &[f64]) -> Vec<num_complex::Complex64> {
 pub struct DombSykes {
     /// $(j, r_j = f_j/f_{j-1})$.
     pub ratios: Vec<(usize, f64)>,
-    /// $1/w_0$ extrapolated to $1/j \to 0$ (second-order Richardson in $1/j$), with the change
-    /// between the last two extrapolants as its error.
+    /// $1/w_0$ extrapolated to $1/j \to 0$ (second-order Richardson in $1/j$), with $J/2$ times
+    /// the change between the last two extrapolants as its error.
     pub inverse_singularity: f64,
     pub inverse_singularity_error: f64,
     /// $w_0$ (nearest singularity of $F$ in $w = \eta^2$).
@@ -306,7 +326,10 @@ pub fn domb_sykes(f: &[Rational]) -> Option<DombSykes> {
     let b_prev = extrapolate_slope(sl - 1);
     let w0 = 1.0 / a;
     let radius = w0.abs().sqrt();
-    let da = (a - a_prev).abs();
+    // The extrapolants converge like J^{-3}: the remaining error is about J/3 times the
+    // last change; J/2 keeps the estimate on the safe side (checked against J = 30 in tests).
+    let tail = ratios.len() as f64 / 2.0;
+    let da = (a - a_prev).abs() * tail;
     // nu = -B/A - 1.
     let nu = -b / a - 1.0;
     let nu_prev = -b_prev / a_prev - 1.0;
@@ -319,7 +342,7 @@ pub fn domb_sykes(f: &[Rational]) -> Option<DombSykes> {
         // radius = |A|^{-1/2}: d radius = radius * dA / (2|A|).
         radius_error: radius * da / (2.0 * a.abs()),
         exponent: nu,
-        exponent_error: (nu - nu_prev).abs(),
+        exponent_error: (nu - nu_prev).abs() * tail,
     })
 }
 
@@ -350,7 +373,7 @@ mod tests {
         // Higher orders of an exactly rational F are degenerate (singular system).
         assert!(matches!(
             Pade::diagonal(&f, 2),
-            Err(PadeError::Singular { m: 2 })
+            Err(PadeError::Singular { l: 2, m: 2 })
         ));
     }
 

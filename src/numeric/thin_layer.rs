@@ -133,7 +133,6 @@ impl Softness for c64 {
     }
 }
 
-
 /// The rigid gap $h_0 = 1 + x^{2n}$: $n = 1$ is the parabolic (cylinder) contact, $n \ge 2$
 /// the degenerate contacts of the paper's §4.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -154,7 +153,10 @@ impl RigidGap {
         } else {
             Err(SolveError::InvalidParameter {
                 name: "n",
-                reason: format!("must be an integer from 1 to {}, got {n}", Self::MAX_EXPONENT),
+                reason: format!(
+                    "must be an integer from 1 to {}, got {n}",
+                    Self::MAX_EXPONENT
+                ),
             })
         }
     }
@@ -772,10 +774,7 @@ impl<T: Softness> Path<T> {
     fn cold(eta: T) -> Self {
         let r = eta.modulus();
         if r == 0.0 {
-            return Path::Segment {
-                from: eta,
-                to: eta,
-            };
+            return Path::Segment { from: eta, to: eta };
         }
         let span = if r <= 1.0 { r } else { 1.0 + r.ln() };
         Path::Cold {
@@ -1150,7 +1149,11 @@ impl<'a> Problem<'a> {
             attempts += 1;
             let t_new = (t + dt).min(1.0);
             let guess: Vec<T> = match &slope {
-                Some(s) => z.iter().zip(s).map(|(&a, &d)| a + d * (t_new - t)).collect(),
+                Some(s) => z
+                    .iter()
+                    .zip(s)
+                    .map(|(&a, &d)| a + d * (t_new - t))
+                    .collect(),
                 None => z.clone(),
             };
             let (eta_new, deta) = path.at(t_new);

@@ -4,4 +4,7 @@
 
 pub mod degenerate;
 pub mod dimensional;
+pub mod solve;
+pub mod sweep;
 pub mod thin_layer;
+pub mod tradeoff;

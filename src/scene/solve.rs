@@ -1,0 +1,168 @@
+//! `asym solve`: the full nonlinear solution at one softness, with its refinement study.
+
+use crate::export::{Cell, Column, Record, Report, Table};
+use crate::numeric::nonlinear::{Refined, RefinedParams, RefinedSolution};
+use crate::numeric::RigidGap;
+
+fn estimate(r: &Refined) -> Cell {
+    Cell::Estimate {
+        value: r.value,
+        error: r.error,
+    }
+}
+
+/// The model equations of the thin layer with rigid gap $1 + x^{2n}$.
+pub(crate) fn model(gap: RigidGap) -> Vec<(String, String)> {
+    let (h0, h0_text) = match gap.exponent() {
+        1 => ("1 + x^2".to_string(), "1 + x²".to_string()),
+        n => (format!("1 + x^{{{}}}", 2 * n), format!("1 + x^{}", 2 * n)),
+    };
+    vec![(
+        format!("h^3 \\frac{{dp}}{{dx}} = C - 6h, \\quad h = {h0} + \\eta\\, p, \\quad p(\\pm\\infty) = 0"),
+        format!("h³ p′ = C − 6h, h = {h0_text} + η p, p(±∞) = 0"),
+    )]
+}
+
+/// The method, shared by `solve` and `sweep`.
+pub(crate) fn method(params: &RefinedParams) -> Vec<String> {
+    vec![
+        "Fourier collocation in $\\theta$ with $x = b + a\\tan\\theta$ (the whole line, both ends \
+         at $\\theta = \\pm\\pi/2$; $a = \\max(1, 0.8\\,\\eta^{1/5})$, $b = -0.6\\,\\eta^{1/5}$ for \
+         $\\eta > 0.3$, else $a = 1$, $b = 0$), unknowns the deviation from the rigid solution \
+         $p_0 = 2x/(1+x^2)^2$, $C_0 = 8$ (for $1 + x^{2n}$: $p_0 = \\alpha x/h_0^2$, \
+         $C_0 = 24n/(4n-1)$), so that no term cancels at small $\\eta$; Newton's method with a \
+         dense LU factorisation (faer)."
+            .into(),
+        "The lift is $L = -\\int (x-b)\\,(p - p_0)'\\,dx$, a quadrature of a term that is \
+         $O(\\eta)$ by construction: full relative accuracy down to $\\eta \\to 0$."
+            .into(),
+        "Continuation from the rigid solution where Newton alone would not converge (a tangent \
+         predictor from implicit differentiation; steps linear in $\\eta$ up to 1, geometric \
+         beyond), with checks that reject spurious discrete branches: the residual must contract \
+         at every step and the gap must stay positive at every node."
+            .into(),
+        format!(
+            "Refinement study: grids $N = {}, {}, {}, \\dots$ (each started from the previous \
+             one); with differences $d_k$ between successive grids the error of the finest is \
+             estimated as $d_k^2/d_{{k-1}}$ (exponential convergence), plus a rounding floor \
+             $10^{{-15}}$ relative. Grids are added until the lift's estimated relative error is \
+             below {:e} (at most {} nodes).",
+            params.coarsest_nodes,
+            2 * params.coarsest_nodes - 1,
+            4 * params.coarsest_nodes - 3,
+            params.relative_tolerance,
+            params.max_nodes
+        ),
+    ]
+}
+
+/// The refinement study as a table.
+pub(crate) fn levels_table(s: &RefinedSolution) -> Table {
+    Table {
+        key: "levels",
+        title: "Refinement study (grids coarse to fine)".into(),
+        columns: vec![
+            Column::new("nodes", "N", "N"),
+            Column::new("lift", "L", "L"),
+            Column::new("load", "C", "C"),
+            Column::new("minimum_gap", "h_min", "h_{\\min}"),
+            Column::new("spectral_tail", "spectral tail", "\\text{tail}"),
+            Column::new("newton_steps", "Newton steps", "\\text{Newton}"),
+            Column::new("continuation_steps", "continuation", "\\text{cont.}"),
+        ],
+        rows: s
+            .levels
+            .iter()
+            .map(|l| {
+                vec![
+                    Cell::Value(l.nodes as f64),
+                    Cell::Value(l.lift),
+                    Cell::Value(l.load_constant),
+                    Cell::Value(l.gap_minimum.gap),
+                    Cell::Value(l.spectral_tail),
+                    Cell::Value(l.iterations as f64),
+                    Cell::Value(l.continuation_steps as f64),
+                ]
+            })
+            .collect(),
+    }
+}
+
+/// The report for `asym solve thin-layer --eta E` (or `degenerate --n N`).
+pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
+    let gap = params.rigid_gap;
+    let (scene, title) = match gap.exponent() {
+        1 => (
+            "thin-layer",
+            format!(
+                "Thin compressible layer: full nonlinear solution at η = {}",
+                s.softness
+            ),
+        ),
+        n => (
+            "degenerate",
+            format!(
+                "Degenerate contact h₀ = 1 + x^{}: full nonlinear solution at η = {}",
+                2 * n,
+                s.softness
+            ),
+        ),
+    };
+    let mut r = Report::new(scene, title);
+    r.command = "solve";
+    r.parameters.push(("eta", serde_json::json!(s.softness)));
+    if gap.exponent() != 1 {
+        r.parameters.push(("n", serde_json::json!(gap.exponent())));
+    }
+    r.parameters
+        .push(("tolerance", serde_json::json!(params.relative_tolerance)));
+    r.model = model(gap);
+    r.method = method(params);
+    let m = s.mapping();
+    r.records.push(Record {
+        key: None,
+        title: "Result (value ± estimated error, from the refinement study)".into(),
+        fields: vec![
+            (Column::new("eta", "η", "\\eta"), Cell::Value(s.softness)),
+            (Column::new("lift", "lift L", "L"), estimate(&s.lift)),
+            (
+                Column::new("load", "load constant C", "C"),
+                estimate(&s.load_constant),
+            ),
+            (
+                Column::new("minimum_gap", "minimum gap h_min", "h_{\\min}"),
+                estimate(&s.minimum_gap),
+            ),
+            (
+                Column::new("minimum_gap_position", "at x", "x_{\\min}"),
+                estimate(&s.minimum_gap_position),
+            ),
+            (
+                Column::new("error", "lift error (absolute)", "\\Delta L"),
+                Cell::Value(s.lift.error),
+            ),
+            (
+                Column::new("nodes", "finest grid N", "N"),
+                Cell::Value(s.nodes() as f64),
+            ),
+            (
+                Column::new("map_scale", "map scale a", "a"),
+                Cell::Value(m.scale),
+            ),
+            (
+                Column::new("map_shift", "map shift b", "b"),
+                Cell::Value(m.shift),
+            ),
+        ],
+    });
+    r.tables.push(levels_table(s));
+    if gap.exponent() == 1 && s.softness > 0.0 && s.softness < 0.1 {
+        let one_term = 3.0 * std::f64::consts::PI / 8.0 * s.softness;
+        r.notes.push(format!(
+            "small η: the one-term lift 3π/8 η = {one_term:e} differs from the full solution \
+             by {:.2e} relative (the next term is −2283π/2048 η³).",
+            (s.lift.value / one_term - 1.0).abs()
+        ));
+    }
+    r
+}

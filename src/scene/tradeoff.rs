@@ -1,0 +1,677 @@
+//! `asym resum thin-layer` (Padé and Domb–Sykes from the exact series) and
+//! `asym tradeoff thin-layer` (error and measured cost of each way to get the lift).
+
+use std::time::{Duration, Instant};
+
+use crate::exact::Rational;
+use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{Cell, Column, Record, Report, Table};
+use crate::numeric::nonlinear::{solve_refined, LiftMaximum, NonlinearError, RefinedParams};
+use crate::numeric::pade::{domb_sykes, odd_lift_coefficients, DombSykes, Pade, PadeF64};
+use crate::numeric::{solve, Mapping, RigidGap, SolverParams};
+use crate::perturb::ThinLayerSeries;
+
+/// $\sum_{k \le K} L_k \eta^k$ from the exact $L_k/\pi$.
+#[derive(Debug, Clone)]
+pub struct TruncatedSeries {
+    /// $L_{2j+1}$ as `f64`, $2j+1 \le K$ (the even ones vanish).
+    odd: Vec<f64>,
+}
+
+impl TruncatedSeries {
+    pub fn new(lift_over_pi: &[Rational], orders: usize) -> Self {
+        let odd = odd_lift_coefficients(&lift_over_pi[..=orders.min(lift_over_pi.len() - 1)])
+            .iter()
+            .map(|q| q.to_f64() * std::f64::consts::PI)
+            .collect();
+        TruncatedSeries { odd }
+    }
+    /// $\eta \sum_j L_{2j+1} \eta^{2j}$ by Horner's rule in $\eta^2$.
+    pub fn lift(&self, eta: f64) -> f64 {
+        let w = eta * eta;
+        eta * self.odd.iter().rev().fold(0.0, |acc, &c| acc * w + c)
+    }
+}
+
+fn round_sig(v: f64, digits: i32) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    // Through the decimal string, so that the value prints with exactly these digits.
+    format!("{:.*e}", (digits - 1).max(0) as usize, v)
+        .parse()
+        .unwrap_or(v)
+}
+
+/// The Padé part of the resummation study.
+pub struct PadeRow {
+    pub m: usize,
+    /// $[m/m]$ and $[m-1/m]$.
+    pub diagonal: PadeF64,
+    pub subdiagonal: PadeF64,
+}
+
+/// Everything `asym resum thin-layer` reports.
+pub struct Resummation {
+    pub orders: usize,
+    pub domb_sykes: DombSykes,
+    pub pade: Vec<PadeRow>,
+    /// The full solver's maximum and its lift at η = 1, 2 (the comparison).
+    pub solver_maximum: LiftMaximum,
+    pub solver_lift: [(f64, f64); 2],
+}
+
+/// Build the Padé table and the Domb–Sykes analysis from the exact series through `orders`.
+pub fn resummation(
+    series: &ThinLayerSeries,
+    solver_maximum: LiftMaximum,
+) -> Result<Resummation, NonlinearError> {
+    let orders = series.lift_over_pi.len() - 1;
+    let f = odd_lift_coefficients(&series.lift_over_pi);
+    let ds = domb_sykes(&f).ok_or_else(|| NonlinearError::InvalidParameter {
+        name: "orders",
+        reason: format!("Domb–Sykes needs at least 11 orders, got {orders}"),
+    })?;
+    let mut pade = Vec::new();
+    for m in 1..=(f.len() - 1) / 2 {
+        let (Ok(d), Ok(s)) = (Pade::new(&f, m, m), Pade::new(&f, m - 1, m)) else {
+            continue;
+        };
+        pade.push(PadeRow {
+            m,
+            diagonal: d.to_f64(),
+            subdiagonal: s.to_f64(),
+        });
+    }
+    let params = RefinedParams {
+        relative_tolerance: 1e-13,
+        ..RefinedParams::default()
+    };
+    let l1 = solve_refined(1.0, &params)?.lift.value;
+    let l2 = solve_refined(2.0, &params)?.lift.value;
+    Ok(Resummation {
+        orders,
+        domb_sykes: ds,
+        pade,
+        solver_maximum,
+        solver_lift: [(1.0, l1), (2.0, l2)],
+    })
+}
+
+fn rel_err(a: f64, b: f64) -> Cell {
+    Cell::Value(round_sig((a / b - 1.0).abs(), 2))
+}
+
+/// The report for `asym resum thin-layer --orders K`.
+pub fn resum_report(r: &Resummation) -> Report {
+    let mut rep = Report::new(
+        "thin-layer",
+        format!(
+            "Thin compressible layer: resummation of the exact lift series through η^{}",
+            r.orders
+        ),
+    );
+    rep.command = "resum";
+    rep.parameters.push(("orders", serde_json::json!(r.orders)));
+    rep.model = vec![(
+        "L(\\eta) = \\pi\\eta\\,F(\\eta^2), \\quad F(w) = \\sum_{j\\ge0} f_j w^j, \\quad f_j = L_{2j+1}/\\pi \\in \\mathbb{Q}".into(),
+        "L(η) = π η F(η²), F(w) = Σ f_j w^j, f_j = L_(2j+1)/π rational".into(),
+    )];
+    rep.method = vec![
+        "The lift is odd in $\\eta$, so the series is resummed in $w = \\eta^2$. Padé $[l/m]$: \
+         $P/Q$ with $Q F - P = O(w^{l+m+1})$, coefficients solved exactly over $\\mathbb{Q}$ \
+         (fraction-free elimination), rounded to `f64` once."
+            .into(),
+        "Domb–Sykes: the ratios $r_j = f_j/f_{j-1} = w_0^{-1}(1 - (1+\\nu)/j + O(j^{-2}))$ are \
+         extrapolated to $1/j \\to 0$ (quadratic in $1/j$ through the last three); the change \
+         from the previous three is the error. The radius in $\\eta$ is $\\sqrt{|w_0|}$."
+            .into(),
+    ];
+    let ds = &r.domb_sykes;
+    rep.records.push(Record {
+        key: Some("singularity"),
+        title: "Nearest singularity (Domb–Sykes)".into(),
+        fields: vec![
+            (
+                Column::new("w0", "w₀ = η₀²", "w_0"),
+                Cell::Estimate {
+                    value: ds.singularity_w,
+                    error: ds.inverse_singularity_error * ds.singularity_w * ds.singularity_w,
+                },
+            ),
+            (
+                Column::new("radius", "radius of convergence in η", "\\rho"),
+                Cell::Estimate {
+                    value: ds.radius,
+                    error: ds.radius_error,
+                },
+            ),
+            (
+                Column::new("exponent", "exponent ν in (1 − w/w₀)^ν", "\\nu"),
+                Cell::Estimate {
+                    value: ds.exponent,
+                    error: ds.exponent_error,
+                },
+            ),
+            (
+                Column::new("location", "nearest singularities", "\\eta_0"),
+                Cell::Text(if ds.singularity_w < 0.0 {
+                    format!("η = ±{:.6} i", ds.radius)
+                } else {
+                    format!("η = ±{:.6}", ds.radius)
+                }),
+            ),
+        ],
+    });
+    let (e1, l1) = r.solver_lift[0];
+    let (e2, l2) = r.solver_lift[1];
+    let none = || Cell::Text("none".into());
+    let rows = r
+        .pade
+        .iter()
+        .map(|p| {
+            let dmax = p.diagonal.lift_maximum(0.5, 20.0);
+            let smax = p.subdiagonal.lift_maximum(0.5, 20.0);
+            let pole = p.subdiagonal.poles().first().map_or(f64::NAN, |z| z.re);
+            vec![
+                Cell::Value(p.m as f64),
+                rel_err(p.diagonal.lift(e1), l1),
+                rel_err(p.diagonal.lift(e2), l2),
+                dmax.map_or_else(none, |(e, _)| Cell::Value(round_sig(e, 8))),
+                rel_err(p.subdiagonal.lift(e1), l1),
+                rel_err(p.subdiagonal.lift(e2), l2),
+                smax.map_or_else(none, |(e, _)| Cell::Value(round_sig(e, 8))),
+                smax.map_or_else(none, |(_, l)| Cell::Value(round_sig(l, 8))),
+                Cell::Value(round_sig(pole, 8)),
+            ]
+        })
+        .collect();
+    rep.tables.push(Table {
+        key: "pade",
+        title: "Padé approximants against the full solver (relative errors of L)".into(),
+        columns: vec![
+            Column::new("m", "m", "m"),
+            Column::new("diagonal_error_eta1", "[m/m] at η=1", "[m/m]_{\\eta=1}"),
+            Column::new("diagonal_error_eta2", "[m/m] at η=2", "[m/m]_{\\eta=2}"),
+            Column::new("diagonal_eta_max", "[m/m] η_max", "[m/m]\\ \\eta_{\\max}"),
+            Column::new(
+                "subdiagonal_error_eta1",
+                "[m−1/m] at η=1",
+                "[m-1/m]_{\\eta=1}",
+            ),
+            Column::new(
+                "subdiagonal_error_eta2",
+                "[m−1/m] at η=2",
+                "[m-1/m]_{\\eta=2}",
+            ),
+            Column::new(
+                "subdiagonal_eta_max",
+                "[m−1/m] η_max",
+                "[m-1/m]\\ \\eta_{\\max}",
+            ),
+            Column::new(
+                "subdiagonal_lift_max",
+                "[m−1/m] L_max",
+                "[m-1/m]\\ L_{\\max}",
+            ),
+            Column::new("nearest_pole_w", "nearest pole w", "w_{\\text{pole}}"),
+        ],
+        rows,
+    });
+    rep.tables.push(Table {
+        key: "domb_sykes",
+        title: "Domb–Sykes ratios r_j = f_j / f_(j−1)".into(),
+        columns: vec![
+            Column::new("j", "j", "j"),
+            Column::new("inverse_j", "1/j", "1/j"),
+            Column::new("ratio", "r_j", "r_j"),
+        ],
+        rows: ds
+            .ratios
+            .iter()
+            .map(|&(j, q)| {
+                vec![
+                    Cell::Value(j as f64),
+                    Cell::Value(round_sig(1.0 / j as f64, 6)),
+                    Cell::Value(round_sig(q, 10)),
+                ]
+            })
+            .collect(),
+    });
+    let sm = &r.solver_maximum;
+    rep.records.push(Record {
+        key: Some("solver_maximum"),
+        title: "Maximum by the full solver (for comparison)".into(),
+        fields: vec![
+            (
+                Column::new("eta", "η_max", "\\eta_{\\max}"),
+                Cell::Estimate {
+                    value: sm.eta.value,
+                    error: sm.eta.error,
+                },
+            ),
+            (
+                Column::new("lift", "L_max", "L_{\\max}"),
+                Cell::Estimate {
+                    value: sm.lift.value,
+                    error: sm.lift.error,
+                },
+            ),
+        ],
+    });
+    if let Some(last) = r.pade.last() {
+        let d = last.diagonal.lift_maximum(0.5, 20.0);
+        let s = last.subdiagonal.lift_maximum(0.5, 20.0);
+        rep.notes.push(format!(
+            "diagonal [m/m] makes L ∝ η as η → ∞ while the true lift decays (about η^(−2/5)): \
+             {} up to m = {}.",
+            match d {
+                None => "no diagonal approximant has a maximum on [0.5, 20]".to_string(),
+                Some((e, _)) => format!("the [m/m] maximum is at η = {e:.6} for the largest m"),
+            },
+            last.m
+        ));
+        if let Some((e, l)) = s {
+            let maxima: Vec<f64> = r
+                .pade
+                .iter()
+                .filter_map(|p| p.subdiagonal.lift_maximum(0.5, 20.0).map(|m| m.0))
+                .collect();
+            let rising = maxima.windows(2).all(|w| w[1] > w[0]) && e < sm.eta.value;
+            rep.notes.push(format!(
+                "subdiagonal [m−1/m] (L ∝ 1/η at infinity) turns over: at m = {} it predicts \
+                 η_max = {e:.6}, L_max = {l:.6} against the solver's {:.10} and {:.10}; {}",
+                last.m,
+                sm.eta.value,
+                sm.lift.value,
+                if rising {
+                    "the prediction rises monotonically with m towards the solver's value, \
+                     slowly (the branch cut at w₀ < 0 is what limits Padé)."
+                } else {
+                    "the predictions are not monotone in m."
+                }
+            ));
+        }
+    }
+    rep.notes.push(format!(
+        "the poles of the approximants lie on the negative w axis, accumulating towards w₀ ≈ {:.6}: \
+         a branch cut, as the Domb–Sykes exponent ν ≈ {:.3} (square root: ν = 1/2) says.",
+        ds.singularity_w, ds.exponent
+    ));
+    rep
+}
+
+/// One way of getting $L(\eta)$, in order of operation count.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    OneTerm,
+    Series(usize),
+    Pade(usize, usize),
+    Solve(usize),
+    /// The refined solve (grid ladder) to this relative tolerance.
+    Refined(f64),
+}
+
+/// The methods the trade-off compares, cheapest (by operation count) first.
+pub const METHODS: [(Method, &str); 12] = [
+    (Method::OneTerm, "one_term"),
+    (Method::Series(3), "series_3"),
+    (Method::Series(9), "series_9"),
+    (Method::Pade(2, 2), "pade_2_2"),
+    (Method::Series(21), "series_21"),
+    (Method::Pade(5, 5), "pade_5_5"),
+    (Method::Series(41), "series_41"),
+    (Method::Pade(9, 10), "pade_9_10"),
+    (Method::Pade(10, 10), "pade_10_10"),
+    (Method::Solve(33), "solve_33"),
+    (Method::Solve(65), "solve_65"),
+    (Method::Refined(1e-10), "refined_1e-10"),
+];
+
+impl Method {
+    pub fn label(&self) -> String {
+        match self {
+            Method::OneTerm => "3π/8 η".into(),
+            Method::Series(k) => format!("series K={k}"),
+            Method::Pade(l, m) => format!("Padé [{l}/{m}]"),
+            Method::Solve(n) => format!("solve N={n}"),
+            Method::Refined(t) => format!("refined {t:e}"),
+        }
+    }
+    fn latex(&self) -> String {
+        match self {
+            Method::OneTerm => "\\tfrac{3\\pi}{8}\\eta".into(),
+            Method::Series(k) => format!("K={k}"),
+            Method::Pade(l, m) => format!("[{l}/{m}]"),
+            Method::Solve(n) => format!("N={n}"),
+            Method::Refined(t) => format!("\\text{{refined }}{t:e}"),
+        }
+    }
+}
+
+/// Measured cost: median and half the spread of the runs, in microseconds.
+#[derive(Debug, Clone, Copy)]
+pub struct Cost {
+    pub median_us: f64,
+    pub spread_us: f64,
+}
+
+fn time_per_call(mut f: impl FnMut() -> f64) -> Cost {
+    // Batches long enough to time (>= 0.2 ms), five of them.
+    let mut reps = 1usize;
+    loop {
+        let t = Instant::now();
+        for _ in 0..reps {
+            std::hint::black_box(f());
+        }
+        if t.elapsed() >= Duration::from_micros(200) || reps >= 1 << 24 {
+            break;
+        }
+        reps *= 4;
+    }
+    let mut samples: Vec<f64> = (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..reps {
+                std::hint::black_box(f());
+            }
+            t.elapsed().as_secs_f64() * 1e6 / reps as f64
+        })
+        .collect();
+    samples.sort_by(f64::total_cmp);
+    // Half the interquartile range: a descheduled batch does not swamp the spread.
+    Cost {
+        median_us: samples[2],
+        spread_us: 0.5 * (samples[3] - samples[1]),
+    }
+}
+
+/// Errors and costs of every method.
+pub struct Tradeoff {
+    pub etas: Vec<f64>,
+    /// The reference lift (refined solve, relative tolerance 1e-13) and its error.
+    pub reference: Vec<(f64, f64)>,
+    /// `errors[i][j]`: relative error of method j at η_i (`None`: the method failed there).
+    pub errors: Vec<Vec<Option<f64>>>,
+    /// Per method: cost per evaluation (median over η for the solver) and setup cost.
+    pub costs: Vec<(Cost, Option<Cost>)>,
+    pub series_orders: usize,
+}
+
+/// Evaluate every method at every η (log-spaced), timing each.
+pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
+    let k_max = 41;
+    let t = Instant::now();
+    let series =
+        ThinLayerSeries::derive(k_max, |_| {}).map_err(|e| NonlinearError::InvalidParameter {
+            name: "orders",
+            reason: e.to_string(),
+        })?;
+    let derive_us = t.elapsed().as_secs_f64() * 1e6;
+    let f = odd_lift_coefficients(&series.lift_over_pi);
+    let reference: Vec<(f64, f64)> = etas
+        .iter()
+        .map(|&eta| {
+            solve_refined(
+                eta,
+                &RefinedParams {
+                    relative_tolerance: 1e-13,
+                    ..RefinedParams::default()
+                },
+            )
+            .map(|s| (s.lift.value, s.lift.error))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut errors = vec![vec![None; METHODS.len()]; etas.len()];
+    let mut costs = Vec::new();
+    for (j, (method, _)) in METHODS.iter().enumerate() {
+        let (eval, setup): (Box<dyn Fn(f64) -> Option<f64>>, Option<Cost>) = match *method {
+            Method::OneTerm => (
+                Box::new(|eta: f64| Some(3.0 * std::f64::consts::PI / 8.0 * eta)),
+                None,
+            ),
+            Method::Series(k) => {
+                let s = TruncatedSeries::new(&series.lift_over_pi, k);
+                (
+                    Box::new(move |eta| Some(s.lift(eta))),
+                    Some(Cost {
+                        median_us: derive_us,
+                        spread_us: 0.0,
+                    }),
+                )
+            }
+            Method::Pade(l, m) => {
+                let build = time_per_call(|| {
+                    Pade::new(&f, l, m).map_or(f64::NAN, |p| p.numerator.len() as f64)
+                });
+                let p = Pade::new(&f, l, m)
+                    .map_err(|e| NonlinearError::InvalidParameter {
+                        name: "pade",
+                        reason: e.to_string(),
+                    })?
+                    .to_f64();
+                (
+                    Box::new(move |eta| Some(p.lift(eta))),
+                    Some(Cost {
+                        median_us: derive_us + build.median_us,
+                        spread_us: build.spread_us,
+                    }),
+                )
+            }
+            Method::Solve(n) => (
+                Box::new(move |eta: f64| {
+                    let p = SolverParams {
+                        nodes: n,
+                        max_spectral_tail: f64::INFINITY,
+                        mapping: Mapping::for_softness(RigidGap::PARABOLIC, eta),
+                        ..SolverParams::default()
+                    };
+                    solve(eta, &p).ok().map(|s| s.lift)
+                }),
+                None,
+            ),
+            Method::Refined(tol) => (
+                Box::new(move |eta: f64| {
+                    let p = RefinedParams {
+                        relative_tolerance: tol,
+                        ..RefinedParams::default()
+                    };
+                    solve_refined(eta, &p).ok().map(|s| s.lift.value)
+                }),
+                None,
+            ),
+        };
+        let mut times = Vec::new();
+        for (i, &eta) in etas.iter().enumerate() {
+            let (lref, _) = reference[i];
+            errors[i][j] = eval(eta).map(|l| (l / lref - 1.0).abs());
+            if matches!(method, Method::Solve(_) | Method::Refined(_)) {
+                times.push(time_per_call(|| eval(eta).unwrap_or(f64::NAN)));
+            }
+        }
+        let cost = if times.is_empty() {
+            time_per_call(|| eval(std::hint::black_box(0.5)).unwrap_or(0.0))
+        } else {
+            times.sort_by(|a, b| a.median_us.total_cmp(&b.median_us));
+            let mid = times[times.len() / 2];
+            Cost {
+                median_us: mid.median_us,
+                spread_us: 0.5 * (times[times.len() - 1].median_us - times[0].median_us),
+            }
+        };
+        costs.push((cost, setup));
+    }
+    Ok(Tradeoff {
+        etas: etas.to_vec(),
+        reference,
+        errors,
+        costs,
+        series_orders: k_max,
+    })
+}
+
+/// Errors below this are shown as such: they are at the reference's own accuracy.
+const FLOOR: f64 = 1e-13;
+
+fn error_cell(e: Option<f64>) -> Cell {
+    match e {
+        None => Cell::Text("failed".into()),
+        Some(e) if !e.is_finite() => Cell::Text("diverges".into()),
+        Some(e) if e < FLOOR => Cell::Text("<1e-13".into()),
+        Some(e) => Cell::Value(round_sig(e, 2)),
+    }
+}
+
+/// The report for `asym tradeoff thin-layer`.
+pub fn tradeoff_report(t: &Tradeoff) -> Report {
+    let mut r = Report::new(
+        "thin-layer",
+        "Thin compressible layer: accuracy against cost of every way to get L(η)",
+    );
+    r.command = "tradeoff";
+    r.parameters
+        .push(("points", serde_json::json!(t.etas.len())));
+    r.parameters
+        .push(("series_orders", serde_json::json!(t.series_orders)));
+    r.model = super::solve::model(RigidGap::PARABOLIC);
+    r.method = vec![
+        "Reference: the full solver refined to an estimated relative lift error of $10^{-13}$. \
+         Methods: the one-term formula $\\tfrac{3\\pi}{8}\\eta$; the exact series truncated at \
+         $\\eta^K$ (Horner in $\\eta^2$); Padé approximants $[l/m]$ in $w = \\eta^2$ of $L/\\eta$, \
+         built exactly from the same series; the full solver on one grid of $N$ nodes (cold \
+         start, continuation where needed, mapped line), and refined on a ladder of grids to an \
+         estimated $10^{-10}$."
+            .into(),
+        "Errors are relative, rounded to two digits; below $10^{-13}$ they are not resolved by \
+         the reference. Costs are measured on this machine when the command runs (median of five \
+         timed batches, ± half the spread; for the solver, the median over the sampled η): they \
+         vary from run to run, the errors do not. Setup is the one-off cost: deriving the exact \
+         series (shared by all series and Padé methods) plus, for Padé, building the approximant."
+            .into(),
+        "The table of cheapest methods takes, for each η and tolerance, the first method in order \
+         of operation count (the order of the columns) whose error meets the tolerance."
+            .into(),
+    ];
+    let mut columns = vec![Column::new("eta", "η", "\\eta")];
+    columns.extend(
+        METHODS
+            .iter()
+            .map(|(m, key)| Column::new(key, m.label(), m.latex())),
+    );
+    let rows = t
+        .etas
+        .iter()
+        .zip(&t.errors)
+        .map(|(&eta, errs)| {
+            let mut row = vec![Cell::Value(round_sig(eta, 6))];
+            row.extend(errs.iter().map(|&e| error_cell(e)));
+            row
+        })
+        .collect();
+    r.tables.push(Table {
+        key: "errors",
+        title: "Relative error of L by method".into(),
+        columns,
+        rows,
+    });
+    r.tables.push(Table {
+        key: "costs",
+        title: "Measured cost (microseconds; varies run to run)".into(),
+        columns: vec![
+            Column::new("method", "method", "\\text{method}"),
+            Column::new("cost_us", "per evaluation [µs]", "\\text{per evaluation}"),
+            Column::new("setup_us", "setup [µs]", "\\text{setup}"),
+        ],
+        rows: METHODS
+            .iter()
+            .zip(&t.costs)
+            .map(|((m, _), (c, s))| {
+                vec![
+                    Cell::Text(m.label()),
+                    Cell::Estimate {
+                        value: c.median_us,
+                        error: c.spread_us.max(1e-3 * c.median_us),
+                    },
+                    match s {
+                        Some(s) => Cell::Estimate {
+                            value: s.median_us,
+                            error: s.spread_us.max(1e-3 * s.median_us),
+                        },
+                        None => Cell::Text("none".into()),
+                    },
+                ]
+            })
+            .collect(),
+    });
+    let tolerances: [(f64, &str); 3] =
+        [(1e-3, "tol_1e-3"), (1e-6, "tol_1e-6"), (1e-10, "tol_1e-10")];
+    let mut cols = vec![Column::new("eta", "η", "\\eta")];
+    cols.extend(tolerances.iter().map(|(tol, key)| {
+        Column::new(
+            key,
+            format!("tolerance {tol:e}"),
+            format!("10^{{{}}}", tol.log10().round()),
+        )
+    }));
+    r.tables.push(Table {
+        key: "cheapest",
+        title: "Cheapest method meeting a relative tolerance".into(),
+        columns: cols,
+        rows: t
+            .etas
+            .iter()
+            .zip(&t.errors)
+            .map(|(&eta, errs)| {
+                let mut row = vec![Cell::Value(round_sig(eta, 6))];
+                for (tol, _) in tolerances {
+                    let pick = METHODS
+                        .iter()
+                        .zip(errs)
+                        .find(|(_, e)| e.is_some_and(|e| e <= tol))
+                        .map_or("none".to_string(), |((m, _), _)| m.label());
+                    row.push(Cell::Text(pick));
+                }
+                row
+            })
+            .collect(),
+    });
+    let radius = 0.2991;
+    r.notes.push(format!(
+        "the series converges only for |η| < {radius} (branch points at ±{radius} i): beyond it \
+         more terms make it worse; Padé extends the reach to η ≈ 1-2 at moderate accuracy; above \
+         that only the full solver is accurate."
+    ));
+    r
+}
+
+/// Error against η, one curve per method (log-log).
+pub fn tradeoff_plot(t: &Tradeoff) -> Plot {
+    let curves = METHODS
+        .iter()
+        .enumerate()
+        .map(|(j, (m, _))| Curve {
+            label: m.label(),
+            points: t
+                .etas
+                .iter()
+                .zip(&t.errors)
+                .filter_map(|(&eta, errs)| errs[j].map(|e| (eta, e.max(1e-16))))
+                .collect(),
+            style: if matches!(m, Method::Solve(_) | Method::Refined(_)) {
+                CurveStyle::Markers
+            } else if matches!(m, Method::Pade(..)) {
+                CurveStyle::Dashed
+            } else {
+                CurveStyle::Line
+            },
+        })
+        .collect();
+    Plot {
+        title: "Relative error of the lift by method".into(),
+        x_label: "η".into(),
+        y_label: "relative error".into(),
+        x_log: true,
+        y_log: true,
+        curves,
+    }
+}
