@@ -23,7 +23,7 @@ const ETA: Domain = Domain {
 const TOLERANCE: Domain = Domain {
     flag: "--tolerance",
     what: "relative error of the lift",
-    lower: Bound::Closed(1e-14),
+    lower: Bound::Open(0.0),
     upper: Bound::Closed(1e-2),
 };
 
@@ -68,7 +68,7 @@ fn parse_resum_orders(s: &str) -> Result<usize, String> {
 #[derive(Args, Debug, Clone)]
 pub struct AccuracyArgs {
     /// Target relative error of the lift, estimated by the refinement study: a number in
-    /// [1e-14, 0.01].
+    /// (0, 0.01] (below ~1e-15 it cannot be met: exit 1).
     #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub tolerance: f64,
     /// Largest grid of the refinement study (exit 1 with what was reached if the tolerance is
@@ -132,7 +132,7 @@ pub enum SpacingArg {
 #[derive(Args, Debug)]
 pub struct SweepArgs {
     /// The range A..B of softness (0 ≤ A < B ≤ 10000), or one value.
-    #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_negative_numbers = true)]
+    #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_hyphen_values = true)]
     pub eta: Sweep,
     /// Number of points: an integer from 2 to 10000.
     #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_negative_numbers = true)]

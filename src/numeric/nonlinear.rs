@@ -136,11 +136,13 @@ pub enum NonlinearError {
     #[error(transparent)]
     Solve(#[from] SolveError),
     #[error(
-        "at softness {softness} the estimated relative lift error {reached:e} on {nodes} nodes \
-         did not reach the tolerance {target:e} (residual {residual:e})"
+        "at softness {softness} the tolerance {target:e} was not reached: after {levels} grid(s) \
+         up to {nodes} nodes the estimated relative lift error is {reached:e} (an estimate needs two grids) \
+         with Newton residual {residual:e}; allow more nodes"
     )]
     Tolerance {
         softness: f64,
+        levels: usize,
         nodes: usize,
         reached: f64,
         target: f64,
@@ -256,8 +258,9 @@ fn solve_refined_impl(
         let lp = level_params(params, mapping, nodes);
         let warm = previous.and_then(|p| p.ladder.iter().find(|s| s.nodes() == nodes));
         let solved = match (ladder.last(), warm) {
-            // The same softness on a coarser grid is the better start.
-            (Some(coarser), _) => solve_from(eta, &lp, coarser),
+            // The same softness on a coarser grid is the better start; if the coarse
+            // solution is too rough to start Newton, continue from the rigid solution.
+            (Some(coarser), _) => solve_from(eta, &lp, coarser).or_else(|_| solve(eta, &lp)),
             (None, Some(w)) => solve_from(eta, &lp, w).or_else(|_| solve(eta, &lp)),
             (None, None) => solve(eta, &lp),
         };
@@ -281,6 +284,7 @@ fn solve_refined_impl(
             let last = ladder.last();
             return Err(NonlinearError::Tolerance {
                 softness: eta,
+                levels: ladder.len(),
                 nodes,
                 reached: if last.is_some() {
                     estimate.relative_error()

@@ -123,8 +123,8 @@ pub fn resum_report(r: &Resummation) -> Report {
          (fraction-free elimination), rounded to `f64` once."
             .into(),
         "Domb–Sykes: the ratios $r_j = f_j/f_{j-1} = w_0^{-1}(1 - (1+\\nu)/j + O(j^{-2}))$ are \
-         extrapolated to $1/j \\to 0$ (quadratic in $1/j$ through the last three); the change \
-         from the previous three is the error. The radius in $\\eta$ is $\\sqrt{|w_0|}$."
+         extrapolated to $1/j \\to 0$ (quadratic in $1/j$ through the last three); the error is \
+         $J/2$ times the change from the previous three (the extrapolants converge like $J^{-3}$). The radius in $\\eta$ is $\\sqrt{|w_0|}$."
             .into(),
     ];
     let ds = &r.domb_sykes;
@@ -517,7 +517,7 @@ fn error_cell(e: Option<f64>) -> Cell {
     match e {
         None => Cell::Text("failed".into()),
         Some(e) if !e.is_finite() => Cell::Text("diverges".into()),
-        Some(e) if e < FLOOR => Cell::Text("<1e-13".into()),
+        Some(e) if e < FLOOR => Cell::Text("≤1e-13".into()),
         Some(e) => Cell::Value(round_sig(e, 2)),
     }
 }

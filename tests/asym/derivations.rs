@@ -4,17 +4,24 @@ use insta_cmd::get_cargo_bin;
 use std::process::Command;
 
 /// The command that regenerates each file, and the file.
-pub const DERIVATIONS: &[(&[&str], &str)] = &[(
-    &[
-        "derive",
-        "thin-layer",
-        "--orders",
-        "9",
-        "--format",
-        "markdown",
-    ],
-    "derivations/thin-layer.md",
-)];
+pub const DERIVATIONS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "derive",
+            "thin-layer",
+            "--orders",
+            "9",
+            "--format",
+            "markdown",
+        ],
+        "derivations/thin-layer.md",
+    ),
+    // Its measured costs are value ± spread cells, masked like the other numeric lines.
+    (
+        &["tradeoff", "thin-layer", "--format", "markdown"],
+        "derivations/tradeoff-thin-layer.md",
+    ),
+];
 
 #[test]
 fn derivation_files_are_fresh() {

@@ -161,7 +161,7 @@ fn refinement_study_shows_exponential_convergence() {
 }
 
 /// An independent second method: shoot on C with classical RK4 in θ (x = b + a tan θ) for
-/// dp/dθ = a (C c⁴ − 6c² g)/g³, p(−π/2) = 0, integrating the lift dL/dθ = a p / c² along;
+/// dp/dθ = a (C c⁴ − 6c² g)/g³, p(−π/2) = 0, integrating the lift dL/dθ = −a tan θ dp/dθ along;
 /// C is found by the secant method so that p(π/2) = 0. Shares no code with the collocation
 /// solver (no spectral derivative, no Newton on the grid).
 fn shooting_lift(eta: f64, mapping: Mapping, c_guess: f64, steps: usize) -> (f64, f64) {
@@ -176,9 +176,9 @@ fn shooting_lift(eta: f64, mapping: Mapping, c_guess: f64, steps: usize) -> (f64
         let xc = b * c + a * s;
         let g = c * c + xc * xc + eta * c * c * p;
         let dp = a * (load * c.powi(4) - 6.0 * c * c * g) / g.powi(3);
-        // p = O(c³) at the ends, but its rounding error is not: near θ = ±π/2 the lift
-        // integrand a p/c² ≈ 2c/a² is dropped (its integral there is below 1e-12).
-        let dl = if c.abs() < 1e-6 { 0.0 } else { a * p / (c * c) };
+        // L = ∫p dx = −∫(x − b) p' dx = −∫ a tan θ dp/dθ dθ: no division of p by c², which
+        // would amplify the integration error of p near θ = ±π/2.
+        let dl = if c == 0.0 { 0.0 } else { -a * s / c * dp };
         (dp, dl)
     };
     let shoot = |load: f64| -> (f64, f64) {
@@ -346,8 +346,238 @@ fn pade_and_domb_sykes_of_the_exact_series() {
         assert!(!p.real_pole_below(100.0));
     }
     assert!(last < 1e-4);
-    // The Padé maximum approaches the solver's as m grows.
-    let p10 = Pade::diagonal(&f, 10).unwrap().to_f64();
-    let (eta, _) = p10.lift_maximum(1.0, 4.0).unwrap();
-    assert!((eta - 2.0537).abs() < 0.05, "[10/10] η_max {eta}");
+    // [m/m] grows like η at infinity and has no maximum at these orders; [m−1/m] decays like
+    // 1/η and turns over, its maximum rising towards the solver's 2.0537 as m grows.
+    assert!(Pade::diagonal(&f, 10)
+        .unwrap()
+        .to_f64()
+        .lift_maximum(0.5, 20.0)
+        .is_none());
+    let maxima: Vec<f64> = (6..=10)
+        .map(|m| {
+            Pade::new(&f, m - 1, m)
+                .unwrap()
+                .to_f64()
+                .lift_maximum(0.5, 20.0)
+                .unwrap()
+                .0
+        })
+        .collect();
+    eprintln!("[m−1/m] η_max, m = 6..10: {maxima:?}");
+    assert!(maxima.windows(2).all(|w| w[1] > w[0]));
+    assert!(maxima[4] > 1.85 && maxima[4] < 2.0537);
+    // Domb–Sykes from fewer orders brackets the value from more within its error.
+    let ds_short = domb_sykes(&f[..16]).unwrap();
+    assert!(
+        (ds_short.radius - ds.radius).abs() <= ds_short.radius_error,
+        "J = 15: {} ± {:e} vs J = 20: {}",
+        ds_short.radius,
+        ds_short.radius_error,
+        ds.radius
+    );
+}
+
+// ---- The command line: `asym solve`, `sweep`, `resum`, `tradeoff`. ----
+
+fn asym(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_value_and_range() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["solve", "thin-layer", "--eta", "-1"],
+            "-1 is out of range",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "NaN"],
+            "NaN is not finite",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "inf"],
+            "inf is not finite",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "soft"],
+            "\"soft\" is not a number",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "2e4"],
+            "2e4 is out of range",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "1", "--tolerance", "0"],
+            "0 is out of range",
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "1", "--max-nodes", "31"],
+            "31 is out of range",
+        ),
+        (
+            &["solve", "degenerate", "--n", "0", "--eta", "1"],
+            "0 is out of range",
+        ),
+        (&["sweep", "thin-layer", "--eta", "10..0.01"], "is reversed"),
+        (&["sweep", "thin-layer", "--eta", "1..1"], "is empty"),
+        (&["sweep", "thin-layer", "--eta", "..3"], "is not a range"),
+        (
+            &["sweep", "thin-layer", "--eta", "-1..3"],
+            "-1 is out of range",
+        ),
+        (
+            &["sweep", "thin-layer", "--eta", "0.1..3", "--points", "1"],
+            "1 is out of range",
+        ),
+        (
+            &["resum", "thin-layer", "--orders", "10"],
+            "10 is out of range",
+        ),
+        (
+            &["tradeoff", "thin-layer", "--points", "x"],
+            "\"x\" is not an integer",
+        ),
+    ];
+    for (args, needle) in cases {
+        let out = asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        assert!(out.stdout.is_empty());
+    }
+}
+
+#[test]
+fn a_solve_that_cannot_meet_its_tolerance_exits_1_with_the_residual() {
+    // One grid allowed at η = 1e3: continuation on 33 nodes stalls, or no second grid for an
+    // estimate; either way the message says how far it got, and nothing goes to stdout.
+    for args in [
+        &["solve", "thin-layer", "--eta", "1000", "--max-nodes", "33"][..],
+        &[
+            "solve",
+            "thin-layer",
+            "--eta",
+            "2",
+            "--max-nodes",
+            "65",
+            "--tolerance",
+            "1e-16",
+        ][..],
+    ] {
+        let out = asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(err.contains("residual"), "{args:?}: {err}");
+        assert!(out.stdout.is_empty(), "{args:?}: no silent number");
+    }
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = asym(args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn solve_json_contract() {
+    let v = json(&["solve", "thin-layer", "--eta", "2", "--format", "json"]);
+    assert_eq!(v["eta"], 2.0);
+    let lift = v["lift"].as_f64().unwrap();
+    assert!((lift - 0.518826613112).abs() < 1e-11);
+    assert!(v["error"].as_f64().unwrap() < 1e-10 * lift);
+    assert!(v["load"].as_f64().unwrap() > 8.0);
+    assert!(v["minimum_gap"].as_f64().unwrap() > 1.0);
+    assert!(v["minimum_gap_position"].as_f64().unwrap() < 0.0);
+    assert!(v["levels"].as_array().unwrap().len() >= 3);
+    let d = json(&[
+        "solve",
+        "degenerate",
+        "--n",
+        "2",
+        "--eta",
+        "0.5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(d["parameters"]["n"], 2);
+    assert!((d["lift"].as_f64().unwrap() - 0.3058314621748).abs() < 1e-11);
+}
+
+#[test]
+fn sweep_json_contract_and_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("lift.svg");
+    let v = json(&[
+        "sweep",
+        "thin-layer",
+        "--eta",
+        "0.01..10",
+        "--points",
+        "9",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 9);
+    assert_eq!(points[0]["eta"], 0.01);
+    assert!(points.iter().all(|p| p["lift"].as_f64().unwrap() > 0.0));
+    let m = &v["maximum"];
+    assert!((m["eta"].as_f64().unwrap() - 2.0537378259).abs() < 1e-9);
+    assert!((m["lift"].as_f64().unwrap() - 0.518866379).abs() < 1e-9);
+    assert!(m["error"].as_f64().unwrap() < 1e-9);
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("2.06"), "{notes}");
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(drawn.starts_with("<svg") && drawn.contains("</svg>"));
+    // A range without an interior maximum says so instead of inventing one.
+    let v = json(&[
+        "sweep",
+        "thin-layer",
+        "--eta",
+        "0.01..1",
+        "--points",
+        "5",
+        "--format",
+        "json",
+    ]);
+    assert!(v.get("maximum").is_none());
+    assert!(v["notes"].to_string().contains("no interior maximum"));
+}
+
+#[test]
+fn solve_and_resum_snapshots() {
+    // Digits that could change in the last place across platforms are masked; the structure,
+    // the headings and the well-converged leading digits are checked.
+    insta::with_settings!({
+        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+        prepend_module_to_snapshot => false,
+        filters => vec![
+            (r"(±|\\pm) [0-9.]+(e-?[0-9]+|\\times10\^\{-?[0-9]+\})", "$1 [bound]"),
+            (r"\b([0-9]+\.[0-9]{6})[0-9]{3,}", "$1…"),
+            // Rounding-level quantities (errors, spectral tails) vary in every digit.
+            (r"\b[0-9]+(\.[0-9]+…?)?e-(1[0-9]|[2-9][0-9])\b", "[tiny]"),
+        ],
+    }, {
+        insta_cmd::assert_cmd_snapshot!("solve_thin_layer_eta2_text", {
+            let mut c = std::process::Command::new(insta_cmd::get_cargo_bin("asym"));
+            c.args(["solve", "thin-layer", "--eta", "2"]);
+            c
+        });
+        insta_cmd::assert_cmd_snapshot!("resum_thin_layer_k21_markdown", {
+            let mut c = std::process::Command::new(insta_cmd::get_cargo_bin("asym"));
+            c.args(["resum", "thin-layer", "--orders", "21", "--format", "markdown"]);
+            c
+        });
+    });
 }
