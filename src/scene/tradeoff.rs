@@ -398,6 +398,9 @@ pub struct Tradeoff {
     pub series_orders: usize,
 }
 
+/// $L(\eta)$ by one method (`None` where it fails).
+type Evaluator = Box<dyn Fn(f64) -> Option<f64>>;
+
 /// Evaluate every method at every η (log-spaced), timing each.
 pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
     let k_max = 41;
@@ -425,7 +428,7 @@ pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
     let mut errors = vec![vec![None; METHODS.len()]; etas.len()];
     let mut costs = Vec::new();
     for (j, (method, _)) in METHODS.iter().enumerate() {
-        let (eval, setup): (Box<dyn Fn(f64) -> Option<f64>>, Option<Cost>) = match *method {
+        let (eval, setup): (Evaluator, Option<Cost>) = match *method {
             Method::OneTerm => (
                 Box::new(|eta: f64| Some(3.0 * std::f64::consts::PI / 8.0 * eta)),
                 None,
