@@ -8,8 +8,13 @@
 //! levels satisfy $d_k \approx e_{k-1}$ and $e_k/e_{k-1} \le e_{k-1}/e_{k-2}$ (doubling
 //! $N$ squares the ratio), so
 //! $$ \operatorname{err}_k = \frac{d_k^2}{d_{k-1}} \quad (d_k < d_{k-1}), $$
-//! else $d_k$, is an upper estimate of the error of the finest level; a rounding floor of
-//! $10^{-15}$ relative is added. Levels are added until the estimate meets the requested
+//! else $d_k$, is an upper estimate of the error of the finest level once the convergence is
+//! geometric. Before that (a grid that does not yet resolve a steep feature can converge
+//! erratically: at $n = 2$, $\eta = 10^3$ the change from 129 to 257 nodes is $7\times10^{-9}$
+//! but the error at 257 is $1.5\times10^{-8}$) the rule can be fooled, so the estimate is never
+//! below the finest grid's spectral tail times the value (the relative size of its highest
+//! resolved Fourier modes, which bounds the truncation error in practice); a rounding floor
+//! of $10^{-15}$ relative is added. Levels are added until the estimate meets the requested
 //! relative tolerance for the lift.
 
 use serde::Serialize;
@@ -30,10 +35,11 @@ pub struct Refined {
 }
 
 impl Refined {
-    /// The finest of a sequence of refinements with the estimate of the module docs.
-    pub fn from_levels(values: &[f64]) -> Refined {
+    /// The finest of a sequence of refinements with the estimate of the module docs
+    /// (`tail`: the finest grid's relative spectral tail; 0 to ignore it).
+    pub fn from_levels(values: &[f64], tail: f64) -> Refined {
         let v = *values.last().expect("at least one level");
-        let floor = ROUNDING * v.abs();
+        let floor = ROUNDING * v.abs() + tail * v.abs();
         let d: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
         let error = match d.as_slice() {
             [] => f64::INFINITY,
@@ -43,7 +49,7 @@ impl Refined {
         };
         Refined {
             value: v,
-            error: error + floor,
+            error: error.max(floor),
         }
     }
     pub fn relative_error(&self) -> f64 {
@@ -274,7 +280,8 @@ fn solve_refined_impl(
             Err(e) => return Err(e.into()),
         }
         let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
-        let estimate = Refined::from_levels(&lifts);
+        let tail = ladder.last().map_or(f64::INFINITY, |s| s.spectral_tail);
+        let estimate = Refined::from_levels(&lifts, tail);
         let converged = ladder.len() >= params.min_levels
             && estimate.error <= params.relative_tolerance * estimate.value.abs();
         if converged {
@@ -298,9 +305,11 @@ fn solve_refined_impl(
         nodes = 2 * nodes - 1;
     }
     let levels: Vec<Level> = ladder.iter().map(summary).collect();
-    let pick =
-        |f: &dyn Fn(&Level) -> f64| Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>());
     let finest = ladder.last().expect("converged ladder").clone();
+    let tail = finest.spectral_tail;
+    let pick = |f: &dyn Fn(&Level) -> f64| {
+        Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>(), tail)
+    };
     Ok(RefinedSolution {
         softness: eta,
         lift: pick(&|l| l.lift),
@@ -310,8 +319,9 @@ fn solve_refined_impl(
                 .iter()
                 .map(|s| s.load_constant_shift)
                 .collect::<Vec<_>>(),
+            tail,
         ),
-        torque: Refined::from_levels(&ladder.iter().map(|s| s.torque).collect::<Vec<_>>()),
+        torque: Refined::from_levels(&ladder.iter().map(|s| s.torque).collect::<Vec<_>>(), tail),
         minimum_gap: pick(&|l| l.gap_minimum.gap),
         minimum_gap_position: pick(&|l| l.gap_minimum.position),
         levels,
@@ -341,6 +351,8 @@ pub struct MaximumLevel {
     pub lift: f64,
     /// Evaluations of $dL/d\eta$ (one Newton solve and one factorisation each).
     pub evaluations: usize,
+    /// Spectral tail of the solution at the maximum.
+    pub spectral_tail: f64,
 }
 
 /// The maximum of the lift with error estimates from a ladder of grids.
@@ -458,6 +470,7 @@ pub fn maximize_lift(
             eta: root,
             lift: at_max.lift,
             evaluations: oracle.evaluations,
+            spectral_tail: at_max.spectral_tail,
         });
         // The next grid's root lies within a few times this grid's change of it.
         let change = match levels.len() {
@@ -469,9 +482,10 @@ pub fn maximize_lift(
         hi = (root + half).min(to);
         seed = Some(at_max);
     }
+    let tail = levels.last().map_or(0.0, |l| l.spectral_tail);
     Ok(LiftMaximum {
-        eta: Refined::from_levels(&levels.iter().map(|l| l.eta).collect::<Vec<_>>()),
-        lift: Refined::from_levels(&levels.iter().map(|l| l.lift).collect::<Vec<_>>()),
+        eta: Refined::from_levels(&levels.iter().map(|l| l.eta).collect::<Vec<_>>(), tail),
+        lift: Refined::from_levels(&levels.iter().map(|l| l.lift).collect::<Vec<_>>(), tail),
         curvature,
         levels,
     })

@@ -223,13 +223,16 @@ impl Mapping {
     /// the inlet (the constants come from a scan of the spectral tail at $\eta = 1$ to $10^3$:
     /// at $\eta = 10^3$ it needs 257 nodes for $10^{-13}$ where $x = \tan\theta$ needs over
     /// 1000). Small softness ($|\eta| \le 0.3$) keeps the symmetric map $x = \tan\theta$, for
-    /// which odd integrands cancel exactly.
+    /// which odd integrands cancel exactly. For $h_0 = 1 + x^{2n}$ the same balance gives the
+    /// spread $\eta^{1/(6n-1)}$, used with the same constants for $|\eta| > 1$ (at $n = 2, 3$
+    /// and $\eta = 10$ to $10^3$ it halves the nodes the refinement needs, or better).
     pub fn for_softness(gap: RigidGap, eta: f64) -> Mapping {
         let e = eta.abs();
-        if gap.exponent != 1 || e <= 0.3 || !e.is_finite() {
+        let threshold = if gap.exponent == 1 { 0.3 } else { 1.0 };
+        if e <= threshold || !e.is_finite() {
             return Mapping::default();
         }
-        let spread = e.powf(0.2);
+        let spread = e.powf(1.0 / (6.0 * gap.exponent as f64 - 1.0));
         Mapping {
             scale: (0.8 * spread).max(1.0),
             shift: -eta.signum() * 0.6 * spread,

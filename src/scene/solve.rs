@@ -28,7 +28,8 @@ pub(crate) fn method(params: &RefinedParams) -> Vec<String> {
     vec![
         "Fourier collocation in $\\theta$ with $x = b + a\\tan\\theta$ (the whole line, both ends \
          at $\\theta = \\pm\\pi/2$; $a = \\max(1, 0.8\\,\\eta^{1/5})$, $b = -0.6\\,\\eta^{1/5}$ for \
-         $\\eta > 0.3$, else $a = 1$, $b = 0$), unknowns the deviation from the rigid solution \
+         $\\eta > 0.3$, else $a = 1$, $b = 0$; for $1 + x^{2n}$ the spread $\\eta^{1/(6n-1)}$ \
+         replaces $\\eta^{1/5}$, for $\\eta > 1$), unknowns the deviation from the rigid solution \
          $p_0 = 2x/(1+x^2)^2$, $C_0 = 8$ (for $1 + x^{2n}$: $p_0 = \\alpha x/h_0^2$, \
          $C_0 = 24n/(4n-1)$), so that no term cancels at small $\\eta$; Newton's method with a \
          dense LU factorisation (faer)."

@@ -658,7 +658,10 @@ pub fn tradeoff_plot(t: &Tradeoff) -> Plot {
                 .etas
                 .iter()
                 .zip(&t.errors)
-                .filter_map(|(&eta, errs)| errs[j].map(|e| (eta, e.max(1e-16))))
+                // Errors above 10 (a method that has diverged) would only stretch the axis.
+                .filter_map(|(&eta, errs)| {
+                    errs[j].filter(|e| *e <= 10.0).map(|e| (eta, e.max(1e-16)))
+                })
                 .collect(),
             style: if matches!(m, Method::Solve(_) | Method::Refined(_)) {
                 CurveStyle::Markers

@@ -165,6 +165,11 @@ fn refinement_study_shows_exponential_convergence() {
 /// C is found by the secant method so that p(π/2) = 0. Shares no code with the collocation
 /// solver (no spectral derivative, no Newton on the grid).
 fn shooting_lift(eta: f64, mapping: Mapping, c_guess: f64, steps: usize) -> (f64, f64) {
+    shooting_lift_n(1, eta, mapping, c_guess, steps)
+}
+
+/// [`shooting_lift`] for h₀ = 1 + x^(2n): g = c^(2n) h, dp/dθ = a (C c^(6n−2) − 6 c^(4n−2) g)/g³.
+fn shooting_lift_n(n: i32, eta: f64, mapping: Mapping, c_guess: f64, steps: usize) -> (f64, f64) {
     let (a, b) = (mapping.scale, mapping.shift);
     let rhs = |th: f64, p: f64, load: f64| -> (f64, f64) {
         let (s, c) = th.sin_cos();
@@ -174,8 +179,9 @@ fn shooting_lift(eta: f64, mapping: Mapping, c_guess: f64, steps: usize) -> (f64
             c
         };
         let xc = b * c + a * s;
-        let g = c * c + xc * xc + eta * c * c * p;
-        let dp = a * (load * c.powi(4) - 6.0 * c * c * g) / g.powi(3);
+        let c2n = c.powi(2 * n);
+        let g = c2n + xc.powi(2 * n) + eta * c2n * p;
+        let dp = a * (load * c.powi(6 * n - 2) - 6.0 * c.powi(4 * n - 2) * g) / g.powi(3);
         // L = ∫p dx = −∫(x − b) p' dx = −∫ a tan θ dp/dθ dθ: no division of p by c², which
         // would amplify the integration error of p near θ = ±π/2.
         let dl = if c == 0.0 { 0.0 } else { -a * s / c * dp };
@@ -239,6 +245,39 @@ fn large_softness_agrees_with_an_independent_shooting_method() {
     for (t, p) in f.theta.iter().zip(&f.pressure).skip(1) {
         let x = m.x(*t);
         assert!(1.0 + x * x + eta * p > 0.0);
+    }
+}
+
+#[test]
+fn degenerate_large_softness_error_estimate_is_honest() {
+    // n = 2, η = 1e3: on the plain map x = tan θ the change from 129 to 257 nodes (7e-9) is
+    // smaller than the error at 257 (1.5e-8), which would fool a pure difference rule; the
+    // spectral-tail floor keeps the estimate honest. Checked against shooting.
+    let gap = RigidGap::degenerate(2).unwrap();
+    let eta = 1000.0;
+    for mapping in [Some(Mapping::default()), None] {
+        let r = solve_refined(
+            eta,
+            &RefinedParams {
+                rigid_gap: gap,
+                mapping,
+                ..RefinedParams::default()
+            },
+        )
+        .unwrap();
+        let (_, l) = shooting_lift_n(2, eta, r.mapping(), r.load_constant.value, 40_000);
+        let diff = (r.lift.value - l).abs();
+        eprintln!(
+            "n = 2, η = 1e3, map {:?}: lift {:?}, shooting {l}, difference {diff:e}",
+            r.mapping(),
+            r.lift
+        );
+        assert!(
+            diff <= r.lift.error + 1e-12 * l,
+            "{diff:e} > {:e}",
+            r.lift.error
+        );
+        assert!(r.lift.relative_error() < 1e-10);
     }
 }
 
