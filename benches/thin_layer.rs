@@ -1,13 +1,19 @@
-//! Time to derive the thin-layer series through order K, for the backend this build uses.
+//! Time to derive the thin-layer expansion through order K, for the backend this build uses.
 //!
 //! `cargo bench --bench thin_layer` (default, num-bigint) and
 //! `cargo bench --bench thin_layer --features gmp` (GMP); compare the two reports.
-//! Orders up to 41 are sampled by criterion; orders 81 and 101 take seconds to minutes, so
-//! each is timed over `ASYM_BENCH_RUNS` single runs (default 1) and reported with the peak
-//! resident memory of the process.
+//!
+//! - `lift_through/K`: the lift, load and torque coefficients through η^K, exact, by the
+//!   multimodular engine ([`ThinLayerLift`]); sampled by criterion up to K = 81.
+//! - `series_through/K`: the whole exact series including every pressure term p_k(x)
+//!   ([`ThinLayerSeries`]); sampled up to K = 41.
+//!
+//! Larger orders take seconds to minutes, so each is timed over `ASYM_BENCH_RUNS` single runs
+//! (default 1) and reported with the peak resident memory of the process so far:
+//! `ASYM_BENCH_LIFT` (default `101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
 
 use asym::exact::Integer;
-use asym::perturb::ThinLayerSeries;
+use asym::perturb::{ThinLayerLift, ThinLayerSeries};
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use std::time::{Duration, Instant};
 
@@ -15,8 +21,13 @@ fn small_orders(c: &mut Criterion) {
     let mut g = c.benchmark_group(format!("thin_layer/{}", Integer::backend_name()));
     g.sample_size(10);
     g.warm_up_time(Duration::from_millis(500));
-    for k in [11usize, 21, 41] {
+    for k in [11usize, 21, 41, 81] {
         g.bench_with_input(BenchmarkId::new("lift_through", k), &k, |b, &k| {
+            b.iter(|| ThinLayerLift::derive(k, |_, _| {}).expect("derive"))
+        });
+    }
+    for k in [11usize, 21, 41] {
+        g.bench_with_input(BenchmarkId::new("series_through", k), &k, |b, &k| {
             b.iter(|| ThinLayerSeries::derive(k, |_| {}).expect("derive"))
         });
     }
@@ -31,28 +42,44 @@ fn peak_rss_mib() -> Option<f64> {
     Some(kib / 1024.0)
 }
 
+/// Orders listed in the environment variable `var` (comma-separated), or `default`.
+fn orders_from(var: &str, default: &[usize]) -> Vec<usize> {
+    std::env::var(var)
+        .ok()
+        .map(|s| s.split(',').filter_map(|k| k.trim().parse().ok()).collect())
+        .unwrap_or_else(|| default.to_vec())
+}
+
+/// Best of `runs` single runs of `derive`, printed with the peak memory so far.
+fn time_single_runs(what: &str, k: usize, runs: usize, derive: impl Fn(usize)) {
+    let mut best = f64::INFINITY;
+    for _ in 0..runs {
+        let t = Instant::now();
+        derive(k);
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    println!(
+        "thin_layer/{}/{what}/{k}: best of {runs} run(s) {best:.2} s, peak RSS so far {:.0} MiB",
+        Integer::backend_name(),
+        peak_rss_mib().unwrap_or(f64::NAN)
+    );
+}
+
 fn large_orders() {
     let runs: usize = std::env::var("ASYM_BENCH_RUNS")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(1);
-    let orders: Vec<usize> = std::env::var("ASYM_BENCH_LARGE")
-        .ok()
-        .map(|s| s.split(',').filter_map(|k| k.trim().parse().ok()).collect())
-        .unwrap_or_else(|| vec![81, 101]);
-    for k in orders {
-        let mut best = f64::INFINITY;
-        for _ in 0..runs {
-            let t = Instant::now();
-            let s = ThinLayerSeries::derive(k, |_| {}).expect("derive");
-            best = best.min(t.elapsed().as_secs_f64());
-            std::hint::black_box(s);
-        }
-        println!(
-            "thin_layer/{}/lift_through/{k}: best of {runs} run(s) {best:.2} s, peak RSS {:.0} MiB",
-            Integer::backend_name(),
-            peak_rss_mib().unwrap_or(f64::NAN)
-        );
+    // The lift first: its memory is small, so the peak it reports is its own.
+    for k in orders_from("ASYM_BENCH_LIFT", &[101, 150]) {
+        time_single_runs("lift_through", k, runs, |k| {
+            std::hint::black_box(ThinLayerLift::derive(k, |_, _| {}).expect("derive"));
+        });
+    }
+    for k in orders_from("ASYM_BENCH_SERIES", &[81, 101]) {
+        time_single_runs("series_through", k, runs, |k| {
+            std::hint::black_box(ThinLayerSeries::derive(k, |_| {}).expect("derive"));
+        });
     }
 }
 

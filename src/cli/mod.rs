@@ -80,6 +80,10 @@ pub struct ThinLayerArgs {
     /// Highest order K of the expansion in η (the lift through η^K): an integer from 1 to 150.
     #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_negative_numbers = true)]
     pub orders: usize,
+    /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
+    /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
+    #[arg(long)]
+    pub lift_only: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -127,8 +131,19 @@ impl CliError {
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Derive { scene } => match scene {
+            Scene::ThinLayer(a) if a.lift_only => {
+                let bar = output::progress(0, "thin-layer", "primes");
+                let lift = crate::perturb::ThinLayerLift::derive(a.orders, |done, expected| {
+                    bar.set_length(expected as u64);
+                    bar.set_position(done as u64);
+                })
+                .map_err(|e| CliError::Failed(e.into()))?;
+                bar.finish_and_clear();
+                let report = crate::scene::thin_layer::lift_report(&lift);
+                output::emit(&report.render(a.output.format), a.output.output.as_deref())
+            }
             Scene::ThinLayer(a) => {
-                let bar = output::progress(a.orders as u64 + 1, "thin-layer");
+                let bar = output::progress(a.orders as u64 + 1, "thin-layer", "order");
                 let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))
                     .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();

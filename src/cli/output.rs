@@ -7,14 +7,16 @@ use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 /// A progress bar on stderr when stderr is a terminal, and an invisible one otherwise.
-pub(super) fn progress(len: u64, what: &str) -> ProgressBar {
+pub(super) fn progress(len: u64, what: &str, unit: &str) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
     let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
     bar.set_style(
-        ProgressStyle::with_template("{msg} order {pos}/{len} {wide_bar} {elapsed}")
-            .expect("valid template"),
+        ProgressStyle::with_template(&format!(
+            "{{msg}} {unit} {{pos}}/{{len}} {{wide_bar}} {{elapsed}}"
+        ))
+        .expect("valid template"),
     );
     bar.set_message(what.to_string());
     bar

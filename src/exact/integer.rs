@@ -127,6 +127,12 @@ impl From<usize> for Integer {
         Integer::from(u64::try_from(v).expect("usize fits in u64"))
     }
 }
+impl From<i128> for Integer {
+    fn from(v: i128) -> Self {
+        let m = v.unsigned_abs();
+        Integer::from_limbs(v < 0, &[m as u64, (m >> 64) as u64])
+    }
+}
 impl From<u64> for Integer {
     fn from(v: u64) -> Self {
         Integer::from_limbs(false, &[v])

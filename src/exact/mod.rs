@@ -13,6 +13,7 @@ pub mod pi_multiple;
 pub mod poly;
 pub mod ratfun;
 pub mod rational;
+pub mod reconstruct;
 pub mod spectral;
 
 pub use gap_function::{ClassError, GapFunction, Parity};

@@ -29,31 +29,31 @@ impl Prime {
     /// $a b R^{-1} \bmod p$ for $a b < p R$.
     #[inline(always)]
     pub fn mul(&self, a: u64, b: u64) -> u64 {
-        let t = a as u128 * b as u128;
+        self.redc(a as u128 * b as u128)
+    }
+    /// Montgomery reduction: $t R^{-1} \bmod p$ for $t < p R$ (e.g. a sum of products).
+    #[inline(always)]
+    pub fn redc(&self, t: u128) -> u64 {
         let m = (t as u64).wrapping_mul(self.pinv);
         let u = ((t + m as u128 * self.p as u128) >> 64) as u64;
-        if u >= self.p {
-            u - self.p
-        } else {
-            u
-        }
+        self.reduce_once(u)
+    }
+    /// $u \bmod p$ for $u < 2p$, without a branch: when $u < p$, $u - p$ wraps above $u$.
+    /// (The outcome of a comparison of residues is unpredictable, and a mispredicted branch
+    /// costs more than the product itself.)
+    #[inline(always)]
+    fn reduce_once(&self, u: u64) -> u64 {
+        u.min(u.wrapping_sub(self.p))
     }
     #[inline(always)]
     pub fn add(&self, a: u64, b: u64) -> u64 {
-        let s = a + b;
-        if s >= self.p {
-            s - self.p
-        } else {
-            s
-        }
+        self.reduce_once(a + b)
     }
     #[inline(always)]
     pub fn sub(&self, a: u64, b: u64) -> u64 {
-        if a >= b {
-            a - b
-        } else {
-            a + self.p - b
-        }
+        // a − b wraps above 2^64 − p exactly when a < b, and adding p brings it back.
+        let d = a.wrapping_sub(b);
+        d.min(d.wrapping_add(self.p))
     }
     pub fn enter(&self, a: u64) -> u64 {
         self.mul(a % self.p, self.r2)
@@ -61,7 +61,8 @@ impl Prime {
     pub fn leave(&self, a: u64) -> u64 {
         self.mul(a, 1)
     }
-    fn pow(&self, mut base: u64, mut e: u64) -> u64 {
+    /// $b^e$ (Montgomery form in and out).
+    pub fn pow(&self, mut base: u64, mut e: u64) -> u64 {
         let mut r = self.enter(1);
         while e > 0 {
             if e & 1 == 1 {
@@ -72,7 +73,14 @@ impl Prime {
         }
         r
     }
-    fn inverse(&self, a: u64) -> u64 {
+    /// The primitive $n$-th root of unity $\omega_n$ that [`ntt`] of length $n$ evaluates at:
+    /// entry $i$ of a transform is the polynomial's value at $\omega_n^i$.
+    pub fn root_of_unity(&self, n: usize) -> u64 {
+        debug_assert!(n.is_power_of_two() && n.trailing_zeros() <= TWO_ADICITY);
+        self.pow(self.root, (1u64 << TWO_ADICITY) / n as u64)
+    }
+    /// $a^{-1}$ (Montgomery form in and out); $a \ne 0$.
+    pub fn inverse(&self, a: u64) -> u64 {
         self.pow(a, self.p - 2)
     }
 
@@ -94,6 +102,21 @@ impl Prime {
         let y = self.mul(y, self.r2);
         if negative {
             self.sub(0, y)
+        } else {
+            y
+        }
+    }
+    /// $x \bmod p$ in normal form, for any prime of this family (no closeness to $2^{62}$
+    /// assumed, unlike [`Prime::residue_of_limbs`]).
+    pub fn residue_normal(&self, x: &Integer) -> u64 {
+        let (neg, limbs) = x.to_limbs();
+        let p = self.p as u128;
+        let y = limbs
+            .iter()
+            .rev()
+            .fold(0u128, |y, &l| ((y << 64) | l as u128) % p) as u64;
+        if neg && y != 0 {
+            self.p - y
         } else {
             y
         }
@@ -183,6 +206,32 @@ pub(crate) fn primes(count: usize) -> Vec<Prime> {
     list[..count].to_vec()
 }
 
+/// Primes below $2^{50}$ for lazy accumulation: a product of two residues is below
+/// $2^{100}$, so up to $2^{13}$ of them sum in a `u128` below $p\,2^{64}$, the bound under which
+/// one Montgomery reduction ([`Prime::redc`]) finishes the whole sum.
+pub(crate) const LAZY_PRIME_BITS: u32 = 50;
+
+static LAZY_PRIMES: Mutex<Vec<Prime>> = Mutex::new(Vec::new());
+
+/// The first `count` primes $c\,2^{24}+1 < 2^{50}$, largest first; see [`LAZY_PRIME_BITS`].
+/// Big integers are reduced modulo them only with [`Prime::residue_normal`].
+pub(crate) fn lazy_primes(count: usize) -> Vec<Prime> {
+    let mut list = LAZY_PRIMES.lock().expect("prime table");
+    let mut c = match list.last() {
+        Some(q) => (q.p >> TWO_ADICITY) - 1,
+        None => ((1u64 << LAZY_PRIME_BITS) >> TWO_ADICITY) - 1,
+    };
+    while list.len() < count {
+        // Far more than any order needs: about 2^26 / ln 2^50 ≈ 1.9 million such primes.
+        assert!(c > 1 << 20, "prime table exhausted");
+        if let Some(q) = Prime::new((c << TWO_ADICITY) + 1) {
+            list.push(q);
+        }
+        c -= 1;
+    }
+    list[..count].to_vec()
+}
+
 /// In-place cyclic NTT of length `a.len()` (a power of two), Montgomery form throughout.
 /// The inverse includes the factor $1/n$.
 pub(crate) fn ntt(a: &mut [u64], q: &Prime, inverse: bool) {
@@ -228,6 +277,89 @@ pub(crate) fn ntt(a: &mut [u64], q: &Prime, inverse: bool) {
         let n_inv = q.inverse(q.enter(n as u64));
         for x in a.iter_mut() {
             *x = q.mul(*x, n_inv);
+        }
+    }
+}
+
+/// A transform of one length modulo one prime with its twiddle factors computed once, for
+/// engines that take thousands of transforms of the same length.
+pub(crate) struct NttPlan {
+    prime: Prime,
+    /// Per stage (length 2, 4, …, n), the powers $\omega_{len}^i$, $i < len/2$, forward and
+    /// inverse, stored one stage after another.
+    forward: Vec<u64>,
+    inverse: Vec<u64>,
+    n_inv: u64,
+    n: usize,
+}
+
+impl NttPlan {
+    pub fn new(prime: &Prime, n: usize) -> NttPlan {
+        assert!(n.is_power_of_two() && n >= 2 && n.trailing_zeros() <= TWO_ADICITY);
+        let q = prime;
+        let (mut forward, mut inverse) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        let mut len = 2;
+        while len <= n {
+            let w = q.root_of_unity(len);
+            let w_inv = q.inverse(w);
+            let (mut a, mut b) = (q.enter(1), q.enter(1));
+            for _ in 0..len / 2 {
+                forward.push(a);
+                inverse.push(b);
+                a = q.mul(a, w);
+                b = q.mul(b, w_inv);
+            }
+            len <<= 1;
+        }
+        NttPlan {
+            prime: *q,
+            forward,
+            inverse,
+            n_inv: q.inverse(q.enter(n as u64)),
+            n,
+        }
+    }
+    /// The same transform as [`ntt`]: entry $i$ becomes the value at $\omega_n^i$.
+    pub fn forward(&self, a: &mut [u64]) {
+        self.run(a, &self.forward);
+    }
+    /// The inverse, including the factor $1/n$.
+    pub fn inverse(&self, a: &mut [u64]) {
+        self.run(a, &self.inverse);
+        for x in a.iter_mut() {
+            *x = self.prime.mul(*x, self.n_inv);
+        }
+    }
+    fn run(&self, a: &mut [u64], twiddles: &[u64]) {
+        let (n, q) = (self.n, &self.prime);
+        assert_eq!(a.len(), n, "transform length");
+        let mut j = 0;
+        for i in 1..n {
+            let mut bit = n >> 1;
+            while j & bit != 0 {
+                j ^= bit;
+                bit >>= 1;
+            }
+            j |= bit;
+            if i < j {
+                a.swap(i, j);
+            }
+        }
+        let (mut len, mut offset) = (2, 0);
+        while len <= n {
+            let half = len / 2;
+            let w = &twiddles[offset..offset + half];
+            for chunk in a.chunks_exact_mut(len) {
+                let (lo, hi) = chunk.split_at_mut(half);
+                for ((x, y), &w) in lo.iter_mut().zip(hi.iter_mut()).zip(w) {
+                    let u = *x;
+                    let v = q.mul(*y, w);
+                    *x = q.add(u, v);
+                    *y = q.sub(u, v);
+                }
+            }
+            offset += half;
+            len <<= 1;
         }
     }
 }
@@ -323,6 +455,15 @@ mod tests {
         assert_eq!(crt.reconstruct(&v), x);
         // A cyclic convolution of length 8 by NTT equals the direct one.
         let q = &qs[0];
+        // The planned transform is the same map as the plain one, and inverts.
+        let plan = NttPlan::new(q, 16);
+        let x: Vec<u64> = (0..16u64).map(|i| q.enter(i * i + 3)).collect();
+        let (mut y, mut z) = (x.clone(), x.clone());
+        ntt(&mut y, q, false);
+        plan.forward(&mut z);
+        assert_eq!(y, z);
+        plan.inverse(&mut z);
+        assert_eq!(z, x);
         let a: Vec<u64> = (1..=8).map(|i| q.enter(i)).collect();
         let b: Vec<u64> = (1..=8).map(|i| q.enter(i * i)).collect();
         let (mut fa, mut fb) = (a.clone(), b.clone());

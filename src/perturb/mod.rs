@@ -1,6 +1,8 @@
 //! Order-by-order perturbation engines in the softness $\eta$.
 
 pub mod degenerate;
+pub mod modular_lift;
 pub mod thin_layer;
 
+pub use modular_lift::ThinLayerLift;
 pub use thin_layer::{ThinLayerSeries, MAX_ORDER};

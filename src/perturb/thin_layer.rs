@@ -39,6 +39,13 @@ pub struct ThinLayerSeries {
 pub enum ThinLayerError {
     #[error("order {order} requested; accepted orders are 1..={MAX_ORDER}")]
     OrderOutOfRange { order: usize },
+    /// A multimodular identity failed modulo a prime ([`super::modular_lift`]): a bug.
+    #[error("at order {order}, {stage} fails modulo the prime {prime}")]
+    Inconsistent {
+        order: usize,
+        stage: &'static str,
+        prime: u64,
+    },
     #[error("at order {order}, {stage}: {source}")]
     Class {
         order: usize,

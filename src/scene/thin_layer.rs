@@ -5,7 +5,8 @@ use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
 use crate::export::{Fact, Quantity, Report, Series};
-use crate::perturb::ThinLayerSeries;
+use crate::perturb::modular_lift::CHECK_PRIMES;
+use crate::perturb::{ThinLayerLift, ThinLayerSeries};
 
 /// Scalings of §2–3: pressure $p_0 = \sqrt{2R}\,\mu V / h_0^{3/2}$, contact length
 /// $l_c = \sqrt{2 h_0 R}$, softness $\eta = \sqrt2\,\mu V H_l R^{1/2} / ((2G+\lambda) h_0^{5/2})$
@@ -69,37 +70,58 @@ fn numbers(v: &[Rational], pi_power: u32) -> Vec<Quantity> {
         .collect()
 }
 
-/// The report for `asym derive thin-layer --orders K`.
-pub fn report(s: &ThinLayerSeries) -> Report {
-    let k_max = s.orders();
-    let mut facts = Vec::new();
-
-    // Zero of the pressure near the origin: p₀(x) + η p₁(x) = 0 at x₀ = −η p₁(0)/p₀′(0).
-    let slope = s.pressure[0].derivative().value_at_origin();
-    let x0 = -(&s.pressure[1].value_at_origin() / &slope);
-    let x0_text = PiMultiple::rational(x0.clone());
-    facts.push(Fact {
-        key: "pressure_zero",
-        title: "Zero of the pressure near the contact".into(),
-        text: format!("p(x₀) = 0 at x₀ = ({})·η + O(η²)", x0_text.to_text()),
-        latex: format!(
-            "p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)",
-            x0_text.to_latex()
+/// The model equations, LaTeX with a plain-text twin.
+fn model() -> Vec<(String, String)> {
+    vec![
+        (
+            "\\frac{d}{dx}\\left(6h + h^3 \\frac{dp}{dx}\\right) = 0,\\quad h = 1 + x^2 + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
+            "Reynolds: (6h + h³ p′)′ = 0, h = 1 + x² + η p, p(±∞) = 0".into(),
         ),
-        sympy: format!("({})*eta", x0_text.to_sympy()),
-        check: Some(if x0 == Rational::ratio(-9, 10) {
-            "agrees with the paper (§3): p(−9η/10) = 0".into()
-        } else {
-            format!(
-                "DIFFERS from the paper's −9η/10 (§3): derived {}",
-                x0_text.to_text()
-            )
-        }),
-    });
+        (
+            "h^3 p' = C - 6h,\\qquad p = \\sum_k \\eta^k p_k,\\quad C = \\sum_k \\eta^k C_k".into(),
+            "integrated once: h³ p′ = C − 6h, expanded p = Σ η^k p_k, C = Σ η^k C_k".into(),
+        ),
+    ]
+}
 
+/// Lift, pressure (when the engine kept it), load and torque series.
+fn scalar_series(
+    lift: &[Rational],
+    load: &[Rational],
+    torque: &[Rational],
+    pressure: Option<&[crate::exact::GapFunction]>,
+) -> Vec<Series> {
+    let mut series = vec![Series::lift(
+        "L = \\int_{-\\infty}^{\\infty} p\\,dx = \\sum_k L_k\\,\\eta^k",
+        numbers(lift, 1),
+    )];
+    if let Some(p) = pressure {
+        series.push(Series::pressure(
+            "p(x) = \\sum_k p_k(x)\\,\\eta^k",
+            p.iter().cloned().map(Quantity::Function).collect(),
+        ));
+    }
+    series.push(Series::load(
+        "h^3 p' = C - 6h,\\qquad C = \\sum_k C_k\\,\\eta^k",
+        numbers(load, 0),
+    ));
+    series.push(Series::torque(
+        "\\Gamma = \\int_{-\\infty}^{\\infty} x\\,p\\,dx = \\sum_k \\Gamma_k\\,\\eta^k",
+        numbers(torque, 1),
+    ));
+    series
+}
+
+/// The facts and symmetry note that follow from the scalar coefficients alone (both engines).
+fn scalar_facts(
+    lift: &[Rational],
+    load: &[Rational],
+    torque: &[Rational],
+) -> (Vec<Fact>, Vec<String>) {
+    let k_max = lift.len() - 1;
+    let mut facts = Vec::new();
     // The lift series itself, nonzero terms through order K.
-    let terms: Vec<(String, String, String)> = s
-        .lift_over_pi
+    let terms: Vec<(String, String, String)> = lift
         .iter()
         .enumerate()
         .filter(|(_, q)| !q.is_zero())
@@ -144,17 +166,17 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1)
             .replace("+ -", "- "),
         sympy: join(2, " + "),
-        check: Some(if s.lift_over_pi[1] == Rational::ratio(3, 8) {
+        check: Some(if lift[1] == Rational::ratio(3, 8) {
             "L_1 = 3π/8 agrees with the paper (§3)".into()
         } else {
             format!(
                 "L_1 DIFFERS from the paper's 3π/8 (§3): derived {}",
-                PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_text()
+                PiMultiple::new(lift[1].clone(), 1).to_text()
             )
         }),
     });
 
-    let l1 = PiMultiple::new(s.lift_over_pi[1].clone(), 1);
+    let l1 = PiMultiple::new(lift[1].clone(), 1);
     let dim = lift_scale().times(&l1);
     let agrees = dim == paper_table_1();
     facts.push(Fact {
@@ -179,19 +201,19 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     let violations: Vec<String> = (0..=k_max)
         .flat_map(|k| {
             let mut v = Vec::new();
-            if k % 2 == 0 && !s.lift_over_pi[k].is_zero() {
+            if k % 2 == 0 && !lift[k].is_zero() {
                 v.push(format!("L_{k}"));
             }
-            if k % 2 == 1 && !s.torque_over_pi[k].is_zero() {
+            if k % 2 == 1 && !torque[k].is_zero() {
                 v.push(format!("Γ_{k}"));
             }
-            if k % 2 == 1 && !s.load_constant[k].is_zero() {
+            if k % 2 == 1 && !load[k].is_zero() {
                 v.push(format!("C_{k}"));
             }
             v
         })
         .collect();
-    let mut notes = vec![if violations.is_empty() {
+    let notes = vec![if violations.is_empty() {
         format!("the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) were computed, not assumed, and hold exactly through order {k_max}")
     } else {
         format!(
@@ -199,22 +221,46 @@ pub fn report(s: &ThinLayerSeries) -> Report {
             violations.join(", ")
         )
     }];
+    (facts, notes)
+}
+
+/// The report for `asym derive thin-layer --orders K`.
+pub fn report(s: &ThinLayerSeries) -> Report {
+    let k_max = s.orders();
+    let mut facts = Vec::new();
+
+    // Zero of the pressure near the origin: p₀(x) + η p₁(x) = 0 at x₀ = −η p₁(0)/p₀′(0).
+    let slope = s.pressure[0].derivative().value_at_origin();
+    let x0 = -(&s.pressure[1].value_at_origin() / &slope);
+    let x0_text = PiMultiple::rational(x0.clone());
+    facts.push(Fact {
+        key: "pressure_zero",
+        title: "Zero of the pressure near the contact".into(),
+        text: format!("p(x₀) = 0 at x₀ = ({})·η + O(η²)", x0_text.to_text()),
+        latex: format!(
+            "p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)",
+            x0_text.to_latex()
+        ),
+        sympy: format!("({})*eta", x0_text.to_sympy()),
+        check: Some(if x0 == Rational::ratio(-9, 10) {
+            "agrees with the paper (§3): p(−9η/10) = 0".into()
+        } else {
+            format!(
+                "DIFFERS from the paper's −9η/10 (§3): derived {}",
+                x0_text.to_text()
+            )
+        }),
+    });
+
+    let (scalar, mut notes) = scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
+    facts.extend(scalar);
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
 
     Report {
         scene: "thin-layer",
         title: "Thin compressible layer (Winkler): h = 1 + x² + η p".into(),
         parameters: vec![("orders", serde_json::json!(k_max))],
-        model: vec![
-            (
-                "\\frac{d}{dx}\\left(6h + h^3 \\frac{dp}{dx}\\right) = 0,\\quad h = 1 + x^2 + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
-                "Reynolds: (6h + h³ p′)′ = 0, h = 1 + x² + η p, p(±∞) = 0".into(),
-            ),
-            (
-                "h^3 p' = C - 6h,\\qquad p = \\sum_k \\eta^k p_k,\\quad C = \\sum_k \\eta^k C_k".into(),
-                "integrated once: h³ p′ = C − 6h, expanded p = Σ η^k p_k, C = Σ η^k C_k".into(),
-            ),
-        ],
+        model: model(),
         method: vec![
             "With $t = 1/(1+x^2)$ and $g = 1 + \\eta\\, t p$ (so $h = g/t$), order $k$ of $g^3 p' = t^3 C - 6t^2 g$ reads $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$ with $g_0 = 1$, $g_k = t\\,p_{k-1}$ and $G = g^3 = \\sum_k G_k \\eta^k$ from $k G_k = \\sum_{j=1}^{k}(4j-k)\\,g_j G_{k-j}$.".into(),
             "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The load constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
@@ -230,28 +276,49 @@ pub fn report(s: &ThinLayerSeries) -> Report {
                 PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_latex()
             ),
         ],
-        series: vec![
-            Series::lift(
-                "L = \\int_{-\\infty}^{\\infty} p\\,dx = \\sum_k L_k\\,\\eta^k",
-                numbers(&s.lift_over_pi, 1),
-            ),
-            Series::pressure(
-                "p(x) = \\sum_k p_k(x)\\,\\eta^k",
-                s.pressure.iter().cloned().map(Quantity::Function).collect(),
-            ),
-            Series::load(
-                "h^3 p' = C - 6h,\\qquad C = \\sum_k C_k\\,\\eta^k",
-                numbers(&s.load_constant, 0),
-            ),
-            Series::torque(
-                "\\Gamma = \\int_{-\\infty}^{\\infty} x\\,p\\,dx = \\sum_k \\Gamma_k\\,\\eta^k",
-                numbers(&s.torque_over_pi, 1),
-            ),
-        ],
+        series: scalar_series(
+            &s.lift_over_pi,
+            &s.load_constant,
+            &s.torque_over_pi,
+            Some(&s.pressure),
+        ),
         facts,
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
         notes,
     }
+}
+
+/// The report for `asym derive thin-layer --orders K --lift-only`: the scalar coefficients
+/// from the multimodular engine, without the pressure terms.
+pub fn lift_report(l: &ThinLayerLift) -> Report {
+    let k_max = l.lift_over_pi.len() - 1;
+    let (facts, mut notes) = scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
+    if notes[0].contains("computed, not assumed") {
+        // This engine keeps each term with one parity, so these zeros are its structure; the
+        // full engine (without --lift-only) computes and checks them.
+        notes[0] = "the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) are built into this engine, which keeps each term with one parity; `asym derive thin-layer` without --lift-only computes and checks them".into();
+    }
+    notes.push(format!(
+        "computed modulo {} primes of 62 bits and rebuilt by rational reconstruction; each value agrees with {} further primes not used to find it",
+        l.moduli, CHECK_PRIMES
+    ));
+    notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
+    let mut r = Report::new(
+        "thin-layer",
+        "Thin compressible layer (Winkler): h = 1 + x² + η p — lift, load and torque",
+    );
+    r.parameters = vec![
+        ("orders", serde_json::json!(k_max)),
+        ("lift_only", serde_json::json!(true)),
+    ];
+    r.model = model();
+    r.method = vec![
+        "The recursion of the exact engine (order $k$: $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$, $t = 1/(1+x^2)$, $g_k = t\\,p_{k-1}$, $G = g^3$) is run modulo word-size primes, each term held as its values at roots of unity so that every product is pointwise. Only $L_k/\\pi$, $C_k$ and $\\Gamma_k/\\pi$ are rebuilt, by Chinese remaindering and rational reconstruction.".into(),
+    ];
+    r.series = scalar_series(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi, None);
+    r.facts = facts;
+    r.notes = notes;
+    r
 }

@@ -126,3 +126,26 @@ fn json_contract() {
     assert_eq!(v["lift"][2]["exact"], "0");
     assert_eq!(v["lift"][3]["value"], -3.502078138742919);
 }
+
+/// `--lift-only` (the multimodular engine) prints the same lift, load and torque entries as
+/// the full exact engine, and no pressure terms.
+#[test]
+fn lift_only_agrees_with_the_full_series_in_json() {
+    let json = |extra: &[&str]| {
+        let mut args = vec!["derive", "thin-layer", "--orders", "13", "--format", "json"];
+        args.extend_from_slice(extra);
+        let out = asym(&args);
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let (full, lift) = (json(&[]), json(&["--lift-only"]));
+    for key in ["lift", "load", "torque"] {
+        assert_eq!(full[key], lift[key], "{key}");
+        assert_eq!(lift[key].as_array().unwrap().len(), 14, "{key}");
+    }
+    assert!(lift.get("pressure").is_none());
+    assert_eq!(lift["parameters"]["lift_only"], serde_json::json!(true));
+    assert_eq!(full["dimensional_lift"], lift["dimensional_lift"]);
+    let bad = asym(&["derive", "thin-layer", "--lift-only", "--orders", "151"]);
+    assert_eq!(bad.status.code(), Some(2));
+}

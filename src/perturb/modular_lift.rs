@@ -1,0 +1,504 @@
+//! The thin-layer lift, load and torque series by multimodular arithmetic: the whole
+//! recursion of [`super::thin_layer`] run modulo hundreds of word-size primes, and only the
+//! scalars a user asked for rebuilt as exact rationals.
+//!
+//! The exact engine carries every pressure term $p_k$ with coefficients of $\sim 0.6k^2$
+//! digits, so order $k$ costs $2k$ big-number polynomial products and the series costs
+//! $\sim K^5$. Modulo a prime $q$ every coefficient is one word, and each term is kept as its
+//! values at the $N$-th roots of unity ($N > 3K+3$, the largest $t$-degree of a product), where
+//! the products of a convolution are pointwise: order $k$ costs $2kN$ word products and four
+//! transforms, the whole recursion $\sim K^2 N$ per prime. The residues of $L_k/\pi$, $C_k$
+//! and $\Gamma_k/\pi$ from enough primes determine them by Chinese remaindering and rational
+//! reconstruction ([`rational_reconstruction`]).
+//!
+//! **Certificate.** No a-priori bound on the size of $L_k$ is used. A value is reconstructed
+//! from all primes but the last [`CHECK_PRIMES`], and accepted only if it agrees with each of
+//! those: a wrong fraction $a/b$ would have to satisfy $a \equiv b\,L_k$ modulo
+//! [`CHECK_PRIMES`] further primes of $62$ bits that played no part in finding it.
+//! Tests compare the result with the exact engine, term by term, on both backends.
+
+use super::thin_layer::{ThinLayerError, MAX_ORDER};
+use crate::exact::modular::{lazy_primes, NttPlan, Prime, LAZY_PRIME_BITS};
+use crate::exact::reconstruct::rational_reconstruction;
+use crate::exact::{Integer, Rational};
+
+/// Primes held back from each reconstruction to check it.
+pub const CHECK_PRIMES: usize = 8;
+
+/// The scalar coefficients of the thin-layer expansion through order $K$, exact.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ThinLayerLift {
+    /// $L_k/\pi$, $k = 0..=K$.
+    pub lift_over_pi: Vec<Rational>,
+    /// $C_k$.
+    pub load_constant: Vec<Rational>,
+    /// $\Gamma_k/\pi$.
+    pub torque_over_pi: Vec<Rational>,
+    /// How many primes the reconstruction needed, checks included.
+    pub moduli: usize,
+}
+
+/// The residues of one prime, Montgomery form: `[lift, load, torque][k]`.
+type Residues = [Vec<u64>; 3];
+
+impl ThinLayerLift {
+    /// Computes $L_k$, $C_k$, $\Gamma_k$ for $k \le K$ = `orders`; `progress(done, expected)`
+    /// reports primes processed against the current estimate of primes needed.
+    pub fn derive(
+        orders: usize,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<ThinLayerLift, ThinLayerError> {
+        if orders == 0 || orders > MAX_ORDER {
+            return Err(ThinLayerError::OrderOutOfRange { order: orders });
+        }
+        let scalars = 3 * (orders + 1);
+        let mut accepted: Vec<Option<Rational>> = vec![None; scalars];
+        let mut residues: Vec<Residues> = Vec::new();
+        let mut primes: Vec<Prime> = Vec::new();
+        let mut garner = Garner::default();
+        // Numerator and denominator of L_k together take about 4.1 k² bits (measured
+        // through k = 150); start a little above that, and let the values say if more is needed.
+        let mut wanted = expected_primes(orders);
+        loop {
+            progress(residues.len(), wanted);
+            let start = primes.len();
+            primes = lazy_primes(wanted);
+            let fresh =
+                expand_in_parallel(&primes[start..], orders, |n| progress(start + n, wanted))?;
+            residues.extend(fresh);
+            garner.extend(&primes);
+            let pending = reconstruct_pending(&garner, &residues, &mut accepted);
+            if pending == 0 {
+                break;
+            }
+            // Too few primes for the largest values: grow by the missing part of the estimate,
+            // at least a quarter more.
+            wanted = primes.len() + (primes.len() / 4).max(CHECK_PRIMES + 8);
+        }
+        progress(primes.len(), primes.len());
+        let mut values = accepted
+            .into_iter()
+            .map(|v| v.expect("every value was accepted"));
+        let mut take = || (&mut values).take(orders + 1).collect::<Vec<_>>();
+        Ok(ThinLayerLift {
+            lift_over_pi: take(),
+            load_constant: take(),
+            torque_over_pi: take(),
+            moduli: primes.len(),
+        })
+    }
+}
+
+/// Primes for the largest values at order $K$, with the checks.
+fn expected_primes(orders: usize) -> usize {
+    (expected_bits(orders) / (LAZY_PRIME_BITS as f64 - 0.5)).ceil() as usize + CHECK_PRIMES
+}
+
+/// Bits of numerator and denominator together of the largest value at order $k$: about
+/// $4.1k^2$, measured through $k = 150$; a little more is asked for.
+fn expected_bits(k: usize) -> f64 {
+    4.5 * (k * k) as f64 + 64.0
+}
+
+/// Tries every value not yet accepted, in increasing order within each series, stopping a
+/// series at its first failure (its later values are larger still). Each value is rebuilt
+/// from the shortest prefix of primes its expected size needs (the previous value of its
+/// series, scaled by $k^2$), and checked against the next [`CHECK_PRIMES`]. Returns how many
+/// values remain.
+fn reconstruct_pending(
+    garner: &Garner,
+    residues: &[Residues],
+    accepted: &mut [Option<Rational>],
+) -> usize {
+    let available = residues.len() - CHECK_PRIMES;
+    let per_series = accepted.len() / 3;
+    for series in 0..3 {
+        let mut last_size: Option<(usize, u64)> = None; // (order, bits) of the last nonzero value
+        for k in 0..per_series {
+            let slot = series * per_series + k;
+            if let Some(x) = &accepted[slot] {
+                if !x.is_zero() {
+                    last_size = Some((k, x.numer().bits() + x.denom().bits()));
+                }
+                continue;
+            }
+            let of = |r: &Residues| r[series][k];
+            if residues.iter().all(|r| of(r) == 0) {
+                accepted[slot] = Some(Rational::zero());
+                continue;
+            }
+            let expected = match last_size {
+                // Sizes grow like k²; C₀ sits at k = 0, hence the max(1).
+                Some((j, bits)) => {
+                    let growth = (k as f64 / j.max(1) as f64).powi(2);
+                    bits as f64 * growth * 1.05 + 64.0
+                }
+                None => expected_bits(k),
+            };
+            let per_prime = LAZY_PRIME_BITS as f64 - 0.5;
+            let mut used = ((expected / per_prime).ceil() as usize).clamp(1, available);
+            let v: Vec<u64> = residues.iter().map(of).collect();
+            let value = loop {
+                let (x, modulus) = garner.prefix(&v, used);
+                let checks = &garner.primes[used..used + CHECK_PRIMES];
+                match rational_reconstruction(&x, &modulus) {
+                    Some(x) if agrees(&x, checks, &v[used..used + CHECK_PRIMES]) => break Some(x),
+                    _ if used == available => break None,
+                    _ => used = (used + used / 4 + 1).min(available),
+                }
+            };
+            match value {
+                Some(x) => {
+                    last_size = Some((k, x.numer().bits() + x.denom().bits()));
+                    accepted[slot] = Some(x);
+                }
+                None => break,
+            }
+        }
+    }
+    accepted.iter().filter(|v| v.is_none()).count()
+}
+
+/// $a \equiv b\,r_i \pmod{q_i}$ for each checking prime.
+fn agrees(x: &Rational, primes: &[Prime], residues: &[u64]) -> bool {
+    primes.iter().zip(residues).all(|(q, &r)| {
+        let (a, b) = (q.residue_normal(x.numer()), q.residue_normal(x.denom()));
+        // r is the residue in Montgomery form; its Montgomery product with the normal-form b
+        // is b·r in normal form, to compare with a.
+        b != 0 && q.mul(b, r) == a
+    })
+}
+
+/// Chinese remaindering by Garner's mixed-radix form, for any prefix of the primes so far:
+/// the digits of $X \bmod p_0\cdots p_{r-1}$ depend only on the first $r$ residues.
+#[derive(Default)]
+struct Garner {
+    primes: Vec<Prime>,
+    /// `inv[i][j]` $= p_j^{-1} \bmod p_i$ (Montgomery form), $j < i$.
+    inv: Vec<Vec<u64>>,
+    /// `modulus[r]` $= p_0 \cdots p_{r-1}$.
+    modulus: Vec<Integer>,
+}
+
+impl Garner {
+    fn extend(&mut self, primes: &[Prime]) {
+        if self.modulus.is_empty() {
+            self.modulus.push(Integer::one());
+        }
+        for (i, qi) in primes.iter().enumerate().skip(self.primes.len()) {
+            self.inv.push(
+                primes[..i]
+                    .iter()
+                    .map(|qj| qi.inverse(qi.enter(qj.p % qi.p)))
+                    .collect(),
+            );
+            let m = &self.modulus[i] * &Integer::from(qi.p);
+            self.modulus.push(m);
+            self.primes.push(*qi);
+        }
+    }
+
+    /// $X \in [0, M_r)$ with $X \equiv v_i \pmod{p_i}$, $i < r$ (residues in Montgomery
+    /// form), and $M_r$.
+    fn prefix(&self, v: &[u64], r: usize) -> (Integer, Integer) {
+        let mut digits: Vec<u64> = Vec::with_capacity(r);
+        for ((qi, &vi), inv) in self.primes[..r].iter().zip(v).zip(&self.inv) {
+            let mut t = qi.leave(vi);
+            // t ← (t − a_j)/p_j mod p_i; a normal-form value times a Montgomery-form one is
+            // in normal form.
+            for (a_j, inv_j) in digits.iter().zip(inv) {
+                t = qi.mul(qi.sub(t, a_j % qi.p), *inv_j);
+            }
+            digits.push(t);
+        }
+        // Horner from the top digit on raw limbs: X = a_{r−1}; X ← X p_i + a_i.
+        let mut limbs: Vec<u64> = Vec::with_capacity(r + 1);
+        for i in (0..r).rev() {
+            let (p, a) = (self.primes[i].p, digits[i]);
+            let mut carry = a as u128;
+            for l in limbs.iter_mut() {
+                let t = *l as u128 * p as u128 + carry;
+                *l = t as u64;
+                carry = t >> 64;
+            }
+            if carry > 0 {
+                limbs.push(carry as u64);
+            }
+        }
+        (Integer::from_limbs(false, &limbs), self.modulus[r].clone())
+    }
+}
+
+/// Runs [`expand_modulo`] for each prime, split over the available cores.
+fn expand_in_parallel(
+    primes: &[Prime],
+    orders: usize,
+    mut progress: impl FnMut(usize),
+) -> Result<Vec<Residues>, ThinLayerError> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(primes.len().max(1));
+    if threads <= 1 {
+        return primes
+            .iter()
+            .enumerate()
+            .map(|(i, q)| {
+                let r = expand_modulo(q, orders);
+                progress(i + 1);
+                r
+            })
+            .collect();
+    }
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let chunk = primes.len().div_ceil(threads);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = primes
+            .chunks(chunk)
+            .map(|qs| {
+                let done = &done;
+                s.spawn(move || {
+                    qs.iter()
+                        .map(|q| {
+                            let r = expand_modulo(q, orders);
+                            done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            r
+                        })
+                        .collect::<Result<Vec<_>, _>>()
+                })
+            })
+            .collect();
+        // The calling thread reports progress while the workers run.
+        while handles.iter().any(|h| !h.is_finished()) {
+            progress(done.load(std::sync::atomic::Ordering::Relaxed));
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        progress(done.load(std::sync::atomic::Ordering::Relaxed));
+        let mut out = Vec::with_capacity(primes.len());
+        for h in handles {
+            out.extend(h.join().expect("a worker panicked")?);
+        }
+        Ok(out)
+    })
+}
+
+/// One term of the class, $E(t)$ or $x\,O(t)$ (every term of the expansion has one parity):
+/// its coefficients and its values at the roots of unity, both modulo $q$ (Montgomery form).
+struct Term {
+    odd: bool,
+    values: Vec<u64>,
+    /// $4j$ times the values, for $g_j$ in Miller's recurrence (empty otherwise).
+    scaled: Vec<u64>,
+}
+
+/// The recursion of [`super::thin_layer`] modulo one prime; see the module notes.
+fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
+    let top = 3 * orders + 3; // highest t-degree of any product
+    let n = (top + 1).next_power_of_two();
+    let inconsistent = |order: usize, stage: &'static str| ThinLayerError::Inconsistent {
+        order,
+        stage,
+        prime: q.p,
+    };
+    let zero = 0u64;
+    let enter = |v: i64| {
+        let r = q.enter(v.unsigned_abs());
+        if v < 0 {
+            q.sub(zero, r)
+        } else {
+            r
+        }
+    };
+    // 1/m for the antiderivatives and Miller's recurrence.
+    let inv: Vec<u64> = (0..=2 * top + 2)
+        .map(|m| {
+            if m == 0 {
+                0
+            } else {
+                q.inverse(q.enter(m as u64))
+            }
+        })
+        .collect();
+    // ∫ t^m dx / π = binom(2m−2, m−1)/4^(m−1): w_m = w_{m−1} (2m−3)/(2(m−1)).
+    let mut weight = vec![0u64; top + 3];
+    weight[1] = q.enter(1);
+    for m in 2..weight.len() {
+        weight[m] = q.mul(
+            q.mul(weight[m - 1], enter(2 * m as i64 - 3)),
+            inv[2 * (m - 1)],
+        );
+    }
+    let integral = |c: &[u64]| {
+        c.iter()
+            .zip(&weight)
+            .skip(1)
+            .fold(zero, |s, (&a, &w)| q.add(s, q.mul(a, w)))
+    };
+    // x² = (1 − t)/t at the evaluation points ω^i: (ω^{−i} − 1).
+    let w_inv = q.inverse(q.root_of_unity(n));
+    let mut x_squared = Vec::with_capacity(n);
+    let mut w = q.enter(1);
+    for _ in 0..n {
+        x_squared.push(q.sub(w, q.enter(1)));
+        w = q.mul(w, w_inv);
+    }
+    let plan = NttPlan::new(q, n);
+    let transform = |c: &[u64]| {
+        let mut v = vec![0u64; n];
+        v[..c.len().min(n)].copy_from_slice(&c[..c.len().min(n)]);
+        plan.forward(&mut v);
+        v
+    };
+    let back = |mut v: Vec<u64>| {
+        plan.inverse(&mut v);
+        v
+    };
+    // Σ_j A_j B_{k−j} pointwise, the odd·odd products carrying x² = (1 − t)/t. Products
+    // are summed unreduced in u128 (each below 2^100, at most K + 1 ≤ 151 of them, far
+    // below p·2^64) and reduced once per point.
+    let dot = |pairs: &mut dyn Iterator<Item = (bool, &[u64], &[u64])>| {
+        let (mut even, mut odd_odd) = (vec![0u128; n], vec![0u128; n]);
+        for (both_odd, a, b) in pairs {
+            let acc = if both_odd { &mut odd_odd } else { &mut even };
+            for ((s, &x), &y) in acc.iter_mut().zip(a).zip(b) {
+                *s += x as u128 * y as u128;
+            }
+        }
+        even.iter()
+            .zip(&odd_odd)
+            .zip(&x_squared)
+            .map(|((&e, &o), &f)| q.add(q.redc(e), q.mul(q.redc(o), f)))
+            .collect::<Vec<u64>>()
+    };
+
+    let one = q.enter(1);
+    let constant = |odd: bool| Term {
+        odd,
+        values: vec![one; n],
+        scaled: Vec::new(),
+    };
+    let mut g: Vec<Term> = vec![constant(false)]; // g_0 = 1
+    let mut cube: Vec<Term> = vec![constant(false)]; // G_0 = 1
+    let mut dp: Vec<Term> = Vec::with_capacity(orders + 1);
+    let mut pressure: Vec<u64> = Vec::new(); // coefficients of p_{k−1}
+    let mut out: Residues = [
+        vec![0; orders + 1],
+        vec![0; orders + 1],
+        vec![0; orders + 1],
+    ];
+
+    for k in 0..=orders {
+        // g_k = t p_{k−1}, odd exactly when k is.
+        let g_k = if k == 0 {
+            vec![one]
+        } else {
+            let mut c = vec![0u64; pressure.len() + 1];
+            c[1..].copy_from_slice(&pressure);
+            let values = transform(&c);
+            let four_k = enter(4 * k as i64);
+            g.push(Term {
+                odd: k % 2 == 1,
+                scaled: values.iter().map(|&v| q.mul(v, four_k)).collect(),
+                values,
+            });
+            c
+        };
+        let mut convolution = vec![0u64; n];
+        if k > 0 {
+            // Miller: k G_k = Σ_{j=1}^{k} (4j − k) g_j G_{k−j}, as two unweighted sums over the
+            // stored 4j·g_j and g_j: G_k = (Σ 4j g_j G_{k−j})/k − Σ g_j G_{k−j}.
+            let pair = |a: &'_ Term, b: &'_ Term| a.odd && b.odd;
+            let weighted = dot(&mut (1..=k).map(|j| {
+                (
+                    pair(&g[j], &cube[k - j]),
+                    g[j].scaled.as_slice(),
+                    cube[k - j].values.as_slice(),
+                )
+            }));
+            let plain = dot(&mut (1..=k).map(|j| {
+                (
+                    pair(&g[j], &cube[k - j]),
+                    g[j].values.as_slice(),
+                    cube[k - j].values.as_slice(),
+                )
+            }));
+            let values = weighted
+                .iter()
+                .zip(&plain)
+                .map(|(&w, &p)| q.sub(q.mul(w, inv[k]), p))
+                .collect();
+            cube.push(Term {
+                odd: k % 2 == 1,
+                values,
+                scaled: Vec::new(),
+            });
+            convolution = back(dot(&mut (1..=k).map(|j| {
+                (
+                    pair(&cube[j], &dp[k - j]),
+                    cube[j].values.as_slice(),
+                    dp[k - j].values.as_slice(),
+                )
+            })));
+        }
+        // p_k′ = C_k t³ − 6 t² g_k − Σ_j G_j p_{k−j}′.
+        let mut known: Vec<u64> = convolution.iter().map(|&c| q.sub(zero, c)).collect();
+        // g_k has t-degree 3k, so t² g_k fits below the top degree.
+        for (m, &c) in g_k.iter().enumerate().take(3 * k + 1) {
+            known[m + 2] = q.sub(known[m + 2], q.mul(c, enter(6)));
+        }
+        let dp_odd = k % 2 == 1;
+        let load = if dp_odd {
+            // An odd integrand integrates to zero once it decays faster than 1/x.
+            if known[0] != 0 || known[1] != 0 {
+                return Err(inconsistent(k, "odd integrand not integrable"));
+            }
+            zero
+        } else {
+            if known[0] != 0 {
+                return Err(inconsistent(k, "even integrand not decaying"));
+            }
+            // Solvability: ∫ p_k′ dx = 0 fixes C_k, with ∫ t³ dx = 3π/8 = weight[3]·π.
+            let c = q.sub(zero, q.mul(integral(&known), q.inverse(weight[3])));
+            known[3] = q.add(known[3], c);
+            c
+        };
+        let mut p_k = vec![0u64; top + 1];
+        if dp_odd {
+            // d/dx G(t) = −2x t² G′(t): g_m = −o_{m+1}/(2m).
+            for m in 1..top {
+                p_k[m] = q.sub(zero, q.mul(known[m + 1], inv[2 * m]));
+            }
+        } else {
+            // d/dx[x F(t)] at t^m: (1 − 2m) f_m + 2(m − 1) f_{m−1} = e_m, solved downward;
+            // at m = 1 it is the solvability condition just imposed.
+            for m in (2..=top).rev() {
+                let rhs = q.add(known[m], q.mul(enter(2 * m as i64 - 1), p_k[m]));
+                p_k[m - 1] = q.mul(rhs, inv[2 * (m - 1)]);
+            }
+            if q.add(known[1], p_k[1]) != 0 {
+                return Err(inconsistent(k, "solvability"));
+            }
+        }
+        // p_k is even when its derivative is odd; L_k = ∫p_k, Γ_k = ∫x p_k, with
+        // x·xO = (1 − t) O/t.
+        let (lift, torque) = if dp_odd {
+            (integral(&p_k), zero)
+        } else {
+            if p_k[1] != 0 {
+                return Err(inconsistent(k, "torque integrand not decaying"));
+            }
+            let moment: Vec<u64> = (0..top).map(|m| q.sub(p_k[m + 1], p_k[m])).collect();
+            (zero, integral(&moment))
+        };
+        out[0][k] = lift;
+        out[1][k] = load;
+        out[2][k] = torque;
+        dp.push(Term {
+            odd: dp_odd,
+            values: transform(&known),
+            scaled: Vec::new(),
+        });
+        pressure = p_k;
+        pressure.truncate(top);
+    }
+    Ok(out)
+}

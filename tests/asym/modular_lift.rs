@@ -1,0 +1,38 @@
+//! The multimodular lift engine against the exact engine: the same rationals, every order.
+
+use asym::perturb::{ThinLayerLift, ThinLayerSeries};
+
+/// Proves that Chinese remaindering and rational reconstruction, with no size bound given,
+/// return exactly the exact engine's $L_k$, $C_k$ and $\Gamma_k$ — zeros included — through
+/// order 41, where the values have about a thousand digits.
+#[test]
+fn multimodular_scalars_equal_the_exact_engine_through_order_41() {
+    let exact = ThinLayerSeries::derive(41, |_| {}).unwrap();
+    let modular = ThinLayerLift::derive(41, |_, _| {}).unwrap();
+    assert_eq!(modular.lift_over_pi, exact.lift_over_pi);
+    assert_eq!(modular.load_constant, exact.load_constant);
+    assert_eq!(modular.torque_over_pi, exact.torque_over_pi);
+}
+
+/// Low orders: a single round of primes, and the smallest accepted K.
+#[test]
+fn first_orders_and_smallest_k() {
+    let one = ThinLayerLift::derive(1, |_, _| {}).unwrap();
+    assert_eq!(one.lift_over_pi[1].to_string(), "3/8");
+    assert_eq!(one.load_constant.len(), 2);
+    assert!(ThinLayerLift::derive(0, |_, _| {}).is_err());
+    assert!(ThinLayerLift::derive(asym::perturb::MAX_ORDER + 1, |_, _| {}).is_err());
+}
+
+/// A round of primes too small for the largest values is detected and followed by more
+/// primes; progress is reported against a growing estimate and ends complete.
+#[test]
+fn progress_ends_with_every_prime_accounted_for() {
+    let mut last = (0, 0);
+    let r = ThinLayerLift::derive(15, |done, expected| last = (done, expected)).unwrap();
+    assert_eq!(last, (r.moduli, r.moduli));
+    assert_eq!(
+        r.lift_over_pi[15],
+        ThinLayerSeries::derive(15, |_| {}).unwrap().lift_over_pi[15]
+    );
+}
