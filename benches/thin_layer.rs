@@ -10,7 +10,7 @@
 //!
 //! Larger orders take seconds to minutes, so each is timed over `ASYM_BENCH_RUNS` single runs
 //! (default 1) and reported with the peak resident memory of the process so far:
-//! `ASYM_BENCH_LIFT` (default `101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
+//! `ASYM_BENCH_LIFT` (default `81,101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
 
 use asym::exact::Integer;
 use asym::perturb::{ThinLayerLift, ThinLayerSeries};
@@ -50,12 +50,14 @@ fn orders_from(var: &str, default: &[usize]) -> Vec<usize> {
         .unwrap_or_else(|| default.to_vec())
 }
 
-/// Best of `runs` single runs of `derive`, printed with the peak memory so far.
-fn time_single_runs(what: &str, k: usize, runs: usize, derive: impl Fn(usize)) {
+/// Best of `runs` single runs of `derive`, printed with the peak memory so far; returns the
+/// last result.
+fn time_single_runs<T>(what: &str, k: usize, runs: usize, derive: impl Fn(usize) -> T) -> T {
     let mut best = f64::INFINITY;
-    for _ in 0..runs {
+    let mut last = None;
+    for _ in 0..runs.max(1) {
         let t = Instant::now();
-        derive(k);
+        last = Some(std::hint::black_box(derive(k)));
         best = best.min(t.elapsed().as_secs_f64());
     }
     println!(
@@ -63,6 +65,7 @@ fn time_single_runs(what: &str, k: usize, runs: usize, derive: impl Fn(usize)) {
         Integer::backend_name(),
         peak_rss_mib().unwrap_or(f64::NAN)
     );
+    last.expect("at least one run")
 }
 
 fn large_orders() {
@@ -71,15 +74,33 @@ fn large_orders() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(1);
     // The lift first: its memory is small, so the peak it reports is its own.
-    for k in orders_from("ASYM_BENCH_LIFT", &[101, 150]) {
-        time_single_runs("lift_through", k, runs, |k| {
-            std::hint::black_box(ThinLayerLift::derive(k, |_, _| {}).expect("derive"));
-        });
+    let mut lifts = Vec::new();
+    for k in orders_from("ASYM_BENCH_LIFT", &[81, 101, 150]) {
+        lifts.push(time_single_runs("lift_through", k, runs, |k| {
+            ThinLayerLift::derive(k, |_, _| {}).expect("derive")
+        }));
     }
     for k in orders_from("ASYM_BENCH_SERIES", &[81, 101]) {
-        time_single_runs("series_through", k, runs, |k| {
-            std::hint::black_box(ThinLayerSeries::derive(k, |_| {}).expect("derive"));
+        let series = time_single_runs("series_through", k, runs, |k| {
+            ThinLayerSeries::derive(k, |_| {}).expect("derive")
         });
+        // The two engines share no arithmetic beyond the integer type: where both ran, their
+        // coefficients must be identical (the tests check this only through order 41).
+        for l in lifts.iter().filter(|l| l.lift_over_pi.len() <= k + 1) {
+            let n = l.lift_over_pi.len();
+            assert_eq!(
+                l.lift_over_pi,
+                series.lift_over_pi[..n],
+                "lift through {}",
+                n - 1
+            );
+            assert_eq!(l.load_constant, series.load_constant[..n]);
+            assert_eq!(l.torque_over_pi, series.torque_over_pi[..n]);
+            println!(
+                "  lift_through/{} equals series_through/{k} term by term",
+                n - 1
+            );
+        }
     }
 }
 

@@ -14,6 +14,9 @@
 //! fraction-free dot product with a single normalisation: Kronecker substitution, or with
 //! the default backend at higher orders, transforms cached across orders
 //! ([`crate::exact::spectral`]).
+//!
+//! When only the scalars $L_k$, $C_k$, $\Gamma_k$ are wanted, [`super::modular_lift`] runs
+//! the same recursion modulo word-size primes and is far faster at high order.
 
 use crate::exact::spectral::{cached_gap_dot, GapSpectra};
 use crate::exact::{ClassError, GapFunction, Rational};
