@@ -249,30 +249,32 @@ fn expand_in_parallel(
             })
             .collect();
     }
-    let done = std::sync::atomic::AtomicUsize::new(0);
     let chunk = primes.len().div_ceil(threads);
+    let (tick, ticks) = std::sync::mpsc::channel::<()>();
     std::thread::scope(|s| {
         let handles: Vec<_> = primes
             .chunks(chunk)
             .map(|qs| {
-                let done = &done;
+                let tick = tick.clone();
                 s.spawn(move || {
                     qs.iter()
                         .map(|q| {
                             let r = expand_modulo(q, orders);
-                            done.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            let _ = tick.send(());
                             r
                         })
                         .collect::<Result<Vec<_>, _>>()
                 })
             })
             .collect();
-        // The calling thread reports progress while the workers run.
-        while handles.iter().any(|h| !h.is_finished()) {
-            progress(done.load(std::sync::atomic::Ordering::Relaxed));
-            std::thread::sleep(std::time::Duration::from_millis(20));
+        // The calling thread reports progress as primes complete; the channel closes when
+        // every worker has finished.
+        drop(tick);
+        let mut done = 0;
+        while ticks.recv().is_ok() {
+            done += 1;
+            progress(done);
         }
-        progress(done.load(std::sync::atomic::Ordering::Relaxed));
         let mut out = Vec::with_capacity(primes.len());
         for h in handles {
             out.extend(h.join().expect("a worker panicked")?);
