@@ -292,10 +292,79 @@ struct Term {
     scaled: Vec<u64>,
 }
 
+/// The $n$-th roots of unity modulo $q$ at which terms are held, with the transform between
+/// coefficients and values, and $x^2 = (1-t)/t$ at each point.
+struct Points<'q> {
+    q: &'q Prime,
+    n: usize,
+    plan: NttPlan,
+    /// $\omega^{-i} - 1$.
+    x_squared: Vec<u64>,
+}
+
+impl<'q> Points<'q> {
+    /// Enough points for the products of order `k`, whose $t$-degree is at most $3k + 3$.
+    fn for_order(q: &'q Prime, k: usize) -> Points<'q> {
+        let n = (3 * k + 4).next_power_of_two();
+        let w_inv = q.inverse(q.root_of_unity(n));
+        let mut x_squared = Vec::with_capacity(n);
+        let mut w = q.enter(1);
+        for _ in 0..n {
+            x_squared.push(q.sub(w, q.enter(1)));
+            w = q.mul(w, w_inv);
+        }
+        Points {
+            q,
+            n,
+            plan: NttPlan::new(q, n),
+            x_squared,
+        }
+    }
+    fn transform(&self, c: &[u64]) -> Vec<u64> {
+        let mut v = vec![0u64; self.n];
+        let m = c.len().min(self.n);
+        debug_assert!(c[m..].iter().all(|&x| x == 0), "degree below n");
+        v[..m].copy_from_slice(&c[..m]);
+        self.plan.forward(&mut v);
+        v
+    }
+    fn back(&self, mut v: Vec<u64>) -> Vec<u64> {
+        self.plan.inverse(&mut v);
+        v
+    }
+    /// The same polynomial at the points of `wider`.
+    fn widen(&self, values: &mut Vec<u64>, wider: &Points) {
+        let c = self.back(std::mem::take(values));
+        *values = wider.transform(&c);
+    }
+    /// $\sum_j A_j B_{k-j}$ pointwise, the odd·odd products carrying $x^2 = (1 - t)/t$.
+    /// Products are summed unreduced in `u128` (each below $2^{100}$, at most $K + 1 \le 151$
+    /// of them, far below $p\,2^{64}$) and reduced once per point.
+    fn dot(&self, pairs: &mut dyn Iterator<Item = (bool, &[u64], &[u64])>) -> Vec<u64> {
+        let (q, n) = (self.q, self.n);
+        let (mut even, mut odd_odd) = (vec![0u128; n], vec![0u128; n]);
+        for (both_odd, a, b) in pairs {
+            let acc = if both_odd { &mut odd_odd } else { &mut even };
+            for ((s, &x), &y) in acc.iter_mut().zip(a).zip(b) {
+                *s += x as u128 * y as u128;
+            }
+        }
+        even.iter()
+            .zip(&odd_odd)
+            .zip(&self.x_squared)
+            .map(|((&e, &o), &f)| q.add(q.redc(e), q.mul(q.redc(o), f)))
+            .collect()
+    }
+}
+
 /// The recursion of [`super::thin_layer`] modulo one prime; see the module notes.
+///
+/// The number of points grows with the order (a power of two above $3k + 3$), so that
+/// early orders are not paid at the size the last one needs; on growing, every stored term
+/// is carried to the new points.
 fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
     let top = 3 * orders + 3; // highest t-degree of any product
-    let n = (top + 1).next_power_of_two();
+    let mut points = Points::for_order(q, 0);
     let inconsistent = |order: usize, stage: &'static str| ThinLayerError::Inconsistent {
         order,
         stage,
@@ -335,51 +404,14 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
             .skip(1)
             .fold(zero, |s, (&a, &w)| q.add(s, q.mul(a, w)))
     };
-    // x² = (1 − t)/t at the evaluation points ω^i: (ω^{−i} − 1).
-    let w_inv = q.inverse(q.root_of_unity(n));
-    let mut x_squared = Vec::with_capacity(n);
-    let mut w = q.enter(1);
-    for _ in 0..n {
-        x_squared.push(q.sub(w, q.enter(1)));
-        w = q.mul(w, w_inv);
-    }
-    let plan = NttPlan::new(q, n);
-    let transform = |c: &[u64]| {
-        let mut v = vec![0u64; n];
-        v[..c.len().min(n)].copy_from_slice(&c[..c.len().min(n)]);
-        plan.forward(&mut v);
-        v
-    };
-    let back = |mut v: Vec<u64>| {
-        plan.inverse(&mut v);
-        v
-    };
-    // Σ_j A_j B_{k−j} pointwise, the odd·odd products carrying x² = (1 − t)/t. Products
-    // are summed unreduced in u128 (each below 2^100, at most K + 1 ≤ 151 of them, far
-    // below p·2^64) and reduced once per point.
-    let dot = |pairs: &mut dyn Iterator<Item = (bool, &[u64], &[u64])>| {
-        let (mut even, mut odd_odd) = (vec![0u128; n], vec![0u128; n]);
-        for (both_odd, a, b) in pairs {
-            let acc = if both_odd { &mut odd_odd } else { &mut even };
-            for ((s, &x), &y) in acc.iter_mut().zip(a).zip(b) {
-                *s += x as u128 * y as u128;
-            }
-        }
-        even.iter()
-            .zip(&odd_odd)
-            .zip(&x_squared)
-            .map(|((&e, &o), &f)| q.add(q.redc(e), q.mul(q.redc(o), f)))
-            .collect::<Vec<u64>>()
-    };
-
     let one = q.enter(1);
-    let constant = |odd: bool| Term {
+    let constant = |odd: bool, n: usize| Term {
         odd,
         values: vec![one; n],
         scaled: Vec::new(),
     };
-    let mut g: Vec<Term> = vec![constant(false)]; // g_0 = 1
-    let mut cube: Vec<Term> = vec![constant(false)]; // G_0 = 1
+    let mut g: Vec<Term> = vec![constant(false, points.n)]; // g_0 = 1
+    let mut cube: Vec<Term> = vec![constant(false, points.n)]; // G_0 = 1
     let mut dp: Vec<Term> = Vec::with_capacity(orders + 1);
     let mut pressure: Vec<u64> = Vec::new(); // coefficients of p_{k−1}
     let mut out: Residues = [
@@ -389,13 +421,24 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
     ];
 
     for k in 0..=orders {
+        if 3 * k + 4 > points.n {
+            let wider = Points::for_order(q, k);
+            for t in g.iter_mut().chain(cube.iter_mut()).chain(dp.iter_mut()) {
+                points.widen(&mut t.values, &wider);
+            }
+            for (j, t) in g.iter_mut().enumerate() {
+                let four_j = enter(4 * j as i64);
+                t.scaled = t.values.iter().map(|&v| q.mul(v, four_j)).collect();
+            }
+            points = wider;
+        }
         // g_k = t p_{k−1}, odd exactly when k is.
         let g_k = if k == 0 {
             vec![one]
         } else {
             let mut c = vec![0u64; pressure.len() + 1];
             c[1..].copy_from_slice(&pressure);
-            let values = transform(&c);
+            let values = points.transform(&c);
             let four_k = enter(4 * k as i64);
             g.push(Term {
                 odd: k % 2 == 1,
@@ -404,19 +447,20 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
             });
             c
         };
-        let mut convolution = vec![0u64; n];
+        // Coefficient arrays run to the top degree of the last order; values to the points.
+        let mut convolution = vec![0u64; top + 1];
         if k > 0 {
             // Miller: k G_k = Σ_{j=1}^{k} (4j − k) g_j G_{k−j}, as two unweighted sums over the
             // stored 4j·g_j and g_j: G_k = (Σ 4j g_j G_{k−j})/k − Σ g_j G_{k−j}.
             let pair = |a: &'_ Term, b: &'_ Term| a.odd && b.odd;
-            let weighted = dot(&mut (1..=k).map(|j| {
+            let weighted = points.dot(&mut (1..=k).map(|j| {
                 (
                     pair(&g[j], &cube[k - j]),
                     g[j].scaled.as_slice(),
                     cube[k - j].values.as_slice(),
                 )
             }));
-            let plain = dot(&mut (1..=k).map(|j| {
+            let plain = points.dot(&mut (1..=k).map(|j| {
                 (
                     pair(&g[j], &cube[k - j]),
                     g[j].values.as_slice(),
@@ -433,13 +477,14 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
                 values,
                 scaled: Vec::new(),
             });
-            convolution = back(dot(&mut (1..=k).map(|j| {
+            convolution = points.back(points.dot(&mut (1..=k).map(|j| {
                 (
                     pair(&cube[j], &dp[k - j]),
                     cube[j].values.as_slice(),
                     dp[k - j].values.as_slice(),
                 )
             })));
+            convolution.resize(top + 1, 0);
         }
         // p_k′ = C_k t³ − 6 t² g_k − Σ_j G_j p_{k−j}′.
         let mut known: Vec<u64> = convolution.iter().map(|&c| q.sub(zero, c)).collect();
@@ -496,7 +541,7 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
         out[2][k] = torque;
         dp.push(Term {
             odd: dp_odd,
-            values: transform(&known),
+            values: points.transform(&known),
             scaled: Vec::new(),
         });
         pressure = p_k;
