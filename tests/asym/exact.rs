@@ -51,3 +51,56 @@ proptest! {
         prop_assert_eq!((&x + &y).to_string().parse::<Rational>().unwrap(), &x + &y);
     }
 }
+
+/// $a b^{-1} \bmod m$ by the plain extended Euclidean algorithm (independent of the Lehmer
+/// blocks inside `rational_reconstruction`).
+fn residue_mod(q: &Rational, m: &Integer) -> Integer {
+    let (mut r0, mut r1) = (m.clone(), q.denom().div_rem(m).1);
+    let (mut s0, mut s1) = (Integer::zero(), Integer::one());
+    while !r1.is_zero() {
+        let (k, r) = r0.div_rem(&r1);
+        let s = &s0 - &(&k * &s1);
+        (r0, r1) = (r1, r);
+        (s0, s1) = (s1, s);
+    }
+    let (_, mut r) = (q.numer() * &s0).div_rem(m);
+    if r.is_negative() {
+        r = &r + m;
+    }
+    r
+}
+
+/// An integer from 64-bit limbs, for random big values.
+fn from_words(words: &[u64], negative: bool) -> Integer {
+    let mut x = Integer::zero();
+    for &w in words {
+        x = &(&x * &Integer::from(u64::MAX)) + &Integer::from(w);
+    }
+    if negative {
+        -x
+    } else {
+        x
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Rational reconstruction returns every fraction within its bound, of any size, through
+    /// both the Lehmer blocks (large values) and plain steps (the last ~128 bits): the basis
+    /// of the multimodular lift engine.
+    #[test]
+    fn reconstruction_recovers_random_fractions(
+        num in proptest::collection::vec(any::<u64>(), 1..12),
+        den in proptest::collection::vec(any::<u64>(), 1..12),
+        negative in any::<bool>(),
+    ) {
+        let q = Rational::new(from_words(&num, negative), from_words(&den, false) + Integer::one());
+        // A modulus with both |a| and |b| below its bound 2^⌊(bits(M) − 2)/2⌋: a power of a
+        // large prime.
+        let bits = 2 * q.numer().bits().max(q.denom().bits()) + 4;
+        let m = Integer::from(1_000_000_007i64).pow((bits / 29 + 1) as u32);
+        let r = residue_mod(&q, &m);
+        prop_assert_eq!(asym::exact::reconstruct::rational_reconstruction(&r, &m), Some(q));
+    }
+}
