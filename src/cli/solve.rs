@@ -8,7 +8,7 @@ use crate::numeric::nonlinear::{
     maximize_lift, solve_refined, sweep, MaximumParams, NonlinearError, RefinedParams,
 };
 use crate::numeric::RigidGap;
-use crate::perturb::{ThinLayerSeries, MAX_ORDER};
+use crate::perturb::{ThinLayerLift, MAX_ORDER};
 use crate::scene::sweep::MaximumStudy;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
@@ -257,12 +257,10 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
 
 pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     let ResumScene::ThinLayer(a) = scene;
-    let bar = output::progress(a.orders as u64 + 1, "thin-layer");
-    let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))
-        .map_err(|e| CliError::Failed(e.into()))?;
-    bar.finish_and_clear();
+    let series =
+        ThinLayerLift::derive(a.orders, |_, _| {}).map_err(|e| CliError::Failed(e.into()))?;
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
-    let r = crate::scene::tradeoff::resummation(&series, maximum).map_err(failure)?;
+    let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum).map_err(failure)?;
     let report = crate::scene::tradeoff::resum_report(&r);
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }

@@ -9,7 +9,7 @@ use crate::export::{Cell, Column, Record, Report, Table};
 use crate::numeric::nonlinear::{solve_refined, LiftMaximum, NonlinearError, RefinedParams};
 use crate::numeric::pade::{domb_sykes, odd_lift_coefficients, DombSykes, Pade, PadeF64};
 use crate::numeric::{solve, Mapping, RigidGap, SolverParams};
-use crate::perturb::ThinLayerSeries;
+use crate::perturb::ThinLayerLift;
 
 /// $\sum_{k \le K} L_k \eta^k$ from the exact $L_k/\pi$.
 #[derive(Debug, Clone)]
@@ -61,13 +61,13 @@ pub struct Resummation {
     pub solver_lift: [(f64, f64); 2],
 }
 
-/// Build the Padé table and the Domb–Sykes analysis from the exact series through `orders`.
+/// Build the Padé table and the Domb–Sykes analysis from the exact $L_k/\pi$, $k = 0..K$.
 pub fn resummation(
-    series: &ThinLayerSeries,
+    lift_over_pi: &[Rational],
     solver_maximum: LiftMaximum,
 ) -> Result<Resummation, NonlinearError> {
-    let orders = series.lift_over_pi.len() - 1;
-    let f = odd_lift_coefficients(&series.lift_over_pi);
+    let orders = lift_over_pi.len() - 1;
+    let f = odd_lift_coefficients(lift_over_pi);
     let ds = domb_sykes(&f).ok_or_else(|| NonlinearError::InvalidParameter {
         name: "orders",
         reason: format!("Domb–Sykes needs at least 11 orders, got {orders}"),
@@ -405,8 +405,9 @@ type Evaluator = Box<dyn Fn(f64) -> Option<f64>>;
 pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
     let k_max = 41;
     let t = Instant::now();
+    // The lift coefficients alone, by the multimodular engine (no pressure terms needed).
     let series =
-        ThinLayerSeries::derive(k_max, |_| {}).map_err(|e| NonlinearError::InvalidParameter {
+        ThinLayerLift::derive(k_max, |_, _| {}).map_err(|e| NonlinearError::InvalidParameter {
             name: "orders",
             reason: e.to_string(),
         })?;
