@@ -1,5 +1,5 @@
 //! Cost of the full nonlinear solver: one refined solve from a cold start at η = 0.1, 1, 10,
-//! 100 (relative lift error 1e-10, estimated by the grid ladder); one point of a sweep with
+//! 100, 1000 (relative lift error 1e-10, estimated by the grid ladder); one point of a sweep with
 //! continuation from its neighbour; and the maximum of the lift to ten digits.
 //!
 //! `cargo bench --bench nonlinear -- --warm-up-time 1 --measurement-time 3`
@@ -15,7 +15,7 @@ fn cold_solves(c: &mut Criterion) {
     g.sample_size(20);
     g.warm_up_time(Duration::from_millis(500));
     let p = RefinedParams::default();
-    for eta in [0.1, 1.0, 10.0, 100.0] {
+    for eta in [0.1, 1.0, 10.0, 100.0, 1000.0] {
         g.bench_with_input(BenchmarkId::from_parameter(eta), &eta, |b, &eta| {
             b.iter(|| solve_refined(eta, &p).expect("solve"))
         });

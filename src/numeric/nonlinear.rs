@@ -266,7 +266,11 @@ fn solve_refined_impl(
         let solved = match (ladder.last(), warm) {
             // The same softness on a coarser grid is the better start; if the coarse
             // solution is too rough to start Newton, continue from the rigid solution.
-            (Some(coarser), _) => solve_from(eta, &lp, coarser).or_else(|_| solve(eta, &lp)),
+            // (At eta = 0 the rigid start is exact; interpolation would only add rounding.)
+            (Some(coarser), _) if eta != 0.0 => {
+                solve_from(eta, &lp, coarser).or_else(|_| solve(eta, &lp))
+            }
+            (Some(_), _) => solve(eta, &lp),
             (None, Some(w)) => solve_from(eta, &lp, w).or_else(|_| solve(eta, &lp)),
             (None, None) => solve(eta, &lp),
         };
@@ -360,8 +364,8 @@ pub struct MaximumLevel {
 pub struct LiftMaximum {
     pub eta: Refined,
     pub lift: Refined,
-    /// $d^2L/d\eta^2$ at the maximum (finest grid, by the secant of the last two
-    /// derivative evaluations).
+    /// $d^2L/d\eta^2$ at the maximum (finest grid: central difference of $dL/d\eta$ with
+    /// step $10^{-3}\eta_{\max}$, relative error about $10^{-6}$).
     pub curvature: f64,
     pub levels: Vec<MaximumLevel>,
 }
@@ -415,10 +419,10 @@ pub fn maximize_lift(
     to: f64,
     params: &MaximumParams,
 ) -> Result<LiftMaximum, NonlinearError> {
-    if !(from.is_finite() && to.is_finite() && 0.0 < from && from < to) {
+    if !(from.is_finite() && to.is_finite() && 0.0 <= from && from < to) {
         return Err(NonlinearError::InvalidParameter {
             name: "bracket",
-            reason: format!("need 0 < from < to, both finite; got [{from}, {to}]"),
+            reason: format!("need 0 ≤ from < to, both finite; got [{from}, {to}]"),
         });
     }
     if params.nodes.is_empty() || params.nodes.windows(2).any(|w| w[1] <= w[0]) {
@@ -455,7 +459,7 @@ pub fn maximize_lift(
             state: start,
             evaluations: 0,
         };
-        let (root, slope) = brent_root(
+        let (root, _) = brent_root(
             &mut |eta| oracle.eval(eta),
             lo,
             hi,
@@ -463,7 +467,9 @@ pub fn maximize_lift(
             from,
             to,
         )?;
-        curvature = slope;
+        // L'' by a central difference of the exact discrete L' (step 1e-3 η: error ~1e-6).
+        let h = 1e-3 * root.max(1e-3);
+        curvature = (oracle.eval(root + h)? - oracle.eval(root - h)?) / (2.0 * h);
         let at_max = solve_from(root, &oracle.params, &oracle.state)?;
         levels.push(MaximumLevel {
             nodes,

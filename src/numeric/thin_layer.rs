@@ -1246,6 +1246,8 @@ impl<'a> Problem<'a> {
             torque_shift -= ki * self.torque_w[i];
         }
         let pressure = (0..self.n()).map(|i| self.pressure(z, i)).collect();
+        // -0 + 0 = +0: a rigid solution's lift prints as 0, not -0.
+        let lift = lift + T::from_real(0.0);
         ThinLayerSolution {
             softness: eta,
             lift,

@@ -282,6 +282,28 @@ fn degenerate_large_softness_error_estimate_is_honest() {
 }
 
 #[test]
+fn lift_is_accurate_across_eleven_decades() {
+    // η = 1e-8 .. 1e3: the refined solve's estimated relative lift error is below 1e-10 and
+    // the true one (against the series at small η, shooting elsewhere) below 1e-8.
+    let s = ThinLayerSeries::derive(21, |_| {}).unwrap();
+    for eta in [1e-8, 1e-6, 1e-4, 1e-2, 0.1, 1.0, 10.0, 100.0, 1000.0] {
+        let r = solve_refined(eta, &RefinedParams::default()).unwrap();
+        assert!(r.lift.relative_error() < 1e-10, "η = {eta}: {:?}", r.lift);
+        let truth = if eta <= 1e-2 {
+            series_lift(&s, eta)
+        } else {
+            shooting_lift(eta, r.mapping(), r.load_constant.value, 20_000).1
+        };
+        let rel = (r.lift.value / truth - 1.0).abs();
+        eprintln!(
+            "η = {eta:e}: lift {:.16e}, relative difference {rel:e}",
+            r.lift.value
+        );
+        assert!(rel < 1e-12, "η = {eta}: {rel:e}");
+    }
+}
+
+#[test]
 fn moderate_softness_agrees_with_shooting_and_the_known_value() {
     // L(2) ≈ 0.518826613112 (previous session, x = tan θ on 257 nodes).
     let r = solve_refined(2.0, &RefinedParams::default()).unwrap();
