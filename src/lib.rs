@@ -28,4 +28,5 @@ pub mod exact;
 pub mod export;
 pub mod numeric;
 pub mod perturb;
+pub mod response;
 pub mod scene;

@@ -23,3 +23,4 @@ pub use thin_layer::{
     refinement_estimate, solve, RefinementEstimate, Softness, SolveError, SolverParams,
     ThinLayerSolution,
 };
+pub mod wavenumber;

@@ -1,0 +1,198 @@
+//! The bonded incompressible layer of relative thickness $\zeta = H_l/\sqrt{2h_0R}$ (paper §6).
+//!
+//! A line load on an incompressible layer bonded to a rigid base, free of shear on top, gives
+//! (eq. 6.7 restricted to $k_y = 0$, in the scalings of eq. 6.10)
+//! $$ \hat K(k) = \frac{2\pi}{|k|}\,\varphi(2\zeta|k|),\qquad
+//!    \varphi(u) = \frac{\sinh u - u}{1 + u^2/2 + \cosh u}, $$
+//! so that $C_i(\zeta) = L_1 = \pi^2\int_0^\infty k^3 e^{-2k}\varphi(2\zeta k)\,dk$.
+//!
+//! **Thick layer, $\zeta \to \infty$.** $\varphi \to 1$: the half-space, $C_i \to 3\pi^2/8$.
+//! With $u = 2\zeta k$,
+//! $C_i - \frac{3\pi^2}{8} = -\frac{\pi^2}{16\zeta^4}\int_0^\infty u^3 e^{-u/\zeta}[1-\varphi(u)]\,du$,
+//! and expanding $e^{-u/\zeta}$,
+//! $$ C_i \sim \frac{3\pi^2}{8} - \frac{\pi^2}{16}\sum_{j\ge0}\frac{(-1)^j m_{3+j}}{j!\,\zeta^{4+j}},\qquad
+//!    m_n = \int_0^\infty u^n\,\frac{1 + u + u^2/2 + e^{-u}}{1 + u^2/2 + \cosh u}\,du , $$
+//! i.e. $C_i = \frac{3\pi^2}{8}\left(1 - \frac{m_3/6}{\zeta^4}\right) + O(\zeta^{-5})$ with
+//! $m_3/6 = 25.06\ldots$. (Replacing the denominator by $e^u/2$ and dropping $e^{-u}$ gives
+//! $m_3 \approx 2\int u^3(1+u+u^2/2)e^{-u}du = 180$, the paper's $30/\zeta^4$.)
+//!
+//! **Thin layer, $\zeta \to 0$.** $\varphi(u) = \sum_{j\ge0} c_j u^{2j+3}$ with rational $c_j$
+//! ($c_0 = 1/12$), so
+//! $$ C_i \sim \pi^2\sum_{j\ge0} c_j\,\frac{(2j+6)!}{16}\,\zeta^{2j+3} = \frac{15\pi^2}{4}\zeta^3 - \frac{189\pi^2}{2}\zeta^5 + \dots $$
+//! an asymptotic (divergent) series: $\varphi$ has poles at $u = \pm 1.478i$.
+//!
+//! **Numerics.** $\varphi$ is evaluated without overflow or cancellation: a Taylor series of
+//! $\sinh u - u$ for $u < 2$, and for $u \ge 2$ the $e^{-u}$-scaled form
+//! $\varphi = (1 - e^{-2u} - 2ue^{-u})/(1 + e^{-2u} + (2+u^2)e^{-u})$.
+
+use super::{check, ParameterError, Response};
+use crate::exact::Rational;
+use crate::numeric::degenerate::Estimate;
+use crate::numeric::wavenumber::gauss_legendre_f64;
+use std::f64::consts::PI;
+
+/// An incompressible layer of relative thickness $\zeta$.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IncompressibleLayer {
+    zeta: f64,
+}
+
+impl Default for IncompressibleLayer {
+    /// $\zeta = 1$, the paper's nonlinear example.
+    fn default() -> Self {
+        IncompressibleLayer { zeta: 1.0 }
+    }
+}
+
+impl IncompressibleLayer {
+    /// Refuses $\zeta \le 0$ and non-finite $\zeta$.
+    pub fn new(zeta: f64) -> Result<Self, ParameterError> {
+        check("ζ", zeta, zeta > 0.0, "a finite number > 0")?;
+        Ok(IncompressibleLayer { zeta })
+    }
+    pub fn zeta(&self) -> f64 {
+        self.zeta
+    }
+    /// $C_i(\zeta) = L_1$, with its error bound.
+    pub fn lift_coefficient(&self) -> Estimate {
+        self.first_order_lift()
+    }
+}
+
+/// $\varphi(u) = (\sinh u - u)/(1 + u^2/2 + \cosh u)$ for $u \ge 0$.
+pub fn phi(u: f64) -> f64 {
+    if u < 2.0 {
+        // sinh u − u = u³ Σ u^{2n}/(2n+3)!: no cancellation; 16 terms reach 2^32/35! ≈ 4e-31.
+        let v = u * u;
+        let (mut term, mut sum) = (1.0 / 6.0, 0.0);
+        for n in 0..16 {
+            sum += term;
+            term *= v / (((2 * n + 4) * (2 * n + 5)) as f64);
+        }
+        u * v * sum / (1.0 + 0.5 * v + u.cosh())
+    } else if u < 750.0 {
+        let e = (-u).exp();
+        (1.0 - e * e - 2.0 * u * e) / (1.0 + e * e + (2.0 + u * u) * e)
+    } else {
+        // 1 − φ < 3u²e^{−u} underflows, and u² itself may overflow (∞·0 would be NaN).
+        1.0
+    }
+}
+
+/// $1 - \varphi(u) = (1 + u + u^2/2 + e^{-u})/(1 + u^2/2 + \cosh u)$, scaled by $e^{-u}$ so that it
+/// neither overflows nor cancels.
+pub fn one_minus_phi(u: f64) -> f64 {
+    if u >= 750.0 {
+        // Below the smallest subnormal, and u² may overflow (∞·0 would be NaN).
+        return 0.0;
+    }
+    let e = (-u).exp();
+    2.0 * e * (1.0 + u + 0.5 * u * u + e) / (1.0 + e * e + (2.0 + u * u) * e)
+}
+
+impl Response for IncompressibleLayer {
+    fn name(&self) -> String {
+        format!("incompressible layer ζ = {}, K̂ = 2πφ(2ζk)/k", self.zeta)
+    }
+    fn symbol(&self, k: f64) -> f64 {
+        2.0 * PI * phi(2.0 * self.zeta * k) / k
+    }
+    fn scales(&self) -> Vec<f64> {
+        // φ changes character at u = 2ζk ~ 1 and has poles at u = ±1.478i.
+        vec![1.0 / (2.0 * self.zeta)]
+    }
+    fn symbol_bound_beyond(&self, k: f64) -> f64 {
+        // 0 ≤ φ < 1.
+        2.0 * PI / k
+    }
+}
+
+/// The rational Taylor coefficients $c_0, c_1, \dots$ of $\varphi(u) = \sum_j c_j u^{2j+3}$.
+pub fn phi_taylor(terms: usize) -> Vec<Rational> {
+    // φ/u³ = N(v)/D(v), v = u²: N = Σ_{n≥0} v^n/(2n+3)!, D = 2 + v + Σ_{n≥2} v^n/(2n)!.
+    let fact = |n: usize| (1..=n as i64).fold(Rational::one(), |a, i| &a * &Rational::from(i));
+    let num: Vec<Rational> = (0..terms).map(|n| fact(2 * n + 3).recip()).collect();
+    let den: Vec<Rational> = (0..terms)
+        .map(|n| match n {
+            0 => Rational::from(2),
+            1 => Rational::one(),
+            _ => fact(2 * n).recip(),
+        })
+        .collect();
+    let mut c: Vec<Rational> = Vec::with_capacity(terms);
+    for n in 0..terms {
+        let mut s = num[n].clone();
+        for j in 0..n {
+            s = &s - &(&c[j] * &den[n - j]);
+        }
+        c.push(&s / &den[0]);
+    }
+    c
+}
+
+/// The thin-layer series $C_i \sim \pi^2\sum_j a_j\zeta^{2j+3}$: the rationals $a_j = c_j (2j+6)!/16$.
+pub fn thin_series(terms: usize) -> Vec<Rational> {
+    let fact = |n: usize| (1..=n as i64).fold(Rational::one(), |a, i| &a * &Rational::from(i));
+    phi_taylor(terms)
+        .into_iter()
+        .enumerate()
+        .map(|(j, c)| &(&c * &fact(2 * j + 6)) / &Rational::from(16))
+        .collect()
+}
+
+/// $m_n = \int_0^\infty u^n[1 - \varphi(u)]\,du$, by composite Gauss–Legendre on doubling panels
+/// up to $u = 256$ (the integrand is $O(u^{n+2}e^{-u})$), with an error bound.
+pub fn thick_moment(n: u32) -> Estimate {
+    let rule40 = gauss_legendre_f64(40);
+    let rule20 = gauss_legendre_f64(20);
+    let mut edges = vec![0.0, 0.5];
+    while *edges.last().unwrap() < 256.0 {
+        let l = *edges.last().unwrap();
+        edges.push(2.0 * l);
+    }
+    let f = |u: f64| u.powi(n as i32) * one_minus_phi(u);
+    let (mut fine, mut diff, mut abs) = (0.0, 0.0, 0.0);
+    for w in edges.windows(2) {
+        let (mid, half) = (0.5 * (w[0] + w[1]), 0.5 * (w[1] - w[0]));
+        let q =
+            |r: &[(f64, f64)]| r.iter().map(|&(x, wt)| wt * f(mid + half * x)).sum::<f64>() * half;
+        let (a, b) = (q(&rule40), q(&rule20));
+        fine += a;
+        abs += a.abs();
+        diff += (a - b).abs();
+    }
+    // Tail beyond U = 256: 1 − φ ≤ 2e^{−u}(1 + u + u²/2 + 1) and ∫_U^∞ u^{n+2}e^{−u} ≤ 2U^{n+2}e^{−U}.
+    let u = 256.0f64;
+    let tail = 4.0 * u.powi(n as i32 + 2) * (-u).exp();
+    Estimate {
+        value: fine,
+        error: diff + tail + 8.0 * f64::EPSILON * abs,
+        method: format!("m_{n} = ∫₀^∞ u^{n} (1 − φ(u)) du, composite Gauss–Legendre (error: 40 against 20 points)"),
+    }
+}
+
+/// The thick-layer expansion through $\zeta^{-(4+J)}$, $J$ = `extra`:
+/// $C_i \approx \frac{3\pi^2}{8} - \frac{\pi^2}{16}\sum_{j=0}^{J}\frac{(-1)^j m_{3+j}}{j!\,\zeta^{4+j}}$.
+pub fn thick_expansion(zeta: f64, extra: u32) -> f64 {
+    let mut s = 0.0;
+    let mut fact = 1.0;
+    for j in 0..=extra {
+        if j > 0 {
+            fact *= j as f64;
+        }
+        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+        s += sign * thick_moment(3 + j).value / (fact * zeta.powi(4 + j as i32));
+    }
+    3.0 * PI * PI / 8.0 - PI * PI / 16.0 * s
+}
+
+/// The thin-layer expansion through $\zeta^{2J+3}$, $J$ = `extra`.
+pub fn thin_expansion(zeta: f64, extra: usize) -> f64 {
+    thin_series(extra + 1)
+        .iter()
+        .enumerate()
+        .map(|(j, a)| a.to_f64() * zeta.powi(2 * j as i32 + 3))
+        .sum::<f64>()
+        * PI
+        * PI
+}

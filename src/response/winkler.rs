@@ -1,0 +1,26 @@
+//! The thin compressible (Winkler) layer: $K[p] = p$, $\hat K = 1$ (paper §3).
+
+use super::{ClassResponse, Response};
+use crate::exact::GapFunction;
+
+/// The local "mattress" response $h_1 = p$.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Winkler;
+
+impl Response for Winkler {
+    fn name(&self) -> String {
+        "Winkler layer, K̂ = 1".into()
+    }
+    fn symbol(&self, _k: f64) -> f64 {
+        1.0
+    }
+    fn symbol_bound_beyond(&self, _k: f64) -> f64 {
+        1.0
+    }
+}
+
+impl ClassResponse for Winkler {
+    fn first_order_gap(&self, p0: &GapFunction) -> (GapFunction, u32) {
+        (p0.clone(), 0)
+    }
+}

@@ -1,0 +1,455 @@
+//! Kernel responses: the first-order lift of every material model by the wavenumber
+//! integral, confirmed by an x-space computation that shares no code with it, exact limits,
+//! and the extremes of each parameter.
+
+use asym::exact::{GapFunction, Poly, Rational};
+use asym::response::incompressible::{self, one_minus_phi, phi, thick_expansion, thin_expansion};
+use asym::response::poroelastic::{self, PoroelasticLayer};
+use asym::response::{
+    exact_first_order, HalfSpace, IncompressibleLayer, Response, ThinIncompressible, Winkler,
+};
+use std::f64::consts::PI;
+
+const ZETAS: [f64; 7] = [1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0, 1e3];
+const GAMMAS: [f64; 5] = [1e-4, 1e-2, 1.0, 1e2, 1e4];
+
+// ---------------------------------------------------------------------------------------
+// An independent x-space toolkit (no code shared with asym::numeric or asym::response).
+
+/// Gauss–Legendre nodes on [−1, 1] by Newton on the Legendre recurrence (f64).
+fn gauss(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut d = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 1..n {
+                    let p2 = ((2 * k + 1) as f64 * x * p1 - k as f64 * p0) / (k + 1) as f64;
+                    p0 = p1;
+                    p1 = p2;
+                }
+                d = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / d;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * d * d))
+        })
+        .collect()
+}
+
+/// ∫ f over the panels between consecutive `edges`, 24-point Gauss–Legendre per panel.
+fn panels(f: &dyn Fn(f64) -> f64, edges: &[f64], rule: &[(f64, f64)]) -> f64 {
+    edges
+        .windows(2)
+        .map(|w| {
+            let (m, h) = (0.5 * (w[0] + w[1]), 0.5 * (w[1] - w[0]));
+            rule.iter().map(|&(x, wt)| wt * f(m + h * x)).sum::<f64>() * h
+        })
+        .sum()
+}
+
+fn weight(x: f64) -> f64 {
+    12.0 * x * (1.0 - x * x) / (1.0 + x * x).powi(4)
+}
+fn p0(x: f64) -> f64 {
+    2.0 * x / (1.0 + x * x).powi(2)
+}
+fn dp0(x: f64) -> f64 {
+    (2.0 - 6.0 * x * x) / (1.0 + x * x).powi(3)
+}
+
+/// L₁ = ∫ W h₁ dx = 2∫₀^X W h₁ dx for an odd h₁, by Gauss–Legendre on panels doubling from
+/// x = 1/8 to X = 256 (each feature of h₁, e.g. at x ~ ζ, is then resolved at its own
+/// scale). The neglected tail is below 2∫_X^∞ 12x⁻⁵·2π/x dx < 3e-11 (|h₁| ≤ 2π/x).
+fn lift_of_odd_gap(h1: &dyn Fn(f64) -> f64) -> f64 {
+    let rule = gauss(24);
+    let mut edges = vec![0.0];
+    let mut e = 0.125;
+    while e <= 256.0 {
+        edges.push(e);
+        e *= 2.0;
+    }
+    2.0 * panels(&|x| weight(x) * h1(x), &edges, &rule)
+}
+
+/// The incompressible symbol, written out directly (naive where that is safe).
+fn incompressible_symbol(zeta: f64, k: f64) -> f64 {
+    let u = 2.0 * zeta * k;
+    let ratio = if u < 1e-2 {
+        // (sinh u − u)/(1 + u²/2 + cosh u) = u³/12 (1 − 9u²/20 + …)
+        u * u * u / 12.0 * (1.0 - 0.45 * u * u + 0.0 * u)
+            + u.powi(7) * incompressible::phi_taylor(3)[2].to_f64()
+    } else if u < 300.0 {
+        (u.sinh() - u) / (1.0 + u * u / 2.0 + u.cosh())
+    } else {
+        1.0
+    };
+    2.0 * PI * ratio / k
+}
+
+/// h₁(x) = ∫₀^∞ K̂(k) k e^{−k} sin(kx) dk, the inverse transform of K̂ p̂₀, per x.
+fn inverse_transform(symbol: &dyn Fn(f64) -> f64, scale: f64, x: f64, rule: &[(f64, f64)]) -> f64 {
+    // Geometric panels from the symbol's scale up to 1, then uniform ones; every panel is
+    // then split to be no wider than half a period of sin(kx).
+    let mut coarse = vec![0.0];
+    let mut e = scale.min(1.0) / 8.0;
+    while e < 1.0 {
+        coarse.push(e);
+        e *= 2.0;
+    }
+    let mut e = 1.0;
+    while e < 38.0 {
+        coarse.push(e);
+        e += 0.5;
+    }
+    coarse.push(38.0);
+    let step = PI / x.abs().max(1e-9);
+    let mut edges = vec![0.0];
+    for w in coarse.windows(2) {
+        let pieces = ((w[1] - w[0]) / step).ceil().max(1.0) as usize;
+        for i in 1..=pieces {
+            edges.push(w[0] + (w[1] - w[0]) * i as f64 / pieces as f64);
+        }
+    }
+    panels(
+        &|k| symbol(k) * k * (-k).exp() * (k * x).sin(),
+        &edges,
+        rule,
+    )
+}
+
+fn x_space_incompressible(zeta: f64) -> f64 {
+    let rule = gauss(16);
+    let scale = 1.0 / (2.0 * zeta);
+    lift_of_odd_gap(&|x| inverse_transform(&|k| incompressible_symbol(zeta, k), scale, x, &rule))
+}
+
+/// The poroelastic gap h₁ = p₀ + (8/π²)∫ₓ^∞ e^{−β(s−x)} p₀′(s) ds, by quadrature in s.
+fn poroelastic_gap(beta: f64, x: f64, rule: &[(f64, f64)]) -> f64 {
+    let end = x + (60.0 / beta).max(1e5);
+    let mut edges = vec![x, end];
+    // Doubling panels away from x (the exponential's scale 1/β) and away from s = 0 (p₀′'s poles at ±i).
+    let mut d = (1.0 / beta).min(1.0) / 8.0;
+    while x + d < end {
+        edges.push(x + d);
+        d *= 2.0;
+    }
+    for sign in [-1.0, 1.0] {
+        let mut d = 0.125;
+        while d < end.abs() + 1.0 {
+            let s = sign * d;
+            if s > x && s < end {
+                edges.push(s);
+            }
+            d *= 2.0;
+        }
+    }
+    if x < 0.0 {
+        edges.push(0.0);
+    }
+    edges.sort_by(|a, b| a.total_cmp(b));
+    edges.dedup();
+    let memory = panels(&|s| (-beta * (s - x)).exp() * dp0(s), &edges, rule);
+    p0(x) + 8.0 / (PI * PI) * memory
+}
+
+fn x_space_poroelastic(gamma: f64, nodes: usize) -> f64 {
+    let beta = gamma * PI * PI / 4.0;
+    let rule = gauss(24);
+    let h = PI / nodes as f64;
+    (0..nodes)
+        .map(|j| {
+            let th = -PI / 2.0 + (j as f64 + 0.5) * h;
+            let (x, c) = (th.tan(), th.cos());
+            weight(x) * poroelastic_gap(beta, x, &rule) / (c * c)
+        })
+        .sum::<f64>()
+        * h
+}
+
+// ---------------------------------------------------------------------------------------
+
+#[test]
+fn wavenumber_lift_reproduces_the_exact_thin_layer_and_slider_values() {
+    let w = Winkler.first_order_lift();
+    assert!(
+        (w.value - 3.0 * PI / 8.0).abs() <= w.error.max(1e-15),
+        "{w:?}"
+    );
+    let s = HalfSpace::default().first_order_lift();
+    assert!(
+        (s.value - 3.0 * PI * PI / 8.0).abs() <= s.error.max(4e-15),
+        "{s:?}"
+    );
+    let t = ThinIncompressible.first_order_lift();
+    assert!(
+        (t.value - 45.0 * PI / 16.0).abs() <= t.error.max(1e-14),
+        "{t:?}"
+    );
+    for e in [w, s, t] {
+        assert!(e.error < 1e-13, "{e:?}");
+    }
+}
+
+#[test]
+fn exact_first_order_of_each_class_response() {
+    // Winkler: the thin-layer p₁ = 3(3 − 5x²)/(5(1+x²)⁵) and L₁ = 3π/8.
+    let w = exact_first_order(&Winkler).unwrap();
+    let series = asym::perturb::ThinLayerSeries::derive(1, |_| {}).unwrap();
+    assert_eq!(w.pressure1, series.pressure[1]);
+    assert_eq!(w.lift1.coeff(), &Rational::ratio(3, 8));
+    assert_eq!(w.lift1.pi_power(), 1);
+    // Soft slider: h₁ = 2πx/(1+x²), p₁ = 2π(1 − 2x²)/(1+x²)⁴ = π(6t⁴ − 4t³), L₁ = 3π²/8.
+    // The paper prints p₁ = 2π(2x² − 1)/(1+x²)⁴, whose integral is −3π²/8: a sign slip.
+    let s = exact_first_order(&HalfSpace::default()).unwrap();
+    let p1 = GapFunction::even_part(Poly::from_coeffs(&[
+        Rational::zero(),
+        Rational::zero(),
+        Rational::zero(),
+        Rational::from(-4),
+        Rational::from(6),
+    ]));
+    assert_eq!(s.pressure1, p1);
+    assert_eq!(s.pi_power, 1);
+    assert_eq!(s.lift1.coeff(), &Rational::ratio(3, 8));
+    assert_eq!(s.lift1.pi_power(), 2);
+    // …against the paper's formula with the sign corrected, evaluated independently.
+    for x in [-3.0f64, -0.7, 0.0, 0.4, 2.5] {
+        let paper = 2.0 * PI * (2.0 * x * x - 1.0) / (1.0 + x * x).powi(4);
+        assert!((PI * s.pressure1.eval_f64(x) + paper).abs() < 1e-14);
+    }
+    let rule = gauss(24);
+    let edges: Vec<f64> = (-400..=400).map(|i| i as f64 / 4.0).collect();
+    let paper_lift = panels(
+        &|x| 2.0 * PI * (2.0 * x * x - 1.0) / (1.0 + x * x).powi(4),
+        &edges,
+        &rule,
+    );
+    assert!(
+        (paper_lift + 3.0 * PI * PI / 8.0).abs() < 1e-9,
+        "{paper_lift}"
+    );
+    // Thin incompressible: h₁ = −p₀″, L₁ = 45π/16.
+    let t = exact_first_order(&ThinIncompressible).unwrap();
+    assert_eq!(t.lift1.coeff(), &Rational::ratio(45, 16));
+    assert_eq!(t.lift1.pi_power(), 1);
+}
+
+#[test]
+fn x_space_lift_of_the_class_responses_matches_the_exact_values() {
+    // The inverse transform of K̂ p̂₀ and the x-space weight, for the three exact cases.
+    let rule = gauss(24);
+    let slider = lift_of_odd_gap(&|x| inverse_transform(&|k| 2.0 * PI / k, 1.0, x, &rule));
+    assert!((slider - 3.0 * PI * PI / 8.0).abs() < 3e-11, "{slider}");
+    let winkler = lift_of_odd_gap(&p0);
+    assert!((winkler - 3.0 * PI / 8.0).abs() < 1e-14);
+    let thin = lift_of_odd_gap(&|x| inverse_transform(&|k| k * k, 1.0, x, &rule));
+    assert!((thin - 45.0 * PI / 16.0).abs() < 1e-11, "{thin}");
+}
+
+#[test]
+fn incompressible_coefficient_agrees_with_the_x_space_method_at_every_decade() {
+    for zeta in ZETAS {
+        let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
+        let x = x_space_incompressible(zeta);
+        let rel = (c.value - x).abs() / c.value;
+        assert!(
+            rel < 1e-10,
+            "ζ = {zeta}: wavenumber {c:?}, x-space {x}, rel {rel:e}"
+        );
+        // The claimed bound is below the relative target and is not violated.
+        assert!(c.error < 1e-10 * c.value, "ζ = {zeta}: {c:?}");
+        assert!(
+            (c.value - x).abs() <= c.error + 1e-11 * c.value,
+            "ζ = {zeta}: {c:?} vs {x}"
+        );
+    }
+}
+
+#[test]
+fn incompressible_coefficient_matches_30_digit_reference_values() {
+    // Computed independently with mpmath (30 digits, tanh-sinh quadrature) from the same
+    // integral π²∫k³e^{−2k}φ(2ζk)dk.
+    for (zeta, reference) in [
+        (1e-3, 3.70100838647732800739050150497e-8),
+        (0.1, 0.0301806227279869076105535082905),
+        (1.0, 2.1079812878915833657883443213),
+        (10.0, 3.6958430084529034912917081098),
+        (1e3, 3.70110165031629693145098858922),
+    ] {
+        let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
+        let err = (c.value - reference).abs();
+        assert!(err <= c.error, "ζ = {zeta}: {c:?}, true error {err:e}");
+        assert!(err < 1e-12 * reference, "ζ = {zeta}: {err:e}");
+    }
+}
+
+#[test]
+fn incompressible_limits_at_both_ends() {
+    // Thin, ζ → 0: (15π²/4)ζ³ − (189π²/2)ζ⁵ + …, with rational coefficients.
+    let a = incompressible::thin_series(3);
+    assert_eq!(a[0], Rational::ratio(15, 4));
+    assert_eq!(a[1], Rational::ratio(-189, 2));
+    for zeta in [1e-3, 3e-3, 1e-2] {
+        let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
+        let three = thin_expansion(zeta, 2);
+        let next = (a[2].to_f64() * zeta.powi(7) * PI * PI).abs();
+        assert!((c.value - three).abs() < 2.0 * next + c.error, "ζ = {zeta}");
+        // …and the two-term law alone is off by about the third term.
+        assert!(
+            (c.value - 15.0 * PI * PI / 4.0 * zeta.powi(3)).abs()
+                > 0.5 * 94.5 * PI * PI * zeta.powi(5)
+        );
+    }
+    // Thick, ζ → ∞: 3π²/8 (1 − (m₃/6)/ζ⁴) + O(ζ⁻⁵), m₃/6 = 25.0636…, not the paper's 30.
+    let m3 = incompressible::thick_moment(3);
+    assert!(
+        (m3.value / 6.0 - 25.063_660_158_376_08).abs() < 1e-12,
+        "{m3:?}"
+    );
+    assert!(m3.error < 1e-11);
+    for zeta in [100.0, 1e3] {
+        let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
+        let approx = thick_expansion(zeta, 2);
+        let next = 200.0 * PI * PI * 1e3 / zeta.powi(7);
+        assert!(
+            (c.value - approx).abs() < next + c.error,
+            "ζ = {zeta}: {} vs {approx}",
+            c.value
+        );
+        let coefficient = (1.0 - c.value / (3.0 * PI * PI / 8.0)) * zeta.powi(4);
+        assert!(
+            (coefficient - 25.06).abs() < 0.2 * 1e3 / zeta,
+            "ζ = {zeta}: {coefficient}"
+        );
+        assert!((coefficient - 30.0).abs() > 4.0);
+    }
+    // The paper's 30 is what the kernel approximated as in its eq. (6.13) gives:
+    // 2∫u³(1 + u + u²/2)e^{−u}du = 2(6 + 24 + 60) = 180 = 6·30.
+    let rule = gauss(24);
+    let edges: Vec<f64> = (0..=40).map(|i| 5.0 * i as f64).collect();
+    let approx = panels(
+        &|u| 2.0 * u.powi(3) * (1.0 + u + u * u / 2.0) * (-u).exp(),
+        &edges,
+        &rule,
+    );
+    assert!((approx - 180.0).abs() < 1e-9);
+}
+
+#[test]
+fn incompressible_kernel_neither_cancels_nor_overflows() {
+    // Small u: sinh u − u computed naively loses everything; the series does not.
+    let naive = |u: f64| (u.sinh() - u) / (1.0 + u * u / 2.0 + u.cosh());
+    let c: Vec<f64> = incompressible::phi_taylor(8)
+        .iter()
+        .map(|q| q.to_f64())
+        .collect();
+    for u in [1e-8f64, 1e-6, 1e-4, 1e-2, 0.1] {
+        let series: f64 = (0..8).map(|j| c[j] * u.powi(2 * j as i32 + 3)).sum();
+        let rel = (phi(u) - series).abs() / series;
+        assert!(rel < 4e-16, "u = {u}: {} vs {series}, rel {rel:e}", phi(u));
+    }
+    for u in [0.5f64, 1.0, 1.9, 2.5, 10.0] {
+        let rel = (phi(u) - naive(u)).abs() / phi(u);
+        assert!(rel < 1e-14, "u = {u}: rel {rel:e}");
+    }
+    assert!(
+        (naive(1e-8) * 12.0 / 1e-24 - 1.0).abs() > 0.5,
+        "the test would catch cancellation"
+    );
+    assert!((phi(1e-8) * 12.0 / 1e-24 - 1.0).abs() < 1e-15);
+    // Continuity across the switch at u = 2.
+    let (a, b) = (phi(2.0 - 1e-12), phi(2.0 + 1e-12));
+    assert!((a - b).abs() < 1e-12, "{a} {b}");
+    assert!((phi(2.0) - naive(2.0)).abs() < 1e-15);
+    // Large u: cosh overflows near 710; the scaled form is finite and tends to 1.
+    assert!(naive(800.0).is_nan());
+    for u in [50.0f64, 710.0, 1e4, 1e8, f64::MAX / 2.0] {
+        assert!(
+            phi(u).is_finite() && (phi(u) - 1.0).abs() < 1e-20_f64.max(3.0 * u * u * (-u).exp())
+        );
+        assert!(one_minus_phi(u).is_finite() && one_minus_phi(u) >= 0.0);
+    }
+    // …so the thick-layer symbol at the largest wavenumbers is finite.
+    let layer = IncompressibleLayer::new(1e3).unwrap();
+    assert!((layer.symbol(40.0) - 2.0 * PI / 40.0).abs() < 1e-15);
+    assert!(IncompressibleLayer::new(1e6)
+        .unwrap()
+        .lift_coefficient()
+        .value
+        .is_finite());
+}
+
+#[test]
+fn poroelastic_coefficient_agrees_with_the_x_space_memory_integral() {
+    for gamma in GAMMAS {
+        let c = PoroelasticLayer::new(gamma, 0.0)
+            .unwrap()
+            .lift_coefficient();
+        let x = x_space_poroelastic(gamma, 600);
+        let rel = (c.value - x).abs() / c.value;
+        assert!(
+            rel < 1e-10,
+            "γ = {gamma}: wavenumber {c:?}, x-space {x}, rel {rel:e}"
+        );
+        assert!(c.error < 1e-10 * c.value, "γ = {gamma}: {c:?}");
+    }
+}
+
+#[test]
+fn poroelastic_limits_and_monotonicity() {
+    let c = |g: f64| PoroelasticLayer::new(g, 0.0).unwrap().lift_coefficient();
+    // γ = 0 exactly: the kernel is (1 − 8/π²) p, a rescaled Winkler layer.
+    let fast = c(0.0);
+    assert!(
+        (fast.value - (3.0 * PI / 8.0 - 3.0 / PI)).abs() < 1e-15,
+        "{fast:?}"
+    );
+    assert!((poroelastic::fast_limit() - 3.0 * PI / 8.0 * (1.0 - 8.0 / (PI * PI))).abs() < 1e-15);
+    for g in [1e-4, 1e-3, 1e-2] {
+        let e = (c(g).value - poroelastic::small_gamma_expansion(g)).abs();
+        let b = g * PI * PI / 4.0;
+        assert!(
+            e < 10.0 * b.powi(6) * (1.0 - b.ln()) + 1e-15,
+            "γ = {g}: {e:e}"
+        );
+    }
+    for g in [1e2, 1e3, 1e4] {
+        let e = (c(g).value - poroelastic::large_gamma_expansion(g, 3)).abs();
+        let b = g * PI * PI / 4.0;
+        assert!(e < 1e5 / b.powi(8) + 1e-15, "γ = {g}: {e:e}");
+    }
+    // Strictly increasing in γ: the paper's "increasing γ … decreasing the lift" does not hold.
+    let mut last = fast.value;
+    for i in -40..=40 {
+        let g = 10f64.powf(i as f64 / 10.0);
+        let v = c(g).value;
+        assert!(v > last, "γ = {g}");
+        last = v;
+    }
+    // (1 − α) scales the lift.
+    let l = PoroelasticLayer::new(1.0, 0.3).unwrap().lift();
+    assert!((l.value - 0.7 * c(1.0).value).abs() < 1e-15);
+}
+
+#[test]
+fn parameters_out_of_range_are_refused() {
+    for z in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(IncompressibleLayer::new(z).is_err(), "ζ = {z}");
+    }
+    for (g, a) in [
+        (-1e-9, 0.0),
+        (f64::NAN, 0.0),
+        (f64::INFINITY, 0.0),
+        (1.0, 1.0),
+        (1.0, -0.1),
+        (1.0, f64::NAN),
+    ] {
+        assert!(PoroelasticLayer::new(g, a).is_err(), "γ = {g}, α = {a}");
+    }
+    assert!(HalfSpace::new(0.0).is_err() && HalfSpace::new(f64::NAN).is_err());
+}
