@@ -1,5 +1,6 @@
 //! Command-line interface: one definition per flag, driving `--help`.
 
+pub mod kernels;
 mod output;
 pub mod range;
 
@@ -40,6 +41,12 @@ pub enum Scene {
     ThinLayer(ThinLayerArgs),
     /// Degenerate contact on a thin layer, h = 1 + x^(2n) + η p: exact first order (paper §4).
     Degenerate(DegenerateArgs),
+    /// Soft slider on an elastic half-space: exact p1, L1 = 3π²/8, L3(Y) (paper §5).
+    SoftSlider(kernels::SoftSliderArgs),
+    /// Bonded incompressible layer: C_i(ζ), its limits, sweeps and plots (paper §6).
+    Incompressible(kernels::IncompressibleArgs),
+    /// Thin poroelastic layer: C_p(γ), its limits, the lift with (1 − α) (paper §7).
+    Poroelastic(kernels::PoroelasticArgs),
 }
 
 #[derive(Args, Debug)]
@@ -135,6 +142,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let report = crate::scene::thin_layer::report(&series);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
+            Scene::SoftSlider(a) => kernels::run_soft_slider(a),
+            Scene::Incompressible(a) => kernels::run_incompressible(a),
+            Scene::Poroelastic(a) => kernels::run_poroelastic(a),
             Scene::Degenerate(a) => {
                 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
                 let failed =

@@ -23,4 +23,5 @@ pub use thin_layer::{
     refinement_estimate, solve, RefinementEstimate, Softness, SolveError, SolverParams,
     ThinLayerSolution,
 };
+pub mod slider;
 pub mod wavenumber;

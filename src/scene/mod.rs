@@ -4,4 +4,7 @@
 
 pub mod degenerate;
 pub mod dimensional;
+pub mod incompressible;
+pub mod poroelastic;
+pub mod soft_slider;
 pub mod thin_layer;

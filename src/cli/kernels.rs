@@ -1,0 +1,156 @@
+//! `asym derive soft-slider | incompressible | poroelastic`: arguments and runs.
+
+use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
+use super::{output, CliError, OutputArgs};
+use clap::Args;
+use std::path::PathBuf;
+
+const Y: Domain = Domain {
+    flag: "--y",
+    what: "cylinder-length parameter Y = 2l²(1 − y²)/(R h₀)",
+    lower: Bound::Open(0.0),
+    upper: Bound::None,
+};
+const ZETA: Domain = Domain {
+    flag: "--zeta",
+    what: "relative layer thickness ζ = H_l/√(2h₀R)",
+    lower: Bound::Open(0.0),
+    upper: Bound::None,
+};
+const GAMMA: Domain = Domain {
+    flag: "--gamma",
+    what: "time ratio γ = τ/τ_p",
+    lower: Bound::Closed(0.0),
+    upper: Bound::None,
+};
+const ALPHA: Domain = Domain {
+    flag: "--alpha",
+    what: "fluid volume fraction α",
+    lower: Bound::Closed(0.0),
+    upper: Bound::Open(1.0),
+};
+
+fn parse_y(s: &str) -> Result<f64, String> {
+    Y.parse_value(s)
+}
+fn parse_zeta(s: &str) -> Result<Sweep, String> {
+    ZETA.parse_sweep(s)
+}
+fn parse_gamma(s: &str) -> Result<Sweep, String> {
+    GAMMA.parse_sweep(s)
+}
+fn parse_alpha(s: &str) -> Result<f64, String> {
+    ALPHA.parse_value(s)
+}
+
+#[derive(Args, Debug)]
+pub struct SoftSliderArgs {
+    /// Y = 2l²(1 − y²)/(R h₀), a number > 0 (the paper's long cylinder: 1000).
+    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_negative_numbers = true)]
+    pub y: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// A sweep's extra options.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// Number of log-spaced points of a range A..B: an integer from 2 to 10000 (default 25).
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_negative_numbers = true)]
+    pub points: Option<usize>,
+    /// Also draw the coefficient and its asymptotes to FILE (SVG; needs a range A..B).
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct IncompressibleArgs {
+    /// Relative layer thickness ζ = H_l/√(2h₀R): a number > 0, or a range A..B (e.g. 1e-3..1e3).
+    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_negative_numbers = true)]
+    pub zeta: Sweep,
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Args, Debug)]
+pub struct PoroelasticArgs {
+    /// Time ratio γ = τ/τ_p: a number ≥ 0, or a range A..B (e.g. 1e-4..1e4).
+    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_negative_numbers = true)]
+    pub gamma: Sweep,
+    /// Fluid volume fraction α: a number in [0, 1).
+    #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_negative_numbers = true)]
+    pub alpha: f64,
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// The points of a sweep; `--points` and `--plot` make sense only with a range.
+fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f64>>, CliError> {
+    match s {
+        Sweep::Single(_) => {
+            if a.points.is_some() || a.plot.is_some() {
+                return Err(CliError::BadInput(format!(
+                    "--points and --plot need a range: give {what} as A..B (e.g. {what} 1e-3..1e3)"
+                )));
+            }
+            Ok(None)
+        }
+        // Log spacing lands on 0.009999999999999995 for 1e-2; 12 significant digits are
+        // what a reader expects and are far finer than any feature of the coefficients.
+        Sweep::Range { .. } => Ok(Some(
+            s.points(a.points.unwrap_or(25), Spacing::Log)
+                .into_iter()
+                .map(|v| format!("{v:.11e}").parse().expect("a formatted f64 parses"))
+                .collect(),
+        )),
+    }
+}
+
+fn write_plot(plot: &crate::export::plot::Plot, path: &Option<PathBuf>) -> Result<(), CliError> {
+    if let Some(path) = path {
+        let svg = plot
+            .to_svg()
+            .map_err(|e| CliError::Failed(anyhow::anyhow!(e)))?;
+        output::emit(&svg, Some(path))?;
+    }
+    Ok(())
+}
+
+pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
+    let s = crate::scene::soft_slider::SoftSlider::derive(a.y)
+        .map_err(|e| CliError::Failed(e.into()))?;
+    let report = crate::scene::soft_slider::report(&s);
+    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+}
+
+pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
+    use crate::scene::incompressible::{report, sweep};
+    let report = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
+        (_, Some(p)) => {
+            let (r, plot) = sweep(&p);
+            write_plot(&plot, &a.sweep.plot)?;
+            r
+        }
+        (Sweep::Single(z), None) => report(z),
+        (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
+    };
+    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+}
+
+pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
+    use crate::scene::poroelastic::{report, sweep};
+    let report = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
+        (_, Some(p)) => {
+            let (r, plot) = sweep(&p, a.alpha);
+            write_plot(&plot, &a.sweep.plot)?;
+            r
+        }
+        (Sweep::Single(g), None) => report(g, a.alpha),
+        (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
+    };
+    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+}

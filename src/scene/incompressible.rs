@@ -1,0 +1,308 @@
+//! The bonded incompressible layer (paper §6): $C_i(\zeta)$, its two limits, and sweeps.
+
+use crate::exact::{PiMultiple, Rational};
+use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
+use crate::numeric::degenerate::Estimate;
+use crate::response::incompressible::{thick_moment, thin_series};
+use crate::response::IncompressibleLayer;
+use std::f64::consts::PI;
+
+fn half_space() -> f64 {
+    3.0 * PI * PI / 8.0
+}
+
+/// The limits that every report prints: exact thin coefficients and the thick coefficient.
+struct Limits {
+    thin: Vec<Rational>,
+    /// $c = m_3/6$ in $C_i = \frac{3\pi^2}{8}(1 - c/\zeta^4)$.
+    thick: Estimate,
+    /// $m_4$, for the next thick term $+\frac{\pi^2}{16}m_4/\zeta^5$.
+    m4: Estimate,
+}
+
+impl Limits {
+    fn new() -> Limits {
+        let m3 = thick_moment(3);
+        Limits {
+            thin: thin_series(2),
+            thick: Estimate {
+                value: m3.value / 6.0,
+                error: m3.error / 6.0,
+                method: m3.method,
+            },
+            m4: thick_moment(4),
+        }
+    }
+    /// The asymptote where its first correction is below half (else `None`): the thin law
+    /// for $|a_1/a_0|\zeta^2 < 1/2$, the thick law for $c/\zeta^4 < 1/2$.
+    fn thin_cell(&self, z: f64) -> Cell {
+        let next = (self.thin[1].to_f64() / self.thin[0].to_f64()).abs() * z * z;
+        if next < 0.5 {
+            Cell::Value(self.thin_at(z))
+        } else {
+            Cell::Text("—".into())
+        }
+    }
+    fn thick_cell(&self, z: f64) -> Cell {
+        if self.thick.value / z.powi(4) < 0.5 {
+            Cell::Value(self.thick_at(z))
+        } else {
+            Cell::Text("—".into())
+        }
+    }
+    fn thin_at(&self, z: f64) -> f64 {
+        PI * PI * self.thin[0].to_f64() * z.powi(3)
+    }
+    fn thick_at(&self, z: f64) -> f64 {
+        half_space() * (1.0 - self.thick.value / z.powi(4))
+    }
+}
+
+fn coefficient(zeta: f64) -> Estimate {
+    IncompressibleLayer::new(zeta)
+        .expect("ζ validated at the edge")
+        .lift_coefficient()
+}
+
+fn model() -> Vec<(String, String)> {
+    vec![
+        (
+            "h = 1 + x^2 + \\eta\\,K_\\zeta[p],\\qquad \\widehat{K_\\zeta[p]}(k) = \\frac{2\\pi}{|k|}\\,\\frac{\\sinh 2\\zeta|k| - 2\\zeta|k|}{1 + 2\\zeta^2k^2 + \\cosh 2\\zeta|k|}\\,\\hat p(k)".into(),
+            "h = 1 + x² + η K_ζ[p], K̂_ζ(k) = (2π/|k|)(sinh 2ζ|k| − 2ζ|k|)/(1 + 2ζ²k² + cosh 2ζ|k|)".into(),
+        ),
+        (
+            "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad \\zeta = \\frac{H_l}{\\sqrt{2h_0R}},\\quad \\eta = \\frac{\\mu V R}{2\\pi G h_0^2}".into(),
+            "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; ζ = H_l/√(2h₀R), η = μVR/(2πG h₀²)".into(),
+        ),
+    ]
+}
+
+fn method() -> Vec<String> {
+    vec![
+        "The first-order lift of any linear response is $L_1 = \\int W\\,K[p_0]\\,dx$ with $W = 12x(1-x^2)/(1+x^2)^4$ (integrate $h^3p' = C - 6h$ by parts at order $\\eta$); Parseval with $\\hat p_0 = -i\\pi k e^{-|k|}$, $\\hat W = -\\frac{i\\pi}{2}k^3e^{-|k|}$ gives $L_1 = \\frac\\pi2\\int_0^\\infty k^4e^{-2k}\\hat K(k)\\,dk$, which reproduces $3\\pi/8$ ($\\hat K = 1$) and $3\\pi^2/8$ ($\\hat K = 2\\pi/|k|$).".into(),
+        "Here $C_i(\\zeta) = \\pi^2\\int_0^\\infty k^3e^{-2k}\\varphi(2\\zeta k)\\,dk$ with $\\varphi(u) = (\\sinh u - u)/(1 + u^2/2 + \\cosh u)$, evaluated by a series for $u < 2$ (no cancellation in $\\sinh u - u$) and in $e^{-u}$-scaled form beyond (no overflow), and integrated by composite Gauss–Legendre on panels doubling from $k = 1/(8\\zeta)$; the bound is the 40- against 20-point change plus the tail.".into(),
+        "Thin layer: $\\varphi(u) = \\sum_j c_j u^{2j+3}$ with rational $c_j$ gives $C_i \\sim \\pi^2\\sum_j c_j\\frac{(2j+6)!}{16}\\zeta^{2j+3}$ (asymptotic: $\\varphi$ has poles at $u = \\pm1.478i$). Thick layer: with $u = 2\\zeta k$, $C_i - \\frac{3\\pi^2}{8} = -\\frac{\\pi^2}{16\\zeta^4}\\int_0^\\infty u^3e^{-u/\\zeta}[1 - \\varphi(u)]\\,du$, so $C_i \\sim \\frac{3\\pi^2}{8} - \\frac{\\pi^2}{16}\\left(\\frac{m_3}{\\zeta^4} - \\frac{m_4}{\\zeta^5} + \\dots\\right)$ with $m_n = \\int_0^\\infty u^n[1-\\varphi(u)]\\,du$.".into(),
+    ]
+}
+
+fn limit_facts(l: &Limits) -> Vec<Fact> {
+    let a0 = PiMultiple::new(l.thin[0].clone(), 2);
+    let a1 = PiMultiple::new(-&l.thin[1], 2);
+    let z_small = 1e-3;
+    let ratio = coefficient(z_small).value / l.thin_at(z_small);
+    let z_big = 1e3;
+    let big = coefficient(z_big);
+    let z_mid = 100.0;
+    let mid = coefficient(z_mid);
+    let measured = (1.0 - mid.value / half_space()) * z_mid.powi(4);
+    vec![
+        Fact {
+            key: "thin_limit",
+            title: "Thin layer, ζ → 0 (geometric stiffening)".into(),
+            text: format!(
+                "C_i(ζ) = ({}) ζ³ − ({}) ζ⁵ + O(ζ⁷)",
+                a0.to_text(),
+                a1.to_text()
+            ),
+            latex: format!(
+                "C_i(\\zeta) = {}\\,\\zeta^3 - {}\\,\\zeta^5 + O(\\zeta^7)",
+                a0.to_latex(),
+                a1.to_latex()
+            ),
+            sympy: format!("({})*zeta**3 - ({})*zeta**5", a0.to_sympy(), a1.to_sympy()),
+            check: Some(format!(
+                "C_i(10⁻³)/((15π²/4)·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient 15π²/4; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″ (exact L₁ = 45π/16 in that softness)"
+            )),
+        },
+        Fact {
+            key: "thick_limit",
+            title: "Thick layer, ζ → ∞ (half-space)".into(),
+            text: format!(
+                "C_i(ζ) = (3π²/8)(1 − c/ζ⁴) + (π²/16) m₄/ζ⁵ + O(ζ⁻⁶), c = m₃/6 = {} ± {:.1e}, m₄ = {} ± {:.1e}",
+                format_args!("{:.12}", l.thick.value),
+                l.thick.error,
+                format_args!("{:.10}", l.m4.value),
+                l.m4.error
+            ),
+            latex: format!(
+                "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {:.1e}",
+                l.thick.value, l.thick.error
+            ),
+            sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value),
+            check: Some(format!(
+                "C_i(10³) = {:.12} against 3π²/8 = {:.12}; at ζ = 100, (1 − C_i/(3π²/8))·ζ⁴ = {measured:.4}. The paper's 3π²/8 (1 − 30/ζ⁴) has the right power but the wrong coefficient: 30 = 180/6 is what its approximated kernel gives (1 + u²/2 + cosh u replaced by e^u/2, e^(−u) dropped: 2∫u³(1 + u + u²/2)e^(−u)du = 180), the exact kernel gives m₃/6 = {:.4}. The paper also assigns this limit to ζ → 0; it is ζ → ∞",
+                big.value,
+                half_space(),
+                l.thick.value
+            )),
+        },
+    ]
+}
+
+fn dimensional_fact() -> Fact {
+    Fact {
+        key: "dimensional_lift",
+        title: "Dimensional lift per unit length, leading order".into(),
+        text: "L = (C_i(ζ)/π) μ²V²R²/(G h₀³)".into(),
+        latex: "L = \\frac{C_i(\\zeta)}{\\pi}\\,\\frac{\\mu^2V^2R^2}{G\\,h_0^3}".into(),
+        sympy: "C_i(zeta)/pi*mu**2*V**2*R**2/(G*h_0**3)".into(),
+        check: Some("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); the paper's C_i/(2π) (§6 and Table 1) is too small by a factor 2; V stands for V − ωR".into()),
+    }
+}
+
+fn paper_notes() -> Vec<String> {
+    vec![
+        "the paper's figure caption for C_i writes ζ = √(h₀R)/H_l; the text's definition, used here, is ζ = H_l/√(2h₀R) (thick layers have large ζ)".into(),
+        "the expansions in ζ are asymptotic, not convergent: the thin one has factorially growing coefficients (poles of φ at u = ±1.478i), the thick one comes from expanding e^(−u/ζ)".into(),
+    ]
+}
+
+/// The report for `asym derive incompressible --zeta Z`.
+pub fn report(zeta: f64) -> Report {
+    let l = Limits::new();
+    let c = coefficient(zeta);
+    let mut r = Report::new(
+        "incompressible",
+        "Bonded incompressible layer: h = 1 + x² + η K_ζ[p]",
+    );
+    r.parameters = vec![("zeta", serde_json::json!(zeta))];
+    r.model = model();
+    r.method = method();
+    r.series = vec![Series::lift(
+        "L = \\int p\\,dx = C_i(\\zeta)\\,\\eta + O(\\eta^2)",
+        vec![
+            Quantity::Number(PiMultiple::rational(Rational::zero())),
+            Quantity::Numeric {
+                value: c.value,
+                error: c.error,
+                method: c.method.clone(),
+            },
+        ],
+    )];
+    r.facts = limit_facts(&l);
+    r.facts.push(dimensional_fact());
+    r.records = vec![Record {
+        key: Some("asymptotes"),
+        title: format!("The two limits at ζ = {zeta}"),
+        fields: vec![
+            (
+                Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
+                Cell::Estimate {
+                    value: c.value,
+                    error: c.error,
+                },
+            ),
+            (
+                Column::new("thin", "(15π²/4) ζ³", "\\tfrac{15\\pi^2}{4}\\zeta^3"),
+                l.thin_cell(zeta),
+            ),
+            (
+                Column::new(
+                    "thick",
+                    "(3π²/8)(1 − c/ζ⁴)",
+                    "\\tfrac{3\\pi^2}{8}(1 - c/\\zeta^4)",
+                ),
+                l.thick_cell(zeta),
+            ),
+            (
+                Column::new("half_space", "3π²/8", "\\tfrac{3\\pi^2}{8}"),
+                Cell::Value(half_space()),
+            ),
+        ],
+    }];
+    r.notes = paper_notes();
+    r.notes
+        .push("an asymptote is shown (—) only where its first correction is below one half".into());
+    r
+}
+
+/// The report for a sweep `--zeta A..B --points N`, and its plot.
+pub fn sweep(points: &[f64]) -> (Report, Plot) {
+    let l = Limits::new();
+    let mut r = Report::new(
+        "incompressible",
+        "Bonded incompressible layer: C_i(ζ) over a range of ζ",
+    );
+    r.parameters = vec![
+        ("zeta_from", serde_json::json!(points[0])),
+        ("zeta_to", serde_json::json!(points[points.len() - 1])),
+        ("points", serde_json::json!(points.len())),
+    ];
+    r.model = model();
+    r.method = method();
+    r.facts = limit_facts(&l);
+    r.facts.push(dimensional_fact());
+    let values: Vec<Estimate> = points.iter().map(|&z| coefficient(z)).collect();
+    r.tables = vec![Table {
+        key: "sweep",
+        title: "C_i(ζ) and its asymptotes".into(),
+        columns: vec![
+            Column::new("zeta", "ζ", "\\zeta"),
+            Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
+            Column::new("thin", "(15π²/4)ζ³", "\\tfrac{15\\pi^2}{4}\\zeta^3"),
+            Column::new(
+                "thick",
+                "(3π²/8)(1−c/ζ⁴)",
+                "\\tfrac{3\\pi^2}{8}(1-c/\\zeta^4)",
+            ),
+        ],
+        rows: points
+            .iter()
+            .zip(&values)
+            .map(|(&z, c)| {
+                vec![
+                    Cell::Value(z),
+                    Cell::Estimate {
+                        value: c.value,
+                        error: c.error,
+                    },
+                    l.thin_cell(z),
+                    l.thick_cell(z),
+                ]
+            })
+            .collect(),
+    }];
+    r.notes = paper_notes();
+    r.notes
+        .push("an asymptote is shown (—) only where its first correction is below one half".into());
+    r.notes.push(format!("each C_i carries its own bound (column C_i_error in JSON); the largest relative bound in this sweep is {:.1e}", values.iter().map(|c| c.error / c.value).fold(0.0, f64::max)));
+    // Asymptotes drawn where they are within a factor 2 of the curve's scale.
+    let plot = Plot {
+        title: "Incompressible layer: first-order lift coefficient C_i(ζ)".into(),
+        x_label: "ζ = H_l/√(2h₀R)".into(),
+        y_label: "C_i".into(),
+        x_log: true,
+        y_log: true,
+        curves: vec![
+            Curve {
+                label: "C_i(ζ)".into(),
+                points: points
+                    .iter()
+                    .zip(&values)
+                    .map(|(&z, c)| (z, c.value))
+                    .collect(),
+                style: CurveStyle::Line,
+            },
+            Curve {
+                label: "thin: (15π²/4) ζ³".into(),
+                points: points
+                    .iter()
+                    .filter(|&&z| l.thin_at(z) < 2.0 * half_space())
+                    .map(|&z| (z, l.thin_at(z)))
+                    .collect(),
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: format!("thick: (3π²/8)(1 − {:.2}/ζ⁴)", l.thick.value),
+                points: points
+                    .iter()
+                    .filter(|&&z| l.thick_at(z) > 0.5 * half_space())
+                    .map(|&z| (z, l.thick_at(z)))
+                    .collect(),
+                style: CurveStyle::Dashed,
+            },
+        ],
+    };
+    (r, plot)
+}

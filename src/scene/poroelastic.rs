@@ -1,0 +1,269 @@
+//! The thin poroelastic layer (paper §7): $C_p(\gamma)$, its limits, the lift with $(1-\alpha)$.
+
+use super::dimensional::{Monomial, Symbol};
+use crate::exact::{PiMultiple, Rational};
+use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
+use crate::numeric::degenerate::Estimate;
+use crate::response::poroelastic::{fast_limit, slow_limit};
+use crate::response::PoroelasticLayer;
+use std::f64::consts::PI;
+
+fn coefficient(gamma: f64) -> Estimate {
+    PoroelasticLayer::new(gamma, 0.0)
+        .expect("γ validated at the edge")
+        .lift_coefficient()
+}
+
+/// Small-γ law $C_p(0) + \pi^3\gamma^2/16$ and large-γ law $3\pi/8 - 360/(\pi^5\gamma^2)$.
+fn small(g: f64) -> f64 {
+    fast_limit() + PI.powi(3) * g * g / 16.0
+}
+fn large(g: f64) -> f64 {
+    slow_limit() - 360.0 / (PI.powi(5) * g * g)
+}
+
+fn model() -> Vec<(String, String)> {
+    vec![
+        (
+            "h = 1 + x^2 + \\eta(1-\\alpha)\\Big[p + \\frac{8}{\\pi^2}\\int_x^\\infty e^{-\\gamma\\pi^2(x'-x)/4}\\,p'(x')\\,dx'\\Big]".into(),
+            "h = 1 + x² + η(1 − α)[p + (8/π²)∫ₓ^∞ exp(−γπ²(x′ − x)/4) p′(x′) dx′]".into(),
+        ),
+        (
+            "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad L = (1-\\alpha)\\,C_p(\\gamma)\\,\\eta + O(\\eta^2)".into(),
+            "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; L = (1 − α) C_p(γ) η + O(η²)".into(),
+        ),
+    ]
+}
+
+fn method() -> Vec<String> {
+    vec![
+        "The first-order lift of any linear response is $L_1 = \\frac\\pi2\\int_0^\\infty k^4e^{-2k}\\hat K(k)\\,dk$ (adjoint weight $W = 12x(1-x^2)/(1+x^2)^4$ and Parseval). The memory integral maps $e^{ikx}$ to $\\frac{ik}{\\beta - ik}e^{ikx}$, $\\beta = \\gamma\\pi^2/4$; its odd (causal) part does not lift at first order, and the even part of the symbol is $1 - \\frac{8}{\\pi^2}\\frac{k^2}{\\beta^2+k^2}$.".into(),
+        "Hence $C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac4\\pi\\int_0^\\infty\\frac{k^6e^{-2k}}{\\beta^2+k^2}dk$, integrated by composite Gauss–Legendre on panels doubling from $\\beta/4$ (the poles at $k = \\pm i\\beta$); the bound is the 40- against 20-point change plus the tail. The integrand decreases in $\\beta$, so $C_p$ increases strictly with $\\gamma$.".into(),
+        "Limits: $\\gamma \\to 0$ gives $\\frac{3\\pi}{8}(1 - \\frac{8}{\\pi^2}) = \\frac{3\\pi}{8} - \\frac3\\pi$, and $\\frac4\\pi\\beta^2\\int_0^\\infty\\frac{k^4e^{-2k}}{\\beta^2+k^2}dk \\to \\beta^2/\\pi$ gives the correction $+\\frac{\\pi^3}{16}\\gamma^2$; $\\gamma \\to \\infty$ gives $\\frac{3\\pi}{8}$ with $-\\frac4\\pi\\cdot\\frac{6!}{2^7}\\beta^{-2} = -\\frac{360}{\\pi^5\\gamma^2}$.".into(),
+    ]
+}
+
+fn lift_scale() -> Monomial {
+    // p₀ l_c η = 2μVR/h₀ · √2 μV H_l R^{1/2}/((2G+λ) h₀^{5/2}) (eqs. 2.7, 7.32).
+    let r = |n: i64, d: i64| Rational::ratio(n, d);
+    Monomial::new(
+        Rational::from(2),
+        0,
+        1,
+        &[
+            (Symbol::Viscosity, Rational::from(2)),
+            (Symbol::Speed, Rational::from(2)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::Radius, r(3, 2)),
+            (Symbol::Gap, r(-7, 2)),
+            (Symbol::LayerModulus, Rational::from(-1)),
+        ],
+    )
+}
+
+fn facts(alpha: f64) -> Vec<Fact> {
+    let fast = PiMultiple::new(Rational::ratio(3, 8), 1);
+    let m = lift_scale();
+    let g_small = 1e-4;
+    let g_big = 1e4;
+    let (cs, cb) = (coefficient(g_small), coefficient(g_big));
+    vec![
+        Fact {
+            key: "fast_limit",
+            title: "Fast motion, γ → 0 (fluid has no time to flow)".into(),
+            text: format!("C_p(γ) = {} − 3/π + (π³/16) γ² + O(γ⁴) = (3π/8)(1 − 8/π²) + …", fast.to_text()),
+            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{3}{\\pi} + \\frac{\\pi^3}{16}\\gamma^2 + O(\\gamma^4)".into(),
+            sympy: "3*pi/8 - 3/pi + pi**3/16*gamma**2".into(),
+            check: Some(format!("C_p(10⁻⁴) = {:.12} against 3π/8 − 3/π = {:.12}; agrees with the paper's η → (1 − 8/π²)(1 − α)η (§7)", cs.value, fast_limit())),
+        },
+        Fact {
+            key: "slow_limit",
+            title: "Slow motion, γ → ∞ (fluid in equilibrium: Winkler)".into(),
+            text: "C_p(γ) = 3π/8 − 360/(π⁵ γ²) + O(γ⁻⁴)".into(),
+            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{360}{\\pi^5\\gamma^2} + O(\\gamma^{-4})".into(),
+            sympy: "3*pi/8 - 360/(pi**5*gamma**2)".into(),
+            check: Some(format!("C_p(10⁴) = {:.12} against 3π/8 = {:.12}; agrees with the paper's η → (1 − α)η (§7)", cb.value, slow_limit())),
+        },
+        Fact {
+            key: "dimensional_lift",
+            title: "Dimensional lift per unit length, leading order".into(),
+            text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),
+            latex: format!("L = (1-\\alpha)\\,C_p(\\gamma)\\,{}", m.to_latex()),
+            sympy: format!("(1 - alpha)*C_p(gamma)*{}", m.to_sympy()),
+            check: Some(format!("with α = {alpha}: L = {:.6} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", 1.0 - alpha)),
+        },
+    ]
+}
+
+fn notes() -> Vec<String> {
+    let (a, b) = (coefficient(0.1), coefficient(10.0));
+    vec![
+        format!("the paper (§7) says that increasing γ increases the gap thickness and lowers the pressure without increasing the asymmetry, \"thus decreasing the lift\". At first order in η the lift INCREASES with γ, strictly and monotonically, from (3π/8)(1 − 8/π²) = {:.6} to 3π/8 = {:.6} (e.g. C_p(0.1) = {:.6}, C_p(10) = {:.6}): the O(γ) gap term 2γ/(1+x²) is even in x and lifts nothing at first order; the change starts at O(γ²) and is positive", fast_limit(), slow_limit(), a.value, b.value),
+        "C_p is defined here by L = (1 − α) C_p(γ) η, so that it does not depend on α and tends to the thin-layer 3π/8; the paper writes both L = C_p η and a dimensional lift with a separate (1 − α)".into(),
+    ]
+}
+
+/// The report for `asym derive poroelastic --gamma G --alpha A`.
+pub fn report(gamma: f64, alpha: f64) -> Report {
+    let layer = PoroelasticLayer::new(gamma, alpha).expect("validated at the edge");
+    let c = layer.lift_coefficient();
+    let l = layer.lift();
+    let mut r = Report::new(
+        "poroelastic",
+        "Thin poroelastic layer: h = 1 + x² + η(1 − α) K_γ[p]",
+    );
+    r.parameters = vec![
+        ("gamma", serde_json::json!(gamma)),
+        ("alpha", serde_json::json!(alpha)),
+    ];
+    r.model = model();
+    r.method = method();
+    r.series = vec![Series::lift(
+        "L = \\int p\\,dx = (1-\\alpha)\\,C_p(\\gamma)\\,\\eta + O(\\eta^2)",
+        vec![
+            Quantity::Number(PiMultiple::rational(Rational::zero())),
+            Quantity::Numeric {
+                value: l.value,
+                error: l.error,
+                method: l.method.clone(),
+            },
+        ],
+    )];
+    r.facts = facts(alpha);
+    r.records = vec![Record {
+        key: Some("lift_coefficient"),
+        title: format!("C_p(γ) at γ = {gamma}, and its limits"),
+        fields: vec![
+            (
+                Column::new("value", "C_p(γ)", "C_p(\\gamma)"),
+                Cell::Value(c.value),
+            ),
+            (
+                Column::new("error", "error bound", "\\text{error bound}"),
+                Cell::Value(c.error),
+            ),
+            (
+                Column::new(
+                    "fast",
+                    "(3π/8)(1 − 8/π²)",
+                    "\\tfrac{3\\pi}{8}(1-\\tfrac{8}{\\pi^2})",
+                ),
+                Cell::Value(fast_limit()),
+            ),
+            (
+                Column::new("slow", "3π/8", "\\tfrac{3\\pi}{8}"),
+                Cell::Value(slow_limit()),
+            ),
+        ],
+    }];
+    r.notes = notes();
+    r
+}
+
+/// The report for a sweep `--gamma A..B --points N`, and its plot.
+pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
+    let mut r = Report::new(
+        "poroelastic",
+        "Thin poroelastic layer: C_p(γ) over a range of γ",
+    );
+    r.parameters = vec![
+        ("gamma_from", serde_json::json!(points[0])),
+        ("gamma_to", serde_json::json!(points[points.len() - 1])),
+        ("points", serde_json::json!(points.len())),
+        ("alpha", serde_json::json!(alpha)),
+    ];
+    r.model = model();
+    r.method = method();
+    r.facts = facts(alpha);
+    let values: Vec<Estimate> = points.iter().map(|&g| coefficient(g)).collect();
+    r.tables = vec![Table {
+        key: "sweep",
+        title: "C_p(γ), the lift (1 − α) C_p, and the asymptotes".into(),
+        columns: vec![
+            Column::new("gamma", "γ", "\\gamma"),
+            Column::new("C_p", "C_p(γ)", "C_p(\\gamma)"),
+            Column::new("lift", "(1−α)C_p", "(1-\\alpha)C_p"),
+            Column::new("small", "C_p(0)+π³γ²/16", "C_p(0)+\\pi^3\\gamma^2/16"),
+            Column::new(
+                "large",
+                "3π/8−360/(π⁵γ²)",
+                "\\tfrac{3\\pi}{8}-\\tfrac{360}{\\pi^5\\gamma^2}",
+            ),
+        ],
+        rows: points
+            .iter()
+            .zip(&values)
+            .map(|(&g, c)| {
+                vec![
+                    Cell::Value(g),
+                    Cell::Estimate {
+                        value: c.value,
+                        error: c.error,
+                    },
+                    Cell::Estimate {
+                        value: (1.0 - alpha) * c.value,
+                        error: (1.0 - alpha) * c.error,
+                    },
+                    Cell::Value(small(g)),
+                    Cell::Value(large(g)),
+                ]
+            })
+            .collect(),
+    }];
+    r.notes = notes();
+    let within = |v: f64| v > 0.0 && v < 2.0 * slow_limit();
+    let plot = Plot {
+        title: "Poroelastic layer: first-order lift coefficient C_p(γ)".into(),
+        x_label: "γ (translational / poroelastic time)".into(),
+        y_label: "C_p".into(),
+        x_log: true,
+        y_log: false,
+        curves: vec![
+            Curve {
+                label: "C_p(γ)".into(),
+                points: points
+                    .iter()
+                    .zip(&values)
+                    .map(|(&g, c)| (g, c.value))
+                    .collect(),
+                style: CurveStyle::Line,
+            },
+            Curve {
+                label: "γ → 0: 3π/8 − 3/π + π³γ²/16".into(),
+                points: points
+                    .iter()
+                    .filter(|&&g| within(small(g)) && g < 1.0)
+                    .map(|&g| (g, small(g)))
+                    .collect(),
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: "γ → ∞: 3π/8 − 360/(π⁵γ²)".into(),
+                points: points
+                    .iter()
+                    .filter(|&&g| within(large(g)) && g > 0.3)
+                    .map(|&g| (g, large(g)))
+                    .collect(),
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: "γ = 0 limit 3π/8 − 3/π".into(),
+                points: vec![
+                    (points[0], fast_limit()),
+                    (points[points.len() - 1], fast_limit()),
+                ],
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: "γ = ∞ limit 3π/8".into(),
+                points: vec![
+                    (points[0], slow_limit()),
+                    (points[points.len() - 1], slow_limit()),
+                ],
+                style: CurveStyle::Dashed,
+            },
+        ],
+    };
+    (r, plot)
+}

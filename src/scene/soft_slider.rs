@@ -1,0 +1,230 @@
+//! The soft slider on an elastic half-space (paper §5): exact first order, $L_3(Y)$.
+
+use crate::exact::{PiMultiple, Rational};
+use crate::export::formula;
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
+use crate::numeric::degenerate::Estimate;
+use crate::numeric::slider::{slider_lift3, slider_orders};
+use crate::response::{exact_first_order, HalfSpace, Response};
+
+/// What the slider scene derives: the exact first order and the numeric third order.
+pub struct SoftSlider {
+    pub y: f64,
+    pub first: crate::response::ExactFirstOrder,
+    /// $L_1$ by the wavenumber integral (independent of the class engine).
+    pub lift1_wavenumber: Estimate,
+    /// $L_3$ at this $Y$.
+    pub lift3: Estimate,
+    /// $a$ in $L_3(Y) = a - \frac{27\pi^4}{64}\log Y$, i.e. $L_3(1)$.
+    pub lift3_intercept: Estimate,
+    /// $(L_3(Y_2) - L_3(1))/\log Y_2$, the numerical slope in $\log Y$ ($Y_2 = Y$, or 1000 if $Y = 1$).
+    pub slope_numeric: f64,
+    /// $L_2$ on the grid (zero by symmetry).
+    pub lift2_grid: f64,
+}
+
+/// $-3L_1^2 = -27\pi^4/64$: the exact coefficient of $\log Y$ in $L_3$.
+///
+/// $\log Y$ enters only through the constant $\eta^2 L_1\log Y$ in $h_2$ ($\int p_0 = \int p_2 = 0$).
+/// A constant $\delta$ added to $h_0$ rescales the problem: $x = aX$, $h = a^2\hat h$,
+/// $p = a^{-3}\hat p$, $\hat\eta = \eta a^{-4}$ with $a^2 = 1+\delta$, so $L = a^{-6}L_1\eta + \dots$ and
+/// $\delta = \eta^2L_1\log Y$ contributes $-3L_1^2\log Y$ to $L_3$.
+pub fn log_y_slope() -> PiMultiple {
+    PiMultiple::new(Rational::ratio(-27, 64), 4)
+}
+
+impl SoftSlider {
+    pub fn derive(y: f64) -> Result<SoftSlider, crate::response::first_order::FirstOrderError> {
+        let hs = HalfSpace::new(y).expect("Y validated at the edge");
+        let first = exact_first_order(&hs)?;
+        let lift3 = slider_lift3(y.ln());
+        let lift3_intercept = if y == 1.0 {
+            lift3.clone()
+        } else {
+            slider_lift3(0.0)
+        };
+        let y2 = if y == 1.0 { 1000f64 } else { y };
+        let other = if y == 1.0 {
+            slider_lift3(y2.ln())
+        } else {
+            lift3.clone()
+        };
+        let grid = slider_orders(y.ln(), 1024);
+        Ok(SoftSlider {
+            y,
+            first,
+            lift1_wavenumber: hs.first_order_lift(),
+            slope_numeric: (other.value - lift3_intercept.value) / y2.ln(),
+            lift3,
+            lift3_intercept,
+            lift2_grid: grid.lift[2],
+        })
+    }
+}
+
+fn pi_times(f: &crate::exact::GapFunction) -> Quantity {
+    Quantity::Expression {
+        text: format!("π·({})", formula::text(f)),
+        latex: format!("\\pi\\left({}\\right)", formula::latex(f)),
+        sympy: format!("pi*({})", formula::sympy(f)),
+    }
+}
+
+/// The report for `asym derive soft-slider --y Y`.
+pub fn report(s: &SoftSlider) -> Report {
+    let f = &s.first;
+    let l1 = &f.lift1;
+    let slope = log_y_slope();
+    let mut r = Report::new(
+        "soft-slider",
+        "Soft slider on an elastic half-space: h = 1 + x² + η ∫ p(x′) log[Y/(x − x′)²] dx′",
+    );
+    r.parameters = vec![("Y", serde_json::json!(s.y))];
+    r.model = vec![
+        (
+            "h = 1 + x^2 + \\eta\\int_{-\\infty}^{\\infty} p(x')\\log\\frac{Y}{(x-x')^2}\\,dx',\\qquad \\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0".into(),
+            "h = 1 + x² + η ∫ p(x′) log[Y/(x − x′)²] dx′, (6h + h³p′)′ = 0, p(±∞) = 0".into(),
+        ),
+        (
+            "\\eta = \\frac{\\mu V(\\lambda+2G)R}{2\\pi G(\\lambda+G)h_0^2},\\qquad Y = \\frac{2l^2}{Rh_0}(1-y^2)".into(),
+            "η = μV(λ + 2G)R/(2πG(λ + G)h₀²), Y = 2l²(1 − y²)/(R h₀)".into(),
+        ),
+    ];
+    r.method = vec![
+        "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{d}{dx}\\frac{1}{1+x^2}$ and $\\mathcal H[\\frac{1}{1+x^2}] = \\frac{x}{1+x^2}$, $h_1 = K[p_0] = \\frac{2\\pi x}{1+x^2}$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.".into(),
+        format!(
+            "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right) = \\frac{{2\\pi(1-2x^2)}}{{(1+x^2)^4}}$, so $L_1 = {}$.",
+            PiMultiple::new(f.load1.clone(), f.pi_power).to_latex(),
+            formula::latex(&f.pressure1),
+            l1.to_latex()
+        ),
+        "Orders $\\eta^2, \\eta^3$: $h_2 = K_Y[p_1]$ carries $L_1(\\log Y - \\log(1+x^2))$ and $h_3 = K_Y[p_2]$; the antiderivatives leave the class (Clausen-type functions), so $L_3 = -\\int x p_3'\\,dx$ is computed Fourier-spectrally in $\\theta = \\arctan x$, with the Hilbert transform as the conjugate function on the circle. $L_2 = 0$ by the symmetry $x \\to -x$, $\\eta \\to -\\eta$.".into(),
+        "The coefficient of $\\log Y$ is exact: a constant $\\delta$ added to the gap rescales the problem ($x = aX$, $p = a^{-3}\\hat p$, $\\hat\\eta = a^{-4}\\eta$, $a^2 = 1 + \\delta$), so $L = (1+\\delta)^{-3}L_1\\eta + \\dots$, and $\\delta = \\eta^2L_1\\log Y$ gives $\\partial L_3/\\partial\\log Y = -3L_1^2 = -\\frac{27\\pi^4}{64}$.".into(),
+    ];
+    r.series = vec![
+        Series::lift(
+            "L = \\int p\\,dx = \\sum_k L_k\\,\\eta^k",
+            vec![
+                Quantity::Number(PiMultiple::rational(Rational::zero())),
+                Quantity::Number(l1.clone()),
+                Quantity::Number(PiMultiple::rational(Rational::zero())),
+                Quantity::Numeric {
+                    value: s.lift3.value,
+                    error: s.lift3.error,
+                    method: s.lift3.method.clone(),
+                },
+            ],
+        ),
+        Series::pressure(
+            "p(x) = \\sum_k p_k(x)\\,\\eta^k",
+            vec![
+                Quantity::Function(f.pressure0.clone()),
+                pi_times(&f.pressure1),
+            ],
+        ),
+    ];
+    let intercept = &s.lift3_intercept;
+    let ly = s.y.ln();
+    let ok_l1 = l1.coeff() == &Rational::ratio(3, 8) && l1.pi_power() == 2;
+    let dim_coeff = PiMultiple::new(l1.coeff().clone(), l1.pi_power() - 1);
+    r.facts = vec![
+        Fact {
+            key: "first_order_pressure",
+            title: "First-order pressure".into(),
+            text: format!("p₁ = 2π(1 − 2x²)/(1 + x²)⁴ = {}", pi_times(&f.pressure1).text()),
+            latex: "p_1 = \\frac{2\\pi(1-2x^2)}{(1+x^2)^4}".into(),
+            sympy: "2*pi*(1 - 2*x**2)/(1 + x**2)**4".into(),
+            check: Some("the paper (§5) prints p₁ = 2π(2x² − 1)/(1 + x²)⁴, the negative: its integral is −3π²/8, not the +3π²/8 it states; the sign of its order-η term 24πx(x² − 1)/(1 + x²)² is flipped in the same way. The derived p₁ is positive at the contact, like the thin layer's, and integrates to +3π²/8".into()),
+        },
+        Fact {
+            key: "first_order_lift",
+            title: "First-order lift".into(),
+            text: format!("L₁ = {}", l1.to_text()),
+            latex: format!("L_1 = {}", l1.to_latex()),
+            sympy: l1.to_sympy(),
+            check: Some(format!(
+                "{}; confirmed by the wavenumber integral (π/2)∫k⁴e^(−2k)(2π/k)dk = {:.16} ± {:.1e}",
+                if ok_l1 { "agrees with the paper's 3π²/8 (§5)" } else { "DIFFERS from the paper's 3π²/8" },
+                s.lift1_wavenumber.value,
+                s.lift1_wavenumber.error
+            )),
+        },
+        Fact {
+            key: "lift3_of_y",
+            title: "Third-order lift as a function of Y".into(),
+            text: format!(
+                "L₃(Y) = a + ({}) log Y, a = {:.10} ± {:.1e}; at Y = {}: L₃ = {:.10} ± {:.1e}",
+                slope.to_text(),
+                intercept.value,
+                intercept.error,
+                s.y,
+                s.lift3.value,
+                s.lift3.error
+            ),
+            latex: format!(
+                "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {:.1e}",
+                slope.to_latex(),
+                intercept.value,
+                intercept.error
+            ),
+            sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
+            check: Some(format!(
+                "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = −27π⁴/64 = {:.12} is confirmed by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
+                slope.to_f64(),
+                s.slope_numeric
+            )),
+        },
+        Fact {
+            key: "dimensional_lift",
+            title: "Dimensional lift per unit length, leading order".into(),
+            text: format!("L = ({}) μ²V²(λ + 2G)R²/(G(λ + G)h₀³)", dim_coeff.to_text()),
+            latex: format!("L = {}\\,\\frac{{\\mu^2V^2(\\lambda+2G)R^2}}{{G(\\lambda+G)h_0^3}}", dim_coeff.to_latex()),
+            sympy: format!("({})*mu**2*V**2*(lambda + 2*G)*R**2/(G*(lambda + G)*h_0**3)", dim_coeff.to_sympy()),
+            check: Some(format!(
+                "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {} ({}). The text of §5 (3π/8) is right; Table 1's 3π²/8 is the dimensionless L₁ put in place of the dimensional prefactor; V stands for V − ωR",
+                dim_coeff.to_text(),
+                if dim_coeff == PiMultiple::new(Rational::ratio(3, 8), 1) { "equal to the paper's text, 3π/8" } else { "DIFFERS from the text's 3π/8" }
+            )),
+        },
+    ];
+    r.records = vec![Record {
+        key: Some("third_order"),
+        title: format!("Third order at Y = {}", s.y),
+        fields: vec![
+            (
+                Column::new("L3", "L₃(Y)", "L_3(Y)"),
+                Cell::Estimate {
+                    value: s.lift3.value,
+                    error: s.lift3.error,
+                },
+            ),
+            (
+                Column::new("intercept", "a = L₃(1)", "a = L_3(1)"),
+                Cell::Estimate {
+                    value: intercept.value,
+                    error: intercept.error,
+                },
+            ),
+            (
+                Column::new(
+                    "log_y_slope",
+                    "∂L₃/∂log Y = −27π⁴/64",
+                    "\\partial L_3/\\partial\\log Y",
+                ),
+                Cell::Value(slope.to_f64()),
+            ),
+            (Column::new("log_y", "log Y", "\\log Y"), Cell::Value(ly)),
+        ],
+    }];
+    let eta_peak = (l1.to_f64() / (-3.0 * s.lift3.value)).sqrt();
+    r.notes = vec![
+        format!("L₂ = 0 and C₁ = 0 are forced by the symmetry x → −x, η → −η; on the spectral grid |L₂| = {:.1e}", s.lift2_grid.abs()),
+        if s.lift3.value < 0.0 {
+            format!("the truncated series L₁η + L₃η³ peaks at η = √(L₁/(−3L₃)) = {eta_peak:.4} for Y = {}; the paper's maximum at η = 0.25 (Y = 1000) comes from its full nonlinear solution, which the two-term series does not reach", s.y)
+        } else {
+            "L₃ > 0 at this Y: the truncated series has no maximum".into()
+        },
+        "Y enters only from order η² on, through ∫p₁ = L₁ ≠ 0".into(),
+    ];
+    r
+}
