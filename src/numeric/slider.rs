@@ -15,7 +15,7 @@
 //! $$p_3' = t^3(C_3 - 6h_3) - 3t\,h_1p_2' - (3t\,h_2 + 3t^2h_1^2)\,p_1' - (3t\,h_3 + 6t^2h_1h_2 + t^3h_1^3)\,p_0',$$
 //! and $L_3 = -\int x\,p_3'\,dx$. The terms carrying $\log(1+x^2) = -2\log\cos\theta$ are only
 //! finitely smooth at $\theta = \pm\pi/2$, so convergence is algebraic (fast: they come with
-//! high powers of $\cos\theta$); the error bound is the change from $N/2$ to $N$ nodes plus a
+//! high powers of $\cos\theta$); the error bound is the change to the neighbouring grids plus a
 //! rounding floor.
 
 use super::degenerate::Estimate;
@@ -40,15 +40,17 @@ fn fft(a: &mut [Complex64], inverse: bool) {
     }
     let mut len = 2;
     while len <= n {
-        let ang = 2.0 * PI / len as f64 * if inverse { 1.0 } else { -1.0 };
-        let w = Complex64::from_polar(1.0, ang);
+        let sign = if inverse { 1.0 } else { -1.0 };
+        // Twiddles computed directly (k/len is exact in binary), not by repeated products
+        // whose rounding would grow with the length.
+        let tw: Vec<Complex64> = (0..len / 2)
+            .map(|k| Complex64::from_polar(1.0, sign * 2.0 * PI * (k as f64 / len as f64)))
+            .collect();
         for start in (0..n).step_by(len) {
-            let mut wk = Complex64::new(1.0, 0.0);
-            for k in 0..len / 2 {
+            for (k, wk) in tw.iter().enumerate() {
                 let (u, v) = (a[start + k], a[start + k + len / 2] * wk);
                 a[start + k] = u + v;
                 a[start + k + len / 2] = u - v;
-                wk *= w;
             }
         }
         len <<= 1;
@@ -100,14 +102,19 @@ impl Grid {
             k - n
         }
     }
+    /// $e^{2ik\theta_0}= (-1)^k e^{i\pi k/N}$ for slot $m$, with the phase reduced exactly.
+    fn shift(&self, m: usize) -> Complex64 {
+        let k = self.wave(m);
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        Complex64::from_polar(s, PI * (k as f64 / self.n as f64))
+    }
     /// Coefficients $c_k$ of $f = \sum_k c_k e^{2ik\theta}$ (slot order of the FFT).
     fn coefficients(&self, f: &[f64]) -> Vec<Complex64> {
         let mut a: Vec<Complex64> = f.iter().map(|&v| Complex64::new(v, 0.0)).collect();
         fft(&mut a, false);
-        // θ_j = −π/2 + (j + ½)h: e^{−2ikθ_j} = e^{ikπ} e^{−ikh} e^{−2πijk/N}.
+        // θ_j = −π/2 + (j + ½)h: e^{−2ikθ_j} = (−1)^k e^{−iπk/N} e^{−2πijk/N}.
         for (m, c) in a.iter_mut().enumerate() {
-            let k = self.wave(m) as f64;
-            *c *= Complex64::from_polar(1.0 / self.n as f64, k * PI - k * self.h);
+            *c *= self.shift(m).conj() / self.n as f64;
             if 2 * m == self.n {
                 *c = Complex64::new(0.0, 0.0);
             }
@@ -119,10 +126,7 @@ impl Grid {
         let mut a: Vec<Complex64> = c
             .iter()
             .enumerate()
-            .map(|(m, v)| {
-                let k = self.wave(m) as f64;
-                v * Complex64::from_polar(self.n as f64, -(k * PI - k * self.h)) / self.n as f64
-            })
+            .map(|(m, v)| v * self.shift(m))
             .collect();
         fft(&mut a, true);
         a.iter().map(|v| v.re).collect()
@@ -193,9 +197,37 @@ pub struct SliderOrders {
     pub pressure1: Vec<f64>,
 }
 
+/// Which response closes the gap on the grid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GridKernel {
+    /// $K_Y$ with the given $\log Y$.
+    HalfSpace { log_y: f64 },
+    /// $K[p] = p$: the thin layer, whose exact series checks the order equations.
+    Winkler,
+}
+
 /// The slider expansion through $\eta^3$ at $\log Y$ = `log_y`, on `n` (a power of 2) nodes.
 pub fn slider_orders(log_y: f64, n: usize) -> SliderOrders {
+    expansion_orders(GridKernel::HalfSpace { log_y }, n)
+}
+
+/// $K_Y[f]$ at the `n` nodes for $f$ given as a function of $x$: the nodes and the values.
+pub fn half_space_on_grid(f: &dyn Fn(f64) -> f64, log_y: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
     let g = Grid::new(n);
+    let v: Vec<f64> = g.x.iter().map(|&x| f(x)).collect();
+    let k = g.half_space(&v, log_y);
+    (g.x, k)
+}
+
+/// The expansion through $\eta^3$ for either grid kernel, on `n` (a power of 2) nodes.
+pub fn expansion_orders(kernel: GridKernel, n: usize) -> SliderOrders {
+    let g = Grid::new(n);
+    let respond = |f: &[f64]| -> Vec<f64> {
+        match kernel {
+            GridKernel::HalfSpace { log_y } => g.half_space(f, log_y),
+            GridKernel::Winkler => f.to_vec(),
+        }
+    };
     let m = g.n;
     let (x, t) = (&g.x, &g.t);
     let p0: Vec<f64> = (0..m).map(|i| 2.0 * x[i] * t[i] * t[i]).collect();
@@ -208,14 +240,14 @@ pub fn slider_orders(log_y: f64, n: usize) -> SliderOrders {
         let c = -g.integral(&rest) / w3;
         (c, (0..m).map(|i| rest[i] + c * t3[i]).collect())
     };
-    let h1 = g.half_space(&p0, log_y);
+    let h1 = respond(&p0);
     let (c1, dp1) = solve(
         (0..m)
             .map(|i| -6.0 * t3[i] * h1[i] - 3.0 * t[i] * h1[i] * dp0[i])
             .collect(),
     );
     let p1 = g.antiderivative(&dp1);
-    let h2 = g.half_space(&p1, log_y);
+    let h2 = respond(&p1);
     let (c2, dp2) = solve(
         (0..m)
             .map(|i| {
@@ -227,7 +259,7 @@ pub fn slider_orders(log_y: f64, n: usize) -> SliderOrders {
             .collect(),
     );
     let p2 = g.antiderivative(&dp2);
-    let h3 = g.half_space(&p2, log_y);
+    let h3 = respond(&p2);
     let dp3: Vec<f64> = (0..m)
         .map(|i| {
             let ti = t[i];
@@ -245,22 +277,22 @@ pub fn slider_orders(log_y: f64, n: usize) -> SliderOrders {
     SliderOrders {
         lift: [g.integral(&p0), moment(&dp1), g.integral(&p2), moment(&dp3)],
         load: [8.0, c1, c2],
-        nodes: x.clone(),
+        nodes: g.x.clone(),
         pressure1: p1,
     }
 }
 
 /// $L_3$ at $\log Y$ = `log_y` with an error bound, from $N = 1024$ nodes.
 ///
-/// Past $N \approx 1000$ rounding (amplified by $\sec^2\theta$ near the ends) outgrows the
-/// truncation error, so the bound is the larger change over the last two doublings
-/// ($256 \to 512 \to 1024$) plus a rounding floor.
+/// Past $N \approx 1000$ rounding (amplified by $\sec^2\theta$ near the ends) is as large as
+/// the truncation error, so the bound is the larger change to the neighbouring grids
+/// ($512$ and $2048$ nodes) plus a rounding floor.
 pub fn slider_lift3(log_y: f64) -> Estimate {
     let l = |n: usize| slider_orders(log_y, n).lift[3];
-    let (a, b, c) = (l(256), l(512), l(1024));
+    let (a, b, c) = (l(512), l(1024), l(2048));
     Estimate {
-        value: c,
-        error: (c - b).abs().max((b - a).abs()) + 1e-13 * (1.0 + c.abs()),
-        method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change over N = 256, 512, 1024)".into(),
+        value: b,
+        error: (b - a).abs().max((c - b).abs()) + 1e-13 * (1.0 + b.abs()),
+        method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048)".into(),
     }
 }

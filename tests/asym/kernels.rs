@@ -453,3 +453,304 @@ fn parameters_out_of_range_are_refused() {
     }
     assert!(HalfSpace::new(0.0).is_err() && HalfSpace::new(f64::NAN).is_err());
 }
+
+// ---------------------------------------------------------------------------------------
+// Soft slider, third order.
+
+use asym::numeric::slider::{
+    expansion_orders, half_space_on_grid, slider_lift3, slider_orders, GridKernel,
+};
+
+#[test]
+fn spectral_orders_reproduce_the_exact_thin_layer_through_third_order() {
+    // The same order equations with K[p] = p must give the exact thin-layer series.
+    let exact = asym::perturb::ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let s = expansion_orders(GridKernel::Winkler, 512);
+    for k in 1..=3 {
+        let want = exact.lift_over_pi[k].to_f64() * PI;
+        assert!(
+            (s.lift[k] - want).abs() < 1e-11 * (1.0 + want.abs()),
+            "L_{k}: {} vs {want}",
+            s.lift[k]
+        );
+    }
+    assert!((s.load[2] - exact.load_constant[2].to_f64()).abs() < 1e-11);
+}
+
+#[test]
+fn half_space_operator_on_the_grid_matches_x_space_quadrature() {
+    // K_Y[p₁] for the exact p₁ (mean 3π²/8, so the log(1+x²) and log Y parts are exercised),
+    // against ∫p₁(x′) log(Y/(x − x′)²) dx′ by quadrature graded toward the log singularity.
+    let p1 = |x: f64| 2.0 * PI * (1.0 - 2.0 * x * x) / (1.0 + x * x).powi(4);
+    let log_y = 1000f64.ln();
+    let (nodes, values) = half_space_on_grid(&p1, log_y, 512);
+    let rule = gauss(24);
+    for j in [200usize, 240, 255, 300, 400, 480] {
+        let x = nodes[j];
+        // Graded toward the log singularity at x and toward p₁'s poles at ±i (near s = 0).
+        let mut edges = vec![x, 0.0];
+        let mut d = 2f64.powi(-40);
+        while d < 1e6 {
+            edges.extend([x - d, x + d]);
+            if d >= 0.125 {
+                edges.extend([-d, d]);
+            }
+            d *= 2.0;
+        }
+        edges.sort_by(|a, b| a.total_cmp(b));
+        let direct = panels(
+            &|s| p1(s) * (log_y - 2.0 * (x - s).abs().ln()),
+            &edges,
+            &rule,
+        );
+        assert!(
+            (values[j] - direct).abs() < 1e-11,
+            "x = {x}: grid {} vs {direct}",
+            values[j]
+        );
+    }
+    // First order on the grid: K[p₀] = 2πx/(1+x²) and p₁ as derived exactly.
+    let s = slider_orders(log_y, 512);
+    for (x, p) in s.nodes.iter().zip(&s.pressure1) {
+        assert!((p - p1(*x)).abs() < 1e-12, "x = {x}");
+    }
+    assert!((s.lift[1] - 3.0 * PI * PI / 8.0).abs() < 1e-12);
+    assert!(s.lift[2].abs() < 1e-10, "L₂ = {}", s.lift[2]);
+}
+
+#[test]
+fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
+    let slope = asym::scene::soft_slider::log_y_slope().to_f64();
+    assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-12);
+    let l: Vec<_> = [0.0, 3.0, 1000f64.ln()]
+        .iter()
+        .map(|&ly| slider_lift3(ly))
+        .collect();
+    for (e, ly) in l.iter().zip([0.0, 3.0, 1000f64.ln()]).skip(1) {
+        let predicted = l[0].value + slope * ly;
+        assert!(
+            (e.value - predicted).abs() <= e.error + l[0].error,
+            "log Y = {ly}: {e:?} vs {predicted}"
+        );
+    }
+    // The bound covers the change to a finer grid.
+    for e in &l {
+        assert!(e.error < 1e-7 * e.value.abs(), "{e:?}");
+    }
+    let finer = slider_orders(0.0, 4096).lift[3];
+    assert!(
+        (finer - l[0].value).abs() <= l[0].error,
+        "{finer} vs {:?}",
+        l[0]
+    );
+    // Y = 1000, the paper's value.
+    assert!((l[2].value + 355.835_325_5).abs() < 1e-6, "{:?}", l[2]);
+    assert!((l[0].value + 71.964_850_569).abs() < 2e-9, "{:?}", l[0]);
+}
+
+// ---------------------------------------------------------------------------------------
+// The command line.
+
+use insta_cmd::get_cargo_bin;
+use std::process::Command;
+
+fn asym(args: &[&str]) -> std::process::Output {
+    Command::new(get_cargo_bin("asym"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn bad_kernel_parameters_exit_2_naming_value_flag_and_range() {
+    for (args, needles) in [
+        (
+            vec!["incompressible", "--zeta", "0"],
+            vec!["0 is out of range", "--zeta", "a number > 0"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "-1"],
+            vec!["-1 is out of range", "a number > 0"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "NaN"],
+            vec!["NaN is not finite"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "inf"],
+            vec!["inf is not finite"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "abc"],
+            vec!["\"abc\" is not a number"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "10..1"],
+            vec!["reversed", "A..B"],
+        ),
+        (vec!["incompressible", "--zeta", "1..1"], vec!["empty"]),
+        (vec!["incompressible", "--zeta", "1.."], vec!["not a range"]),
+        (
+            vec!["incompressible", "--zeta", "0..1"],
+            vec!["out of range"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "1e-3..1e3", "--points", "1"],
+            vec!["--points", "from 2 to 10000"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "1", "--points", "5"],
+            vec!["need a range"],
+        ),
+        (
+            vec!["incompressible", "--zeta", "1", "--plot", "x.svg"],
+            vec!["need a range"],
+        ),
+        (
+            vec!["poroelastic", "--gamma", "-1"],
+            vec!["-1 is out of range", "--gamma", "a number ≥ 0"],
+        ),
+        (vec!["poroelastic", "--gamma=-1e-300"], vec!["out of range"]),
+        (vec!["poroelastic", "--gamma", "-1e-3"], vec!["-1"]),
+        (
+            vec!["poroelastic", "--gamma", "1", "--alpha", "1"],
+            vec!["--alpha", "a number in [0, 1)"],
+        ),
+        (
+            vec!["poroelastic", "--gamma", "1", "--alpha", "-0.1"],
+            vec!["out of range", "[0, 1)"],
+        ),
+        (
+            vec!["poroelastic", "--gamma", "1", "--alpha", "nan"],
+            vec!["not finite"],
+        ),
+        (
+            vec!["poroelastic", "--gamma", "1e4..1e-4"],
+            vec!["reversed"],
+        ),
+        (vec!["soft-slider", "--y", "0"], vec!["--y", "a number > 0"]),
+        (vec!["soft-slider", "--y", "-5"], vec!["-5 is out of range"]),
+        (vec!["soft-slider", "--y", "infinity"], vec!["not finite"]),
+    ] {
+        let mut full = vec!["derive"];
+        full.extend(args.iter());
+        let out = asym(&full);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: {err} should contain {n}");
+        }
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
+#[test]
+fn json_carries_value_and_error_for_every_numeric_coefficient() {
+    let out = asym(&[
+        "derive",
+        "incompressible",
+        "--zeta",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let l1 = &v["lift"][1];
+    assert!(l1["exact"].is_null());
+    let direct = IncompressibleLayer::new(1.0).unwrap().lift_coefficient();
+    assert_eq!(l1["value"].as_f64().unwrap(), direct.value);
+    assert!(l1["error"].as_f64().unwrap() > 0.0 && l1["error"].as_f64().unwrap() < 1e-12);
+    assert_eq!(v["lift"][0]["error"].as_f64(), Some(0.0));
+
+    let out = asym(&[
+        "derive",
+        "poroelastic",
+        "--gamma",
+        "1e-4..1e4",
+        "--points",
+        "5",
+        "--alpha",
+        "0.5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v["sweep"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    assert_eq!(rows[0]["gamma"].as_f64(), Some(1e-4));
+    assert_eq!(rows[4]["gamma"].as_f64(), Some(1e4));
+    for r in rows {
+        let (c, e, l) = (
+            r["C_p"].as_f64().unwrap(),
+            r["C_p_error"].as_f64().unwrap(),
+            r["lift"].as_f64().unwrap(),
+        );
+        assert!(e > 0.0 && e < 1e-12 * c.max(1.0));
+        assert!((l - 0.5 * c).abs() < 1e-15);
+    }
+
+    let out = asym(&["derive", "soft-slider", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["lift"][1]["exact"].as_str(), Some("3*pi**2/8"));
+    let l3 = &v["lift"][3];
+    assert!(l3["exact"].is_null() && l3["error"].as_f64().unwrap() > 0.0);
+    let slope = v["third_order"]["log_y_slope"].as_f64().unwrap();
+    assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-13);
+}
+
+#[test]
+fn sweeps_write_a_plot_with_the_asymptotes() {
+    let dir = tempfile::tempdir().unwrap();
+    for (scene, flag, range, needles) in [
+        (
+            "incompressible",
+            "--zeta",
+            "1e-3..1e3",
+            vec![
+                "C_i(ζ)",
+                "thin: (15π²/4) ζ³",
+                "thick: (3π²/8)(1 − 25.06/ζ⁴)",
+            ],
+        ),
+        (
+            "poroelastic",
+            "--gamma",
+            "1e-4..1e4",
+            vec!["C_p(γ)", "γ → 0", "γ → ∞"],
+        ),
+    ] {
+        let path = dir.path().join(format!("{scene}.svg"));
+        let out = asym(&[
+            "derive",
+            scene,
+            flag,
+            range,
+            "--points",
+            "13",
+            "--plot",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        for n in needles {
+            assert!(svg.contains(n), "{scene}: {n}");
+        }
+        // The table went to standard output.
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(
+            text.lines()
+                .filter(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit()))
+                .count(),
+            13,
+            "{text}"
+        );
+    }
+}
