@@ -126,8 +126,9 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
                 l.m4.error
             ),
             latex: format!(
-                "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {:.1e}",
-                l.thick.value, l.thick.error
+                "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {}",
+                l.thick.value,
+                latex_sci(l.thick.error)
             ),
             sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value),
             check: Some(format!(
@@ -305,4 +306,13 @@ pub fn sweep(points: &[f64]) -> (Report, Plot) {
         ],
     };
     (r, plot)
+}
+
+/// `5.2e-14` as `5.2\times10^{-14}`.
+pub(crate) fn latex_sci(v: f64) -> String {
+    let s = format!("{v:.1e}");
+    match s.split_once('e') {
+        Some((m, e)) => format!("{m}\\times10^{{{e}}}"),
+        None => s,
+    }
 }

@@ -162,10 +162,10 @@ pub fn report(s: &SoftSlider) -> Report {
                 s.lift3.error
             ),
             latex: format!(
-                "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {:.1e}",
+                "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {}",
                 slope.to_latex(),
                 intercept.value,
-                intercept.error
+                super::incompressible::latex_sci(intercept.error)
             ),
             sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
             check: Some(format!(

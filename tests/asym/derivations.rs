@@ -4,17 +4,49 @@ use insta_cmd::get_cargo_bin;
 use std::process::Command;
 
 /// The command that regenerates each file, and the file.
-pub const DERIVATIONS: &[(&[&str], &str)] = &[(
-    &[
-        "derive",
-        "thin-layer",
-        "--orders",
-        "9",
-        "--format",
-        "markdown",
-    ],
-    "derivations/thin-layer.md",
-)];
+pub const DERIVATIONS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "derive",
+            "thin-layer",
+            "--orders",
+            "9",
+            "--format",
+            "markdown",
+        ],
+        "derivations/thin-layer.md",
+    ),
+    (
+        &["derive", "soft-slider", "--format", "markdown"],
+        "derivations/soft-slider.md",
+    ),
+    (
+        &[
+            "derive",
+            "incompressible",
+            "--zeta",
+            "1e-3..1e3",
+            "--points",
+            "13",
+            "--format",
+            "markdown",
+        ],
+        "derivations/incompressible.md",
+    ),
+    (
+        &[
+            "derive",
+            "poroelastic",
+            "--gamma",
+            "1e-4..1e4",
+            "--points",
+            "17",
+            "--format",
+            "markdown",
+        ],
+        "derivations/poroelastic.md",
+    ),
+];
 
 #[test]
 fn derivation_files_are_fresh() {

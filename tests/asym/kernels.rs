@@ -754,3 +754,77 @@ fn sweeps_write_a_plot_with_the_asymptotes() {
         );
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// What a user reads. Long decimals are cut to 7 digits (their last places could move with
+// the platform's libm); the values themselves are tested against tolerances above.
+
+fn snapshot(name: &str, args: &[&str]) {
+    let mut c = Command::new(get_cargo_bin("asym"));
+    c.args(args);
+    insta::with_settings!({
+        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+        prepend_module_to_snapshot => false,
+        filters => vec![
+            (r"(\d\.\d{6})\d+", "$1…"),
+            (r"(\d\.\d)e-\d+", "${1}e-…"),
+            (r"\\times10\^\{-\d+\}", "\\times10^{-…}"),
+        ],
+    }, {
+        insta_cmd::assert_cmd_snapshot!(name, c);
+    });
+}
+
+#[test]
+fn soft_slider_text() {
+    snapshot("soft_slider_text", &["derive", "soft-slider"]);
+}
+
+#[test]
+fn incompressible_latex_and_json() {
+    snapshot(
+        "incompressible_latex",
+        &[
+            "derive",
+            "incompressible",
+            "--zeta",
+            "1",
+            "--format",
+            "latex",
+        ],
+    );
+    snapshot(
+        "incompressible_sweep_json",
+        &[
+            "derive",
+            "incompressible",
+            "--zeta",
+            "0.01..100",
+            "--points",
+            "5",
+            "--format",
+            "json",
+        ],
+    );
+}
+
+#[test]
+fn poroelastic_text_and_sweep_markdown() {
+    snapshot(
+        "poroelastic_text",
+        &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.25"],
+    );
+    snapshot(
+        "poroelastic_sweep_markdown",
+        &[
+            "derive",
+            "poroelastic",
+            "--gamma",
+            "1e-2..1e2",
+            "--points",
+            "5",
+            "--format",
+            "markdown",
+        ],
+    );
+}
