@@ -8,9 +8,17 @@ fn incompressible(c: &mut Criterion) {
     let mut g = c.benchmark_group("incompressible_C_i");
     for e in -3..=3 {
         let zeta = 10f64.powi(e);
-        g.bench_with_input(BenchmarkId::from_parameter(format!("1e{e}")), &zeta, |b, &z| {
-            b.iter(|| IncompressibleLayer::new(black_box(z)).unwrap().lift_coefficient())
-        });
+        g.bench_with_input(
+            BenchmarkId::from_parameter(format!("1e{e}")),
+            &zeta,
+            |b, &z| {
+                b.iter(|| {
+                    IncompressibleLayer::new(black_box(z))
+                        .unwrap()
+                        .lift_coefficient()
+                })
+            },
+        );
     }
     g.finish();
 }
@@ -19,9 +27,17 @@ fn poroelastic(c: &mut Criterion) {
     let mut g = c.benchmark_group("poroelastic_C_p");
     for e in -4..=4 {
         let gamma = 10f64.powi(e);
-        g.bench_with_input(BenchmarkId::from_parameter(format!("1e{e}")), &gamma, |b, &x| {
-            b.iter(|| PoroelasticLayer::new(black_box(x), 0.0).unwrap().lift_coefficient())
-        });
+        g.bench_with_input(
+            BenchmarkId::from_parameter(format!("1e{e}")),
+            &gamma,
+            |b, &x| {
+                b.iter(|| {
+                    PoroelasticLayer::new(black_box(x), 0.0)
+                        .unwrap()
+                        .lift_coefficient()
+                })
+            },
+        );
     }
     g.finish();
 }

@@ -271,6 +271,8 @@ fn incompressible_coefficient_agrees_with_the_x_space_method_at_every_decade() {
 }
 
 #[test]
+// The references are quoted to the digits they were computed with.
+#[allow(clippy::excessive_precision)]
 fn incompressible_coefficient_matches_30_digit_reference_values() {
     // Computed independently with mpmath (30 digits, tanh-sinh quadrature) from the same
     // integral π²∫k³e^{−2k}φ(2ζk)dk.
@@ -289,6 +291,8 @@ fn incompressible_coefficient_matches_30_digit_reference_values() {
 }
 
 #[test]
+// The references are quoted to the digits they were computed with.
+#[allow(clippy::excessive_precision)]
 fn incompressible_limits_at_both_ends() {
     // Thin, ζ → 0: (15π²/4)ζ³ − (189π²/2)ζ⁵ + …, with rational coefficients.
     let a = incompressible::thin_series(3);
@@ -397,6 +401,26 @@ fn poroelastic_coefficient_agrees_with_the_x_space_memory_integral() {
             "γ = {gamma}: wavenumber {c:?}, x-space {x}, rel {rel:e}"
         );
         assert!(c.error < 1e-10 * c.value, "γ = {gamma}: {c:?}");
+    }
+}
+
+#[test]
+// The references are quoted to the digits they were computed with.
+#[allow(clippy::excessive_precision)]
+fn poroelastic_coefficient_matches_30_digit_reference_values() {
+    // mpmath, 30 digits, from 3π/8 − (4/π)∫k⁶e^{−2k}/(β² + k²)dk with a breakpoint at β.
+    for (gamma, reference) in [
+        (1e-4, 0.223167605923721017217937211666),
+        (1e-2, 0.223361156111125761153480735388),
+        (1.0, 0.733000531510928063887287265476),
+        (1e2, 1.17797963264717255298357856114),
+        (1e4, 1.17809723333222361995271757479),
+    ] {
+        let c = PoroelasticLayer::new(gamma, 0.0)
+            .unwrap()
+            .lift_coefficient();
+        let err = (c.value - reference).abs();
+        assert!(err <= c.error, "γ = {gamma}: {c:?}, true error {err:e}");
     }
 }
 
