@@ -98,7 +98,7 @@ pub fn report(s: &SoftSlider) -> Report {
             formula::latex(&f.pressure1),
             l1.to_latex()
         ),
-        "Orders $\\eta^2, \\eta^3$: $h_2 = K_Y[p_1]$ carries $L_1(\\log Y - \\log(1+x^2))$ and $h_3 = K_Y[p_2]$; the antiderivatives leave the class (Clausen-type functions), so $L_3 = -\\int x p_3'\\,dx$ is computed Fourier-spectrally in $\\theta = \\arctan x$, with the Hilbert transform as the conjugate function on the circle. $L_2 = 0$ by the symmetry $x \\to -x$, $\\eta \\to -\\eta$.".into(),
+        "Orders $\\eta^2, \\eta^3$: $h_2 = K_Y[p_1]$ carries $L_1(\\log Y - \\log(1+x^2))$ and $h_3 = K_Y[p_2]$; the antiderivatives leave the class (∫log(1+x²)/(1+x²)dx is already a Clausen function), so $L_3 = -\\int x p_3'\\,dx$ is computed Fourier-spectrally in $\\theta = \\arctan x$, with the Hilbert transform as the conjugate function on the circle. $L_2 = 0$ by the symmetry $x \\to -x$, $\\eta \\to -\\eta$.".into(),
         "The coefficient of $\\log Y$ is exact: a constant $\\delta$ added to the gap rescales the problem ($x = aX$, $p = a^{-3}\\hat p$, $\\hat\\eta = a^{-4}\\eta$, $a^2 = 1 + \\delta$), so $L = (1+\\delta)^{-3}L_1\\eta + \\dots$, and $\\delta = \\eta^2L_1\\log Y$ gives $\\partial L_3/\\partial\\log Y = -3L_1^2 = -\\frac{27\\pi^4}{64}$.".into(),
     ];
     r.series = vec![

@@ -297,6 +297,12 @@ fn incompressible_limits_at_both_ends() {
     // Thin, ζ → 0: (15π²/4)ζ³ − (189π²/2)ζ⁵ + …, with rational coefficients.
     let a = incompressible::thin_series(3);
     assert_eq!(a[0], Rational::ratio(15, 4));
+    // …which is the thin incompressible response −(4π/3)ζ³p″ with its exact L₁ = 45π/16:
+    // (15π²/4)ζ³ = (4π/3)ζ³ · 45π/16.
+    let thin = exact_first_order(&ThinIncompressible).unwrap().lift1;
+    assert_eq!(&(thin.coeff() * &Rational::ratio(4, 3)), &a[0]);
+    let c = IncompressibleLayer::new(1e-3).unwrap().lift_coefficient().value;
+    assert!((c / (4.0 * PI / 3.0 * 1e-9) / (45.0 * PI / 16.0) - 1.0).abs() < 3e-5);
     assert_eq!(a[1], Rational::ratio(-189, 2));
     for zeta in [1e-3, 3e-3, 1e-2] {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
