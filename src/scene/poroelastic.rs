@@ -86,6 +86,14 @@ fn facts(alpha: f64) -> Vec<Fact> {
             check: Some(format!("C_p(10⁴) = {:.12} against 3π/8 = {:.12}; agrees with the paper's η → (1 − α)η (§7)", cb.value, slow_limit())),
         },
         Fact {
+            key: "closed_form",
+            title: "Closed form (sine and cosine integrals)".into(),
+            text: "C_p(γ) = 3π/8 − (4/π)[3/4 − β²/4 + β⁴/2 − β⁵ f(2β)], β = γπ²/4, f(z) = Ci(z) sin z − (Si(z) − π/2) cos z = ∫₀^∞ e^(−zt)/(1 + t²) dt".into(),
+            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{4}{\\pi}\\Big[\\frac34 - \\frac{\\beta^2}{4} + \\frac{\\beta^4}{2} - \\beta^5 f(2\\beta)\\Big],\\quad f(z) = \\mathrm{Ci}(z)\\sin z - \\Big(\\mathrm{Si}(z) - \\frac\\pi2\\Big)\\cos z".into(),
+            sympy: "3*pi/8 - 4/pi*(Rational(3,4) - beta**2/4 + beta**4/2 - beta**5*(Ci(2*beta)*sin(2*beta) - (Si(2*beta) - pi/2)*cos(2*beta)))".into(),
+            check: Some("from k⁶ = (k² + β²)(k⁴ − β²k² + β⁴) − β⁶ and ∫₀^∞ e^(−2k)/(β² + k²) dk = f(2β)/β; exact, but it cancels catastrophically for large β, so the values above come from the wavenumber quadrature (the tests check the two against each other)".into()),
+        },
+        Fact {
             key: "dimensional_lift",
             title: "Dimensional lift per unit length, leading order".into(),
             text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),

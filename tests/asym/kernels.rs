@@ -301,7 +301,10 @@ fn incompressible_limits_at_both_ends() {
     // (15π²/4)ζ³ = (4π/3)ζ³ · 45π/16.
     let thin = exact_first_order(&ThinIncompressible).unwrap().lift1;
     assert_eq!(&(thin.coeff() * &Rational::ratio(4, 3)), &a[0]);
-    let c = IncompressibleLayer::new(1e-3).unwrap().lift_coefficient().value;
+    let c = IncompressibleLayer::new(1e-3)
+        .unwrap()
+        .lift_coefficient()
+        .value;
     assert!((c / (4.0 * PI / 3.0 * 1e-9) / (45.0 * PI / 16.0) - 1.0).abs() < 3e-5);
     assert_eq!(a[1], Rational::ratio(-189, 2));
     for zeta in [1e-3, 3e-3, 1e-2] {
@@ -427,6 +430,34 @@ fn poroelastic_coefficient_matches_30_digit_reference_values() {
             .lift_coefficient();
         let err = (c.value - reference).abs();
         assert!(err <= c.error, "γ = {gamma}: {c:?}, true error {err:e}");
+    }
+}
+
+#[test]
+fn poroelastic_closed_form_in_sine_and_cosine_integrals() {
+    // C_p = 3π/8 − (4/π)[3/4 − β²/4 + β⁴/2 − β⁵ f(2β)], f(z) = ∫₀^∞ e^{−zt}/(1+t²) dt,
+    // with f by its own quadrature (graded panels in t).
+    let rule = gauss(24);
+    for gamma in [1e-4, 1e-2, 0.1, 1.0] {
+        let b: f64 = gamma * PI * PI / 4.0;
+        let z = 2.0 * b;
+        let mut edges = vec![0.0];
+        let mut e = 0.125f64.min(0.125 / z);
+        while e < 60.0 / z + 1e6 {
+            edges.push(e);
+            e *= 2.0;
+        }
+        let f = panels(&|t| (-z * t).exp() / (1.0 + t * t), &edges, &rule);
+        let closed =
+            3.0 * PI / 8.0 - 4.0 / PI * (0.75 - b * b / 4.0 + b.powi(4) / 2.0 - b.powi(5) * f);
+        let c = PoroelasticLayer::new(gamma, 0.0)
+            .unwrap()
+            .lift_coefficient();
+        assert!(
+            (c.value - closed).abs() < 1e-12,
+            "γ = {gamma}: {} vs {closed}",
+            c.value
+        );
     }
 }
 
