@@ -889,3 +889,78 @@ fn poroelastic_text_and_sweep_markdown() {
         ],
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// The incompressible kernel itself, re-derived: a Fourier mode of the bonded layer.
+
+/// Solves a 4×4 system by Gaussian elimination with partial pivoting.
+fn solve4(mut a: [[f64; 5]; 4]) -> [f64; 4] {
+    for c in 0..4 {
+        let p = (c..4)
+            .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
+            .unwrap();
+        a.swap(c, p);
+        for r in 0..4 {
+            if r != c {
+                let m = a[r][c] / a[c][c];
+                for k in c..5 {
+                    a[r][k] -= m * a[c][k];
+                }
+            }
+        }
+    }
+    [
+        a[0][4] / a[0][0],
+        a[1][4] / a[1][1],
+        a[2][4] / a[2][2],
+        a[3][4] / a[3][3],
+    ]
+}
+
+#[test]
+fn incompressible_kernel_is_the_surface_response_of_a_bonded_layer() {
+    // Plane strain, incompressible, mode e^{ikx}: u_x = i u_z′/k, p = G(u_z‴ − k²u_z′)/k², and
+    // u_z is biharmonic: u_z = a cosh kz + b sinh kz + c z cosh kz + d z sinh kz on −H < z < 0.
+    // Bonded base u = 0 at z = −H; top free of shear (u_z″ + k²u_z = 0) with σ_zz = −f.
+    // The paper's eq. (6.7) then claims u_z(0) = f(2Hk − sinh 2Hk)/(2Gk(1 + 2H²k² + cosh 2Hk)).
+    let (g, f) = (1.0f64, 1.0f64);
+    for (k, h) in [
+        (0.3f64, 0.5f64),
+        (1.0, 1.0),
+        (2.0, 0.7),
+        (0.05, 3.0),
+        (5.0, 2.0),
+        (1.0, 0.01),
+    ] {
+        let z = -h;
+        let (ch, sh) = ((k * z).cosh(), (k * z).sinh());
+        // Values and first derivatives of the four basis functions at z = −H.
+        let val = [ch, sh, z * ch, z * sh];
+        let der = [k * sh, k * ch, ch + k * z * sh, sh + k * z * ch];
+        // At z = 0: (u, u′, u″, u‴) of each basis function.
+        let at0 = [
+            [1.0, 0.0, k * k, 0.0],
+            [0.0, k, 0.0, k.powi(3)],
+            [0.0, 1.0, 0.0, 3.0 * k * k],
+            [0.0, 0.0, 2.0 * k, 0.0],
+        ];
+        let mut m = [[0.0; 5]; 4];
+        for j in 0..4 {
+            m[0][j] = val[j];
+            m[1][j] = der[j];
+            m[2][j] = at0[j][2] + k * k * at0[j][0];
+            m[3][j] = -(at0[j][3] - k * k * at0[j][1]) / (k * k) + 2.0 * at0[j][1];
+        }
+        m[3][4] = -f / g;
+        let c = solve4(m);
+        let surface: f64 = (0..4).map(|j| c[j] * at0[j][0]).sum();
+        let u = 2.0 * h * k;
+        let paper = f * (u - u.sinh()) / (2.0 * g * k * (1.0 + u * u / 2.0 + u.cosh()));
+        assert!(
+            (surface - paper).abs() < 1e-12 * paper.abs().max(1e-300),
+            "k = {k}, H = {h}: {surface} vs {paper}"
+        );
+        // …which is −φ(2Hk)/(2Gk): the symbol 2πφ(2ζk)/k in the paper's scalings.
+        assert!((surface + phi(u) / (2.0 * g * k)).abs() < 1e-12 * paper.abs());
+    }
+}
