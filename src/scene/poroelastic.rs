@@ -169,6 +169,15 @@ pub fn report(gamma: f64, alpha: f64) -> Report {
     r
 }
 
+/// An asymptote's value where its correction is below half the limit it corrects, else "—".
+fn asymptote(correction: f64, value: f64, limit: f64) -> Cell {
+    if correction.abs() < 0.5 * limit {
+        Cell::Value(value)
+    } else {
+        Cell::Text("—".into())
+    }
+}
+
 /// The report for a sweep `--gamma A..B --points N`, and its plot.
 pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
     let mut r = Report::new(
@@ -213,13 +222,17 @@ pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
                         value: (1.0 - alpha) * c.value,
                         error: (1.0 - alpha) * c.error,
                     },
-                    Cell::Value(small(g)),
-                    Cell::Value(large(g)),
+                    asymptote(small(g) - fast_limit(), small(g), fast_limit()),
+                    asymptote(slow_limit() - large(g), large(g), slow_limit()),
                 ]
             })
             .collect(),
     }];
     r.notes = notes();
+    r.notes.push(
+        "an asymptote is shown (—) only where its correction is below half the limit it corrects"
+            .into(),
+    );
     let within = |v: f64| v > 0.0 && v < 2.0 * slow_limit();
     let plot = Plot {
         title: "Poroelastic layer: first-order lift coefficient C_p(γ)".into(),

@@ -900,11 +900,12 @@ fn solve4(mut a: [[f64; 5]; 4]) -> [f64; 4] {
             .max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))
             .unwrap();
         a.swap(c, p);
-        for r in 0..4 {
+        let pivot = a[c];
+        for (r, row) in a.iter_mut().enumerate() {
             if r != c {
-                let m = a[r][c] / a[c][c];
-                for k in c..5 {
-                    a[r][k] -= m * a[c][k];
+                let m = row[c] / pivot[c];
+                for (x, p) in row.iter_mut().zip(pivot).skip(c) {
+                    *x -= m * p;
                 }
             }
         }
