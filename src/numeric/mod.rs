@@ -25,3 +25,5 @@ pub use thin_layer::{
     refinement_estimate, sensitivity, solve, solve_from, GapMinimum, Mapping, RefinementEstimate,
     RigidGap, Sensitivity, Softness, SolveError, SolverParams, ThinLayerSolution,
 };
+pub mod slider;
+pub mod wavenumber;

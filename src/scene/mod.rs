@@ -4,6 +4,9 @@
 
 pub mod degenerate;
 pub mod dimensional;
+pub mod incompressible;
+pub mod poroelastic;
+pub mod soft_slider;
 pub mod solve;
 pub mod sweep;
 pub mod thin_layer;

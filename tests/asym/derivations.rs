@@ -21,6 +21,36 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         &["tradeoff", "thin-layer", "--format", "markdown"],
         "derivations/tradeoff-thin-layer.md",
     ),
+    (
+        &["derive", "soft-slider", "--format", "markdown"],
+        "derivations/soft-slider.md",
+    ),
+    (
+        &[
+            "derive",
+            "incompressible",
+            "--zeta",
+            "1e-3..1e3",
+            "--points",
+            "13",
+            "--format",
+            "markdown",
+        ],
+        "derivations/incompressible.md",
+    ),
+    (
+        &[
+            "derive",
+            "poroelastic",
+            "--gamma",
+            "1e-4..1e4",
+            "--points",
+            "17",
+            "--format",
+            "markdown",
+        ],
+        "derivations/poroelastic.md",
+    ),
 ];
 
 #[test]
