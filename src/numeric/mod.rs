@@ -11,6 +11,7 @@ mod grid;
 pub mod cauchy;
 pub mod dd;
 pub mod degenerate;
+pub mod journal;
 pub mod thin_layer;
 
 pub use cauchy::{

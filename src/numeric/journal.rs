@@ -1,0 +1,255 @@
+//! The journal bearing order by order in $\eta$, Fourier-spectral in $\theta$, with an error bound.
+//!
+//! On $N$ equispaced nodes $\theta_j = 2\pi j/N$ every quantity is periodic and analytic, so
+//! the trapezoid rule and the spectral antiderivative (divide the $k$-th Fourier coefficient
+//! by $ik$) converge geometrically, at the rate $e^{-k\,\operatorname{arccosh}(1/\varepsilon)}$
+//! set by the complex zeros of $h_0 = 1 + \varepsilon\cos(\theta-\varphi)$: near contact
+//! ($\varepsilon \to 1$, $\operatorname{arccosh}(1/\varepsilon) \approx \sqrt{2(1-\varepsilon)}$)
+//! the pressure concentrates in a window of width $\sqrt{2(1-\varepsilon)}$ and the node count
+//! doubles until the forces settle. The recursion is that of the exact series
+//! ($p' = Cg^3 - 6g^2$, $g = 1/h$ expanded pointwise in $\eta$), but the forces are read
+//! directly off the pressure, $\mathbf F_k = -\int p_k(\cos\theta, \sin\theta)\,d\theta$, with
+//! no closed-form integral and no adjoint identity, and $\varepsilon_z \ne 0$ is handled
+//! as given, not by rotation.
+//!
+//! Error bound: the change between $N$ and $2N$ nodes (the $2N$ value is reported; the change
+//! bounds the error of the coarser value, and the convergence is geometric), plus a rounding
+//! floor $64\,u\,\log_2 N\int|p_k|\,d\theta$.
+
+use super::degenerate::Estimate;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// Parameters of the spectral solve.
+#[derive(Clone, Debug)]
+pub struct JournalParams {
+    /// Highest order in $\eta$ (0 = rigid).
+    pub orders: usize,
+    /// Relative tolerance on each force, against $\int|p_k|\,d\theta$.
+    pub rel_tol: f64,
+    pub min_nodes: usize,
+    pub max_nodes: usize,
+}
+
+impl Default for JournalParams {
+    fn default() -> Self {
+        JournalParams {
+            orders: 3,
+            rel_tol: 1e-11,
+            min_nodes: 64,
+            max_nodes: 1 << 18,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum JournalNumericError {
+    #[error("the gap closes: εx² + εz² = {0} must be below 1 (and both finite)")]
+    GapCloses(f64),
+    #[error("the spectral solve did not settle by {nodes} nodes: the forces still changed by {reached:.1e} (relative), wanted {wanted:.1e}")]
+    NotConverged {
+        nodes: usize,
+        reached: f64,
+        wanted: f64,
+    },
+}
+
+/// Forces and load constants by order in $\eta$, each with an error bound.
+#[derive(Clone, Debug)]
+pub struct JournalNumeric {
+    pub load: Vec<Estimate>,
+    pub force_x: Vec<Estimate>,
+    pub force_z: Vec<Estimate>,
+    /// Nodes of the reported (finer) grid.
+    pub nodes: usize,
+}
+
+/// In-place radix-2 FFT, $\hat f_k = \sum_j f_j e^{\mp 2\pi i jk/N}$ (`inverse` flips the sign).
+fn fft(a: &mut [Complex64], inverse: bool) {
+    let n = a.len();
+    debug_assert!(n.is_power_of_two());
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            a.swap(i, j);
+        }
+    }
+    let sign = if inverse { 1.0 } else { -1.0 };
+    let mut len = 2;
+    while len <= n {
+        // Twiddles from the angle directly: no accumulated rounding along the butterfly.
+        let tw: Vec<Complex64> = (0..len / 2)
+            .map(|k| Complex64::from_polar(1.0, sign * 2.0 * PI * k as f64 / len as f64))
+            .collect();
+        for start in (0..n).step_by(len) {
+            for k in 0..len / 2 {
+                let u = a[start + k];
+                let v = a[start + k + len / 2] * tw[k];
+                a[start + k] = u + v;
+                a[start + k + len / 2] = u - v;
+            }
+        }
+        len <<= 1;
+    }
+}
+
+/// The zero-mean periodic antiderivative of `f` (whose mean is zero).
+fn antiderivative(f: &[f64]) -> Vec<f64> {
+    let n = f.len();
+    let mut a: Vec<Complex64> = f.iter().map(|&x| Complex64::new(x, 0.0)).collect();
+    fft(&mut a, false);
+    for (k, c) in a.iter_mut().enumerate() {
+        let kk = if k <= n / 2 {
+            k as i64
+        } else {
+            k as i64 - n as i64
+        };
+        // The mean and the Nyquist mode (no consistent derivative on the grid) are dropped.
+        *c = if kk == 0 || 2 * k == n {
+            Complex64::new(0.0, 0.0)
+        } else {
+            *c / Complex64::new(0.0, kk as f64)
+        };
+    }
+    fft(&mut a, true);
+    a.iter().map(|c| c.re / n as f64).collect()
+}
+
+struct OrderValues {
+    load: f64,
+    load_scale: f64,
+    fx: f64,
+    fz: f64,
+    scale: f64,
+}
+
+fn mean(f: &[f64]) -> f64 {
+    f.iter().sum::<f64>() / f.len() as f64
+}
+
+fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> {
+    let theta: Vec<f64> = (0..n).map(|j| 2.0 * PI * j as f64 / n as f64).collect();
+    let g0: Vec<f64> = theta
+        .iter()
+        .map(|t| 1.0 / (1.0 + eps_x * t.cos() + eps_z * t.sin()))
+        .collect();
+    let w = 2.0 * PI / n as f64;
+    let g0_3: Vec<f64> = g0.iter().map(|g| g * g * g).collect();
+    let mean_g0_3 = mean(&g0_3);
+    let mut gs: Vec<Vec<f64>> = vec![g0.clone()];
+    let mut g2s: Vec<Vec<f64>> = Vec::new();
+    let mut g3s: Vec<Vec<f64>> = Vec::new();
+    let mut loads: Vec<f64> = Vec::new();
+    let mut ps: Vec<Vec<f64>> = Vec::new();
+    let mut out = Vec::new();
+    for k in 0..=orders {
+        if k > 0 {
+            let g: Vec<f64> = (0..n)
+                .map(|j| -g0[j] * (1..=k).map(|i| ps[i - 1][j] * gs[k - i][j]).sum::<f64>())
+                .collect();
+            gs.push(g);
+        }
+        let g2: Vec<f64> = (0..n)
+            .map(|j| (0..=k).map(|i| gs[i][j] * gs[k - i][j]).sum())
+            .collect();
+        g2s.push(g2);
+        let g3: Vec<f64> = (0..n)
+            .map(|j| (0..=k).map(|i| g2s[i][j] * gs[k - i][j]).sum())
+            .collect();
+        g3s.push(g3);
+        let r: Vec<f64> = (0..n)
+            .map(|j| {
+                -6.0 * g2s[k][j]
+                    + loads
+                        .iter()
+                        .enumerate()
+                        .map(|(i, c)| c * g3s[k - i][j])
+                        .sum::<f64>()
+            })
+            .collect();
+        let c = -mean(&r) / mean_g0_3;
+        let load_scale = r.iter().map(|x| x.abs()).sum::<f64>() / n as f64 / mean_g0_3;
+        let dp: Vec<f64> = (0..n).map(|j| r[j] + c * g0_3[j]).collect();
+        let p = antiderivative(&dp);
+        let fx = -w * (0..n).map(|j| p[j] * theta[j].cos()).sum::<f64>();
+        let fz = -w * (0..n).map(|j| p[j] * theta[j].sin()).sum::<f64>();
+        let scale = w * p.iter().map(|x| x.abs()).sum::<f64>();
+        out.push(OrderValues {
+            load: c,
+            load_scale,
+            fx,
+            fz,
+            scale,
+        });
+        loads.push(c);
+        ps.push(p);
+    }
+    out
+}
+
+/// Forces $F_{x,k}, F_{z,k}$ and load constants $C_k$ for $k = 0..$`orders`, adaptively.
+pub fn solve(
+    eps_x: f64,
+    eps_z: f64,
+    params: &JournalParams,
+) -> Result<JournalNumeric, JournalNumericError> {
+    let e2 = eps_x * eps_x + eps_z * eps_z;
+    if e2.is_nan() || e2 >= 1.0 || !eps_x.is_finite() || !eps_z.is_finite() {
+        return Err(JournalNumericError::GapCloses(e2));
+    }
+    let mut n = params.min_nodes.next_power_of_two().max(8);
+    let mut coarse = on_grid(eps_x, eps_z, params.orders, n);
+    loop {
+        let fine = on_grid(eps_x, eps_z, params.orders, 2 * n);
+        let floor = |scale: f64| 64.0 * f64::EPSILON * ((2 * n) as f64).log2() * scale;
+        let mut worst: f64 = 0.0;
+        for (a, b) in coarse.iter().zip(&fine) {
+            let s = b.scale.max(f64::MIN_POSITIVE);
+            worst = worst
+                .max((a.fx - b.fx).abs() / s)
+                .max((a.fz - b.fz).abs() / s)
+                .max((a.load - b.load).abs() / b.load_scale.max(f64::MIN_POSITIVE));
+        }
+        if worst <= params.rel_tol {
+            let est = |v: f64, d: f64, scale: f64, what: &str| Estimate {
+                value: v,
+                error: d + floor(scale),
+                method: format!("Fourier-spectral in θ, {} nodes, {what}", 2 * n),
+            };
+            let method = "bound = change from N/2 nodes + rounding";
+            return Ok(JournalNumeric {
+                load: coarse
+                    .iter()
+                    .zip(&fine)
+                    .map(|(a, b)| est(b.load, (a.load - b.load).abs(), b.load_scale, method))
+                    .collect(),
+                force_x: coarse
+                    .iter()
+                    .zip(&fine)
+                    .map(|(a, b)| est(b.fx, (a.fx - b.fx).abs(), b.scale, method))
+                    .collect(),
+                force_z: coarse
+                    .iter()
+                    .zip(&fine)
+                    .map(|(a, b)| est(b.fz, (a.fz - b.fz).abs(), b.scale, method))
+                    .collect(),
+                nodes: 2 * n,
+            });
+        }
+        if 2 * n >= params.max_nodes {
+            return Err(JournalNumericError::NotConverged {
+                nodes: 2 * n,
+                reached: worst,
+                wanted: params.rel_tol,
+            });
+        }
+        n *= 2;
+        coarse = fine;
+    }
+}

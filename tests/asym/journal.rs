@@ -1,0 +1,313 @@
+//! The journal bearing (paper §9): exact rigid and first-order forces, the exact
+//! small-eccentricity series, and the Fourier-spectral numerics, each against the others.
+
+use asym::exact::{Integer, Rational};
+use asym::numeric::dd::Dd;
+use asym::numeric::journal::{solve, JournalNumericError, JournalParams};
+use asym::perturb::journal::*;
+use std::f64::consts::PI;
+
+/// The eccentricities of the issue, and the near-contact extreme.
+const ECCENTRICITIES: [f64; 7] = [1e-3, 0.053, 0.3, 0.7, 0.9, 0.99, 0.999];
+
+fn bearing() -> JournalBearing {
+    JournalBearing::derive().unwrap()
+}
+
+/// Trapezoid rule on a period: exact to rounding for analytic periodic integrands once the
+/// nodes resolve the pole distance arccosh(1/ε).
+fn periodic_integral(f: impl Fn(f64) -> f64, n: usize) -> f64 {
+    (0..n)
+        .map(|j| f(2.0 * PI * j as f64 / n as f64))
+        .sum::<f64>()
+        * 2.0
+        * PI
+        / n as f64
+}
+
+#[test]
+fn gap_integrals_match_quadrature() {
+    for &e in &ECCENTRICITIES {
+        for m in 0..=8u32 {
+            let exact = gap_integral(m).eval(e);
+            let q = periodic_integral(|t| (1.0 + e * t.cos()).powi(-(m as i32)), 1 << 15);
+            assert!(
+                (exact - q).abs() <= 1e-12 * exact,
+                "I_{m}({e}): {exact} vs {q}"
+            );
+            // J₁ = 2π(1 − 1/√(1 − ε²))/ε mixes root parities: outside the class.
+            if m >= 2 {
+                let exact = gap_cos_integral(m).unwrap().eval(e);
+                let q =
+                    periodic_integral(|t| t.cos() * (1.0 + e * t.cos()).powi(-(m as i32)), 1 << 15);
+                let scale = gap_integral(m).eval(e);
+                assert!(
+                    (exact - q).abs() <= 1e-12 * scale,
+                    "J_{m}({e}): {exact} vs {q}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn closed_forms_are_the_sommerfeld_load_and_the_elastic_lift() {
+    let j = bearing();
+    let v = "epsilon_x";
+    assert_eq!(
+        j.load_constant[0].to_sympy(v),
+        "12*(1 - epsilon_x**2)/(2 + epsilon_x**2)"
+    );
+    assert_eq!(
+        j.sommerfeld_force().to_sympy(v),
+        "12*pi*epsilon_x/((2 + epsilon_x**2)*sqrt(1 - epsilon_x**2))"
+    );
+    assert_eq!(
+        j.lift_coefficient().to_sympy(v),
+        "36*pi*epsilon_x*(4 - epsilon_x**2)/((2 + epsilon_x**2)**2*(1 - epsilon_x**2)**(7/2))"
+    );
+    assert!(j.force_x[0].is_zero() && j.force_z[1].is_zero() && j.load_constant[1].is_zero());
+}
+
+/// The closed forms (Legendre integrals + the adjoint identity) against the exact double
+/// series (trigonometric polynomials over Q, forces read off the pressure): every
+/// coefficient equal, exactly.
+#[test]
+fn closed_forms_equal_the_exact_eccentricity_series() {
+    const K: usize = 24;
+    let j = bearing();
+    let s = SmallEccentricitySeries::derive(K, 1);
+    assert_eq!(j.load_constant[0].taylor(K).unwrap(), s.load[0]);
+    assert_eq!(j.sommerfeld_force().taylor(K).unwrap(), s.force_z[0]);
+    assert_eq!(j.lift_coefficient().taylor(K).unwrap(), s.force_x[1]);
+    assert!(s.force_x[0].iter().all(Rational::is_zero));
+    assert!(s.force_z[1].iter().all(Rational::is_zero));
+    assert!(s.load[1].iter().all(Rational::is_zero));
+    // Leading terms: C_j = 36π ε + 81π ε³ + …, F_z = 6π ε + …
+    assert_eq!(s.force_x[1][1], Rational::from(36));
+    assert_eq!(s.force_x[1][3], Rational::from(81));
+    assert_eq!(s.force_z[0][1], Rational::from(6));
+}
+
+#[test]
+fn rigid_pressure_solves_reynolds_with_zero_mean() {
+    let j = bearing();
+    for &e in &[0.053, 0.5, 0.9] {
+        let c0 = j.load_constant[0].eval(e);
+        let mean = periodic_integral(|t| rigid_pressure(e, t), 4096);
+        assert!(mean.abs() < 1e-12, "∫p₀ = {mean}");
+        for k in 0..50 {
+            let t = 2.0 * PI * k as f64 / 50.0 + 0.01;
+            let dt = 1e-5;
+            let fd = (rigid_pressure(e, t + dt) - rigid_pressure(e, t - dt)) / (2.0 * dt);
+            let h = 1.0 + e * t.cos();
+            let want = c0 / h.powi(3) - 6.0 / (h * h);
+            assert!(
+                (fd - want).abs() < 1e-6 * (1.0 + want.abs()),
+                "p₀'({t}) at ε = {e}"
+            );
+        }
+        let fz = -periodic_integral(|t| rigid_pressure(e, t) * t.sin(), 4096);
+        let exact = j.sommerfeld_force().eval(e);
+        assert!((fz - exact).abs() < 1e-12 * exact);
+    }
+}
+
+fn dd_rel(a: f64, b: Dd) -> f64 {
+    (Dd::new(a) - b).abs().to_f64() / b.abs().to_f64()
+}
+
+/// Two methods sharing no code path: the spectral numerics (forces read off the computed
+/// pressure) against the closed forms evaluated in double-double.
+#[test]
+fn spectral_numerics_agree_with_the_closed_forms_up_to_contact() {
+    let j = bearing();
+    for &e in &ECCENTRICITIES {
+        let r = solve(e, 0.0, &JournalParams::default()).unwrap();
+        for (num, exact) in [
+            (&r.force_x[1], j.lift_coefficient()),
+            (&r.force_z[0], j.sommerfeld_force()),
+            (&r.load[0], &j.load_constant[0]),
+        ] {
+            let x = exact.eval_dd(Dd::new(e));
+            let err = (Dd::new(num.value) - x).abs().to_f64();
+            assert!(
+                err <= num.error,
+                "ε = {e}: {} vs {x:?}, bound {}",
+                num.value,
+                num.error
+            );
+            assert!(
+                num.error <= 1e-9 * x.abs().to_f64(),
+                "ε = {e}: bound {} too loose",
+                num.error
+            );
+        }
+        // Zero by the η-parity: within their bounds, and the bounds small against the scale.
+        for z in [&r.force_x[0], &r.force_z[1], &r.force_x[2], &r.force_z[3]] {
+            assert!(
+                z.value.abs() <= z.error,
+                "ε = {e}: {} not within {}",
+                z.value,
+                z.error
+            );
+        }
+        assert!(dd_rel(r.force_x[1].value, j.lift_coefficient().eval_dd(Dd::new(e))) < 1e-12);
+    }
+}
+
+/// Higher orders: the numerics against partial sums of the exact ε-series, where the
+/// series converges fast.
+#[test]
+fn higher_orders_agree_with_the_exact_series_at_small_eccentricity() {
+    let s = SmallEccentricitySeries::derive(17, 3);
+    for &e in &[1e-3, 0.053] {
+        let r = solve(e, 0.0, &JournalParams::default()).unwrap();
+        let sum = |c: &[Rational], pi: bool| -> f64 {
+            let v: f64 = c
+                .iter()
+                .enumerate()
+                .map(|(n, q)| q.to_f64() * e.powi(n as i32))
+                .sum();
+            if pi {
+                PI * v
+            } else {
+                v
+            }
+        };
+        for (num, series, pi) in [
+            (&r.force_z[2], &s.force_z[2], true),
+            (&r.force_x[3], &s.force_x[3], true),
+            (&r.load[2], &s.load[2], false),
+            (&r.load[3], &s.load[3], false),
+        ] {
+            let v = sum(series, pi);
+            // Truncation after ε¹⁷ is below 1e-16 relative here.
+            assert!(
+                (num.value - v).abs() <= num.error + 1e-13 * v.abs(),
+                "ε = {e}: {} vs {v}",
+                num.value
+            );
+        }
+    }
+    assert_eq!(s.force_z[2][1], Rational::from(-216));
+    assert_eq!(s.force_x[3][1], Rational::from(-1296));
+}
+
+/// The problem is rotation invariant: at (εx, εz) the force is the εz = 0 force turned by
+/// φ = atan2(εz, εx). The numerics do not rotate; they solve the tilted gap as given.
+#[test]
+fn tilted_eccentricity_is_the_rotated_problem() {
+    let j = bearing();
+    let (ex, ez) = (0.6, -0.5);
+    let (e, phi) = ((ex * ex + ez * ez).sqrt(), f64::atan2(ez, ex));
+    let r = solve(ex, ez, &JournalParams::default()).unwrap();
+    let (fr0, ft0) = (0.0, j.sommerfeld_force().eval(e));
+    let (fr1, ft1) = (j.lift_coefficient().eval(e), 0.0);
+    for (k, (fr, ft)) in [(fr0, ft0), (fr1, ft1)].into_iter().enumerate() {
+        let fx = fr * phi.cos() - ft * phi.sin();
+        let fz = fr * phi.sin() + ft * phi.cos();
+        let scale = fr.abs() + ft.abs();
+        assert!((r.force_x[k].value - fx).abs() <= r.force_x[k].error + 1e-13 * scale);
+        assert!((r.force_z[k].value - fz).abs() <= r.force_z[k].error + 1e-13 * scale);
+    }
+}
+
+/// Paper §9: "L_z = 1, ε_x = 0.053". The exact root, to 30 digits, and the load at 0.053.
+#[test]
+fn unit_sommerfeld_load_eccentricity() {
+    let j = bearing();
+    let root = eccentricity_for(j.sommerfeld_force(), 1.0);
+    assert!(
+        (j.sommerfeld_force().eval_dd(root) - Dd::ONE)
+            .abs()
+            .to_f64()
+            < 1e-28
+    );
+    assert!((root.to_f64() - 0.053_051_489_962_187).abs() < 1e-15);
+    // The paper's three digits hold; 0.053 itself gives a load 0.1 % short of 1.
+    assert!((root.to_f64() - 0.053).abs() < 5.2e-5);
+    let at = j.sommerfeld_force().eval(0.053);
+    assert!((at - 0.999_029_422_672_296).abs() < 1e-13, "{at}");
+}
+
+#[test]
+fn asymptotes_at_both_ends() {
+    let j = bearing();
+    let cj = j.lift_coefficient();
+    // Contact: C_j ~ (3/4)√2 π (1 − ε)^(−7/2), not 12.3 (1 − ε)^(−3).
+    let (q, sqrt2, exponent) = cj.contact_asymptote();
+    assert_eq!(
+        (q.clone(), sqrt2, exponent),
+        (Rational::ratio(3, 4), true, Rational::ratio(-7, 2))
+    );
+    let k = q.to_f64() * 2f64.sqrt() * PI;
+    for &d in &[1e-3, 1e-5, 1e-7] {
+        let ratio = cj.eval(1.0 - d) * d.powf(3.5) / k;
+        assert!((ratio - 1.0).abs() < 3.0 * d, "1 − ε = {d}: ratio {ratio}");
+    }
+    // The paper's near-contact form is off by ×8.6 at ε = 0.999 and the ratio keeps growing.
+    let paper = |e: f64| 12.3 * (1.0 - e).powi(-3);
+    assert!(cj.eval(0.999) / paper(0.999) > 8.0);
+    // Sommerfeld force at contact: 2√2 π (1 − ε)^(−1/2).
+    let (q, sqrt2, exponent) = j.sommerfeld_force().contact_asymptote();
+    assert_eq!(
+        (q, sqrt2, exponent),
+        (Rational::from(2), true, Rational::ratio(-1, 2))
+    );
+    // Small ε: 36π = 113.097…, not 115.
+    assert_eq!(cj.taylor(1).unwrap()[1], Rational::from(36));
+    assert!((cj.eval(1e-6) / 1e-6 - 36.0 * PI).abs() < 1e-6);
+}
+
+#[test]
+fn exact_value_at_a_rational_eccentricity() {
+    // ε = 3/10: 1 − ε² = 91/100, so C_j = q π √91 with q rational.
+    let cj = bearing().lift_coefficient().clone();
+    let (q, r) = cj.at_rational(&Rational::ratio(3, 10));
+    assert_eq!(r, Integer::from(91));
+    let v = q.to_f64() * PI * 91f64.sqrt();
+    assert!((v - cj.eval(0.3)).abs() < 1e-13 * v);
+    // ε = 3/5: 1 − ε² = (4/5)², rational.
+    let (q, r) = cj.at_rational(&Rational::ratio(3, 5));
+    assert_eq!(r, Integer::one());
+    assert!((q.to_f64() * PI - cj.eval(0.6)).abs() < 1e-13 * cj.eval(0.6));
+}
+
+#[test]
+fn numerics_refuse_a_closed_gap_and_report_an_unmet_tolerance() {
+    assert!(matches!(
+        solve(0.8, 0.6, &JournalParams::default()),
+        Err(JournalNumericError::GapCloses(_))
+    ));
+    assert!(matches!(
+        solve(f64::NAN, 0.0, &JournalParams::default()),
+        Err(JournalNumericError::GapCloses(_))
+    ));
+    let tight = JournalParams {
+        max_nodes: 256,
+        ..Default::default()
+    };
+    match solve(0.999, 0.0, &tight) {
+        Err(JournalNumericError::NotConverged { nodes, reached, .. }) => {
+            assert_eq!(nodes, 256);
+            assert!(reached > 1e-11);
+        }
+        other => panic!("expected NotConverged, got {other:?}"),
+    }
+}
+
+#[test]
+fn sums_across_root_parities_leave_the_class() {
+    let a = gap_integral(2);
+    let c0 = bearing().load_constant[0].clone();
+    assert!(matches!(
+        a.add(&EccentricityFunction::constant(Rational::one(), 1)),
+        Err(ClassError::RootParity(..))
+    ));
+    assert!(matches!(a.add(&c0), Err(ClassError::PiPower(..))));
+    assert!(matches!(
+        gap_cos_integral(1),
+        Err(ClassError::RootParity(..))
+    ));
+}
