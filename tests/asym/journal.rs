@@ -199,7 +199,7 @@ fn higher_orders_agree_with_the_exact_series_at_small_eccentricity() {
 #[test]
 fn tilted_eccentricity_is_the_rotated_problem() {
     let j = bearing();
-    let (ex, ez) = (0.6, -0.5);
+    let (ex, ez): (f64, f64) = (0.6, -0.5);
     let (e, phi) = ((ex * ex + ez * ez).sqrt(), f64::atan2(ez, ex));
     let r = solve(ex, ez, &JournalParams::default()).unwrap();
     let (fr0, ft0) = (0.0, j.sommerfeld_force().eval(e));
