@@ -1,5 +1,6 @@
 //! Command-line interface: one definition per flag, driving `--help`.
 
+pub mod journal;
 mod output;
 pub mod range;
 
@@ -40,6 +41,8 @@ pub enum Scene {
     ThinLayer(ThinLayerArgs),
     /// Degenerate contact on a thin layer, h = 1 + x^(2n) + η p: exact first order (paper §4).
     Degenerate(DegenerateArgs),
+    /// Journal bearing on a thin layer, h = 1 + εx cos θ + εz sin θ + η p, periodic (paper §9).
+    Journal(journal::JournalArgs),
 }
 
 #[derive(Args, Debug)]
@@ -135,6 +138,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let report = crate::scene::thin_layer::report(&series);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
+            Scene::Journal(a) => journal::run(a),
             Scene::Degenerate(a) => {
                 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
                 let failed =

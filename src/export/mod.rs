@@ -33,6 +33,14 @@ pub enum Quantity {
         error: f64,
         method: String,
     },
+    /// An exact number outside the $q\pi^k$ and $q\pi\csc$ classes (e.g. algebraic in an
+    /// eccentricity), as an expression with its `f64` value.
+    Closed {
+        text: String,
+        latex: String,
+        sympy: String,
+        value: f64,
+    },
 }
 
 impl Quantity {
@@ -41,7 +49,7 @@ impl Quantity {
             Quantity::Number(c) => c.to_text(),
             Quantity::Csc(c) => c.to_text(),
             Quantity::Function(f) => formula::text(f),
-            Quantity::Expression { text, .. } => text.clone(),
+            Quantity::Expression { text, .. } | Quantity::Closed { text, .. } => text.clone(),
             Quantity::Numeric { value, error, .. } => {
                 format!("{} ± {error:.1e}", digits_within(*value, *error))
             }
@@ -52,7 +60,7 @@ impl Quantity {
             Quantity::Number(c) => c.to_latex(),
             Quantity::Csc(c) => c.to_latex(),
             Quantity::Function(f) => formula::latex(f),
-            Quantity::Expression { latex, .. } => latex.clone(),
+            Quantity::Expression { latex, .. } | Quantity::Closed { latex, .. } => latex.clone(),
             Quantity::Numeric { value, error, .. } => {
                 format!("{} \\pm {error:.1e}", digits_within(*value, *error))
             }
@@ -64,7 +72,9 @@ impl Quantity {
             Quantity::Number(c) => Some(c.to_sympy()),
             Quantity::Csc(c) => Some(c.to_sympy()),
             Quantity::Function(f) => Some(formula::sympy(f)),
-            Quantity::Expression { sympy, .. } => Some(sympy.clone()),
+            Quantity::Expression { sympy, .. } | Quantity::Closed { sympy, .. } => {
+                Some(sympy.clone())
+            }
             Quantity::Numeric { .. } => None,
         }
     }
@@ -74,7 +84,7 @@ impl Quantity {
             Quantity::Number(c) => Some(c.to_f64()),
             Quantity::Csc(c) => Some(c.to_f64()),
             Quantity::Function(_) | Quantity::Expression { .. } => None,
-            Quantity::Numeric { value, .. } => Some(*value),
+            Quantity::Numeric { value, .. } | Quantity::Closed { value, .. } => Some(*value),
         }
     }
     /// Absolute error bound: zero for exact results.
@@ -90,7 +100,7 @@ impl Quantity {
             Quantity::Csc(c) => c.is_zero(),
             Quantity::Function(f) => f.is_zero(),
             Quantity::Expression { .. } => false,
-            Quantity::Numeric { value, .. } => *value == 0.0,
+            Quantity::Numeric { value, .. } | Quantity::Closed { value, .. } => *value == 0.0,
         }
     }
 }

@@ -12,13 +12,20 @@
 //! no closed-form integral and no adjoint identity, and $\varepsilon_z \ne 0$ is handled
 //! as given, not by rotation.
 //!
-//! Error bound: the change between $N$ and $2N$ nodes (the $2N$ value is reported; the change
-//! bounds the error of the coarser value, and the convergence is geometric), plus a rounding
-//! floor $64\,u\,\log_2 N\int|p_k|\,d\theta$.
+//! Error bound: twice the change between $N$ and $2N$ nodes (the $2N$ value is reported; the
+//! change bounds the error of the coarser value, the convergence is geometric, and the factor
+//! covers the rounding carried by both grids), plus a rounding
+//! floor $64\,u\,\log_2 N\int|p_k|\,d\theta$. Very near contact the higher orders reach a
+//! rounding plateau (relative changes ~1e-10) before the tolerance: once the changes stop
+//! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
 
 use super::degenerate::Estimate;
 use num_complex::Complex64;
 use std::f64::consts::PI;
+
+/// Relative change under doubling below which a stalled sequence counts as settled on the
+/// rounding plateau (reached only near contact, at the higher orders).
+const PLATEAU_TOL: f64 = 1e-8;
 
 /// Parameters of the spectral solve.
 #[derive(Clone, Debug)]
@@ -205,39 +212,73 @@ pub fn solve(
     }
     let mut n = params.min_nodes.next_power_of_two().max(8);
     let mut coarse = on_grid(eps_x, eps_z, params.orders, n);
+    // Per quantity (C_k, F_x,k, F_z,k for each k): the change at the previous doubling.
+    let mut previous: Option<(Vec<f64>, f64)> = None;
     loop {
         let fine = on_grid(eps_x, eps_z, params.orders, 2 * n);
-        let floor = |scale: f64| 64.0 * f64::EPSILON * ((2 * n) as f64).log2() * scale;
-        let mut worst: f64 = 0.0;
+        let mut changes = Vec::new();
+        let mut relative = Vec::new();
         for (a, b) in coarse.iter().zip(&fine) {
             let s = b.scale.max(f64::MIN_POSITIVE);
-            worst = worst
-                .max((a.fx - b.fx).abs() / s)
-                .max((a.fz - b.fz).abs() / s)
-                .max((a.load - b.load).abs() / b.load_scale.max(f64::MIN_POSITIVE));
+            let ls = b.load_scale.max(f64::MIN_POSITIVE);
+            for (d, sc) in [
+                ((a.load - b.load).abs(), ls),
+                ((a.fx - b.fx).abs(), s),
+                ((a.fz - b.fz).abs(), s),
+            ] {
+                changes.push(d);
+                relative.push(d / sc);
+            }
         }
-        if worst <= params.rel_tol {
-            let est = |v: f64, d: f64, scale: f64, what: &str| Estimate {
-                value: v,
-                error: d + floor(scale),
-                method: format!("Fourier-spectral in θ, {} nodes, {what}", 2 * n),
+        let worst = relative.iter().copied().fold(0.0, f64::max);
+        // Converged to tolerance; or, near contact at high order, settled on the rounding
+        // plateau: resolved (changes already small) and no longer falling geometrically.
+        // On the plateau the bound is twice the larger of the last two changes.
+        let plateau = previous
+            .as_ref()
+            .map(|(_, prev_worst)| worst <= PLATEAU_TOL && worst * 10.0 > *prev_worst);
+        let settled = worst <= params.rel_tol || plateau == Some(true);
+        if settled {
+            let floor = |scale: f64| 64.0 * f64::EPSILON * ((2 * n) as f64).log2() * scale;
+            let on_plateau = worst > params.rel_tol;
+            let bound = |i: usize| {
+                if on_plateau {
+                    let p = previous.as_ref().map_or(0.0, |p| p.0[i]);
+                    2.0 * changes[i].max(p)
+                } else {
+                    // Twice the change: the change also carries the rounding of both grids.
+                    2.0 * changes[i]
+                }
             };
-            let method = "bound = change from N/2 nodes + rounding";
+            let method = format!(
+                "Fourier-spectral in θ, {} nodes, bound = {}",
+                2 * n,
+                if on_plateau {
+                    "2 × larger of the last two changes under doubling (rounding plateau) + rounding"
+                } else {
+                    "2 × change from N/2 nodes + rounding"
+                }
+            );
+            let est = |v: f64, i: usize, scale: f64| Estimate {
+                value: v,
+                error: bound(i) + floor(scale),
+                method: method.clone(),
+            };
             return Ok(JournalNumeric {
-                load: coarse
+                load: fine
                     .iter()
-                    .zip(&fine)
-                    .map(|(a, b)| est(b.load, (a.load - b.load).abs(), b.load_scale, method))
+                    .enumerate()
+                    .map(|(k, b)| est(b.load, 3 * k, b.load_scale))
                     .collect(),
-                force_x: coarse
+                force_x: fine
                     .iter()
-                    .zip(&fine)
-                    .map(|(a, b)| est(b.fx, (a.fx - b.fx).abs(), b.scale, method))
+                    .enumerate()
+                    .map(|(k, b)| est(b.fx, 3 * k + 1, b.scale))
                     .collect(),
-                force_z: coarse
+                force_z: fine
                     .iter()
-                    .zip(&fine)
-                    .map(|(a, b)| est(b.fz, (a.fz - b.fz).abs(), b.scale, method))
+                    .enumerate()
+                    .map(|(k, b)| est(b.fz, 3 * k + 2, b.scale))
                     .collect(),
                 nodes: 2 * n,
             });
@@ -249,6 +290,7 @@ pub fn solve(
                 wanted: params.rel_tol,
             });
         }
+        previous = Some((changes, worst));
         n *= 2;
         coarse = fine;
     }

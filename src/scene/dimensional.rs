@@ -17,6 +17,8 @@ pub enum Symbol {
     Gap,
     /// The layer's effective modulus $2G + \lambda$.
     LayerModulus,
+    /// The journal's angular velocity $\omega$.
+    AngularVelocity,
 }
 
 impl Symbol {
@@ -28,6 +30,7 @@ impl Symbol {
             Symbol::Radius => "R",
             Symbol::Gap => "h₀",
             Symbol::LayerModulus => "(2G + λ)",
+            Symbol::AngularVelocity => "ω",
         }
     }
     fn latex(self) -> &'static str {
@@ -38,6 +41,7 @@ impl Symbol {
             Symbol::Radius => "R",
             Symbol::Gap => "h_0",
             Symbol::LayerModulus => "(2G+\\lambda)",
+            Symbol::AngularVelocity => "\\omega",
         }
     }
     fn sympy(self) -> &'static str {
@@ -48,6 +52,7 @@ impl Symbol {
             Symbol::Radius => "R",
             Symbol::Gap => "h_0",
             Symbol::LayerModulus => "(2*G + lambda)",
+            Symbol::AngularVelocity => "omega",
         }
     }
 }

@@ -4,4 +4,5 @@
 
 pub mod degenerate;
 pub mod dimensional;
+pub mod journal;
 pub mod thin_layer;

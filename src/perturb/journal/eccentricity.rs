@@ -409,24 +409,38 @@ impl EccentricityFunction {
         (q, sqrt2, Rational::ratio(-(j as i64), 2))
     }
 
-    /// The exact value at a rational $\varepsilon = n/d$ with $|\varepsilon| < 1$:
-    /// $q\,\pi^a\sqrt{r}$ with $r$ a positive integer free of squares below $10^5$.
+    /// The exact value at a rational $\varepsilon$ with $|\varepsilon| < 1$:
+    /// $q\,\pi^a\sqrt{r}$ with $r$ a positive integer free of squares of primes below $10^5$.
     pub fn at_rational(&self, eps: &Rational) -> (Rational, Integer) {
-        if self.is_zero() {
-            return (Rational::zero(), Integer::one());
-        }
         let u = eps * eps;
-        let mut v = self.numer.eval(&u);
-        for (d, m) in &self.denom {
-            v = &v / &d.eval(&u).pow(*m);
+        if self.eps_power.rem_euclid(2) == 0 {
+            return self.at_square(&u).expect("even power of ε");
         }
-        v = if self.eps_power >= 0 {
-            &v * &eps.pow(self.eps_power as u32)
+        let (q, r) = self.div_eps(1).at_square(&u).expect("even power of ε");
+        (&q * eps, r)
+    }
+
+    /// The exact value at $\varepsilon^2 = u \in [0, 1)$ of a function with an even power of
+    /// $\varepsilon$ (so a function of $u$): $q\,\pi^a\sqrt{r}$ as in [`Self::at_rational`].
+    pub fn at_square(&self, u: &Rational) -> Option<(Rational, Integer)> {
+        if self.is_zero() {
+            return Some((Rational::zero(), Integer::one()));
+        }
+        if self.eps_power.rem_euclid(2) != 0 {
+            return None;
+        }
+        let mut v = self.numer.eval(u);
+        for (d, m) in &self.denom {
+            v = &v / &d.eval(u).pow(*m);
+        }
+        let k = self.eps_power / 2;
+        v = if k >= 0 {
+            &v * &u.pow(k as u32)
         } else {
-            &v / &eps.pow((-self.eps_power) as u32)
+            &v / &u.pow((-k) as u32)
         };
-        let w = &Rational::one() - &u;
-        // w^(−j/2) = w^(−(j+1)/2)·√w for odd j; √w = √(d² − n²)/d.
+        let w = &Rational::one() - u;
+        // w^(−j/2) = w^(−(j+1)/2)·√w for odd j; √(a/b) = √(ab)/b.
         let j = self.half_power;
         let (k, root) = if j.rem_euclid(2) == 1 {
             ((j + 1) / 2, true)
@@ -439,15 +453,13 @@ impl EccentricityFunction {
             &v * &w.pow((-k) as u32)
         };
         if !root {
-            return (v, Integer::one());
+            return Some((v, Integer::one()));
         }
-        let d = eps.denom().clone();
-        let radicand = &(&d * &d) - &(eps.numer() * eps.numer());
-        let (outside, inside) = square_part(&radicand);
-        (
-            &(&v * &Rational::from_integer(outside)) / &Rational::from_integer(d),
+        let (outside, inside) = square_part(&(w.numer() * w.denom()));
+        Some((
+            &(&v * &Rational::from_integer(outside)) / &Rational::from_integer(w.denom().clone()),
             inside,
-        )
+        ))
     }
 
     /// Plain text in the variable `var` (e.g. `εₓ`).

@@ -1,0 +1,888 @@
+//! The journal bearing (paper §9) as a report: exact rigid and first-order forces at a given
+//! eccentricity, higher orders numerically, asymptotes, the paper's claims, and sweeps.
+
+use super::dimensional::{Monomial, Symbol};
+use crate::exact::pi_multiple::latex_fraction;
+use crate::exact::{Integer, PiMultiple, Rational};
+use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{Cell, Column, Record, Table};
+use crate::export::{Fact, Quantity, Report, Series};
+use crate::numeric::degenerate::Estimate;
+use crate::numeric::journal::{solve, JournalNumeric, JournalNumericError, JournalParams};
+use crate::perturb::journal::{
+    eccentricity_for, ClassError, EccentricityFunction, JournalBearing, SmallEccentricitySeries,
+};
+use std::f64::consts::PI;
+
+/// Highest order in $\eta$ reported (orders 2 and 3 numerically).
+pub const ORDERS: usize = 3;
+/// Order in $\varepsilon$ of the exact small-eccentricity series printed in the report.
+const SERIES_ORDER: usize = 11;
+
+/// Where building a journal report failed.
+#[derive(Debug, thiserror::Error)]
+pub enum JournalError {
+    #[error(transparent)]
+    Class(#[from] ClassError),
+    #[error(transparent)]
+    Numeric(#[from] JournalNumericError),
+    #[error("the gap closes: εx² + εz² = {0} must be below 1")]
+    GapCloses(f64),
+}
+
+/// $q\,\pi^a\sqrt r$: an exact value at a rational eccentricity.
+#[derive(Clone, Debug, PartialEq)]
+struct Surd {
+    q: Rational,
+    pi: u32,
+    radicand: Integer,
+}
+
+impl Surd {
+    fn to_f64(&self) -> f64 {
+        let r = self.radicand.to_string().parse::<f64>().unwrap_or(f64::NAN);
+        self.q.to_f64() * PI.powi(self.pi as i32) * r.sqrt()
+    }
+    fn quantity(&self, value: f64) -> Quantity {
+        let pm = PiMultiple::new(self.q.clone(), self.pi);
+        if self.radicand.is_one() || self.q.is_zero() {
+            return Quantity::Closed {
+                text: pm.to_text(),
+                latex: pm.to_latex(),
+                sympy: pm.to_sympy(),
+                value,
+            };
+        }
+        let r = &self.radicand;
+        let pi_sym = match self.pi {
+            0 => String::new(),
+            1 => "\\pi".into(),
+            k => format!("\\pi^{{{k}}}"),
+        };
+        Quantity::Closed {
+            text: format!("{} √{r}", pm.to_text()),
+            latex: latex_fraction(&self.q, &format!("{pi_sym}\\sqrt{{{r}}}")),
+            sympy: format!("{}*sqrt({r})", pm.to_sympy()),
+            value,
+        }
+    }
+}
+
+/// The shortest decimal that reads back as `x`, as an exact rational (`0.053` → 53/1000).
+pub fn decimal_rational(x: f64) -> Rational {
+    let s = format!("{x}");
+    let (neg, s) = s
+        .strip_prefix('-')
+        .map_or((false, s.as_str()), |t| (true, t));
+    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
+    let num: Integer = format!("{int}{frac}")
+        .parse()
+        .expect("digits of a finite f64");
+    let den = Integer::from(10i64).pow(frac.len() as u32);
+    let q = Rational::new(num, den);
+    if neg {
+        -q
+    } else {
+        q
+    }
+}
+
+/// An exact function of $\varepsilon$ with an odd power of $\varepsilon$, times the component
+/// $c$ over $\varepsilon$: $c\,F(\varepsilon)/\varepsilon$ at $\varepsilon^2 = u$.
+fn component(f: &EccentricityFunction, c: &Rational, u: &Rational) -> Surd {
+    let (q, radicand) = f
+        .div_eps(1)
+        .at_square(u)
+        .expect("forces are odd in ε: F/ε is a function of ε²");
+    Surd {
+        q: &q * c,
+        pi: f.pi_power(),
+        radicand,
+    }
+}
+
+fn numeric(e: &Estimate) -> Quantity {
+    Quantity::Numeric {
+        value: e.value,
+        error: e.error,
+        method: e.method.clone(),
+    }
+}
+
+fn exact_zero() -> Quantity {
+    Quantity::Number(PiMultiple::rational(Rational::zero()))
+}
+
+/// The asymptotes of $C_j$ and the paper's forms, evaluated at $\varepsilon$.
+struct Asymptotes {
+    small: f64,
+    contact: f64,
+    paper_small: f64,
+    paper_contact: f64,
+    local_exponent: f64,
+}
+
+fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f64) {
+    let (q, sqrt2, exponent) = f.contact_asymptote();
+    let k = q.to_f64() * PI.powi(f.pi_power() as i32) * if sqrt2 { 2f64.sqrt() } else { 1.0 };
+    (q, sqrt2, exponent, k)
+}
+
+fn asymptotes(j: &JournalBearing, e: f64) -> Asymptotes {
+    let cj = j.lift_coefficient();
+    let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].to_f64() * PI;
+    let (_, _, exponent, k) = contact_coefficient(cj);
+    let d = 1.0 - e;
+    // d ln C_j / d ln(1 − ε) by a central difference on the exact form.
+    let h = 1e-5 * d.min(e).max(1e-300);
+    let local_exponent = if e > 0.0 {
+        -(cj.eval(e + h).ln() - cj.eval(e - h).ln()) / (2.0 * h) * d
+    } else {
+        0.0
+    };
+    Asymptotes {
+        small: slope * e,
+        contact: k * d.powf(exponent.to_f64()),
+        paper_small: 115.0 * e,
+        paper_contact: 12.3 * d.powi(-3),
+        local_exponent,
+    }
+}
+
+fn sqrt2_text(q: &Rational, sqrt2: bool, pi: bool) -> (String, String) {
+    let pm = PiMultiple::new(q.clone(), u32::from(pi));
+    let t = pm.to_text();
+    let sym = format!(
+        "{}{}",
+        if sqrt2 { "\\sqrt{2}" } else { "" },
+        if pi { "\\pi" } else { "" }
+    );
+    if sqrt2 {
+        // 3π/4 → 3√2π/4.
+        let (sign, body) = t.strip_prefix('-').map_or(("", t.as_str()), |b| ("-", b));
+        let digits: String = body.chars().take_while(char::is_ascii_digit).collect();
+        let rest = &body[digits.len()..];
+        (format!("{sign}{digits}√2{rest}"), latex_fraction(q, &sym))
+    } else {
+        (t, latex_fraction(q, &sym))
+    }
+}
+
+/// Dimensional force per unit length of journal: $F = \mathcal F\,p^*R$ with
+/// $p^* = \mu R^2\omega/h_0^2$, and $\eta = \mu\omega R^2H_l/((2G+\lambda)h_0^3)$ (paper eqs. jbndim, jbeta).
+fn pressure_scale_times_radius() -> Monomial {
+    Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::AngularVelocity, Rational::one()),
+            (Symbol::Radius, Rational::from(3)),
+            (Symbol::Gap, Rational::from(-2)),
+        ],
+    )
+}
+
+fn softness() -> Monomial {
+    Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::AngularVelocity, Rational::one()),
+            (Symbol::Radius, Rational::from(2)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::LayerModulus, Rational::from(-1)),
+            (Symbol::Gap, Rational::from(-3)),
+        ],
+    )
+}
+
+const VAR_TEXT: &str = "ε";
+const VAR_LATEX: &str = "\\varepsilon";
+const VAR_SYMPY: &str = "epsilon";
+
+fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
+    let mut t = Vec::new();
+    let mut l = Vec::new();
+    let mut s = Vec::new();
+    for (n, q) in c.iter().enumerate() {
+        if q.is_zero() {
+            continue;
+        }
+        let pw = match n {
+            0 => (String::new(), String::new(), String::new()),
+            1 => ("ε".into(), "\\varepsilon".into(), "epsilon".into()),
+            n => (
+                format!("ε{}", crate::exact::pi_multiple::superscript(n as u32)),
+                format!("\\varepsilon^{{{n}}}"),
+                format!("epsilon**{n}"),
+            ),
+        };
+        t.push(format!("{q} {}", pw.0).trim().to_string());
+        l.push(latex_fraction(q, &pw.1));
+        s.push(if pw.2.is_empty() {
+            format!("({q})")
+        } else {
+            format!("({q})*{}", pw.2)
+        });
+    }
+    let order = c.len();
+    let o_text = format!(
+        "O(ε{})",
+        crate::exact::pi_multiple::superscript(order as u32)
+    );
+    let o_latex = format!("O(\\varepsilon^{{{order}}})");
+    let (pt, pl, ps) = if pi {
+        ("π", "\\pi", "pi*")
+    } else {
+        ("", "", "")
+    };
+    (
+        format!("{pt}({} + …) + {o_text}", t.join(" + ")).replace("+ -", "− "),
+        format!("{pl}\\left({}\\right) + {o_latex}", l.join(" + ")).replace("+ -", "- "),
+        format!("{ps}({})", s.join(" + ")),
+    )
+}
+
+/// Facts common to a single eccentricity and a sweep: closed forms, series, asymptotes,
+/// the paper's claims, the dimensional force.
+fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalError> {
+    let cj = j.lift_coefficient();
+    let fs = j.sommerfeld_force();
+    let c0 = &j.load_constant[0];
+    let mut facts = Vec::new();
+    let line = |name: &str, f: &EccentricityFunction| {
+        (
+            format!("{name} = {}", f.to_text(VAR_TEXT)),
+            format!("{} = {}", name, f.to_latex(VAR_LATEX)),
+            f.to_sympy(VAR_SYMPY),
+        )
+    };
+    let forms = [line("C₀(ε)", c0), line("F_t,0(ε)", fs), line("C_j(ε)", cj)];
+    let latex_names = [
+        "C_0(\\varepsilon)",
+        "F_{t,0}(\\varepsilon)",
+        "C_j(\\varepsilon)",
+    ];
+    facts.push(Fact {
+        key: "closed_forms",
+        title: "Closed forms in the eccentricity ε = √(εx² + εz²): load constant, Sommerfeld force, elastic lift".into(),
+        text: forms.iter().map(|f| f.0.clone()).collect::<Vec<_>>().join("\n  "),
+        latex: forms
+            .iter()
+            .zip(latex_names)
+            .map(|(f, n)| format!("{n} = {}", f.1.split_once(" = ").map_or("", |x| x.1)))
+            .collect::<Vec<_>>()
+            .join(",\\quad "),
+        sympy: format!(
+            "[{}]",
+            forms.iter().map(|f| f.2.clone()).collect::<Vec<_>>().join(", ")
+        ),
+        check: Some(
+            "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 up to ε = 0.999".into(),
+        ),
+    });
+
+    let s = SmallEccentricitySeries::derive(SERIES_ORDER, ORDERS);
+    let entries = [
+        ("C_j = F_r,1", &s.force_x[1], "C_j"),
+        ("F_t,0", &s.force_z[0], "F_{t,0}"),
+        ("F_t,2", &s.force_z[2], "F_{t,2}"),
+        ("F_r,3", &s.force_x[3], "F_{r,3}"),
+        ("C₂", &s.load[2], "C_2"),
+    ];
+    let rendered: Vec<(String, String, String)> = entries
+        .iter()
+        .enumerate()
+        .map(|(i, (_, c, _))| series_text(c, i < 4))
+        .collect();
+    facts.push(Fact {
+        key: "eccentricity_series",
+        title: format!("Exact small-eccentricity series (rational coefficients, through ε{})", crate::exact::pi_multiple::superscript(SERIES_ORDER as u32)),
+        text: entries
+            .iter()
+            .zip(&rendered)
+            .map(|((n, _, _), r)| format!("{n} = {}", r.0))
+            .collect::<Vec<_>>()
+            .join("\n  "),
+        latex: entries
+            .iter()
+            .zip(&rendered)
+            .map(|((_, _, l), r)| format!("{l} = {}", r.1))
+            .collect::<Vec<_>>()
+            .join(",\\\\ "),
+        sympy: format!(
+            "[{}]",
+            rendered.iter().map(|r| r.2.clone()).collect::<Vec<_>>().join(", ")
+        ),
+        check: Some("F_t,2, F_r,3 and C₂ have no closed form here; their series converge for ε < 1 and agree with the spectral numerics at small ε (tests)".into()),
+    });
+
+    // Asymptotes, exact.
+    let (kq, ks2, kexp, kval) = contact_coefficient(cj);
+    let (sq, ss2, sexp, sval) = contact_coefficient(fs);
+    let slope = cj.taylor(1).expect("analytic")[1].clone();
+    let fs_slope = fs.taylor(1).expect("analytic")[1].clone();
+    let (kt, kl) = sqrt2_text(&kq, ks2, true);
+    let (st, sl) = sqrt2_text(&sq, ss2, true);
+    facts.push(Fact {
+        key: "asymptotes",
+        title: "Leading behaviour at both ends (exact)".into(),
+        text: format!(
+            "C_j = {slope}π ε + O(ε³) = {:.6} ε + …  (ε → 0)\n  C_j ~ {kt} (1 − ε)^({kexp}) = {kval:.6} (1 − ε)^({kexp})  (ε → 1)\n  F_t,0 = {fs_slope}π ε + O(ε⁵)  (ε → 0);  F_t,0 ~ {st} (1 − ε)^({sexp}) = {sval:.6} (1 − ε)^({sexp})  (ε → 1)",
+            slope.to_f64() * PI
+        ),
+        latex: format!(
+            "C_j = {}\\,\\varepsilon + O(\\varepsilon^3),\\quad C_j \\sim {kl}\\,(1-\\varepsilon)^{{{kexp}}},\\quad F_{{t,0}} \\sim {sl}\\,(1-\\varepsilon)^{{{sexp}}}",
+            latex_fraction(&slope, "\\pi")
+        ),
+        sympy: format!(
+            "[{}*pi*epsilon, {}*(1 - epsilon)**({kexp})]",
+            slope,
+            if ks2 { format!("{kq}*sqrt(2)*pi") } else { format!("{kq}*pi") }
+        ),
+        check: None,
+    });
+
+    // The paper's claims.
+    let root = eccentricity_for(fs, 1.0);
+    let root_digits = format!("{:.17}", root.hi);
+    let at_paper = fs.eval(0.053);
+    let slope_f = slope.to_f64() * PI;
+    let cubic = cj.taylor(3).expect("analytic")[3].clone();
+    // The local exponent over the near-contact half, sampled finely.
+    let (lo_exp, hi_exp) = (0..=1000)
+        .map(|i| asymptotes(j, 0.5 + 0.499 * i as f64 / 1000.0).local_exponent)
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let ratio = |e: f64| cj.eval(e) / (12.3 * (1.0 - e).powi(-3));
+    let exps: Vec<String> = [0.9, 0.99, 0.999]
+        .iter()
+        .map(|&e| format!("{:.3} at εx = {e}", asymptotes(j, e).local_exponent))
+        .collect();
+    let checks = [
+        format!(
+            "§9 \"L_z = 1 … ε_x = 0.053\": the Sommerfeld force {} equals 1 at εx = {root_digits}… (double-double bisection); at εx = 0.053 it is {at_paper:.6}. The paper's value holds to the three figures it gives",
+            fs.to_text(VAR_TEXT)
+        ),
+        format!(
+            "§9 \"C_j = 115 εx + O(εx²)\": the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
+            100.0 * (115.0 / slope_f - 1.0),
+            cubic
+        ),
+        format!(
+            "§9 \"C_j ≈ 12.3 (1 − εx)^−3\" as εx → 1: the exponent is wrong. Exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and stays in [{lo_exp:.3}, {hi_exp:.3}] for εx ∈ [0.5, 0.999]: nowhere −3",
+            [0.5, 0.7, 0.9, 0.99, 0.999]
+                .iter()
+                .map(|&e| format!("{:.3} at {e}", ratio(e)))
+                .collect::<Vec<_>>()
+                .join(", "),
+            &kexp + &Rational::from(3),
+            exps.join(", ")
+        ),
+        "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".into(),
+        "Table 1 (journal row) prints the lift as C_j μω²R²H_lR³/((2G + λ)h₀⁵), with μ to the first power: dimensionally a speed, not a force per length. §9's own formula, and the assembly below, have μ²".into(),
+    ];
+    facts.push(Fact {
+        key: "paper_checks",
+        title: "Against the paper".into(),
+        text: checks.join("\n  "),
+        latex: checks
+            .iter()
+            .map(|c| format!("\\text{{{}}}", c.replace('\\', "")))
+            .collect::<Vec<_>>()
+            .join("\\\\ "),
+        sympy: String::new(),
+        check: None,
+    });
+
+    // Dimensional force: F_dim = F p* R, with F_1 = C_j η.
+    let lift_dim = pressure_scale_times_radius().mul(&softness());
+    let load_dim = pressure_scale_times_radius();
+    let table = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::from(2)),
+            (Symbol::AngularVelocity, Rational::from(2)),
+            (Symbol::Radius, Rational::from(5)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::LayerModulus, Rational::from(-1)),
+            (Symbol::Gap, Rational::from(-5)),
+        ],
+    );
+    facts.push(Fact {
+        key: "dimensional_force",
+        title: "Dimensional force per unit length (Table 1, journal row), leading order in each direction".into(),
+        text: format!(
+            "F_r = C_j(ε) {}    (elastic lift, along the line of centres)\n  F_t = F_t,0(ε) {}    (rigid Sommerfeld force, across it)\n  p* = μR²ω/h₀², η = {}, surface displacement H_l p*/(2G + λ) = η h₀",
+            lift_dim.symbols_text(),
+            load_dim.symbols_text(),
+            softness().symbols_text()
+        ),
+        latex: format!(
+            "F_r = C_j(\\varepsilon)\\,{},\\qquad F_t = F_{{t,0}}(\\varepsilon)\\,{}",
+            lift_dim.symbols_latex(),
+            load_dim.symbols_latex()
+        ),
+        sympy: format!("C_j*{}", lift_dim.symbols_sympy()),
+        check: Some(if lift_dim == table {
+            "agrees with §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵); Table 1 prints μ¹ (a typo, see above)".into()
+        } else {
+            "DIFFERS from §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵)".into()
+        }),
+    });
+    let notes = vec![
+        "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
+        "orders 0 and 1 are exact (algebraic in ε); the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics; F_t,2, F_r,3, C₂ are Fourier-spectral in θ with absolute error bounds".into(),
+    ];
+    Ok((facts, notes))
+}
+
+fn model() -> Vec<(String, String)> {
+    vec![(
+        "\\partial_\\theta(6h + h^3\\partial_\\theta p) = 0,\\quad h = 1 + \\varepsilon_x\\cos\\theta + \\varepsilon_z\\sin\\theta + \\eta\\,p,\\quad p(\\theta+2\\pi) = p(\\theta),\\quad \\int_0^{2\\pi} p\\,d\\theta = 0,\\quad \\mathbf F = -\\int_0^{2\\pi} p\\,(\\cos\\theta, \\sin\\theta)\\,d\\theta".into(),
+        "∂θ(6h + h³ ∂θ p) = 0, h = 1 + εx cos θ + εz sin θ + η p, p 2π-periodic, ∫p dθ = 0, F = −∫ p (cos θ, sin θ) dθ".into(),
+    )]
+}
+
+fn method() -> Vec<String> {
+    vec![
+        "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
+        "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
+        "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
+        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
+    ]
+}
+
+/// Solves in the frame of the line of centres and returns the numeric orders.
+fn numerics(e: f64) -> Result<JournalNumeric, JournalError> {
+    Ok(solve(e, 0.0, &JournalParams::default())?)
+}
+
+/// The report for `asym derive journal --eps-x E [--eps-z E]`.
+pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
+    let j = JournalBearing::derive()?;
+    let u_f = eps_x * eps_x + eps_z * eps_z;
+    if u_f.is_nan() || u_f >= 1.0 {
+        return Err(JournalError::GapCloses(u_f));
+    }
+    let (ex, ez) = (decimal_rational(eps_x), decimal_rational(eps_z));
+    let u = &(&ex * &ex) + &(&ez * &ez);
+    let e = u_f.sqrt();
+    let (cphi, sphi) = if e > 0.0 {
+        (eps_x / e, eps_z / e)
+    } else {
+        (1.0, 0.0)
+    };
+    let num = numerics(e)?;
+    let cj = j.lift_coefficient();
+    let fs = j.sommerfeld_force();
+
+    // Exact Cartesian components: F_x = F_r cos φ − F_t sin φ, F_z = F_r sin φ + F_t cos φ,
+    // with cos φ = εx/ε, sin φ = εz/ε.
+    let minus_ez = -&ez;
+    let fx0 = component(fs, &minus_ez, &u);
+    let fz0 = component(fs, &ex, &u);
+    let fx1 = component(cj, &ex, &u);
+    let fz1 = component(cj, &ez, &u);
+    // Lift along the line of centres: C_j(ε) = ε·(C_j/ε)(u) = √u (C_j/ε)(u).
+    let lift1 = {
+        let base = component(cj, &Rational::one(), &u);
+        // √u · q√r = (q/d)√(n d r) with u = n/d.
+        let (n, d) = (u.numer().clone(), u.denom().clone());
+        let inner = &(&n * &d) * &base.radicand;
+        let (out, inside) = square_part_of(&inner);
+        Surd {
+            q: &(&base.q * &Rational::from_integer(out)) / &Rational::from_integer(d),
+            pi: base.pi,
+            radicand: inside,
+        }
+    };
+    let rotate = |r: &Estimate, t: &Estimate| -> (Estimate, Estimate) {
+        let m = if r.method.is_empty() {
+            t.method.clone()
+        } else {
+            r.method.clone()
+        };
+        (
+            Estimate {
+                value: r.value * cphi - t.value * sphi,
+                error: r.error * cphi.abs() + t.error * sphi.abs(),
+                method: m.clone(),
+            },
+            Estimate {
+                value: r.value * sphi + t.value * cphi,
+                error: r.error * sphi.abs() + t.error * cphi.abs(),
+                method: m,
+            },
+        )
+    };
+    // Parity zeros are exact: F_r,2 = 0 and F_t,3 = 0.
+    let zero_est = |m: &str| Estimate {
+        value: 0.0,
+        error: 0.0,
+        method: m.into(),
+    };
+    let (fx2, fz2) = rotate(&zero_est(""), &num.force_z[2]);
+    let (fx3, fz3) = rotate(&num.force_x[3], &zero_est(""));
+
+    let exact = |s: &Surd| {
+        let v = s.to_f64();
+        s.quantity(v)
+    };
+    let c0 = j.load_constant[0]
+        .at_square(&u)
+        .expect("C₀ is a function of ε²");
+    let c0q = Surd {
+        q: c0.0,
+        pi: 0,
+        radicand: c0.1,
+    };
+    // p₀ = −6 ε sin(θ − φ)(2 + ε cos(θ − φ)) / ((2 + ε²)(1 + ε cos(θ − φ))²), with
+    // ε cos(θ − φ) = εx cos θ + εz sin θ and ε sin(θ − φ) = εx sin θ − εz cos θ.
+    let (lin_t, lin_l, lin_s, sin_t, sin_l, sin_s) = if eps_z == 0.0 {
+        (
+            format!("{eps_x} cos θ"),
+            format!("{eps_x}\\cos\\theta"),
+            format!("{ex}*cos(theta)"),
+            format!("{eps_x} sin θ"),
+            format!("{eps_x}\\sin\\theta"),
+            format!("{ex}*sin(theta)"),
+        )
+    } else {
+        let (zs, za) = if eps_z < 0.0 {
+            ("−", -eps_z)
+        } else {
+            ("+", eps_z)
+        };
+        let (zm, zb) = if eps_z < 0.0 {
+            ("+", -eps_z)
+        } else {
+            ("−", eps_z)
+        };
+        let (ls, lm) = (zs.replace('−', "-"), zm.replace('−', "-"));
+        (
+            format!("{eps_x} cos θ {zs} {za} sin θ"),
+            format!("{eps_x}\\cos\\theta {ls} {za}\\sin\\theta"),
+            format!("{ex}*cos(theta) + ({ez})*sin(theta)"),
+            format!("{eps_x} sin θ {zm} {zb} cos θ"),
+            format!("{eps_x}\\sin\\theta {lm} {zb}\\cos\\theta"),
+            format!("{ex}*sin(theta) - ({ez})*cos(theta)"),
+        )
+    };
+    let p0 = Quantity::Expression {
+        text: format!(
+            "−6 ({sin_t})(2 + {lin_t}) / ({} (1 + {lin_t})²)",
+            decimal_rational(2.0 + u_f).to_f64()
+        ),
+        latex: format!(
+            "-\\frac{{6\\,({sin_l})\\,(2 + {lin_l})}}{{(2 + \\varepsilon^2)\\,(1 + {lin_l})^2}}"
+        ),
+        sympy: format!("-6*({sin_s})*(2 + {lin_s})/((2 + {u})*(1 + {lin_s})**2)"),
+    };
+    let p1 = Quantity::Expression {
+        text: "∫ p₀ (12/h₀³ − 3C₀/h₀⁴) dθ, the constant fixed by ∫p₁ dθ = 0 (C₁ = 0)".into(),
+        latex: "\\int p_0\\,(12h_0^{-3} - 3C_0h_0^{-4})\\,d\\theta,\\quad \\int_0^{2\\pi} p_1\\,d\\theta = 0".into(),
+        sympy: format!(
+            "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
+        ),
+    };
+    let (mut facts, mut notes) = shared_facts(&j)?;
+    let a = asymptotes(&j, e);
+    // The exact C_j at this eccentricity, as a check of the spectral value.
+    let c_exact = cj.eval(e);
+    let spectral = &num.force_x[1];
+    facts.insert(
+        0,
+        Fact {
+            key: "spectral_check",
+            title: "Orders 0 and 1 by the spectral numerics (independent of the closed forms)"
+                .into(),
+            text: format!(
+                "C_j = {} ± {:.1e}, F_t,0 = {} ± {:.1e}  ({} nodes); exact C_j − spectral = {:.1e}",
+                spectral.value,
+                spectral.error,
+                num.force_z[0].value,
+                num.force_z[0].error,
+                num.nodes,
+                c_exact - spectral.value
+            ),
+            latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
+            sympy: String::new(),
+            check: Some(
+                if (c_exact - spectral.value).abs() <= spectral.error + 1e-13 * c_exact.abs() {
+                    "agrees with the closed form within its bound".into()
+                } else {
+                    "DISAGREES with the closed form".into()
+                },
+            ),
+        },
+    );
+    if eps_z != 0.0 {
+        notes.push(format!(
+            "εz ≠ 0: ε = √(εx² + εz²) = {e}, φ = atan2(εz, εx) = {:.12} rad",
+            eps_z.atan2(eps_x)
+        ));
+    }
+    let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
+    let records = vec![Record {
+        key: Some("asymptotes_here"),
+        title: format!(
+            "C_j at ε = {e}: the exact value against the asymptotes and the paper's forms"
+        ),
+        fields: vec![
+            (col("lift", "C_j (exact)", "C_j"), Cell::Value(c_exact)),
+            (
+                col(
+                    "small_eccentricity",
+                    "small-ε asymptote",
+                    "C_j^{(\\varepsilon\\to0)}",
+                ),
+                Cell::Value(a.small),
+            ),
+            (
+                col("contact", "contact asymptote", "C_j^{(\\varepsilon\\to1)}"),
+                Cell::Value(a.contact),
+            ),
+            (
+                col("paper_small", "paper: 115 ε", "115\\varepsilon"),
+                Cell::Value(a.paper_small),
+            ),
+            (
+                col(
+                    "paper_contact",
+                    "paper: 12.3 (1 − ε)^(−3)",
+                    "12.3(1-\\varepsilon)^{-3}",
+                ),
+                Cell::Value(a.paper_contact),
+            ),
+            (
+                col(
+                    "local_exponent",
+                    "d ln C_j / d ln(1 − ε)",
+                    "\\frac{d\\ln C_j}{d\\ln(1-\\varepsilon)}",
+                ),
+                Cell::Value(a.local_exponent),
+            ),
+        ],
+    }];
+    Ok(Report {
+        scene: "journal",
+        title: format!("Journal bearing on a thin compressible layer (paper §9): εx = {eps_x}, εz = {eps_z}"),
+        parameters: vec![
+            ("eps_x", serde_json::json!(eps_x)),
+            ("eps_z", serde_json::json!(eps_z)),
+        ],
+        model: model(),
+        method: method(),
+        series: vec![
+            Series::lift(
+                "F_r = \\mathbf F\\cdot\\hat{\\mathbf r} = \\sum_k F_{r,k}\\,\\eta^k,\\quad F_{r,1} = C_j(\\varepsilon)",
+                vec![
+                    exact_zero(),
+                    exact(&lift1),
+                    exact_zero(),
+                    numeric(&num.force_x[3]),
+                ],
+            ),
+            Series {
+                key: "force_x",
+                title: "Horizontal force F_x by order".into(),
+                symbol: "F_x",
+                latex_symbol: "F_x",
+                definition: "F_x = -\\int_0^{2\\pi} p\\cos\\theta\\,d\\theta = \\sum_k F_{x,k}\\eta^k".into(),
+                entries: vec![exact(&fx0), exact(&fx1), num_or_zero(&fx2), num_or_zero(&fx3)],
+            },
+            Series {
+                key: "force_z",
+                title: "Vertical force F_z by order".into(),
+                symbol: "F_z",
+                latex_symbol: "F_z",
+                definition: "F_z = -\\int_0^{2\\pi} p\\sin\\theta\\,d\\theta = \\sum_k F_{z,k}\\eta^k".into(),
+                entries: vec![exact(&fz0), exact(&fz1), num_or_zero(&fz2), num_or_zero(&fz3)],
+            },
+            Series::load(
+                "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
+                // C is even in η: C₁ = C₃ = 0.
+                vec![exact(&c0q), exact_zero(), numeric(&num.load[2]), exact_zero()],
+            ),
+            Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
+        ],
+        facts,
+        tables: Vec::new(),
+        records,
+        notes,
+        command: "derive",
+    })
+}
+
+fn num_or_zero(e: &Estimate) -> Quantity {
+    if e.value == 0.0 && e.error == 0.0 {
+        exact_zero()
+    } else {
+        numeric(e)
+    }
+}
+
+fn square_part_of(n: &Integer) -> (Integer, Integer) {
+    let mut outside = Integer::one();
+    let mut inside = n.abs();
+    let mut p: i64 = 2;
+    while p < 100_000 {
+        let pp = Integer::from(p * p);
+        if pp > inside {
+            break;
+        }
+        while inside.is_divisible_by(&pp) {
+            inside = inside.div_exact(&pp);
+            outside = &outside * &Integer::from(p);
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    (outside, inside)
+}
+
+/// The report and plot for a sweep `--eps-x A..B` at fixed `eps_z`.
+pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), JournalError> {
+    let j = JournalBearing::derive()?;
+    let cj = j.lift_coefficient();
+    let fs = j.sommerfeld_force();
+    let mut rows = Vec::new();
+    let mut exact_curve = Vec::new();
+    let mut spectral_curve = Vec::new();
+    let mut small = Vec::new();
+    let mut contact = Vec::new();
+    let mut paper_small = Vec::new();
+    let mut paper_contact = Vec::new();
+    for &ex in points {
+        let u = ex * ex + eps_z * eps_z;
+        if u.is_nan() || u >= 1.0 {
+            return Err(JournalError::GapCloses(u));
+        }
+        let e = u.sqrt();
+        let num = numerics(e)?;
+        let a = asymptotes(&j, e);
+        let c = cj.eval(e);
+        let s = &num.force_x[1];
+        rows.push(vec![
+            Cell::Value(ex),
+            Cell::Value(e),
+            Cell::Value(c),
+            Cell::Estimate {
+                value: s.value,
+                error: s.error,
+            },
+            Cell::Value(fs.eval(e)),
+            Cell::Estimate {
+                value: num.force_z[2].value,
+                error: num.force_z[2].error,
+            },
+            Cell::Estimate {
+                value: num.force_x[3].value,
+                error: num.force_x[3].error,
+            },
+            Cell::Value(a.local_exponent),
+            Cell::Value(a.paper_small),
+            Cell::Value(a.paper_contact),
+        ]);
+        exact_curve.push((ex, c));
+        spectral_curve.push((ex, s.value));
+        small.push((ex, a.small));
+        contact.push((ex, a.contact));
+        paper_small.push((ex, a.paper_small));
+        paper_contact.push((ex, a.paper_contact));
+    }
+    let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
+    let table = Table {
+        key: "sweep",
+        title: format!("C_j and the higher orders over εx (εz = {eps_z}); ε = √(εx² + εz²)"),
+        columns: vec![
+            col("eps_x", "εx", "\\varepsilon_x"),
+            col("eps", "ε", "\\varepsilon"),
+            col("lift", "C_j exact", "C_j"),
+            col("lift_spectral", "C_j spectral", "C_j^{\\mathrm{spec}}"),
+            col("sommerfeld", "F_t,0", "F_{t,0}"),
+            col("force_t_2", "F_t,2", "F_{t,2}"),
+            col("lift_3", "F_r,3", "F_{r,3}"),
+            col(
+                "local_exponent",
+                "d ln C_j/d ln(1−ε)",
+                "\\frac{d\\ln C_j}{d\\ln(1-\\varepsilon)}",
+            ),
+            col("paper_small", "paper 115ε", "115\\varepsilon"),
+            col(
+                "paper_contact",
+                "paper 12.3(1−ε)^−3",
+                "12.3(1-\\varepsilon)^{-3}",
+            ),
+        ],
+        rows,
+    };
+    let (facts, notes) = shared_facts(&j)?;
+    let (from, to) = (points[0], points[points.len() - 1]);
+    let report = Report {
+        scene: "journal",
+        title: format!("Journal bearing on a thin compressible layer (paper §9): sweep εx = {from}..{to}, εz = {eps_z}"),
+        parameters: vec![
+            ("eps_x", serde_json::json!(format!("{from}..{to}"))),
+            ("eps_z", serde_json::json!(eps_z)),
+            ("points", serde_json::json!(points.len())),
+        ],
+        model: model(),
+        method: method(),
+        series: Vec::new(),
+        facts,
+        tables: vec![table],
+        records: Vec::new(),
+        notes,
+        command: "derive",
+    };
+    let x_log = from > 0.0 && to / from >= 100.0;
+    let slope = cj.taylor(1).expect("analytic")[1].clone();
+    let (kq, ks2, kexp, _) = contact_coefficient(cj);
+    let (kt, _) = sqrt2_text(&kq, ks2, true);
+    let plot = Plot {
+        title: format!("Journal bearing: first-order elastic lift C_j (εz = {eps_z})"),
+        x_label: "εx".into(),
+        y_label: "C_j".into(),
+        x_log,
+        y_log: true,
+        curves: vec![
+            Curve {
+                label: "C_j exact".into(),
+                points: exact_curve,
+                style: CurveStyle::Line,
+            },
+            Curve {
+                label: "C_j spectral".into(),
+                points: spectral_curve,
+                style: CurveStyle::Markers,
+            },
+            Curve {
+                label: format!("{slope}π ε (ε → 0)"),
+                points: small,
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: format!("{kt} (1 − ε)^({kexp}) (ε → 1)"),
+                points: contact,
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: "paper: 115 ε".into(),
+                points: paper_small,
+                style: CurveStyle::Dashed,
+            },
+            Curve {
+                label: "paper: 12.3 (1 − ε)^(−3)".into(),
+                points: paper_contact,
+                style: CurveStyle::Dashed,
+            },
+        ],
+    };
+    Ok((report, plot))
+}
