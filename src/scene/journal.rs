@@ -282,7 +282,7 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
             forms.iter().map(|f| f.2.clone()).collect::<Vec<_>>().join(", ")
         ),
         check: Some(
-            "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 up to ε = 0.999".into(),
+            "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 for ε up to 0.999".into(),
         ),
     });
 
@@ -353,10 +353,20 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
     let at_paper = fs.eval(0.053);
     let slope_f = slope.to_f64() * PI;
     let cubic = cj.taylor(3).expect("analytic")[3].clone();
-    // The local exponent over the near-contact half, sampled finely.
-    let (lo_exp, hi_exp) = (0..=1000)
-        .map(|i| asymptotes(j, 0.5 + 0.499 * i as f64 / 1000.0).local_exponent)
-        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    // Where the local exponent d ln C_j/d ln(1 − ε) passes −3 (it falls monotonically from
+    // −2.74 at ε = 0.5 to −7/2), and how close the paper's form is there.
+    let tangent = {
+        let (mut lo, mut hi) = (0.5f64, 0.999);
+        for _ in 0..100 {
+            let m = 0.5 * (lo + hi);
+            if asymptotes(j, m).local_exponent > -3.0 {
+                lo = m;
+            } else {
+                hi = m;
+            }
+        }
+        0.5 * (lo + hi)
+    };
     let ratio = |e: f64| cj.eval(e) / (12.3 * (1.0 - e).powi(-3));
     let exps: Vec<String> = [0.9, 0.99, 0.999]
         .iter()
@@ -373,14 +383,15 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
             cubic
         ),
         format!(
-            "§9 \"C_j ≈ 12.3 (1 − εx)^−3\" as εx → 1: the exponent is wrong. Exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and stays in [{lo_exp:.3}, {hi_exp:.3}] for εx ∈ [0.5, 0.999]: nowhere −3",
+            "§9 \"C_j ≈ 12.3 (1 − εx)^−3\" as εx → 1: the exponent is wrong. Exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
             [0.5, 0.7, 0.9, 0.99, 0.999]
                 .iter()
                 .map(|&e| format!("{:.3} at {e}", ratio(e)))
                 .collect::<Vec<_>>()
                 .join(", "),
             &kexp + &Rational::from(3),
-            exps.join(", ")
+            exps.join(", "),
+            100.0 * (ratio(tangent) - 1.0)
         ),
         "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".into(),
         "Table 1 (journal row) prints the lift as C_j μω²R²H_lR³/((2G + λ)h₀⁵), with μ to the first power: dimensionally a speed, not a force per length. §9's own formula, and the assembly below, have μ²".into(),
@@ -454,7 +465,7 @@ fn method() -> Vec<String> {
         "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
-        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
+        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
     ]
 }
 
@@ -692,16 +703,16 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             Series {
                 key: "force_x",
                 title: "Horizontal force F_x by order".into(),
-                symbol: "F_x",
-                latex_symbol: "F_x",
+                symbol: "Fx",
+                latex_symbol: "{F_x}",
                 definition: "F_x = -\\int_0^{2\\pi} p\\cos\\theta\\,d\\theta = \\sum_k F_{x,k}\\eta^k".into(),
                 entries: vec![exact(&fx0), exact(&fx1), num_or_zero(&fx2), num_or_zero(&fx3)],
             },
             Series {
                 key: "force_z",
                 title: "Vertical force F_z by order".into(),
-                symbol: "F_z",
-                latex_symbol: "F_z",
+                symbol: "Fz",
+                latex_symbol: "{F_z}",
                 definition: "F_z = -\\int_0^{2\\pi} p\\sin\\theta\\,d\\theta = \\sum_k F_{z,k}\\eta^k".into(),
                 entries: vec![exact(&fz0), exact(&fz1), num_or_zero(&fz2), num_or_zero(&fz3)],
             },

@@ -4,17 +4,23 @@ use insta_cmd::get_cargo_bin;
 use std::process::Command;
 
 /// The command that regenerates each file, and the file.
-pub const DERIVATIONS: &[(&[&str], &str)] = &[(
-    &[
-        "derive",
-        "thin-layer",
-        "--orders",
-        "9",
-        "--format",
-        "markdown",
-    ],
-    "derivations/thin-layer.md",
-)];
+pub const DERIVATIONS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "derive",
+            "thin-layer",
+            "--orders",
+            "9",
+            "--format",
+            "markdown",
+        ],
+        "derivations/thin-layer.md",
+    ),
+    (
+        &["derive", "journal", "--eps-x", "0.053", "--format", "markdown"],
+        "derivations/journal.md",
+    ),
+];
 
 #[test]
 fn derivation_files_are_fresh() {

@@ -311,3 +311,166 @@ fn sums_across_root_parities_leave_the_class() {
         Err(ClassError::RootParity(..))
     ));
 }
+
+// ---- The command line ----
+
+use crate::in_snapshots;
+use insta_cmd::{assert_cmd_snapshot, get_cargo_bin};
+use std::process::Command;
+
+fn journal(args: &[&str]) -> Command {
+    let mut c = Command::new(get_cargo_bin("asym"));
+    c.args(["derive", "journal"]).args(args);
+    c
+}
+
+fn run(args: &[&str]) -> std::process::Output {
+    journal(args).output().unwrap()
+}
+
+/// Numeric digits at rounding level are masked; the exact results and all words stay.
+macro_rules! masked {
+    ($body:block) => {
+        insta::with_settings!({
+            snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+            prepend_module_to_snapshot => false,
+            filters => vec![
+                (r"-?[0-9][0-9.]*(e-?[0-9]+)? (±|\\pm) [0-9.]+e[-+]?[0-9]+", "[numeric ± bound]"),
+                (r"spectral = -?[0-9.]+e-?[0-9]+", "spectral = [rounding]"),
+                // Full-precision f64 values: their last digits may differ between platforms.
+                (r"-?[0-9]+\.[0-9]{8,}(e-?[0-9]+)?", "[f64]"),
+            ],
+        }, $body)
+    };
+}
+
+#[test]
+fn journal_text_and_latex_snapshots() {
+    masked!({
+        assert_cmd_snapshot!("journal_0053_text", journal(&["--eps-x", "0.053"]));
+        assert_cmd_snapshot!(
+            "journal_tilted_latex",
+            journal(&["--eps-x", "0.6", "--eps-z", "-0.5", "--format", "latex"])
+        );
+    });
+}
+
+#[test]
+fn journal_sweep_snapshot() {
+    masked!({
+        assert_cmd_snapshot!(
+            "journal_sweep_text",
+            journal(&["--eps-x", "0.1..0.9", "--points", "3"])
+        );
+    });
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = run(&[args, &["--format", "json"]].concat());
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn journal_json_contract() {
+    let j = bearing();
+    for &e in &[0.053, 0.99, 0.999] {
+        let v = json(&["--eps-x", &e.to_string()]);
+        assert_eq!(v["scene"], "journal");
+        assert_eq!(v["parameters"]["eps_x"], e);
+        let lift = v["lift"].as_array().unwrap();
+        assert_eq!(lift.len(), 4);
+        // Order 1: exact, with an exact SymPy expression and its value.
+        assert_eq!(lift[1]["error"], 0.0);
+        assert!(lift[1]["exact"].as_str().unwrap().contains("pi"));
+        let c = lift[1]["value"].as_f64().unwrap();
+        assert!((c - j.lift_coefficient().eval(e)).abs() <= 1e-14 * c);
+        // Order 3: numeric, exact null, a method and a positive bound.
+        assert!(lift[3]["exact"].is_null());
+        assert!(lift[3]["error"].as_f64().unwrap() > 0.0);
+        assert!(lift[3]["method"].as_str().unwrap().contains("Fourier"));
+        for key in ["force_x", "force_z", "load"] {
+            assert_eq!(v[key].as_array().unwrap().len(), 4, "{key}");
+        }
+        assert_eq!(v["force_x"][1]["value"], lift[1]["value"]);
+        let fz = v["force_z"][0]["value"].as_f64().unwrap();
+        assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
+        assert_eq!(v["force_z"][1]["value"], 0.0);
+        for key in ["closed_forms", "paper_checks", "asymptotes", "dimensional_force"] {
+            assert!(v[key]["text"].is_string(), "{key}");
+        }
+        assert!(v["paper_checks"]["text"].as_str().unwrap().contains("0.05305148996218705"));
+        assert!(v["asymptotes_here"]["paper_contact"].is_number());
+    }
+}
+
+#[test]
+fn journal_sweep_json_and_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("cj.svg");
+    let v = json(&[
+        "--eps-x",
+        "0.001..0.999",
+        "--points",
+        "7",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let rows = v["sweep"].as_array().unwrap();
+    assert_eq!(rows.len(), 7);
+    let j = bearing();
+    // Log spacing over three decades, both ends included.
+    assert_eq!(rows[0]["eps_x"], 0.001);
+    assert_eq!(rows[6]["eps_x"], 0.999);
+    for r in rows {
+        let e = r["eps"].as_f64().unwrap();
+        let exact = r["lift"].as_f64().unwrap();
+        let spec = r["lift_spectral"].as_f64().unwrap();
+        let bound = r["lift_spectral_error"].as_f64().unwrap();
+        assert!((exact - j.lift_coefficient().eval(e)).abs() <= 1e-14 * exact);
+        assert!((spec - exact).abs() <= bound + 1e-13 * exact, "ε = {e}");
+    }
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") || text.contains("<svg"));
+    assert!(text.contains("paper: 12.3"));
+}
+
+#[test]
+fn journal_bad_input_exits_2_naming_value_and_range() {
+    for (args, needle) in [
+        (vec!["--eps-x", "1"], "1 is out of range: --eps-x"),
+        (vec!["--eps-x", "1.5"], "[0, 1)"),
+        (vec!["--eps-x", "-0.1"], "-0.1 is out of range"),
+        (vec!["--eps-x", "NaN"], "NaN is not finite"),
+        (vec!["--eps-x", "inf"], "inf is not finite"),
+        (vec!["--eps-x", "x"], "\"x\" is not a number"),
+        (vec!["--eps-x", "0.5..0.2"], "reversed"),
+        (vec!["--eps-x", "0.2..0.2"], "empty"),
+        (vec!["--eps-x", "0.2..1"], "1 is out of range"),
+        (vec!["--eps-x", "0.1..0.5..0.7"], "not a range"),
+        (vec!["--eps-x", "0.5", "--eps-z", "1"], "--eps-z"),
+        (vec!["--eps-x", "0.5", "--eps-z", "NaN"], "NaN is not finite"),
+        (vec!["--eps-x", "0.8", "--eps-z", "0.6"], "the gap closes"),
+        (vec!["--eps-x", "0.1..0.8", "--eps-z", "-0.7"], "εx² + εz²"),
+        (vec!["--eps-x", "0.3", "--plot", "x.svg"], "--plot draws a sweep"),
+        (vec!["--eps-x", "0.1..0.3", "--points", "1"], "--points"),
+        (vec![], "--eps-x"),
+    ] {
+        let out = run(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn journal_output_file_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("j.md");
+    let out = run(&["--eps-x", "0.7", "--format", "markdown", "-o", f.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(out.stdout.is_empty());
+    let md = std::fs::read_to_string(&f).unwrap();
+    assert!(md.starts_with("# Journal bearing"));
+}
