@@ -7,10 +7,10 @@ use crate::exact::{Integer, PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Table};
 use crate::export::{Fact, Quantity, Report, Series};
-use crate::numeric::degenerate::Estimate;
 use crate::numeric::journal::{solve, JournalNumeric, JournalNumericError, JournalParams};
 use crate::perturb::journal::{
-    eccentricity_for, ClassError, EccentricityFunction, JournalBearing, SmallEccentricitySeries,
+    eccentricity_for, ClassError, EccentricityFunction, HigherOrders, JournalBearing,
+    SmallEccentricitySeries, TFunction,
 };
 use std::f64::consts::PI;
 
@@ -28,6 +28,37 @@ pub enum JournalError {
     Numeric(#[from] JournalNumericError),
     #[error("the gap closes: εx² + εz² = {0} must be below 1")]
     GapCloses(f64),
+    #[error("the closed forms of orders 2 and 3 could not be recovered from their exact values")]
+    Reconstruction,
+}
+
+/// An exact closed form in $t$ evaluated at $\varepsilon$, times a rotation factor.
+/// `factor` is (value, SymPy, text, LaTeX) of the rotation factor.
+fn closed_t(
+    f: &TFunction,
+    factor: (f64, &str, &str, &str),
+    eps: (f64, &str),
+    name: (&str, &str),
+) -> Quantity {
+    let e = eps.1;
+    let sympy = f
+        .to_sympy()
+        .replace('t', &format!("(({e})/(1 + sqrt(1 - ({e})**2)))"));
+    let (pre_t, pre_l, pre_s) = if factor.1 == "1" {
+        (String::new(), String::new(), String::new())
+    } else {
+        (
+            format!("{} ", factor.2),
+            format!("{}\\,", factor.3),
+            format!("({})*", factor.1),
+        )
+    };
+    Quantity::Closed {
+        text: format!("{pre_t}{}(ε)", name.0),
+        latex: format!("{pre_l}{}(\\varepsilon)", name.1),
+        sympy: format!("{pre_s}({sympy})"),
+        value: factor.0 * f.eval_eps(eps.0),
+    }
 }
 
 /// $q\,\pi^a\sqrt r$: an exact value at a rational eccentricity.
@@ -98,14 +129,6 @@ fn component(f: &EccentricityFunction, c: &Rational, u: &Rational) -> Surd {
         q: &q * c,
         pi: f.pi_power(),
         radicand,
-    }
-}
-
-fn numeric(e: &Estimate) -> Quantity {
-    Quantity::Numeric {
-        value: e.value,
-        error: e.error,
-        method: e.method.clone(),
     }
 }
 
@@ -249,7 +272,10 @@ fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
 
 /// Facts common to a single eccentricity and a sweep: closed forms, series, asymptotes,
 /// the paper's claims, the dimensional force.
-fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalError> {
+fn shared_facts(
+    j: &JournalBearing,
+    higher: &HigherOrders,
+) -> Result<(Vec<Fact>, Vec<String>), JournalError> {
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let c0 = &j.load_constant[0];
@@ -286,6 +312,31 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
         ),
     });
 
+    let named = [
+        ("F_t,2", "F_{t,2}", &higher.force_t2),
+        ("C₂", "C_2", &higher.load2),
+        ("F_r,3", "F_{r,3}", &higher.force_r3),
+    ];
+    facts.push(Fact {
+        key: "higher_order_closed_forms",
+        title: "Orders 2 and 3 in closed form, t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution; rational in t)".into(),
+        text: named
+            .iter()
+            .map(|(n, _, f)| format!("{n} = {}", f.to_text()))
+            .collect::<Vec<_>>()
+            .join("\n  "),
+        latex: named
+            .iter()
+            .map(|(_, l, f)| format!("{l} = {}", f.to_latex()))
+            .collect::<Vec<_>>()
+            .join(",\\\\ "),
+        sympy: format!(
+            "[{}]",
+            named.iter().map(|(_, _, f)| f.to_sympy()).collect::<Vec<_>>().join(", ")
+        ),
+        check: Some("recovered by Newton interpolation from exact values at rational t (every p_k is a trigonometric polynomial in the Sommerfeld angle ψ), with 4 further exact values reproduced; the same substitution reproduces C_j exactly; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)".into()),
+    });
+
     let s = SmallEccentricitySeries::derive(SERIES_ORDER, ORDERS);
     let entries = [
         ("C_j = F_r,1", &s.force_x[1], "C_j"),
@@ -318,7 +369,7 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
             "[{}]",
             rendered.iter().map(|r| r.2.clone()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some("F_t,2, F_r,3 and C₂ have no closed form here; their series converge for ε < 1 and agree with the spectral numerics at small ε (tests)".into()),
+        check: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
     });
 
     // Asymptotes, exact.
@@ -332,8 +383,18 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
         key: "asymptotes",
         title: "Leading behaviour at both ends (exact)".into(),
         text: format!(
-            "C_j = {slope}π ε + O(ε³) = {:.6} ε + …  (ε → 0)\n  C_j ~ {kt} (1 − ε)^({kexp}) = {kval:.6} (1 − ε)^({kexp})  (ε → 1)\n  F_t,0 = {fs_slope}π ε + O(ε⁵)  (ε → 0);  F_t,0 ~ {st} (1 − ε)^({sexp}) = {sval:.6} (1 − ε)^({sexp})  (ε → 1)",
-            slope.to_f64() * PI
+            "C_j = {slope}π ε + O(ε³) = {:.6} ε + …  (ε → 0)\n  C_j ~ {kt} (1 − ε)^({kexp}) = {kval:.6} (1 − ε)^({kexp})  (ε → 1)\n  F_t,0 = {fs_slope}π ε + O(ε⁵)  (ε → 0);  F_t,0 ~ {st} (1 − ε)^({sexp}) = {sval:.6} (1 − ε)^({sexp})  (ε → 1)\n  {}",
+            slope.to_f64() * PI,
+            named
+                .iter()
+                .map(|(n, _, f)| {
+                    let (q, r2, x) = f.contact_asymptote();
+                    let (t, _) = sqrt2_text(&q, r2, f.pi_power > 0);
+                    let v = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
+                    format!("{n} ~ {t} (1 − ε)^({x}) = {v:.6} (1 − ε)^({x})")
+                })
+                .collect::<Vec<_>>()
+                .join("\n  ")
         ),
         latex: format!(
             "C_j = {}\\,\\varepsilon + O(\\varepsilon^3),\\quad C_j \\sim {kl}\\,(1-\\varepsilon)^{{{kexp}}},\\quad F_{{t,0}} \\sim {sl}\\,(1-\\varepsilon)^{{{sexp}}}",
@@ -448,7 +509,7 @@ fn shared_facts(j: &JournalBearing) -> Result<(Vec<Fact>, Vec<String>), JournalE
     });
     let notes = vec![
         "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
-        "orders 0 and 1 are exact (algebraic in ε); the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics; F_t,2, F_r,3, C₂ are Fourier-spectral in θ with absolute error bounds".into(),
+        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input; orders 2 and 3 are exact closed forms in t = ε/(1 + √(1 − ε²)) evaluated in floating point; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
     ];
     Ok((facts, notes))
 }
@@ -465,6 +526,7 @@ fn method() -> Vec<String> {
         "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
+        "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are recovered as rational functions of $t$ by Newton interpolation, confirmed by further exact values.".into(),
         "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
     ]
 }
@@ -490,6 +552,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         (1.0, 0.0)
     };
     let num = numerics(e)?;
+    let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
 
@@ -513,34 +576,46 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             radicand: inside,
         }
     };
-    let rotate = |r: &Estimate, t: &Estimate| -> (Estimate, Estimate) {
-        let m = if r.method.is_empty() {
-            t.method.clone()
-        } else {
-            r.method.clone()
-        };
-        (
-            Estimate {
-                value: r.value * cphi - t.value * sphi,
-                error: r.error * cphi.abs() + t.error * sphi.abs(),
-                method: m.clone(),
-            },
-            Estimate {
-                value: r.value * sphi + t.value * cphi,
-                error: r.error * sphi.abs() + t.error * cphi.abs(),
-                method: m,
-            },
+    // Orders 2 and 3 from their closed forms in t, turned into the Cartesian frame; the
+    // parity zeros F_r,2 = F_t,3 = 0 are exact.
+    let e_sympy = if eps_z == 0.0 {
+        ex.to_string()
+    } else {
+        format!("sqrt({u})")
+    };
+    let (cos_s, sin_s): (String, String) = if eps_z == 0.0 {
+        ("1".to_string(), "0".to_string())
+    } else {
+        (format!("{ex}/sqrt({u})"), format!("{ez}/sqrt({u})"))
+    };
+    let at = (e, e_sympy.as_str());
+    let t2 = ("F_t,2", "F_{t,2}");
+    let r3 = ("F_r,3", "F_{r,3}");
+    let fx2 = if eps_z == 0.0 {
+        exact_zero()
+    } else {
+        closed_t(
+            &higher.force_t2,
+            (-sphi, &format!("-{sin_s}"), "−sin φ", "-\\sin\\varphi"),
+            at,
+            t2,
         )
     };
-    // Parity zeros are exact: F_r,2 = 0 and F_t,3 = 0.
-    let zero_est = |m: &str| Estimate {
-        value: 0.0,
-        error: 0.0,
-        method: m.into(),
+    let cos_f = (cphi, cos_s.as_str(), "cos φ", "\\cos\\varphi");
+    let fz2 = closed_t(&higher.force_t2, cos_f, at, t2);
+    let fx3 = closed_t(&higher.force_r3, cos_f, at, r3);
+    let fz3 = if eps_z == 0.0 {
+        exact_zero()
+    } else {
+        closed_t(
+            &higher.force_r3,
+            (sphi, &sin_s, "sin φ", "\\sin\\varphi"),
+            at,
+            r3,
+        )
     };
-    let (fx2, fz2) = rotate(&zero_est(""), &num.force_z[2]);
-    let (fx3, fz3) = rotate(&num.force_x[3], &zero_est(""));
-
+    let lift3 = closed_t(&higher.force_r3, (1.0, "1", "", ""), at, r3);
+    let load2 = closed_t(&higher.load2, (1.0, "1", "", ""), at, ("C₂", "C_2"));
     let exact = |s: &Surd| {
         let v = s.to_f64();
         s.quantity(v)
@@ -602,35 +677,49 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
         ),
     };
-    let (mut facts, mut notes) = shared_facts(&j)?;
+    let (mut facts, mut notes) = shared_facts(&j, &higher)?;
     let a = asymptotes(&j, e);
     // The exact C_j at this eccentricity, as a check of the spectral value.
     let c_exact = cj.eval(e);
     let spectral = &num.force_x[1];
+    // Every exact order against the spectral numerics (independent of the closed forms).
+    let pairs = [
+        ("F_t,0", fs.eval(e), &num.force_z[0]),
+        ("C_j", c_exact, spectral),
+        ("F_t,2", higher.force_t2.eval_eps(e), &num.force_z[2]),
+        ("F_r,3", higher.force_r3.eval_eps(e), &num.force_x[3]),
+        ("C₂", higher.load2.eval_eps(e), &num.load[2]),
+    ];
+    let agree = pairs
+        .iter()
+        .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
     facts.insert(
         0,
         Fact {
             key: "spectral_check",
-            title: "Orders 0 and 1 by the spectral numerics (independent of the closed forms)"
-                .into(),
-            text: format!(
-                "C_j = {} ± {:.1e}, F_t,0 = {} ± {:.1e}  ({} nodes); exact C_j − spectral = {:.1e}",
-                spectral.value,
-                spectral.error,
-                num.force_z[0].value,
-                num.force_z[0].error,
-                num.nodes,
-                c_exact - spectral.value
+            title: format!(
+                "Exact orders against the Fourier-spectral numerics ({} nodes; independent of the closed forms)",
+                num.nodes
             ),
+            text: pairs
+                .iter()
+                .map(|(name, x, n)| {
+                    format!(
+                        "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
+                        n.value,
+                        n.error,
+                        x - n.value
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("\n  "),
             latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
             sympy: String::new(),
-            check: Some(
-                if (c_exact - spectral.value).abs() <= spectral.error + 1e-13 * c_exact.abs() {
-                    "agrees with the closed form within its bound".into()
-                } else {
-                    "DISAGREES with the closed form".into()
-                },
-            ),
+            check: Some(if agree {
+                "all agree within the spectral bounds".into()
+            } else {
+                "DISAGREEMENT beyond the spectral bounds".into()
+            }),
         },
     );
     if eps_z != 0.0 {
@@ -697,7 +786,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     exact_zero(),
                     exact(&lift1),
                     exact_zero(),
-                    numeric(&num.force_x[3]),
+                    lift3,
                 ],
             ),
             Series {
@@ -706,7 +795,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fx",
                 latex_symbol: "{F_x}",
                 definition: "F_x = -\\int_0^{2\\pi} p\\cos\\theta\\,d\\theta = \\sum_k F_{x,k}\\eta^k".into(),
-                entries: vec![exact(&fx0), exact(&fx1), num_or_zero(&fx2), num_or_zero(&fx3)],
+                entries: vec![exact(&fx0), exact(&fx1), fx2, fx3],
             },
             Series {
                 key: "force_z",
@@ -714,12 +803,12 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fz",
                 latex_symbol: "{F_z}",
                 definition: "F_z = -\\int_0^{2\\pi} p\\sin\\theta\\,d\\theta = \\sum_k F_{z,k}\\eta^k".into(),
-                entries: vec![exact(&fz0), exact(&fz1), num_or_zero(&fz2), num_or_zero(&fz3)],
+                entries: vec![exact(&fz0), exact(&fz1), fz2, fz3],
             },
             Series::load(
                 "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
                 // C is even in η: C₁ = C₃ = 0.
-                vec![exact(&c0q), exact_zero(), numeric(&num.load[2]), exact_zero()],
+                vec![exact(&c0q), exact_zero(), load2, exact_zero()],
             ),
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
         ],
@@ -729,14 +818,6 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         notes,
         command: "derive",
     })
-}
-
-fn num_or_zero(e: &Estimate) -> Quantity {
-    if e.value == 0.0 && e.error == 0.0 {
-        exact_zero()
-    } else {
-        numeric(e)
-    }
 }
 
 fn square_part_of(n: &Integer) -> (Integer, Integer) {
@@ -760,6 +841,7 @@ fn square_part_of(n: &Integer) -> (Integer, Integer) {
 /// The report and plot for a sweep `--eps-x A..B` at fixed `eps_z`.
 pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), JournalError> {
     let j = JournalBearing::derive()?;
+    let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let mut rows = Vec::new();
@@ -788,14 +870,8 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
                 error: s.error,
             },
             Cell::Value(fs.eval(e)),
-            Cell::Estimate {
-                value: num.force_z[2].value,
-                error: num.force_z[2].error,
-            },
-            Cell::Estimate {
-                value: num.force_x[3].value,
-                error: num.force_x[3].error,
-            },
+            Cell::Value(higher.force_t2.eval_eps(e)),
+            Cell::Value(higher.force_r3.eval_eps(e)),
             Cell::Value(a.local_exponent),
             Cell::Value(a.paper_small),
             Cell::Value(a.paper_contact),
@@ -833,7 +909,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         ],
         rows,
     };
-    let (facts, notes) = shared_facts(&j)?;
+    let (facts, notes) = shared_facts(&j, &higher)?;
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",

@@ -17,7 +17,9 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         "derivations/thin-layer.md",
     ),
     (
-        &["derive", "journal", "--eps-x", "0.053", "--format", "markdown"],
+        &[
+            "derive", "journal", "--eps-x", "0.053", "--format", "markdown",
+        ],
         "derivations/journal.md",
     ),
 ];

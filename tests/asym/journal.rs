@@ -314,7 +314,6 @@ fn sums_across_root_parities_leave_the_class() {
 
 // ---- The command line ----
 
-use crate::in_snapshots;
 use insta_cmd::{assert_cmd_snapshot, get_cargo_bin};
 use std::process::Command;
 
@@ -367,7 +366,12 @@ fn journal_sweep_snapshot() {
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = run(&[args, &["--format", "json"]].concat());
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -385,10 +389,11 @@ fn journal_json_contract() {
         assert!(lift[1]["exact"].as_str().unwrap().contains("pi"));
         let c = lift[1]["value"].as_f64().unwrap();
         assert!((c - j.lift_coefficient().eval(e)).abs() <= 1e-14 * c);
-        // Order 3: numeric, exact null, a method and a positive bound.
-        assert!(lift[3]["exact"].is_null());
-        assert!(lift[3]["error"].as_f64().unwrap() > 0.0);
-        assert!(lift[3]["method"].as_str().unwrap().contains("Fourier"));
+        // Order 3: the closed form in t at this ε, against the spectral numerics.
+        assert!(lift[3]["exact"].as_str().unwrap().contains("sqrt(1 - ("));
+        let l3 = lift[3]["value"].as_f64().unwrap();
+        let n = solve(e, 0.0, &JournalParams::default()).unwrap();
+        assert!((l3 - n.force_x[3].value).abs() <= n.force_x[3].error + 1e-12 * l3.abs());
         for key in ["force_x", "force_z", "load"] {
             assert_eq!(v[key].as_array().unwrap().len(), 4, "{key}");
         }
@@ -396,10 +401,18 @@ fn journal_json_contract() {
         let fz = v["force_z"][0]["value"].as_f64().unwrap();
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
         assert_eq!(v["force_z"][1]["value"], 0.0);
-        for key in ["closed_forms", "paper_checks", "asymptotes", "dimensional_force"] {
+        for key in [
+            "closed_forms",
+            "paper_checks",
+            "asymptotes",
+            "dimensional_force",
+        ] {
             assert!(v[key]["text"].is_string(), "{key}");
         }
-        assert!(v["paper_checks"]["text"].as_str().unwrap().contains("0.05305148996218705"));
+        assert!(v["paper_checks"]["text"]
+            .as_str()
+            .unwrap()
+            .contains("0.05305148996218705"));
         assert!(v["asymptotes_here"]["paper_contact"].is_number());
     }
 }
@@ -449,10 +462,16 @@ fn journal_bad_input_exits_2_naming_value_and_range() {
         (vec!["--eps-x", "0.2..1"], "1 is out of range"),
         (vec!["--eps-x", "0.1..0.5..0.7"], "not a range"),
         (vec!["--eps-x", "0.5", "--eps-z", "1"], "--eps-z"),
-        (vec!["--eps-x", "0.5", "--eps-z", "NaN"], "NaN is not finite"),
+        (
+            vec!["--eps-x", "0.5", "--eps-z", "NaN"],
+            "NaN is not finite",
+        ),
         (vec!["--eps-x", "0.8", "--eps-z", "0.6"], "the gap closes"),
         (vec!["--eps-x", "0.1..0.8", "--eps-z", "-0.7"], "εx² + εz²"),
-        (vec!["--eps-x", "0.3", "--plot", "x.svg"], "--plot draws a sweep"),
+        (
+            vec!["--eps-x", "0.3", "--plot", "x.svg"],
+            "--plot draws a sweep",
+        ),
         (vec!["--eps-x", "0.1..0.3", "--points", "1"], "--points"),
         (vec![], "--eps-x"),
     ] {
@@ -468,9 +487,95 @@ fn journal_bad_input_exits_2_naming_value_and_range() {
 fn journal_output_file_is_written() {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("j.md");
-    let out = run(&["--eps-x", "0.7", "--format", "markdown", "-o", f.to_str().unwrap()]);
+    let out = run(&[
+        "--eps-x",
+        "0.7",
+        "--format",
+        "markdown",
+        "-o",
+        f.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0));
     assert!(out.stdout.is_empty());
     let md = std::fs::read_to_string(&f).unwrap();
     assert!(md.starts_with("# Journal bearing"));
+}
+
+/// The Sommerfeld substitution (trigonometric polynomials in ψ, exact at rational t) gives
+/// C_j and the Sommerfeld force exactly equal to the closed forms, and the parity zeros exactly.
+#[test]
+fn sommerfeld_substitution_reproduces_the_closed_forms_exactly() {
+    let j = bearing();
+    for (a, b) in [(1i64, 3i64), (1, 2), (2, 3), (9, 10), (99, 100)] {
+        let p = RationalPoint::derive(&Rational::ratio(a, b), 3);
+        // s = (1 − t²)/(1 + t²) is rational, so the closed forms are rational multiples of π.
+        let (q, r) = j.lift_coefficient().at_rational(&p.eps);
+        assert_eq!((q, r), (p.force_x[1].clone(), Integer::one()));
+        let (q, r) = j.sommerfeld_force().at_rational(&p.eps);
+        assert_eq!((q, r), (p.force_z[0].clone(), Integer::one()));
+        let (q, _) = j.load_constant[0].at_rational(&p.eps);
+        assert_eq!(q, p.load[0]);
+        for z in [
+            &p.force_x[0],
+            &p.force_z[1],
+            &p.load[1],
+            &p.force_x[2],
+            &p.force_z[3],
+            &p.load[3],
+        ] {
+            assert!(z.is_zero());
+        }
+    }
+}
+
+/// Orders 2 and 3 in closed form: Taylor coefficients equal to the independent exact
+/// ε-series, values equal to the spectral numerics up to contact.
+#[test]
+fn higher_order_closed_forms_against_series_and_numerics() {
+    let h = HigherOrders::derive().unwrap();
+    const K: usize = 17;
+    let s = SmallEccentricitySeries::derive(K, 3);
+    assert_eq!(h.force_t2.taylor(K), s.force_z[2]);
+    assert_eq!(h.load2.taylor(K), s.load[2]);
+    assert_eq!(h.force_r3.taylor(K), s.force_x[3]);
+    for &e in &ECCENTRICITIES {
+        let r = solve(e, 0.0, &JournalParams::default()).unwrap();
+        for (f, n) in [
+            (&h.force_t2, &r.force_z[2]),
+            (&h.load2, &r.load[2]),
+            (&h.force_r3, &r.force_x[3]),
+        ] {
+            let x = f.eval_eps(e);
+            assert!(
+                (x - n.value).abs() <= n.error + 1e-12 * x.abs(),
+                "ε = {e}: {x} vs {} ± {}",
+                n.value,
+                n.error
+            );
+        }
+    }
+    // Near contact: F_t,2 ~ −(273/160)√2 π (1 − ε)^(−11/2), C₂ ~ (957/80)(1 − ε)^(−4),
+    // F_r,3 ~ −(2283/512)√2 π (1 − ε)^(−17/2).
+    for (f, want) in [
+        (
+            &h.force_t2,
+            (Rational::ratio(-273, 160), true, Rational::ratio(-11, 2)),
+        ),
+        (
+            &h.load2,
+            (Rational::ratio(957, 80), false, Rational::from(-4)),
+        ),
+        (
+            &h.force_r3,
+            (Rational::ratio(-2283, 512), true, Rational::ratio(-17, 2)),
+        ),
+    ] {
+        let got = f.contact_asymptote();
+        assert_eq!(got, want);
+        let k =
+            want.0.to_f64() * PI.powi(f.pi_power as i32) * if want.1 { 2f64.sqrt() } else { 1.0 };
+        let d: f64 = 1e-6;
+        let ratio = f.eval_eps(1.0 - d) / (k * d.powf(want.2.to_f64()));
+        assert!((ratio - 1.0).abs() < 1e-2, "ratio {ratio}");
+    }
 }

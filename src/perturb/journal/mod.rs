@@ -32,10 +32,12 @@
 
 pub mod eccentricity;
 pub mod series;
+pub mod sommerfeld;
 pub mod trig;
 
 pub use eccentricity::{ClassError, EccentricityFunction};
 pub use series::SmallEccentricitySeries;
+pub use sommerfeld::{HigherOrders, RationalPoint, TFunction};
 pub use trig::TrigPoly;
 
 use crate::exact::{Poly, Rational};

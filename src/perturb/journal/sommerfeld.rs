@@ -1,0 +1,494 @@
+//! Every order of the journal bearing exactly, through the Sommerfeld substitution.
+//!
+//! With $1 + \varepsilon\cos\theta = s^2/D$, $D = 1 - \varepsilon\cos\psi$, $s = \sqrt{1-\varepsilon^2}$
+//! (so $\sin\theta = s\sin\psi/D$, $d\theta = s\,d\psi/D$), write $g = 1/h = (D/s^2)\,\gamma$ with
+//! $\gamma = 1/(1 + \eta\,(D/s^2)\,p)$. Then $h^3p' = C - 6h$ becomes
+//! $$\frac{dp}{d\psi} = C\,\frac{D^2}{s^5}\,\gamma^3 - 6\,\frac{D}{s^3}\,\gamma^2,\qquad
+//!   \gamma_0 = 1,\quad \gamma_k = -\frac{D}{s^2}\sum_{j=1}^{k} p_{j-1}\gamma_{k-j},$$
+//! so every $p_k$ is a trigonometric polynomial in $\psi$. The weight of $\int d\theta$ is
+//! $s/D$, and $\int_0^{2\pi}\cos n\psi\,d\psi/D = 2\pi t^n/s$ with $t = \varepsilon/(1+s)$, so
+//! volume conservation and the forces
+//! $F_x = \int p'\sin\theta\,d\theta = \int \frac{dp}{d\psi}\,\frac{s\sin\psi}{D}\,d\psi$,
+//! $F_z = -\int \frac{dp}{d\psi}\,\frac{\cos\psi - \varepsilon}{D}\,d\psi$ are finite sums.
+//! With the rational parametrisation $\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$,
+//! a rational $t$ makes every quantity of every order an exact rational (times $\pi$ for the forces).
+
+use super::trig::TrigPoly;
+use crate::exact::{Poly, Rational};
+
+/// Exact orders $0..=K$ at $\varepsilon = 2t/(1+t^2)$, $t \in \mathbb{Q} \cap (0, 1)$.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RationalPoint {
+    pub t: Rational,
+    pub eps: Rational,
+    /// $C_k$.
+    pub load: Vec<Rational>,
+    /// $F_{x,k}/\pi$ (along the line of centres).
+    pub force_x: Vec<Rational>,
+    /// $F_{z,k}/\pi$ (across it).
+    pub force_z: Vec<Rational>,
+}
+
+/// $\sum_n a_n t^n$: $\frac{s}{2\pi}\int_0^{2\pi} f\,d\psi/D$ for $f = \sum a_n\cos n\psi + \dots$.
+fn weighted_mean(f: &TrigPoly, t: &Rational) -> Rational {
+    let mut acc = Rational::zero();
+    let mut tn = Rational::one();
+    for n in 0..=f.degree() {
+        acc += &(&f.cos_coeff(n) * &tn);
+        tn = &tn * t;
+    }
+    acc
+}
+
+fn sum_mul(terms: &[(&TrigPoly, &TrigPoly)]) -> TrigPoly {
+    terms
+        .iter()
+        .fold(TrigPoly::zero(), |acc, (a, b)| acc.add(&a.mul(b)))
+}
+
+impl RationalPoint {
+    /// Orders $0..=K$ in $\eta$ at the rational point $t$, $0 < t < 1$.
+    pub fn derive(t: &Rational, orders: usize) -> Self {
+        let one = Rational::one();
+        let t2 = t * t;
+        let eps = &(&Rational::from(2) * t) / &(&one + &t2);
+        let s = &(&one - &t2) / &(&one + &t2);
+        let d = TrigPoly::constant(one.clone()).add(&TrigPoly::cos(1, -&eps));
+        let s2 = &s * &s;
+        let s3 = &s2 * &s;
+        let s5 = &s3 * &s2;
+        let d_over_s2 = d.scale(&s2.recip());
+        let w3 = d.mul(&d).scale(&s5.recip());
+        let w2 = d.scale(&s3.recip());
+        let sin1 = TrigPoly::cos(0, Rational::zero()).add(&sin(1, &s));
+        let cos_minus_eps = TrigPoly::cos(1, one.clone()).add(&TrigPoly::constant(-&eps));
+        let mean_w3 = w3.mean();
+
+        let mut gamma: Vec<TrigPoly> = vec![TrigPoly::constant(one.clone())];
+        let mut gamma2: Vec<TrigPoly> = Vec::new();
+        let mut gamma3: Vec<TrigPoly> = Vec::new();
+        let mut p: Vec<TrigPoly> = Vec::new();
+        let (mut load, mut fx, mut fz) = (Vec::new(), Vec::new(), Vec::new());
+        let two_over_s = &Rational::from(2) / &s;
+        for k in 0..=orders {
+            if k > 0 {
+                let terms: Vec<(&TrigPoly, &TrigPoly)> =
+                    (1..=k).map(|j| (&p[j - 1], &gamma[k - j])).collect();
+                gamma.push(d_over_s2.mul(&sum_mul(&terms)).scale(&Rational::from(-1)));
+            }
+            let g2: Vec<(&TrigPoly, &TrigPoly)> =
+                (0..=k).map(|i| (&gamma[i], &gamma[k - i])).collect();
+            gamma2.push(sum_mul(&g2));
+            let g3: Vec<(&TrigPoly, &TrigPoly)> =
+                (0..=k).map(|i| (&gamma2[i], &gamma[k - i])).collect();
+            gamma3.push(sum_mul(&g3));
+            // R = Σ_{i<k} C_i w3 γ³_{k−i} − 6 w2 γ²_k.
+            let mut r = w2.mul(&gamma2[k]).scale(&Rational::from(-6));
+            for (i, c) in load.iter().enumerate() {
+                r = r.add(&w3.mul(&gamma3[k - i]).scale(c));
+            }
+            let c = -&(&r.mean() / &mean_w3);
+            let dp = r.add(&w3.scale(&c));
+            let mut pk = dp.antiderivative();
+            // ∫ p dθ = 0: shift by the weighted mean.
+            let shift = weighted_mean(&pk, t);
+            pk = pk.add(&TrigPoly::constant(-&shift));
+            fx.push(&weighted_mean(&dp.mul(&sin1), t) * &two_over_s);
+            fz.push(-&(&weighted_mean(&dp.mul(&cos_minus_eps), t) * &two_over_s));
+            load.push(c);
+            p.push(pk);
+        }
+        RationalPoint {
+            t: t.clone(),
+            eps,
+            load,
+            force_x: fx,
+            force_z: fz,
+        }
+    }
+}
+
+/// $c \sin\psi$.
+fn sin(n: usize, c: &Rational) -> TrigPoly {
+    // sin nψ from the derivative of −cos nψ / n.
+    TrigPoly::cos(n, -&(c / &Rational::from(n as i64))).derivative()
+}
+
+/// A closed form $\pi^a\,N(t)/\prod_i D_i(t)^{m_i}$ in $t = \varepsilon/(1+\sqrt{1-\varepsilon^2})$,
+/// with the $D_i$ among $1-t$, $1+t$, $1+t^2$, $t^4+4t^2+1$ (the factors of $s$, $\varepsilon$
+/// and $2+\varepsilon^2$).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TFunction {
+    pub pi_power: u32,
+    pub numer: Poly,
+    pub denom: Vec<(Poly, u32)>,
+}
+
+/// The candidate denominator factors.
+fn t_factors() -> Vec<Poly> {
+    vec![
+        Poly::from_i64(&[1, -1]),
+        Poly::from_i64(&[1, 1]),
+        Poly::from_i64(&[1, 0, 1]),
+        Poly::from_i64(&[1, 0, 4, 0, 1]),
+    ]
+}
+
+impl TFunction {
+    pub fn eval(&self, t: &Rational) -> Rational {
+        let mut v = self.numer.eval(t);
+        for (d, m) in &self.denom {
+            v = &v / &d.eval(t).pow(*m);
+        }
+        v
+    }
+    pub fn eval_f64(&self, t: f64) -> f64 {
+        let h = |p: &Poly| p.coeffs_f64().iter().rev().fold(0.0, |a, c| a * t + c);
+        let mut v = h(&self.numer);
+        for (d, m) in &self.denom {
+            v /= h(d).powi(*m as i32);
+        }
+        v * std::f64::consts::PI.powi(self.pi_power as i32)
+    }
+    /// Recovers $F$ from exact values $F(t_i)$: $N = F\cdot\prod D_i^{m_i}$ (with generous
+    /// $m_i$) is a polynomial, found by Newton interpolation once `confirm` further
+    /// divided differences vanish — each vanishing one is a value the polynomial reproduces
+    /// exactly — then reduced against the factors. `None` if no degree up to `max_degree` fits.
+    pub fn reconstruct(
+        f: &dyn Fn(&Rational) -> Rational,
+        pi_power: u32,
+        exponents: [u32; 4],
+        max_degree: usize,
+        confirm: usize,
+    ) -> Option<TFunction> {
+        let factors = t_factors();
+        let q = |t: &Rational| -> Rational {
+            factors
+                .iter()
+                .zip(exponents)
+                .fold(Rational::one(), |acc, (d, m)| &acc * &d.eval(t).pow(m))
+        };
+        // Nodes t_i = i/(2(max_degree + confirm) + 3) ∈ (0, 1/2].
+        let big = (2 * (max_degree + confirm) + 3) as i64;
+        let mut xs: Vec<Rational> = Vec::new();
+        let mut table: Vec<Rational> = Vec::new(); // the current diagonal of divided differences
+        let mut coeffs: Vec<Rational> = Vec::new(); // Newton coefficients
+        let mut zeros = 0;
+        for i in 1..=(max_degree + confirm + 1) as i64 {
+            let x = Rational::ratio(i, big);
+            let mut v = &f(&x) * &q(&x);
+            // Update the divided-difference diagonal with the new node.
+            let mut diag = vec![v.clone()];
+            for (k, prev) in table.iter().enumerate() {
+                v = &(&v - prev) / &(&x - &xs[xs.len() - 1 - k]);
+                diag.push(v.clone());
+            }
+            let _ = diag.last();
+            xs.push(x);
+            let top = diag.last().cloned().unwrap_or_else(Rational::zero);
+            table = diag;
+            if top.is_zero() && !coeffs.is_empty() {
+                zeros += 1;
+                coeffs.push(top);
+                if zeros >= confirm {
+                    break;
+                }
+            } else {
+                zeros = 0;
+                coeffs.push(top);
+            }
+        }
+        if zeros < confirm {
+            return None;
+        }
+        coeffs.truncate(coeffs.len() - zeros);
+        // Newton form → monomials: N = c₀ + (t − x₀)(c₁ + (t − x₁)(c₂ + …)).
+        let mut n = Poly::zero();
+        for k in (0..coeffs.len()).rev() {
+            let lin = Poly::from_coeffs(&[-&xs[k], Rational::one()]);
+            n = n.mul(&lin).add(&Poly::constant(coeffs[k].clone()));
+        }
+        let mut denom = Vec::new();
+        for (d, m) in factors.into_iter().zip(exponents) {
+            let mut m = m;
+            while m > 0 {
+                match super::eccentricity::div_exact(&n, &d) {
+                    Some(r) => {
+                        n = r;
+                        m -= 1;
+                    }
+                    None => break,
+                }
+            }
+            if m > 0 {
+                denom.push((d, m));
+            }
+        }
+        Some(TFunction {
+            pi_power,
+            numer: n,
+            denom,
+        })
+    }
+}
+
+/// $t(\varepsilon) = \varepsilon/(1+\sqrt{1-\varepsilon^2}) = \sum_n \frac{C_n}{4^n}\,\varepsilon^{2n+1}\cdot 2^{\dots}$,
+/// as a power series through $\varepsilon^K$ (from $t = \varepsilon/2 + t^2\varepsilon/2$… solved by iteration).
+fn t_series(order: usize) -> Vec<Rational> {
+    // t satisfies ε t² − 2t + ε = 0, i.e. t = (ε + ε t²)/2; iterate to a fixed point.
+    let mut t = vec![Rational::zero(); order + 1];
+    for _ in 0..=order {
+        let t2 = series_mul(&t, &t, order);
+        let mut next = vec![Rational::zero(); order + 1];
+        let half = Rational::ratio(1, 2);
+        if order >= 1 {
+            next[1] = half.clone();
+        }
+        for n in 0..order {
+            next[n + 1] += &(&t2[n] * &half);
+        }
+        t = next;
+    }
+    t
+}
+
+fn series_mul(a: &[Rational], b: &[Rational], order: usize) -> Vec<Rational> {
+    let mut c = vec![Rational::zero(); order + 1];
+    for (i, x) in a.iter().enumerate().take(order + 1) {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in b.iter().enumerate().take(order + 1 - i) {
+            c[i + j] += &(x * y);
+        }
+    }
+    c
+}
+
+fn series_of_poly(p: &Poly, t: &[Rational], order: usize) -> Vec<Rational> {
+    // Horner in the series ring.
+    let mut acc = vec![Rational::zero(); order + 1];
+    for c in p.coeffs().iter().rev() {
+        acc = series_mul(&acc, t, order);
+        acc[0] += c;
+    }
+    acc
+}
+
+fn series_recip(a: &[Rational]) -> Vec<Rational> {
+    let mut q = vec![Rational::zero(); a.len()];
+    q[0] = a[0].recip();
+    for n in 1..a.len() {
+        let mut acc = Rational::zero();
+        for k in 1..=n {
+            acc += &(&a[k] * &q[n - k]);
+        }
+        q[n] = -&(&acc / &a[0]);
+    }
+    q
+}
+
+impl TFunction {
+    /// The value at $\varepsilon$ in floating point, with $1 - t = (s + 1 - \varepsilon)/(1 + s)$
+    /// formed without cancellation near contact.
+    pub fn eval_eps(&self, eps: f64) -> f64 {
+        let s = ((1.0 - eps) * (1.0 + eps)).sqrt();
+        let t = eps / (1.0 + s);
+        let one_minus_t = (s + (1.0 - eps)) / (1.0 + s);
+        let h = |p: &Poly| p.coeffs_f64().iter().rev().fold(0.0, |a, c| a * t + c);
+        let mut v = h(&self.numer);
+        for (d, m) in &self.denom {
+            let dv = if *d == Poly::from_i64(&[1, -1]) {
+                one_minus_t
+            } else {
+                h(d)
+            };
+            v /= dv.powi(*m as i32);
+        }
+        v * std::f64::consts::PI.powi(self.pi_power as i32)
+    }
+    /// Taylor coefficients in $\varepsilon$ of $F/\pi^a$ through $\varepsilon^K$, exact.
+    pub fn taylor(&self, order: usize) -> Vec<Rational> {
+        let t = t_series(order);
+        let mut v = series_of_poly(&self.numer, &t, order);
+        for (d, m) in &self.denom {
+            let r = series_recip(&series_of_poly(d, &t, order));
+            for _ in 0..*m {
+                v = series_mul(&v, &r, order);
+            }
+        }
+        v
+    }
+    /// $F \sim K(1-\varepsilon)^{-m/2}$ as $\varepsilon \to 1$, where $m$ is the power of $1-t$
+    /// and $1 - t \sim \sqrt{2(1-\varepsilon)}$: $K = \pi^a N(1)/\prod_{D_i \ne 1-t} D_i(1)^{m_i}\,2^{-m/2}$,
+    /// returned as $(q, \sqrt2\text{?}, -m/2)$ with $K = q\,\pi^a\sqrt2^{[\cdot]}$.
+    pub fn contact_asymptote(&self) -> (Rational, bool, Rational) {
+        let one = Rational::one();
+        let mut q = self.numer.eval(&one);
+        let mut m = 0u32;
+        for (d, k) in &self.denom {
+            if *d == Poly::from_i64(&[1, -1]) {
+                m = *k;
+            } else {
+                q = &q / &d.eval(&one).pow(*k);
+            }
+        }
+        let sqrt2 = m % 2 == 1;
+        let half = if sqrt2 { m.div_ceil(2) } else { m / 2 };
+        (
+            &q / &Rational::from(2).pow(half),
+            sqrt2,
+            Rational::ratio(-(m as i64), 2),
+        )
+    }
+    /// Plain text in $t$.
+    pub fn to_text(&self) -> String {
+        self.render(false, false)
+    }
+    pub fn to_latex(&self) -> String {
+        self.render(true, false)
+    }
+    pub fn to_sympy(&self) -> String {
+        self.render(false, true)
+    }
+    fn render(&self, latex: bool, sympy: bool) -> String {
+        let c = self.numer.content().clone();
+        let prim = self.numer.primitive();
+        let mut terms = String::new();
+        for (i, a) in prim.iter().enumerate() {
+            if a.is_zero() {
+                continue;
+            }
+            let neg = a.is_negative();
+            let mag = a.abs();
+            let sign = match (terms.is_empty(), neg, sympy || latex) {
+                (true, true, true) => "-",
+                (true, true, false) => "−",
+                (true, false, _) => "",
+                (false, true, true) => " - ",
+                (false, true, false) => " − ",
+                (false, false, _) => " + ",
+            };
+            let mono = match (i, latex, sympy) {
+                (0, _, _) => String::new(),
+                (1, _, _) => "t".into(),
+                (k, true, _) => format!("t^{{{k}}}"),
+                (k, _, true) => format!("t**{k}"),
+                (k, _, _) => format!("t{}", crate::exact::pi_multiple::superscript(k as u32)),
+            };
+            let body = match (mag.is_one() && i > 0, sympy) {
+                (true, _) => mono,
+                (false, true) if i > 0 => format!("{mag}*{mono}"),
+                (false, _) => format!("{mag}{mono}"),
+            };
+            terms.push_str(sign);
+            terms.push_str(&body);
+        }
+        let factor = |d: &Poly| -> String {
+            let s = match d.coeffs_f64().as_slice() {
+                [_, b] if *b < 0.0 => "1 - t",
+                [_, _] => "1 + t",
+                [_, _, _] => "1 + t^2",
+                _ => "1 + 4t^2 + t^4",
+            };
+            match (latex, sympy) {
+                (true, _) => s.replace("t^2", "t^{2}").replace("t^4", "t^{4}"),
+                (_, true) => s.replace('^', "**").replace("4t", "4*t"),
+                _ => s
+                    .replace("t^2", "t²")
+                    .replace("t^4", "t⁴")
+                    .replace('-', "−"),
+            }
+        };
+        let den: Vec<String> = self
+            .denom
+            .iter()
+            .map(|(d, m)| match (latex, sympy) {
+                (true, _) => format!("({})^{{{m}}}", factor(d)),
+                (_, true) => format!("({})**{m}", factor(d)),
+                _ => format!(
+                    "({}){}",
+                    factor(d),
+                    crate::exact::pi_multiple::superscript(*m)
+                ),
+            })
+            .collect();
+        let pi = match (self.pi_power, latex, sympy) {
+            (0, _, _) => "",
+            (_, true, _) => "\\pi",
+            (_, _, true) => "pi*",
+            _ => "π",
+        };
+        let (cn, cd) = (c.numer().clone(), c.denom().clone());
+        if latex {
+            let mut top = format!("{pi}\\,({terms})");
+            if !cn.is_one() {
+                top = format!("{cn}{top}");
+            }
+            let mut bottom = den.join("");
+            if !cd.is_one() {
+                bottom = format!("{cd}{bottom}");
+            }
+            format!("\\frac{{{top}}}{{{bottom}}}")
+        } else if sympy {
+            format!("{pi}({cn})*({terms})/({cd}*{})", den.join("*"))
+        } else {
+            let coef = if cn.is_one() && cd.is_one() {
+                String::new()
+            } else if cd.is_one() {
+                format!("{cn} ")
+            } else {
+                format!("({cn}/{cd}) ")
+            };
+            let pi = if pi.is_empty() {
+                String::new()
+            } else {
+                format!("{pi} ")
+            };
+            format!("{coef}{pi}({terms}) / ({})", den.join(" "))
+        }
+    }
+}
+
+/// The orders beyond the first in closed form: $F_{t,2}$, $C_2$, $F_{r,3}$ as functions of
+/// $t$, each recovered from exact values at rational $t$.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct HigherOrders {
+    pub force_t2: TFunction,
+    pub load2: TFunction,
+    pub force_r3: TFunction,
+}
+
+impl HigherOrders {
+    /// `None` only if a closed form of degree below the bound did not fit (never observed).
+    pub fn derive() -> Option<Self> {
+        // Denominator exponents with margin over the observed (1 − t²)^(6k−1), (t⁴+4t²+1)^(k+1);
+        // (1 + t²) never appears in these denominators.
+        let force_t2 = TFunction::reconstruct(
+            &|t| RationalPoint::derive(t, 2).force_z[2].clone(),
+            1,
+            [13, 13, 0, 5],
+            120,
+            4,
+        )?;
+        let load2 = TFunction::reconstruct(
+            &|t| RationalPoint::derive(t, 2).load[2].clone(),
+            0,
+            [10, 10, 0, 5],
+            120,
+            4,
+        )?;
+        let force_r3 = TFunction::reconstruct(
+            &|t| RationalPoint::derive(t, 3).force_x[3].clone(),
+            1,
+            [19, 19, 0, 6],
+            160,
+            4,
+        )?;
+        Some(HigherOrders {
+            force_t2,
+            load2,
+            force_r3,
+        })
+    }
+}
