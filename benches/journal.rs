@@ -3,8 +3,11 @@
 //!
 //! `cargo bench --bench journal` (and `--features gmp`).
 
+use asym::exact::Rational;
 use asym::numeric::journal::{solve, JournalParams};
-use asym::perturb::journal::{JournalBearing, SmallEccentricitySeries};
+use asym::perturb::journal::{
+    HigherOrders, JournalBearing, RationalPoint, SmallEccentricitySeries,
+};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn exact(c: &mut Criterion) {
@@ -17,6 +20,15 @@ fn exact(c: &mut Criterion) {
     c.bench_function("journal/eccentricity_series_eps11_eta3", |b| {
         b.iter(|| SmallEccentricitySeries::derive(11, 3))
     });
+    c.bench_function("journal/sommerfeld_rational_point_orders_0_to_3", |b| {
+        b.iter(|| RationalPoint::derive(&Rational::ratio(9, 10), 3))
+    });
+    let mut slow = c.benchmark_group("journal_slow");
+    slow.sample_size(10);
+    slow.bench_function("higher_order_closed_forms", |b| {
+        b.iter(|| HigherOrders::derive().expect("reconstruct"))
+    });
+    slow.finish();
 }
 
 fn spectral(c: &mut Criterion) {

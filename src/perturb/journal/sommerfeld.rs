@@ -232,8 +232,8 @@ impl TFunction {
     }
 }
 
-/// $t(\varepsilon) = \varepsilon/(1+\sqrt{1-\varepsilon^2}) = \sum_n \frac{C_n}{4^n}\,\varepsilon^{2n+1}\cdot 2^{\dots}$,
-/// as a power series through $\varepsilon^K$ (from $t = \varepsilon/2 + t^2\varepsilon/2$… solved by iteration).
+/// $t(\varepsilon) = \varepsilon/(1+\sqrt{1-\varepsilon^2}) = \varepsilon/2 + \varepsilon^3/8 + \dots$
+/// through $\varepsilon^K$, exactly: the root of $\varepsilon t^2 - 2t + \varepsilon = 0$ at the origin.
 fn t_series(order: usize) -> Vec<Rational> {
     // t satisfies ε t² − 2t + ε = 0, i.e. t = (ε + ε t²)/2; iterate to a fixed point.
     let mut t = vec![Rational::zero(); order + 1];
