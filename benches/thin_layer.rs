@@ -1,13 +1,19 @@
-//! Time to derive the thin-layer series through order K, for the backend this build uses.
+//! Time to derive the thin-layer expansion through order K, for the backend this build uses.
 //!
 //! `cargo bench --bench thin_layer` (default, num-bigint) and
 //! `cargo bench --bench thin_layer --features gmp` (GMP); compare the two reports.
-//! Orders up to 41 are sampled by criterion; orders 81 and 101 take seconds to minutes, so
-//! each is timed over `ASYM_BENCH_RUNS` single runs (default 1) and reported with the peak
-//! resident memory of the process.
+//!
+//! - `lift_through/K`: the lift, load and torque coefficients through η^K, exact, by the
+//!   multimodular engine ([`ThinLayerLift`]); sampled by criterion up to K = 81.
+//! - `series_through/K`: the whole exact series including every pressure term p_k(x)
+//!   ([`ThinLayerSeries`]); sampled up to K = 41.
+//!
+//! Larger orders take seconds to minutes, so each is timed over `ASYM_BENCH_RUNS` single runs
+//! (default 1) and reported with the peak resident memory of the process so far:
+//! `ASYM_BENCH_LIFT` (default `81,101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
 
 use asym::exact::Integer;
-use asym::perturb::ThinLayerSeries;
+use asym::perturb::{ThinLayerLift, ThinLayerSeries};
 use criterion::{criterion_group, BenchmarkId, Criterion};
 use std::time::{Duration, Instant};
 
@@ -15,8 +21,13 @@ fn small_orders(c: &mut Criterion) {
     let mut g = c.benchmark_group(format!("thin_layer/{}", Integer::backend_name()));
     g.sample_size(10);
     g.warm_up_time(Duration::from_millis(500));
-    for k in [11usize, 21, 41] {
+    for k in [11usize, 21, 41, 81] {
         g.bench_with_input(BenchmarkId::new("lift_through", k), &k, |b, &k| {
+            b.iter(|| ThinLayerLift::derive(k, |_, _| {}).expect("derive"))
+        });
+    }
+    for k in [11usize, 21, 41] {
+        g.bench_with_input(BenchmarkId::new("series_through", k), &k, |b, &k| {
             b.iter(|| ThinLayerSeries::derive(k, |_| {}).expect("derive"))
         });
     }
@@ -31,28 +42,65 @@ fn peak_rss_mib() -> Option<f64> {
     Some(kib / 1024.0)
 }
 
+/// Orders listed in the environment variable `var` (comma-separated), or `default`.
+fn orders_from(var: &str, default: &[usize]) -> Vec<usize> {
+    std::env::var(var)
+        .ok()
+        .map(|s| s.split(',').filter_map(|k| k.trim().parse().ok()).collect())
+        .unwrap_or_else(|| default.to_vec())
+}
+
+/// Best of `runs` single runs of `derive`, printed with the peak memory so far; returns the
+/// last result.
+fn time_single_runs<T>(what: &str, k: usize, runs: usize, derive: impl Fn(usize) -> T) -> T {
+    let mut best = f64::INFINITY;
+    let mut last = None;
+    for _ in 0..runs.max(1) {
+        let t = Instant::now();
+        last = Some(std::hint::black_box(derive(k)));
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    println!(
+        "thin_layer/{}/{what}/{k}: best of {runs} run(s) {best:.2} s, peak RSS so far {:.0} MiB",
+        Integer::backend_name(),
+        peak_rss_mib().unwrap_or(f64::NAN)
+    );
+    last.expect("at least one run")
+}
+
 fn large_orders() {
     let runs: usize = std::env::var("ASYM_BENCH_RUNS")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(1);
-    let orders: Vec<usize> = std::env::var("ASYM_BENCH_LARGE")
-        .ok()
-        .map(|s| s.split(',').filter_map(|k| k.trim().parse().ok()).collect())
-        .unwrap_or_else(|| vec![81, 101]);
-    for k in orders {
-        let mut best = f64::INFINITY;
-        for _ in 0..runs {
-            let t = Instant::now();
-            let s = ThinLayerSeries::derive(k, |_| {}).expect("derive");
-            best = best.min(t.elapsed().as_secs_f64());
-            std::hint::black_box(s);
+    // The lift first: its memory is small, so the peak it reports is its own.
+    let mut lifts = Vec::new();
+    for k in orders_from("ASYM_BENCH_LIFT", &[81, 101, 150]) {
+        lifts.push(time_single_runs("lift_through", k, runs, |k| {
+            ThinLayerLift::derive(k, |_, _| {}).expect("derive")
+        }));
+    }
+    for k in orders_from("ASYM_BENCH_SERIES", &[81, 101]) {
+        let series = time_single_runs("series_through", k, runs, |k| {
+            ThinLayerSeries::derive(k, |_| {}).expect("derive")
+        });
+        // The two engines share no arithmetic beyond the integer type: where both ran, their
+        // coefficients must be identical (the tests check this only through order 41).
+        for l in lifts.iter().filter(|l| l.lift_over_pi.len() <= k + 1) {
+            let n = l.lift_over_pi.len();
+            assert_eq!(
+                l.lift_over_pi,
+                series.lift_over_pi[..n],
+                "lift through {}",
+                n - 1
+            );
+            assert_eq!(l.load_constant, series.load_constant[..n]);
+            assert_eq!(l.torque_over_pi, series.torque_over_pi[..n]);
+            println!(
+                "  lift_through/{} equals series_through/{k} term by term",
+                n - 1
+            );
         }
-        println!(
-            "thin_layer/{}/lift_through/{k}: best of {runs} run(s) {best:.2} s, peak RSS {:.0} MiB",
-            Integer::backend_name(),
-            peak_rss_mib().unwrap_or(f64::NAN)
-        );
     }
 }
 

@@ -2,6 +2,8 @@
 
 pub mod degenerate;
 pub mod journal;
+pub mod modular_lift;
 pub mod thin_layer;
 
+pub use modular_lift::ThinLayerLift;
 pub use thin_layer::{ThinLayerSeries, MAX_ORDER};

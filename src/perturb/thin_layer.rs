@@ -14,6 +14,9 @@
 //! fraction-free dot product with a single normalisation: Kronecker substitution, or with
 //! the default backend at higher orders, transforms cached across orders
 //! ([`crate::exact::spectral`]).
+//!
+//! When only the scalars $L_k$, $C_k$, $\Gamma_k$ are wanted, [`super::modular_lift`] runs
+//! the same recursion modulo word-size primes and is far faster at high order.
 
 use crate::exact::spectral::{cached_gap_dot, GapSpectra};
 use crate::exact::{ClassError, GapFunction, Rational};
@@ -39,6 +42,13 @@ pub struct ThinLayerSeries {
 pub enum ThinLayerError {
     #[error("order {order} requested; accepted orders are 1..={MAX_ORDER}")]
     OrderOutOfRange { order: usize },
+    /// A multimodular identity failed modulo a prime ([`super::modular_lift`]): a bug.
+    #[error("at order {order}, {stage} fails modulo the prime {prime}")]
+    Inconsistent {
+        order: usize,
+        stage: &'static str,
+        prime: u64,
+    },
     #[error("at order {order}, {stage}: {source}")]
     Class {
         order: usize,

@@ -7,6 +7,7 @@ mod exact;
 mod gap_function;
 mod independent;
 mod journal;
+mod modular_lift;
 mod snapshots;
 mod thin_layer;
 
