@@ -124,6 +124,9 @@ pub struct TFunction {
     pub denom: Vec<(Poly, u32)>,
 }
 
+/// Interpolation nodes are $t_i = i/1024$.
+const NODE_DENOMINATOR: i64 = 1024;
+
 /// The candidate denominator factors.
 fn t_factors() -> Vec<Poly> {
     vec![
@@ -168,8 +171,12 @@ impl TFunction {
                 .zip(exponents)
                 .fold(Rational::one(), |acc, (d, m)| &acc * &d.eval(t).pow(m))
         };
-        // Nodes t_i = i/(2(max_degree + confirm) + 3) ∈ (0, 1/2].
-        let big = (2 * (max_degree + confirm) + 3) as i64;
+        // Nodes t_i = i/NODE_DENOMINATOR, the same for every function, so that callers can
+        // share one exact solve per node.
+        let big = NODE_DENOMINATOR;
+        if max_degree + confirm + 1 >= big as usize {
+            return None;
+        }
         let mut xs: Vec<Rational> = Vec::new();
         let mut table: Vec<Rational> = Vec::new(); // the current diagonal of divided differences
         let mut coeffs: Vec<Rational> = Vec::new(); // Newton coefficients
@@ -462,29 +469,23 @@ pub struct HigherOrders {
 impl HigherOrders {
     /// `None` only if a closed form of degree below the bound did not fit (never observed).
     pub fn derive() -> Option<Self> {
+        // One exact solve per node serves all three reconstructions.
+        let cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>> =
+            Default::default();
+        let at = |t: &Rational| -> RationalPoint {
+            cache
+                .borrow_mut()
+                .entry(t.clone())
+                .or_insert_with(|| RationalPoint::derive(t, 3))
+                .clone()
+        };
         // Denominator exponents with margin over the observed (1 − t²)^(6k−1), (t⁴+4t²+1)^(k+1);
         // (1 + t²) never appears in these denominators.
-        let force_t2 = TFunction::reconstruct(
-            &|t| RationalPoint::derive(t, 2).force_z[2].clone(),
-            1,
-            [13, 13, 0, 5],
-            120,
-            4,
-        )?;
-        let load2 = TFunction::reconstruct(
-            &|t| RationalPoint::derive(t, 2).load[2].clone(),
-            0,
-            [10, 10, 0, 5],
-            120,
-            4,
-        )?;
-        let force_r3 = TFunction::reconstruct(
-            &|t| RationalPoint::derive(t, 3).force_x[3].clone(),
-            1,
-            [19, 19, 0, 6],
-            160,
-            4,
-        )?;
+        let force_t2 =
+            TFunction::reconstruct(&|t| at(t).force_z[2].clone(), 1, [13, 13, 0, 5], 120, 4)?;
+        let load2 = TFunction::reconstruct(&|t| at(t).load[2].clone(), 0, [10, 10, 0, 5], 120, 4)?;
+        let force_r3 =
+            TFunction::reconstruct(&|t| at(t).force_x[3].clone(), 1, [19, 19, 0, 6], 160, 4)?;
         Some(HigherOrders {
             force_t2,
             load2,
