@@ -41,7 +41,8 @@ pub struct JournalArgs {
     /// Number of points of a sweep (2 to 10000); log-spaced when the sweep spans two decades.
     #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_negative_numbers = true)]
     pub points: usize,
-    /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file.
+    /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
+    /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
     #[command(flatten)]

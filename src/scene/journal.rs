@@ -463,7 +463,7 @@ fn shared_facts(
         text: checks.join("\n  "),
         latex: checks
             .iter()
-            .map(|c| format!("\\text{{{}}}", c.replace('\\', "")))
+            .map(|c| format!("\\text{{{}}}", latex_text(c)))
             .collect::<Vec<_>>()
             .join("\\\\ "),
         sympy: String::new(),
@@ -512,6 +512,23 @@ fn shared_facts(
         "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input; orders 2 and 3 are exact closed forms in t = ε/(1 + √(1 − ε²)) evaluated in floating point; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
     ];
     Ok((facts, notes))
+}
+
+/// Prose for `\text{…}`: LaTeX's special characters escaped.
+fn latex_text(s: &str) -> String {
+    let mut o = String::new();
+    for c in s.chars() {
+        match c {
+            '\\' => {}
+            '{' | '}' | '%' | '_' | '&' | '#' | '$' => {
+                o.push('\\');
+                o.push(c);
+            }
+            '^' => o.push_str("\\textasciicircum{}"),
+            c => o.push(c),
+        }
+    }
+    o
 }
 
 fn model() -> Vec<(String, String)> {
@@ -851,6 +868,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let mut contact = Vec::new();
     let mut paper_small = Vec::new();
     let mut paper_contact = Vec::new();
+    let near_contact = points.first().is_some_and(|&p| p >= 0.5);
     for &ex in points {
         let u = ex * ex + eps_z * eps_z;
         if u.is_nan() || u >= 1.0 {
@@ -876,12 +894,15 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             Cell::Value(a.paper_small),
             Cell::Value(a.paper_contact),
         ]);
-        exact_curve.push((ex, c));
-        spectral_curve.push((ex, s.value));
-        small.push((ex, a.small));
-        contact.push((ex, a.contact));
-        paper_small.push((ex, a.paper_small));
-        paper_contact.push((ex, a.paper_contact));
+        // A sweep on the near-contact side is drawn against 1 − εx, where the power laws
+        // are straight lines on logarithmic axes.
+        let x = if near_contact { 1.0 - ex } else { ex };
+        exact_curve.push((x, c));
+        spectral_curve.push((x, s.value));
+        small.push((x, a.small));
+        contact.push((x, a.contact));
+        paper_small.push((x, a.paper_small));
+        paper_contact.push((x, a.paper_contact));
     }
     let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
     let table = Table {
@@ -928,13 +949,13 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         notes,
         command: "derive",
     };
-    let x_log = from > 0.0 && to / from >= 100.0;
+    let x_log = near_contact || (from > 0.0 && to / from >= 100.0);
     let slope = cj.taylor(1).expect("analytic")[1].clone();
     let (kq, ks2, kexp, _) = contact_coefficient(cj);
     let (kt, _) = sqrt2_text(&kq, ks2, true);
     let plot = Plot {
         title: format!("Journal bearing: first-order elastic lift C_j (εz = {eps_z})"),
-        x_label: "εx".into(),
+        x_label: if near_contact { "1 − εx" } else { "εx" }.into(),
         y_label: "C_j".into(),
         x_log,
         y_log: true,

@@ -446,6 +446,18 @@ fn journal_sweep_json_and_plot() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg") || text.contains("<svg"));
     assert!(text.contains("paper: 12.3"));
+    // Near contact the plot is drawn against 1 − εx.
+    let near = dir.path().join("near.svg");
+    let out = run(&[
+        "--eps-x",
+        "0.5..0.999",
+        "--points",
+        "4",
+        "--plot",
+        near.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(std::fs::read_to_string(&near).unwrap().contains("1 − εx"));
 }
 
 #[test]
