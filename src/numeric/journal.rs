@@ -260,7 +260,8 @@ pub fn solve(
                 }
             );
             let est = |v: f64, i: usize, scale: f64| Estimate {
-                value: v,
+                // + 0.0: no −0 in the output.
+                value: v + 0.0,
                 error: bound(i) + floor(scale),
                 method: method.clone(),
             };

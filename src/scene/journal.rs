@@ -57,7 +57,8 @@ fn closed_t(
         text: format!("{pre_t}{}(ε)", name.0),
         latex: format!("{pre_l}{}(\\varepsilon)", name.1),
         sympy: format!("{pre_s}({sympy})"),
-        value: factor.0 * f.eval_eps(eps.0),
+        // + 0.0 turns a −0 (cos φ = 0 times a negative) into 0.
+        value: factor.0 * f.eval_eps(eps.0) + 0.0,
     }
 }
 
@@ -75,8 +76,11 @@ impl Surd {
         self.q.to_f64() * PI.powi(self.pi as i32) * r.sqrt()
     }
     fn quantity(&self, value: f64) -> Quantity {
+        if self.q.is_zero() || self.radicand.is_zero() {
+            return exact_zero();
+        }
         let pm = PiMultiple::new(self.q.clone(), self.pi);
-        if self.radicand.is_one() || self.q.is_zero() {
+        if self.radicand.is_one() {
             return Quantity::Closed {
                 text: pm.to_text(),
                 latex: pm.to_latex(),

@@ -591,3 +591,26 @@ fn higher_order_closed_forms_against_series_and_numerics() {
         assert!((ratio - 1.0).abs() < 1e-2, "ratio {ratio}");
     }
 }
+
+/// The ends of the parameter range on purpose: concentric (every force zero) and a purely
+/// vertical eccentricity (the εz = 0 problem turned by 90°).
+#[test]
+fn journal_concentric_and_vertical_eccentricity() {
+    let v = json(&["--eps-x", "0"]);
+    for key in ["lift", "force_x", "force_z"] {
+        for e in v[key].as_array().unwrap() {
+            assert_eq!(e["value"], 0.0, "{key} order {}", e["order"]);
+        }
+    }
+    assert_eq!(v["load"][0]["value"], 6.0);
+    let j = bearing();
+    let v = json(&["--eps-x", "0", "--eps-z", "-0.3"]);
+    let fs = j.sommerfeld_force().eval(0.3);
+    let cj = j.lift_coefficient().eval(0.3);
+    // φ = −90°: F_x = −F_t sin φ = F_t, F_z = F_r sin φ = −F_r.
+    let close = |a: &serde_json::Value, b: f64| (a.as_f64().unwrap() - b).abs() <= 1e-13 * b.abs();
+    assert!(close(&v["force_x"][0]["value"], fs));
+    assert!(close(&v["force_z"][1]["value"], -cj));
+    assert_eq!(v["force_x"][1]["value"], 0.0);
+    assert_eq!(v["force_z"][0]["value"], 0.0);
+}
