@@ -552,9 +552,13 @@ fn method() -> Vec<String> {
     ]
 }
 
-/// Solves in the frame of the line of centres and returns the numeric orders.
-fn numerics(e: f64) -> Result<JournalNumeric, JournalError> {
-    Ok(solve(e, 0.0, &JournalParams::default())?)
+/// The spectral check, or why it could not settle; other failures are errors.
+fn checked_numerics(e: f64) -> Result<Result<JournalNumeric, JournalNumericError>, JournalError> {
+    match solve(e, 0.0, &JournalParams::default()) {
+        Ok(n) => Ok(Ok(n)),
+        Err(why @ JournalNumericError::NotConverged { .. }) => Ok(Err(why)),
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// The report for `asym derive journal --eps-x E [--eps-z E]`.
@@ -572,7 +576,9 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     } else {
         (1.0, 0.0)
     };
-    let num = numerics(e)?;
+    // The numerics only check the exact results: if they cannot settle (ε within ~1e-6 of
+    // contact) the report says so instead of failing.
+    let num = checked_numerics(e)?;
     let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
@@ -702,47 +708,62 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     let a = asymptotes(&j, e);
     // The exact C_j at this eccentricity, as a check of the spectral value.
     let c_exact = cj.eval(e);
-    let spectral = &num.force_x[1];
-    // Every exact order against the spectral numerics (independent of the closed forms).
-    let pairs = [
-        ("F_t,0", fs.eval(e), &num.force_z[0]),
-        ("C_j", c_exact, spectral),
-        ("F_t,2", higher.force_t2.eval_eps(e), &num.force_z[2]),
-        ("F_r,3", higher.force_r3.eval_eps(e), &num.force_x[3]),
-        ("C₂", higher.load2.eval_eps(e), &num.load[2]),
-    ];
-    let agree = pairs
-        .iter()
-        .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
-    facts.insert(
-        0,
-        Fact {
-            key: "spectral_check",
-            title: format!(
-                "Exact orders against the Fourier-spectral numerics ({} nodes; independent of the closed forms)",
-                num.nodes
-            ),
-            text: pairs
-                .iter()
-                .map(|(name, x, n)| {
-                    format!(
-                        "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
-                        n.value,
-                        n.error,
-                        x - n.value
-                    )
-                })
-                .collect::<Vec<_>>()
-                .join("\n  "),
-            latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
-            sympy: String::new(),
-            check: Some(if agree {
-                "all agree within the spectral bounds".into()
-            } else {
-                "DISAGREEMENT beyond the spectral bounds".into()
-            }),
-        },
-    );
+    match &num {
+        Ok(num) => {
+        let spectral = &num.force_x[1];
+        // Every exact order against the spectral numerics (independent of the closed forms).
+        let pairs = [
+            ("F_t,0", fs.eval(e), &num.force_z[0]),
+            ("C_j", c_exact, spectral),
+            ("F_t,2", higher.force_t2.eval_eps(e), &num.force_z[2]),
+            ("F_r,3", higher.force_r3.eval_eps(e), &num.force_x[3]),
+            ("C₂", higher.load2.eval_eps(e), &num.load[2]),
+        ];
+        let agree = pairs
+            .iter()
+            .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
+        facts.insert(
+            0,
+            Fact {
+                key: "spectral_check",
+                title: format!(
+                    "Exact orders against the Fourier-spectral numerics ({} nodes; independent of the closed forms)",
+                    num.nodes
+                ),
+                text: pairs
+                    .iter()
+                    .map(|(name, x, n)| {
+                        format!(
+                            "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
+                            n.value,
+                            n.error,
+                            x - n.value
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join("\n  "),
+                latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
+                sympy: String::new(),
+                check: Some(if agree {
+                    "all agree within the spectral bounds".into()
+                } else {
+                    "DISAGREEMENT beyond the spectral bounds".into()
+                }),
+            },
+        );
+        }
+        Err(why) => facts.insert(
+            0,
+            Fact {
+                key: "spectral_check",
+                title: "Exact orders against the Fourier-spectral numerics".into(),
+                text: format!("not available here: {why}"),
+                latex: "\\text{spectral check not available}".into(),
+                sympy: String::new(),
+                check: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
+            },
+        ),
+    }
     if eps_z != 0.0 {
         notes.push(format!(
             "εz ≠ 0: ε = √(εx² + εz²) = {e}, φ = atan2(εz, εx) = {:.12} rad",
@@ -879,18 +900,21 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             return Err(JournalError::GapCloses(u));
         }
         let e = u.sqrt();
-        let num = numerics(e)?;
+        let num = checked_numerics(e)?;
         let a = asymptotes(&j, e);
         let c = cj.eval(e);
-        let s = &num.force_x[1];
+        let spectral_cell = match &num {
+            Ok(n) => Cell::Estimate {
+                value: n.force_x[1].value,
+                error: n.force_x[1].error,
+            },
+            Err(_) => Cell::Text("not settled".into()),
+        };
         rows.push(vec![
             Cell::Value(ex),
             Cell::Value(e),
             Cell::Value(c),
-            Cell::Estimate {
-                value: s.value,
-                error: s.error,
-            },
+            spectral_cell,
             Cell::Value(fs.eval(e)),
             Cell::Value(higher.force_t2.eval_eps(e)),
             Cell::Value(higher.force_r3.eval_eps(e)),
@@ -902,7 +926,9 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         // are straight lines on logarithmic axes.
         let x = if near_contact { 1.0 - ex } else { ex };
         exact_curve.push((x, c));
-        spectral_curve.push((x, s.value));
+        if let Ok(n) = &num {
+            spectral_curve.push((x, n.force_x[1].value));
+        }
         small.push((x, a.small));
         contact.push((x, a.contact));
         paper_small.push((x, a.paper_small));
