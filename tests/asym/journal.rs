@@ -620,7 +620,10 @@ fn journal_concentric_and_vertical_eccentricity() {
 #[test]
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
-    assert!(v["spectral_check"]["text"].as_str().unwrap().contains("not available"));
+    assert!(v["spectral_check"]["text"]
+        .as_str()
+        .unwrap()
+        .contains("not available"));
     let c = v["lift"][1]["value"].as_f64().unwrap();
     // The report evaluates at the decimal 0.9999999 exactly; the f64 nearest to it differs by
     // up to 1.1e-16, i.e. up to 1.1e-9 relative in 1 − ε, amplified 7/2-fold by (1 − ε²)^(−7/2).
