@@ -1,5 +1,6 @@
 //! Command-line interface: one definition per flag, driving `--help`.
 
+pub mod journal;
 pub mod kernels;
 mod output;
 pub mod range;
@@ -68,6 +69,8 @@ pub enum Scene {
     Incompressible(kernels::IncompressibleArgs),
     /// Thin poroelastic layer: C_p(γ), its limits, the lift with (1 − α) (paper §7).
     Poroelastic(kernels::PoroelasticArgs),
+    /// Journal bearing on a thin layer, h = 1 + εx cos θ + εz sin θ + η p, periodic (paper §9).
+    Journal(journal::JournalArgs),
 }
 
 #[derive(Args, Debug)]
@@ -185,6 +188,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::SoftSlider(a) => kernels::run_soft_slider(a),
             Scene::Incompressible(a) => kernels::run_incompressible(a),
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
+            Scene::Journal(a) => journal::run(a),
             Scene::Degenerate(a) => {
                 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
                 let failed =

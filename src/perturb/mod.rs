@@ -1,6 +1,7 @@
 //! Order-by-order perturbation engines in the softness $\eta$.
 
 pub mod degenerate;
+pub mod journal;
 pub mod modular_lift;
 pub mod thin_layer;
 

@@ -5,6 +5,7 @@
 pub mod degenerate;
 pub mod dimensional;
 pub mod incompressible;
+pub mod journal;
 pub mod poroelastic;
 pub mod soft_slider;
 pub mod solve;

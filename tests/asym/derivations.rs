@@ -51,6 +51,12 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         ],
         "derivations/poroelastic.md",
     ),
+    (
+        &[
+            "derive", "journal", "--eps-x", "0.053", "--format", "markdown",
+        ],
+        "derivations/journal.md",
+    ),
 ];
 
 #[test]

@@ -6,6 +6,7 @@ mod derivations;
 mod exact;
 mod gap_function;
 mod independent;
+mod journal;
 mod kernels;
 mod modular_lift;
 mod nonlinear;
