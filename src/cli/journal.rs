@@ -33,13 +33,13 @@ fn parse_eps_z(s: &str) -> Result<f64, String> {
 #[derive(Args, Debug)]
 pub struct JournalArgs {
     /// Horizontal eccentricity εx in [0, 1), or a sweep A..B (A < B).
-    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = parse_eps_x, allow_negative_numbers = true)]
+    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = parse_eps_x, allow_hyphen_values = true)]
     pub eps_x: Sweep,
     /// Vertical eccentricity εz in (−1, 1), with εx² + εz² < 1.
-    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_negative_numbers = true)]
+    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_hyphen_values = true)]
     pub eps_z: f64,
     /// Number of points of a sweep (2 to 10000); log-spaced when the sweep spans two decades.
-    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_hyphen_values = true)]
     pub points: usize,
     /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.

@@ -46,7 +46,7 @@ fn parse_alpha(s: &str) -> Result<f64, String> {
 #[derive(Args, Debug)]
 pub struct SoftSliderArgs {
     /// Y = 2l²(1 − y²)/(R h₀), a number > 0 (the paper's long cylinder: 1000).
-    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_negative_numbers = true)]
+    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true)]
     pub y: f64,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -56,7 +56,7 @@ pub struct SoftSliderArgs {
 #[derive(Args, Debug)]
 pub struct SweepArgs {
     /// Number of log-spaced points of a range A..B: an integer from 2 to 10000 (default 25).
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true)]
     pub points: Option<usize>,
     /// Also draw the coefficient and its asymptotes to FILE (SVG; needs a range A..B).
     #[arg(long, value_name = "FILE.svg")]
@@ -66,7 +66,7 @@ pub struct SweepArgs {
 #[derive(Args, Debug)]
 pub struct IncompressibleArgs {
     /// Relative layer thickness ζ = H_l/√(2h₀R): a number > 0, or a range A..B (e.g. 1e-3..1e3).
-    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_negative_numbers = true)]
+    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_hyphen_values = true)]
     pub zeta: Sweep,
     #[command(flatten)]
     pub sweep: SweepArgs,
@@ -77,10 +77,10 @@ pub struct IncompressibleArgs {
 #[derive(Args, Debug)]
 pub struct PoroelasticArgs {
     /// Time ratio γ = τ/τ_p: a number ≥ 0, or a range A..B (e.g. 1e-4..1e4).
-    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_negative_numbers = true)]
+    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_hyphen_values = true)]
     pub gamma: Sweep,
     /// Fluid volume fraction α: a number in [0, 1).
-    #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true)]
     pub alpha: f64,
     #[command(flatten)]
     pub sweep: SweepArgs,

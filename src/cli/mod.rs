@@ -77,7 +77,7 @@ pub enum Scene {
 pub struct DegenerateArgs {
     /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 200 (n = 1 is the
     /// parabolic thin layer), or `general` for the formulas in n.
-    #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_negative_numbers = true)]
+    #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_hyphen_values = true)]
     pub n: Exponent,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -109,7 +109,7 @@ fn parse_n(s: &str) -> Result<Exponent, String> {
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
     /// Highest order K of the expansion in η (the lift through η^K): an integer from 1 to 150.
-    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_negative_numbers = true)]
+    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_hyphen_values = true)]
     pub orders: usize,
     /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
     /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).

@@ -69,11 +69,11 @@ fn parse_resum_orders(s: &str) -> Result<usize, String> {
 pub struct AccuracyArgs {
     /// Target relative error of the lift, estimated by the refinement study: a number in
     /// (0, 0.01] (below ~1e-15 it cannot be met: exit 1).
-    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_negative_numbers = true)]
+    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true)]
     pub tolerance: f64,
     /// Largest grid of the refinement study (exit 1 with what was reached if the tolerance is
     /// not met by then): an integer from 33 to 4097.
-    #[arg(long, value_name = "N", default_value = "1025", value_parser = parse_max_nodes, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value = "1025", value_parser = parse_max_nodes, allow_hyphen_values = true)]
     pub max_nodes: usize,
 }
 
@@ -99,7 +99,7 @@ pub enum SolveScene {
 #[derive(Args, Debug)]
 pub struct SolveArgs {
     /// The softness η: a number in [0, 10000].
-    #[arg(long, value_name = "E", value_parser = parse_eta, allow_negative_numbers = true)]
+    #[arg(long, value_name = "E", value_parser = parse_eta, allow_hyphen_values = true)]
     pub eta: f64,
     #[command(flatten)]
     pub accuracy: AccuracyArgs,
@@ -110,7 +110,7 @@ pub struct SolveArgs {
 #[derive(Args, Debug)]
 pub struct DegenerateSolveArgs {
     /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 12.
-    #[arg(long = "n", value_name = "N", value_parser = parse_gap_exponent, allow_negative_numbers = true)]
+    #[arg(long = "n", value_name = "N", value_parser = parse_gap_exponent, allow_hyphen_values = true)]
     pub n: u32,
     #[command(flatten)]
     pub solve: SolveArgs,
@@ -135,7 +135,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_hyphen_values = true)]
     pub eta: Sweep,
     /// Number of points: an integer from 2 to 10000.
-    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_hyphen_values = true)]
     pub points: usize,
     /// Spacing of the points (log falls back to linear when the range starts at 0).
     #[arg(long, value_enum, default_value = "log")]
@@ -158,7 +158,7 @@ pub enum ResumScene {
 #[derive(Args, Debug)]
 pub struct ResumArgs {
     /// Orders K of the exact series used: an integer from 11 to 150 (Padé up to [K/4 / K/4]).
-    #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_negative_numbers = true)]
+    #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_hyphen_values = true)]
     pub orders: usize,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -173,7 +173,7 @@ pub enum TradeoffScene {
 #[derive(Args, Debug)]
 pub struct TradeoffArgs {
     /// Number of log-spaced softness values from 1e-3 to 10: an integer from 2 to 10000.
-    #[arg(long, value_name = "N", default_value = "9", value_parser = parse_points, allow_negative_numbers = true)]
+    #[arg(long, value_name = "N", default_value = "9", value_parser = parse_points, allow_hyphen_values = true)]
     pub points: usize,
     /// Also draw error against η for every method to this SVG file (written atomically).
     #[arg(long, value_name = "FILE")]

@@ -149,3 +149,23 @@ fn lift_only_agrees_with_the_full_series_in_json() {
     let bad = asym(&["derive", "thin-layer", "--lift-only", "--orders", "151"]);
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// Negative values in exponent form reach our range check (clap alone would read `-1e-3` as
+/// an unknown flag), for every real-valued parameter of every scene.
+#[test]
+fn negative_exponent_values_get_the_range_message() {
+    for args in [
+        &["derive", "poroelastic", "--gamma", "-1e-3"][..],
+        &["derive", "poroelastic", "--gamma", "1", "--alpha", "-1e-3"],
+        &["derive", "incompressible", "--zeta", "-1e3..1"],
+        &["derive", "soft-slider", "--y", "-1e3"],
+        &["derive", "journal", "--eps-x", "-1e-3"],
+        &["solve", "thin-layer", "--eta", "-1e-8"],
+    ] {
+        let out = asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("is out of range"), "{args:?}: {err}");
+        assert!(err.contains("accepts"), "{args:?}: {err}");
+    }
+}
