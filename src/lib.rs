@@ -10,9 +10,12 @@
 //! - [`exact`]: integers and rationals (num-bigint, or GMP with feature `gmp`), polynomials,
 //!   and [`exact::GapFunction`], the class $E(t) + x\,O(t)$, $t = 1/(1+x^2)$, in which every
 //!   thin-layer pressure term lives, with its calculus and exact integrals ($\mathbb{Q}\pi$).
-//! - [`perturb`]: the order-by-order engines ([`perturb::ThinLayerSeries`]).
-//! - [`numeric`]: the independent full nonlinear solver (spectral in $\theta = \arctan x$) and
-//!   Taylor coefficients by Cauchy integrals at complex $\eta$.
+//! - [`perturb`]: the order-by-order engines ([`perturb::ThinLayerSeries`], the multimodular
+//!   [`perturb::ThinLayerLift`], degenerate contacts, the journal bearing).
+//! - [`response`]: material responses $H[p]$ (Winkler, half-space, incompressible and
+//!   poroelastic layers) and their first-order lifts.
+//! - [`numeric`]: the full nonlinear solver (spectral on a mapped line), Padé and Domb–Sykes
+//!   resummation, Taylor coefficients by Cauchy integrals at complex $\eta$, quadrature.
 //! - [`scene`]: a scene's results, with its dimensional form, as an [`export::Report`].
 //! - [`export`]: text, markdown, LaTeX and JSON, all rendered from one report.
 //!
