@@ -33,6 +33,10 @@ pub enum Cell {
         error: f64,
     },
     Text(String),
+    /// A count (nodes, iterations): an integer in JSON.
+    Count(u64),
+    /// No value here (e.g. an asymptote outside its range): `null` in JSON, a dash for people.
+    Absent,
 }
 
 impl Cell {
@@ -44,6 +48,8 @@ impl Cell {
                 format!("{} ± {error:.1e}", super::digits_within(*value, *error))
             }
             Cell::Text(t) => t.clone(),
+            Cell::Count(n) => n.to_string(),
+            Cell::Absent => "—".into(),
         }
     }
     pub fn latex(&self) -> String {
@@ -55,6 +61,8 @@ impl Cell {
                 latex_number(&format!("{error:.1e}"))
             ),
             Cell::Text(t) => format!("\\text{{{t}}}"),
+            Cell::Count(n) => n.to_string(),
+            Cell::Absent => "\\text{—}".into(),
         }
     }
     /// The `(key, value)` pairs this cell contributes to a JSON object: an estimate adds
@@ -68,6 +76,8 @@ impl Cell {
                 (format!("{key}_error"), json_number(*error)),
             ],
             Cell::Text(t) => vec![(key.into(), json!(t))],
+            Cell::Count(n) => vec![(key.into(), json!(n))],
+            Cell::Absent => vec![(key.into(), serde_json::Value::Null)],
         }
     }
 }
@@ -214,6 +224,13 @@ mod tests {
         assert_eq!(pairs[0].0, "lift");
         assert_eq!(pairs[1].0, "lift_error");
         assert_eq!(pairs[1].1, serde_json::json!(1e-9));
+    }
+
+    #[test]
+    fn counts_are_integers_and_absent_values_null_in_json() {
+        assert_eq!(Cell::Count(33).json("nodes")[0].1, serde_json::json!(33));
+        assert_eq!(Cell::Absent.json("x")[0].1, serde_json::Value::Null);
+        assert_eq!(Cell::Absent.text(), "—");
     }
 
     #[test]

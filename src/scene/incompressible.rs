@@ -41,14 +41,14 @@ impl Limits {
         if next < 0.5 {
             Cell::Value(self.thin_at(z))
         } else {
-            Cell::Text("—".into())
+            Cell::Absent
         }
     }
     fn thick_cell(&self, z: f64) -> Cell {
         if self.thick.value / z.powi(4) < 0.5 {
             Cell::Value(self.thick_at(z))
         } else {
-            Cell::Text("—".into())
+            Cell::Absent
         }
     }
     fn thin_at(&self, z: f64) -> f64 {

@@ -174,7 +174,7 @@ fn asymptote(correction: f64, value: f64, limit: f64) -> Cell {
     if correction.abs() < 0.5 * limit {
         Cell::Value(value)
     } else {
-        Cell::Text("—".into())
+        Cell::Absent
     }
 }
 

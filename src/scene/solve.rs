@@ -76,13 +76,13 @@ pub(crate) fn levels_table(s: &RefinedSolution) -> Table {
             .iter()
             .map(|l| {
                 vec![
-                    Cell::Value(l.nodes as f64),
+                    Cell::Count(l.nodes as u64),
                     Cell::Value(l.lift),
                     Cell::Value(l.load_constant),
                     Cell::Value(l.gap_minimum.gap),
                     Cell::Value(l.spectral_tail),
-                    Cell::Value(l.iterations as f64),
-                    Cell::Value(l.continuation_steps as f64),
+                    Cell::Count(l.iterations as u64),
+                    Cell::Count(l.continuation_steps as u64),
                 ]
             })
             .collect(),
@@ -144,7 +144,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             ),
             (
                 Column::new("nodes", "finest grid N", "N"),
-                Cell::Value(s.nodes() as f64),
+                Cell::Count(s.nodes() as u64),
             ),
             (
                 Column::new("map_scale", "map scale a", "a"),

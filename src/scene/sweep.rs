@@ -67,7 +67,7 @@ pub fn report(
                     estimate(p.lift.value, p.lift.error),
                     estimate(p.load_constant.value, p.load_constant.error),
                     estimate(p.minimum_gap.value, p.minimum_gap.error),
-                    Cell::Value(p.nodes() as f64),
+                    Cell::Count(p.nodes() as u64),
                 ]
             })
             .collect(),
@@ -104,10 +104,10 @@ pub fn report(
                 .chain(&st.check.levels)
                 .map(|l| {
                     vec![
-                        Cell::Value(l.nodes as f64),
+                        Cell::Count(l.nodes as u64),
                         Cell::Value(l.eta),
                         Cell::Value(l.lift),
-                        Cell::Value(l.evaluations as f64),
+                        Cell::Count(l.evaluations as u64),
                     ]
                 })
                 .collect();

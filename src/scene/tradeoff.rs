@@ -174,7 +174,7 @@ pub fn resum_report(r: &Resummation) -> Report {
             let smax = p.subdiagonal.lift_maximum(0.5, 20.0);
             let pole = p.subdiagonal.poles().first().map_or(f64::NAN, |z| z.re);
             vec![
-                Cell::Value(p.m as f64),
+                Cell::Count(p.m as u64),
                 rel_err(p.diagonal.lift(e1), l1),
                 rel_err(p.diagonal.lift(e2), l2),
                 dmax.map_or_else(none, |(e, _)| Cell::Value(round_sig(e, 8))),
@@ -231,7 +231,7 @@ pub fn resum_report(r: &Resummation) -> Report {
             .iter()
             .map(|&(j, q)| {
                 vec![
-                    Cell::Value(j as f64),
+                    Cell::Count(j as u64),
                     Cell::Value(round_sig(1.0 / j as f64, 6)),
                     Cell::Value(round_sig(q, 10)),
                 ]
