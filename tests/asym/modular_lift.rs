@@ -36,3 +36,28 @@ fn progress_ends_with_every_prime_accounted_for() {
         ThinLayerSeries::derive(15, |_| {}).unwrap().lift_over_pi[15]
     );
 }
+
+/// The reach, K = 101, through the change of evaluation points at k = 85 (256 → 512
+/// roots of unity). Exactness there is certified by the held-back primes; this test adds an
+/// independent check of the last coefficients: a square-root branch point of L(η) at
+/// η = ±iρ, ρ ≈ 0.299 (located by complex-η nonlinear solves, which share no code with this
+/// engine), makes the odd coefficients obey
+/// $L_{k+2}/L_k \to -\rho^{-2}(1 - 3/(k+1))$; at k = 99 that holds to well under 1.5%,
+/// while any wrong digit in a reconstructed rational would leave it far off.
+#[test]
+fn lift_through_101_continues_the_branch_point_pattern() {
+    let l = ThinLayerLift::derive(101, |_, _| {}).unwrap();
+    let (a, b) = (l.lift_over_pi[99].to_f64(), l.lift_over_pi[101].to_f64());
+    let rho = 0.299;
+    let predicted = -(1.0 - 3.0 / 100.0) / (rho * rho);
+    assert!(
+        ((b / a) / predicted - 1.0).abs() < 0.015,
+        "L_101/L_99 = {}, branch point predicts {predicted}",
+        b / a
+    );
+    assert!(l.lift_over_pi[100].is_zero() && l.torque_over_pi[101].is_zero());
+    assert!(
+        l.lift_over_pi[101].denom().bits() > 20_000,
+        "full-size rationals"
+    );
+}
