@@ -48,6 +48,10 @@ pub struct SoftSliderArgs {
     /// Y = 2l²(1 − y²)/(R h₀), a number > 0 (the paper's long cylinder: 1000).
     #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true)]
     pub y: f64,
+    /// Also locate the maximum of the lift over η by full nonlinear solves (about ten
+    /// seconds).
+    #[arg(long)]
+    pub maximum: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -123,7 +127,11 @@ fn write_plot(plot: &crate::export::plot::Plot, path: &Option<PathBuf>) -> Resul
 pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
     let s = crate::scene::soft_slider::SoftSlider::derive(a.y)
         .map_err(|e| CliError::Failed(e.into()))?;
-    let report = crate::scene::soft_slider::report(&s);
+    let mut report = crate::scene::soft_slider::report(&s);
+    if a.maximum {
+        crate::scene::soft_slider::add_maximum(&mut report, a.y)
+            .map_err(|e| CliError::Failed(e.into()))?;
+    }
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }
 

@@ -296,3 +296,216 @@ pub fn slider_lift3(log_y: f64) -> Estimate {
         method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048)".into(),
     }
 }
+
+/// A full nonlinear solution of the soft slider at one softness (no expansion in $\eta$).
+#[derive(Clone, Debug)]
+pub struct SliderSolution {
+    pub eta: f64,
+    /// $L = \int p\,dx$.
+    pub lift: f64,
+    /// $C$ in $h^3p' = C - 6h$.
+    pub load: f64,
+    /// $\max_j |p_j - F(p)_j|$ at the last Newton iterate.
+    pub residual: f64,
+    pub nodes: usize,
+    pressure: Vec<f64>,
+}
+
+/// Why a nonlinear slider solve failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SliderSolveError {
+    #[error("the gap closed (min h = {min_gap:.3e}) at η = {eta}")]
+    GapClosed { eta: f64, min_gap: f64 },
+    #[error("Newton did not converge at η = {eta}: residual {residual:.3e} after {iterations} iterations")]
+    NoConvergence {
+        eta: f64,
+        residual: f64,
+        iterations: usize,
+    },
+}
+
+impl Grid {
+    /// The Reynolds map $F$: the pressure that the gap $h = 1 + x^2 + \eta K_Y[p]$ produces,
+    /// $F(p) = \int_{-\infty}^x (C - 6h)/h^3$, with $C = 6\int h^{-2}/\int h^{-3}$ so that it
+    /// vanishes at both ends. A solution is a fixed point $p = F(p)$. Returns $F(p)$ and $C$.
+    fn reynolds(&self, p: &[f64], eta: f64, log_y: f64) -> Result<(Vec<f64>, f64), f64> {
+        let k = self.half_space(p, log_y);
+        // h·t = 1 + η t K_Y[p] keeps the arithmetic in O(1) numbers at large |x|.
+        let ht: Vec<f64> = k
+            .iter()
+            .zip(&self.t)
+            .map(|(kv, t)| 1.0 + eta * t * kv)
+            .collect();
+        let min = ht.iter().cloned().fold(f64::INFINITY, f64::min);
+        if min <= 0.0 || !min.is_finite() {
+            return Err(min);
+        }
+        // h^{-m} = t^m (ht)^{-m}.
+        let inv2: Vec<f64> = ht
+            .iter()
+            .zip(&self.t)
+            .map(|(g, t)| t * t / (g * g))
+            .collect();
+        let inv3: Vec<f64> = inv2
+            .iter()
+            .zip(&ht)
+            .zip(&self.t)
+            .map(|((a, g), t)| a * t / g)
+            .collect();
+        let c = 6.0 * self.integral(&inv2) / self.integral(&inv3);
+        // (C − 6h)/h³ = C h⁻³ − 6 h⁻².
+        let f: Vec<f64> = inv3
+            .iter()
+            .zip(&inv2)
+            .map(|(a3, a2)| c * a3 - 6.0 * a2)
+            .collect();
+        Ok((self.antiderivative(&f), c))
+    }
+}
+
+/// Solves the soft slider $h^3 p' = C - 6h$, $h = 1 + x^2 + \eta K_Y[p]$, on `n` nodes by
+/// Newton's method on $p = F(p)$ (Jacobian by differences, LU by faer), continued in $\eta$
+/// from the rigid solution or from `start`.
+pub fn solve_slider(
+    log_y: f64,
+    eta: f64,
+    n: usize,
+    start: Option<&SliderSolution>,
+) -> Result<SliderSolution, SliderSolveError> {
+    let g = Grid::new(n);
+    let (mut p, mut at) = match start {
+        Some(s) if s.nodes == n => (s.pressure.clone(), s.eta),
+        _ => {
+            let p0: Vec<f64> =
+                g.x.iter()
+                    .map(|&x| 2.0 * x / (1.0 + x * x).powi(2))
+                    .collect();
+            (p0, 0.0)
+        }
+    };
+    // Continuation in steps small enough that the previous solution is a good start.
+    let steps = ((eta - at).abs() / 0.05).ceil().max(1.0) as usize;
+    let mut last = None;
+    for s in 1..=steps {
+        let e = at + (eta - at) * s as f64 / steps as f64;
+        let sol = newton(&g, log_y, e, p)?;
+        p = sol.pressure.clone();
+        last = Some(sol);
+    }
+    at = eta;
+    let mut sol = last.expect("at least one step");
+    sol.eta = at;
+    Ok(sol)
+}
+
+fn newton(
+    g: &Grid,
+    log_y: f64,
+    eta: f64,
+    mut p: Vec<f64>,
+) -> Result<SliderSolution, SliderSolveError> {
+    use faer::prelude::Solve;
+    let n = g.n;
+    let closed = |min_gap: f64| SliderSolveError::GapClosed { eta, min_gap };
+    let mut residual = f64::INFINITY;
+    for it in 0..30 {
+        let (fp, c) = g.reynolds(&p, eta, log_y).map_err(closed)?;
+        let r: Vec<f64> = p.iter().zip(&fp).map(|(a, b)| a - b).collect();
+        residual = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if residual < 1e-13 {
+            return Ok(SliderSolution {
+                eta,
+                lift: g.integral(&fp),
+                load: c,
+                residual,
+                nodes: n,
+                pressure: fp,
+            });
+        }
+        // J = I − ∂F/∂p, by forward differences.
+        let mut jac = faer::Mat::<f64>::zeros(n, n);
+        for j in 0..n {
+            let step = 1e-7 * p[j].abs().max(1e-3);
+            let mut q = p.clone();
+            q[j] += step;
+            let (fq, _) = g.reynolds(&q, eta, log_y).map_err(closed)?;
+            for i in 0..n {
+                jac[(i, j)] = f64::from(i == j) - (fq[i] - fp[i]) / step;
+            }
+        }
+        let mut rhs = faer::Mat::from_fn(n, 1, |i, _| r[i]);
+        jac.partial_piv_lu().solve_in_place(&mut rhs);
+        for i in 0..n {
+            p[i] -= rhs[(i, 0)];
+        }
+        if it == 29 {
+            break;
+        }
+    }
+    Err(SliderSolveError::NoConvergence {
+        eta,
+        residual,
+        iterations: 30,
+    })
+}
+
+/// The softness of largest lift and that lift on `n` nodes: a scan of $L(\eta)$ on
+/// $0.025 \le \eta \le 1$ with continuation, then golden-section search in the bracket.
+pub fn slider_lift_maximum(log_y: f64, n: usize) -> Result<(f64, f64), SliderSolveError> {
+    let mut prev: Option<SliderSolution> = None;
+    let mut scan = Vec::new();
+    for i in 1..=40 {
+        let eta = 0.025 * i as f64;
+        let s = solve_slider(log_y, eta, n, prev.as_ref())?;
+        scan.push((eta, s.lift));
+        prev = Some(s);
+    }
+    let best = (1..scan.len() - 1)
+        .max_by(|&a, &b| scan[a].1.total_cmp(&scan[b].1))
+        .expect("an interior point");
+    let (mut a, mut b) = (scan[best - 1].0, scan[best + 1].0);
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    let warm = solve_slider(log_y, scan[best].0, n, None)?;
+    let lift = |eta: f64| solve_slider(log_y, eta, n, Some(&warm)).map(|s| s.lift);
+    let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+    let (mut fc, mut fd) = (lift(c)?, lift(d)?);
+    while b - a > 1e-9 {
+        if fc > fd {
+            (b, d, fd) = (d, c, fc);
+            c = b - ratio * (b - a);
+            fc = lift(c)?;
+        } else {
+            (a, c, fc) = (c, d, fd);
+            d = a + ratio * (b - a);
+            fd = lift(d)?;
+        }
+    }
+    let eta = 0.5 * (a + b);
+    Ok((eta, lift(eta)?))
+}
+
+#[cfg(test)]
+mod nonlinear_tests {
+    use super::*;
+
+    /// Small η: the full solve minus L₁η + L₃η³ (the order-by-order expansion: the same grid
+    /// operators, but the linearised order equations instead of the fixed point) scales
+    /// exactly like η⁵ — the same L₅ ≈ 5.84·10⁴ (Y = 1000) at η = 0.001,
+    /// 0.002 and 0.004 — so the two agree through third order.
+    #[test]
+    fn full_solve_matches_the_expansion_at_small_softness() {
+        let log_y = 1000f64.ln();
+        let orders = slider_orders(log_y, 256);
+        let l5: Vec<f64> = [0.001, 0.002, 0.004]
+            .iter()
+            .map(|&eta: &f64| {
+                let s = solve_slider(log_y, eta, 256, None).unwrap();
+                (s.lift - orders.lift[1] * eta - orders.lift[3] * eta.powi(3)) / eta.powi(5)
+            })
+            .collect();
+        for v in &l5 {
+            assert!((v / l5[0] - 1.0).abs() < 0.01, "{l5:?}");
+        }
+        assert!((5.5e4..6.2e4).contains(&l5[0]), "{l5:?}");
+    }
+}

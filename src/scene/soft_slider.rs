@@ -228,3 +228,58 @@ pub fn report(s: &SoftSlider) -> Report {
     ];
     r
 }
+
+/// The maximum of the lift over η by full nonlinear solves (`--maximum`), with a convergence
+/// study on 128 and 256 nodes; added to the report as the record `maximum` and a note that
+/// compares it with the paper's η_max = 0.25 at Y = 1000.
+pub fn add_maximum(r: &mut Report, y: f64) -> Result<(), crate::numeric::slider::SliderSolveError> {
+    use crate::export::{Cell, Column, Record};
+    use crate::numeric::slider::{slider_lift_maximum, solve_slider};
+    let log_y = y.ln();
+    let (eta_c, lift_c) = slider_lift_maximum(log_y, 128)?;
+    let (eta, lift) = slider_lift_maximum(log_y, 256)?;
+    // Near a maximum L is flat: an evaluation noise ε in L moves the located maximum by
+    // about √(2ε/|L″|). L″ by a central difference on the fine grid; ε = 1e-12 (Newton
+    // residuals are below 1e-13).
+    let h = 0.01;
+    let at = |e: f64| solve_slider(log_y, e, 256, None).map(|s| s.lift);
+    let curvature = (at(eta + h)? - 2.0 * lift + at(eta - h)?) / (h * h);
+    let flat = (2.0 * 1e-12 / curvature.abs()).sqrt();
+    let eta_error = 2.0 * (eta - eta_c).abs() + flat;
+    let lift_error = 2.0 * (lift - lift_c).abs() + 1e-12;
+    r.records.push(Record {
+        key: Some("maximum"),
+        title: "Maximum of the lift (full nonlinear solve, no expansion in η)".into(),
+        fields: vec![
+            (
+                Column::new("eta", "η_max", "\\eta_{\\max}"),
+                Cell::Estimate {
+                    value: eta,
+                    error: eta_error,
+                },
+            ),
+            (
+                Column::new("lift", "L_max", "L_{\\max}"),
+                Cell::Estimate {
+                    value: lift,
+                    error: lift_error,
+                },
+            ),
+            (
+                Column::new("curvature", "d²L/dη²", "d^2L/d\\eta^2"),
+                Cell::Value(curvature),
+            ),
+        ],
+    });
+    r.notes.push(format!(
+        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on 128 and 256 nodes: η_max = {eta:.7} ± {eta_error:.1e} (128 nodes: {eta_c:.7}), L_max = {lift:.10} ± {lift_error:.1e}"
+    ));
+    if (y - 1000.0).abs() < 1e-9 {
+        let agrees = (eta - 0.25).abs() < 0.005;
+        r.notes.push(format!(
+            "paper (§5): η_max = 0.25 at Y = 1000; derived {eta:.4}, which {} to the paper's two decimals",
+            if agrees { "agrees" } else { "DOES NOT agree" }
+        ));
+    }
+    Ok(())
+}

@@ -152,8 +152,8 @@ pub fn report(
                 }
             ));
             r.notes.push(
-                "soft slider (paper: η_max = 0.25 at Y = 1000): not computed here — the soft-slider \
-                 response is not on main yet."
+                "soft slider (paper: η_max = 0.25 at Y = 1000): `asym derive soft-slider --maximum` \
+                 locates it by full nonlinear solves."
                     .into(),
             );
         }

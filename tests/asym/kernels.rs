@@ -965,3 +965,28 @@ fn incompressible_kernel_is_the_surface_response_of_a_bonded_layer() {
         assert!((surface + phi(u) / (2.0 * g * k)).abs() < 1e-12 * paper.abs());
     }
 }
+
+/// `--maximum`: the slider's maximum lift by full nonlinear solves (no expansion in η), with
+/// its bound, against the paper's η_max = 0.25 at Y = 1000. The solver itself is checked
+/// against the order-by-order expansion at small η (unit test in numeric::slider).
+#[test]
+fn soft_slider_maximum_by_full_solves() {
+    let out = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+        .args(["derive", "soft-slider", "--maximum", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = &v["maximum"];
+    let (eta, err) = (m["eta"].as_f64().unwrap(), m["eta_error"].as_f64().unwrap());
+    assert!((0.2527..0.2529).contains(&eta), "{m}");
+    assert!(err > 0.0 && err < 1e-4, "{m}");
+    assert!(m["curvature"].as_f64().unwrap() < 0.0, "a maximum: {m}");
+    let lift = m["lift"].as_f64().unwrap();
+    assert!((0.2585..0.2586).contains(&lift), "{m}");
+    let notes = v["notes"].to_string();
+    assert!(
+        notes.contains("agrees to the paper's two decimals"),
+        "{notes}"
+    );
+}
