@@ -235,8 +235,17 @@ pub(crate) fn lazy_primes(count: usize) -> Vec<Prime> {
 /// In-place cyclic NTT of length `a.len()` (a power of two), Montgomery form throughout.
 /// The inverse includes the factor $1/n$.
 pub(crate) fn ntt(a: &mut [u64], q: &Prime, inverse: bool) {
+    let plan = NttPlan::new(q, a.len());
+    if inverse {
+        plan.inverse(a);
+    } else {
+        plan.forward(a);
+    }
+}
+
+/// The bit-reversal permutation that starts an in-place radix-2 transform.
+pub(crate) fn bit_reverse<T>(a: &mut [T]) {
     let n = a.len();
-    debug_assert!(n.is_power_of_two() && n.trailing_zeros() <= TWO_ADICITY);
     let mut j = 0;
     for i in 1..n {
         let mut bit = n >> 1;
@@ -247,36 +256,6 @@ pub(crate) fn ntt(a: &mut [u64], q: &Prime, inverse: bool) {
         j |= bit;
         if i < j {
             a.swap(i, j);
-        }
-    }
-    let mut len = 2;
-    while len <= n {
-        let mut w_len = q.pow(q.root, (1u64 << TWO_ADICITY) / len as u64);
-        if inverse {
-            w_len = q.inverse(w_len);
-        }
-        let half = len / 2;
-        let mut twiddles = Vec::with_capacity(half);
-        let mut w = q.enter(1);
-        for _ in 0..half {
-            twiddles.push(w);
-            w = q.mul(w, w_len);
-        }
-        for chunk in a.chunks_exact_mut(len) {
-            let (lo, hi) = chunk.split_at_mut(half);
-            for ((x, y), &w) in lo.iter_mut().zip(hi.iter_mut()).zip(&twiddles) {
-                let u = *x;
-                let v = q.mul(*y, w);
-                *x = q.add(u, v);
-                *y = q.sub(u, v);
-            }
-        }
-        len <<= 1;
-    }
-    if inverse {
-        let n_inv = q.inverse(q.enter(n as u64));
-        for x in a.iter_mut() {
-            *x = q.mul(*x, n_inv);
         }
     }
 }
@@ -295,7 +274,7 @@ pub(crate) struct NttPlan {
 
 impl NttPlan {
     pub fn new(prime: &Prime, n: usize) -> NttPlan {
-        assert!(n.is_power_of_two() && n >= 2 && n.trailing_zeros() <= TWO_ADICITY);
+        assert!(n.is_power_of_two() && n.trailing_zeros() <= TWO_ADICITY);
         let q = prime;
         let (mut forward, mut inverse) = (Vec::with_capacity(n), Vec::with_capacity(n));
         let mut len = 2;
@@ -333,18 +312,7 @@ impl NttPlan {
     fn run(&self, a: &mut [u64], twiddles: &[u64]) {
         let (n, q) = (self.n, &self.prime);
         assert_eq!(a.len(), n, "transform length");
-        let mut j = 0;
-        for i in 1..n {
-            let mut bit = n >> 1;
-            while j & bit != 0 {
-                j ^= bit;
-                bit >>= 1;
-            }
-            j |= bit;
-            if i < j {
-                a.swap(i, j);
-            }
-        }
+        bit_reverse(a);
         let (mut len, mut offset) = (2, 0);
         while len <= n {
             let half = len / 2;
@@ -401,40 +369,49 @@ impl Crt {
     }
 
     pub fn reconstruct(&self, v: &[u64]) -> Integer {
-        let r = self.primes.len();
-        // Mixed-radix digits: X = a_0 + a_1 p_0 + a_2 p_0 p_1 + …
-        let mut digits: Vec<u64> = Vec::with_capacity(r);
-        for ((qi, &vi), inv) in self.primes.iter().zip(v).zip(&self.inv) {
-            let mut t = qi.leave(vi);
-            // t ← (t − a_j) / p_j mod p_i. A normal-form value times a Montgomery-form one
-            // is in normal form, so no conversions are needed inside the loop.
-            for (a_j, inv_j) in digits.iter().zip(inv) {
-                let d = qi.sub(t, a_j % qi.p);
-                t = qi.mul(d, *inv_j);
-            }
-            digits.push(t);
-        }
-        // Horner from the top digit, on raw limbs: X = a_{r−1}; X ← X·p_i + a_i.
-        let mut limbs: Vec<u64> = Vec::with_capacity(r + 1);
-        for i in (0..r).rev() {
-            let (p, a) = (self.primes[i].p, digits[i]);
-            let mut carry = a as u128;
-            for l in limbs.iter_mut() {
-                let t = *l as u128 * p as u128 + carry;
-                *l = t as u64;
-                carry = t >> 64;
-            }
-            if carry > 0 {
-                limbs.push(carry as u64);
-            }
-        }
-        let x = Integer::from_limbs(false, &limbs);
+        let digits = garner_digits(&self.primes, &self.inv, v);
+        let x = Integer::from_limbs(false, &mixed_radix_limbs(&self.primes, &digits));
         if x > self.half {
             &x - &self.modulus
         } else {
             x
         }
     }
+}
+
+/// Garner's mixed-radix digits $a_i$ of $X = a_0 + a_1 p_0 + a_2 p_0 p_1 + \dots$ from the
+/// residues $v_i$ (Montgomery form) modulo the first `v.len()` primes; `inv[i][j]`
+/// $= p_j^{-1} \bmod p_i$ (Montgomery form), $j < i$. Digits are in normal form.
+pub(crate) fn garner_digits(primes: &[Prime], inv: &[Vec<u64>], v: &[u64]) -> Vec<u64> {
+    let mut digits: Vec<u64> = Vec::with_capacity(v.len());
+    for ((qi, &vi), inv) in primes.iter().zip(v).zip(inv) {
+        let mut t = qi.leave(vi);
+        // t ← (t − a_j)/p_j mod p_i. A normal-form value times a Montgomery-form one is in
+        // normal form, so no conversions are needed inside the loop.
+        for (a_j, inv_j) in digits.iter().zip(inv) {
+            t = qi.mul(qi.sub(t, a_j % qi.p), *inv_j);
+        }
+        digits.push(t);
+    }
+    digits
+}
+
+/// The little-endian limbs of $X \in [0, p_0 \cdots p_{r-1})$ from its mixed-radix digits,
+/// by Horner from the top digit: $X = a_{r-1}$; $X \leftarrow X p_i + a_i$.
+pub(crate) fn mixed_radix_limbs(primes: &[Prime], digits: &[u64]) -> Vec<u64> {
+    let mut limbs: Vec<u64> = Vec::with_capacity(digits.len() + 1);
+    for (q, &a) in primes[..digits.len()].iter().zip(digits).rev() {
+        let mut carry = a as u128;
+        for l in limbs.iter_mut() {
+            let t = *l as u128 * q.p as u128 + carry;
+            *l = t as u64;
+            carry = t >> 64;
+        }
+        if carry > 0 {
+            limbs.push(carry as u64);
+        }
+    }
+    limbs
 }
 
 #[cfg(test)]

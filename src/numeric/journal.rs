@@ -20,6 +20,7 @@
 //! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
 
 use super::degenerate::Estimate;
+use super::fft::fft;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -69,41 +70,6 @@ pub struct JournalNumeric {
     pub force_z: Vec<Estimate>,
     /// Nodes of the reported (finer) grid.
     pub nodes: usize,
-}
-
-/// In-place radix-2 FFT, $\hat f_k = \sum_j f_j e^{\mp 2\pi i jk/N}$ (`inverse` flips the sign).
-fn fft(a: &mut [Complex64], inverse: bool) {
-    let n = a.len();
-    debug_assert!(n.is_power_of_two());
-    let mut j = 0;
-    for i in 1..n {
-        let mut bit = n >> 1;
-        while j & bit != 0 {
-            j ^= bit;
-            bit >>= 1;
-        }
-        j |= bit;
-        if i < j {
-            a.swap(i, j);
-        }
-    }
-    let sign = if inverse { 1.0 } else { -1.0 };
-    let mut len = 2;
-    while len <= n {
-        // Twiddles from the angle directly: no accumulated rounding along the butterfly.
-        let tw: Vec<Complex64> = (0..len / 2)
-            .map(|k| Complex64::from_polar(1.0, sign * 2.0 * PI * k as f64 / len as f64))
-            .collect();
-        for start in (0..n).step_by(len) {
-            for k in 0..len / 2 {
-                let u = a[start + k];
-                let v = a[start + k + len / 2] * tw[k];
-                a[start + k] = u + v;
-                a[start + k + len / 2] = u - v;
-            }
-        }
-        len <<= 1;
-    }
 }
 
 /// The zero-mean periodic antiderivative of `f` (whose mean is zero).

@@ -11,6 +11,7 @@ mod grid;
 pub mod cauchy;
 pub mod dd;
 pub mod degenerate;
+mod fft;
 pub mod journal;
 pub mod nonlinear;
 pub mod pade;

@@ -18,7 +18,9 @@
 //! Tests compare the result with the exact engine, term by term, on both backends.
 
 use super::thin_layer::{ThinLayerError, MAX_ORDER};
-use crate::exact::modular::{lazy_primes, NttPlan, Prime, LAZY_PRIME_BITS};
+use crate::exact::modular::{
+    garner_digits, lazy_primes, mixed_radix_limbs, NttPlan, Prime, LAZY_PRIME_BITS,
+};
 use crate::exact::reconstruct::rational_reconstruction;
 use crate::exact::{Integer, Rational};
 
@@ -201,30 +203,8 @@ impl Garner {
     /// $X \in [0, M_r)$ with $X \equiv v_i \pmod{p_i}$, $i < r$ (residues in Montgomery
     /// form), and $M_r$.
     fn prefix(&self, v: &[u64], r: usize) -> (Integer, Integer) {
-        let mut digits: Vec<u64> = Vec::with_capacity(r);
-        for ((qi, &vi), inv) in self.primes[..r].iter().zip(v).zip(&self.inv) {
-            let mut t = qi.leave(vi);
-            // t ← (t − a_j)/p_j mod p_i; a normal-form value times a Montgomery-form one is
-            // in normal form.
-            for (a_j, inv_j) in digits.iter().zip(inv) {
-                t = qi.mul(qi.sub(t, a_j % qi.p), *inv_j);
-            }
-            digits.push(t);
-        }
-        // Horner from the top digit on raw limbs: X = a_{r−1}; X ← X p_i + a_i.
-        let mut limbs: Vec<u64> = Vec::with_capacity(r + 1);
-        for i in (0..r).rev() {
-            let (p, a) = (self.primes[i].p, digits[i]);
-            let mut carry = a as u128;
-            for l in limbs.iter_mut() {
-                let t = *l as u128 * p as u128 + carry;
-                *l = t as u64;
-                carry = t >> 64;
-            }
-            if carry > 0 {
-                limbs.push(carry as u64);
-            }
-        }
+        let digits = garner_digits(&self.primes[..r], &self.inv, &v[..r]);
+        let limbs = mixed_radix_limbs(&self.primes, &digits);
         (Integer::from_limbs(false, &limbs), self.modulus[r].clone())
     }
 }

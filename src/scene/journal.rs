@@ -596,7 +596,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         // √u · q√r = (q/d)√(n d r) with u = n/d.
         let (n, d) = (u.numer().clone(), u.denom().clone());
         let inner = &(&n * &d) * &base.radicand;
-        let (out, inside) = square_part_of(&inner);
+        let (out, inside) = crate::perturb::journal::eccentricity::square_part(&inner);
         Surd {
             q: &(&base.q * &Rational::from_integer(out)) / &Rational::from_integer(d),
             pi: base.pi,
@@ -860,24 +860,6 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         notes,
         command: "derive",
     })
-}
-
-fn square_part_of(n: &Integer) -> (Integer, Integer) {
-    let mut outside = Integer::one();
-    let mut inside = n.abs();
-    let mut p: i64 = 2;
-    while p < 100_000 {
-        let pp = Integer::from(p * p);
-        if pp > inside {
-            break;
-        }
-        while inside.is_divisible_by(&pp) {
-            inside = inside.div_exact(&pp);
-            outside = &outside * &Integer::from(p);
-        }
-        p += if p == 2 { 1 } else { 2 };
-    }
-    (outside, inside)
 }
 
 /// The report and plot for a sweep `--eps-x A..B` at fixed `eps_z`.

@@ -668,7 +668,7 @@ fn poly_in_eps(a: &[Integer], var: &str, style: Style) -> String {
 }
 
 /// $n = a^2 b$ with $b$ free of squares of primes below $10^5$ (trial division).
-fn square_part(n: &Integer) -> (Integer, Integer) {
+pub(crate) fn square_part(n: &Integer) -> (Integer, Integer) {
     let mut outside = Integer::one();
     let mut inside = n.abs();
     let mut p: i64 = 2;
