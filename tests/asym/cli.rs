@@ -1,14 +1,6 @@
 //! The command line: bad input exits 2 with a message naming the value and the range.
 
-use insta_cmd::get_cargo_bin;
-use std::process::Command;
-
-fn asym(args: &[&str]) -> std::process::Output {
-    Command::new(get_cargo_bin("asym"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::asym;
 
 #[test]
 fn bad_orders_exit_2_naming_value_and_range() {

@@ -615,12 +615,7 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
 use insta_cmd::get_cargo_bin;
 use std::process::Command;
 
-fn asym(args: &[&str]) -> std::process::Output {
-    Command::new(get_cargo_bin("asym"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::asym;
 
 #[test]
 fn bad_kernel_parameters_exit_2_naming_value_flag_and_range() {
@@ -971,10 +966,7 @@ fn incompressible_kernel_is_the_surface_response_of_a_bonded_layer() {
 /// against the order-by-order expansion at small η (unit test in numeric::slider).
 #[test]
 fn soft_slider_maximum_by_full_solves() {
-    let out = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
-        .args(["derive", "soft-slider", "--maximum", "--format", "json"])
-        .output()
-        .unwrap();
+    let out = asym(&["derive", "soft-slider", "--maximum", "--format", "json"]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let m = &v["maximum"];

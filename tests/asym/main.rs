@@ -24,6 +24,15 @@ macro_rules! in_snapshots {
     };
 }
 
+/// Runs the `asym` binary with `args`, capturing its output (for the CLI tests of every
+/// topic).
+pub fn asym(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
 /// Trapezoid rule in $\theta$ for $\int_{\mathbb{R}} f\,dx$ with $x = \tan\theta$.
 ///
 /// For the rational functions of this crate, $f(\tan\theta)\sec^2\theta$ is a smooth periodic

@@ -440,12 +440,7 @@ fn pade_and_domb_sykes_of_the_exact_series() {
 
 // ---- The command line: `asym solve`, `sweep`, `resum`, `tradeoff`. ----
 
-fn asym(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::asym;
 
 #[test]
 fn bad_input_exits_2_naming_the_value_and_range() {
