@@ -2,6 +2,7 @@
 //! font library is needed).
 
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 /// A two-dimensional plot of named curves.
@@ -40,17 +41,62 @@ pub enum PlotError {
     Drawing(String),
 }
 
-/// A curve's colour index, the curve, and its drawable points.
+/// A curve's index (its colour and dash), the curve, and its drawable points.
 type Drawable<'a> = (usize, &'a Curve, Vec<(f64, f64)>);
 
-const PALETTE: [RGBColor; 6] = [
+/// Ten colours a reader can tell apart (Tableau 10); beyond ten curves the dash pattern or
+/// marker shape changes too, so that no two curves of one plot look alike.
+const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
 ];
+
+/// Dash length and gap (pixels) of the dashed curves, by how many times the palette has
+/// been used up.
+const DASHES: [(i32, i32); 3] = [(8, 5), (3, 3), (14, 4)];
+/// Marker shapes (circle, triangle, cross), likewise by palette round.
+const MARKERS: usize = 3;
+
+/// Size of the SVG, and the width of the legend panel on its right: the legend sits beside
+/// the data, never over it.
+const SIZE: (u32, u32) = (1000, 560);
+const LEGEND_WIDTH: u32 = 290;
+/// Characters of a legend label per line before it wraps.
+const LEGEND_CHARS: usize = 36;
+
+/// How curve `i` is drawn: its colour, and which variant of its style.
+fn look(i: usize) -> (RGBColor, usize) {
+    (PALETTE[i % PALETTE.len()], i / PALETTE.len())
+}
+
+/// A tick label that reads like a number a person would write: `0.1`, `250`, `1e-5`,
+/// `2.5e7`, never `1.000e-1` or `0.000e0`. Ticks come from floating-point steps, so they are
+/// rounded to six significant digits first (0.30000000000000004 is the tick 0.3).
+pub fn tick_label(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v.is_finite() {
+            "0".into()
+        } else {
+            format!("{v}")
+        };
+    }
+    let rounded: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+    let a = rounded.abs();
+    if (1e-3..1e5).contains(&a) {
+        format!("{rounded}")
+    } else {
+        let s = format!("{rounded:e}");
+        s.replace("e+", "e")
+    }
+}
 
 impl Plot {
     /// The plot as an SVG document. Points that are not finite, or not positive on a
@@ -108,16 +154,17 @@ impl Plot {
         curves: &[Drawable],
         x: X,
         y: Y,
-    ) -> Result<(), Box<dyn std::error::Error>>
+    ) -> Result<(), Box<dyn std::error::Error + '_>>
     where
         X: AsRangedCoord<Value = f64>,
         Y: AsRangedCoord<Value = f64>,
         X::CoordDescType: ValueFormatter<f64>,
         Y::CoordDescType: ValueFormatter<f64>,
     {
-        let root = SVGBackend::with_string(svg, (900, 560)).into_drawing_area();
+        let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
         root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot_area, legend_area) = root.split_horizontally(SIZE.0 - LEGEND_WIDTH);
+        let mut chart = ChartBuilder::on(&plot_area)
             .caption(&self.title, ("sans-serif", 22))
             .margin(16)
             .x_label_area_size(48)
@@ -127,43 +174,130 @@ impl Plot {
             .configure_mesh()
             .x_desc(self.x_label.as_str())
             .y_desc(self.y_label.as_str())
-            .x_label_formatter(&|v| format!("{v:.3e}"))
-            .y_label_formatter(&|v| format!("{v:.3e}"))
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
             .draw()?;
-        for (i, curve, points) in curves {
-            let color = PALETTE[i % PALETTE.len()];
-            let legend = move |(x, y): (i32, i32)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            };
+        for &(i, curve, ref points) in curves {
+            let (color, variant) = look(i);
             match curve.style {
-                CurveStyle::Line => chart
-                    .draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?
-                    .label(curve.label.as_str())
-                    .legend(legend),
-                CurveStyle::Dashed => chart
-                    .draw_series(DashedLineSeries::new(
+                CurveStyle::Line if variant == 0 => {
+                    chart.draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?;
+                }
+                CurveStyle::Line | CurveStyle::Dashed => {
+                    // A line curve past the palette's end is told apart by its dashes.
+                    let (dash, gap) = match curve.style {
+                        CurveStyle::Dashed => DASHES[variant % DASHES.len()],
+                        _ => DASHES[(variant - 1) % DASHES.len()],
+                    };
+                    let width = if curve.style == CurveStyle::Line {
+                        2
+                    } else {
+                        1
+                    };
+                    chart.draw_series(DashedLineSeries::new(
                         points.clone(),
-                        8,
-                        5,
-                        color.stroke_width(1),
-                    ))?
-                    .label(curve.label.as_str())
-                    .legend(legend),
-                CurveStyle::Markers => chart
-                    .draw_series(points.iter().map(|&p| Circle::new(p, 3, color.filled())))?
-                    .label(curve.label.as_str())
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled())),
-            };
+                        dash,
+                        gap,
+                        color.stroke_width(width),
+                    ))?;
+                }
+                CurveStyle::Markers => {
+                    let filled = color.filled();
+                    let _ = match variant % MARKERS {
+                        0 => {
+                            chart.draw_series(points.iter().map(|&p| Circle::new(p, 3, filled)))?
+                        }
+                        1 => chart.draw_series(
+                            points.iter().map(|&p| TriangleMarker::new(p, 4, filled)),
+                        )?,
+                        _ => chart.draw_series(
+                            points
+                                .iter()
+                                .map(|&p| Cross::new(p, 4, color.stroke_width(2))),
+                        )?,
+                    };
+                }
+            }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        self.draw_legend(&legend_area, curves)?;
         root.present()?;
         Ok(())
     }
+
+    /// The legend in its own panel: a sample of each curve's line, dashes or marker, drawn
+    /// exactly as the curve is, and its label wrapped to the panel.
+    fn draw_legend<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, plotters::coord::Shift>,
+        curves: &[Drawable],
+    ) -> Result<(), Box<dyn std::error::Error>>
+    where
+        DB::ErrorType: 'static,
+    {
+        let font = ("sans-serif", 14).into_font().color(&BLACK);
+        let mut y = 60;
+        for &(i, curve, _) in curves {
+            let (color, variant) = look(i);
+            let (x0, x1, ym) = (10, 46, y + 7);
+            match curve.style {
+                CurveStyle::Line if variant == 0 => {
+                    area.draw(&PathElement::new(
+                        vec![(x0, ym), (x1, ym)],
+                        color.stroke_width(2),
+                    ))?;
+                }
+                CurveStyle::Line | CurveStyle::Dashed => {
+                    let (dash, gap) = match curve.style {
+                        CurveStyle::Dashed => DASHES[variant % DASHES.len()],
+                        _ => DASHES[(variant - 1) % DASHES.len()],
+                    };
+                    let width = if curve.style == CurveStyle::Line {
+                        2
+                    } else {
+                        1
+                    };
+                    area.draw(&DashedPathElement::new(
+                        vec![(x0, ym), (x1, ym)],
+                        dash,
+                        gap,
+                        color.stroke_width(width),
+                    ))?;
+                }
+                CurveStyle::Markers => {
+                    let (p, filled) = ((x0 + 18, ym), color.filled());
+                    match variant % MARKERS {
+                        0 => area.draw(&Circle::new(p, 3, filled))?,
+                        1 => area.draw(&TriangleMarker::new(p, 4, filled))?,
+                        _ => area.draw(&Cross::new(p, 4, color.stroke_width(2)))?,
+                    }
+                }
+            }
+            for line in wrap(&curve.label, LEGEND_CHARS) {
+                area.draw(&Text::new(line, (x1 + 8, y), font.clone()))?;
+                y += 18;
+            }
+            y += 6;
+        }
+        Ok(())
+    }
+}
+
+/// Splits a label at spaces into lines of at most `width` characters (a longer word keeps
+/// its own line).
+fn wrap(label: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in label.split_whitespace() {
+        let last = lines.last_mut().expect("one line at least");
+        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > width {
+            lines.push(word.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(word);
+        }
+    }
+    lines
 }
 
 /// A little room around the data; a degenerate range is widened so the axis exists.
@@ -224,5 +358,58 @@ mod tests {
             c.points = vec![(-1.0, 1.0), (f64::INFINITY, 2.0)];
         }
         assert!(matches!(p.to_svg(), Err(PlotError::NoData(true))));
+    }
+
+    #[test]
+    fn tick_labels_read_like_numbers() {
+        for (v, want) in [
+            (0.0, "0"),
+            (0.1, "0.1"),
+            (0.30000000000000004, "0.3"),
+            (250.0, "250"),
+            (-1.5, "-1.5"),
+            (1e-5, "1e-5"),
+            (2.5e7, "2.5e7"),
+            (1.0e-3, "0.001"),
+        ] {
+            assert_eq!(tick_label(v), want, "tick at {v}");
+        }
+    }
+
+    #[test]
+    fn no_two_curves_look_alike() {
+        let looks: Vec<_> = (0..30).map(look).collect();
+        for i in 0..looks.len() {
+            for j in 0..i {
+                assert_ne!(looks[i], looks[j], "curves {i} and {j}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_legend_stands_beside_the_data_and_dashes_are_dashed_in_it() {
+        let svg = sample(false, false).to_svg().unwrap();
+        let plot_right = (SIZE.0 - LEGEND_WIDTH) as f64;
+        // Every legend label is drawn in the panel right of the plotting area.
+        for label in ["computed", "asymptote"] {
+            let at = svg.find(label).expect(label);
+            let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
+            let x: f64 = tag
+                .split("x=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!(
+                x > plot_right,
+                "{label} at x = {x}, inside the plot (< {plot_right})"
+            );
+        }
+        // The dashed asymptote's legend sample is several short segments, not one line.
+        let dashed_pieces = svg.matches("<polyline").count() + svg.matches("<line").count();
+        assert!(dashed_pieces > 4, "{dashed_pieces} line elements");
     }
 }
