@@ -105,14 +105,31 @@ impl Quantity {
     }
 }
 
-/// `value` with the decimals its error bound supports (one guard digit).
+/// `value` with the significant digits its error supports (through the error's leading
+/// digit, plus one guard digit), so that a tiny value keeps its digits: `3.70110e-17 ± 6.0e-30`,
+/// never `0.00000000000000004`. Fixed notation inside $[10^{-4}, 10^{8})$, scientific outside,
+/// as [`number`] does; never more than the 17 digits an `f64` holds.
 fn digits_within(value: f64, error: f64) -> String {
-    let decimals = if error > 0.0 {
-        ((-error.log10()).ceil() as i64 + 1).clamp(0, 17) as usize
+    if value == 0.0 || !value.is_finite() || !(error > 0.0 && error.is_finite()) {
+        return number(value);
+    }
+    let magnitude = value.abs().log10().floor() as i64;
+    let last = error.log10().floor() as i64 - 1;
+    let significant = (magnitude - last + 1).clamp(1, 17);
+    if (1e-4..1e8).contains(&value.abs()) {
+        let decimals = (significant - 1 - magnitude).max(0) as usize;
+        format!("{value:.decimals$}")
     } else {
-        17
-    };
-    format!("{value:.decimals$}")
+        let decimals = (significant - 1) as usize;
+        format!("{value:.decimals$e}")
+    }
+}
+
+/// A number as people read it: the shortest decimal that round-trips, in scientific notation
+/// outside $[10^{-4}, 10^{8})$ (so $\eta = 10^{-320}$ is `1e-320`, not 320 digits). Use it for
+/// every parameter shown in a title or a message.
+pub fn number(v: f64) -> String {
+    text::decimal(v)
 }
 
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
@@ -238,5 +255,33 @@ impl Report {
     }
     pub fn series(&self, key: &str) -> Option<&Series> {
         self.series.iter().find(|s| s.key == key)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn estimates_keep_their_significant_digits_at_every_magnitude() {
+        // Tiny values were once shown in fixed point: 3.7e-17 read 0.00000000000000004.
+        assert_eq!(digits_within(3.7011016503e-17, 6.0e-30), "3.70110165030000e-17");
+        assert_eq!(digits_within(-1.2345e-40, 1e-45), "-1.234500e-40");
+        assert_eq!(digits_within(1.2345e12, 0.5), "1.23450000000000e12");
+        // The normal range reads as before: decimals through the error's digit and one guard.
+        assert_eq!(digits_within(8.0, 8.2e-15), "8.0000000000000000");
+        assert_eq!(digits_within(0.51882661311221, 1.1e-13), "0.51882661311221");
+        // Never more digits than an f64 holds, and an error larger than the value keeps one.
+        assert_eq!(digits_within(1.0 / 3.0, 1e-30), "0.33333333333333331");
+        assert_eq!(digits_within(2e-20, 1e-10), "2e-20");
+        assert_eq!(digits_within(0.0, 1e-10), "0");
+    }
+
+    #[test]
+    fn parameters_read_compactly() {
+        assert_eq!(number(1e-320), "1e-320");
+        assert_eq!(number(5e-324), "5e-324");
+        assert_eq!(number(0.25), "0.25");
+        assert_eq!(number(1e300), "1e300");
     }
 }
