@@ -91,19 +91,17 @@ pub enum Exponent {
 }
 
 fn parse_n(s: &str) -> Result<Exponent, String> {
-    let max = crate::perturb::degenerate::MAX_N as i64;
     if s.trim() == "general" {
         return Ok(Exponent::General);
     }
-    match s.trim().parse::<i64>() {
-        Ok(n) if (1..=max).contains(&n) => Ok(Exponent::Value(n)),
-        Ok(n) => Err(format!(
-            "{n} is out of range: --n accepts an integer from 1 to {max}, or `general`"
-        )),
-        Err(_) => Err(format!(
-            "{s:?} is not an integer: --n accepts an integer from 1 to {max}, or `general`"
-        )),
+    range::IntegerDomain {
+        flag: "--n",
+        lower: 1,
+        upper: crate::perturb::degenerate::MAX_N as i64,
+        or: Some("general"),
     }
+    .parse(s)
+    .map(Exponent::Value)
 }
 
 #[derive(Args, Debug)]
@@ -130,12 +128,14 @@ pub struct OutputArgs {
 }
 
 fn parse_orders(s: &str) -> Result<usize, String> {
-    let range = format!("an integer from 1 to {MAX_ORDER}");
-    match s.trim().parse::<i64>() {
-        Ok(k) if (1..=MAX_ORDER as i64).contains(&k) => Ok(k as usize),
-        Ok(k) => Err(format!("{k} is out of range: --orders accepts {range}")),
-        Err(_) => Err(format!("{s:?} is not an integer: --orders accepts {range}")),
+    range::IntegerDomain {
+        flag: "--orders",
+        lower: 1,
+        upper: MAX_ORDER as i64,
+        or: None,
     }
+    .parse(s)
+    .map(|k| k as usize)
 }
 
 /// A failure at the edge, sorted by exit code.
@@ -169,7 +169,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::ThinLayer(a) if a.lift_only => {
                 let bar = output::progress(0, "thin-layer", "primes");
                 let lift = crate::perturb::ThinLayerLift::derive(a.orders, |done, expected| {
-                    bar.set_length(expected as u64);
+                    output::set_total(&bar, expected as u64);
                     bar.set_position(done as u64);
                 })
                 .map_err(|e| CliError::Failed(e.into()))?;

@@ -4,14 +4,21 @@ use super::CliError;
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::{IsTerminal, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-/// A progress bar on stderr when stderr is a terminal, and an invisible one otherwise.
+/// A progress bar on stderr when stderr is a terminal, and an invisible one otherwise. With
+/// `len = 0` (the total not yet known) it stays invisible until [`set_total`] gives the total,
+/// so that it never flashes `0/0`.
 pub(super) fn progress(len: u64, what: &str, unit: &str) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    let target = if len == 0 {
+        ProgressDrawTarget::hidden()
+    } else {
+        ProgressDrawTarget::stderr()
+    };
+    let bar = ProgressBar::with_draw_target(Some(len), target);
     bar.set_style(
         ProgressStyle::with_template(&format!(
             "{{msg}} {unit} {{pos}}/{{len}} {{wide_bar}} {{elapsed}}"
@@ -20,6 +27,19 @@ pub(super) fn progress(len: u64, what: &str, unit: &str) -> ProgressBar {
     );
     bar.set_message(what.to_string());
     bar
+}
+
+/// Sets the total of a bar made by [`progress`], showing it (on a terminal) once the total is
+/// known.
+pub(super) fn set_total(bar: &ProgressBar, len: u64) {
+    if bar.length() == Some(len) {
+        return;
+    }
+    let unsized_until_now = bar.length() == Some(0);
+    bar.set_length(len);
+    if unsized_until_now && len > 0 && std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::stderr());
+    }
 }
 
 /// Print, or write to `path` through a temporary file and a rename so that a reader never
@@ -35,14 +55,147 @@ pub(super) fn emit(content: &str, path: Option<&Path>) -> Result<(), CliError> {
                 .map_err(CliError::Failed),
         };
     };
-    write_atomically(path, content).map_err(CliError::Failed)
+    let target = destination(path, "-o/--output")?;
+    write_atomically(&target, content).map_err(CliError::Failed)
 }
 
-fn write_atomically(path: &Path, content: &str) -> anyhow::Result<()> {
-    let dir = match path.parent() {
+/// The report, and with it the plot of a sweep: both destinations are checked before anything
+/// is written, the report is written first, and the plot only once the report is safe, so
+/// that a failed report never leaves a plot of it behind.
+pub(super) fn emit_with_plot(
+    content: &str,
+    path: Option<&Path>,
+    plot: Option<(&Path, &crate::export::plot::Plot)>,
+) -> Result<(), CliError> {
+    let Some((plot_path, plot)) = plot else {
+        return emit(content, path);
+    };
+    let plot_target = destination(plot_path, "--plot")?;
+    if let Some(path) = path {
+        let target = destination(path, "-o/--output")?;
+        if same_file(&target, &plot_target) {
+            return Err(CliError::BadInput(format!(
+                "-o {} and --plot {} name the same file: the plot would overwrite the report; give them different paths",
+                path.display(),
+                plot_path.display()
+            )));
+        }
+    }
+    let svg = plot
+        .to_svg()
+        .map_err(|e| CliError::Failed(anyhow::Error::new(e).context("drawing the plot")))?;
+    emit(content, path)?;
+    write_atomically(&plot_target, &svg).map_err(CliError::Failed)
+}
+
+/// `--plot FILE`: the plots are SVG, so the file must say so; nothing is inferred from another
+/// extension (a `.png` holding SVG would open as a broken image).
+pub fn parse_plot_path(s: &str) -> Result<std::path::PathBuf, String> {
+    let p = std::path::PathBuf::from(s);
+    match p.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("svg") => Ok(p),
+        Some(e) => Err(format!(
+            "{s:?} ends in .{e}: --plot writes SVG only, to a file ending in .svg"
+        )),
+        None => Err(format!(
+            "{s:?} has no extension: --plot writes SVG only, to a file ending in .svg"
+        )),
+    }
+}
+
+/// Where a write to `path` really lands, refused unless it is a regular file (or a new file
+/// in an existing directory): a symlink is followed to the regular file it leads to, so the
+/// link survives; directories, FIFOs, devices, sockets and dangling links are refused, since
+/// replacing them by a regular file would destroy them.
+fn destination(path: &Path, flag: &str) -> Result<PathBuf, CliError> {
+    use std::fs;
+    let refuse = |why: String| {
+        Err(CliError::BadInput(format!(
+            "{flag} {}: {why}; {flag} writes a regular file (a new one, or one that exists)",
+            path.display()
+        )))
+    };
+    match fs::symlink_metadata(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            let dir = parent(path);
+            match fs::metadata(dir) {
+                Ok(m) if m.is_dir() => Ok(path.to_path_buf()),
+                Ok(_) => refuse(format!("{} is not a directory", dir.display())),
+                Err(_) => refuse(format!("the directory {} does not exist", dir.display())),
+            }
+        }
+        Err(e) => Err(CliError::Failed(
+            anyhow::Error::new(e).context(format!("examining {}", path.display())),
+        )),
+        Ok(m) if m.file_type().is_symlink() => match fs::canonicalize(path) {
+            Ok(real) if fs::metadata(&real).is_ok_and(|m| m.is_file()) => Ok(real),
+            Ok(real) => refuse(format!(
+                "a symbolic link to {}, which is {}",
+                real.display(),
+                fs::metadata(&real)
+                    .map(|m| kind(&m.file_type()))
+                    .unwrap_or("not readable")
+            )),
+            Err(_) => refuse("a symbolic link that leads to no file".into()),
+        },
+        Ok(m) if m.is_file() => Ok(path.to_path_buf()),
+        Ok(m) => refuse(format!("it is {}", kind(&m.file_type()))),
+    }
+}
+
+/// What a file that is not a regular file is, in words.
+fn kind(t: &std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO (named pipe)";
+        }
+        if t.is_char_device() {
+            return "a character device";
+        }
+        if t.is_block_device() {
+            return "a block device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    if t.is_dir() {
+        "a directory"
+    } else if t.is_file() {
+        "a regular file"
+    } else {
+        "not a regular file"
+    }
+}
+
+fn parent(path: &Path) -> &Path {
+    match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
+    }
+}
+
+/// Whether two destinations (as [`destination`] resolved them) are one file.
+fn same_file(a: &Path, b: &Path) -> bool {
+    let identity = |p: &Path| {
+        std::fs::canonicalize(parent(p))
+            .ok()
+            .zip(p.file_name())
+            .map(|(d, n)| d.join(n))
     };
+    match (identity(a), identity(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
+    }
+}
+
+/// Writes `content` to the regular file `path` through a temporary file beside it and a
+/// rename: a reader sees the old file or the new one, never half of one, and a failure
+/// leaves the old file as it was. An existing file keeps its permissions.
+fn write_atomically(path: &Path, content: &str) -> anyhow::Result<()> {
+    let dir = parent(path);
     let name = path
         .file_name()
         .with_context(|| format!("{} is not a file name", path.display()))?;
@@ -51,9 +204,16 @@ fn write_atomically(path: &Path, content: &str) -> anyhow::Result<()> {
         name.to_string_lossy(),
         std::process::id()
     ));
+    let permissions = std::fs::metadata(path).ok().map(|m| m.permissions());
     let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
         f.write_all(content.as_bytes())?;
+        if let Some(p) = permissions {
+            f.set_permissions(p)?;
+        }
         f.sync_all()?;
         std::fs::rename(&tmp, path)
     })();

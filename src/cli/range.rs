@@ -90,6 +90,19 @@ impl Domain {
                 self.accepted()
             )
         })?;
+        let infinite_word = t
+            .trim_start_matches(['+', '-'])
+            .to_ascii_lowercase()
+            .starts_with("inf");
+        if v.is_infinite() && !infinite_word {
+            // A literal such as 1e99999 is a number, too large for the domain.
+            return Err(format!(
+                "{t} is out of range (beyond the largest floating-point number): {} ({}) accepts {}",
+                self.flag,
+                self.what,
+                self.accepted()
+            ));
+        }
         if !v.is_finite() {
             return Err(format!(
                 "{t} is not finite: {} ({}) accepts {}",
@@ -179,19 +192,79 @@ impl Sweep {
     }
 }
 
+/// Where an integer parameter may lie: one declaration drives the check and its message.
+#[derive(Clone, Copy, Debug)]
+pub struct IntegerDomain {
+    /// The flag, e.g. `--orders`.
+    pub flag: &'static str,
+    pub lower: i64,
+    pub upper: i64,
+    /// A word accepted besides the integers (e.g. `general` for `--n`), for the message.
+    pub or: Option<&'static str>,
+}
+
+impl IntegerDomain {
+    /// The accepted values in words, e.g. `an integer from 1 to 150`.
+    pub fn accepted(&self) -> String {
+        let words = format!("an integer from {} to {}", self.lower, self.upper);
+        match self.or {
+            Some(w) => format!("{words}, or `{w}`"),
+            None => words,
+        }
+    }
+
+    /// An integer inside the domain. Digits beyond the range of any machine integer are still
+    /// an integer, and are said to be out of range, not "not an integer".
+    pub fn parse(&self, s: &str) -> Result<i64, String> {
+        let t = s.trim();
+        let digits = t.strip_prefix(['+', '-']).unwrap_or(t);
+        let out_of_range = |shown: &str| {
+            format!(
+                "{shown} is out of range: {} accepts {}",
+                self.flag,
+                self.accepted()
+            )
+        };
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(format!(
+                "{t:?} is not an integer: {} accepts {}",
+                self.flag,
+                self.accepted()
+            ));
+        }
+        match t.parse::<i64>() {
+            Ok(n) if (self.lower..=self.upper).contains(&n) => Ok(n),
+            Ok(n) => Err(out_of_range(&n.to_string())),
+            Err(_) => Err(out_of_range(&compact_digits(t))),
+        }
+    }
+}
+
+/// A long string of digits shown by its ends and its length.
+fn compact_digits(t: &str) -> String {
+    if t.chars().count() <= 24 {
+        t.to_string()
+    } else {
+        let (head, tail): (String, String) = (
+            t.chars().take(8).collect(),
+            t.chars().rev().take(4).collect::<Vec<_>>().into_iter().rev().collect(),
+        );
+        let digits = t.bytes().filter(u8::is_ascii_digit).count();
+        format!("{head}…{tail} ({digits} digits)")
+    }
+}
+
+/// `--points N`.
+pub const POINTS_DOMAIN: IntegerDomain = IntegerDomain {
+    flag: "--points",
+    lower: *POINTS.start() as i64,
+    upper: *POINTS.end() as i64,
+    or: None,
+};
+
 /// `--points N`: an integer from 2 to 10 000.
 pub fn parse_points(s: &str) -> Result<usize, String> {
-    let t = s.trim();
-    let (lo, hi) = (POINTS.start(), POINTS.end());
-    match t.parse::<i64>() {
-        Ok(n) if (*lo as i64..=*hi as i64).contains(&n) => Ok(n as usize),
-        Ok(n) => Err(format!(
-            "{n} is out of range: --points accepts an integer from {lo} to {hi}"
-        )),
-        Err(_) => Err(format!(
-            "{t:?} is not an integer: --points accepts an integer from {lo} to {hi}"
-        )),
-    }
+    POINTS_DOMAIN.parse(s).map(|n| n as usize)
 }
 
 #[cfg(test)]
@@ -268,5 +341,22 @@ mod tests {
         assert!(parse_points("1").unwrap_err().contains("from 2 to 10000"));
         assert!(parse_points("x").unwrap_err().contains("not an integer"));
         assert_eq!(parse_points("50"), Ok(50));
+    }
+
+    #[test]
+    fn huge_integers_and_overflowing_literals_are_out_of_range() {
+        let e = parse_points("18446744073709551615").unwrap_err();
+        assert!(e.contains("is out of range") && e.contains("from 2 to 10000"), "{e}");
+        let e = parse_points("-99999999999999999999999999999999").unwrap_err();
+        assert!(e.contains("is out of range") && e.contains("(32 digits)"), "{e}");
+        for s in ["1.5", "1e3", "", "+", "12a"] {
+            assert!(parse_points(s).unwrap_err().contains("not an integer"), "{s}");
+        }
+        assert_eq!(parse_points("+7"), Ok(7));
+        let e = ZETA.parse_value("1e99999").unwrap_err();
+        assert!(e.contains("is out of range") && !e.contains("not finite"), "{e}");
+        let e = ZETA.parse_value("-1e99999").unwrap_err();
+        assert!(e.contains("is out of range"), "{e}");
+        assert!(ZETA.parse_value("inf").unwrap_err().contains("not finite"));
     }
 }
