@@ -247,7 +247,13 @@ fn compact_digits(t: &str) -> String {
     } else {
         let (head, tail): (String, String) = (
             t.chars().take(8).collect(),
-            t.chars().rev().take(4).collect::<Vec<_>>().into_iter().rev().collect(),
+            t.chars()
+                .rev()
+                .take(4)
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect(),
         );
         let digits = t.bytes().filter(u8::is_ascii_digit).count();
         format!("{head}…{tail} ({digits} digits)")
@@ -346,15 +352,27 @@ mod tests {
     #[test]
     fn huge_integers_and_overflowing_literals_are_out_of_range() {
         let e = parse_points("18446744073709551615").unwrap_err();
-        assert!(e.contains("is out of range") && e.contains("from 2 to 10000"), "{e}");
+        assert!(
+            e.contains("is out of range") && e.contains("from 2 to 10000"),
+            "{e}"
+        );
         let e = parse_points("-99999999999999999999999999999999").unwrap_err();
-        assert!(e.contains("is out of range") && e.contains("(32 digits)"), "{e}");
+        assert!(
+            e.contains("is out of range") && e.contains("(32 digits)"),
+            "{e}"
+        );
         for s in ["1.5", "1e3", "", "+", "12a"] {
-            assert!(parse_points(s).unwrap_err().contains("not an integer"), "{s}");
+            assert!(
+                parse_points(s).unwrap_err().contains("not an integer"),
+                "{s}"
+            );
         }
         assert_eq!(parse_points("+7"), Ok(7));
         let e = ZETA.parse_value("1e99999").unwrap_err();
-        assert!(e.contains("is out of range") && !e.contains("not finite"), "{e}");
+        assert!(
+            e.contains("is out of range") && !e.contains("not finite"),
+            "{e}"
+        );
         let e = ZETA.parse_value("-1e99999").unwrap_err();
         assert!(e.contains("is out of range"), "{e}");
         assert!(ZETA.parse_value("inf").unwrap_err().contains("not finite"));

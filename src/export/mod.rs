@@ -265,7 +265,10 @@ mod tests {
     #[test]
     fn estimates_keep_their_significant_digits_at_every_magnitude() {
         // Tiny values were once shown in fixed point: 3.7e-17 read 0.00000000000000004.
-        assert_eq!(digits_within(3.7011016503e-17, 6.0e-30), "3.70110165030000e-17");
+        assert_eq!(
+            digits_within(3.7011016503e-17, 6.0e-30),
+            "3.70110165030000e-17"
+        );
         assert_eq!(digits_within(-1.2345e-40, 1e-45), "-1.234500e-40");
         assert_eq!(digits_within(1.2345e12, 0.5), "1.23450000000000e12");
         // The normal range reads as before: decimals through the error's digit and one guard.

@@ -10,7 +10,8 @@ fn bad_orders_exit_2_naming_value_and_range() {
         ("2.5", "\"2.5\" is not an integer"),
         ("abc", "\"abc\" is not an integer"),
         ("151", "151 is out of range"),
-        ("99999999999999999999", "is not an integer"),
+        ("99999999999999999999", "is out of range"),
+        ("18446744073709551615", "is out of range"),
     ] {
         let out = asym(&["derive", "thin-layer", "--orders", bad]);
         let err = String::from_utf8_lossy(&out.stderr);
@@ -78,9 +79,9 @@ fn output_file_is_written_whole() {
     assert_eq!(v["lift"][1]["exact"], "3*pi/8");
     // No temporary file is left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
-    // A directory that does not exist: a clear failure, exit 1, no panic.
+    // A directory that does not exist: bad input, exit 2, no panic.
     let out = asym(&["derive", "thin-layer", "-o", "/nonexistent/dir/x.md"]);
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("/nonexistent/dir/x.md"));
 }
 

@@ -10,6 +10,7 @@ mod journal;
 mod kernels;
 mod modular_lift;
 mod nonlinear;
+mod output_files;
 mod snapshots;
 mod thin_layer;
 

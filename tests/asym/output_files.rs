@@ -1,0 +1,124 @@
+//! Where `-o` and `--plot` write: regular files only, atomically, keeping what is there
+//! intact when the destination is not a regular file.
+
+use crate::asym;
+use std::os::unix::fs::{FileTypeExt, PermissionsExt};
+use std::path::Path;
+
+/// A quick command whose output is known to be nonempty.
+fn derive_to(path: &Path) -> std::process::Output {
+    asym(&[
+        "derive",
+        "degenerate",
+        "--n",
+        "2",
+        "-o",
+        path.to_str().unwrap(),
+    ])
+}
+
+fn refused(out: &std::process::Output, needle: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains(needle), "{err} should say {needle:?}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn a_symlink_to_a_regular_file_is_written_through_and_survives() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, link) = (dir.path().join("real.txt"), dir.path().join("link.txt"));
+    std::fs::write(&file, "old").unwrap();
+    std::os::unix::fs::symlink(&file, &link).unwrap();
+    let out = derive_to(&link);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read_to_string(&file).unwrap().contains("351"));
+}
+
+#[test]
+fn a_dangling_symlink_a_directory_and_a_missing_directory_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let link = dir.path().join("dangling.txt");
+    std::os::unix::fs::symlink(dir.path().join("nowhere"), &link).unwrap();
+    refused(&derive_to(&link), "leads to no file");
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    refused(&derive_to(dir.path()), "a directory");
+    refused(
+        &derive_to(&dir.path().join("missing").join("out.txt")),
+        "does not exist",
+    );
+}
+
+#[test]
+fn a_fifo_is_refused_and_left_a_fifo() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("mkfifo unavailable: FIFO case not run");
+        return;
+    }
+    refused(&derive_to(&fifo), "FIFO");
+    assert!(std::fs::symlink_metadata(&fifo)
+        .unwrap()
+        .file_type()
+        .is_fifo());
+}
+
+#[test]
+fn a_device_behind_a_symlink_is_refused_and_not_replaced() {
+    // Through a link, so that even a broken build could only replace the link, never the
+    // device itself.
+    let dir = tempfile::tempdir().unwrap();
+    let link = dir.path().join("null");
+    std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+    refused(&derive_to(&link), "character device");
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::metadata("/dev/null")
+        .unwrap()
+        .file_type()
+        .is_char_device());
+}
+
+#[test]
+fn an_existing_file_keeps_its_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("out.txt");
+    std::fs::write(&file, "old").unwrap();
+    std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o640)).unwrap();
+    let out = derive_to(&file);
+    assert!(out.status.success());
+    let mode = std::fs::metadata(&file).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o640);
+    assert!(std::fs::read_to_string(&file).unwrap().contains("351"));
+    // No temporary file is left beside it.
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(names.len(), 1);
+}
+
+#[test]
+fn usage_errors_are_one_line_under_one_prefix() {
+    let out = asym(&["derive", "thin-layer", "--order", "3"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.starts_with("asym: error: ") && !err.contains("\nerror:"),
+        "{err}"
+    );
+    assert!(err.contains("'--orders'"), "the tip survives: {err}");
+}
