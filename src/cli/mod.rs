@@ -75,9 +75,8 @@ pub enum Scene {
 
 #[derive(Args, Debug)]
 pub struct DegenerateArgs {
-    /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 200 (n = 1 is the
-    /// parabolic thin layer), or `general` for the formulas in n.
-    #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_hyphen_values = true)]
+    #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_hyphen_values = true,
+        help = EXPONENT.help("The exponent n of the rigid gap 1 + x^(2n) (n = 1 is the parabolic thin layer; `general` gives the formulas in n)"))]
     pub n: Exponent,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -90,24 +89,25 @@ pub enum Exponent {
     General,
 }
 
+/// `--n` of `derive degenerate`.
+const EXPONENT: range::IntegerDomain = range::IntegerDomain {
+    flag: "--n",
+    lower: 1,
+    upper: crate::perturb::degenerate::MAX_N as i64,
+    or: Some("general"),
+};
+
 fn parse_n(s: &str) -> Result<Exponent, String> {
     if s.trim() == "general" {
         return Ok(Exponent::General);
     }
-    range::IntegerDomain {
-        flag: "--n",
-        lower: 1,
-        upper: crate::perturb::degenerate::MAX_N as i64,
-        or: Some("general"),
-    }
-    .parse(s)
-    .map(Exponent::Value)
+    EXPONENT.parse(s).map(Exponent::Value)
 }
 
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
-    /// Highest order K of the expansion in η (the lift through η^K): an integer from 1 to 150.
-    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_hyphen_values = true)]
+    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_hyphen_values = true,
+        help = ORDERS.help("Highest order K of the expansion in η (the lift through η^K)"))]
     pub orders: usize,
     /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
     /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
@@ -127,15 +127,16 @@ pub struct OutputArgs {
     pub output: Option<PathBuf>,
 }
 
+/// `--orders` of `derive thin-layer`.
+const ORDERS: range::IntegerDomain = range::IntegerDomain {
+    flag: "--orders",
+    lower: 1,
+    upper: MAX_ORDER as i64,
+    or: None,
+};
+
 fn parse_orders(s: &str) -> Result<usize, String> {
-    range::IntegerDomain {
-        flag: "--orders",
-        lower: 1,
-        upper: MAX_ORDER as i64,
-        or: None,
-    }
-    .parse(s)
-    .map(|k| k as usize)
+    ORDERS.parse(s).map(|k| k as usize)
 }
 
 /// A failure at the edge, sorted by exit code.

@@ -43,26 +43,39 @@ pub enum Spacing {
 pub const POINTS: std::ops::RangeInclusive<usize> = 2..=10_000;
 
 impl Domain {
-    /// The accepted range in words, e.g. `a number > 0` or `a number in [0, 1)`.
+    /// The accepted range in words, e.g. `a number > 0` or `a number in [0, 1)`; bounds are
+    /// shown compactly (`1e-300`, never 300 digits).
     pub fn accepted(&self) -> String {
+        use crate::export::number;
         let lo = |b: Bound| match b {
-            Bound::Open(v) => Some(format!("({v}")),
-            Bound::Closed(v) => Some(format!("[{v}")),
+            Bound::Open(v) => Some(format!("({}", number(v))),
+            Bound::Closed(v) => Some(format!("[{}", number(v))),
             Bound::None => None,
         };
         let hi = |b: Bound| match b {
-            Bound::Open(v) => Some(format!("{v})")),
-            Bound::Closed(v) => Some(format!("{v}]")),
+            Bound::Open(v) => Some(format!("{})", number(v))),
+            Bound::Closed(v) => Some(format!("{}]", number(v))),
             Bound::None => None,
         };
         match (lo(self.lower), hi(self.upper), self.lower, self.upper) {
             (Some(l), Some(h), _, _) => format!("a number in {l}, {h}"),
-            (Some(_), None, Bound::Open(v), _) => format!("a number > {v}"),
-            (Some(_), None, _, _) => format!("a number ≥ {}", bound_value(self.lower)),
-            (None, Some(_), _, Bound::Open(v)) => format!("a number < {v}"),
-            (None, Some(_), _, _) => format!("a number ≤ {}", bound_value(self.upper)),
+            (Some(_), None, Bound::Open(v), _) => format!("a number > {}", number(v)),
+            (Some(_), None, _, _) => format!("a number ≥ {}", number(bound_value(self.lower))),
+            (None, Some(_), _, Bound::Open(v)) => format!("a number < {}", number(v)),
+            (None, Some(_), _, _) => format!("a number ≤ {}", number(bound_value(self.upper))),
             (None, None, _, _) => "a finite number".into(),
         }
+    }
+
+    /// The `--help` text of the flag: what it is, then the accepted range from this one
+    /// declaration (so that help and check cannot disagree).
+    pub fn help(&self, sweep: bool) -> String {
+        let range = if sweep {
+            format!("{}, or a range A..B of them with A < B", self.accepted())
+        } else {
+            self.accepted()
+        };
+        format!("The {}: {range}.", self.what)
     }
 
     fn contains(&self, v: f64) -> bool {
@@ -211,6 +224,11 @@ impl IntegerDomain {
             Some(w) => format!("{words}, or `{w}`"),
             None => words,
         }
+    }
+
+    /// The `--help` text of the flag: `what`, then the accepted values from this declaration.
+    pub fn help(&self, what: &str) -> String {
+        format!("{what}: {}.", self.accepted())
     }
 
     /// An integer inside the domain. Digits beyond the range of any machine integer are still
