@@ -97,17 +97,27 @@ impl PiCsc {
     pub fn is_zero(&self) -> bool {
         self.coeff.is_zero()
     }
-    /// The value in floating point (the radicals and $\csc$ evaluated in `f64`).
+    /// The nearest `f64`, from a double-double evaluation (about 31 digits) rounded once: the
+    /// value of an exact result whose error is stated as zero must be its correctly rounded
+    /// `f64`, which an `f64` product of three rounded factors misses by an ulp or two. (Only a
+    /// value within about $10^{-30}$ relative of a rounding midpoint could round otherwise.)
     pub fn to_f64(&self) -> f64 {
-        let s2 = std::f64::consts::SQRT_2;
+        use crate::numeric::dd::Dd;
+        let two = Dd::new(2.0);
         let surd = match &self.surd {
-            Surd::One => 1.0,
-            Surd::Root(k) => f64::from(*k).sqrt(),
-            Surd::Nested { plus } => (4.0 + if *plus { 2.0 * s2 } else { -2.0 * s2 }).sqrt(),
-            Surd::SumOfRoots { plus } => 6f64.sqrt() + if *plus { s2 } else { -s2 },
-            Surd::Csc(r) => 1.0 / (r.to_f64() * std::f64::consts::PI).sin(),
+            Surd::One => Dd::ONE,
+            Surd::Root(k) => Dd::new(f64::from(*k)).sqrt(),
+            Surd::Nested { plus } => {
+                let r = two * two.sqrt();
+                (Dd::new(4.0) + if *plus { r } else { -r }).sqrt()
+            }
+            Surd::SumOfRoots { plus } => {
+                Dd::new(6.0).sqrt() + if *plus { two.sqrt() } else { -two.sqrt() }
+            }
+            // Canonical r lies in (0, 1/2], where the Taylor series of sin converges fast.
+            Surd::Csc(r) => Dd::ONE / (Dd::from_rational(r) * Dd::PI).sin_small(),
         };
-        self.coeff.to_f64() * std::f64::consts::PI * surd
+        (Dd::from_rational(&self.coeff) * Dd::PI * surd).to_f64()
     }
     fn surd_forms(&self) -> (String, String, String) {
         match &self.surd {

@@ -99,6 +99,37 @@ impl Rational {
     pub fn pow(&self, e: u32) -> Self {
         Rational::from_canonical(self.num.pow(e), self.den.pow(e))
     }
+    /// The rational equal to a finite `f64`, exactly (every `f64` is a dyadic rational).
+    ///
+    /// # Panics
+    /// If `x` is not finite (a caller's bug: infinities and NaN are not numbers).
+    pub fn from_f64_exact(x: f64) -> Self {
+        assert!(x.is_finite(), "{x} is not a finite f64");
+        if x == 0.0 {
+            return Rational::from(0);
+        }
+        let bits = x.to_bits();
+        let exp = ((bits >> 52) & 0x7ff) as i64;
+        let mant = bits & ((1u64 << 52) - 1);
+        // value = m · 2^e, with the subnormals' exponent fixed at −1074.
+        let (m, e) = if exp == 0 {
+            (mant, -1074)
+        } else {
+            (mant | (1 << 52), exp - 1075)
+        };
+        let m = Integer::from(m as i64);
+        let two = Integer::from(2);
+        let q = if e >= 0 {
+            Rational::from_integer(&m * &two.pow(e as u32))
+        } else {
+            Rational::new(m, two.pow((-e) as u32))
+        };
+        if x < 0.0 {
+            -q
+        } else {
+            q
+        }
+    }
     /// Nearest `f64` (correctly rounded, identical on both backends).
     pub fn to_f64(&self) -> f64 {
         ratio_to_f64(&self.num, &self.den)

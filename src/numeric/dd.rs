@@ -47,6 +47,15 @@ impl Dd {
     pub fn new(x: f64) -> Dd {
         Dd { hi: x, lo: 0.0 }
     }
+    /// The double-double nearest $q$: its correctly rounded `f64`, plus the rounded remainder.
+    pub fn from_rational(q: &crate::exact::Rational) -> Dd {
+        let hi = q.to_f64();
+        if !hi.is_finite() || hi == 0.0 {
+            return Dd::new(hi);
+        }
+        let lo = (q - &crate::exact::Rational::from_f64_exact(hi)).to_f64();
+        Dd { hi, lo }
+    }
     pub fn to_f64(self) -> f64 {
         self.hi + self.lo
     }

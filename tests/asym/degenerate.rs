@@ -371,3 +371,40 @@ fn json_contract_for_n_and_general() {
         }
     }
 }
+
+/// Whether `v` (a double-double) rounds to `f64` unambiguously: not within `tol` relative of
+/// a midpoint between two neighbouring `f64`s.
+fn rounds_unambiguously(v: Dd, tol: f64) -> bool {
+    let r = v.to_f64();
+    let ulp = (r.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+    let off = (v - Dd::new(r)).to_f64().abs();
+    (0.5 * ulp - off).abs() > tol * r.abs()
+}
+
+#[test]
+fn exact_values_print_as_their_correctly_rounded_f64_for_every_n() {
+    // The `value` of an exact result has error 0, so it must be the nearest f64 of the exact
+    // number: checked against this file's own double-double reduction of q π csc(aπ) (from
+    // the unreduced terms, independent of the canonical forms), for every accepted n.
+    let mut checked = 0;
+    for n in 1..=200i64 {
+        let d = DegenerateFirstOrder::derive(n).unwrap();
+        let sum =
+            |v: &[(Rational, Rational)]| v.iter().fold(Dd::ZERO, |s, (a, q)| s + pi_csc_dd(a, q));
+        for (exact, raw) in [(&d.lift[1], &d.lift1_raw), (&d.torque[0], &d.torque0_raw)] {
+            let [c] = exact.as_slice() else {
+                panic!("n = {n}: one constant expected, got {exact:?}")
+            };
+            let reference = sum(raw);
+            if rounds_unambiguously(reference, 1e-28) {
+                assert_eq!(
+                    c.to_f64(),
+                    reference.to_f64(),
+                    "n = {n}: {c:?} is not the nearest f64 of {reference:?}"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 395, "only {checked} of 400 were unambiguous");
+}
