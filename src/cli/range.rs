@@ -395,4 +395,47 @@ mod tests {
         assert!(e.contains("is out of range"), "{e}");
         assert!(ZETA.parse_value("inf").unwrap_err().contains("not finite"));
     }
+
+    proptest::proptest! {
+        /// Any f64 typed in any notation: accepted exactly when inside the domain, and every
+        /// refusal names the flag and the range; never a panic.
+        #[test]
+        fn values_are_accepted_exactly_inside_their_domain(
+            bits in proptest::num::u64::ANY,
+            sci in proptest::bool::ANY,
+        ) {
+            let v = f64::from_bits(bits);
+            let typed = if sci { format!("{v:e}") } else { format!("{v}") };
+            for d in [ZETA, ALPHA] {
+                match d.parse_value(&typed) {
+                    Ok(x) => {
+                        proptest::prop_assert!(v.is_finite() && d.contains(v), "{typed} accepted");
+                        proptest::prop_assert_eq!(x.to_bits(), v.to_bits());
+                    }
+                    Err(e) => {
+                        proptest::prop_assert!(!(v.is_finite() && d.contains(v)), "{typed}: {e}");
+                        proptest::prop_assert!(e.contains(d.flag) && e.contains(&d.accepted()), "{e}");
+                    }
+                }
+            }
+        }
+
+        /// Any integer, however long: accepted exactly inside the domain, "out of range"
+        /// (never "not an integer") outside it.
+        #[test]
+        fn integers_of_any_length_are_judged_by_value(
+            digits in "[+-]?[0-9]{1,40}",
+        ) {
+            let value: Option<i128> = digits.parse().ok();
+            match parse_points(&digits) {
+                Ok(n) => proptest::prop_assert_eq!(Some(n as i128), value),
+                Err(e) => {
+                    proptest::prop_assert!(e.contains("out of range"), "{digits}: {e}");
+                    if let Some(v) = value {
+                        proptest::prop_assert!(!(2..=10_000).contains(&v));
+                    }
+                }
+            }
+        }
+    }
 }
