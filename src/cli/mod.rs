@@ -7,7 +7,7 @@ pub mod range;
 pub mod solve;
 
 use crate::export::Format;
-use crate::perturb::{ThinLayerSeries, MAX_ORDER};
+use crate::perturb::{ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -107,7 +107,7 @@ fn parse_n(s: &str) -> Result<Exponent, String> {
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
     #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_hyphen_values = true,
-        help = ORDERS.help("Highest order K of the expansion in η (the lift through η^K)"))]
+        help = ORDERS.help(&format!("Highest order K of the expansion in η (the lift through η^K; with the pressure terms p_k, that is without --lift-only, at most {MAX_SERIES_ORDER})")))]
     pub orders: usize,
     /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
     /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
@@ -178,6 +178,12 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let report = crate::scene::thin_layer::lift_report(&lift);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
+            Scene::ThinLayer(a) if a.orders > MAX_SERIES_ORDER => Err(CliError::BadInput(format!(
+                "--orders {} without --lift-only: the whole series, every pressure term p_k(x) exactly, \
+                 is accepted up to order {MAX_SERIES_ORDER} (about 30 s); beyond it the terms take many minutes \
+                 and gigabytes. Add --lift-only for the lift, load and torque coefficients through η^{} (seconds)",
+                a.orders, a.orders
+            ))),
             Scene::ThinLayer(a) => {
                 let bar = output::progress(a.orders as u64 + 1, "thin-layer", "order");
                 let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))

@@ -6,4 +6,4 @@ pub mod modular_lift;
 pub mod thin_layer;
 
 pub use modular_lift::ThinLayerLift;
-pub use thin_layer::{ThinLayerSeries, MAX_ORDER};
+pub use thin_layer::{ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};

@@ -21,8 +21,15 @@
 use crate::exact::spectral::{cached_gap_dot, GapSpectra};
 use crate::exact::{ClassError, GapFunction, Rational};
 
-/// Highest order accepted (the lift through $\eta^{K}$); the cost grows like $K^5$.
+/// Highest order accepted for the lift, load and torque coefficients (the lift through
+/// $\eta^{K}$, by the multimodular engine).
 pub const MAX_ORDER: usize = 150;
+
+/// Highest order accepted for the whole series with every $p_k(x)$: its cost grows like
+/// $K^5$ (about 30 s and 0.5 GiB at $K = 101$ on a 2-core machine; $K = 150$ ran for over
+/// 8 CPU-minutes and 1.9 GiB without finishing), so beyond this only the coefficients are
+/// offered.
+pub const MAX_SERIES_ORDER: usize = 101;
 
 /// The exact expansion through order $K$.
 #[derive(Clone, Debug)]
@@ -42,6 +49,8 @@ pub struct ThinLayerSeries {
 pub enum ThinLayerError {
     #[error("order {order} requested; accepted orders are 1..={MAX_ORDER}")]
     OrderOutOfRange { order: usize },
+    #[error("order {order} requested for the whole series with every p_k(x); it is accepted up to order {MAX_SERIES_ORDER} (beyond it, only the lift, load and torque coefficients, up to {MAX_ORDER})")]
+    SeriesOrderOutOfRange { order: usize },
     /// A multimodular identity failed modulo a prime ([`super::modular_lift`]): a bug.
     #[error("at order {order}, {stage} fails modulo the prime {prime}")]
     Inconsistent {
@@ -65,6 +74,9 @@ impl ThinLayerSeries {
     ) -> Result<ThinLayerSeries, ThinLayerError> {
         if orders == 0 || orders > MAX_ORDER {
             return Err(ThinLayerError::OrderOutOfRange { order: orders });
+        }
+        if orders > MAX_SERIES_ORDER {
+            return Err(ThinLayerError::SeriesOrderOutOfRange { order: orders });
         }
         let class = |order: usize, stage: &'static str| {
             move |source: ClassError| ThinLayerError::Class {

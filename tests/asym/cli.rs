@@ -162,3 +162,18 @@ fn negative_exponent_values_get_the_range_message() {
         assert!(err.contains("accepts"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
+    // `--orders 150` once ran for over 8 CPU-minutes and 1.9 GiB without finishing.
+    let limit = asym::perturb::MAX_SERIES_ORDER;
+    for k in [limit + 1, asym::perturb::MAX_ORDER] {
+        let out = asym(&["derive", "thin-layer", "--orders", &k.to_string()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(&format!("up to order {limit}")), "{err}");
+        assert!(err.contains("--lift-only"), "{err}");
+    }
+    let e = asym::perturb::ThinLayerSeries::derive(limit + 1, |_| {}).unwrap_err();
+    assert!(e.to_string().contains(&limit.to_string()), "{e}");
+}
