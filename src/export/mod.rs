@@ -61,9 +61,11 @@ impl Quantity {
             Quantity::Csc(c) => c.to_latex(),
             Quantity::Function(f) => formula::latex(f),
             Quantity::Expression { latex, .. } | Quantity::Closed { latex, .. } => latex.clone(),
-            Quantity::Numeric { value, error, .. } => {
-                format!("{} \\pm {error:.1e}", digits_within(*value, *error))
-            }
+            Quantity::Numeric { value, error, .. } => format!(
+                "{} \\pm {}",
+                table::latex_number(&digits_within(*value, *error)),
+                table::latex_number(&format!("{error:.1e}"))
+            ),
         }
     }
     /// SymPy syntax, or `None` for a numeric result.

@@ -90,7 +90,7 @@ fn json_number(v: f64) -> serde_json::Value {
 }
 
 /// `1.5e-3` → `1.5\times10^{-3}`.
-fn latex_number(s: &str) -> String {
+pub(super) fn latex_number(s: &str) -> String {
     match s.split_once('e') {
         Some((m, e)) => format!("{m}\\times10^{{{}}}", e.trim_start_matches('+')),
         None => s.to_string(),

@@ -62,7 +62,11 @@ fn degenerate_n2_text_and_latex() {
         snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
         prepend_module_to_snapshot => false,
         filters => vec![
-            (r"[-0-9.]+ (±|\\pm) [0-9.]+e-[0-9]+", "[numeric ± bound]"),
+            // A numeric value and its error, in text (1.5e-13) or LaTeX (1.5\times10^{-13}).
+            (
+                r"-?[0-9][0-9.]*(e-?[0-9]+|\\times10\^\{-?[0-9]+\})? (±|\\pm) [0-9.]+(e-?[0-9]+|\\times10\^\{-?[0-9]+\})",
+                "[numeric ± bound]",
+            ),
         ],
     }, {
         assert_cmd_snapshot!("degenerate_n2_text", degenerate("2", "text"));
