@@ -39,8 +39,68 @@ fn parse_zeta(s: &str) -> Result<Sweep, String> {
 fn parse_gamma(s: &str) -> Result<Sweep, String> {
     GAMMA.parse_sweep(s)
 }
-fn parse_alpha(s: &str) -> Result<f64, String> {
-    ALPHA.parse_value(s)
+/// The fluid fraction as typed: its nearest `f64` and $1 - \alpha$ correctly rounded from the
+/// exact decimal, so that α = 0.9999999999999999 scales the lift by 10⁻¹⁶ (not by
+/// 1 − fl(α) = 1.1·10⁻¹⁶) and α = 0.99999999999999999, whose `f64` is 1, is still accepted.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluidFraction {
+    pub alpha: f64,
+    pub solid: f64,
+}
+
+fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
+    use crate::exact::Rational;
+    let t = s.trim();
+    let Some(q) = exact_decimal(t) else {
+        return ALPHA.parse_value(t).map(|alpha| FluidFraction {
+            alpha,
+            solid: 1.0 - alpha,
+        });
+    };
+    let solid = &Rational::one() - &q;
+    if q.is_negative() || solid.signum() <= 0 {
+        return Err(format!(
+            "{t} is out of range: {} ({}) accepts {}",
+            ALPHA.flag,
+            ALPHA.what,
+            ALPHA.accepted()
+        ));
+    }
+    Ok(FluidFraction {
+        alpha: q.to_f64(),
+        solid: solid.to_f64(),
+    })
+}
+
+/// A decimal `[±]digits[.digits][e±n]` as an exact rational (`None` for anything else, or
+/// exponents beyond ±400, where `f64` parsing is already exact enough for 1 − α).
+fn exact_decimal(t: &str) -> Option<crate::exact::Rational> {
+    use crate::exact::{Integer, Rational};
+    let (mantissa, exponent) = match t.find(['e', 'E']) {
+        Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
+        None => (t, 0),
+    };
+    let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
+    let (int, frac) = body.split_once('.').unwrap_or((body, ""));
+    let digits = format!("{int}{frac}");
+    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    let shift = frac.len() as i64 - exponent;
+    if shift.abs() > 400 {
+        return None;
+    }
+    let mut n: Integer = digits.parse().ok()?;
+    if mantissa.starts_with('-') {
+        n = -n;
+    }
+    let ten = Rational::from(10);
+    let n = Rational::from_integer(n);
+    Some(if shift >= 0 {
+        &n / &ten.pow(shift as u32)
+    } else {
+        &n * &ten.pow((-shift) as u32)
+    })
 }
 
 #[derive(Args, Debug)]
@@ -85,7 +145,7 @@ pub struct PoroelasticArgs {
     pub gamma: Sweep,
     /// Fluid volume fraction α: a number in [0, 1).
     #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true)]
-    pub alpha: f64,
+    pub alpha: FluidFraction,
     #[command(flatten)]
     pub sweep: SweepArgs,
     #[command(flatten)]
@@ -139,11 +199,11 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
     use crate::scene::incompressible::{report, sweep};
     let report = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
         (_, Some(p)) => {
-            let (r, plot) = sweep(&p);
+            let (r, plot) = sweep(&p).map_err(|e| CliError::Failed(e.into()))?;
             write_plot(&plot, &a.sweep.plot)?;
             r
         }
-        (Sweep::Single(z), None) => report(z),
+        (Sweep::Single(z), None) => report(z).map_err(|e| CliError::Failed(e.into()))?,
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
@@ -153,11 +213,11 @@ pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
     use crate::scene::poroelastic::{report, sweep};
     let report = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
         (_, Some(p)) => {
-            let (r, plot) = sweep(&p, a.alpha);
+            let (r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
             write_plot(&plot, &a.sweep.plot)?;
             r
         }
-        (Sweep::Single(g), None) => report(g, a.alpha),
+        (Sweep::Single(g), None) => report(g, a.alpha.alpha, a.alpha.solid),
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     output::emit(&report.render(a.output.format), a.output.output.as_deref())

@@ -37,6 +37,14 @@ fn rule(n: usize) -> &'static [(f64, f64)] {
     }
 }
 
+/// Smallest panel edge. The first panel $[0, k_{\min}]$ contributes at most
+/// $\sup|\hat K(k)\,k|\,k_{\min}^4/4$ (every symbol here is $O(1/k)$ at worst), far below any
+/// value in `f64`; a response scale below it (γ or 1/ζ near the smallest doubles) is resolved
+/// by the panels doubling from $k_{\min}$, whose distance from the poles at $\pm i\,$scale is
+/// at least their width. Without the floor a scale of $5\cdot10^{-324}$ gives $e/4 = 0$ and
+/// the doubling never ends.
+pub const K_MIN: f64 = 1e-300;
+
 /// Panel edges on $[0, K_{\max}]$: $0$, then doubling from each scale (and from 1, the scale
 /// of $e^{-2k}$), so every panel is at most as wide as its distance from the origin.
 pub fn panel_edges(scales: &[f64]) -> Vec<f64> {
@@ -45,9 +53,9 @@ pub fn panel_edges(scales: &[f64]) -> Vec<f64> {
         if !(s.is_finite() && s > 0.0) {
             continue;
         }
-        let mut e = s.min(K_MAX);
-        // Start below the scale so the first panel [0, e] is already resolved.
-        e /= 4.0;
+        // Start below the scale so the first panel [0, e] is already resolved; at most
+        // log2(K_MAX/K_MIN) ≈ 1000 edges per scale.
+        let mut e = (s.min(K_MAX) / 4.0).max(K_MIN);
         while e < K_MAX {
             edges.push(e);
             e *= 2.0;
@@ -75,9 +83,21 @@ pub fn moment4_tail(k: f64) -> f64 {
     (-2.0 * k).exp() * (k.powi(4) / 2.0 + k.powi(3) + 1.5 * k * k + 1.5 * k + 0.75)
 }
 
+/// $\int_K^\infty k^6 e^{-2k} dk = e^{-2K}\sum_{j=0}^{6}\frac{6!}{j!}\frac{K^j}{2^{7-j}}$.
+pub fn moment6_tail(k: f64) -> f64 {
+    let mut term = 720.0 / 128.0;
+    let mut sum = 0.0;
+    for j in 0..=6 {
+        sum += term;
+        // 6!/(j+1)! K^{j+1}/2^{6-j} from 6!/j! K^j/2^{7-j}.
+        term *= 2.0 * k / (j + 1) as f64;
+    }
+    (-2.0 * k).exp() * sum
+}
+
 /// $\int_0^\infty g(k)\,dk$ for $g(k) = k^4 e^{-2k}\hat K(k)$ with `symbol` $=\hat K$,
-/// panels from `scales`, and `tail_bound` $\ge \sup_{k \ge K_{\max}} |\hat K(k)|$.
-pub fn moment_integral(symbol: &dyn Fn(f64) -> f64, scales: &[f64], tail_bound: f64) -> (f64, f64) {
+/// panels from `scales`, and `tail` $\ge \int_{K_{\max}}^\infty k^4e^{-2k}|\hat K(k)|\,dk$.
+pub fn moment_integral(symbol: &dyn Fn(f64) -> f64, scales: &[f64], tail: f64) -> (f64, f64) {
     let edges = panel_edges(scales);
     let g = |k: f64| k.powi(4) * (-2.0 * k).exp() * symbol(k);
     let (mut fine, mut diff, mut abs) = (0.0, 0.0, 0.0);
@@ -103,7 +123,7 @@ pub fn moment_integral(symbol: &dyn Fn(f64) -> f64, scales: &[f64], tail_bound: 
         fine += f;
         diff += (f - coarse).abs();
     }
-    let error = diff + tail_bound * moment4_tail(K_MAX) + 4.0 * f64::EPSILON * abs;
+    let error = diff + tail + 4.0 * f64::EPSILON * abs;
     (fine, error)
 }
 
@@ -111,10 +131,10 @@ pub fn moment_integral(symbol: &dyn Fn(f64) -> f64, scales: &[f64], tail_bound: 
 pub fn first_order_lift(
     symbol: &dyn Fn(f64) -> f64,
     scales: &[f64],
-    tail_bound: f64,
+    tail: f64,
     what: &str,
 ) -> Estimate {
-    let (v, e) = moment_integral(symbol, scales, tail_bound);
+    let (v, e) = moment_integral(symbol, scales, tail);
     let half_pi = std::f64::consts::FRAC_PI_2;
     Estimate {
         value: half_pi * v,
@@ -132,19 +152,52 @@ mod tests {
     #[test]
     fn winkler_and_half_space_symbols_give_the_exact_lifts() {
         let pi = std::f64::consts::PI;
-        let w = first_order_lift(&|_| 1.0, &[], 1.0, "Winkler");
+        let tail = moment4_tail(K_MAX);
+        let w = first_order_lift(&|_| 1.0, &[], tail, "Winkler");
         assert!((w.value - 3.0 * pi / 8.0).abs() < 1e-15, "{w:?}");
         assert!(w.error < 1e-13);
-        let h = first_order_lift(&|k| 2.0 * pi / k, &[], 1.0, "half-space");
+        let h = first_order_lift(&|k| 2.0 * pi / k, &[], tail, "half-space");
         assert!((h.value - 3.0 * pi * pi / 8.0).abs() < 1e-14, "{h:?}");
     }
 
     #[test]
+    fn tail_moments_match_their_closed_forms_at_zero() {
+        // ∫₀^∞ k⁴e^{−2k} = 4!/2⁵, ∫₀^∞ k⁶e^{−2k} = 6!/2⁷.
+        assert!((moment4_tail(0.0) - 0.75).abs() < 1e-15);
+        assert!((moment6_tail(0.0) - 5.625).abs() < 1e-15);
+        // Against a direct 40-point Gauss–Legendre sum on [K, K + 30].
+        let (k, span) = (K_MAX, 30.0);
+        let direct: f64 = rule(40)
+            .iter()
+            .map(|&(x, w)| {
+                let t = k + span * 0.5 * (x + 1.0);
+                w * t.powi(6) * (-2.0 * t).exp()
+            })
+            .sum::<f64>()
+            * span
+            * 0.5;
+        assert!((moment6_tail(k) - direct).abs() < 1e-12 * direct, "{direct:e}");
+    }
+
+    #[test]
     fn panels_cover_the_range_without_slivers() {
-        for s in [[1e-6], [1e-3], [0.3], [1.0], [7.0], [1e3], [1e9]] {
+        for s in [
+            [5e-324],
+            [1e-310],
+            [1e-300],
+            [1e-6],
+            [1e-3],
+            [0.3],
+            [1.0],
+            [7.0],
+            [1e3],
+            [1e9],
+            [f64::MAX],
+        ] {
             let e = panel_edges(&s);
             assert_eq!(e[0], 0.0);
             assert_eq!(*e.last().unwrap(), K_MAX);
+            assert!(e.len() < 1100, "{} edges for {s:?}", e.len());
             for w in e.windows(2) {
                 assert!(w[1] > w[0], "{e:?}");
                 // Each panel is no wider than twice its left edge (or is the first).

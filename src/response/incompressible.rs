@@ -57,9 +57,42 @@ impl IncompressibleLayer {
     pub fn lift_coefficient(&self) -> Estimate {
         self.first_order_lift()
     }
+    /// $C_i(\zeta)$ where it is a normal `f64` ($\zeta \ge$ [`ZETA_MIN`]); below, the reason,
+    /// with the value from the thin-layer law.
+    pub fn checked_lift_coefficient(&self) -> Result<Estimate, BelowDoubleRange> {
+        if self.zeta >= ZETA_MIN {
+            Ok(self.lift_coefficient())
+        } else {
+            Err(BelowDoubleRange { zeta: self.zeta })
+        }
+    }
+}
+
+/// The thinnest layer with a numeric $C_i$: $C_i(10^{-100}) \approx 3.7\cdot10^{-299}$ is still a
+/// normal `f64`; a thinner layer's $C_i \approx (15\pi^2/4)\zeta^3$ underflows to subnormals
+/// (lost digits) and then to 0.
+pub const ZETA_MIN: f64 = 1e-100;
+
+/// $C_i(\zeta)$ for $\zeta <$ [`ZETA_MIN`] is too small for `f64` arithmetic.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("at ζ = {} the coefficient C_i(ζ) = (15π²/4)ζ³(1 − (126/5)ζ² + …) ≈ {} is too small for double precision: below ζ = {} the quadrature's values underflow (smallest normal double 2.2e-308) and digits would be lost, so no value with an error bound is given (L = C_i η at first order). Give ζ ≥ {} for a numeric value", super::compact(self.zeta), thin_law_text(self.zeta), super::compact(ZETA_MIN), super::compact(ZETA_MIN))]
+pub struct BelowDoubleRange {
+    pub zeta: f64,
+}
+
+/// $(15\pi^2/4)\zeta^3$ as `m.mme-N`, through its decimal logarithm (the value underflows `f64`).
+fn thin_law_text(zeta: f64) -> String {
+    let log10 = (15.0 * PI * PI / 4.0).log10() + 3.0 * zeta.log10();
+    let exponent = log10.floor();
+    let mantissa = 10f64.powf(log10 - exponent);
+    format!("{mantissa:.2}e{exponent}")
 }
 
 /// $\varphi(u) = (\sinh u - u)/(1 + u^2/2 + \cosh u)$ for $u \ge 0$.
+///
+/// $0 \le \varphi(u) \le \min(1, u^3/12)$: the numerator $\sum_{n\ge1}u^{2n+1}/(2n+1)!$ is at most
+/// $\frac{u^3}{12}$ times the denominator, term by term ($u^3$: $\frac16 = \frac{2}{12}$; $u^{2n+1}$,
+/// $n \ge 2$: $\frac{1}{(2n+1)!} \le \frac{1}{12\,(2n-2)!}$ as $(2n+1)(2n)(2n-1) \ge 60$).
 pub fn phi(u: f64) -> f64 {
     if u < 2.0 {
         // sinh u − u = u³ Σ u^{2n}/(2n+3)!: no cancellation; 16 terms reach 2^32/35! ≈ 4e-31.
@@ -92,7 +125,10 @@ pub fn one_minus_phi(u: f64) -> f64 {
 
 impl Response for IncompressibleLayer {
     fn name(&self) -> String {
-        format!("incompressible layer ζ = {}, K̂ = 2πφ(2ζk)/k", self.zeta)
+        format!(
+            "incompressible layer ζ = {}, K̂ = 2πφ(2ζk)/k",
+            super::compact(self.zeta)
+        )
     }
     fn symbol(&self, k: f64) -> f64 {
         2.0 * PI * phi(2.0 * self.zeta * k) / k
@@ -104,6 +140,14 @@ impl Response for IncompressibleLayer {
     fn symbol_bound_beyond(&self, k: f64) -> f64 {
         // 0 ≤ φ < 1.
         2.0 * PI / k
+    }
+    fn tail_bound(&self) -> f64 {
+        // 0 ≤ φ(u) ≤ min(1, u³/12) (see `phi_cubic_bound`), so |K̂| ≤ 2π/k and also
+        // ≤ (2π/k)(2ζk)³/12 = (4π/3)ζ³k²: the second keeps the bound relative for thin layers.
+        use crate::numeric::wavenumber::{moment4_tail, moment6_tail, K_MAX};
+        let thick = 2.0 * PI / K_MAX * moment4_tail(K_MAX);
+        let thin = 4.0 * PI / 3.0 * self.zeta.powi(3) * moment6_tail(K_MAX);
+        thick.min(thin)
     }
 }
 

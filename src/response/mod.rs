@@ -52,13 +52,21 @@ pub trait Response {
     }
     /// An upper bound of $|\hat K(k)|$ for $k \ge$ `k` (bounds the truncated tail).
     fn symbol_bound_beyond(&self, k: f64) -> f64;
+    /// An upper bound of $\int_{K_{\max}}^\infty k^4e^{-2k}|\hat K(k)|\,dk$, the truncated tail; by
+    /// default from [`Response::symbol_bound_beyond`]. A response whose symbol is small
+    /// (a thin layer's $\hat K \propto \zeta^3$) bounds it more tightly, so that the error bound
+    /// stays relative.
+    fn tail_bound(&self) -> f64 {
+        use crate::numeric::wavenumber::{moment4_tail, K_MAX};
+        self.symbol_bound_beyond(K_MAX) * moment4_tail(K_MAX)
+    }
 
     /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error bound.
     fn first_order_lift(&self) -> Estimate {
         crate::numeric::wavenumber::first_order_lift(
             &|k| self.symbol(k),
             &self.scales(),
-            self.symbol_bound_beyond(crate::numeric::wavenumber::K_MAX),
+            self.tail_bound(),
             &self.name(),
         )
     }
@@ -76,10 +84,22 @@ pub fn rigid_pressure(x: f64) -> f64 {
     2.0 * x * t * t
 }
 
+/// A parameter as a reader wants it in a title or a method: the shortest decimal that reads
+/// back to the same `f64`, in scientific form outside $[10^{-4}, 10^{15})$ (so that
+/// $\gamma = 10^{-200}$ is `1e-200`, not two hundred zeros).
+pub fn compact(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Where a response's parameters are out of their domain.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParameterError {
-    #[error("{name} = {value} is out of range: {name} accepts {range}")]
+    #[error("{name} = {} is out of range: {name} accepts {range}", compact(*.value))]
     OutOfRange {
         name: &'static str,
         value: f64,

@@ -10,6 +10,16 @@
 //! to $C_p(\infty) = \frac{3\pi}{8}$, with
 //! $C_p = C_p(0) + \frac{\pi^3}{16}\gamma^2 + O(\gamma^4)$ and
 //! $C_p = \frac{3\pi}{8} - \frac{360}{\pi^5\gamma^2} + O(\gamma^{-4})$.
+//!
+//! **Small β, with a proved remainder.** Write $I(\beta) = \int_0^\infty k^6e^{-2k}/(\beta^2+k^2)\,dk$,
+//! so $C_p = \frac{3\pi}{8} - \frac4\pi I$. Dividing out $k^2 + \beta^2$ twice,
+//! $$ \frac{k^6}{\beta^2+k^2} = k^4 - \beta^2k^2 + \beta^4 - \frac{\beta^6}{\beta^2+k^2}, $$
+//! and $\int_0^\infty k^ne^{-2k}dk = n!/2^{n+1}$ give
+//! $I = \frac34 - \frac{\beta^2}{4} + \frac{\beta^4}{2} - \beta^6 F$ with
+//! $F = \int_0^\infty e^{-2k}/(\beta^2+k^2)\,dk \in \big(0, \frac{\pi}{2\beta}\big)$ (drop $e^{-2k}$), so
+//! $$ C_p = C_p(0) + \frac{\beta^2}{\pi} - \frac{2\beta^4}{\pi} + \theta\,2\beta^5,\qquad 0 < \theta < 1 . $$
+//! Below $\beta = 10^{-4}$ this is used with the midpoint $\theta = \tfrac12$ and error $\beta^5 \le 10^{-20}$:
+//! the quadrature's $\beta^2 + k^2$ underflows to $0/0$ near $\beta \approx 10^{-160}$.
 
 use super::{check, ParameterError, Response};
 use crate::numeric::degenerate::Estimate;
@@ -20,6 +30,9 @@ use std::f64::consts::PI;
 pub struct PoroelasticLayer {
     gamma: f64,
     alpha: f64,
+    /// $1 - \alpha$, kept apart: for $\alpha$ typed as $1 - 10^{-16}$ the nearest `f64` to
+    /// $\alpha$ is $1 - 1.1\cdot10^{-16}$, and $1 - \alpha$ in `f64` would be 11 % off.
+    solid: f64,
 }
 
 impl Default for PoroelasticLayer {
@@ -27,6 +40,7 @@ impl Default for PoroelasticLayer {
         PoroelasticLayer {
             gamma: 1.0,
             alpha: 0.0,
+            solid: 1.0,
         }
     }
 }
@@ -41,7 +55,35 @@ impl PoroelasticLayer {
             (0.0..1.0).contains(&alpha),
             "a number in [0, 1)",
         )?;
-        Ok(PoroelasticLayer { gamma, alpha })
+        Ok(PoroelasticLayer {
+            gamma,
+            alpha,
+            solid: 1.0 - alpha,
+        })
+    }
+    /// The layer with fluid fraction α known through `alpha` (its nearest `f64`, which may
+    /// round to 1) and `solid` $= 1 - \alpha$ (correctly rounded from the exact decimal α the
+    /// user typed). Refuses $\gamma < 0$, `solid` outside $(0, 1]$, and a `solid` further than
+    /// rounding from `1 − alpha`.
+    pub fn from_fractions(gamma: f64, alpha: f64, solid: f64) -> Result<Self, ParameterError> {
+        check("γ", gamma, gamma >= 0.0, "a finite number ≥ 0")?;
+        check("α", alpha, (0.0..=1.0).contains(&alpha), "a number in [0, 1)")?;
+        let near = (solid - (1.0 - alpha)).abs() <= 2.0 * f64::EPSILON;
+        check(
+            "1 − α",
+            solid,
+            solid > 0.0 && solid <= 1.0 && near,
+            "a number in (0, 1] equal to 1 − α up to rounding",
+        )?;
+        Ok(PoroelasticLayer {
+            gamma,
+            alpha,
+            solid,
+        })
+    }
+    /// $1 - \alpha$, the solid fraction that scales the lift.
+    pub fn solid_fraction(&self) -> f64 {
+        self.solid
     }
     pub fn gamma(&self) -> f64 {
         self.gamma
@@ -53,14 +95,20 @@ impl PoroelasticLayer {
     pub fn beta(&self) -> f64 {
         self.gamma * PI * PI / 4.0
     }
-    /// $C_p(\gamma) = L_1/(1-\alpha)$, with its error bound.
+    /// $C_p(\gamma) = L_1/(1-\alpha)$, with its error bound: the small-β expansion with its
+    /// proved remainder for $\beta < 10^{-4}$, the wavenumber quadrature beyond.
     pub fn lift_coefficient(&self) -> Estimate {
-        self.first_order_lift()
+        let b = self.beta();
+        if b < SERIES_BELOW_BETA {
+            fast_motion(b)
+        } else {
+            self.first_order_lift()
+        }
     }
     /// $L_1 = (1-\alpha)\,C_p(\gamma)$.
     pub fn lift(&self) -> Estimate {
         let c = self.lift_coefficient();
-        let s = 1.0 - self.alpha;
+        let s = self.solid;
         Estimate {
             value: s * c.value,
             error: s * c.error + f64::EPSILON * (s * c.value).abs(),
@@ -73,7 +121,7 @@ impl Response for PoroelasticLayer {
     fn name(&self) -> String {
         format!(
             "poroelastic layer γ = {}, K̂ = 1 − (8/π²) k²/(β² + k²)",
-            self.gamma
+            super::compact(self.gamma)
         )
     }
     fn symbol(&self, k: f64) -> f64 {
@@ -96,6 +144,23 @@ impl Response for PoroelasticLayer {
 /// $C_p(0) = 3\pi/8 - 3/\pi$, exactly (the fast-motion limit).
 pub fn fast_limit() -> f64 {
     3.0 * PI / 8.0 - 3.0 / PI
+}
+
+/// Where $C_p$ switches from the quadrature to the expansion with remainder $2\beta^5$.
+pub const SERIES_BELOW_BETA: f64 = 1e-4;
+
+/// $C_p = C_p(0) + \beta^2/\pi - 2\beta^4/\pi + \theta\,2\beta^5$, $0 < \theta < 1$ (module docs): the
+/// midpoint, with the remainder $\beta^5$ and the rounding of $C_p(0)$ as the error bound.
+pub fn fast_motion(beta: f64) -> Estimate {
+    let b2 = beta * beta;
+    let value = fast_limit() + b2 / PI * (1.0 - 2.0 * b2) + beta * b2 * b2;
+    Estimate {
+        value,
+        error: beta * b2 * b2 + 4.0 * f64::EPSILON * value,
+        method: format!(
+            "small-β expansion C_p = 3π/8 − 3/π + β²/π − 2β⁴/π + θ·2β⁵ (0 < θ < 1, proved), β = γπ²/4 < {SERIES_BELOW_BETA:e}"
+        ),
+    }
 }
 
 /// $C_p(\infty) = 3\pi/8$, exactly (the slow-motion, Winkler limit).

@@ -4,8 +4,8 @@ use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
-use crate::response::incompressible::{thick_moment, thin_series};
-use crate::response::IncompressibleLayer;
+use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
+use crate::response::{compact, IncompressibleLayer};
 use std::f64::consts::PI;
 
 fn half_space() -> f64 {
@@ -160,9 +160,11 @@ fn paper_notes() -> Vec<String> {
 }
 
 /// The report for `asym derive incompressible --zeta Z`.
-pub fn report(zeta: f64) -> Report {
+pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
+    let c = IncompressibleLayer::new(zeta)
+        .expect("ζ validated at the edge")
+        .checked_lift_coefficient()?;
     let l = Limits::new();
-    let c = coefficient(zeta);
     let mut r = Report::new(
         "incompressible",
         "Bonded incompressible layer: h = 1 + x² + η K_ζ[p]",
@@ -185,7 +187,7 @@ pub fn report(zeta: f64) -> Report {
     r.facts.push(dimensional_fact());
     r.records = vec![Record {
         key: Some("asymptotes"),
-        title: format!("The two limits at ζ = {zeta}"),
+        title: format!("The two limits at ζ = {}", compact(zeta)),
         fields: vec![
             (
                 Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
@@ -215,11 +217,19 @@ pub fn report(zeta: f64) -> Report {
     r.notes = paper_notes();
     r.notes
         .push("an asymptote is shown (—) only where its first correction is below one half".into());
-    r
+    Ok(r)
 }
 
 /// The report for a sweep `--zeta A..B --points N`, and its plot.
-pub fn sweep(points: &[f64]) -> (Report, Plot) {
+pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
+    let values: Vec<Estimate> = points
+        .iter()
+        .map(|&z| {
+            IncompressibleLayer::new(z)
+                .expect("ζ validated at the edge")
+                .checked_lift_coefficient()
+        })
+        .collect::<Result<_, _>>()?;
     let l = Limits::new();
     let mut r = Report::new(
         "incompressible",
@@ -234,7 +244,6 @@ pub fn sweep(points: &[f64]) -> (Report, Plot) {
     r.method = method();
     r.facts = limit_facts(&l);
     r.facts.push(dimensional_fact());
-    let values: Vec<Estimate> = points.iter().map(|&z| coefficient(z)).collect();
     r.tables = vec![Table {
         key: "sweep",
         title: "C_i(ζ) and its asymptotes".into(),
@@ -305,7 +314,7 @@ pub fn sweep(points: &[f64]) -> (Report, Plot) {
             },
         ],
     };
-    (r, plot)
+    Ok((r, plot))
 }
 
 /// `5.2e-14` as `5.2\times10^{-14}`.

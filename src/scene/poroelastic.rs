@@ -6,7 +6,7 @@ use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
 use crate::response::poroelastic::{fast_limit, slow_limit};
-use crate::response::PoroelasticLayer;
+use crate::response::{compact, PoroelasticLayer};
 use std::f64::consts::PI;
 
 fn coefficient(gamma: f64) -> Estimate {
@@ -62,7 +62,7 @@ fn lift_scale() -> Monomial {
     )
 }
 
-fn facts(alpha: f64) -> Vec<Fact> {
+fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
     let fast = PiMultiple::new(Rational::ratio(3, 8), 1);
     let m = lift_scale();
     let g_small = 1e-4;
@@ -99,9 +99,27 @@ fn facts(alpha: f64) -> Vec<Fact> {
             text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),
             latex: format!("L = (1-\\alpha)\\,C_p(\\gamma)\\,{}", m.to_latex()),
             sympy: format!("(1 - alpha)*C_p(gamma)*{}", m.to_sympy()),
-            check: Some(format!("with α = {alpha}: L = {:.6} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", 1.0 - alpha)),
+            check: Some(format!("with α = {}: L = {} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", alpha_text(alpha, solid), compact(solid))),
         },
     ]
+}
+
+/// α for a reader: near 1 as `1 − (1 − α)`, since the nearest `f64` to α = 1 − 10⁻¹⁷ is 1.
+fn alpha_text(alpha: f64, solid: f64) -> String {
+    if solid < 1e-3 {
+        format!("1 − {}", compact(solid))
+    } else {
+        compact(alpha)
+    }
+}
+
+/// The parameters α (and 1 − α where `1.0 - alpha` would not reproduce it).
+fn alpha_parameters(alpha: f64, solid: f64) -> Vec<(&'static str, serde_json::Value)> {
+    let mut p = vec![("alpha", serde_json::json!(alpha))];
+    if solid != 1.0 - alpha {
+        p.push(("one_minus_alpha", serde_json::json!(solid)));
+    }
+    p
 }
 
 fn notes() -> Vec<String> {
@@ -112,19 +130,18 @@ fn notes() -> Vec<String> {
     ]
 }
 
-/// The report for `asym derive poroelastic --gamma G --alpha A`.
-pub fn report(gamma: f64, alpha: f64) -> Report {
-    let layer = PoroelasticLayer::new(gamma, alpha).expect("validated at the edge");
+/// The report for `asym derive poroelastic --gamma G --alpha A`, with `solid` $= 1 - \alpha$
+/// rounded from the exact α.
+pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
+    let layer = PoroelasticLayer::from_fractions(gamma, alpha, solid).expect("validated at the edge");
     let c = layer.lift_coefficient();
     let l = layer.lift();
     let mut r = Report::new(
         "poroelastic",
         "Thin poroelastic layer: h = 1 + x² + η(1 − α) K_γ[p]",
     );
-    r.parameters = vec![
-        ("gamma", serde_json::json!(gamma)),
-        ("alpha", serde_json::json!(alpha)),
-    ];
+    r.parameters = vec![("gamma", serde_json::json!(gamma))];
+    r.parameters.extend(alpha_parameters(alpha, solid));
     r.model = model();
     r.method = method();
     r.series = vec![Series::lift(
@@ -138,10 +155,10 @@ pub fn report(gamma: f64, alpha: f64) -> Report {
             },
         ],
     )];
-    r.facts = facts(alpha);
+    r.facts = facts(alpha, solid);
     r.records = vec![Record {
         key: Some("lift_coefficient"),
-        title: format!("C_p(γ) at γ = {gamma}, and its limits"),
+        title: format!("C_p(γ) at γ = {}, and its limits", compact(gamma)),
         fields: vec![
             (
                 Column::new("value", "C_p(γ)", "C_p(\\gamma)"),
@@ -179,7 +196,7 @@ fn asymptote(correction: f64, value: f64, limit: f64) -> Cell {
 }
 
 /// The report for a sweep `--gamma A..B --points N`, and its plot.
-pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
+pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
     let mut r = Report::new(
         "poroelastic",
         "Thin poroelastic layer: C_p(γ) over a range of γ",
@@ -188,11 +205,11 @@ pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
         ("gamma_from", serde_json::json!(points[0])),
         ("gamma_to", serde_json::json!(points[points.len() - 1])),
         ("points", serde_json::json!(points.len())),
-        ("alpha", serde_json::json!(alpha)),
     ];
+    r.parameters.extend(alpha_parameters(alpha, solid));
     r.model = model();
     r.method = method();
-    r.facts = facts(alpha);
+    r.facts = facts(alpha, solid);
     let values: Vec<Estimate> = points.iter().map(|&g| coefficient(g)).collect();
     r.tables = vec![Table {
         key: "sweep",
@@ -219,8 +236,8 @@ pub fn sweep(points: &[f64], alpha: f64) -> (Report, Plot) {
                         error: c.error,
                     },
                     Cell::Estimate {
-                        value: (1.0 - alpha) * c.value,
-                        error: (1.0 - alpha) * c.error,
+                        value: solid * c.value,
+                        error: solid * c.error + f64::EPSILON * solid * c.value,
                     },
                     asymptote(small(g) - fast_limit(), small(g), fast_limit()),
                     asymptote(slow_limit() - large(g), large(g), slow_limit()),
