@@ -189,8 +189,13 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
         .map_err(|e| CliError::Failed(e.into()))?;
     let mut report = crate::scene::soft_slider::report(&s);
     if a.maximum {
-        crate::scene::soft_slider::add_maximum(&mut report, a.y)
-            .map_err(|e| CliError::Failed(e.into()))?;
+        let bar = output::progress(0, "soft-slider maximum", "solves");
+        let found = crate::scene::soft_slider::add_maximum(&mut report, a.y, &mut |done, expected| {
+            bar.set_length(expected as u64);
+            bar.set_position(done as u64);
+        });
+        bar.finish_and_clear();
+        found.map_err(|e| CliError::Failed(e.into()))?;
     }
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }

@@ -415,27 +415,145 @@ fn newton(
     })
 }
 
-/// The softness of largest lift and that lift on `n` nodes: a scan of $L(\eta)$ on
-/// $0.025 \le \eta \le 1$ with continuation, then golden-section search in the bracket.
-pub fn slider_lift_maximum(log_y: f64, n: usize) -> Result<(f64, f64), SliderSolveError> {
-    let mut prev: Option<SliderSolution> = None;
-    let mut scan = Vec::new();
-    for i in 1..=40 {
-        let eta = 0.025 * i as f64;
-        let s = solve_slider(log_y, eta, n, prev.as_ref())?;
-        scan.push((eta, s.lift));
-        prev = Some(s);
-    }
-    let best = (1..scan.len() - 1)
-        .max_by(|&a, &b| scan[a].1.total_cmp(&scan[b].1))
-        .expect("an interior point");
-    let (mut a, mut b) = (scan[best - 1].0, scan[best + 1].0);
+/// The largest η the maximum search goes to; the lift of the slider has its maximum well
+/// below (η ≈ 0.25 at Y = 1000, ≈ 0.7 at Y = 3) or the gap closes first (Y ≤ 1).
+pub const ETA_SEARCH_CEILING: f64 = 10.0;
+
+/// The maximum of $L(\eta)$ on one grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LiftMaximum {
+    pub eta: f64,
+    pub lift: f64,
+    /// $d^2L/d\eta^2$ at `eta` by a central difference of step `step/4`: negative.
+    pub curvature: f64,
+    /// The scan step whose neighbours of the best point bracketed the maximum.
+    pub step: f64,
+    /// The bracket $(\eta_{i-1}, \eta_{i+1})$ around the scan's best point $\eta_i$.
+    pub bracket: (f64, f64),
+}
+
+/// η to six decimals without trailing zeros (scan points are multiples of the step).
+fn trim(eta: f64) -> String {
+    let s = format!("{eta:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// Why no maximum of the lift is reported.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MaximumError {
+    #[error("no interior maximum of the lift L(η) in the searched range: L increases over all {points} scanned softnesses up to η = {} (L = {lift_there:.6}), and {beyond}", trim(*searched_to))]
+    NoInteriorMaximum {
+        points: usize,
+        searched_to: f64,
+        lift_there: f64,
+        beyond: String,
+    },
+    #[error("the search for a maximum of L(η) found no solution at any softness down to η = {eta}: {source}")]
+    NoSolution { eta: f64, source: SliderSolveError },
+    #[error("the golden-section search for the maximum of L(η) ended at η = {eta}, the end of its bracket [{from}, {to}], or at d²L/dη² = {curvature:e} ≥ 0: not a maximum")]
+    NotAMaximum {
+        eta: f64,
+        from: f64,
+        to: f64,
+        curvature: f64,
+    },
+    #[error(transparent)]
+    Solve(#[from] SliderSolveError),
+}
+
+/// The softness of largest lift and that lift on `n` nodes, calling `on_solve` after every
+/// full solve (for a progress bar).
+///
+/// A scan $\eta_i = i\,\Delta$ with continuation ($\Delta = 0.025$, 40 points) brackets the
+/// maximum between the neighbours of its best point; the scan goes on past $40\Delta$ while
+/// $L$ still increases (up to [`ETA_SEARCH_CEILING`] or until the solve fails, as when the
+/// gap closes: then there is no interior maximum, an error), and restarts with $\Delta/20$ when
+/// the best point is the first one (or the first solve fails), which happens at large $Y$.
+/// Golden-section search in the bracket; the result is a maximum only if it lies strictly
+/// inside the bracket with $d^2L/d\eta^2 < 0$.
+pub fn slider_lift_maximum(
+    log_y: f64,
+    n: usize,
+    on_solve: &mut dyn FnMut(),
+) -> Result<LiftMaximum, MaximumError> {
+    let mut step = 0.025;
+    let (best, scan, step) = 'refine: loop {
+        let mut scan: Vec<SliderSolution> = Vec::new();
+        let mut failure = None;
+        for i in 1.. {
+            let eta = step * i as f64;
+            if eta > ETA_SEARCH_CEILING * (1.0 + 1e-12) {
+                break;
+            }
+            match solve_slider(log_y, eta, n, scan.last()) {
+                Ok(s) => {
+                    on_solve();
+                    scan.push(s);
+                }
+                Err(e) => {
+                    failure = Some(e);
+                    break;
+                }
+            }
+            let last = scan.len() - 1;
+            let top = (0..scan.len())
+                .max_by(|&a, &b| scan[a].lift.total_cmp(&scan[b].lift))
+                .expect("a point");
+            // Past 40 points only while L still increases; eight points below the best
+            // already bracket it (L(η) rises to one maximum and then falls).
+            if (i >= 40 && top < last) || last - top >= 8 {
+                break;
+            }
+        }
+        let too_fine = step < 1e-6;
+        let top = (0..scan.len()).max_by(|&a, &b| scan[a].lift.total_cmp(&scan[b].lift));
+        match top {
+            None | Some(0) if !too_fine => {
+                step /= 20.0;
+                continue 'refine;
+            }
+            None => {
+                return Err(MaximumError::NoSolution {
+                    eta: step,
+                    source: failure.expect("the scan stopped at a failure"),
+                })
+            }
+            Some(t) if t + 1 == scan.len() => {
+                let beyond = match failure {
+                    Some(e) => format!(
+                        "beyond it the solve fails ({e}): the lift grows until the solutions end"
+                    ),
+                    None => format!(
+                        "the search stops there (its ceiling): try the series L₁η + L₃η³, or a larger Y, whose maximum is at smaller η"
+                    ),
+                };
+                return Err(MaximumError::NoInteriorMaximum {
+                    points: scan.len(),
+                    searched_to: scan[t].eta,
+                    lift_there: scan[t].lift,
+                    beyond,
+                });
+            }
+            Some(t) => break (t, scan, step),
+        }
+    };
+    let (from, to) = if best == 0 {
+        (0.0, scan[1].eta)
+    } else {
+        (scan[best - 1].eta, scan[best + 1].eta)
+    };
+    let warm = &scan[best];
+    let mut lift = |eta: f64| {
+        let l = solve_slider(log_y, eta, n, Some(warm)).map(|s| s.lift);
+        on_solve();
+        l
+    };
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let warm = solve_slider(log_y, scan[best].0, n, None)?;
-    let lift = |eta: f64| solve_slider(log_y, eta, n, Some(&warm)).map(|s| s.lift);
+    let (mut a, mut b) = (from, to);
     let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
     let (mut fc, mut fd) = (lift(c)?, lift(d)?);
-    while b - a > 1e-9 {
+    let tol = 1e-9 * to;
+    while b - a > tol {
         if fc > fd {
             (b, d, fd) = (d, c, fc);
             c = b - ratio * (b - a);
@@ -447,7 +565,25 @@ pub fn slider_lift_maximum(log_y: f64, n: usize) -> Result<(f64, f64), SliderSol
         }
     }
     let eta = 0.5 * (a + b);
-    Ok((eta, lift(eta)?))
+    let top = lift(eta)?;
+    let h = step / 4.0;
+    let curvature = (lift(eta + h)? - 2.0 * top + lift(eta - h)?) / (h * h);
+    let inside = eta - from > 100.0 * tol && to - eta > 100.0 * tol;
+    if !inside || !(curvature < 0.0) {
+        return Err(MaximumError::NotAMaximum {
+            eta,
+            from,
+            to,
+            curvature,
+        });
+    }
+    Ok(LiftMaximum {
+        eta,
+        lift: top,
+        curvature,
+        step,
+        bracket: (from, to),
+    })
 }
 
 #[cfg(test)]

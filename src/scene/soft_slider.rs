@@ -231,19 +231,32 @@ pub fn report(s: &SoftSlider) -> Report {
 
 /// The maximum of the lift over η by full nonlinear solves (`--maximum`), with a convergence
 /// study on 128 and 256 nodes; added to the report as the record `maximum` and a note that
-/// compares it with the paper's η_max = 0.25 at Y = 1000.
-pub fn add_maximum(r: &mut Report, y: f64) -> Result<(), crate::numeric::slider::SliderSolveError> {
+/// compares it with the paper's η_max = 0.25 at Y = 1000. `progress(done, expected)` is called
+/// after every solve. Fails when $L(\eta)$ has no interior maximum (negative second derivative
+/// strictly inside the search bracket) on either grid.
+pub fn add_maximum(
+    r: &mut Report,
+    y: f64,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<(), crate::numeric::slider::MaximumError> {
     use crate::export::{Cell, Column, Record};
-    use crate::numeric::slider::{slider_lift_maximum, solve_slider};
+    use crate::numeric::slider::slider_lift_maximum;
     let log_y = y.ln();
-    let (eta_c, lift_c) = slider_lift_maximum(log_y, 128)?;
-    let (eta, lift) = slider_lift_maximum(log_y, 256)?;
+    // A default search is 40 scan solves, about 45 golden-section solves and 3 at the end,
+    // per grid; the bar's length grows if the search has to go further.
+    let mut done = 0;
+    let mut expected = 2 * (40 + 45 + 3);
+    let mut tick = || {
+        done += 1;
+        expected = expected.max(done + 1);
+        progress(done, expected);
+    };
+    let coarse = slider_lift_maximum(log_y, 128, &mut tick)?;
+    let fine = slider_lift_maximum(log_y, 256, &mut tick)?;
+    let (eta_c, lift_c) = (coarse.eta, coarse.lift);
+    let (eta, lift, curvature) = (fine.eta, fine.lift, fine.curvature);
     // Near a maximum L is flat: an evaluation noise ε in L moves the located maximum by
-    // about √(2ε/|L″|). L″ by a central difference on the fine grid; ε = 1e-12 (Newton
-    // residuals are below 1e-13).
-    let h = 0.01;
-    let at = |e: f64| solve_slider(log_y, e, 256, None).map(|s| s.lift);
-    let curvature = (at(eta + h)? - 2.0 * lift + at(eta - h)?) / (h * h);
+    // about √(2ε/|L″|); ε = 1e-12 (Newton residuals are below 1e-13).
     let flat = (2.0 * 1e-12 / curvature.abs()).sqrt();
     let eta_error = 2.0 * (eta - eta_c).abs() + flat;
     let lift_error = 2.0 * (lift - lift_c).abs() + 1e-12;
