@@ -17,7 +17,7 @@ const GAMMAS: [f64; 5] = [1e-4, 1e-2, 1.0, 1e2, 1e4];
 // An independent x-space toolkit (no code shared with asym::numeric or asym::response).
 
 /// Gauss–Legendre nodes on [−1, 1] by Newton on the Legendre recurrence (f64).
-fn gauss(n: usize) -> Vec<(f64, f64)> {
+pub(crate) fn gauss(n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
             let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
@@ -42,7 +42,7 @@ fn gauss(n: usize) -> Vec<(f64, f64)> {
 }
 
 /// ∫ f over the panels between consecutive `edges`, 24-point Gauss–Legendre per panel.
-fn panels(f: &dyn Fn(f64) -> f64, edges: &[f64], rule: &[(f64, f64)]) -> f64 {
+pub(crate) fn panels(f: &dyn Fn(f64) -> f64, edges: &[f64], rule: &[(f64, f64)]) -> f64 {
     edges
         .windows(2)
         .map(|w| {
