@@ -248,18 +248,22 @@ pub fn expansion_orders(kernel: GridKernel, n: usize) -> SliderOrders {
     }
 }
 
-/// $L_3$ at $\log Y$ = `log_y` with an error bound, from $N = 1024$ nodes.
+/// $L_3$ at $\log Y$ = `log_y` with an error estimate, from $N = 1024$ nodes.
 ///
 /// Past $N \approx 1000$ rounding (amplified by $\sec^2\theta$ near the ends) is as large as
-/// the truncation error, so the bound is the larger change to the neighbouring grids
-/// ($512$ and $2048$ nodes) plus a rounding floor.
+/// the truncation error, so the estimate is the larger change to the neighbouring grids
+/// ($512$ and $2048$ nodes) plus a rounding floor. The floor grows like $\log^2 Y$: the order-3
+/// equation carries $h_2^2$-like products with $h_2 \ni L_1\log Y$ that cancel exactly (L₃ is
+/// linear in $\log Y$) but round at their own size; measured, the rounding reaches
+/// $3\cdot10^{-14}(1+|\log Y|)^2$ (7e-9 at $\log Y = -454$, where the grid change is 1e-9).
 pub fn slider_lift3(log_y: f64) -> Estimate {
     let l = |n: usize| slider_orders(log_y, n).lift[3];
     let (a, b, c) = (l(512), l(1024), l(2048));
+    let floor = 1e-13 * (1.0 + b.abs()).max((1.0 + log_y.abs()).powi(2));
     Estimate {
         value: b,
-        error: (b - a).abs().max((c - b).abs()) + 1e-13 * (1.0 + b.abs()),
-        method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048)".into(),
+        error: (b - a).abs().max((c - b).abs()) + floor,
+        method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048, plus a rounding floor)".into(),
     }
 }
 

@@ -99,7 +99,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),
             latex: format!("L = (1-\\alpha)\\,C_p(\\gamma)\\,{}", m.to_latex()),
             sympy: format!("(1 - alpha)*C_p(gamma)*{}", m.to_sympy()),
-            check: Some(format!("with α = {}: L = {} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", alpha_text(alpha, solid), compact(solid))),
+            check: Some(format!("with α = {}: L = {} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid))),
         },
     ]
 }
@@ -110,6 +110,15 @@ fn alpha_text(alpha: f64, solid: f64) -> String {
         format!("1 − {}", compact(solid))
     } else {
         compact(alpha)
+    }
+}
+
+/// 1 − α to six decimals, or compactly where six decimals would hide it.
+fn solid_text(solid: f64) -> String {
+    if solid >= 1e-3 {
+        format!("{solid:.6}")
+    } else {
+        compact(solid)
     }
 }
 

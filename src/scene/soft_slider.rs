@@ -17,48 +17,100 @@ pub struct SoftSlider {
     pub lift3: Estimate,
     /// $a$ in $L_3(Y) = a - \frac{27\pi^4}{64}\log Y$, i.e. $L_3(1)$.
     pub lift3_intercept: Estimate,
-    /// $(L_3(Y_2) - L_3(1))/\log Y_2$, the numerical slope in $\log Y$ ($Y_2 = Y$, or 1000 if $Y = 1$).
+    /// $(L_3(Y_2) - L_3(1))/\log Y_2$, the numerical slope in $\log Y$ ($Y_2 = Y$, or 1000 if
+    /// $|\log Y| < 1$).
     pub slope_numeric: f64,
     /// $L_2$ on the grid (zero by symmetry).
     pub lift2_grid: f64,
 }
 
-/// $-3L_1^2 = -27\pi^4/64$: the exact coefficient of $\log Y$ in $L_3$.
+/// $-3L_1^2$ ($= -27\pi^4/64$ for $L_1 = 3\pi^2/8$): the exact coefficient of $\log Y$ in $L_3$,
+/// from the derived $L_1$.
 ///
 /// $\log Y$ enters only through the constant $\eta^2 L_1\log Y$ in $h_2$ ($\int p_0 = \int p_2 = 0$).
 /// A constant $\delta$ added to $h_0$ rescales the problem: $x = aX$, $h = a^2\hat h$,
 /// $p = a^{-3}\hat p$, $\hat\eta = \eta a^{-4}$ with $a^2 = 1+\delta$, so $L = a^{-6}L_1\eta + \dots$ and
 /// $\delta = \eta^2L_1\log Y$ contributes $-3L_1^2\log Y$ to $L_3$.
-pub fn log_y_slope() -> PiMultiple {
-    PiMultiple::new(Rational::ratio(-27, 64), 4)
+pub fn log_y_slope(lift1: &PiMultiple) -> PiMultiple {
+    let c = lift1.coeff();
+    PiMultiple::new(&Rational::from(-3) * &(c * c), 2 * lift1.pi_power())
 }
 
 impl SoftSlider {
     pub fn derive(y: f64) -> Result<SoftSlider, crate::response::first_order::FirstOrderError> {
         let hs = HalfSpace::new(y).expect("Y validated at the edge");
         let first = exact_first_order(&hs)?;
-        let lift3 = slider_lift3(y.ln());
-        let lift3_intercept = if y == 1.0 {
-            lift3.clone()
+        let log_y = y.ln();
+        let slope = log_y_slope(&first.lift1).to_f64();
+        let spectral = slider_lift3(log_y);
+        let lift3_intercept = if log_y == 0.0 {
+            spectral.clone()
         } else {
             slider_lift3(0.0)
         };
-        let y2 = if y == 1.0 { 1000f64 } else { y };
-        let other = if y == 1.0 {
-            slider_lift3(y2.ln())
-        } else {
-            lift3.clone()
+        // L₃(Y) = L₃(1) − 3L₁² log Y exactly: at large |log Y| this is more precise than the
+        // spectral value at Y, whose rounding grows like log² Y; report the smaller error.
+        let linear = Estimate {
+            value: lift3_intercept.value + slope * log_y,
+            error: lift3_intercept.error + 4.0 * f64::EPSILON * (slope * log_y).abs(),
+            method: format!(
+                "L₃(1) − 3L₁² log Y: the slope is exact (a constant added to the gap rescales the problem), L₃(1) by {}",
+                lift3_intercept.method
+            ),
         };
-        let grid = slider_orders(y.ln(), 1024);
+        // The numerical slope from a log Y of at least 1, so that it is not noise over a
+        // small difference.
+        let (log_y2, other) = if log_y.abs() >= 1.0 {
+            (log_y, spectral.clone())
+        } else {
+            (1000f64.ln(), slider_lift3(1000f64.ln()))
+        };
+        let lift3 = if linear.error < spectral.error {
+            linear
+        } else {
+            spectral
+        };
+        let grid = slider_orders(log_y, 1024);
         Ok(SoftSlider {
             y,
             first,
             lift1_wavenumber: hs.first_order_lift(),
-            slope_numeric: (other.value - lift3_intercept.value) / y2.ln(),
+            slope_numeric: (other.value - lift3_intercept.value) / log_y2,
             lift3,
             lift3_intercept,
             lift2_grid: grid.lift[2],
         })
+    }
+}
+
+/// The derived $p_1$ against the paper's $p_1 = 2\pi(2x^2-1)/(1+x^2)^4 = \pi(4t^3 - 6t^4)$.
+fn pressure1_against_paper(f: &crate::response::ExactFirstOrder) -> String {
+    use crate::exact::GapFunction;
+    let pi = |q: Rational| PiMultiple::new(q, f.pi_power + 1);
+    let paper = GapFunction::t_power(Rational::from(4), 3)
+        .add(&GapFunction::t_power(Rational::from(-6), 4));
+    let at_contact = f.pressure1.value_at_origin();
+    let sign = if at_contact.is_negative() {
+        "negative"
+    } else {
+        "positive"
+    };
+    let derived = format!(
+        "The derived p₁ is {sign} at the contact (p₁(0) = {}) and integrates to {}",
+        PiMultiple::new(at_contact.clone(), f.pi_power).to_text(),
+        f.lift1.to_text()
+    );
+    if f.pi_power == 1 && f.pressure1 == paper.scale(&Rational::from(-1)) {
+        let paper_lift = paper.integral_over_pi().map(|q| pi(q).to_text());
+        format!(
+            "the paper (§5) prints p₁ = 2π(2x² − 1)/(1 + x²)⁴, the negative: its integral is {}, not the {} it states; the sign of its order-η term 24πx(x² − 1)/(1 + x²)² is flipped in the same way. {derived}",
+            paper_lift.unwrap_or_else(|e| format!("(not integrable: {e})")),
+            f.lift1.to_text()
+        )
+    } else if f.pi_power == 1 && f.pressure1 == paper {
+        format!("agrees with the paper's p₁ = 2π(2x² − 1)/(1 + x²)⁴ (§5). {derived}")
+    } else {
+        format!("DIFFERS from the paper's p₁ = 2π(2x² − 1)/(1 + x²)⁴ (§5) and from its negative. {derived}")
     }
 }
 
@@ -74,7 +126,7 @@ fn pi_times(f: &crate::exact::GapFunction) -> Quantity {
 pub fn report(s: &SoftSlider) -> Report {
     let f = &s.first;
     let l1 = &f.lift1;
-    let slope = log_y_slope();
+    let slope = log_y_slope(l1);
     let mut r = Report::new(
         "soft-slider",
         "Soft slider on an elastic half-space: h = 1 + x² + η ∫ p(x′) log[Y/(x − x′)²] dx′",
@@ -93,7 +145,7 @@ pub fn report(s: &SoftSlider) -> Report {
     r.method = vec![
         "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{d}{dx}\\frac{1}{1+x^2}$ and $\\mathcal H[\\frac{1}{1+x^2}] = \\frac{x}{1+x^2}$, $h_1 = K[p_0] = \\frac{2\\pi x}{1+x^2}$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.".into(),
         format!(
-            "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right) = \\frac{{2\\pi(1-2x^2)}}{{(1+x^2)^4}}$, so $L_1 = {}$.",
+            "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right)$, so $L_1 = {}$.",
             PiMultiple::new(f.load1.clone(), f.pi_power).to_latex(),
             formula::latex(&f.pressure1),
             l1.to_latex()
@@ -131,10 +183,10 @@ pub fn report(s: &SoftSlider) -> Report {
         Fact {
             key: "first_order_pressure",
             title: "First-order pressure".into(),
-            text: format!("p₁ = 2π(1 − 2x²)/(1 + x²)⁴ = {}", pi_times(&f.pressure1).text()),
-            latex: "p_1 = \\frac{2\\pi(1-2x^2)}{(1+x^2)^4}".into(),
-            sympy: "2*pi*(1 - 2*x**2)/(1 + x**2)**4".into(),
-            check: Some("the paper (§5) prints p₁ = 2π(2x² − 1)/(1 + x²)⁴, the negative: its integral is −3π²/8, not the +3π²/8 it states; the sign of its order-η term 24πx(x² − 1)/(1 + x²)² is flipped in the same way. The derived p₁ is positive at the contact, like the thin layer's, and integrates to +3π²/8".into()),
+            text: format!("p₁ = π·({})", formula::text(&f.pressure1)),
+            latex: format!("p_1 = \\pi\\left({}\\right)", formula::latex(&f.pressure1)),
+            sympy: format!("pi*({})", formula::sympy(&f.pressure1)),
+            check: Some(pressure1_against_paper(f)),
         },
         Fact {
             key: "first_order_lift",
@@ -169,8 +221,10 @@ pub fn report(s: &SoftSlider) -> Report {
             ),
             sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
             check: Some(format!(
-                "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = −27π⁴/64 = {:.12} is confirmed by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
+                "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
+                slope.to_text(),
                 slope.to_f64(),
+                if (s.slope_numeric - slope.to_f64()).abs() < 1e-8 * slope.to_f64().abs() { "confirmed" } else { "NOT confirmed" },
                 s.slope_numeric
             )),
         },
@@ -208,7 +262,7 @@ pub fn report(s: &SoftSlider) -> Report {
             (
                 Column::new(
                     "log_y_slope",
-                    "∂L₃/∂log Y = −27π⁴/64",
+                    "∂L₃/∂log Y = −3L₁²",
                     "\\partial L_3/\\partial\\log Y",
                 ),
                 Cell::Value(slope.to_f64()),

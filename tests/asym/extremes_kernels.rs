@@ -464,3 +464,4 @@ fn survey_of_error_ratios() {
     );
 }
 
+

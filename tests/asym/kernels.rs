@@ -581,7 +581,8 @@ fn half_space_operator_on_the_grid_matches_x_space_quadrature() {
 
 #[test]
 fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
-    let slope = asym::scene::soft_slider::log_y_slope().to_f64();
+    let first = exact_first_order(&HalfSpace::new(1000.0).unwrap()).unwrap();
+    let slope = asym::scene::soft_slider::log_y_slope(&first.lift1).to_f64();
     assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-12);
     let l: Vec<_> = [0.0, 3.0, 1000f64.ln()]
         .iter()
