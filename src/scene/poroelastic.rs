@@ -246,7 +246,9 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
                     },
                     Cell::Estimate {
                         value: solid * c.value,
-                        error: solid * c.error + f64::EPSILON * solid * c.value,
+                        // The product rounds unless 1 − α = 1.
+                        error: solid * c.error
+                            + if solid == 1.0 { 0.0 } else { f64::EPSILON * solid * c.value },
                     },
                     asymptote(small(g) - fast_limit(), small(g), fast_limit()),
                     asymptote(slow_limit() - large(g), large(g), slow_limit()),
