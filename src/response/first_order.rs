@@ -12,8 +12,9 @@ use crate::perturb::ThinLayerSeries;
 
 /// A response whose first-order gap $K[p_0]$ is in the exact class.
 pub trait ClassResponse {
-    /// $K[p_0] = \pi^a f$: the class function $f$ and the power $a$.
-    fn first_order_gap(&self, p0: &GapFunction) -> (GapFunction, u32);
+    /// $K[p] = \pi^a f$ for a class pressure $p$ (the first order needs $p = p_0$): the class
+    /// function $f$ and the power $a$, or why $K[p]$ leaves the class.
+    fn first_order_gap(&self, p: &GapFunction) -> Result<(GapFunction, u32), ClassError>;
 }
 
 /// $h_1$, $C_1$, $p_1$ and $L_1$, exactly; every one is $\pi^a$ times a class quantity.
@@ -51,8 +52,10 @@ pub fn exact_first_order(response: &dyn ClassResponse) -> Result<ExactFirstOrder
         ThinLayerSeries::derive(1, |_| {}).map_err(|e| FirstOrderError::RigidGap(e.to_string()))?;
     let p0 = s.pressure[0].clone();
     let dp0 = p0.derivative();
-    let (h1, a) = response.first_order_gap(&p0);
     let class = |stage: &'static str| move |source| FirstOrderError::Class { stage, source };
+    let (h1, a) = response
+        .first_order_gap(&p0)
+        .map_err(class("first-order gap K[p₀]"))?;
     let t3 = GapFunction::t_power(Rational::one(), 3);
     // Everything in p₁′ but C₁t³: −6t³h₁ − 3t h₁ p₀′.
     let known = h1

@@ -3,7 +3,7 @@
 //! zero-mean pressures (the $\log Y$ part multiplies $\int p$ and first acts at order $\eta^2$).
 
 use super::{check, ClassResponse, ParameterError, Response};
-use crate::exact::{GapFunction, Poly, Rational};
+use crate::exact::{ClassError, GapFunction, Poly, Rational};
 
 /// A half-space with length parameter $Y = 2l^2(1-y^2)/(Rh_0)$ (eq. 5.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,12 +42,58 @@ impl Response for HalfSpace {
 }
 
 impl ClassResponse for HalfSpace {
-    /// $K[p_0] = 2\pi x/(1+x^2) = 2\pi\,x\,t$: with $p_0 = -\frac{d}{dx}t$ and $K = -2\pi\,\mathcal H\!\int$,
-    /// $K[p_0] = 2\pi\,\mathcal H[t]$, and $\mathcal H[1/(1+x^2)] = x/(1+x^2)$. ($\int p_0 = 0$, so $\log Y$
-    /// does not enter.) Returned as $x\,t$ with one power of $\pi$ (and the factor 2 in the class part).
-    fn first_order_gap(&self, p0: &GapFunction) -> (GapFunction, u32) {
-        debug_assert!(p0.integral_over_pi().map(|v| v.is_zero()).unwrap_or(false));
-        let xt = GapFunction::odd_part(Poly::monomial(Rational::from(2), 1)).expect("x t decays");
-        (xt, 1)
+    /// $K[p] = -2\pi\,\mathcal H[F]$ with $F$ the decaying antiderivative of $p$ (which needs
+    /// $\int p = 0$: otherwise $\log Y$ and $\log(1+x^2)$ enter and $K[p]$ leaves the class).
+    /// For $p_0 = -\frac{d}{dx}t$: $K[p_0] = 2\pi\,\mathcal H[t] = 2\pi\,x\,t$. Returned with one power
+    /// of $\pi$.
+    fn first_order_gap(&self, p: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
+        let f = p.decaying_antiderivative()?;
+        Ok((hilbert(&f)?.scale(&Rational::from(-2)), 1))
     }
+}
+
+/// The Hilbert transform $\mathcal H[f](x) = \frac1\pi\,\mathrm{p.v.}\!\int\frac{f(y)}{x-y}\,dy$ of a class
+/// function $f = E(t) + x\,O(t)$ with $E(0) = 0$.
+///
+/// $g_n = \big(\frac{i}{x+i}\big)^n = \big((1 + ix)\,t\big)^n = R_n(t) + i\,x\,S_n(t)$ is analytic in the upper
+/// half-plane and decays, so $\mathcal H[R_n] = x S_n$ and $\mathcal H[x S_n] = -R_n$. From
+/// $g_n = g_{n-1}\,g_1$ and $x^2 t = 1 - t$: $R_n = t R_{n-1} - (1-t) S_{n-1}$, $S_n = t(R_{n-1} + S_{n-1})$,
+/// $R_0 = 1$, $S_0 = 0$; both have degree $n$, leading coefficient $2^{n-1}$ and no constant term,
+/// so $E = \sum a_n R_n$ and $O = \sum b_n S_n$ by elimination from the top degree.
+pub fn hilbert(f: &GapFunction) -> Result<GapFunction, ClassError> {
+    let e = f.even();
+    if !e.coeff(0).is_zero() {
+        return Err(ClassError::EvenPartNotDecaying(e.coeff(0)));
+    }
+    let degree = e.degree().unwrap_or(0).max(f.odd().degree().unwrap_or(0));
+    let t = Poly::monomial(Rational::one(), 1);
+    let one_minus_t = Poly::from_i64(&[1, -1]);
+    let (mut r, mut s) = (vec![Poly::constant(Rational::one())], vec![Poly::zero()]);
+    for n in 1..=degree {
+        r.push(t.mul(&r[n - 1]).sub(&one_minus_t.mul(&s[n - 1])));
+        s.push(t.mul(&r[n - 1].add(&s[n - 1])));
+    }
+    // Coefficients of p in the basis b[1..=degree] (each b[n] of degree n).
+    let expand = |p: &Poly, b: &[Poly]| -> Vec<Rational> {
+        let mut rest = p.clone();
+        let mut c = vec![Rational::zero(); degree + 1];
+        for n in (1..=degree).rev() {
+            let top = rest.coeff(n);
+            if !top.is_zero() {
+                let a = &top / &b[n].coeff(n);
+                rest = rest.sub(&b[n].scale(&a));
+                c[n] = a;
+            }
+        }
+        debug_assert!(rest.is_zero(), "no constant term is left");
+        c
+    };
+    let (a, b) = (expand(e, &r), expand(f.odd(), &s));
+    let mut even = Poly::zero();
+    let mut odd = Poly::zero();
+    for n in 1..=degree {
+        even = even.sub(&r[n].scale(&b[n]));
+        odd = odd.add(&s[n].scale(&a[n]));
+    }
+    GapFunction::new(even, odd)
 }

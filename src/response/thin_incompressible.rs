@@ -7,7 +7,7 @@
 //! $h = 1 + x^2 - \eta_t\,p''$.
 
 use super::{ClassResponse, Response};
-use crate::exact::GapFunction;
+use crate::exact::{ClassError, GapFunction};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ThinIncompressible;
@@ -28,12 +28,12 @@ impl Response for ThinIncompressible {
 }
 
 impl ClassResponse for ThinIncompressible {
-    fn first_order_gap(&self, p0: &GapFunction) -> (GapFunction, u32) {
-        (
+    fn first_order_gap(&self, p0: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
+        Ok((
             p0.derivative()
                 .derivative()
                 .scale(&crate::exact::Rational::from(-1)),
             0,
-        )
+        ))
     }
 }

@@ -1,7 +1,7 @@
 //! The thin compressible (Winkler) layer: $K[p] = p$, $\hat K = 1$ (paper §3).
 
 use super::{ClassResponse, Response};
-use crate::exact::GapFunction;
+use crate::exact::{ClassError, GapFunction};
 
 /// The local "mattress" response $h_1 = p$.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -20,7 +20,7 @@ impl Response for Winkler {
 }
 
 impl ClassResponse for Winkler {
-    fn first_order_gap(&self, p0: &GapFunction) -> (GapFunction, u32) {
-        (p0.clone(), 0)
+    fn first_order_gap(&self, p0: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
+        Ok((p0.clone(), 0))
     }
 }

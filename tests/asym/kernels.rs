@@ -538,6 +538,39 @@ fn spectral_orders_reproduce_the_exact_thin_layer_through_third_order() {
     assert!((s.load[2] - exact.load_constant[2].to_f64()).abs() < 1e-11);
 }
 
+/// `HalfSpace::first_order_gap` is the response of the pressure it is given (it used to return
+/// the hand-derived 2πx/(1+x²) whatever the pressure): zero-mean class pressures, even and
+/// odd, against the spectral half-space operator on the grid; a pressure of nonzero mean,
+/// whose response carries log Y and log(1 + x²), is refused.
+#[test]
+fn half_space_gap_is_the_response_of_the_given_pressure() {
+    use asym::response::ClassResponse;
+    let t = |m: usize, c: i64| GapFunction::t_power(Rational::from(c), m);
+    let odd = |coeffs: &[i64]| GapFunction::odd_part(Poly::from_i64(coeffs)).unwrap();
+    let pressures = [
+        // p₀ = 2x t², the rigid pressure.
+        odd(&[0, 0, 2]),
+        // d/dx of t³ and of x t² (zero mean by construction), and a mixed sum.
+        t(3, 1).derivative(),
+        odd(&[0, 0, 1]).derivative(),
+        t(2, 5).add(&t(4, -3)).add(&odd(&[0, 1, 0, 7])).derivative(),
+    ];
+    let hs = HalfSpace::new(1000.0).unwrap();
+    for p in &pressures {
+        let (h, a) = hs.first_order_gap(p).unwrap();
+        let (nodes, grid) = half_space_on_grid(&|x| p.eval_f64(x), 1000f64.ln(), 512);
+        for (x, k) in nodes.iter().zip(&grid).step_by(7) {
+            let exact = PI.powi(a as i32) * h.eval_f64(*x);
+            assert!(
+                (exact - k).abs() < 1e-11 * (1.0 + k.abs()),
+                "p = {p:?}, x = {x}: class {exact} vs grid {k}"
+            );
+        }
+    }
+    // ∫ t² dx = π/2 ≠ 0.
+    assert!(hs.first_order_gap(&t(2, 1)).is_err());
+}
+
 #[test]
 fn half_space_operator_on_the_grid_matches_x_space_quadrature() {
     // K_Y[p₁] for the exact p₁ (mean 3π²/8, so the log(1+x²) and log Y parts are exercised),
