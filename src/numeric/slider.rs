@@ -527,9 +527,7 @@ pub fn slider_lift_maximum(
                     Some(e) => format!(
                         "beyond it the solve fails ({e}): the lift grows until the solutions end"
                     ),
-                    None => format!(
-                        "the search stops there (its ceiling): try the series L₁η + L₃η³, or a larger Y, whose maximum is at smaller η"
-                    ),
+                    None => "the search stops there (its ceiling): try the series L₁η + L₃η³, or a larger Y, whose maximum is at smaller η".to_string(),
                 };
                 return Err(MaximumError::NoInteriorMaximum {
                     points: scan.len(),
@@ -573,7 +571,9 @@ pub fn slider_lift_maximum(
     let h = step / 4.0;
     let curvature = (lift(eta + h)? - 2.0 * top + lift(eta - h)?) / (h * h);
     let inside = eta - from > 100.0 * tol && to - eta > 100.0 * tol;
-    if !inside || !(curvature < 0.0) {
+    // A NaN curvature is not a maximum either.
+    let concave = curvature < 0.0;
+    if !inside || !concave {
         return Err(MaximumError::NotAMaximum {
             eta,
             from,

@@ -176,7 +176,10 @@ mod tests {
             .sum::<f64>()
             * span
             * 0.5;
-        assert!((moment6_tail(k) - direct).abs() < 1e-12 * direct, "{direct:e}");
+        assert!(
+            (moment6_tail(k) - direct).abs() < 1e-12 * direct,
+            "{direct:e}"
+        );
     }
 
     #[test]

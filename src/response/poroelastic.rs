@@ -67,7 +67,12 @@ impl PoroelasticLayer {
     /// rounding from `1 − alpha`.
     pub fn from_fractions(gamma: f64, alpha: f64, solid: f64) -> Result<Self, ParameterError> {
         check("γ", gamma, gamma >= 0.0, "a finite number ≥ 0")?;
-        check("α", alpha, (0.0..=1.0).contains(&alpha), "a number in [0, 1)")?;
+        check(
+            "α",
+            alpha,
+            (0.0..=1.0).contains(&alpha),
+            "a number in [0, 1)",
+        )?;
         let near = (solid - (1.0 - alpha)).abs() <= 2.0 * f64::EPSILON;
         check(
             "1 − α",

@@ -142,7 +142,8 @@ fn notes() -> Vec<String> {
 /// The report for `asym derive poroelastic --gamma G --alpha A`, with `solid` $= 1 - \alpha$
 /// rounded from the exact α.
 pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
-    let layer = PoroelasticLayer::from_fractions(gamma, alpha, solid).expect("validated at the edge");
+    let layer =
+        PoroelasticLayer::from_fractions(gamma, alpha, solid).expect("validated at the edge");
     let c = layer.lift_coefficient();
     let l = layer.lift();
     let mut r = Report::new(
@@ -248,7 +249,11 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
                         value: solid * c.value,
                         // The product rounds unless 1 − α = 1.
                         error: solid * c.error
-                            + if solid == 1.0 { 0.0 } else { f64::EPSILON * solid * c.value },
+                            + if solid == 1.0 {
+                                0.0
+                            } else {
+                                f64::EPSILON * solid * c.value
+                            },
                     },
                     asymptote(small(g) - fast_limit(), small(g), fast_limit()),
                     asymptote(slow_limit() - large(g), large(g), slow_limit()),

@@ -201,7 +201,10 @@ fn incompressible_reference(zeta: f64) -> (f64, f64) {
         let s = m[0] / zeta.powi(4) - m[1] / zeta.powi(5) + m[2] / (2.0 * zeta.powi(6));
         let half_space = 3.0 * PI * PI / 8.0;
         let next = PI * PI / 16.0 * m[3] / (6.0 * zeta.powi(7));
-        return (half_space - PI * PI / 16.0 * s, next + 4.0 * EPS * half_space);
+        return (
+            half_space - PI * PI / 16.0 * s,
+            next + 4.0 * EPS * half_space,
+        );
     }
     let mut edges = vec![0.0];
     let mut e = (1.0f64).min(0.5 / zeta) / 32.0;
@@ -279,7 +282,9 @@ fn check_slider(y: f64) -> f64 {
         reference_error,
     ) * l.error
         / (l.error + reference_error);
-    let l1 = asym::response::HalfSpace::new(y).unwrap().first_order_lift();
+    let l1 = asym::response::HalfSpace::new(y)
+        .unwrap()
+        .first_order_lift();
     let r1 = within(
         &format!("L₁(Y = {y:e})"),
         l1.value,
@@ -354,7 +359,10 @@ fn poroelastic_gamma_near_zero_is_finite_and_right() {
         // The record's title names γ compactly (it printed 200 zeros).
         let text = asym(&["derive", "poroelastic", "--gamma", g]);
         let text = String::from_utf8_lossy(&text.stdout);
-        assert!(text.contains(&format!("at γ = {g}, and")), "γ = {g}: {text}");
+        assert!(
+            text.contains(&format!("at γ = {g}, and")),
+            "γ = {g}: {text}"
+        );
     }
     let out = asym(&[
         "derive",
@@ -377,7 +385,10 @@ fn poroelastic_alpha_near_one_scales_by_the_exact_solid_fraction() {
         .unwrap()
         .lift_coefficient()
         .value;
-    for (alpha, solid) in [("0.9999999999999999", 1e-16), ("0.99999999999999999", 1e-17)] {
+    for (alpha, solid) in [
+        ("0.9999999999999999", 1e-16),
+        ("0.99999999999999999", 1e-17),
+    ] {
         let out = asym(&[
             "derive",
             "poroelastic",
@@ -392,7 +403,10 @@ fn poroelastic_alpha_near_one_scales_by_the_exact_solid_fraction() {
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         let l1 = v["lift"][1]["value"].as_f64().unwrap();
         let err = v["lift"][1]["error"].as_f64().unwrap();
-        assert!((l1 - solid * c).abs() <= err, "α = {alpha}: {l1:e} ± {err:e}");
+        assert!(
+            (l1 - solid * c).abs() <= err,
+            "α = {alpha}: {l1:e} ± {err:e}"
+        );
     }
     let out = asym(&["derive", "poroelastic", "--gamma", "1", "--alpha", "1"]);
     assert_eq!(out.status.code(), Some(2));
@@ -405,7 +419,10 @@ fn incompressible_thin_layers_are_right_or_refused_with_the_reason() {
     let out = asym(&["derive", "incompressible", "--zeta", "1e-300"]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("3.70e-899") && err.contains("ζ ≥ 1e-100"), "{err}");
+    assert!(
+        err.contains("3.70e-899") && err.contains("ζ ≥ 1e-100"),
+        "{err}"
+    );
     for z in [1e-6, 1e-30, 1e-100] {
         let c = IncompressibleLayer::new(z).unwrap().lift_coefficient();
         assert!(c.error < 1e-14 * c.value, "ζ = {z:e}: {c:?}");
@@ -463,5 +480,3 @@ fn survey_of_error_ratios() {
         worst[3]
     );
 }
-
-
