@@ -130,6 +130,7 @@ pub struct SweepArgs {
 #[derive(Args, Debug)]
 pub struct IncompressibleArgs {
     /// Relative layer thickness ζ = H_l/√(2h₀R): a number > 0, or a range A..B (e.g. 1e-3..1e3).
+    /// Below 1e-100, C_i ≈ (15π²/4)ζ³ is too small for double precision: exit 1.
     #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_hyphen_values = true)]
     pub zeta: Sweep,
     #[command(flatten)]
@@ -143,7 +144,8 @@ pub struct PoroelasticArgs {
     /// Time ratio γ = τ/τ_p: a number ≥ 0, or a range A..B (e.g. 1e-4..1e4).
     #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_hyphen_values = true)]
     pub gamma: Sweep,
-    /// Fluid volume fraction α: a number in [0, 1).
+    /// Fluid volume fraction α: a number in [0, 1), read as an exact decimal so that 1 − α keeps
+    /// its digits (α = 0.99999999999999999 scales the lift by 1e-17).
     #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true)]
     pub alpha: FluidFraction,
     #[command(flatten)]

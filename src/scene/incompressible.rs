@@ -81,7 +81,7 @@ fn model() -> Vec<(String, String)> {
 fn method() -> Vec<String> {
     vec![
         "The first-order lift of any linear response is $L_1 = \\int W\\,K[p_0]\\,dx$ with $W = 12x(1-x^2)/(1+x^2)^4$ (integrate $h^3p' = C - 6h$ by parts at order $\\eta$); Parseval with $\\hat p_0 = -i\\pi k e^{-|k|}$, $\\hat W = -\\frac{i\\pi}{2}k^3e^{-|k|}$ gives $L_1 = \\frac\\pi2\\int_0^\\infty k^4e^{-2k}\\hat K(k)\\,dk$, which reproduces $3\\pi/8$ ($\\hat K = 1$) and $3\\pi^2/8$ ($\\hat K = 2\\pi/|k|$).".into(),
-        "Here $C_i(\\zeta) = \\pi^2\\int_0^\\infty k^3e^{-2k}\\varphi(2\\zeta k)\\,dk$ with $\\varphi(u) = (\\sinh u - u)/(1 + u^2/2 + \\cosh u)$, evaluated by a series for $u < 2$ (no cancellation in $\\sinh u - u$) and in $e^{-u}$-scaled form beyond (no overflow), and integrated by composite Gauss–Legendre on panels doubling from $k = 1/(8\\zeta)$; the bound is the 40- against 20-point change plus the tail.".into(),
+        "Here $C_i(\\zeta) = \\pi^2\\int_0^\\infty k^3e^{-2k}\\varphi(2\\zeta k)\\,dk$ with $\\varphi(u) = (\\sinh u - u)/(1 + u^2/2 + \\cosh u)$, evaluated by a series for $u < 2$ (no cancellation in $\\sinh u - u$) and in $e^{-u}$-scaled form beyond (no overflow), and integrated by composite Gauss–Legendre on panels doubling from $k = 1/(8\\zeta)$; the error is estimated by the 40- against 20-point change plus a bound on the tail ($0 \\le \\varphi(u) \\le \\min(1, u^3/12)$, so that it stays relative for thin layers). Below $\\zeta = 10^{-100}$, $C_i < 4\\cdot10^{-299}$ and the quadrature's values underflow: no value is given.".into(),
         "Thin layer: $\\varphi(u) = \\sum_j c_j u^{2j+3}$ with rational $c_j$ gives $C_i \\sim \\pi^2\\sum_j c_j\\frac{(2j+6)!}{16}\\zeta^{2j+3}$ (asymptotic: $\\varphi$ has poles at $u = \\pm1.478i$). Thick layer: with $u = 2\\zeta k$, $C_i - \\frac{3\\pi^2}{8} = -\\frac{\\pi^2}{16\\zeta^4}\\int_0^\\infty u^3e^{-u/\\zeta}[1 - \\varphi(u)]\\,du$, so $C_i \\sim \\frac{3\\pi^2}{8} - \\frac{\\pi^2}{16}\\left(\\frac{m_3}{\\zeta^4} - \\frac{m_4}{\\zeta^5} + \\dots\\right)$ with $m_n = \\int_0^\\infty u^n[1-\\varphi(u)]\\,du$.".into(),
     ]
 }
@@ -276,7 +276,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     r.notes = paper_notes();
     r.notes
         .push("an asymptote is shown (—) only where its first correction is below one half".into());
-    r.notes.push(format!("each C_i carries its own bound (column C_i_error in JSON); the largest relative bound in this sweep is {:.1e}", values.iter().map(|c| c.error / c.value).fold(0.0, f64::max)));
+    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().map(|c| c.error / c.value).fold(0.0, f64::max)));
     // Asymptotes drawn where they are within a factor 2 of the curve's scale.
     let plot = Plot {
         title: "Incompressible layer: first-order lift coefficient C_i(ζ)".into(),

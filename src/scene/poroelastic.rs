@@ -5,7 +5,7 @@ use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
-use crate::response::poroelastic::{fast_limit, slow_limit};
+use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
 use crate::response::{compact, PoroelasticLayer};
 use std::f64::consts::PI;
 
@@ -39,7 +39,7 @@ fn model() -> Vec<(String, String)> {
 fn method() -> Vec<String> {
     vec![
         "The first-order lift of any linear response is $L_1 = \\frac\\pi2\\int_0^\\infty k^4e^{-2k}\\hat K(k)\\,dk$ (adjoint weight $W = 12x(1-x^2)/(1+x^2)^4$ and Parseval). The memory integral maps $e^{ikx}$ to $\\frac{ik}{\\beta - ik}e^{ikx}$, $\\beta = \\gamma\\pi^2/4$; its odd (causal) part does not lift at first order, and the even part of the symbol is $1 - \\frac{8}{\\pi^2}\\frac{k^2}{\\beta^2+k^2}$.".into(),
-        "Hence $C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac4\\pi\\int_0^\\infty\\frac{k^6e^{-2k}}{\\beta^2+k^2}dk$, integrated by composite Gauss–Legendre on panels doubling from $\\beta/4$ (the poles at $k = \\pm i\\beta$); the bound is the 40- against 20-point change plus the tail. The integrand decreases in $\\beta$, so $C_p$ increases strictly with $\\gamma$.".into(),
+        "Hence $C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac4\\pi\\int_0^\\infty\\frac{k^6e^{-2k}}{\\beta^2+k^2}dk$, integrated by composite Gauss–Legendre on panels doubling from $\\beta/4$ (the poles at $k = \\pm i\\beta$); the error is estimated by the 40- against 20-point change plus a bound on the tail. Below $\\beta = 10^{-4}$ (where $\\beta^2 + k^2$ would underflow near $\\beta = 10^{-160}$) it is the expansion $C_p = \\frac{3\\pi}{8} - \\frac3\\pi + \\frac{\\beta^2}{\\pi} - \\frac{2\\beta^4}{\\pi} + \\theta\\,2\\beta^5$, $0 < \\theta < 1$, from $\\frac{k^6}{\\beta^2+k^2} = k^4 - \\beta^2k^2 + \\beta^4 - \\frac{\\beta^6}{\\beta^2+k^2}$ and $\\int_0^\\infty \\frac{e^{-2k}}{\\beta^2+k^2}dk < \\frac{\\pi}{2\\beta}$: a proved bound. The integrand decreases in $\\beta$, so $C_p$ increases strictly with $\\gamma$.".into(),
         "Limits: $\\gamma \\to 0$ gives $\\frac{3\\pi}{8}(1 - \\frac{8}{\\pi^2}) = \\frac{3\\pi}{8} - \\frac3\\pi$, and $\\frac4\\pi\\beta^2\\int_0^\\infty\\frac{k^4e^{-2k}}{\\beta^2+k^2}dk \\to \\beta^2/\\pi$ gives the correction $+\\frac{\\pi^3}{16}\\gamma^2$; $\\gamma \\to \\infty$ gives $\\frac{3\\pi}{8}$ with $-\\frac4\\pi\\cdot\\frac{6!}{2^7}\\beta^{-2} = -\\frac{360}{\\pi^5\\gamma^2}$.".into(),
     ]
 }
@@ -175,7 +175,12 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
                 Cell::Value(c.value),
             ),
             (
-                Column::new("error", "error bound", "\\text{error bound}"),
+                // Proved for the small-β expansion, estimated for the quadrature.
+                if layer.beta() < SERIES_BELOW_BETA {
+                    Column::new("error", "error bound", "\\text{error bound}")
+                } else {
+                    Column::new("error", "error estimate", "\\text{error estimate}")
+                },
                 Cell::Value(c.error),
             ),
             (
