@@ -108,7 +108,7 @@ pub struct SoftSliderArgs {
     /// Y = 2l²(1 − y²)/(R h₀), a number > 0 (the paper's long cylinder: 1000).
     #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true)]
     pub y: f64,
-    /// Also locate the maximum of the lift over η by full nonlinear solves (4–20 s; exits 1
+    /// Also locate the maximum of the lift over η by full nonlinear solves (5–25 s; exits 1
     /// when L(η) has no interior maximum before the solutions end, as for Y ≲ 2).
     #[arg(long)]
     pub maximum: bool,
