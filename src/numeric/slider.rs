@@ -468,7 +468,8 @@ pub enum MaximumError {
 /// The softness of largest lift and that lift on `n` nodes, calling `on_solve` after every
 /// full solve (for a progress bar).
 ///
-/// A scan $\eta_i = i\,\Delta$ with continuation ($\Delta = 0.025$, 40 points) brackets the
+/// A scan $\eta_i = i\,\Delta$ with continuation ($\Delta = 0.025$, up to 40 points, stopping eight
+/// points past its best: $L(\eta)$ is taken to rise to one maximum and then fall) brackets the
 /// maximum between the neighbours of its best point; the scan goes on past $40\Delta$ while
 /// $L$ still increases (up to [`ETA_SEARCH_CEILING`] or until the solve fails, as when the
 /// gap closes: then there is no interior maximum, an error), and restarts with $\Delta/20$ when

@@ -142,7 +142,7 @@ impl Response for IncompressibleLayer {
         2.0 * PI / k
     }
     fn tail_bound(&self) -> f64 {
-        // 0 ≤ φ(u) ≤ min(1, u³/12) (see `phi_cubic_bound`), so |K̂| ≤ 2π/k and also
+        // 0 ≤ φ(u) ≤ min(1, u³/12) (see [`phi`]), so |K̂| ≤ 2π/k and also
         // ≤ (2π/k)(2ζk)³/12 = (4π/3)ζ³k²: the second keeps the bound relative for thin layers.
         use crate::numeric::wavenumber::{moment4_tail, moment6_tail, K_MAX};
         let thick = 2.0 * PI / K_MAX * moment4_tail(K_MAX);
