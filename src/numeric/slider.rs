@@ -445,8 +445,9 @@ fn trim(eta: f64) -> String {
 /// Why no maximum of the lift is reported.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum MaximumError {
-    #[error("no interior maximum of the lift L(η) in the searched range: L increases over all {points} scanned softnesses up to η = {} (L = {lift_there:.6}), and {beyond}", trim(*searched_to))]
+    #[error("no interior maximum of the lift L(η) in the searched range: on {nodes} nodes L increases over all {points} scanned softnesses up to η = {} (L = {lift_there:.6}), and {beyond}", trim(*searched_to))]
     NoInteriorMaximum {
+        nodes: usize,
         points: usize,
         searched_to: f64,
         lift_there: f64,
@@ -531,6 +532,7 @@ pub fn slider_lift_maximum(
                     None => "the search stops there (its ceiling): try the series L₁η + L₃η³, or a larger Y, whose maximum is at smaller η".to_string(),
                 };
                 return Err(MaximumError::NoInteriorMaximum {
+                    nodes: n,
                     points: scan.len(),
                     searched_to: scan[t].eta,
                     lift_there: scan[t].lift,
@@ -594,6 +596,34 @@ pub fn slider_lift_maximum(
 #[cfg(test)]
 mod nonlinear_tests {
     use super::*;
+
+    /// The maximum search: at Y = 1e300 (64 nodes) the maximum (η ≈ 0.026) lies near the
+    /// first point of the default scan, so the scan must refine; at Y = 1 (128 nodes; 64 are
+    /// too few beyond η ≈ 1) the lift increases until the solutions end, so there is no
+    /// interior maximum (the old search reported the bracket end η = 1).
+    #[test]
+    fn maximum_search_refines_at_large_y_and_refuses_a_bracket_end() {
+        let mut solves = 0;
+        let m = slider_lift_maximum(1e300f64.ln(), 64, &mut || solves += 1).unwrap();
+        assert!(m.step < 0.025, "{m:?}");
+        assert!(m.bracket.0 < m.eta && m.eta < m.bracket.1, "{m:?}");
+        assert!(m.curvature < 0.0 && (0.02..0.03).contains(&m.eta), "{m:?}");
+        let side = |e: f64| solve_slider(1e300f64.ln(), e, 64, None).unwrap().lift;
+        let h = 0.1 * m.step;
+        assert!(
+            side(m.eta - h) < m.lift && side(m.eta + h) < m.lift,
+            "{m:?}"
+        );
+        assert!(solves > 40);
+        match slider_lift_maximum(0.0, 128, &mut || {}) {
+            Err(MaximumError::NoInteriorMaximum {
+                searched_to, nodes, ..
+            }) => {
+                assert!(searched_to > 1.0 && nodes == 128, "{searched_to}")
+            }
+            other => panic!("{other:?}"),
+        }
+    }
 
     /// Small η: the full solve minus L₁η + L₃η³ (the order-by-order expansion: the same grid
     /// operators, but the linearised order equations instead of the fixed point) scales
