@@ -17,7 +17,7 @@ const GAMMAS: [f64; 5] = [1e-4, 1e-2, 1.0, 1e2, 1e4];
 // An independent x-space toolkit (no code shared with asym::numeric or asym::response).
 
 /// Gauss–Legendre nodes on [−1, 1] by Newton on the Legendre recurrence (f64).
-fn gauss(n: usize) -> Vec<(f64, f64)> {
+pub(crate) fn gauss(n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
             let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
@@ -42,7 +42,7 @@ fn gauss(n: usize) -> Vec<(f64, f64)> {
 }
 
 /// ∫ f over the panels between consecutive `edges`, 24-point Gauss–Legendre per panel.
-fn panels(f: &dyn Fn(f64) -> f64, edges: &[f64], rule: &[(f64, f64)]) -> f64 {
+pub(crate) fn panels(f: &dyn Fn(f64) -> f64, edges: &[f64], rule: &[(f64, f64)]) -> f64 {
     edges
         .windows(2)
         .map(|w| {
@@ -538,6 +538,39 @@ fn spectral_orders_reproduce_the_exact_thin_layer_through_third_order() {
     assert!((s.load[2] - exact.load_constant[2].to_f64()).abs() < 1e-11);
 }
 
+/// `HalfSpace::first_order_gap` is the response of the pressure it is given (it used to return
+/// the hand-derived 2πx/(1+x²) whatever the pressure): zero-mean class pressures, even and
+/// odd, against the spectral half-space operator on the grid; a pressure of nonzero mean,
+/// whose response carries log Y and log(1 + x²), is refused.
+#[test]
+fn half_space_gap_is_the_response_of_the_given_pressure() {
+    use asym::response::ClassResponse;
+    let t = |m: usize, c: i64| GapFunction::t_power(Rational::from(c), m);
+    let odd = |coeffs: &[i64]| GapFunction::odd_part(Poly::from_i64(coeffs)).unwrap();
+    let pressures = [
+        // p₀ = 2x t², the rigid pressure.
+        odd(&[0, 0, 2]),
+        // d/dx of t³ and of x t² (zero mean by construction), and a mixed sum.
+        t(3, 1).derivative(),
+        odd(&[0, 0, 1]).derivative(),
+        t(2, 5).add(&t(4, -3)).add(&odd(&[0, 1, 0, 7])).derivative(),
+    ];
+    let hs = HalfSpace::new(1000.0).unwrap();
+    for p in &pressures {
+        let (h, a) = hs.first_order_gap(p).unwrap();
+        let (nodes, grid) = half_space_on_grid(&|x| p.eval_f64(x), 1000f64.ln(), 512);
+        for (x, k) in nodes.iter().zip(&grid).step_by(7) {
+            let exact = PI.powi(a as i32) * h.eval_f64(*x);
+            assert!(
+                (exact - k).abs() < 1e-11 * (1.0 + k.abs()),
+                "p = {p:?}, x = {x}: class {exact} vs grid {k}"
+            );
+        }
+    }
+    // ∫ t² dx = π/2 ≠ 0.
+    assert!(hs.first_order_gap(&t(2, 1)).is_err());
+}
+
 #[test]
 fn half_space_operator_on_the_grid_matches_x_space_quadrature() {
     // K_Y[p₁] for the exact p₁ (mean 3π²/8, so the log(1+x²) and log Y parts are exercised),
@@ -581,7 +614,8 @@ fn half_space_operator_on_the_grid_matches_x_space_quadrature() {
 
 #[test]
 fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
-    let slope = asym::scene::soft_slider::log_y_slope().to_f64();
+    let first = exact_first_order(&HalfSpace::new(1000.0).unwrap()).unwrap();
+    let slope = asym::scene::soft_slider::log_y_slope(&first.lift1).to_f64();
     assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-12);
     let l: Vec<_> = [0.0, 3.0, 1000f64.ln()]
         .iter()
