@@ -126,18 +126,32 @@ impl Plot {
         if x0 > x1 {
             return Err(PlotError::NoData(self.x_log || self.y_log));
         }
-        let (x0, x1) = pad(x0, x1, self.x_log);
-        let (y0, y1) = pad(y0, y1, self.y_log);
+        let (xm, ym) = (
+            AxisMap::new(x0, x1, self.x_log),
+            AxisMap::new(y0, y1, self.y_log),
+        );
+        let curves: Vec<Drawable> = curves
+            .into_iter()
+            .map(|(i, c, p)| {
+                let p = p.into_iter().map(|(x, y)| (xm.forward(x), ym.forward(y)));
+                (i, c, p.collect())
+            })
+            .collect();
+        let (x0, x1) = pad(xm.forward(x0), xm.forward(x1), xm.native_log());
+        let (y0, y1) = pad(ym.forward(y0), ym.forward(y1), ym.native_log());
+        let (x_label, y_label) = (|v: &f64| xm.label(*v), |v: &f64| ym.label(*v));
+        let labels: TickLabels = (&x_label, &y_label);
         let mut svg = String::new();
-        let result = match (self.x_log, self.y_log) {
-            (false, false) => self.draw(&mut svg, &curves, x0..x1, y0..y1),
-            (true, false) => self.draw(&mut svg, &curves, (x0..x1).log_scale(), y0..y1),
-            (false, true) => self.draw(&mut svg, &curves, x0..x1, (y0..y1).log_scale()),
+        let result = match (xm.native_log(), ym.native_log()) {
+            (false, false) => self.draw(&mut svg, &curves, x0..x1, y0..y1, labels),
+            (true, false) => self.draw(&mut svg, &curves, (x0..x1).log_scale(), y0..y1, labels),
+            (false, true) => self.draw(&mut svg, &curves, x0..x1, (y0..y1).log_scale(), labels),
             (true, true) => self.draw(
                 &mut svg,
                 &curves,
                 (x0..x1).log_scale(),
                 (y0..y1).log_scale(),
+                labels,
             ),
         };
         result.map_err(|e| PlotError::Drawing(e.to_string()))?;
@@ -154,6 +168,7 @@ impl Plot {
         curves: &[Drawable],
         x: X,
         y: Y,
+        (x_label, y_label): TickLabels,
     ) -> Result<(), Box<dyn std::error::Error + '_>>
     where
         X: AsRangedCoord<Value = f64>,
@@ -174,8 +189,8 @@ impl Plot {
             .configure_mesh()
             .x_desc(self.x_label.as_str())
             .y_desc(self.y_label.as_str())
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
+            .x_label_formatter(x_label)
+            .y_label_formatter(y_label)
             .draw()?;
         for &(i, curve, ref points) in curves {
             let (color, variant) = look(i);
@@ -300,19 +315,81 @@ fn wrap(label: &str, width: usize) -> Vec<String> {
     lines
 }
 
-/// A little room around the data; a degenerate range is widened so the axis exists.
+/// The tick-label formatters of the two axes.
+type TickLabels<'a> = (&'a dyn Fn(&f64) -> String, &'a dyn Fn(&f64) -> String);
+
+/// How an axis's values are drawn. plotters' own logarithmic axis needs a finite ratio of
+/// its ends and its linear axis a finite span (beyond them its tick search never ends), so a
+/// log axis over more than 250 decades, or reaching below 1e-300 or above 1e300, is drawn as the decimal exponent on a linear axis, and
+/// a linear axis wider than the largest `f64` at a quarter scale; the tick labels show the
+/// values themselves either way.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum AxisMap {
+    Native { log: bool },
+    Exponent,
+    Scaled(f64),
+}
+
+impl AxisMap {
+    fn new(lo: f64, hi: f64, log: bool) -> AxisMap {
+        if log && (!(hi / lo <= 1e250) || lo < 1e-300 || hi > 1e300) {
+            AxisMap::Exponent
+        } else if !log && !(hi - lo).is_finite() {
+            AxisMap::Scaled(0.25)
+        } else {
+            AxisMap::Native { log }
+        }
+    }
+    fn native_log(self) -> bool {
+        self == AxisMap::Native { log: true }
+    }
+    fn forward(self, v: f64) -> f64 {
+        match self {
+            AxisMap::Native { .. } => v,
+            AxisMap::Exponent => v.log10(),
+            AxisMap::Scaled(s) => v * s,
+        }
+    }
+    fn label(self, v: f64) -> String {
+        match self {
+            AxisMap::Native { .. } => tick_label(v),
+            AxisMap::Exponent => tick_label(10f64.powf(v)),
+            AxisMap::Scaled(s) => tick_label(v / s),
+        }
+    }
+}
+
+/// A little room around the data; a degenerate range is widened so the axis exists. The
+/// padded ends never leave the finite positive (log) or finite (linear) numbers: a range from
+/// 5e-324 or to 1.7e308 keeps its own end there, since an end at 0 or ∞ would never finish
+/// drawing.
 fn pad(lo: f64, hi: f64, log: bool) -> (f64, f64) {
+    let keep = |padded: f64, end: f64, ok: fn(f64) -> bool| if ok(padded) { padded } else { end };
     if log {
         let (a, b) = (lo.ln(), hi.ln());
         let m = if b > a { 0.04 * (b - a) } else { 1.0 };
-        ((a - m).exp(), (b + m).exp())
+        let positive = |v: f64| v.is_normal() && v > 0.0;
+        let (l, h) = (
+            keep((a - m).exp(), lo, positive),
+            keep((b + m).exp(), hi, positive),
+        );
+        if l < h {
+            (l, h)
+        } else {
+            // A single point at the very end of the numbers: widen towards the inside.
+            (lo.min(hi / 10.0), hi.max(lo * 10.0))
+        }
     } else {
-        let m = if hi > lo {
-            0.04 * (hi - lo)
+        let span = hi - lo;
+        let m = if span > 0.0 && span.is_finite() {
+            0.04 * span
+        } else if span > 0.0 {
+            0.0
         } else {
             lo.abs().max(1.0) * 0.1
         };
-        (lo - m, hi + m)
+        let finite = |v: f64| v.is_finite();
+        (keep(lo - m, lo, finite), keep(hi + m, hi, finite))
     }
 }
 
@@ -411,5 +488,40 @@ mod tests {
         // The dashed asymptote's legend sample is several short segments, not one line.
         let dashed_pieces = svg.matches("<polyline").count() + svg.matches("<line").count();
         assert!(dashed_pieces > 4, "{dashed_pieces} line elements");
+    }
+
+    #[test]
+    fn ranges_at_the_ends_of_the_numbers_draw_and_finish() {
+        // Once the padded end underflowed to 0 (or overflowed to ∞) and drawing never ended.
+        let cases = [
+            (true, vec![(5e-324, 1.0), (1e300, 2.0)]),
+            (true, vec![(1e-300, 1.0), (1.0, 2.0)]),
+            (true, vec![(1.0, 1.0), (f64::MAX, 2.0)]),
+            (true, vec![(f64::MAX, 1.0)]),
+            (true, vec![(5e-324, 1.0)]),
+            (false, vec![(-f64::MAX, 1.0), (f64::MAX, 2.0)]),
+        ];
+        for (x_log, points) in cases {
+            let plot = Plot {
+                title: "t".into(),
+                x_label: "x".into(),
+                y_label: "y".into(),
+                x_log,
+                y_log: false,
+                curves: vec![Curve {
+                    label: "c".into(),
+                    points: points.clone(),
+                    style: CurveStyle::Markers,
+                }],
+            };
+            let (tx, rx) = std::sync::mpsc::channel();
+            std::thread::spawn(move || {
+                let _ = tx.send(plot.to_svg().map(|s| s.len()));
+            });
+            let drawn = rx
+                .recv_timeout(std::time::Duration::from_secs(20))
+                .unwrap_or_else(|_| panic!("{points:?}: drawing did not finish in 20 s"));
+            assert!(drawn.is_ok(), "{points:?}: {drawn:?}");
+        }
     }
 }
