@@ -123,7 +123,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true)]
     pub points: Option<usize>,
     /// Also draw the coefficient and its asymptotes to FILE (SVG; needs a range A..B).
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
 }
 
@@ -176,16 +176,6 @@ fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f64>>, CliEr
     }
 }
 
-fn write_plot(plot: &crate::export::plot::Plot, path: &Option<PathBuf>) -> Result<(), CliError> {
-    if let Some(path) = path {
-        let svg = plot
-            .to_svg()
-            .map_err(|e| CliError::Failed(anyhow::anyhow!(e)))?;
-        output::emit(&svg, Some(path))?;
-    }
-    Ok(())
-}
-
 pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
     let s = crate::scene::soft_slider::SoftSlider::derive(a.y)
         .map_err(|e| CliError::Failed(e.into()))?;
@@ -205,28 +195,40 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
 
 pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
     use crate::scene::incompressible::{report, sweep};
-    let report = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
+    let (report, plot) = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p).map_err(|e| CliError::Failed(e.into()))?;
-            write_plot(&plot, &a.sweep.plot)?;
-            r
+            (r, Some(plot))
         }
-        (Sweep::Single(z), None) => report(z).map_err(|e| CliError::Failed(e.into()))?,
+        (Sweep::Single(z), None) => (report(z).map_err(|e| CliError::Failed(e.into()))?, None),
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
-    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+    emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())
 }
 
 pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
     use crate::scene::poroelastic::{report, sweep};
-    let report = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
+    let (report, plot) = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
-            write_plot(&plot, &a.sweep.plot)?;
-            r
+            (r, Some(plot))
         }
-        (Sweep::Single(g), None) => report(g, a.alpha.alpha, a.alpha.solid),
+        (Sweep::Single(g), None) => (report(g, a.alpha.alpha, a.alpha.solid), None),
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
-    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+    emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())
+}
+
+/// The report, and the plot when `--plot` asked for one (written only after the report).
+fn emit_sweep(
+    report: &crate::export::Report,
+    out: &super::OutputArgs,
+    sweep: &SweepArgs,
+    plot: Option<&crate::export::plot::Plot>,
+) -> Result<(), CliError> {
+    output::emit_with_plot(
+        &report.render(out.format),
+        out.output.as_deref(),
+        sweep.plot.as_deref().zip(plot),
+    )
 }

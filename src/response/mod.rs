@@ -85,15 +85,10 @@ pub fn rigid_pressure(x: f64) -> f64 {
 }
 
 /// A parameter as a reader wants it in a title or a method: the shortest decimal that reads
-/// back to the same `f64`, in scientific form outside $[10^{-4}, 10^{15})$ (so that
-/// $\gamma = 10^{-200}$ is `1e-200`, not two hundred zeros).
+/// back to the same `f64`, in scientific form outside $[10^{-4}, 10^{8})$ (so that
+/// $\gamma = 10^{-200}$ is `1e-200`, not two hundred zeros): [`crate::export::number`].
 pub fn compact(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || (1e-4..1e15).contains(&a) || !a.is_finite() {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    crate::export::number(v)
 }
 
 /// Where a response's parameters are out of their domain.
