@@ -30,6 +30,7 @@
 //! [`series::SmallEccentricitySeries`] derives the same quantities with no closed-form
 //! integral and no adjoint identity, as an exact check.
 
+pub mod ball;
 pub mod eccentricity;
 pub mod series;
 pub mod sommerfeld;
