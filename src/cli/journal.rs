@@ -2,7 +2,10 @@
 
 use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
 use super::{output, CliError, OutputArgs};
-use crate::scene::journal::{report, sweep_report, JournalError};
+use crate::scene::journal::{compact, open_gap, report, sweep_report, JournalError};
+
+/// Points of a sweep when `--points` is not given.
+const DEFAULT_POINTS: usize = 25;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -38,9 +41,10 @@ pub struct JournalArgs {
     /// Vertical eccentricity εz in (−1, 1), with εx² + εz² < 1.
     #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_hyphen_values = true)]
     pub eps_z: f64,
-    /// Number of points of a sweep (2 to 10000); log-spaced when the sweep spans two decades.
-    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_hyphen_values = true)]
-    pub points: usize,
+    /// Number of points of a sweep A..B (2 to 10000, default 25); log-spaced when the sweep
+    /// spans two decades. Refused with a single value.
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true)]
+    pub points: Option<usize>,
     /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.
     #[arg(long, value_name = "FILE.svg")]
@@ -51,9 +55,7 @@ pub struct JournalArgs {
 
 fn failed(e: JournalError) -> CliError {
     match e {
-        JournalError::GapCloses(u) => CliError::BadInput(format!(
-            "the gap closes: εx² + εz² = {u} must be below 1 (--eps-x and --eps-z)"
-        )),
+        e @ JournalError::GapCloses { .. } => CliError::BadInput(e.to_string()),
         e => CliError::Failed(e.into()),
     }
 }
@@ -64,18 +66,23 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
         Sweep::Single(v) => v,
         Sweep::Range { to, .. } => to,
     };
-    let u = top * top + a.eps_z * a.eps_z;
-    if u >= 1.0 {
-        return Err(CliError::BadInput(format!(
-            "εx = {top}, εz = {}: the gap closes (εx² + εz² = {u} ≥ 1); --eps-x and --eps-z accept values with εx² + εz² < 1",
-            a.eps_z
-        )));
-    }
+    // Exactly, on the decimals given (the largest εx of a sweep decides): in f64,
+    // 0.5376² + 0.8432² rounds below 1 while the decimals give 1.
+    open_gap(top, a.eps_z).map_err(failed)?;
     match a.eps_x {
         Sweep::Single(v) => {
+            // As for the other sweeps (`incompressible`, `poroelastic`): flags that only make
+            // sense for a range are refused, not ignored.
+            if a.points.is_some() {
+                return Err(CliError::BadInput(format!(
+                    "--points needs a range A..B: give --eps-x as A..B (e.g. --eps-x 0.1..0.9), not the single value {}",
+                    compact(v)
+                )));
+            }
             if a.plot.is_some() {
                 return Err(CliError::BadInput(format!(
-                    "--plot draws a sweep: give --eps-x A..B (a range in [0, 1)), not the single value {v}"
+                    "--plot draws a sweep: give --eps-x A..B (a range in [0, 1)), not the single value {}",
+                    compact(v)
                 )));
             }
             let r = report(v, a.eps_z).map_err(failed)?;
@@ -87,7 +94,7 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
             } else {
                 Spacing::Linear
             };
-            let points = a.eps_x.points(a.points, spacing);
+            let points = a.eps_x.points(a.points.unwrap_or(DEFAULT_POINTS), spacing);
             let (r, plot) = sweep_report(&points, a.eps_z).map_err(failed)?;
             if let Some(path) = &a.plot {
                 let svg = plot.to_svg().map_err(|e| CliError::Failed(e.into()))?;

@@ -50,8 +50,18 @@ impl Default for JournalParams {
     }
 }
 
+/// Below this eccentricity (other than 0) the solve is refused: $1 + \varepsilon\cos\theta$
+/// carries $\varepsilon$ to only $u/\varepsilon$ relative accuracy, every order is of size
+/// $\varepsilon$ while the terms that cancel in $p_k'$ are of size 1, and at $\varepsilon \lesssim 10^{-16}$
+/// both grids return exactly 0, a change of 0 and a bound of 0.
+pub const SMALLEST_ECCENTRICITY: f64 = 1e-3;
+
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum JournalNumericError {
+    #[error("ε = {0:e} is below {SMALLEST_ECCENTRICITY:e}: in f64 the rounding of 1 + ε cos θ swamps forces of size ε (use the exact small-ε series)")]
+    Unresolved(f64),
+    #[error("ε = 1 − {0:e} rounds to 1 in f64: the spectral solve needs 1 − ε of at least 2⁻⁵³")]
+    RoundsToContact(f64),
     #[error("the gap closes: εx² + εz² = {0} must be below 1 (and both finite)")]
     GapCloses(f64),
     #[error("the spectral solve did not settle by {nodes} nodes: the forces still changed by {reached:.1e} (relative), wanted {wanted:.1e}")]
@@ -175,6 +185,10 @@ pub fn solve(
     let e2 = eps_x * eps_x + eps_z * eps_z;
     if e2.is_nan() || e2 >= 1.0 || !eps_x.is_finite() || !eps_z.is_finite() {
         return Err(JournalNumericError::GapCloses(e2));
+    }
+    let e = eps_x.hypot(eps_z);
+    if e > 0.0 && e < SMALLEST_ECCENTRICITY {
+        return Err(JournalNumericError::Unresolved(e));
     }
     let mut n = params.min_nodes.next_power_of_two().max(8);
     let mut coarse = on_grid(eps_x, eps_z, params.orders, n);

@@ -8,6 +8,9 @@ use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Table};
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::numeric::journal::{solve, JournalNumeric, JournalNumericError, JournalParams};
+use crate::perturb::journal::ball::{
+    self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
+};
 use crate::perturb::journal::{
     eccentricity_for, ClassError, EccentricityFunction, HigherOrders, JournalBearing,
     SmallEccentricitySeries, TFunction,
@@ -26,39 +29,108 @@ pub enum JournalError {
     Class(#[from] ClassError),
     #[error(transparent)]
     Numeric(#[from] JournalNumericError),
-    #[error("the gap closes: εx² + εz² = {0} must be below 1")]
-    GapCloses(f64),
+    /// Bad input: the exact $\varepsilon_x^2 + \varepsilon_z^2$ of the decimals given is not below 1.
+    #[error("εx = {eps_x}, εz = {eps_z}: the gap closes (εx² + εz² {sum}, not below 1); --eps-x accepts [0, 1) and --eps-z (−1, 1) with εx² + εz² < 1")]
+    GapCloses {
+        eps_x: String,
+        eps_z: String,
+        sum: String,
+    },
+    #[error("evaluating an exact form at the input: {0}")]
+    Rounding(#[from] BallError),
     #[error("the closed forms of orders 2 and 3 could not be recovered from their exact values")]
     Reconstruction,
 }
 
-/// An exact closed form in $t$ evaluated at $\varepsilon$, times a rotation factor.
-/// `factor` is (value, SymPy, text, LaTeX) of the rotation factor.
+/// A parameter as people read it: plain decimals in the usual range, otherwise scientific
+/// notation with the shortest round-trip digits (1e-160, not a 160-digit decimal).
+pub fn compact(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || (1e-4..1e16).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// $\varepsilon^2 = \varepsilon_x^2 + \varepsilon_z^2$ exactly, for the decimals the inputs read as.
+pub fn exact_square(eps_x: f64, eps_z: f64) -> Rational {
+    let (ex, ez) = (decimal_rational(eps_x), decimal_rational(eps_z));
+    &(&ex * &ex) + &(&ez * &ez)
+}
+
+/// The exact $\varepsilon^2$ of the input, or why the gap closes. The check is exact: in `f64`
+/// $0.5376^2 + 0.8432^2$ is $1 - 2^{-52}$, while the decimals give exactly 1.
+pub fn open_gap(eps_x: f64, eps_z: f64) -> Result<Rational, JournalError> {
+    let closes = |sum: String| JournalError::GapCloses {
+        eps_x: compact(eps_x),
+        eps_z: compact(eps_z),
+        sum,
+    };
+    if !eps_x.is_finite() || !eps_z.is_finite() {
+        return Err(closes("is not finite".into()));
+    }
+    let u = exact_square(eps_x, eps_z);
+    let excess = &u - &Rational::one();
+    match excess.signum() {
+        -1 => Ok(u),
+        0 => Err(closes("= 1 exactly".into())),
+        _ => Err(closes(format!("= 1 + {}", compact(excess.to_f64())))),
+    }
+}
+
+/// The direction cosine $c/\varepsilon$ ($c = \varepsilon_x$ or $\pm\varepsilon_z$), with
+/// `at_zero` its value by convention at $\varepsilon = 0$ ($\varphi = 0$).
+fn direction(c: &Rational, at_zero: i64, p: &EccentricityPoint) -> Result<Ball, BallError> {
+    if p.u.is_zero() {
+        return Ok(Ball::integer(at_zero, p.prec));
+    }
+    Ball::rational(c, p.prec).div(&p.eps)
+}
+
+/// The correctly rounded value of $F(t)$, times a direction cosine $(c, \text{value at } \varepsilon = 0)$.
+fn t_value(f: &TFunction, factor: Option<(&Rational, i64)>, u: &Rational) -> Result<f64, BallError> {
+    rounded_at(u, &|p| {
+        let v = eval_t(f, p)?;
+        match factor {
+            None => Ok(v),
+            Some((c, z)) => Ok(v.mul(&direction(c, z, p)?)),
+        }
+    })
+}
+
+/// The correctly rounded value of a class function at $\varepsilon^2 = u$.
+fn class_value(f: &EccentricityFunction, u: &Rational) -> Result<f64, BallError> {
+    rounded_at(u, &|p| eval_eccentricity(f, p))
+}
+
+/// A closed form in $t$ at the input, times a rotation factor, with its correctly rounded
+/// value. `factor` is (SymPy, text, LaTeX) of the rotation factor.
 fn closed_t(
     f: &TFunction,
-    factor: (f64, &str, &str, &str),
-    eps: (f64, &str),
+    factor: (&str, &str, &str),
+    value: f64,
+    e_sympy: &str,
     name: (&str, &str),
 ) -> Quantity {
-    let e = eps.1;
+    let e = e_sympy;
     let sympy = f
         .to_sympy()
         .replace('t', &format!("(({e})/(1 + sqrt(1 - ({e})**2)))"));
-    let (pre_t, pre_l, pre_s) = if factor.1 == "1" {
+    let (pre_t, pre_l, pre_s) = if factor.0 == "1" {
         (String::new(), String::new(), String::new())
     } else {
         (
-            format!("{} ", factor.2),
-            format!("{}\\,", factor.3),
-            format!("({})*", factor.1),
+            format!("{} ", factor.1),
+            format!("{}\\,", factor.2),
+            format!("({})*", factor.0),
         )
     };
     Quantity::Closed {
         text: format!("{pre_t}{}(ε)", name.0),
         latex: format!("{pre_l}{}(\\varepsilon)", name.1),
         sympy: format!("{pre_s}({sympy})"),
-        // + 0.0 turns a −0 (cos φ = 0 times a negative) into 0.
-        value: factor.0 * f.eval_eps(eps.0) + 0.0,
+        value,
     }
 }
 
@@ -70,16 +142,42 @@ struct Surd {
     radicand: Integer,
 }
 
+/// Longest exact value printed digit by digit for people; a longer one (ε = 1e-160 gives
+/// rationals of hundreds of digits) is named by its closed form, and given in full in SymPy.
+const LONGEST_EXACT_TEXT: usize = 80;
+
 impl Surd {
-    fn to_f64(&self) -> f64 {
-        let r = self.radicand.to_string().parse::<f64>().unwrap_or(f64::NAN);
-        self.q.to_f64() * PI.powi(self.pi as i32) * r.sqrt()
+    /// The correctly rounded `f64` of $q\,\pi^a\sqrt r$ (the radicand may exceed the `f64` range).
+    fn to_f64(&self) -> Result<f64, BallError> {
+        let r = Rational::from_integer(self.radicand.clone());
+        ball::correctly_rounded(&|prec| {
+            Ok(Ball::rational(&self.q, prec)
+                .mul(&Ball::pi(prec).powi(self.pi))
+                .mul(&Ball::sqrt_of(&r, prec)))
+        })
     }
-    fn quantity(&self, value: f64) -> Quantity {
+    /// The exact value; `name` (text, LaTeX) stands in for digits too long to read.
+    fn quantity(&self, value: f64, name: (&str, &str)) -> Quantity {
         if self.q.is_zero() || self.radicand.is_zero() {
             return exact_zero();
         }
         let pm = PiMultiple::new(self.q.clone(), self.pi);
+        let long = pm.to_text().chars().count() + self.radicand.to_string().len() > LONGEST_EXACT_TEXT;
+        let root = |s: String| {
+            if self.radicand.is_one() {
+                s
+            } else {
+                format!("{s}*sqrt({})", self.radicand)
+            }
+        };
+        if long {
+            return Quantity::Closed {
+                text: name.0.to_string(),
+                latex: name.1.to_string(),
+                sympy: root(pm.to_sympy()),
+                value,
+            };
+        }
         if self.radicand.is_one() {
             return Quantity::Closed {
                 text: pm.to_text(),
@@ -142,11 +240,16 @@ fn exact_zero() -> Quantity {
 
 /// The asymptotes of $C_j$ and the paper's forms, evaluated at $\varepsilon$.
 struct Asymptotes {
+    /// $\varepsilon$ and $1 - \varepsilon$, correctly rounded from the exact input (near
+    /// contact $1-\varepsilon$ is not the difference of two `f64`s, and may be below $2^{-53}$).
+    eps: f64,
+    gap: f64,
     small: f64,
     contact: f64,
     paper_small: f64,
     paper_contact: f64,
-    local_exponent: f64,
+    /// $d\ln C_j/d\ln(1-\varepsilon)$; none at $\varepsilon = 0$, where it tends to $-\infty$.
+    local_exponent: Option<f64>,
 }
 
 fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f64) {
@@ -155,25 +258,31 @@ fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f
     (q, sqrt2, exponent, k)
 }
 
-fn asymptotes(j: &JournalBearing, e: f64) -> Asymptotes {
+/// $d\ln C_j/d\ln(1-\varepsilon)$ at $\varepsilon^2 = u > 0$, exactly differentiated and correctly rounded.
+fn local_exponent_at(cj: &EccentricityFunction, u: &Rational) -> Result<f64, BallError> {
+    rounded_at(u, &|p| ball::local_exponent(cj, p))
+}
+
+fn asymptotes(j: &JournalBearing, u: &Rational) -> Result<Asymptotes, BallError> {
     let cj = j.lift_coefficient();
     let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].to_f64() * PI;
     let (_, _, exponent, k) = contact_coefficient(cj);
-    let d = 1.0 - e;
-    // d ln C_j / d ln(1 − ε) by a central difference on the exact form.
-    let h = 1e-5 * d.min(e).max(1e-300);
-    let local_exponent = if e > 0.0 {
-        -(cj.eval(e + h).ln() - cj.eval(e - h).ln()) / (2.0 * h) * d
+    let e = rounded_at(u, &|p| Ok(p.eps.clone()))?;
+    let d = rounded_at(u, &|p| Ok(p.one_minus_eps.clone()))?;
+    let local_exponent = if u.is_zero() {
+        None
     } else {
-        0.0
+        Some(local_exponent_at(cj, u)?)
     };
-    Asymptotes {
+    Ok(Asymptotes {
+        eps: e,
+        gap: d,
         small: slope * e,
         contact: k * d.powf(exponent.to_f64()),
         paper_small: 115.0 * e,
         paper_contact: 12.3 * d.powi(-3),
         local_exponent,
-    }
+    })
 }
 
 fn sqrt2_text(q: &Rational, sqrt2: bool, pi: bool) -> (String, String) {
@@ -424,7 +533,7 @@ fn shared_facts(
         let (mut lo, mut hi) = (0.5f64, 0.999);
         for _ in 0..100 {
             let m = 0.5 * (lo + hi);
-            if asymptotes(j, m).local_exponent > -3.0 {
+            if local_exponent_at(cj, &(&decimal_rational(m) * &decimal_rational(m)))? > -3.0 {
                 lo = m;
             } else {
                 hi = m;
@@ -433,10 +542,11 @@ fn shared_facts(
         0.5 * (lo + hi)
     };
     let ratio = |e: f64| cj.eval(e) / (12.3 * (1.0 - e).powi(-3));
-    let exps: Vec<String> = [0.9, 0.99, 0.999]
-        .iter()
-        .map(|&e| format!("{:.3} at εx = {e}", asymptotes(j, e).local_exponent))
-        .collect();
+    let mut exps: Vec<String> = Vec::new();
+    for e in [0.9, 0.99, 0.999] {
+        let u = &decimal_rational(e) * &decimal_rational(e);
+        exps.push(format!("{:.3} at εx = {e}", local_exponent_at(cj, &u)?));
+    }
     let checks = [
         format!(
             "§9 \"L_z = 1 … ε_x = 0.053\": the Sommerfeld force {} equals 1 at εx = {root_digits}… (double-double bisection); at εx = 0.053 it is {at_paper:.6}. The paper's value holds to the three figures it gives",
@@ -513,7 +623,7 @@ fn shared_facts(
     });
     let notes = vec![
         "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
-        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input; orders 2 and 3 are exact closed forms in t = ε/(1 + √(1 − ε²)) evaluated in floating point; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
+        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are the closed forms in t = ε/(1 + √(1 − ε²)) recovered by interpolation (above: confirmed by further exact values, the ε-series and the numerics, with no proved degree bound), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
     ];
     Ok((facts, notes))
 }
@@ -553,10 +663,18 @@ fn method() -> Vec<String> {
 }
 
 /// The spectral check, or why it could not settle; other failures are errors.
-fn checked_numerics(e: f64) -> Result<Result<JournalNumeric, JournalNumericError>, JournalError> {
-    match solve(e, 0.0, &JournalParams::default()) {
+fn checked_numerics(
+    a: &Asymptotes,
+) -> Result<Result<JournalNumeric, JournalNumericError>, JournalError> {
+    if a.eps >= 1.0 {
+        // The exact ε is below 1, but its f64 rounds to 1: nothing for the numerics to resolve.
+        return Ok(Err(JournalNumericError::RoundsToContact(a.gap)));
+    }
+    match solve(a.eps, 0.0, &JournalParams::default()) {
         Ok(n) => Ok(Ok(n)),
-        Err(why @ JournalNumericError::NotConverged { .. }) => Ok(Err(why)),
+        Err(why @ (JournalNumericError::NotConverged { .. } | JournalNumericError::Unresolved(_))) => {
+            Ok(Err(why))
+        }
         Err(e) => Err(e.into()),
     }
 }
@@ -564,21 +682,14 @@ fn checked_numerics(e: f64) -> Result<Result<JournalNumeric, JournalNumericError
 /// The report for `asym derive journal --eps-x E [--eps-z E]`.
 pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     let j = JournalBearing::derive()?;
-    let u_f = eps_x * eps_x + eps_z * eps_z;
-    if u_f.is_nan() || u_f >= 1.0 {
-        return Err(JournalError::GapCloses(u_f));
-    }
+    // The input is the decimals given: the contact check and every value are exact on them.
+    let u = open_gap(eps_x, eps_z)?;
     let (ex, ez) = (decimal_rational(eps_x), decimal_rational(eps_z));
-    let u = &(&ex * &ex) + &(&ez * &ez);
-    let e = u_f.sqrt();
-    let (cphi, sphi) = if e > 0.0 {
-        (eps_x / e, eps_z / e)
-    } else {
-        (1.0, 0.0)
-    };
+    let a = asymptotes(&j, &u)?;
+    let e = a.eps;
     // The numerics only check the exact results: if they cannot settle (ε within ~1e-6 of
-    // contact) the report says so instead of failing.
-    let num = checked_numerics(e)?;
+    // contact) or cannot resolve ε at all, the report says so instead of failing.
+    let num = checked_numerics(&a)?;
     let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
@@ -603,8 +714,8 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             radicand: inside,
         }
     };
-    // Orders 2 and 3 from their closed forms in t, turned into the Cartesian frame; the
-    // parity zeros F_r,2 = F_t,3 = 0 are exact.
+    // Orders 2 and 3 from their closed forms in t, turned into the Cartesian frame and
+    // evaluated at the exact input in ball arithmetic; the parity zeros F_r,2 = F_t,3 = 0 are exact.
     let e_sympy = if eps_z == 0.0 {
         ex.to_string()
     } else {
@@ -615,37 +726,59 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     } else {
         (format!("{ex}/sqrt({u})"), format!("{ez}/sqrt({u})"))
     };
-    let at = (e, e_sympy.as_str());
+    let es = e_sympy.as_str();
     let t2 = ("F_t,2", "F_{t,2}");
     let r3 = ("F_r,3", "F_{r,3}");
     let fx2 = if eps_z == 0.0 {
         exact_zero()
     } else {
+        let v = t_value(&higher.force_t2, Some((&minus_ez, 0)), &u)?;
         closed_t(
             &higher.force_t2,
-            (-sphi, &format!("-{sin_s}"), "−sin φ", "-\\sin\\varphi"),
-            at,
+            (&format!("-{sin_s}"), "−sin φ", "-\\sin\\varphi"),
+            v,
+            es,
             t2,
         )
     };
-    let cos_f = (cphi, cos_s.as_str(), "cos φ", "\\cos\\varphi");
-    let fz2 = closed_t(&higher.force_t2, cos_f, at, t2);
-    let fx3 = closed_t(&higher.force_r3, cos_f, at, r3);
+    let cos_f = (cos_s.as_str(), "cos φ", "\\cos\\varphi");
+    let fz2 = closed_t(
+        &higher.force_t2,
+        cos_f,
+        t_value(&higher.force_t2, Some((&ex, 1)), &u)?,
+        es,
+        t2,
+    );
+    let fx3 = closed_t(
+        &higher.force_r3,
+        cos_f,
+        t_value(&higher.force_r3, Some((&ex, 1)), &u)?,
+        es,
+        r3,
+    );
     let fz3 = if eps_z == 0.0 {
         exact_zero()
     } else {
+        let v = t_value(&higher.force_r3, Some((&ez, 0)), &u)?;
         closed_t(
             &higher.force_r3,
-            (sphi, &sin_s, "sin φ", "\\sin\\varphi"),
-            at,
+            (&sin_s, "sin φ", "\\sin\\varphi"),
+            v,
+            es,
             r3,
         )
     };
-    let lift3 = closed_t(&higher.force_r3, (1.0, "1", "", ""), at, r3);
-    let load2 = closed_t(&higher.load2, (1.0, "1", "", ""), at, ("C₂", "C_2"));
-    let exact = |s: &Surd| {
-        let v = s.to_f64();
-        s.quantity(v)
+    let lift3_value = t_value(&higher.force_r3, None, &u)?;
+    let lift3 = closed_t(&higher.force_r3, ("1", "", ""), lift3_value, es, r3);
+    let load2 = closed_t(
+        &higher.load2,
+        ("1", "", ""),
+        t_value(&higher.load2, None, &u)?,
+        es,
+        ("C₂", "C_2"),
+    );
+    let exact = |s: &Surd, name: (&str, &str)| -> Result<Quantity, JournalError> {
+        Ok(s.quantity(s.to_f64()?, name))
     };
     let c0 = j.load_constant[0]
         .at_square(&u)
@@ -657,40 +790,41 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     };
     // p₀ = −6 ε sin(θ − φ)(2 + ε cos(θ − φ)) / ((2 + ε²)(1 + ε cos(θ − φ))²), with
     // ε cos(θ − φ) = εx cos θ + εz sin θ and ε sin(θ − φ) = εx sin θ − εz cos θ.
+    let xs = compact(eps_x);
     let (lin_t, lin_l, lin_s, sin_t, sin_l, sin_s) = if eps_z == 0.0 {
         (
-            format!("{eps_x} cos θ"),
-            format!("{eps_x}\\cos\\theta"),
+            format!("{xs} cos θ"),
+            format!("{xs}\\cos\\theta"),
             format!("{ex}*cos(theta)"),
-            format!("{eps_x} sin θ"),
-            format!("{eps_x}\\sin\\theta"),
+            format!("{xs} sin θ"),
+            format!("{xs}\\sin\\theta"),
             format!("{ex}*sin(theta)"),
         )
     } else {
         let (zs, za) = if eps_z < 0.0 {
-            ("−", -eps_z)
+            ("−", compact(-eps_z))
         } else {
-            ("+", eps_z)
+            ("+", compact(eps_z))
         };
         let (zm, zb) = if eps_z < 0.0 {
-            ("+", -eps_z)
+            ("+", compact(-eps_z))
         } else {
-            ("−", eps_z)
+            ("−", compact(eps_z))
         };
         let (ls, lm) = (zs.replace('−', "-"), zm.replace('−', "-"));
         (
-            format!("{eps_x} cos θ {zs} {za} sin θ"),
-            format!("{eps_x}\\cos\\theta {ls} {za}\\sin\\theta"),
+            format!("{xs} cos θ {zs} {za} sin θ"),
+            format!("{xs}\\cos\\theta {ls} {za}\\sin\\theta"),
             format!("{ex}*cos(theta) + ({ez})*sin(theta)"),
-            format!("{eps_x} sin θ {zm} {zb} cos θ"),
-            format!("{eps_x}\\sin\\theta {lm} {zb}\\cos\\theta"),
+            format!("{xs} sin θ {zm} {zb} cos θ"),
+            format!("{xs}\\sin\\theta {lm} {zb}\\cos\\theta"),
             format!("{ex}*sin(theta) - ({ez})*cos(theta)"),
         )
     };
     let p0 = Quantity::Expression {
         text: format!(
             "−6 ({sin_t})(2 + {lin_t}) / ({} (1 + {lin_t})²)",
-            decimal_rational(2.0 + u_f).to_f64()
+            compact((&Rational::from(2) + &u).to_f64())
         ),
         latex: format!(
             "-\\frac{{6\\,({sin_l})\\,(2 + {lin_l})}}{{(2 + \\varepsilon^2)\\,(1 + {lin_l})^2}}"
@@ -705,19 +839,23 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         ),
     };
     let (mut facts, mut notes) = shared_facts(&j, &higher)?;
-    let a = asymptotes(&j, e);
     // The exact C_j at this eccentricity, as a check of the spectral value.
-    let c_exact = cj.eval(e);
+    let c_exact = lift1.to_f64()?;
     match &num {
         Ok(num) => {
         let spectral = &num.force_x[1];
-        // Every exact order against the spectral numerics (independent of the closed forms).
+        // Every exact order against the spectral numerics (independent of the closed forms),
+        // both at the f64 eccentricity the numerics ran at.
+        let uc = {
+            let q = ball::f64_rational(e);
+            &q * &q
+        };
         let pairs = [
-            ("F_t,0", fs.eval(e), &num.force_z[0]),
-            ("C_j", c_exact, spectral),
-            ("F_t,2", higher.force_t2.eval_eps(e), &num.force_z[2]),
-            ("F_r,3", higher.force_r3.eval_eps(e), &num.force_x[3]),
-            ("C₂", higher.load2.eval_eps(e), &num.load[2]),
+            ("F_t,0", class_value(fs, &uc)?, &num.force_z[0]),
+            ("C_j", class_value(cj, &uc)?, spectral),
+            ("F_t,2", t_value(&higher.force_t2, None, &uc)?, &num.force_z[2]),
+            ("F_r,3", t_value(&higher.force_r3, None, &uc)?, &num.force_x[3]),
+            ("C₂", t_value(&higher.load2, None, &uc)?, &num.load[2]),
         ];
         let agree = pairs
             .iter()
@@ -766,7 +904,8 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     }
     if eps_z != 0.0 {
         notes.push(format!(
-            "εz ≠ 0: ε = √(εx² + εz²) = {e}, φ = atan2(εz, εx) = {:.12} rad",
+            "εz ≠ 0: ε = √(εx² + εz²) = {}, φ = atan2(εz, εx) = {:.12} rad",
+            compact(e),
             eps_z.atan2(eps_x)
         ));
     }
@@ -774,7 +913,8 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     let records = vec![Record {
         key: Some("asymptotes_here"),
         title: format!(
-            "C_j at ε = {e}: the exact value against the asymptotes and the paper's forms"
+            "C_j at ε = {}: the exact value against the asymptotes and the paper's forms",
+            compact(e)
         ),
         fields: vec![
             (col("lift", "C_j (exact)", "C_j"), Cell::Value(c_exact)),
@@ -808,13 +948,17 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     "d ln C_j / d ln(1 − ε)",
                     "\\frac{d\\ln C_j}{d\\ln(1-\\varepsilon)}",
                 ),
-                Cell::Value(a.local_exponent),
+                a.local_exponent.map_or(Cell::Absent, Cell::Value),
             ),
         ],
     }];
     Ok(Report {
         scene: "journal",
-        title: format!("Journal bearing on a thin compressible layer (paper §9): εx = {eps_x}, εz = {eps_z}"),
+        title: format!(
+            "Journal bearing on a thin compressible layer (paper §9): εx = {}, εz = {}",
+            compact(eps_x),
+            compact(eps_z)
+        ),
         parameters: vec![
             ("eps_x", serde_json::json!(eps_x)),
             ("eps_z", serde_json::json!(eps_z)),
@@ -826,7 +970,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 "F_r = \\mathbf F\\cdot\\hat{\\mathbf r} = \\sum_k F_{r,k}\\,\\eta^k,\\quad F_{r,1} = C_j(\\varepsilon)",
                 vec![
                     exact_zero(),
-                    exact(&lift1),
+                    exact(&lift1, ("C_j(ε)", "C_j(\\varepsilon)"))?,
                     exact_zero(),
                     lift3,
                 ],
@@ -837,7 +981,12 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fx",
                 latex_symbol: "{F_x}",
                 definition: "F_x = -\\int_0^{2\\pi} p\\cos\\theta\\,d\\theta = \\sum_k F_{x,k}\\eta^k".into(),
-                entries: vec![exact(&fx0), exact(&fx1), fx2, fx3],
+                entries: vec![
+                    exact(&fx0, ("−sin φ F_t,0(ε)", "-\\sin\\varphi\\,F_{t,0}(\\varepsilon)"))?,
+                    exact(&fx1, ("cos φ C_j(ε)", "\\cos\\varphi\\,C_j(\\varepsilon)"))?,
+                    fx2,
+                    fx3,
+                ],
             },
             Series {
                 key: "force_z",
@@ -845,12 +994,22 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fz",
                 latex_symbol: "{F_z}",
                 definition: "F_z = -\\int_0^{2\\pi} p\\sin\\theta\\,d\\theta = \\sum_k F_{z,k}\\eta^k".into(),
-                entries: vec![exact(&fz0), exact(&fz1), fz2, fz3],
+                entries: vec![
+                    exact(&fz0, ("cos φ F_t,0(ε)", "\\cos\\varphi\\,F_{t,0}(\\varepsilon)"))?,
+                    exact(&fz1, ("sin φ C_j(ε)", "\\sin\\varphi\\,C_j(\\varepsilon)"))?,
+                    fz2,
+                    fz3,
+                ],
             },
             Series::load(
                 "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
                 // C is even in η: C₁ = C₃ = 0.
-                vec![exact(&c0q), exact_zero(), load2, exact_zero()],
+                vec![
+                    exact(&c0q, ("C₀(ε)", "C_0(\\varepsilon)"))?,
+                    exact_zero(),
+                    load2,
+                    exact_zero(),
+                ],
             ),
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
         ],
@@ -877,14 +1036,12 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let mut paper_contact = Vec::new();
     let near_contact = points.first().is_some_and(|&p| p >= 0.5);
     for &ex in points {
-        let u = ex * ex + eps_z * eps_z;
-        if u.is_nan() || u >= 1.0 {
-            return Err(JournalError::GapCloses(u));
-        }
-        let e = u.sqrt();
-        let num = checked_numerics(e)?;
-        let a = asymptotes(&j, e);
-        let c = cj.eval(e);
+        // Each point is the decimal it prints as, evaluated exactly (see `report`).
+        let u = open_gap(ex, eps_z)?;
+        let a = asymptotes(&j, &u)?;
+        let e = a.eps;
+        let num = checked_numerics(&a)?;
+        let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
             Ok(n) => Cell::Estimate {
                 value: n.force_x[1].value,
@@ -897,10 +1054,10 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             Cell::Value(e),
             Cell::Value(c),
             spectral_cell,
-            Cell::Value(fs.eval(e)),
-            Cell::Value(higher.force_t2.eval_eps(e)),
-            Cell::Value(higher.force_r3.eval_eps(e)),
-            Cell::Value(a.local_exponent),
+            Cell::Value(class_value(fs, &u)?),
+            Cell::Value(t_value(&higher.force_t2, None, &u)?),
+            Cell::Value(t_value(&higher.force_r3, None, &u)?),
+            a.local_exponent.map_or(Cell::Absent, Cell::Value),
             Cell::Value(a.paper_small),
             Cell::Value(a.paper_contact),
         ]);
@@ -919,7 +1076,10 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
     let table = Table {
         key: "sweep",
-        title: format!("C_j and the higher orders over εx (εz = {eps_z}); ε = √(εx² + εz²)"),
+        title: format!(
+            "C_j and the higher orders over εx (εz = {}); ε = √(εx² + εz²)",
+            compact(eps_z)
+        ),
         columns: vec![
             col("eps_x", "εx", "\\varepsilon_x"),
             col("eps", "ε", "\\varepsilon"),
@@ -946,9 +1106,14 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",
-        title: format!("Journal bearing on a thin compressible layer (paper §9): sweep εx = {from}..{to}, εz = {eps_z}"),
+        title: format!(
+            "Journal bearing on a thin compressible layer (paper §9): sweep εx = {}..{}, εz = {}",
+            compact(from),
+            compact(to),
+            compact(eps_z)
+        ),
         parameters: vec![
-            ("eps_x", serde_json::json!(format!("{from}..{to}"))),
+            ("eps_x", serde_json::json!(format!("{}..{}", compact(from), compact(to)))),
             ("eps_z", serde_json::json!(eps_z)),
             ("points", serde_json::json!(points.len())),
         ],
@@ -966,7 +1131,10 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let (kq, ks2, kexp, _) = contact_coefficient(cj);
     let (kt, _) = sqrt2_text(&kq, ks2, true);
     let plot = Plot {
-        title: format!("Journal bearing: first-order elastic lift C_j (εz = {eps_z})"),
+        title: format!(
+            "Journal bearing: first-order elastic lift C_j (εz = {})",
+            compact(eps_z)
+        ),
         x_label: if near_contact { "1 − εx" } else { "εx" }.into(),
         y_label: "C_j".into(),
         x_log,
