@@ -36,7 +36,7 @@ pub enum JournalError {
         eps_z: String,
         sum: String,
     },
-    #[error("evaluating an exact form at the input: {0}")]
+    #[error("evaluating an exact form at the input")]
     Rounding(#[from] BallError),
     #[error("the closed forms of orders 2 and 3 could not be recovered from their exact values")]
     Reconstruction,
@@ -248,8 +248,19 @@ struct Asymptotes {
     contact: f64,
     paper_small: f64,
     paper_contact: f64,
-    /// $d\ln C_j/d\ln(1-\varepsilon)$; none at $\varepsilon = 0$, where it tends to $-\infty$.
+    /// $d\ln C_j/d\ln(1-\varepsilon)$; none at $\varepsilon = 0$, where it tends to $-\infty$,
+    /// nor where it exceeds the `f64` range.
     local_exponent: Option<f64>,
+}
+
+/// $\varepsilon$ for people: near contact as $1 - (1-\varepsilon)$, whose digits the `f64` of
+/// $\varepsilon$ would lose (it may even round to 1).
+fn eps_text(a: &Asymptotes) -> String {
+    if a.gap < 1e-4 {
+        format!("1 − {}", compact(a.gap))
+    } else {
+        compact(a.eps)
+    }
 }
 
 fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f64) {
@@ -265,21 +276,29 @@ fn local_exponent_at(cj: &EccentricityFunction, u: &Rational) -> Result<f64, Bal
 
 fn asymptotes(j: &JournalBearing, u: &Rational) -> Result<Asymptotes, BallError> {
     let cj = j.lift_coefficient();
-    let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].to_f64() * PI;
+    let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].clone();
     let (_, _, exponent, k) = contact_coefficient(cj);
     let e = rounded_at(u, &|p| Ok(p.eps.clone()))?;
+    // From the exact ε, not its f64 (which for a subnormal ε is far from it).
+    let small = rounded_at(u, &|p| Ok(p.eps.scale(&slope).mul(&Ball::pi(p.prec))))?;
+    let paper_small = rounded_at(u, &|p| Ok(p.eps.scale(&Rational::from(115))))?;
     let d = rounded_at(u, &|p| Ok(p.one_minus_eps.clone()))?;
+    // At ε = 0 it tends to −∞; below ε ≈ 5.6e-309 it is −(1 − ε)/ε + … beyond the f64 range.
     let local_exponent = if u.is_zero() {
         None
     } else {
-        Some(local_exponent_at(cj, u)?)
+        match local_exponent_at(cj, u) {
+            Ok(v) => Some(v),
+            Err(BallError::Overflow) => None,
+            Err(e) => return Err(e),
+        }
     };
     Ok(Asymptotes {
         eps: e,
         gap: d,
-        small: slope * e,
+        small,
         contact: k * d.powf(exponent.to_f64()),
-        paper_small: 115.0 * e,
+        paper_small,
         paper_contact: 12.3 * d.powi(-3),
         local_exponent,
     })
@@ -905,7 +924,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     if eps_z != 0.0 {
         notes.push(format!(
             "εz ≠ 0: ε = √(εx² + εz²) = {}, φ = atan2(εz, εx) = {:.12} rad",
-            compact(e),
+            eps_text(&a),
             eps_z.atan2(eps_x)
         ));
     }
@@ -914,7 +933,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         key: Some("asymptotes_here"),
         title: format!(
             "C_j at ε = {}: the exact value against the asymptotes and the paper's forms",
-            compact(e)
+            eps_text(&a)
         ),
         fields: vec![
             (col("lift", "C_j (exact)", "C_j"), Cell::Value(c_exact)),
@@ -1047,6 +1066,8 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
                 value: n.force_x[1].value,
                 error: n.force_x[1].error,
             },
+            Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
+            Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
             Err(_) => Cell::Text("not settled".into()),
         };
         rows.push(vec![
