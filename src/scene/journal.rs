@@ -681,6 +681,16 @@ fn method() -> Vec<String> {
     ]
 }
 
+/// The closed forms of orders 2 and 3, recovered once per process (each recovery solves the
+/// recursion exactly at about 180 rational points).
+fn higher_orders() -> Result<&'static HigherOrders, JournalError> {
+    static HIGHER: std::sync::OnceLock<Option<HigherOrders>> = std::sync::OnceLock::new();
+    HIGHER
+        .get_or_init(HigherOrders::derive)
+        .as_ref()
+        .ok_or(JournalError::Reconstruction)
+}
+
 /// The spectral check, or why it could not settle; other failures are errors.
 fn checked_numerics(
     a: &Asymptotes,
@@ -709,7 +719,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     // The numerics only check the exact results: if they cannot settle (ε within ~1e-6 of
     // contact) or cannot resolve ε at all, the report says so instead of failing.
     let num = checked_numerics(&a)?;
-    let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
+    let higher = higher_orders()?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
 
@@ -857,7 +867,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
         ),
     };
-    let (mut facts, mut notes) = shared_facts(&j, &higher)?;
+    let (mut facts, mut notes) = shared_facts(&j, higher)?;
     // The exact C_j at this eccentricity, as a check of the spectral value.
     let c_exact = lift1.to_f64()?;
     match &num {
@@ -1043,7 +1053,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
 /// The report and plot for a sweep `--eps-x A..B` at fixed `eps_z`.
 pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), JournalError> {
     let j = JournalBearing::derive()?;
-    let higher = HigherOrders::derive().ok_or(JournalError::Reconstruction)?;
+    let higher = higher_orders()?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let mut rows = Vec::new();
@@ -1123,7 +1133,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         ],
         rows,
     };
-    let (facts, notes) = shared_facts(&j, &higher)?;
+    let (facts, notes) = shared_facts(&j, higher)?;
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",

@@ -153,7 +153,7 @@ pub enum BallError {
     DivisionByZero,
     #[error("the value could not be rounded to f64 by {0} bits of working precision")]
     NotRounded(u64),
-    #[error("the value is outside the f64 range")]
+    #[error("the value is beyond the f64 range (1.8e308): the input is too close to contact for an f64 result")]
     Overflow,
 }
 
