@@ -15,7 +15,9 @@
 //! Error bound: twice the change between $N$ and $2N$ nodes (the $2N$ value is reported; the
 //! change bounds the error of the coarser value, the convergence is geometric, and the factor
 //! covers the rounding carried by both grids), plus a rounding
-//! floor $64\,u\,\log_2 N\int|p_k|\,d\theta$. Very near contact the higher orders reach a
+//! floor $u\,(64\log_2 N\int|p_k|\,d\theta + 4\sqrt N\int|\text{terms of }p_k'|\,d\theta)$, the
+//! second for the FFT's rounding of terms that cancel (near contact they are
+//! $(1-\varepsilon)^{-3}$ at the peak). Very near contact the higher orders reach a
 //! rounding plateau (relative changes ~1e-10) before the tolerance: once the changes stop
 //! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
 
@@ -62,6 +64,8 @@ pub enum JournalNumericError {
     Unresolved(f64),
     #[error("ε = 1 − {0:e} rounds to 1 in f64: the spectral solve needs 1 − ε of at least 2⁻⁵³")]
     RoundsToContact(f64),
+    #[error("1 − ε = {gap:e} is below {closest:e}: the pressure peak, √(2(1 − ε)) wide, needs more than the 262144 nodes allowed (not attempted)")]
+    TooCloseToContact { gap: f64, closest: f64 },
     #[error("the gap closes: εx² + εz² = {0} must be below 1 (and both finite)")]
     GapCloses(f64),
     #[error("the spectral solve did not settle by {nodes} nodes: the forces still changed by {reached:.1e} (relative), wanted {wanted:.1e}")]
@@ -110,6 +114,10 @@ struct OrderValues {
     fx: f64,
     fz: f64,
     scale: f64,
+    /// $\int$ of the magnitudes of the terms that cancel in $p_k'$ (near contact
+    /// $C_0h_0^{-3}$ and $6h_0^{-2}$ are of size $(1-\varepsilon)^{-3}$ at the peak while $p_0'$ is
+    /// far smaller): the size of what the FFT rounds.
+    cancel: f64,
 }
 
 fn mean(f: &[f64]) -> f64 {
@@ -159,6 +167,17 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
         let c = -mean(&r) / mean_g0_3;
         let load_scale = r.iter().map(|x| x.abs()).sum::<f64>() / n as f64 / mean_g0_3;
         let dp: Vec<f64> = (0..n).map(|j| r[j] + c * g0_3[j]).collect();
+        let cancel = w * (0..n)
+            .map(|j| {
+                6.0 * g2s[k][j].abs()
+                    + loads
+                        .iter()
+                        .enumerate()
+                        .map(|(i, ci)| (ci * g3s[k - i][j]).abs())
+                        .sum::<f64>()
+                    + (c * g0_3[j]).abs()
+            })
+            .sum::<f64>();
         let p = antiderivative(&dp);
         let fx = -w * (0..n).map(|j| p[j] * theta[j].cos()).sum::<f64>();
         let fz = -w * (0..n).map(|j| p[j] * theta[j].sin()).sum::<f64>();
@@ -169,6 +188,7 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
             fx,
             fz,
             scale,
+            cancel,
         });
         loads.push(c);
         ps.push(p);
@@ -219,7 +239,13 @@ pub fn solve(
             .map(|(_, prev_worst)| worst <= PLATEAU_TOL && worst * 10.0 > *prev_worst);
         let settled = worst <= params.rel_tol || plateau == Some(true);
         if settled {
-            let floor = |scale: f64| 64.0 * f64::EPSILON * ((2 * n) as f64).log2() * scale;
+            // Rounding: 64 u log₂N ∫|p_k|, plus 4 u √N times the size of the cancelling terms
+            // (the FFT's rounding error grows like √N times the largest entries; without it the
+            // bound fell short of the true error for 1 − ε ≤ 5e-5).
+            let floor = |scale: f64, cancel: f64| {
+                let nodes = (2 * n) as f64;
+                f64::EPSILON * (64.0 * nodes.log2() * scale + 4.0 * nodes.sqrt() * cancel)
+            };
             let on_plateau = worst > params.rel_tol;
             let bound = |i: usize| {
                 if on_plateau {
@@ -239,27 +265,27 @@ pub fn solve(
                     "2 × change from N/2 nodes + rounding"
                 }
             );
-            let est = |v: f64, i: usize, scale: f64| Estimate {
+            let est = |v: f64, i: usize, scale: f64, cancel: f64| Estimate {
                 // + 0.0: no −0 in the output.
                 value: v + 0.0,
-                error: bound(i) + floor(scale),
+                error: bound(i) + floor(scale, cancel),
                 method: method.clone(),
             };
             return Ok(JournalNumeric {
                 load: fine
                     .iter()
                     .enumerate()
-                    .map(|(k, b)| est(b.load, 3 * k, b.load_scale))
+                    .map(|(k, b)| est(b.load, 3 * k, b.load_scale, b.load_scale))
                     .collect(),
                 force_x: fine
                     .iter()
                     .enumerate()
-                    .map(|(k, b)| est(b.fx, 3 * k + 1, b.scale))
+                    .map(|(k, b)| est(b.fx, 3 * k + 1, b.scale, b.cancel))
                     .collect(),
                 force_z: fine
                     .iter()
                     .enumerate()
-                    .map(|(k, b)| est(b.fz, 3 * k + 2, b.scale))
+                    .map(|(k, b)| est(b.fz, 3 * k + 2, b.scale, b.cancel))
                     .collect(),
                 nodes: 2 * n,
             });

@@ -469,7 +469,7 @@ fn shared_facts(
         check: Some("recovered by Newton interpolation from exact values at rational t (every p_k is a trigonometric polynomial in the Sommerfeld angle ψ), with 4 further exact values reproduced; the same substitution reproduces C_j exactly; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)".into()),
     });
 
-    let s = SmallEccentricitySeries::derive(SERIES_ORDER, ORDERS);
+    let s = small_eccentricity_series();
     let entries = [
         ("C_j = F_r,1", &s.force_x[1], "C_j"),
         ("F_t,0", &s.force_z[0], "F_{t,0}"),
@@ -681,6 +681,16 @@ fn method() -> Vec<String> {
     ]
 }
 
+/// The exact small-ε series printed in every report, derived once per process.
+fn small_eccentricity_series() -> &'static SmallEccentricitySeries {
+    static SERIES: std::sync::OnceLock<SmallEccentricitySeries> = std::sync::OnceLock::new();
+    SERIES.get_or_init(|| SmallEccentricitySeries::derive(SERIES_ORDER, ORDERS))
+}
+
+/// Closer to contact than this the f64 spectral solve cannot settle within its node limit
+/// (at 1 − ε = 1e-7 the forces still change by 1e-9 at 262144 nodes), so it is not attempted.
+const SPECTRAL_CLOSEST_GAP: f64 = 5e-7;
+
 /// The closed forms of orders 2 and 3, recovered once per process (each recovery solves the
 /// recursion exactly at about 180 rational points).
 fn higher_orders() -> Result<&'static HigherOrders, JournalError> {
@@ -698,6 +708,12 @@ fn checked_numerics(
     if a.eps >= 1.0 {
         // The exact ε is below 1, but its f64 rounds to 1: nothing for the numerics to resolve.
         return Ok(Err(JournalNumericError::RoundsToContact(a.gap)));
+    }
+    if a.gap < SPECTRAL_CLOSEST_GAP {
+        return Ok(Err(JournalNumericError::TooCloseToContact {
+            gap: a.gap,
+            closest: SPECTRAL_CLOSEST_GAP,
+        }));
     }
     match solve(a.eps, 0.0, &JournalParams::default()) {
         Ok(n) => Ok(Ok(n)),
@@ -1078,6 +1094,9 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             },
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
+            Err(JournalNumericError::TooCloseToContact { .. }) => {
+                Cell::Text("1 − ε < 5e-7".into())
+            }
             Err(_) => Cell::Text("not settled".into()),
         };
         rows.push(vec![

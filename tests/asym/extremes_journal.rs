@@ -50,8 +50,8 @@ fn forms() -> &'static Forms {
     })
 }
 
-/// Through ε¹⁷: below ε = 1e-3 the omitted terms are below 1e-36 of the value.
-const SERIES_ORDER: usize = 17;
+/// Through ε¹²: below ε = 1e-3 the omitted terms are below 1e-36 of the value.
+const SERIES_ORDER: usize = 12;
 
 fn without_pi_t(f: &TFunction) -> TFunction {
     TFunction {
@@ -468,9 +468,11 @@ fn text_values(args: &[&str]) -> Vec<(String, f64)> {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
+    parse_values(&String::from_utf8(out.stdout).unwrap())
+}
+
+fn parse_values(text: &str) -> Vec<(String, f64)> {
+    text.lines()
         .filter_map(|l| {
             let (name, rest) = l.trim_start().split_once(" = ")?;
             let (_, v) = rest.rsplit_once("≈ ")?;
@@ -540,26 +542,26 @@ fn tiny_eccentricity_prints_finite_correctly_rounded_values() {
 fn near_contact_higher_orders_are_right_at_the_input() {
     let f = forms();
     for e in ["0.999999999999", "0.9999999999999999"] {
-        let v = json(&["--eps-x", e]);
-        let values = text_values(&["--eps-x", e]);
+        let out = journal(&["--eps-x", e]);
+        assert_eq!(out.status.code(), Some(0));
+        let text = String::from_utf8(out.stdout).unwrap();
+        let values = parse_values(&text);
         let x: f64 = e.parse().unwrap();
         let u = &decimal_rational(x) * &decimal_rational(x);
         let p = dd_point(&u);
-        for (key, i, name, truth) in [
-            ("lift", 3, "L_3", dd_t(&f.h.force_r3, &p)),
-            ("force_z", 2, "Fz_2", dd_t(&f.h.force_t2, &p)),
-            ("load", 2, "C_2", dd_t(&f.h.load2, &p)),
-            ("lift", 1, "L_1", dd_class(f.j.lift_coefficient(), &u, &p)),
+        for (name, truth) in [
+            ("L_3", dd_t(&f.h.force_r3, &p)),
+            ("Fz_2", dd_t(&f.h.force_t2, &p)),
+            ("C_2", dd_t(&f.h.load2, &p)),
+            ("L_1", dd_class(f.j.lift_coefficient(), &u, &p)),
         ] {
-            let q = &v[key][i];
-            assert_within(
-                name,
-                value_of(&values, name),
-                q["error"].as_f64().unwrap(),
-                truth,
-                1e-27,
-                e,
-            );
+            // Stated as exact: no ± on the line.
+            let line = text
+                .lines()
+                .find(|l| l.trim_start().starts_with(&format!("{name} ")))
+                .unwrap();
+            assert!(!line.contains('±'), "{line}");
+            assert_within(name, value_of(&values, name), 0.0, truth, 1e-27, e);
         }
     }
 }
