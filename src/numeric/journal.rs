@@ -167,17 +167,18 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
         let c = -mean(&r) / mean_g0_3;
         let load_scale = r.iter().map(|x| x.abs()).sum::<f64>() / n as f64 / mean_g0_3;
         let dp: Vec<f64> = (0..n).map(|j| r[j] + c * g0_3[j]).collect();
-        let cancel = w * (0..n)
-            .map(|j| {
-                6.0 * g2s[k][j].abs()
-                    + loads
-                        .iter()
-                        .enumerate()
-                        .map(|(i, ci)| (ci * g3s[k - i][j]).abs())
-                        .sum::<f64>()
-                    + (c * g0_3[j]).abs()
-            })
-            .sum::<f64>();
+        let cancel = w
+            * (0..n)
+                .map(|j| {
+                    6.0 * g2s[k][j].abs()
+                        + loads
+                            .iter()
+                            .enumerate()
+                            .map(|(i, ci)| (ci * g3s[k - i][j]).abs())
+                            .sum::<f64>()
+                        + (c * g0_3[j]).abs()
+                })
+                .sum::<f64>();
         let p = antiderivative(&dp);
         let fx = -w * (0..n).map(|j| p[j] * theta[j].cos()).sum::<f64>();
         let fz = -w * (0..n).map(|j| p[j] * theta[j].sin()).sum::<f64>();

@@ -89,7 +89,11 @@ fn direction(c: &Rational, at_zero: i64, p: &EccentricityPoint) -> Result<Ball, 
 }
 
 /// The correctly rounded value of $F(t)$, times a direction cosine $(c, \text{value at } \varepsilon = 0)$.
-fn t_value(f: &TFunction, factor: Option<(&Rational, i64)>, u: &Rational) -> Result<f64, BallError> {
+fn t_value(
+    f: &TFunction,
+    factor: Option<(&Rational, i64)>,
+    u: &Rational,
+) -> Result<f64, BallError> {
     rounded_at(u, &|p| {
         let v = eval_t(f, p)?;
         match factor {
@@ -162,7 +166,8 @@ impl Surd {
             return exact_zero();
         }
         let pm = PiMultiple::new(self.q.clone(), self.pi);
-        let long = pm.to_text().chars().count() + self.radicand.to_string().len() > LONGEST_EXACT_TEXT;
+        let long =
+            pm.to_text().chars().count() + self.radicand.to_string().len() > LONGEST_EXACT_TEXT;
         let root = |s: String| {
             if self.radicand.is_one() {
                 s
@@ -717,9 +722,9 @@ fn checked_numerics(
     }
     match solve(a.eps, 0.0, &JournalParams::default()) {
         Ok(n) => Ok(Ok(n)),
-        Err(why @ (JournalNumericError::NotConverged { .. } | JournalNumericError::Unresolved(_))) => {
-            Ok(Err(why))
-        }
+        Err(
+            why @ (JournalNumericError::NotConverged { .. } | JournalNumericError::Unresolved(_)),
+        ) => Ok(Err(why)),
         Err(e) => Err(e.into()),
     }
 }
@@ -1094,9 +1099,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             },
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
-            Err(JournalNumericError::TooCloseToContact { .. }) => {
-                Cell::Text("1 − ε < 5e-7".into())
-            }
+            Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Text("1 − ε < 5e-7".into()),
             Err(_) => Cell::Text("not settled".into()),
         };
         rows.push(vec![
@@ -1163,7 +1166,10 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             compact(eps_z)
         ),
         parameters: vec![
-            ("eps_x", serde_json::json!(format!("{}..{}", compact(from), compact(to)))),
+            (
+                "eps_x",
+                serde_json::json!(format!("{}..{}", compact(from), compact(to))),
+            ),
             ("eps_z", serde_json::json!(eps_z)),
             ("points", serde_json::json!(points.len())),
         ],

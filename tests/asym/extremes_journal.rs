@@ -94,7 +94,10 @@ fn agree(name: &str, t: &Rational, v: Result<f64, BallError>, truth: &Rational) 
             assert_eq!(v, truth.to_f64(), "{name} at t = {t}");
         }
         Err(BallError::Overflow) => {
-            assert!(truth.to_f64().is_infinite(), "{name} at t = {t}: overflow claimed")
+            assert!(
+                truth.to_f64().is_infinite(),
+                "{name} at t = {t}: overflow claimed"
+            )
         }
         Err(e) => panic!("{name} at t = {t}: {e}"),
     }
@@ -112,7 +115,12 @@ fn check_rational_point(t: &Rational) -> usize {
         ("C₀", f.j.load_constant[0].clone(), &p.load[0]),
     ];
     for (name, form, truth) in &class {
-        agree(name, t, rounded_at(&u, &|q| eval_eccentricity(form, q)), truth);
+        agree(
+            name,
+            t,
+            rounded_at(&u, &|q| eval_eccentricity(form, q)),
+            truth,
+        );
     }
     let higher = [
         ("F_t,2/π", without_pi_t(&f.h.force_t2), &p.force_z[2]),
@@ -181,7 +189,7 @@ fn dd_point(u: &Rational) -> DdPoint {
     let k = if u.is_zero() {
         0
     } else {
-        (u.denom().bits().saturating_sub(u.numer().bits()) / 2) as u64
+        u.denom().bits().saturating_sub(u.numer().bits()) / 2
     };
     let scaled = Rational::new(u.numer().shl(2 * k), u.denom().clone());
     let eps_scaled = dd(&scaled).sqrt();
@@ -293,7 +301,11 @@ fn assert_within(name: &str, value: f64, error: f64, truth: Dd, rel: f64, at: &s
     let diff = (Dd::new(value) - truth).abs().to_f64();
     // The reference's lower part loses digits below 2⁻¹⁰²² · 2⁵³: a few least subnormals.
     let slack = rel * truth.abs().to_f64() + 8.0 * f64::from_bits(1);
-    let allowed = if error == 0.0 { 0.5 * ulp(value) } else { error };
+    let allowed = if error == 0.0 {
+        0.5 * ulp(value)
+    } else {
+        error
+    };
     assert!(
         diff <= allowed + slack,
         "{name} at {at}: value {value} ± {error}, reference {}, off by {diff:.3e}",
@@ -330,7 +342,12 @@ fn check_report(eps_x: f64, eps_z: f64) -> f64 {
     };
     assert!(u < Rational::one(), "accepted at {at} with εx² + εz² ≥ 1");
     let f = forms();
-    let series = |k: usize| r.series.iter().find(|s| s.key == ["lift", "force_x", "force_z", "load"][k]).unwrap();
+    let series = |k: usize| {
+        r.series
+            .iter()
+            .find(|s| s.key == ["lift", "force_x", "force_z", "load"][k])
+            .unwrap()
+    };
     let entry = |k: usize, i: usize| {
         let q = &series(k).entries[i];
         (q.value().unwrap(), q.error())
@@ -507,9 +524,15 @@ fn tiny_eccentricity_prints_finite_correctly_rounded_values() {
     let out = journal(&["--eps-x", "1e-160"]);
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.lines().next().unwrap().contains("εx = 1e-160,"), "{text}");
+    assert!(
+        text.lines().next().unwrap().contains("εx = 1e-160,"),
+        "{text}"
+    );
     assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
-    assert!(text.lines().all(|l| l.len() < 1000), "a line of a thousand characters");
+    assert!(
+        text.lines().all(|l| l.len() < 1000),
+        "a line of a thousand characters"
+    );
     let v = json(&["--eps-x", "1e-160"]);
     let values = text_values(&["--eps-x", "1e-160"]);
     let eps = Rational::new(Integer::one(), Integer::from(10i64).pow(160));
@@ -578,7 +601,12 @@ fn exact_contact_is_bad_input_not_a_panic() {
         assert!(err.contains("= 1 exactly") && err.contains("< 1"), "{err}");
         // A sweep whose end is at contact, too.
         let out = journal(&["--eps-x", &format!("0.1..{x}"), "--eps-z", z]);
-        assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
 }
 

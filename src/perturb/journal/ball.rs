@@ -133,7 +133,11 @@ impl Dyadic {
         let (q, r) = a.m.shl(shift as u64).div_rem(&b.m);
         let e = a.e - shift - b.e;
         let exact = r.is_zero();
-        let q = if up && !exact { &q + &Integer::one() } else { q };
+        let q = if up && !exact {
+            &q + &Integer::one()
+        } else {
+            q
+        };
         (Dyadic { m: q, e }, exact)
     }
 }
@@ -240,7 +244,11 @@ impl Ball {
             Dyadic::pow2(q.e)
         };
         // |x/y − a/b| ≤ (r|b| + |a|s) / (|b|(|b| − s)) for |x − a| ≤ r, |y − b| ≤ s.
-        let top = self.rad.mul(&b.up()).add(&self.mid.abs().up().mul(&o.rad)).up();
+        let top = self
+            .rad
+            .mul(&b.up())
+            .add(&self.mid.abs().up().mul(&o.rad))
+            .up();
         let bottom = b.down().mul(&b.sub(&o.rad).down());
         let prop = Dyadic::quotient(&top, &bottom, RAD_BITS, true).0;
         Ok(Ball::tidy(
@@ -543,10 +551,7 @@ pub fn eval_t(f: &TFunction, p: &EccentricityPoint) -> Result<Ball, BallError> {
 /// The local exponent $d\ln F/d\ln(1-\varepsilon)$ of a class function at $\varepsilon > 0$:
 /// $-(1-\varepsilon)\,b/\varepsilon - 2\varepsilon(1-\varepsilon)\,(N'/N - \sum_i m_iD_i'/D_i)(u)
 /// - j\,\varepsilon/(1+\varepsilon)$, from the logarithmic derivative of each factor.
-pub fn local_exponent(
-    f: &EccentricityFunction,
-    p: &EccentricityPoint,
-) -> Result<Ball, BallError> {
+pub fn local_exponent(f: &EccentricityFunction, p: &EccentricityPoint) -> Result<Ball, BallError> {
     let u = &p.u;
     let n = f.numerator().eval(u);
     if n.is_zero() || u.is_zero() {
@@ -623,11 +628,10 @@ mod tests {
 
     #[test]
     fn division_encloses_and_refuses_zero() {
-        let third = Ball::integer(1, 128)
-            .div(&Ball::integer(3, 128))
-            .unwrap();
+        let third = Ball::integer(1, 128).div(&Ball::integer(3, 128)).unwrap();
         assert_eq!(third.to_f64(), Ok(1.0 / 3.0));
-        let zero = Ball::sqrt_of(&Rational::from(2), 64).sub(&Ball::sqrt_of(&Rational::from(2), 64));
+        let zero =
+            Ball::sqrt_of(&Rational::from(2), 64).sub(&Ball::sqrt_of(&Rational::from(2), 64));
         assert_eq!(
             Ball::integer(1, 64).div(&zero).unwrap_err(),
             BallError::DivisionByZero
