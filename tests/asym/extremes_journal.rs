@@ -634,3 +634,34 @@ fn points_with_a_single_value_is_refused() {
     let v = json(&["--eps-x", "0.1..0.3", "--points", "3"]);
     assert_eq!(v["parameters"]["points"], 3);
 }
+
+/// The spectral check's own bound near contact: at 1 − ε = 5e-5 and 1e-5 the FFT's rounding
+/// of the cancelling terms C₀h₀⁻³ − 6h₀⁻² (each ~(1 − ε)⁻³ at the peak) exceeded the stated
+/// bound, and the report printed "DISAGREEMENT" against correct exact values.
+#[test]
+fn spectral_bounds_cover_the_error_near_contact() {
+    use asym::numeric::journal::{solve, JournalParams};
+    let f = forms();
+    for e in [0.99995, 0.99999] {
+        let n = solve(e, 0.0, &JournalParams::default()).unwrap();
+        let q = f64_rational(e);
+        let u = &q * &q;
+        let class =
+            |g: &EccentricityFunction| rounded_at(&u, &|p| eval_eccentricity(g, p)).unwrap();
+        let t = |g: &TFunction| rounded_at(&u, &|p| eval_t(g, p)).unwrap();
+        for (name, exact, num) in [
+            ("F_t,0", class(f.j.sommerfeld_force()), &n.force_z[0]),
+            ("C_j", class(f.j.lift_coefficient()), &n.force_x[1]),
+            ("F_t,2", t(&f.h.force_t2), &n.force_z[2]),
+            ("F_r,3", t(&f.h.force_r3), &n.force_x[3]),
+            ("C₂", t(&f.h.load2), &n.load[2]),
+        ] {
+            assert!(
+                (exact - num.value).abs() <= num.error,
+                "{name} at ε = {e}: exact {exact}, spectral {} ± {:.1e}",
+                num.value,
+                num.error
+            );
+        }
+    }
+}
