@@ -665,3 +665,59 @@ fn spectral_bounds_cover_the_error_near_contact() {
         }
     }
 }
+
+/// Items 3 and 4 in a sweep: the table's exact columns come from the same exact evaluation
+/// (they were f64 evaluations at the f64 point: 59 % off at 0.9999999999999999, and 0 for
+/// every column at ε = 1e-300, where εx² underflows).
+#[test]
+fn sweep_columns_are_right_at_both_ends() {
+    let f = forms();
+    for ends in [["0.99", "0.9999999999999999"], ["1e-320", "1e-300"]] {
+        let v = json(&["--eps-x", &ends.join(".."), "--points", "2"]);
+        // Two points: the ends (their JSON may parse an ulp off, so they are not read back).
+        for (row, end) in v["sweep"].as_array().unwrap().iter().zip(ends) {
+            let x: f64 = end.parse().unwrap();
+            let u = &decimal_rational(x) * &decimal_rational(x);
+            let small = x < 1e-3;
+            let p = dd_point(&u);
+            let s = &f.series;
+            let ex = decimal_rational(x);
+            for (key, truth) in [
+                (
+                    "lift",
+                    if small {
+                        dd_series(&s.force_x[1], &ex, true)
+                    } else {
+                        dd_class(f.j.lift_coefficient(), &u, &p)
+                    },
+                ),
+                (
+                    "force_t_2",
+                    if small {
+                        dd_series(&s.force_z[2], &ex, true)
+                    } else {
+                        dd_t(&f.h.force_t2, &p)
+                    },
+                ),
+                (
+                    "lift_3",
+                    if small {
+                        dd_series(&s.force_x[3], &ex, true)
+                    } else {
+                        dd_t(&f.h.force_r3, &p)
+                    },
+                ),
+            ] {
+                let value = row[key].as_f64().unwrap();
+                // Correct rounding (half an ulp), plus an ulp for the JSON parser of the tests,
+                // plus the subnormal resolution of the reference.
+                let diff = (Dd::new(value) - truth).abs().to_f64();
+                assert!(
+                    diff <= 1.5 * ulp(value) + 8.0 * f64::from_bits(1),
+                    "{key} at εx = {x:e}: {value} vs {}",
+                    truth.to_f64()
+                );
+            }
+        }
+    }
+}
