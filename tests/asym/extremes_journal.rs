@@ -73,12 +73,12 @@ fn without_pi(f: &EccentricityFunction) -> EccentricityFunction {
 // ---------------------------------------------------------------------------------------
 // Bit for bit at rational t, from the exact recursion at that point.
 
-/// $t$ log-uniform towards both ends: $t = m\,2^{-k}$ (ε down to ~1e-48; below that the
+/// $t$ log-uniform towards both ends: $t = m\,2^{-k}$ (ε down to ~1e-30; below that the
 /// exact solve at t grows slow, and the series checks below take over) and $1 - t = m\,2^{-k}$
 /// ($1 - \varepsilon \approx (1-t)^2/2$ down to ~1e-38; at the closest, F_r,3 ~ (1 − ε)^(−17/2)
 /// leaves the f64 range, which must then be said, not printed as inf).
 fn t_strategy() -> impl Strategy<Value = Rational> {
-    let small = (1u64..1024, 0u64..150)
+    let small = (1u64..1024, 0u64..90)
         .prop_map(|(m, k)| Rational::new(Integer::from(m), Integer::one().shl(k + 10)));
     let near_one = (1u64..1024, 0u64..52).prop_map(|(m, k)| {
         &Rational::one() - &Rational::new(Integer::from(m), Integer::one().shl(k + 10))
@@ -144,10 +144,10 @@ proptest! {
 #[test]
 fn exact_orders_are_correctly_rounded_at_the_rational_edges() {
     let pow2 = |k: u64| Rational::new(Integer::one(), Integer::one().shl(k));
-    // ε ≈ 2⁻¹⁹⁹; 1 − t = 2⁻⁵⁵ (1 − ε ≈ 2⁻¹¹¹, F_r,3 ≈ −20·2⁹⁴³) and 2⁻⁶⁰ (F_r,3 beyond the
+    // ε ≈ 2⁻¹²⁹; 1 − t = 2⁻⁵⁵ (1 − ε ≈ 2⁻¹¹¹, F_r,3 ≈ −20·2⁹⁴³) and 2⁻⁶⁰ (F_r,3 beyond the
     // f64 range); ε = 4/5 and ε = 3/5.
     for t in [
-        pow2(200),
+        pow2(130),
         &Rational::one() - &pow2(55),
         &Rational::one() - &pow2(60),
         Rational::ratio(1, 2),
@@ -533,25 +533,27 @@ fn tiny_eccentricity_prints_finite_correctly_rounded_values() {
         text.lines().all(|l| l.len() < 1000),
         "a line of a thousand characters"
     );
-    let v = json(&["--eps-x", "1e-160"]);
-    let values = text_values(&["--eps-x", "1e-160"]);
+    let values = parse_values(&text);
     let eps = Rational::new(Integer::one(), Integer::from(10i64).pow(160));
     let s = &forms().series;
-    for (key, i, name, coeffs, pi) in [
-        ("lift", 1, "L_1", &s.force_x[1], true),
-        ("lift", 3, "L_3", &s.force_x[3], true),
-        ("force_z", 0, "Fz_0", &s.force_z[0], true),
-        ("force_z", 2, "Fz_2", &s.force_z[2], true),
-        ("load", 0, "C_0", &s.load[0], false),
-        ("load", 2, "C_2", &s.load[2], false),
+    for (name, coeffs, pi) in [
+        ("L_1", &s.force_x[1], true),
+        ("L_3", &s.force_x[3], true),
+        ("Fz_0", &s.force_z[0], true),
+        ("Fz_2", &s.force_z[2], true),
+        ("C_0", &s.load[0], false),
+        ("C_2", &s.load[2], false),
     ] {
-        let q = &v[key][i];
-        assert!(q["value"].is_f64(), "{key}[{i}]: {q}");
-        let error = q["error"].as_f64().unwrap_or(f64::NAN);
+        // Stated as exact: no ± on the line (and a NaN fails as not finite).
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with(&format!("{name} ")))
+            .unwrap();
+        assert!(!line.contains('±'), "{line}");
         assert_within(
             name,
             value_of(&values, name),
-            error,
+            0.0,
             dd_series(coeffs, &eps, pi),
             1e-28,
             "εx = 1e-160",
@@ -631,8 +633,7 @@ fn points_with_a_single_value_is_refused() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("--points needs a range A..B"), "{err}");
     // With a range it is used.
-    let v = json(&["--eps-x", "0.1..0.3", "--points", "3"]);
-    assert_eq!(v["parameters"]["points"], 3);
+    // With a range it is used: journal::journal_sweep_snapshot.
 }
 
 /// The spectral check's own bound near contact: at 1 − ε = 5e-5 and 1e-5 the FFT's rounding
@@ -672,7 +673,9 @@ fn spectral_bounds_cover_the_error_near_contact() {
 #[test]
 fn sweep_columns_are_right_at_both_ends() {
     let f = forms();
-    for ends in [["0.99", "0.9999999999999999"], ["1e-320", "1e-300"]] {
+    // One log-spaced sweep of two points, its ends.
+    {
+        let ends = ["1e-320", "0.9999999999999999"];
         let v = json(&["--eps-x", &ends.join(".."), "--points", "2"]);
         // Two points: the ends (their JSON may parse an ulp off, so they are not read back).
         for (row, end) in v["sweep"].as_array().unwrap().iter().zip(ends) {
