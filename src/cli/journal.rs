@@ -47,7 +47,7 @@ pub struct JournalArgs {
     pub points: Option<usize>,
     /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.
-    #[arg(long, value_name = "FILE.svg")]
+    #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -96,11 +96,11 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
             };
             let points = a.eps_x.points(a.points.unwrap_or(DEFAULT_POINTS), spacing);
             let (r, plot) = sweep_report(&points, a.eps_z).map_err(failed)?;
-            if let Some(path) = &a.plot {
-                let svg = plot.to_svg().map_err(|e| CliError::Failed(e.into()))?;
-                output::emit(&svg, Some(path))?;
-            }
-            output::emit(&r.render(a.output.format), a.output.output.as_deref())
+            output::emit_with_plot(
+                &r.render(a.output.format),
+                a.output.output.as_deref(),
+                a.plot.as_deref().map(|p| (p, &plot)),
+            )
         }
     }
 }
