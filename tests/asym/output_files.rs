@@ -122,3 +122,59 @@ fn usage_errors_are_one_line_under_one_prefix() {
     );
     assert!(err.contains("'--orders'"), "the tip survives: {err}");
 }
+
+/// A quick sweep with a plot.
+fn sweep_with_plot(plot: &Path, out: Option<&Path>) -> std::process::Output {
+    let mut args = vec![
+        "derive",
+        "incompressible",
+        "--zeta",
+        "1..10",
+        "--points",
+        "3",
+        "--plot",
+        plot.to_str().unwrap(),
+    ];
+    if let Some(o) = out {
+        args.extend(["-o", o.to_str().unwrap()]);
+    }
+    asym(&args)
+}
+
+#[test]
+fn a_plot_is_svg_and_says_so_by_its_name() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["out.png", "out", "out.svg.txt"] {
+        let plot = dir.path().join(name);
+        refused(&sweep_with_plot(&plot, None), "to a file ending in .svg");
+        assert!(!plot.exists(), "{name} written");
+    }
+    let plot = dir.path().join("OUT.SVG");
+    let out = sweep_with_plot(&plot, None);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read_to_string(&plot).unwrap().starts_with("<svg"));
+}
+
+#[test]
+fn the_plot_never_overwrites_the_report_nor_outlives_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let same = dir.path().join("both.svg");
+    refused(&sweep_with_plot(&same, Some(&same)), "name the same file");
+    assert!(!same.exists());
+    // Through a symlink it is the same file too.
+    let link = dir.path().join("link.svg");
+    std::fs::write(&same, "old").unwrap();
+    std::os::unix::fs::symlink(&same, &link).unwrap();
+    refused(&sweep_with_plot(&link, Some(&same)), "name the same file");
+    assert_eq!(std::fs::read_to_string(&same).unwrap(), "old");
+    // The report cannot be written: no plot is left behind either.
+    let plot = dir.path().join("plot.svg");
+    let report = dir.path().join("missing").join("report.txt");
+    let out = sweep_with_plot(&plot, Some(&report));
+    assert_ne!(out.status.code(), Some(0));
+    assert!(!plot.exists(), "a plot of a report that failed");
+}
