@@ -1,6 +1,6 @@
 //! `asym derive journal`: the journal bearing (paper §9) at one eccentricity or over a sweep.
 
-use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
+use super::range::{parse_points, Bound, Domain, Spacing, Sweep, POINTS_DOMAIN};
 use super::{output, CliError, OutputArgs};
 use crate::scene::journal::{compact, open_gap, report, sweep_report, JournalError};
 
@@ -35,15 +35,14 @@ fn parse_eps_z(s: &str) -> Result<f64, String> {
 
 #[derive(Args, Debug)]
 pub struct JournalArgs {
-    /// Horizontal eccentricity εx in [0, 1), or a sweep A..B (A < B).
-    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = parse_eps_x, allow_hyphen_values = true)]
+    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = parse_eps_x, allow_hyphen_values = true,
+        help = format!("{} With --eps-z, εx² + εz² < 1 (checked exactly on the decimals).", EPS_X.help(true)))]
     pub eps_x: Sweep,
-    /// Vertical eccentricity εz in (−1, 1), with εx² + εz² < 1.
-    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_hyphen_values = true)]
+    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_hyphen_values = true,
+        help = format!("{} With --eps-x, εx² + εz² < 1.", EPS_Z.help(false)))]
     pub eps_z: f64,
-    /// Number of points of a sweep A..B (2 to 10000, default 25); log-spaced when the sweep
-    /// spans two decades. Refused with a single value.
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
+        help = POINTS_DOMAIN.help("Number of points of a sweep A..B (default 25; log-spaced when the sweep spans two decades; refused with a single value)"))]
     pub points: Option<usize>,
     /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.

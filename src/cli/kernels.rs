@@ -1,6 +1,6 @@
 //! `asym derive soft-slider | incompressible | poroelastic`: arguments and runs.
 
-use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
+use super::range::{parse_points, Bound, Domain, Spacing, Sweep, POINTS_DOMAIN};
 use super::{output, CliError, OutputArgs};
 use clap::Args;
 use std::path::PathBuf;
@@ -105,8 +105,8 @@ fn exact_decimal(t: &str) -> Option<crate::exact::Rational> {
 
 #[derive(Args, Debug)]
 pub struct SoftSliderArgs {
-    /// Y = 2l²(1 − y²)/(R h₀), a number > 0 (the paper's long cylinder: 1000).
-    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true)]
+    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true,
+        help = format!("{} The paper's long cylinder: 1000.", Y.help(false)))]
     pub y: f64,
     /// Also locate the maximum of the lift over η by full nonlinear solves (5–25 s; exits 1
     /// when L(η) has no interior maximum before the solutions end, as for Y ≲ 2).
@@ -119,8 +119,8 @@ pub struct SoftSliderArgs {
 /// A sweep's extra options.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    /// Number of log-spaced points of a range A..B: an integer from 2 to 10000 (default 25).
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
+        help = POINTS_DOMAIN.help("Number of log-spaced points of a range A..B (default 25)"))]
     pub points: Option<usize>,
     /// Also draw the coefficient and its asymptotes to FILE (SVG; needs a range A..B).
     #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
@@ -129,9 +129,8 @@ pub struct SweepArgs {
 
 #[derive(Args, Debug)]
 pub struct IncompressibleArgs {
-    /// Relative layer thickness ζ = H_l/√(2h₀R): a number > 0, or a range A..B (e.g. 1e-3..1e3).
-    /// Below 1e-100, C_i ≈ (15π²/4)ζ³ is too small for double precision: exit 1.
-    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_hyphen_values = true)]
+    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_hyphen_values = true,
+        help = format!("{} Below 1e-100, C_i ≈ (15π²/4)ζ³ is too small for double precision: exit 1.", ZETA.help(true)))]
     pub zeta: Sweep,
     #[command(flatten)]
     pub sweep: SweepArgs,
@@ -141,12 +140,11 @@ pub struct IncompressibleArgs {
 
 #[derive(Args, Debug)]
 pub struct PoroelasticArgs {
-    /// Time ratio γ = τ/τ_p: a number ≥ 0, or a range A..B (e.g. 1e-4..1e4).
-    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_hyphen_values = true)]
+    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_hyphen_values = true,
+        help = GAMMA.help(true))]
     pub gamma: Sweep,
-    /// Fluid volume fraction α: a number in [0, 1), read as an exact decimal so that 1 − α keeps
-    /// its digits (α = 0.99999999999999999 scales the lift by 1e-17).
-    #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true)]
+    #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true,
+        help = format!("{} Read as an exact decimal so that 1 − α keeps its digits (α = 0.99999999999999999 scales the lift by 1e-17).", ALPHA.help(false)))]
     pub alpha: FluidFraction,
     #[command(flatten)]
     pub sweep: SweepArgs,
