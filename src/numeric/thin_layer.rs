@@ -391,27 +391,32 @@ impl<T: Softness> ThinLayerSolution<T> {
     /// (the periodic Dirichlet kernel $\sin N\phi / (N \sin\phi)$), exact for the modes
     /// the grid resolves.
     pub fn pressure_at_angle(&self, theta: f64) -> T {
-        let n = self.nodes();
-        let nf = n as f64;
-        let mut sum = T::from_real(0.0);
-        for (tj, &pj) in self.theta.iter().zip(&self.pressure) {
-            let phi = theta - tj;
-            let sp = phi.sin();
-            let w = if sp.abs() < 1e-14 {
-                // phi is a multiple of pi: the kernel is (+-1)^{N-1} = 1 (N odd).
-                1.0
-            } else {
-                (nf * phi).sin() / (nf * sp)
-            };
-            sum += pj * w;
-        }
-        sum
+        trigonometric_interpolant(&self.theta, &self.pressure, theta)
     }
 
     /// The pressure at $x$ (by [`Self::pressure_at_angle`]).
     pub fn pressure_at(&self, x: f64) -> T {
         self.pressure_at_angle(self.mapping.theta(x))
     }
+}
+
+/// The trigonometric interpolant of nodal values `v` on the odd periodic grid `theta` at
+/// angle $\theta$ (the periodic Dirichlet kernel $\sin N\phi / (N \sin\phi)$).
+fn trigonometric_interpolant<T: Softness>(nodes: &[f64], v: &[T], theta: f64) -> T {
+    let nf = nodes.len() as f64;
+    let mut sum = T::from_real(0.0);
+    for (tj, &vj) in nodes.iter().zip(v) {
+        let phi = theta - tj;
+        let sp = phi.sin();
+        let w = if sp.abs() < 1e-14 {
+            // phi is a multiple of pi: the kernel is (+-1)^{N-1} = 1 (N odd).
+            1.0
+        } else {
+            (nf * phi).sin() / (nf * sp)
+        };
+        sum += vj * w;
+    }
+    sum
 }
 
 /// Where the gap $h = h_0 + \eta p$ of a real solution is narrowest.
@@ -897,20 +902,39 @@ impl<'a> Problem<'a> {
     }
 
     /// Initial unknowns from a solution on another grid or map.
+    ///
+    /// The deviation $q = p - p_0$ is interpolated, not $p$: $q = O(\eta)$, and
+    /// interpolating $p = O(1)$ and subtracting $p_0$ would leave an absolute error
+    /// $\sim 10^{-16}$ in $q$ that Newton (its residual already below tolerance) never
+    /// removes to relative accuracy: at $\eta = 10^{-60}$ that made the lift $-2\times10^{-59}$.
     fn interpolate<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
         let same_grid = s.mapping == self.mapping && s.nodes() == self.n();
+        let deviation = if same_grid {
+            Vec::new()
+        } else {
+            // q at the source nodes (p_0 of the source map); q vanishes at x = ±∞.
+            let src = PeriodicGrid::new(s.nodes());
+            let source = Problem::new(&src, s.mapping, s.rigid_gap);
+            (0..s.nodes())
+                .map(|j| {
+                    if j == 0 {
+                        T::from_real(0.0)
+                    } else {
+                        s.pressure[j] - T::from_real(source.p0[j])
+                    }
+                })
+                .collect()
+        };
         let mut z: Vec<T> = (0..self.n())
             .map(|i| {
                 if i == 0 {
                     return T::from_real(0.0);
                 }
-                let p = if same_grid {
-                    s.pressure[i]
-                } else {
-                    let x = self.mapping.x(self.grid.theta()[i]);
-                    s.pressure_at(x)
-                };
-                p - T::from_real(self.p0[i])
+                if same_grid {
+                    return s.pressure[i] - T::from_real(self.p0[i]);
+                }
+                let x = self.mapping.x(self.grid.theta()[i]);
+                trigonometric_interpolant(&s.theta, &deviation, s.mapping.theta(x))
             })
             .collect();
         z[0] = s.load_constant_shift;
