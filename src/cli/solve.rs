@@ -5,11 +5,13 @@ use super::output;
 use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
 use super::{CliError, OutputArgs};
 use crate::numeric::nonlinear::{
-    maximize_lift, solve_refined, sweep, MaximumParams, NonlinearError, RefinedParams,
+    maximize_lift, smallest_max_nodes, solve_refined, solve_refined_from, MaximumParams,
+    NonlinearError, RefinedParams, RefinedSolution, MAX_NODES,
 };
 use crate::numeric::RigidGap;
 use crate::perturb::{ThinLayerLift, MAX_ORDER};
-use crate::scene::sweep::MaximumStudy;
+use crate::numeric::thin_layer::sensitivity;
+use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
@@ -36,10 +38,16 @@ fn parse_eta_sweep(s: &str) -> Result<Sweep, String> {
 fn parse_tolerance(s: &str) -> Result<f64, String> {
     TOLERANCE.parse_value(s)
 }
+/// `--max-nodes`: from the finest grid of the shortest ladder that can give an error
+/// estimate and converge (three grids from 33 nodes: 129) to [`MAX_NODES`].
+fn max_nodes_range() -> (usize, usize) {
+    (smallest_max_nodes(&RefinedParams::default()), MAX_NODES)
+}
 fn parse_max_nodes(s: &str) -> Result<usize, String> {
-    let range = "an integer from 33 to 4097";
+    let (lo, hi) = max_nodes_range();
+    let range = format!("an integer from {lo} to {hi}");
     match s.trim().parse::<i64>() {
-        Ok(n) if (33..=4097).contains(&n) => Ok(n as usize),
+        Ok(n) if (lo as i64..=hi as i64).contains(&n) => Ok(n as usize),
         Ok(n) => Err(format!("{n} is out of range: --max-nodes accepts {range}")),
         Err(_) => Err(format!(
             "{s:?} is not an integer: --max-nodes accepts {range}"
@@ -72,8 +80,9 @@ pub struct AccuracyArgs {
     #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true)]
     pub tolerance: f64,
     /// Largest grid of the refinement study (exit 1 with what was reached if the tolerance is
-    /// not met by then): an integer from 33 to 4097.
-    #[arg(long, value_name = "N", default_value = "1025", value_parser = parse_max_nodes, allow_hyphen_values = true)]
+    /// not met by then): an integer from 129 (three grids from 33 nodes, the fewest that give
+    /// an error estimate and can converge) to 4097. Grids are only added while needed.
+    #[arg(long, value_name = "N", default_value = "4097", value_parser = parse_max_nodes, allow_hyphen_values = true)]
     pub max_nodes: usize,
 }
 
@@ -187,9 +196,10 @@ fn failure(e: NonlinearError) -> CliError {
     if e.is_bad_input() {
         return CliError::BadInput(e.to_string());
     }
-    let reached = match e.residual() {
-        Some(r) => format!(" (residual reached: {r:e})"),
-        None => String::new(),
+    // A tolerance failure names its residual already.
+    let reached = match (&e, e.residual()) {
+        (NonlinearError::Solve(_), Some(r)) => format!(" (residual reached: {r:e})"),
+        _ => String::new(),
     };
     CliError::Failed(anyhow::anyhow!("{e}{reached}"))
 }
@@ -225,6 +235,48 @@ fn maximum_study(from: f64, to: f64) -> Result<MaximumStudy, NonlinearError> {
     Ok(MaximumStudy { maximum, check })
 }
 
+/// The solves of a sweep, each warm-started from the previous point, with a progress bar.
+fn solve_points(etas: &[f64], params: &RefinedParams) -> Result<Vec<RefinedSolution>, CliError> {
+    let bar = output::progress(etas.len() as u64, "sweep", "points");
+    let mut points: Vec<RefinedSolution> = Vec::with_capacity(etas.len());
+    for &eta in etas {
+        let s = match points.last() {
+            Some(prev) => solve_refined_from(eta, params, prev),
+            None => solve_refined(eta, params),
+        };
+        points.push(s.map_err(failure)?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    Ok(points)
+}
+
+/// Where the sweep says the maximum is: a bracket to search, or why there is none.
+fn maximum_bracket(points: &[RefinedSolution]) -> Result<(f64, f64), MaximumAbsent> {
+    let [first, .., last] = points else {
+        return Err(MaximumAbsent::OnePoint);
+    };
+    // An interior sample at least as high as both neighbours brackets a maximum.
+    if let Some(i) = (1..points.len() - 1).find(|&i| {
+        points[i].lift.value >= points[i - 1].lift.value
+            && points[i].lift.value >= points[i + 1].lift.value
+    }) {
+        return Ok((points[i - 1].softness, points[i + 1].softness));
+    }
+    // Otherwise the slopes at the ends decide (exact derivatives of the finest grids).
+    let slope = |p: &RefinedSolution| sensitivity(&p.finest).map(|d| d.lift).unwrap_or(f64::NAN);
+    let (a, b) = (slope(first), slope(last));
+    if a > 0.0 && b < 0.0 {
+        return Ok((first.softness, last.softness));
+    }
+    Err(MaximumAbsent::Slopes {
+        from: first.softness,
+        to: last.softness,
+        at_from: a,
+        at_to: b,
+    })
+}
+
 pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
     let SweepScene::ThinLayer(a) = scene;
     let spacing = match a.spacing {
@@ -233,26 +285,37 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
     };
     let etas = a.eta.points(a.points, spacing);
     let params = a.accuracy.params(RigidGap::PARABOLIC);
-    let points = sweep(&etas, &params).map_err(failure)?;
-    // An interior sample at least as high as both neighbours brackets a maximum.
-    let interior = (1..points.len().saturating_sub(1)).find(|&i| {
-        points[i].lift.value >= points[i - 1].lift.value
-            && points[i].lift.value >= points[i + 1].lift.value
-    });
-    let study = match interior {
-        Some(i) => {
-            Some(maximum_study(points[i - 1].softness, points[i + 1].softness).map_err(failure)?)
+    let points = solve_points(&etas, &params)?;
+    // The optimiser's coarse grids place their discrete maxima up to ~1e-3 away from the
+    // true one, so a narrow sweep bracket is widened by 10 % each way for the search (the
+    // table is never lost: a failed search is a note and exit 1 after the output).
+    let (maximum, search_failure) = match maximum_bracket(&points) {
+        Ok((lo, hi)) => {
+            let mid = 0.5 * (lo + hi);
+            match maximum_study(lo.min(0.9 * mid), hi.max(1.1 * mid)) {
+                Ok(st) => (Maximum::Found(st), None),
+                Err(e) => {
+                    let reason = e.to_string();
+                    (Maximum::SearchFailed(reason.clone()), Some(e))
+                }
+            }
         }
-        None => None,
+        Err(absent) => (Maximum::Absent(absent), None),
     };
-    let report = crate::scene::sweep::report(&points, study.as_ref(), &params);
+    let report = crate::scene::sweep::report(&points, &maximum, &params);
     if let Some(path) = &a.plot {
-        let svg = crate::scene::sweep::plot(&points, study.as_ref())
+        let svg = crate::scene::sweep::plot(&points, maximum.found())
             .to_svg()
             .map_err(|e| CliError::Failed(e.into()))?;
         output::emit(&svg, Some(path))?;
     }
-    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+    output::emit(&report.render(a.output.format), a.output.output.as_deref())?;
+    match search_failure {
+        Some(e) => Err(CliError::Failed(anyhow::anyhow!(
+            "the table of L(η) is complete, but the maximum it brackets could not be located: {e}"
+        ))),
+        None => Ok(()),
+    }
 }
 
 pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {

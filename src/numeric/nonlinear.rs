@@ -13,9 +13,21 @@
 //! erratically: at $n = 2$, $\eta = 10^3$ the change from 129 to 257 nodes is $7\times10^{-9}$
 //! but the error at 257 is $1.5\times10^{-8}$) the rule can be fooled, so the estimate is never
 //! below the finest grid's spectral tail times the value (the relative size of its highest
-//! resolved Fourier modes, which bounds the truncation error in practice); a rounding floor
-//! of $10^{-15}$ relative is added. Levels are added until the estimate meets the requested
-//! relative tolerance for the lift.
+//! resolved Fourier modes, which bounds the truncation error in practice), nor below the
+//! rounding floor $N\varepsilon|v|$ of an $N$-node grid: the spectral derivative has norm
+//! $\sim N$, so rounding in the collocation equations reaches the solution amplified about
+//! $N$ times (measured: solves of one problem on 257 to 4097 nodes scatter by up to
+//! $270\,\varepsilon$ relative at $\eta = 10^4$, $60\,\varepsilon$ at $\eta = 100$). Levels are
+//! added until the estimate meets the requested relative tolerance for the lift; once the
+//! floor alone exceeds it, more nodes cannot help and the solve stops and says so.
+//!
+//! At $0 < |\eta| <$ [`LINEAR_BELOW`] the products $\eta p$ would enter the subnormal range and
+//! lose their digits, so the problem is solved at $\eta_s = \pm$[`LINEAR_BELOW`] and scaled: the
+//! lift and $x_{\min}$ are odd in $\eta$ and the shifts $C - C_0$, $\Gamma - \Gamma_0$, $h_{\min} - 1$
+//! even ($p(x; -\eta) = -p(-x; \eta)$ for every even $h_0$), each a power series, so
+//! $L(\eta) = (\eta/\eta_s) L(\eta_s)\,(1 + O(\eta_s^2))$ with $\eta_s^2 = 10^{-300}$: the scaling is
+//! exact to far below rounding, and the only added error is the final rounding of the
+//! (possibly subnormal) result.
 
 use serde::Serialize;
 
@@ -24,8 +36,16 @@ use super::thin_layer::{
     ThinLayerSolution,
 };
 
-/// Relative rounding floor of every error estimate.
-const ROUNDING: f64 = 1e-15;
+/// Largest grid of a refinement ladder (LU cost grows like $N^3$: 4097 nodes take ~3 s).
+pub const MAX_NODES: usize = 4097;
+
+/// Below this $|\eta|$ the solve runs at $\pm$`LINEAR_BELOW` and is scaled (module docs).
+pub const LINEAR_BELOW: f64 = 1e-150;
+
+/// The rounding floor $N\varepsilon|v|$ of a value $v$ computed on an $N$-node grid.
+fn rounding_floor(nodes: usize, v: f64) -> f64 {
+    nodes as f64 * f64::EPSILON * v.abs()
+}
 
 /// A value with an estimated absolute error.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -36,24 +56,42 @@ pub struct Refined {
 
 impl Refined {
     /// The finest of a sequence of refinements with the estimate of the module docs
-    /// (`tail`: the finest grid's relative spectral tail; 0 to ignore it).
-    pub fn from_levels(values: &[f64], tail: f64) -> Refined {
+    /// (`tail`: the finest grid's relative spectral tail, 0 to ignore it; `nodes`: the finest
+    /// grid, for the rounding floor; `scale`: the size the rounding is relative to, at least
+    /// the value — more for a small difference computed beneath larger terms).
+    /// `None` for a single level: no estimate exists without a second grid.
+    pub fn from_levels(values: &[f64], tail: f64, nodes: usize, scale: f64) -> Option<Refined> {
         let v = *values.last().expect("at least one level");
-        let floor = ROUNDING * v.abs() + tail * v.abs();
+        let floor = rounding_floor(nodes, scale.max(v.abs())) + tail * v.abs();
         let d: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
         let error = match d.as_slice() {
-            [] => f64::INFINITY,
+            [] => return None,
             [only] => *only,
             [.., prev, last] if last < prev => last * last / prev,
             [.., last] => *last,
         };
-        Refined {
+        Some(Refined {
             value: v,
             error: error.max(floor),
+        })
+    }
+    /// The estimated relative error ($\infty$ only for a zero value with a nonzero error).
+    pub fn relative_error(&self) -> f64 {
+        if self.error == 0.0 {
+            0.0
+        } else {
+            self.error / self.value.abs()
         }
     }
-    pub fn relative_error(&self) -> f64 {
-        self.error / self.value.abs()
+    /// $\lambda v$ with its error, plus the rounding of the product (half a unit in the last
+    /// place, at least the smallest subnormal when the product is subnormal).
+    fn scaled(&self, lambda: f64) -> Refined {
+        let value = self.value * lambda;
+        let rounding = (f64::EPSILON * value.abs()).max(f64::from_bits(1));
+        Refined {
+            value,
+            error: self.error * lambda.abs() + rounding,
+        }
     }
 }
 
@@ -80,7 +118,7 @@ impl Default for RefinedParams {
         RefinedParams {
             relative_tolerance: 1e-10,
             coarsest_nodes: 33,
-            max_nodes: 1025,
+            max_nodes: MAX_NODES,
             min_levels: 3,
             mapping: None,
             rigid_gap: RigidGap::PARABOLIC,
@@ -119,6 +157,9 @@ pub struct RefinedSolution {
     /// Where $h$ is smallest.
     pub minimum_gap_position: Refined,
     pub levels: Vec<Level>,
+    /// `Some(η_s)`: $|\eta|$ was below [`LINEAR_BELOW`]; the ladder was solved at $\eta_s$ and the
+    /// results scaled (module docs). `levels`, `finest` and `ladder` are at $\eta_s$.
+    pub scaled_from: Option<f64>,
     /// The finest level's solution.
     #[serde(skip)]
     pub finest: ThinLayerSolution<f64>,
@@ -142,9 +183,9 @@ pub enum NonlinearError {
     #[error(transparent)]
     Solve(#[from] SolveError),
     #[error(
-        "at softness {softness} the tolerance {target:e} was not reached: after {levels} grid(s) \
-         up to {nodes} nodes the estimated relative lift error is {reached:e} (an estimate needs two grids) \
-         with Newton residual {residual:e}; allow more nodes"
+        "at softness {softness:e} the tolerance {target:e} was not reached: after {levels} grids \
+         up to {nodes} nodes the estimated relative lift error is {reached:.2e} (Newton residual \
+         {residual:.1e}); {advice}"
     )]
     Tolerance {
         softness: f64,
@@ -153,6 +194,18 @@ pub enum NonlinearError {
         reached: f64,
         target: f64,
         residual: f64,
+        /// What would help (more nodes, or a looser tolerance when rounding dominates).
+        advice: String,
+    },
+    #[error(
+        "at softness {softness:e} only one grid ({nodes} nodes) could be solved under the node \
+         limit {max_nodes}, and an error estimate needs two: allow at least {next} nodes"
+    )]
+    NoEstimate {
+        softness: f64,
+        nodes: usize,
+        max_nodes: usize,
+        next: usize,
     },
     #[error("invalid parameter `{name}`: {reason}")]
     InvalidParameter { name: &'static str, reason: String },
@@ -196,16 +249,26 @@ fn validate(eta: f64, params: &RefinedParams) -> Result<(), NonlinearError> {
             format!("must be odd and at least 9, got {}", params.coarsest_nodes),
         );
     }
-    if params.max_nodes < params.coarsest_nodes {
+    let least = smallest_max_nodes(params);
+    if params.max_nodes < least || params.max_nodes > MAX_NODES {
         return bad(
             "max_nodes",
             format!(
-                "must be at least coarsest_nodes = {}, got {}",
-                params.coarsest_nodes, params.max_nodes
+                "must be from {least} (the {} grids of the shortest ladder from {} nodes) to \
+                 {MAX_NODES}, got {}",
+                params.min_levels.max(2),
+                params.coarsest_nodes,
+                params.max_nodes
             ),
         );
     }
     Ok(())
+}
+
+/// The finest grid of the shortest ladder that can converge: `min_levels` grids (at least two,
+/// for an estimate) from `coarsest_nodes`.
+pub fn smallest_max_nodes(params: &RefinedParams) -> usize {
+    (1..params.min_levels.max(2)).fold(params.coarsest_nodes, |n, _| 2 * n - 1)
 }
 
 fn level_params(params: &RefinedParams, mapping: Mapping, nodes: usize) -> SolverParams {
@@ -255,11 +318,18 @@ fn solve_refined_impl(
     previous: Option<&RefinedSolution>,
 ) -> Result<RefinedSolution, NonlinearError> {
     validate(eta, params)?;
+    if eta != 0.0 && eta.abs() < LINEAR_BELOW {
+        let eta_s = LINEAR_BELOW.copysign(eta);
+        // A previous point of a sweep is a warm start only if it lives at eta_s too.
+        let previous = previous.filter(|p| p.finest.softness == eta_s);
+        return Ok(solve_refined_impl(eta_s, params, previous)?.scaled_to(eta));
+    }
     let mapping = params
         .mapping
         .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, eta));
     let mut ladder: Vec<ThinLayerSolution<f64>> = Vec::new();
     let mut nodes = params.coarsest_nodes;
+    let mut last_failure: Option<SolveError> = None;
     loop {
         let lp = level_params(params, mapping, nodes);
         let warm = previous.and_then(|p| p.ladder.iter().find(|s| s.nodes() == nodes));
@@ -271,67 +341,198 @@ fn solve_refined_impl(
                 solve_from(eta, &lp, coarser).or_else(|_| solve(eta, &lp))
             }
             (Some(_), _) => solve(eta, &lp),
-            (None, Some(w)) => solve_from(eta, &lp, w).or_else(|_| solve(eta, &lp)),
-            (None, None) => solve(eta, &lp),
+            (None, Some(w)) => solve_from(eta, &lp, w).or_else(|_| cold_start(eta, &lp)),
+            (None, None) => cold_start(eta, &lp),
         };
         match solved {
             Ok(s) => ladder.push(s),
-            // A cold start too coarse to follow the branch: begin on a finer grid.
-            Err(_) if ladder.is_empty() && 2 * nodes - 1 <= params.max_nodes => {
+            // A grid too coarse to follow the branch (a cold start, or a level that neither
+            // the coarser solution nor the rigid one starts): try the next finer grid.
+            Err(e) if 2 * nodes - 1 <= params.max_nodes => {
+                last_failure = Some(e);
                 nodes = 2 * nodes - 1;
                 continue;
             }
-            Err(e) => return Err(e.into()),
+            Err(e) => match ladder.len() {
+                0 | 1 => return Err(last_failure.unwrap_or(e).into()),
+                _ => return Err(tolerance_failure(eta, params, &ladder, false)),
+            },
         }
         let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
         let tail = ladder.last().map_or(f64::INFINITY, |s| s.spectral_tail);
-        let estimate = Refined::from_levels(&lifts, tail);
-        let converged = ladder.len() >= params.min_levels
-            && estimate.error <= params.relative_tolerance * estimate.value.abs();
-        if converged {
-            break;
+        if let Some(estimate) = Refined::from_levels(&lifts, tail, nodes, 0.0) {
+            let converged = ladder.len() >= params.min_levels
+                && estimate.error <= params.relative_tolerance * estimate.value.abs();
+            if converged {
+                break;
+            }
+            // More nodes only raise the rounding floor once it alone exceeds the target.
+            if rounding_floor(nodes, estimate.value) > params.relative_tolerance * estimate.value.abs()
+                && ladder.len() >= 2
+            {
+                return Err(tolerance_failure(eta, params, &ladder, true));
+            }
         }
         if 2 * nodes - 1 > params.max_nodes {
-            let last = ladder.last();
-            return Err(NonlinearError::Tolerance {
-                softness: eta,
-                levels: ladder.len(),
-                nodes,
-                reached: if last.is_some() {
-                    estimate.relative_error()
-                } else {
-                    f64::INFINITY
-                },
-                target: params.relative_tolerance,
-                residual: last.map_or(f64::NAN, |s| s.residual),
-            });
+            if ladder.len() < 2 {
+                return Err(NonlinearError::NoEstimate {
+                    softness: eta,
+                    nodes,
+                    max_nodes: params.max_nodes,
+                    next: 2 * nodes - 1,
+                });
+            }
+            return Err(tolerance_failure(eta, params, &ladder, false));
         }
         nodes = 2 * nodes - 1;
     }
     let levels: Vec<Level> = ladder.iter().map(summary).collect();
     let finest = ladder.last().expect("converged ladder").clone();
-    let tail = finest.spectral_tail;
-    let pick = |f: &dyn Fn(&Level) -> f64| {
-        Refined::from_levels(&levels.iter().map(f).collect::<Vec<_>>(), tail)
+    let (tail, n) = (finest.spectral_tail, finest.nodes());
+    let refine = |values: Vec<f64>, scale: f64| {
+        Refined::from_levels(&values, tail, n, scale).expect("a converged ladder has two levels")
     };
+    let of_levels = |f: &dyn Fn(&Level) -> f64| levels.iter().map(f).collect::<Vec<_>>();
+    // The shifts C − C₀, Γ − Γ₀ are O(η²) beneath O(η) odd terms that cancel only to
+    // rounding: their rounding is relative to η, not to themselves.
+    let shift_scale = eta.abs();
     Ok(RefinedSolution {
         softness: eta,
-        lift: pick(&|l| l.lift),
-        load_constant: pick(&|l| l.load_constant),
-        load_constant_shift: Refined::from_levels(
-            &ladder
-                .iter()
-                .map(|s| s.load_constant_shift)
-                .collect::<Vec<_>>(),
-            tail,
+        lift: refine(of_levels(&|l| l.lift), 0.0),
+        load_constant: refine(of_levels(&|l| l.load_constant), 0.0),
+        load_constant_shift: refine(
+            ladder.iter().map(|s| s.load_constant_shift).collect(),
+            shift_scale,
         ),
-        torque: Refined::from_levels(&ladder.iter().map(|s| s.torque).collect::<Vec<_>>(), tail),
-        minimum_gap: pick(&|l| l.gap_minimum.gap),
-        minimum_gap_position: pick(&|l| l.gap_minimum.position),
+        torque: refine(ladder.iter().map(|s| s.torque).collect(), 0.0),
+        minimum_gap: refine(of_levels(&|l| l.gap_minimum.gap), 0.0),
+        minimum_gap_position: refine(of_levels(&|l| l.gap_minimum.position), shift_scale),
         levels,
+        scaled_from: None,
         finest,
         ladder,
     })
+}
+
+/// A cold start on one grid: from the rigid solution; if that continuation stalls, by
+/// stepping stones $\eta_k$ (geometric, ratio 2, from the rigid end of the path), each solved
+/// on its own map [`Mapping::for_softness`] and started from the previous one. The map for the
+/// target alone can be too narrow for the intermediate softnesses of the path (for the
+/// degenerate contacts at $n \ge 8$ and $\eta \ge 10^2$, continuation on it stalls near
+/// $\eta = 60$ on every grid).
+fn cold_start(eta: f64, lp: &SolverParams) -> Result<ThinLayerSolution<f64>, SolveError> {
+    let direct = match solve(eta, lp) {
+        Ok(s) => return Ok(s),
+        Err(e) => e,
+    };
+    if eta.abs() <= 1.0 {
+        return Err(direct);
+    }
+    let mut stone = solve(eta.signum(), &SolverParams {
+        mapping: Mapping::for_softness(lp.rigid_gap, eta.signum()),
+        ..lp.clone()
+    })
+    .map_err(|_| direct.clone())?;
+    let mut at = 1.0f64;
+    while at < eta.abs() {
+        let next = (2.0 * at).min(eta.abs());
+        let map = if next == eta.abs() {
+            lp.mapping
+        } else {
+            Mapping::for_softness(lp.rigid_gap, next)
+        };
+        let step = SolverParams {
+            mapping: map,
+            ..lp.clone()
+        };
+        stone = match solve_from(next.copysign(eta), &step, &stone) {
+            Ok(s) => s,
+            // Report the direct attempt, with how far the stepping stones got.
+            Err(_) => {
+                return Err(match direct {
+                    SolveError::ContinuationStalled {
+                        target,
+                        steps,
+                        residual,
+                        ..
+                    } => SolveError::ContinuationStalled {
+                        target,
+                        reached: faer::c64::new(at.copysign(eta), 0.0),
+                        steps,
+                        residual,
+                    },
+                    other => other,
+                })
+            }
+        };
+        at = next;
+    }
+    Ok(stone)
+}
+
+/// The failure of a ladder that did not meet its tolerance, with what would help.
+fn tolerance_failure(
+    eta: f64,
+    params: &RefinedParams,
+    ladder: &[ThinLayerSolution<f64>],
+    floor_limited: bool,
+) -> NonlinearError {
+    let last = ladder.last().expect("at least two levels");
+    let nodes = last.nodes();
+    let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
+    let reached = Refined::from_levels(&lifts, last.spectral_tail, nodes, 0.0)
+        .map_or(f64::NAN, |r| r.relative_error());
+    let advice = if floor_limited {
+        format!(
+            "that is the rounding floor of the {nodes}-node grid (about N·ε relative), which \
+             more nodes would only raise: a tolerance of {:.1e} or looser can be met",
+            reached
+        )
+    } else if params.max_nodes < MAX_NODES {
+        format!(
+            "allow more nodes (the next grid has {} nodes; the limit is at most {MAX_NODES})",
+            2 * nodes - 1
+        )
+    } else {
+        format!(
+            "the largest grid ({MAX_NODES} nodes) is reached: a tolerance of {:.1e} or looser \
+             can be met",
+            reached
+        )
+    };
+    NonlinearError::Tolerance {
+        softness: eta,
+        levels: ladder.len(),
+        nodes,
+        reached,
+        target: params.relative_tolerance,
+        residual: last.residual,
+        advice,
+    }
+}
+
+impl RefinedSolution {
+    /// This solution at $\eta_s$ scaled to $\eta$, $|\eta| < |\eta_s|$ (module docs): odd
+    /// quantities by $r = \eta/\eta_s$, the even shifts by $r^2$.
+    fn scaled_to(mut self, eta: f64) -> RefinedSolution {
+        let r = eta / self.softness;
+        let r2 = r * r;
+        let gap = self.finest.rigid_gap;
+        let shift = self.load_constant_shift.scaled(r2);
+        let even = |total: &Refined, rigid: f64| Refined {
+            value: rigid + (total.value - rigid) * r2,
+            error: total.error,
+        };
+        self.scaled_from = Some(self.softness);
+        self.softness = eta;
+        self.lift = self.lift.scaled(r);
+        self.minimum_gap_position = self.minimum_gap_position.scaled(r);
+        self.load_constant = even(&self.load_constant, gap.rigid_load_constant());
+        self.torque = even(&self.torque, gap.rigid_torque());
+        self.minimum_gap = even(&self.minimum_gap, 1.0);
+        self.load_constant_shift = shift;
+        self
+    }
 }
 
 /// Solve at each softness in order, each warm-started from the previous one.
@@ -368,6 +569,8 @@ pub struct LiftMaximum {
     /// step $10^{-3}\eta_{\max}$, relative error about $10^{-6}$).
     pub curvature: f64,
     pub levels: Vec<MaximumLevel>,
+    /// The bracket searched.
+    pub bracket: (f64, f64),
 }
 
 /// Controls of [`maximize_lift`].
@@ -425,11 +628,11 @@ pub fn maximize_lift(
             reason: format!("need 0 ≤ from < to, both finite; got [{from}, {to}]"),
         });
     }
-    if params.nodes.is_empty() || params.nodes.windows(2).any(|w| w[1] <= w[0]) {
+    if params.nodes.len() < 2 || params.nodes.windows(2).any(|w| w[1] <= w[0]) {
         return Err(NonlinearError::InvalidParameter {
             name: "nodes",
             reason: format!(
-                "need an increasing, non-empty ladder, got {:?}",
+                "need an increasing ladder of at least two grids (for an error estimate), got {:?}",
                 params.nodes
             ),
         });
@@ -488,12 +691,26 @@ pub fn maximize_lift(
         hi = (root + half).min(to);
         seed = Some(at_max);
     }
+    // A maximum only with L'' < 0 strictly inside the bracket (not a bracket end).
+    let root = levels.last().map_or(f64::NAN, |l| l.eta);
+    if !(curvature < 0.0 && from < root && root < to) {
+        return Err(NonlinearError::NoMaximum {
+            from,
+            to,
+            reason: format!("the root η = {root} of dL/dη has d²L/dη² = {curvature:e}"),
+        });
+    }
     let tail = levels.last().map_or(0.0, |l| l.spectral_tail);
+    let finest = levels.last().map_or(0, |l| l.nodes);
+    let refine = |values: Vec<f64>| {
+        Refined::from_levels(&values, tail, finest, 0.0).expect("validated: two grids or more")
+    };
     Ok(LiftMaximum {
-        eta: Refined::from_levels(&levels.iter().map(|l| l.eta).collect::<Vec<_>>(), tail),
-        lift: Refined::from_levels(&levels.iter().map(|l| l.lift).collect::<Vec<_>>(), tail),
+        eta: refine(levels.iter().map(|l| l.eta).collect()),
+        lift: refine(levels.iter().map(|l| l.lift).collect()),
         curvature,
         levels,
+        bracket: (from, to),
     })
 }
 

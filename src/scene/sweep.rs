@@ -14,16 +14,44 @@ pub struct MaximumStudy {
     pub check: LiftMaximum,
 }
 
+/// Why a sweep has no maximum to search for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MaximumAbsent {
+    /// A single softness: nothing to compare.
+    OnePoint,
+    /// No interior sample is a peak and the slopes $dL/d\eta$ at the ends are not $+$ then $-$.
+    Slopes {
+        from: f64,
+        to: f64,
+        at_from: f64,
+        at_to: f64,
+    },
+}
+
+/// The outcome of the maximum search of a sweep.
+pub enum Maximum {
+    Found(MaximumStudy),
+    /// The samples bracket a maximum but the optimiser failed (the reason).
+    SearchFailed(String),
+    Absent(MaximumAbsent),
+}
+
+impl Maximum {
+    pub fn found(&self) -> Option<&MaximumStudy> {
+        match self {
+            Maximum::Found(st) => Some(st),
+            _ => None,
+        }
+    }
+}
+
 fn estimate(value: f64, error: f64) -> Cell {
     Cell::Estimate { value, error }
 }
 
 /// The report for `asym sweep thin-layer --eta A..B --points N`.
-pub fn report(
-    points: &[RefinedSolution],
-    study: Option<&MaximumStudy>,
-    params: &RefinedParams,
-) -> Report {
+pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedParams) -> Report {
+    let study = maximum.found();
     let (from, to) = (
         points.first().map_or(f64::NAN, |p| p.softness),
         points.last().map_or(f64::NAN, |p| p.softness),
@@ -123,6 +151,13 @@ pub fn report(
                 rows,
             });
             let diff = (st.check.eta.value - m.eta.value).abs();
+            let inside = from <= m.eta.value && m.eta.value <= to;
+            r.notes.push(format!(
+                "the maximum lies {} the swept range [{from}, {to}] (searched in [{}, {}]).",
+                if inside { "inside" } else { "outside" },
+                st.maximum.bracket.0,
+                st.maximum.bracket.1,
+            ));
             r.notes.push(format!(
                 "maximum: η_max = {} ± {:.1e}, L_max = {} ± {:.1e}; the finer ladder (N up to {}) \
                  gives η_max = {} (difference {diff:.1e}), so at least {} digits of η_max are \
@@ -157,13 +192,41 @@ pub fn report(
                     .into(),
             );
         }
-        None => r.notes.push(
-            "no interior maximum on this range: L(η) is monotone between the sampled points \
-             (the thin-layer maximum lies near η = 2.05)."
-                .into(),
-        ),
+        None => r.notes.extend(absent_note(maximum)),
     }
     r
+}
+
+/// Why a sweep reports no maximum (`None` when it found one).
+fn absent_note(maximum: &Maximum) -> Option<String> {
+    Some(match maximum {
+        Maximum::SearchFailed(reason) => format!(
+            "the samples bracket a maximum, but the optimiser could not locate it: {reason}"
+        ),
+        Maximum::Absent(MaximumAbsent::OnePoint) => {
+            "a single softness: no maximum search (give a range A..B).".into()
+        }
+        Maximum::Absent(MaximumAbsent::Slopes {
+            from,
+            to,
+            at_from,
+            at_to,
+        }) => {
+            let side = if *at_from > 0.0 && *at_to > 0.0 {
+                format!("L(η) rises at both ends, so any maximum lies above η = {to}")
+            } else if *at_from < 0.0 && *at_to < 0.0 {
+                format!("L(η) falls at both ends, so the maximum lies below η = {from}")
+            } else {
+                "no maximum is bracketed".to_string()
+            };
+            format!(
+                "no maximum in [{from}, {to}] found: no sampled point is a peak, and \
+                 dL/dη = {at_from:.3e} at η = {from}, {at_to:.3e} at η = {to}; {side} \
+                 (between samples a peak narrower than the spacing is not excluded)."
+            )
+        }
+        Maximum::Found(_) => return None,
+    })
 }
 
 /// Significant digits of `value` that an absolute uncertainty `error` leaves intact.
