@@ -22,10 +22,12 @@ const ETA: Domain = Domain {
     upper: Bound::Closed(1e4),
 };
 
+/// Below 1e-13 the rounding floor N·ε of even the 129-node grid (2.9e-14) and of the
+/// grids large softness needs leaves no room: such a tolerance could never be met.
 const TOLERANCE: Domain = Domain {
     flag: "--tolerance",
     what: "relative error of the lift",
-    lower: Bound::Open(0.0),
+    lower: Bound::Closed(1e-13),
     upper: Bound::Closed(1e-2),
 };
 
@@ -76,7 +78,8 @@ fn parse_resum_orders(s: &str) -> Result<usize, String> {
 #[derive(Args, Debug, Clone)]
 pub struct AccuracyArgs {
     /// Target relative error of the lift, estimated by the refinement study: a number in
-    /// (0, 0.01] (below ~1e-15 it cannot be met: exit 1).
+    /// [1e-13, 0.01] (the estimate never goes below the rounding floor N·ε of an N-node grid;
+    /// where the grids needed make that floor larger than the target, exit 1 says so).
     #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true)]
     pub tolerance: f64,
     /// Largest grid of the refinement study (exit 1 with what was reached if the tolerance is
@@ -198,7 +201,9 @@ fn failure(e: NonlinearError) -> CliError {
     }
     // A tolerance failure names its residual already.
     let reached = match (&e, e.residual()) {
-        (NonlinearError::Solve(_), Some(r)) => format!(" (residual reached: {r:e})"),
+        (NonlinearError::Solve(_) | NonlinearError::NoGrid { .. }, Some(r)) => {
+            format!(" (residual reached: {r:e})")
+        }
         _ => String::new(),
     };
     CliError::Failed(anyhow::anyhow!("{e}{reached}"))
@@ -320,8 +325,17 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
 
 pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     let ResumScene::ThinLayer(a) = scene;
-    let series =
-        ThinLayerLift::derive(a.orders, |_, _| {}).map_err(|e| CliError::Failed(e.into()))?;
+    // The bar appears with the first estimate of the primes needed (no "0/0" flash).
+    let mut bar: Option<indicatif::ProgressBar> = None;
+    let series = ThinLayerLift::derive(a.orders, |done, expected| {
+        let b = bar.get_or_insert_with(|| output::progress(expected as u64, "resum", "primes"));
+        b.set_length(expected as u64);
+        b.set_position(done as u64);
+    })
+    .map_err(|e| CliError::Failed(e.into()))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
     let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum).map_err(failure)?;
     let report = crate::scene::tradeoff::resum_report(&r);

@@ -207,6 +207,18 @@ pub enum NonlinearError {
         max_nodes: usize,
         next: usize,
     },
+    #[error(
+        "an error estimate needs two grids, but no grid up to {nodes} nodes could be \
+         solved{besides} ({advice}): {source}"
+    )]
+    NoGrid {
+        /// Which one grid was solved, if any (" besides the 33-node one").
+        besides: String,
+        nodes: usize,
+        advice: &'static str,
+        #[source]
+        source: SolveError,
+    },
     #[error("invalid parameter `{name}`: {reason}")]
     InvalidParameter { name: &'static str, reason: String },
     #[error("the lift has no interior maximum in [{from}, {to}]: {reason}")]
@@ -225,7 +237,7 @@ impl NonlinearError {
     /// The residual reached by a failed iteration, if any.
     pub fn residual(&self) -> Option<f64> {
         match self {
-            NonlinearError::Solve(e) => e.residual(),
+            NonlinearError::Solve(e) | NonlinearError::NoGrid { source: e, .. } => e.residual(),
             NonlinearError::Tolerance { residual, .. } => Some(*residual),
             _ => None,
         }
@@ -354,7 +366,20 @@ fn solve_refined_impl(
                 continue;
             }
             Err(e) => match ladder.len() {
-                0 | 1 => return Err(last_failure.unwrap_or(e).into()),
+                0 | 1 => {
+                    return Err(NonlinearError::NoGrid {
+                        besides: ladder.first().map_or(String::new(), |s| {
+                            format!(" besides the {}-node one", s.nodes())
+                        }),
+                        nodes,
+                        advice: if nodes < MAX_NODES {
+                            "more nodes may let the continuation follow the branch"
+                        } else {
+                            "the largest grid is reached"
+                        },
+                        source: last_failure.unwrap_or(e),
+                    })
+                }
                 _ => return Err(tolerance_failure(eta, params, &ladder, false)),
             },
         }
@@ -366,9 +391,15 @@ fn solve_refined_impl(
             if converged {
                 break;
             }
-            // More nodes only raise the rounding floor once it alone exceeds the target.
-            if rounding_floor(nodes, estimate.value) > params.relative_tolerance * estimate.value.abs()
-                && ladder.len() >= 2
+            // Once the estimate is the rounding floor itself (the grids agree to rounding)
+            // and that exceeds the target, more nodes would only raise it.
+            let (rounding, truncation) = (
+                rounding_floor(nodes, estimate.value),
+                tail * estimate.value.abs(),
+            );
+            if ladder.len() >= params.min_levels
+                && rounding >= truncation
+                && estimate.error <= rounding + truncation
             {
                 return Err(tolerance_failure(eta, params, &ladder, true));
             }
@@ -484,8 +515,8 @@ fn tolerance_failure(
         .map_or(f64::NAN, |r| r.relative_error());
     let advice = if floor_limited {
         format!(
-            "that is the rounding floor of the {nodes}-node grid (about N·ε relative), which \
-             more nodes would only raise: a tolerance of {:.1e} or looser can be met",
+            "the grids agree to the rounding floor of the {nodes}-node grid (about N·ε \
+             relative), which more nodes would only raise: a tolerance of {:.1e} or looser can be met",
             reached
         )
     } else if params.max_nodes < MAX_NODES {

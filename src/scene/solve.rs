@@ -4,6 +4,17 @@ use crate::export::{Cell, Column, Record, Report, Table};
 use crate::numeric::nonlinear::{Refined, RefinedParams, RefinedSolution};
 use crate::numeric::RigidGap;
 
+/// A softness for titles and notes: shortest round-trip digits, scientific outside
+/// [1e-4, 1e6) so that η = 1e-320 is not a 320-digit decimal.
+pub(crate) fn compact(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && !(1e-4..1e6).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 fn estimate(r: &Refined) -> Cell {
     Cell::Estimate {
         value: r.value,
@@ -45,8 +56,9 @@ pub(crate) fn method(params: &RefinedParams) -> Vec<String> {
         format!(
             "Refinement study: grids $N = {}, {}, {}, \\dots$ (each started from the previous \
              one); with differences $d_k$ between successive grids the error of the finest is \
-             estimated as $d_k^2/d_{{k-1}}$ (exponential convergence), plus a rounding floor \
-             $10^{{-15}}$ relative. Grids are added until the lift's estimated relative error is \
+             estimated as $d_k^2/d_{{k-1}}$ (exponential convergence), never below the finest \
+             grid's spectral tail nor the rounding floor $N\\varepsilon$ relative (an \
+             estimate, not a bound). Grids are added until the lift's estimated relative error is \
              below {:e} (at most {} nodes).",
             params.coarsest_nodes,
             2 * params.coarsest_nodes - 1,
@@ -97,7 +109,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             "thin-layer",
             format!(
                 "Thin compressible layer: full nonlinear solution at η = {}",
-                s.softness
+                compact(s.softness)
             ),
         ),
         n => (
@@ -105,7 +117,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             format!(
                 "Degenerate contact h₀ = 1 + x^{}: full nonlinear solution at η = {}",
                 2 * n,
-                s.softness
+                compact(s.softness)
             ),
         ),
     };
@@ -157,6 +169,17 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
         ],
     });
     r.tables.push(levels_table(s));
+    if let Some(eta_s) = s.scaled_from {
+        r.notes.push(format!(
+            "|η| < {}: solved at η_s = {} and scaled (η p would be subnormal): L and x_min \
+             are odd in η, C − C₀ and h_min − 1 even, each a power series, so L = (η/η_s) L(η_s) \
+             (1 + O(η_s²)) with η_s² = {:e}, far below rounding; the refinement study below is \
+             the one at η_s, and the errors include the final rounding of the results.",
+            compact(crate::numeric::nonlinear::LINEAR_BELOW),
+            compact(eta_s),
+            eta_s * eta_s
+        ));
+    }
     if gap.exponent() == 1 && s.softness > 0.0 && s.softness < 0.1 {
         let one_term = 3.0 * std::f64::consts::PI / 8.0 * s.softness;
         r.notes.push(format!(

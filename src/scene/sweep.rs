@@ -3,6 +3,7 @@
 
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Report, Table};
+use super::solve::compact;
 use crate::numeric::nonlinear::{LiftMaximum, RefinedParams, RefinedSolution};
 
 /// The paper's location of the maximum lift (§3, figure 3a).
@@ -58,7 +59,11 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
     );
     let mut r = Report::new(
         "thin-layer",
-        format!("Thin compressible layer: lift L(η) for η from {from} to {to}"),
+        format!(
+            "Thin compressible layer: lift L(η) for η from {} to {}",
+            compact(from),
+            compact(to)
+        ),
     );
     r.command = "sweep";
     r.parameters.push(("from", serde_json::json!(from)));
@@ -153,10 +158,12 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
             let diff = (st.check.eta.value - m.eta.value).abs();
             let inside = from <= m.eta.value && m.eta.value <= to;
             r.notes.push(format!(
-                "the maximum lies {} the swept range [{from}, {to}] (searched in [{}, {}]).",
+                "the maximum lies {} the swept range [{}, {}] (searched in [{}, {}]).",
                 if inside { "inside" } else { "outside" },
-                st.maximum.bracket.0,
-                st.maximum.bracket.1,
+                compact(from),
+                compact(to),
+                compact(st.maximum.bracket.0),
+                compact(st.maximum.bracket.1),
             ));
             r.notes.push(format!(
                 "maximum: η_max = {} ± {:.1e}, L_max = {} ± {:.1e}; the finer ladder (N up to {}) \
@@ -212,6 +219,7 @@ fn absent_note(maximum: &Maximum) -> Option<String> {
             at_from,
             at_to,
         }) => {
+            let (from, to) = (compact(*from), compact(*to));
             let side = if *at_from > 0.0 && *at_to > 0.0 {
                 format!("L(η) rises at both ends, so any maximum lies above η = {to}")
             } else if *at_from < 0.0 && *at_to < 0.0 {

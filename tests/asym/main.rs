@@ -4,6 +4,7 @@ mod cli;
 mod degenerate;
 mod derivations;
 mod exact;
+mod extremes_solver;
 mod gap_function;
 mod independent;
 mod journal;

@@ -470,8 +470,8 @@ fn bad_input_exits_2_naming_the_value_and_range() {
             "0 is out of range",
         ),
         (
-            &["solve", "thin-layer", "--eta", "1", "--max-nodes", "31"],
-            "31 is out of range",
+            &["solve", "thin-layer", "--eta", "1", "--max-nodes", "33"],
+            "33 is out of range",
         ),
         (
             &["solve", "degenerate", "--n", "0", "--eta", "1"],
@@ -509,20 +509,20 @@ fn bad_input_exits_2_naming_the_value_and_range() {
 
 #[test]
 fn a_solve_that_cannot_meet_its_tolerance_exits_1_with_the_residual() {
-    // One grid allowed at η = 1e3: continuation on 33 nodes stalls, or no second grid for an
-    // estimate; either way the message says how far it got, and nothing goes to stdout.
+    // Too few grids for η = 1e4 at 1e-12, or a tolerance below the rounding floor of the
+    // grids η = 1e4 needs: the message says how far it got, and nothing goes to stdout.
     for args in [
-        &["solve", "thin-layer", "--eta", "1000", "--max-nodes", "33"][..],
         &[
             "solve",
             "thin-layer",
             "--eta",
-            "2",
+            "1e4",
             "--max-nodes",
-            "65",
+            "129",
             "--tolerance",
-            "1e-16",
+            "1e-12",
         ][..],
+        &["solve", "thin-layer", "--eta", "1e4", "--tolerance", "1e-13"][..],
     ] {
         let out = asym(args);
         let err = String::from_utf8_lossy(&out.stderr);
@@ -608,7 +608,7 @@ fn sweep_json_contract_and_plot() {
         "json",
     ]);
     assert!(v.get("maximum").is_none());
-    assert!(v["notes"].to_string().contains("no interior maximum"));
+    assert!(v["notes"].to_string().contains("no maximum in"));
 }
 
 #[test]
