@@ -8,9 +8,9 @@ use crate::numeric::nonlinear::{
     maximize_lift, smallest_max_nodes, solve_refined, solve_refined_from, MaximumParams,
     NonlinearError, RefinedParams, RefinedSolution, MAX_NODES,
 };
+use crate::numeric::thin_layer::sensitivity;
 use crate::numeric::RigidGap;
 use crate::perturb::{ThinLayerLift, MAX_ORDER};
-use crate::numeric::thin_layer::sensitivity;
 use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;

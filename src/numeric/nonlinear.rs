@@ -459,10 +459,13 @@ fn cold_start(eta: f64, lp: &SolverParams) -> Result<ThinLayerSolution<f64>, Sol
     if eta.abs() <= 1.0 {
         return Err(direct);
     }
-    let mut stone = solve(eta.signum(), &SolverParams {
-        mapping: Mapping::for_softness(lp.rigid_gap, eta.signum()),
-        ..lp.clone()
-    })
+    let mut stone = solve(
+        eta.signum(),
+        &SolverParams {
+            mapping: Mapping::for_softness(lp.rigid_gap, eta.signum()),
+            ..lp.clone()
+        },
+    )
     .map_err(|_| direct.clone())?;
     let mut at = 1.0f64;
     while at < eta.abs() {

@@ -1,9 +1,9 @@
 //! `asym sweep thin-layer`: the lift over a range of softness by the full solver with
 //! continuation, and its maximum located by an optimiser with a convergence study.
 
+use super::solve::compact;
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Report, Table};
-use super::solve::compact;
 use crate::numeric::nonlinear::{LiftMaximum, RefinedParams, RefinedSolution};
 
 /// The paper's location of the maximum lift (§3, figure 3a).

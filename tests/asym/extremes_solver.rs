@@ -5,7 +5,8 @@
 //! on a different map of the line at large η — asserting: finite; |truth − value| ≤ stated
 //! error (+ the reference's own error); and `Ok` (exit 0) everywhere in the domain.
 //!
-//! Default 16 cases per property (large-η ones a quarter of that: each costs up to a second);
+//! Default 16 cases per property (large-η ones a quarter, degenerate an eighth: each costs up
+//! to seconds);
 //! `PROPTEST_CASES=N` overrides. `--nocapture` prints the worst ratio of true to stated error.
 
 use asym::numeric::degenerate::higher_orders;
@@ -64,11 +65,7 @@ fn check(what: &str, slot: usize, r: &Refined, truth: f64, truth_error: f64) -> 
         r.error,
         r.value
     );
-    let ratio = if r.error > 0.0 {
-        off / r.error
-    } else {
-        0.0
-    };
+    let ratio = if r.error > 0.0 { off / r.error } else { 0.0 };
     let prev = f64::from_bits(WORST[slot].load(Ordering::Relaxed));
     if ratio > prev {
         WORST[slot].store(ratio.to_bits(), Ordering::Relaxed);
@@ -177,18 +174,26 @@ fn thin_layer_large(eta: f64) {
 
 fn degenerate_small(n: u32, eta: f64) {
     let gap = RigidGap::degenerate(n).unwrap();
-    let s = solve_refined(eta, &params(gap)).unwrap_or_else(|e| panic!("n = {n}, η = {eta:e}: {e}"));
+    let s =
+        solve_refined(eta, &params(gap)).unwrap_or_else(|e| panic!("n = {n}, η = {eta:e}: {e}"));
     let (l1, l2, l3, e23) = degenerate_coefficients(n);
     // L/η = L₁ + L₂η + L₃η², the rest O(η³) (η ≤ 1e-7: below 1e-21 relative).
     let over_eta = l1 + l2 * eta + l3 * eta * eta;
     let truth = over_eta * eta;
     let err = (e23 * eta + 1e3 * eta.powi(3) + 4.0 * f64::EPSILON * l1) * eta + f64::from_bits(1);
-    check(&format!("degenerate n = {n}, η = {eta:e}"), 2, &s.lift, truth, err);
+    check(
+        &format!("degenerate n = {n}, η = {eta:e}"),
+        2,
+        &s.lift,
+        truth,
+        err,
+    );
 }
 
 fn degenerate_large(n: u32, eta: f64) {
     let gap = RigidGap::degenerate(n).unwrap();
-    let s = solve_refined(eta, &params(gap)).unwrap_or_else(|e| panic!("n = {n}, η = {eta:e}: {e}"));
+    let s =
+        solve_refined(eta, &params(gap)).unwrap_or_else(|e| panic!("n = {n}, η = {eta:e}: {e}"));
     let r = other_map_solve(gap, eta);
     check(
         &format!("degenerate n = {n}, η = {eta:e}"),
@@ -218,8 +223,8 @@ proptest! {
 }
 
 proptest! {
-    // Each case is two full solves (up to a second each at n = 12, η = 1e4).
-    #![proptest_config(config(16).with_cases_divided())]
+    // Each case is two full solves (up to ~0.1 s).
+    #![proptest_config(config(16).with_cases_divided(4))]
 
     #[test]
     fn thin_layer_lift_is_right_to_its_stated_error_at_large_softness(
@@ -227,6 +232,11 @@ proptest! {
     ) {
         thin_layer_large(eta);
     }
+}
+
+proptest! {
+    // Each case is two full solves (up to a second or two each at n = 12, η = 1e4).
+    #![proptest_config(config(16).with_cases_divided(8))]
 
     #[test]
     fn degenerate_lift_is_right_to_its_stated_error_at_large_softness(
@@ -237,12 +247,12 @@ proptest! {
 }
 
 trait Divided {
-    fn with_cases_divided(self) -> Self;
+    fn with_cases_divided(self, by: u32) -> Self;
 }
 impl Divided for ProptestConfig {
-    /// A quarter of the cases, at least 2.
-    fn with_cases_divided(mut self) -> Self {
-        self.cases = (self.cases / 4).max(2);
+    /// A fraction of the cases, at least 2.
+    fn with_cases_divided(mut self, by: u32) -> Self {
+        self.cases = (self.cases / by).max(2);
         self
     }
 }
@@ -299,10 +309,20 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
             (value - truth).abs() <= stated + err,
             "η = {eta}: L = {value:e} ± {stated:e}, truth {truth:e}"
         );
-        assert!(stated <= 1e-12 * truth + f64::from_bits(2), "η = {eta}: ± {stated:e}");
+        assert!(
+            stated <= 1e-12 * truth + f64::from_bits(2),
+            "η = {eta}: ± {stated:e}"
+        );
     }
     let v = json(&[
-        "sweep", "thin-layer", "--eta", "1e-320..1", "--points", "5", "--format", "json",
+        "sweep",
+        "thin-layer",
+        "--eta",
+        "1e-320..1",
+        "--points",
+        "5",
+        "--format",
+        "json",
     ]);
     let rows = v["points"].as_array().expect("points table");
     assert_eq!(rows.len(), 5);
@@ -327,7 +347,14 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
 fn item1_degenerate_tiny_softness_gives_the_first_order_lift() {
     for eta in ["1e-100", "1e-320"] {
         let v = json(&[
-            "solve", "degenerate", "--n", "3", "--eta", eta, "--format", "json",
+            "solve",
+            "degenerate",
+            "--n",
+            "3",
+            "--eta",
+            eta,
+            "--format",
+            "json",
         ]);
         let e: f64 = eta.parse().unwrap();
         let (l1, ..) = degenerate_coefficients(3);
@@ -381,7 +408,14 @@ fn item6_stated_error_covers_finer_grids_and_another_map() {
 fn item9_sweep_around_the_maximum_keeps_the_table_and_finds_it() {
     for (range, points) in [("2.0537..2.0538", "3"), ("2.053..2.054", "10")] {
         let v = json(&[
-            "sweep", "thin-layer", "--eta", range, "--points", points, "--format", "json",
+            "sweep",
+            "thin-layer",
+            "--eta",
+            range,
+            "--points",
+            points,
+            "--format",
+            "json",
         ]);
         assert_eq!(
             v["points"].as_array().unwrap().len(),
@@ -407,16 +441,25 @@ fn item9_sweep_around_the_maximum_keeps_the_table_and_finds_it() {
 /// Item 10: continuation stalled near η = 60–100 for n = 8 at 1e3 and n = 10–12 at η ≥ 100.
 #[test]
 fn item10_degenerate_contacts_reach_the_documented_softness() {
-    for (n, eta) in [(12u32, 1e4), (8, 1e3), (10, 100.0)] {
-        degenerate_large(n, eta);
+    // (n = 12 at 1e4 against another map: in `every_domain_edge_is_right_to_its_stated_error`.)
+    degenerate_large(8, 1e3);
+    for (n, eta) in [("12", "1e4"), ("8", "1e3"), ("10", "100")] {
+        let v = json(&[
+            "solve",
+            "degenerate",
+            "--n",
+            n,
+            "--eta",
+            eta,
+            "--format",
+            "json",
+        ]);
+        let (value, stated) = (f(&v, "lift"), f(&v, "lift_error"));
+        assert!(
+            value > 0.0 && stated <= 1e-10 * value,
+            "n = {n}, η = {eta}: {value} ± {stated}"
+        );
     }
-    let out = asym(&["solve", "degenerate", "--n", "12", "--eta", "1e4"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
 }
 
 /// Items 13 and 14: `--max-nodes 33` was accepted but could never succeed ("estimated
@@ -430,13 +473,27 @@ fn items13_14_node_limit_domain_and_failure_messages() {
     assert!(err.contains("from 129 to 4097"), "{err}");
     // Too few nodes for η = 1e4 at 1e-12: more nodes would help, and the message says so.
     let out = asym(&[
-        "solve", "thin-layer", "--eta", "1e4", "--max-nodes", "257", "--tolerance", "1e-12",
+        "solve",
+        "thin-layer",
+        "--eta",
+        "1e4",
+        "--max-nodes",
+        "257",
+        "--tolerance",
+        "1e-12",
     ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("allow more nodes"), "{err}");
     // At the rounding floor more nodes would not help: the message says what can be met.
-    let out = asym(&["solve", "thin-layer", "--eta", "1e4", "--tolerance", "1e-13"]);
+    let out = asym(&[
+        "solve",
+        "thin-layer",
+        "--eta",
+        "1e4",
+        "--tolerance",
+        "1e-13",
+    ]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(!err.contains("allow more nodes"), "{err}");

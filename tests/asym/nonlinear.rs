@@ -522,7 +522,14 @@ fn a_solve_that_cannot_meet_its_tolerance_exits_1_with_the_residual() {
             "--tolerance",
             "1e-12",
         ][..],
-        &["solve", "thin-layer", "--eta", "1e4", "--tolerance", "1e-13"][..],
+        &[
+            "solve",
+            "thin-layer",
+            "--eta",
+            "1e4",
+            "--tolerance",
+            "1e-13",
+        ][..],
     ] {
         let out = asym(args);
         let err = String::from_utf8_lossy(&out.stderr);
