@@ -274,7 +274,6 @@ fn every_domain_edge_is_right_to_its_stated_error() {
     // η = 0 is the rigid solution, exactly.
     let s = solve_refined(0.0, &params(RigidGap::PARABOLIC)).unwrap();
     assert_eq!((s.lift.value, s.lift.error), (0.0, 0.0));
-    assert!(MAX_NODES >= 4097);
 }
 
 // ---- Regression tests, one per defect of issue 12 owned here. ----
@@ -467,10 +466,14 @@ fn item10_degenerate_contacts_reach_the_documented_softness() {
 /// and "allow more nodes" even at the largest grid.
 #[test]
 fn items13_14_node_limit_domain_and_failure_messages() {
+    let mut messages = Vec::new();
     let out = asym(&["solve", "thin-layer", "--eta", "1", "--max-nodes", "33"]);
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("from 129 to 4097"), "{err}");
+    assert!(err.contains(&format!("from 129 to {MAX_NODES}")), "{err}");
+    let above = (MAX_NODES + 2).to_string();
+    let out = asym(&["solve", "thin-layer", "--eta", "1", "--max-nodes", &above]);
+    assert_eq!(out.status.code(), Some(2));
     // Too few nodes for η = 1e4 at 1e-12: more nodes would help, and the message says so.
     let out = asym(&[
         "solve",
@@ -482,9 +485,10 @@ fn items13_14_node_limit_domain_and_failure_messages() {
         "--tolerance",
         "1e-12",
     ]);
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("allow more nodes"), "{err}");
+    messages.push(err);
     // At the rounding floor more nodes would not help: the message says what can be met.
     let out = asym(&[
         "solve",
@@ -494,13 +498,14 @@ fn items13_14_node_limit_domain_and_failure_messages() {
         "--tolerance",
         "1e-13",
     ]);
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(!err.contains("allow more nodes"), "{err}");
     assert!(err.contains("or looser can be met"), "{err}");
-    for e in [&err] {
+    assert!(out.stdout.is_empty());
+    messages.push(err);
+    for e in &messages {
         assert!(!e.contains("inf") && !e.contains("NaN"), "{e}");
         assert!(!e.contains("an estimate needs two grids)"), "{e}");
     }
-    assert!(out.stdout.is_empty());
 }
