@@ -170,6 +170,25 @@ fn thin_layer_large(eta: f64) {
         r.lift.value,
         r.lift.error,
     );
+    secondary(&format!("thin layer, η = {eta:e}"), &s, &r);
+}
+
+/// The load constant and the minimum gap against the other map's solution.
+fn secondary(what: &str, s: &RefinedSolution, r: &RefinedSolution) {
+    for (name, a, b) in [
+        ("C", &s.load_constant, &r.load_constant),
+        ("h_min", &s.minimum_gap, &r.minimum_gap),
+    ] {
+        let off = (a.value - b.value).abs();
+        assert!(
+            a.value.is_finite() && off <= a.error + b.error,
+            "{what}: {name} = {:e} ± {:e}, other map {:e} ± {:e}",
+            a.value,
+            a.error,
+            b.value,
+            b.error
+        );
+    }
 }
 
 fn degenerate_small(n: u32, eta: f64) {
@@ -202,6 +221,7 @@ fn degenerate_large(n: u32, eta: f64) {
         r.lift.value,
         r.lift.error,
     );
+    secondary(&format!("degenerate n = {n}, η = {eta:e}"), &s, &r);
 }
 
 proptest! {
