@@ -11,7 +11,8 @@
 
 use asym::numeric::degenerate::higher_orders;
 use asym::numeric::nonlinear::{
-    solve_refined, Refined, RefinedParams, RefinedSolution, LINEAR_BELOW, MAX_NODES,
+    solve_refined, solve_refined_from, Refined, RefinedParams, RefinedSolution, LINEAR_BELOW,
+    MAX_NODES,
 };
 use asym::numeric::{Mapping, RigidGap};
 use asym::perturb::degenerate::DegenerateFirstOrder;
@@ -157,6 +158,18 @@ fn thin_layer_small(eta: f64) {
         .unwrap_or_else(|e| panic!("η = {eta:e}: {e}"));
     let (truth, err) = series_reference(eta);
     check(&format!("thin layer, η = {eta:e}"), 0, &s.lift, truth, err);
+    // The next point of a sweep, warm-started from this one (the path `sweep` takes).
+    let next = (1.7 * eta).min(0.05);
+    let t = solve_refined_from(next, &params(RigidGap::PARABOLIC), &s)
+        .unwrap_or_else(|e| panic!("η = {next:e} from {eta:e}: {e}"));
+    let (truth, err) = series_reference(next);
+    check(
+        &format!("thin layer, η = {next:e} from {eta:e}"),
+        0,
+        &t.lift,
+        truth,
+        err,
+    );
 }
 
 fn thin_layer_large(eta: f64) {
