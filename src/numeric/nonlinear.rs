@@ -14,7 +14,8 @@
 //! but the error at 257 is $1.5\times10^{-8}$) the rule can be fooled, so the estimate is never
 //! below the finest grid's spectral tail times the value (the relative size of its highest
 //! resolved Fourier modes, which bounds the truncation error in practice), nor below the
-//! rounding floor $N\varepsilon|v|$ of an $N$-node grid: the spectral derivative has norm
+//! rounding floor $N\varepsilon|v|$ of an $N$-node grid (for the lift $\varepsilon(N|L| + \sqrt N M)$,
+//! $M$ the magnitude of the quadrature's terms: see `lift_scale`): the spectral derivative has norm
 //! $\sim N$, so rounding in the collocation equations reaches the solution amplified about
 //! $N$ times (measured: solves of one problem on 257 to 4097 nodes scatter by up to
 //! $270\,\varepsilon$ relative at $\eta = 10^4$, $60\,\varepsilon$ at $\eta = 100$). Levels are
@@ -45,6 +46,16 @@ pub const LINEAR_BELOW: f64 = 1e-150;
 /// The rounding floor $N\varepsilon|v|$ of a value $v$ computed on an $N$-node grid.
 fn rounding_floor(nodes: usize, v: f64) -> f64 {
     nodes as f64 * f64::EPSILON * v.abs()
+}
+
+/// The size the lift's rounding is relative to: $|L| + M/\sqrt N$ with $M = \sum_j |w_j K_j|$,
+/// so that the floor is $\varepsilon(N|L| + \sqrt N M)$: at large $\eta$ the terms of the
+/// quadrature cancel ($M/|L| \approx 20$ at $\eta = 100$, 250 at $10^4$), and rounding in
+/// them adds up like a random walk (measured: at $\eta = 7\times10^3$ solutions on 513 to
+/// 4097 nodes and three maps scatter by $3\times10^{-13}$ relative, $N\varepsilon$ alone is
+/// $1.1\times10^{-13}$).
+fn lift_scale(s: &ThinLayerSolution<f64>) -> f64 {
+    s.lift.abs() + s.lift_magnitude / (s.nodes() as f64).sqrt()
 }
 
 /// A value with an estimated absolute error.
@@ -385,7 +396,8 @@ fn solve_refined_impl(
         }
         let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
         let tail = ladder.last().map_or(f64::INFINITY, |s| s.spectral_tail);
-        if let Some(estimate) = Refined::from_levels(&lifts, tail, nodes, 0.0) {
+        let scale = ladder.last().map_or(0.0, lift_scale);
+        if let Some(estimate) = Refined::from_levels(&lifts, tail, nodes, scale) {
             let converged = ladder.len() >= params.min_levels
                 && estimate.error <= params.relative_tolerance * estimate.value.abs();
             if converged {
@@ -393,10 +405,8 @@ fn solve_refined_impl(
             }
             // Once the estimate is the rounding floor itself (the grids agree to rounding)
             // and that exceeds the target, more nodes would only raise it.
-            let (rounding, truncation) = (
-                rounding_floor(nodes, estimate.value),
-                tail * estimate.value.abs(),
-            );
+            let (rounding, truncation) =
+                (rounding_floor(nodes, scale), tail * estimate.value.abs());
             if ladder.len() >= params.min_levels
                 && rounding >= truncation
                 && estimate.error <= rounding + truncation
@@ -429,7 +439,7 @@ fn solve_refined_impl(
     let shift_scale = eta.abs();
     Ok(RefinedSolution {
         softness: eta,
-        lift: refine(of_levels(&|l| l.lift), 0.0),
+        lift: refine(of_levels(&|l| l.lift), lift_scale(&finest)),
         load_constant: refine(of_levels(&|l| l.load_constant), 0.0),
         load_constant_shift: refine(
             ladder.iter().map(|s| s.load_constant_shift).collect(),
@@ -514,12 +524,12 @@ fn tolerance_failure(
     let last = ladder.last().expect("at least two levels");
     let nodes = last.nodes();
     let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
-    let reached = Refined::from_levels(&lifts, last.spectral_tail, nodes, 0.0)
+    let reached = Refined::from_levels(&lifts, last.spectral_tail, nodes, lift_scale(last))
         .map_or(f64::NAN, |r| r.relative_error());
     let advice = if floor_limited {
         format!(
             "the grids agree to the rounding floor of the {nodes}-node grid (about N·ε \
-             relative), which more nodes would only raise: a tolerance of {:.1e} or looser can be met",
+             relative, more where the lift's quadrature cancels), which more nodes would only raise: a tolerance of {:.1e} or looser can be met",
             reached
         )
     } else if params.max_nodes < MAX_NODES {

@@ -360,6 +360,9 @@ pub struct ThinLayerSolution<T> {
     /// $\Gamma - \Gamma_0$, computed directly (accuracy as for
     /// `load_constant_shift`).
     pub torque_shift: T,
+    /// $\sum_j |w_j K_j|$, the magnitude of the terms of the lift quadrature: rounding in
+    /// the lift is relative to this, not to $|L|$ (at large $\eta$ the terms cancel).
+    pub lift_magnitude: f64,
     /// Max-norm of the collocation residual at the returned iterate.
     pub residual: f64,
     /// Linear solves (Newton steps plus the final chord polishing step),
@@ -1264,8 +1267,10 @@ impl<'a> Problem<'a> {
     ) -> ThinLayerSolution<T> {
         let k = self.kernel(eta, z);
         let mut lift = T::from_real(0.0);
+        let mut lift_magnitude = 0.0;
         let mut torque_shift = T::from_real(0.0);
         for (i, &ki) in k.iter().enumerate() {
+            lift_magnitude += (ki * self.lift_w[i]).modulus();
             lift -= ki * self.lift_w[i];
             torque_shift -= ki * self.torque_w[i];
         }
@@ -1279,6 +1284,7 @@ impl<'a> Problem<'a> {
             load_constant_shift: z[0],
             torque: torque_shift + self.gap.rigid_torque(),
             torque_shift,
+            lift_magnitude,
             residual,
             iterations,
             continuation_steps,

@@ -57,7 +57,8 @@ pub(crate) fn method(params: &RefinedParams) -> Vec<String> {
             "Refinement study: grids $N = {}, {}, {}, \\dots$ (each started from the previous \
              one); with differences $d_k$ between successive grids the error of the finest is \
              estimated as $d_k^2/d_{{k-1}}$ (exponential convergence), never below the finest \
-             grid's spectral tail nor the rounding floor $N\\varepsilon$ relative (an \
+             grid's spectral tail nor the rounding floor $\\varepsilon(N|L| + \\sqrt N M)$ \
+             ($M$: the summed magnitude of the lift quadrature's terms; an \
              estimate, not a bound). Grids are added until the lift's estimated relative error is \
              below {:e} (at most {} nodes).",
             params.coarsest_nodes,
