@@ -6,6 +6,7 @@ mod derivations;
 mod exact;
 mod extremes_journal;
 mod extremes_kernels;
+mod extremes_solver;
 mod gap_function;
 mod independent;
 mod journal;
