@@ -2,7 +2,7 @@
 
 use super::range::{parse_points, Bound, Domain, Spacing, Sweep, POINTS_DOMAIN};
 use super::{output, CliError, OutputArgs};
-use crate::scene::journal::{compact, open_gap, report, sweep_report, JournalError};
+use crate::scene::journal::{open_gap, report, sweep_report, JournalError};
 
 /// Points of a sweep when `--points` is not given.
 const DEFAULT_POINTS: usize = 25;
@@ -75,13 +75,13 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
             if a.points.is_some() {
                 return Err(CliError::BadInput(format!(
                     "--points needs a range A..B: give --eps-x as A..B (e.g. --eps-x 0.1..0.9), not the single value {}",
-                    compact(v)
+                    crate::export::number(v)
                 )));
             }
             if a.plot.is_some() {
                 return Err(CliError::BadInput(format!(
                     "--plot draws a sweep: give --eps-x A..B (a range in [0, 1)), not the single value {}",
-                    compact(v)
+                    crate::export::number(v)
                 )));
             }
             let r = report(v, a.eps_z).map_err(failed)?;

@@ -182,7 +182,7 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
         let bar = output::progress(0, "soft-slider maximum", "solves");
         let found =
             crate::scene::soft_slider::add_maximum(&mut report, a.y, &mut |done, expected| {
-                bar.set_length(expected as u64);
+                output::set_total(&bar, expected as u64);
                 bar.set_position(done as u64);
             });
         bar.finish_and_clear();

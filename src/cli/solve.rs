@@ -2,7 +2,7 @@
 //! its maximum, the resummed series and the measured speed–accuracy trade.
 
 use super::output;
-use super::range::{parse_points, Bound, Domain, Spacing, Sweep};
+use super::range::{parse_points, Bound, Domain, IntegerDomain, Spacing, Sweep, POINTS_DOMAIN};
 use super::{CliError, OutputArgs};
 use crate::numeric::nonlinear::{
     maximize_lift, smallest_max_nodes, solve_refined, solve_refined_from, MaximumParams,
@@ -14,6 +14,9 @@ use crate::perturb::{ThinLayerLift, MAX_ORDER};
 use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
+
+/// Points of a sweep when `--points` is not given.
+const DEFAULT_SWEEP_POINTS: usize = 25;
 
 const ETA: Domain = Domain {
     flag: "--eta",
@@ -42,50 +45,46 @@ fn parse_tolerance(s: &str) -> Result<f64, String> {
 }
 /// `--max-nodes`: from the finest grid of the shortest ladder that can give an error
 /// estimate and converge (three grids from 33 nodes: 129) to [`MAX_NODES`].
-fn max_nodes_range() -> (usize, usize) {
-    (smallest_max_nodes(&RefinedParams::default()), MAX_NODES)
+fn max_nodes_domain() -> IntegerDomain {
+    IntegerDomain {
+        flag: "--max-nodes",
+        lower: smallest_max_nodes(&RefinedParams::default()) as i64,
+        upper: MAX_NODES as i64,
+        or: None,
+    }
 }
 fn parse_max_nodes(s: &str) -> Result<usize, String> {
-    let (lo, hi) = max_nodes_range();
-    let range = format!("an integer from {lo} to {hi}");
-    match s.trim().parse::<i64>() {
-        Ok(n) if (lo as i64..=hi as i64).contains(&n) => Ok(n as usize),
-        Ok(n) => Err(format!("{n} is out of range: --max-nodes accepts {range}")),
-        Err(_) => Err(format!(
-            "{s:?} is not an integer: --max-nodes accepts {range}"
-        )),
-    }
+    max_nodes_domain().parse(s).map(|n| n as usize)
 }
+/// `--n` of `solve degenerate`.
+const GAP_EXPONENT: IntegerDomain = IntegerDomain {
+    flag: "--n",
+    lower: 1,
+    upper: RigidGap::MAX_EXPONENT as i64,
+    or: None,
+};
 fn parse_gap_exponent(s: &str) -> Result<u32, String> {
-    let max = RigidGap::MAX_EXPONENT;
-    let range = format!("an integer from 1 to {max}");
-    match s.trim().parse::<i64>() {
-        Ok(n) if (1..=max as i64).contains(&n) => Ok(n as u32),
-        Ok(n) => Err(format!("{n} is out of range: --n accepts {range}")),
-        Err(_) => Err(format!("{s:?} is not an integer: --n accepts {range}")),
-    }
+    GAP_EXPONENT.parse(s).map(|n| n as u32)
 }
+/// `--orders` of `resum`: Domb–Sykes needs eleven orders.
+const RESUM_ORDERS: IntegerDomain = IntegerDomain {
+    flag: "--orders",
+    lower: 11,
+    upper: MAX_ORDER as i64,
+    or: None,
+};
 fn parse_resum_orders(s: &str) -> Result<usize, String> {
-    let range = format!("an integer from 11 to {MAX_ORDER}");
-    match s.trim().parse::<i64>() {
-        Ok(k) if (11..=MAX_ORDER as i64).contains(&k) => Ok(k as usize),
-        Ok(k) => Err(format!("{k} is out of range: --orders accepts {range}")),
-        Err(_) => Err(format!("{s:?} is not an integer: --orders accepts {range}")),
-    }
+    RESUM_ORDERS.parse(s).map(|k| k as usize)
 }
 
 /// Accuracy controls shared by `solve` and `sweep`.
 #[derive(Args, Debug, Clone)]
 pub struct AccuracyArgs {
-    /// Target relative error of the lift, estimated by the refinement study: a number in
-    /// [1e-13, 0.01] (the estimate never goes below the rounding floor N·ε of an N-node grid;
-    /// where the grids needed make that floor larger than the target, exit 1 says so).
-    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true)]
+    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true,
+        help = format!("{} Estimated by the refinement study, never below the rounding floor N·ε of an N-node grid; where the grids needed make that floor larger than the target, exit 1 says so.", TOLERANCE.help(false)))]
     pub tolerance: f64,
-    /// Largest grid of the refinement study (exit 1 with what was reached if the tolerance is
-    /// not met by then): an integer from 129 (three grids from 33 nodes, the fewest that give
-    /// an error estimate and can converge) to 4097. Grids are only added while needed.
-    #[arg(long, value_name = "N", default_value = "4097", value_parser = parse_max_nodes, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", default_value = "4097", value_parser = parse_max_nodes, allow_hyphen_values = true,
+        help = max_nodes_domain().help("Largest grid of the refinement study (exit 1 with what was reached if the tolerance is not met by then; the least is three grids from 33 nodes, the fewest that give an error estimate and can converge; grids are only added while needed)"))]
     pub max_nodes: usize,
 }
 
@@ -110,8 +109,8 @@ pub enum SolveScene {
 
 #[derive(Args, Debug)]
 pub struct SolveArgs {
-    /// The softness η: a number in [0, 10000].
-    #[arg(long, value_name = "E", value_parser = parse_eta, allow_hyphen_values = true)]
+    #[arg(long, value_name = "E", value_parser = parse_eta, allow_hyphen_values = true,
+        help = ETA.help(false))]
     pub eta: f64,
     #[command(flatten)]
     pub accuracy: AccuracyArgs,
@@ -121,8 +120,8 @@ pub struct SolveArgs {
 
 #[derive(Args, Debug)]
 pub struct DegenerateSolveArgs {
-    /// The exponent n of the rigid gap 1 + x^(2n): an integer from 1 to 12.
-    #[arg(long = "n", value_name = "N", value_parser = parse_gap_exponent, allow_hyphen_values = true)]
+    #[arg(long = "n", value_name = "N", value_parser = parse_gap_exponent, allow_hyphen_values = true,
+        help = GAP_EXPONENT.help("The exponent n of the rigid gap 1 + x^(2n)"))]
     pub n: u32,
     #[command(flatten)]
     pub solve: SolveArgs,
@@ -143,17 +142,17 @@ pub enum SpacingArg {
 
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    /// The range A..B of softness (0 ≤ A < B ≤ 10000), or one value.
-    #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_hyphen_values = true)]
+    #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_hyphen_values = true,
+        help = ETA.help(true))]
     pub eta: Sweep,
-    /// Number of points: an integer from 2 to 10000.
-    #[arg(long, value_name = "N", default_value = "25", value_parser = parse_points, allow_hyphen_values = true)]
-    pub points: usize,
+    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
+        help = POINTS_DOMAIN.help("Number of points of the range (default 25; refused with a single value)"))]
+    pub points: Option<usize>,
     /// Spacing of the points (log falls back to linear when the range starts at 0).
     #[arg(long, value_enum, default_value = "log")]
     pub spacing: SpacingArg,
-    /// Also draw L(η) to this SVG file (written atomically).
-    #[arg(long, value_name = "FILE")]
+    /// Also draw L(η) to this SVG file (written atomically, after the report).
+    #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub accuracy: AccuracyArgs,
@@ -169,8 +168,8 @@ pub enum ResumScene {
 
 #[derive(Args, Debug)]
 pub struct ResumArgs {
-    /// Orders K of the exact series used: an integer from 11 to 150 (Padé up to [K/4 / K/4]).
-    #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_hyphen_values = true)]
+    #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_hyphen_values = true,
+        help = RESUM_ORDERS.help("Orders K of the exact series used (Padé up to [K/4 / K/4])"))]
     pub orders: usize,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -184,11 +183,12 @@ pub enum TradeoffScene {
 
 #[derive(Args, Debug)]
 pub struct TradeoffArgs {
-    /// Number of log-spaced softness values from 1e-3 to 10: an integer from 2 to 10000.
-    #[arg(long, value_name = "N", default_value = "9", value_parser = parse_points, allow_hyphen_values = true)]
+    #[arg(long, value_name = "N", default_value = "9", value_parser = parse_points, allow_hyphen_values = true,
+        help = POINTS_DOMAIN.help("Number of log-spaced softness values from 1e-3 to 10"))]
     pub points: usize,
-    /// Also draw error against η for every method to this SVG file (written atomically).
-    #[arg(long, value_name = "FILE")]
+    /// Also draw error against η for every method to this SVG file (written atomically, after
+    /// the report).
+    #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -288,7 +288,15 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         SpacingArg::Log => Spacing::Log,
         SpacingArg::Linear => Spacing::Linear,
     };
-    let etas = a.eta.points(a.points, spacing);
+    if let (Sweep::Single(v), Some(_)) = (a.eta, a.points) {
+        return Err(CliError::BadInput(format!(
+            "--points needs a range: give --eta as A..B, not the single value {}",
+            crate::export::number(v)
+        )));
+    }
+    let etas = a
+        .eta
+        .points(a.points.unwrap_or(DEFAULT_SWEEP_POINTS), spacing);
     let params = a.accuracy.params(RigidGap::PARABOLIC);
     let points = solve_points(&etas, &params)?;
     // The optimiser's coarse grids place their discrete maxima up to ~1e-3 away from the
@@ -308,13 +316,15 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         Err(absent) => (Maximum::Absent(absent), None),
     };
     let report = crate::scene::sweep::report(&points, &maximum, &params);
-    if let Some(path) = &a.plot {
-        let svg = crate::scene::sweep::plot(&points, maximum.found())
-            .to_svg()
-            .map_err(|e| CliError::Failed(e.into()))?;
-        output::emit(&svg, Some(path))?;
-    }
-    output::emit(&report.render(a.output.format), a.output.output.as_deref())?;
+    let plot = a
+        .plot
+        .as_ref()
+        .map(|_| crate::scene::sweep::plot(&points, maximum.found()));
+    output::emit_with_plot(
+        &report.render(a.output.format),
+        a.output.output.as_deref(),
+        a.plot.as_deref().zip(plot.as_ref()),
+    )?;
     match search_failure {
         Some(e) => Err(CliError::Failed(anyhow::anyhow!(
             "the table of L(η) is complete, but the maximum it brackets could not be located: {e}"
@@ -326,16 +336,13 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
 pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     let ResumScene::ThinLayer(a) = scene;
     // The bar appears with the first estimate of the primes needed (no "0/0" flash).
-    let mut bar: Option<indicatif::ProgressBar> = None;
+    let bar = output::progress(0, "resum", "primes");
     let series = ThinLayerLift::derive(a.orders, |done, expected| {
-        let b = bar.get_or_insert_with(|| output::progress(expected as u64, "resum", "primes"));
-        b.set_length(expected as u64);
-        b.set_position(done as u64);
+        output::set_total(&bar, expected as u64);
+        bar.set_position(done as u64);
     })
     .map_err(|e| CliError::Failed(e.into()))?;
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    bar.finish_and_clear();
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
     let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum).map_err(failure)?;
     let report = crate::scene::tradeoff::resum_report(&r);
@@ -351,11 +358,13 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     .points(a.points, Spacing::Log);
     let t = crate::scene::tradeoff::measure(&etas).map_err(failure)?;
     let report = crate::scene::tradeoff::tradeoff_report(&t);
-    if let Some(path) = &a.plot {
-        let svg = crate::scene::tradeoff::tradeoff_plot(&t)
-            .to_svg()
-            .map_err(|e| CliError::Failed(e.into()))?;
-        output::emit(&svg, Some(path))?;
-    }
-    output::emit(&report.render(a.output.format), a.output.output.as_deref())
+    let plot = a
+        .plot
+        .as_ref()
+        .map(|_| crate::scene::tradeoff::tradeoff_plot(&t));
+    output::emit_with_plot(
+        &report.render(a.output.format),
+        a.output.output.as_deref(),
+        a.plot.as_deref().zip(plot.as_ref()),
+    )
 }

@@ -75,7 +75,7 @@ pub const ZETA_MIN: f64 = 1e-100;
 
 /// $C_i(\zeta)$ for $\zeta <$ [`ZETA_MIN`] is too small for `f64` arithmetic.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("at ζ = {} the coefficient C_i(ζ) = (15π²/4)ζ³(1 − (126/5)ζ² + …) ≈ {} is too small for double precision: below ζ = {} the quadrature's values underflow (smallest normal double 2.2e-308) and digits would be lost, so no value with an error bound is given (L = C_i η at first order). Give ζ ≥ {} for a numeric value", super::compact(self.zeta), thin_law_text(self.zeta), super::compact(ZETA_MIN), super::compact(ZETA_MIN))]
+#[error("at ζ = {} the coefficient C_i(ζ) = (15π²/4)ζ³(1 − (126/5)ζ² + …) ≈ {} is too small for double precision: below ζ = {} the quadrature's values underflow (smallest normal double 2.2e-308) and digits would be lost, so no value with an error bound is given (L = C_i η at first order). Give ζ ≥ {} for a numeric value", crate::export::number(self.zeta), thin_law_text(self.zeta), crate::export::number(ZETA_MIN), crate::export::number(ZETA_MIN))]
 pub struct BelowDoubleRange {
     pub zeta: f64,
 }
@@ -127,7 +127,7 @@ impl Response for IncompressibleLayer {
     fn name(&self) -> String {
         format!(
             "incompressible layer ζ = {}, K̂ = 2πφ(2ζk)/k",
-            super::compact(self.zeta)
+            crate::export::number(self.zeta)
         )
     }
     fn symbol(&self, k: f64) -> f64 {

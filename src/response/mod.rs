@@ -84,17 +84,10 @@ pub fn rigid_pressure(x: f64) -> f64 {
     2.0 * x * t * t
 }
 
-/// A parameter as a reader wants it in a title or a method: the shortest decimal that reads
-/// back to the same `f64`, in scientific form outside $[10^{-4}, 10^{8})$ (so that
-/// $\gamma = 10^{-200}$ is `1e-200`, not two hundred zeros): [`crate::export::number`].
-pub fn compact(v: f64) -> String {
-    crate::export::number(v)
-}
-
 /// Where a response's parameters are out of their domain.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParameterError {
-    #[error("{name} = {} is out of range: {name} accepts {range}", compact(*.value))]
+    #[error("{name} = {} is out of range: {name} accepts {range}", crate::export::number(*.value))]
     OutOfRange {
         name: &'static str,
         value: f64,

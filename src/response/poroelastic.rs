@@ -126,7 +126,7 @@ impl Response for PoroelasticLayer {
     fn name(&self) -> String {
         format!(
             "poroelastic layer γ = {}, K̂ = 1 − (8/π²) k²/(β² + k²)",
-            super::compact(self.gamma)
+            crate::export::number(self.gamma)
         )
     }
     fn symbol(&self, k: f64) -> f64 {

@@ -5,7 +5,7 @@ use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
-use crate::response::{compact, IncompressibleLayer};
+use crate::response::IncompressibleLayer;
 use std::f64::consts::PI;
 
 fn half_space() -> f64 {
@@ -187,7 +187,7 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
     r.facts.push(dimensional_fact());
     r.records = vec![Record {
         key: Some("asymptotes"),
-        title: format!("The two limits at ζ = {}", compact(zeta)),
+        title: format!("The two limits at ζ = {}", crate::export::number(zeta)),
         fields: vec![
             (
                 Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
@@ -276,7 +276,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     r.notes = paper_notes();
     r.notes
         .push("an asymptote is shown (—) only where its first correction is below one half".into());
-    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().map(|c| c.error / c.value).fold(0.0, f64::max)));
+    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().filter(|c| c.value > 0.0).map(|c| c.error / c.value).fold(0.0, f64::max)));
     // Asymptotes drawn where they are within a factor 2 of the curve's scale.
     let plot = Plot {
         title: "Incompressible layer: first-order lift coefficient C_i(ζ)".into(),

@@ -42,17 +42,6 @@ pub enum JournalError {
     Reconstruction,
 }
 
-/// A parameter as people read it: plain decimals in the usual range, otherwise scientific
-/// notation with the shortest round-trip digits (1e-160, not a 160-digit decimal).
-pub fn compact(x: f64) -> String {
-    let a = x.abs();
-    if a == 0.0 || (1e-4..1e16).contains(&a) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
 /// $\varepsilon^2 = \varepsilon_x^2 + \varepsilon_z^2$ exactly, for the decimals the inputs read as.
 pub fn exact_square(eps_x: f64, eps_z: f64) -> Rational {
     let (ex, ez) = (decimal_rational(eps_x), decimal_rational(eps_z));
@@ -63,8 +52,8 @@ pub fn exact_square(eps_x: f64, eps_z: f64) -> Rational {
 /// $0.5376^2 + 0.8432^2$ is $1 - 2^{-52}$, while the decimals give exactly 1.
 pub fn open_gap(eps_x: f64, eps_z: f64) -> Result<Rational, JournalError> {
     let closes = |sum: String| JournalError::GapCloses {
-        eps_x: compact(eps_x),
-        eps_z: compact(eps_z),
+        eps_x: crate::export::number(eps_x),
+        eps_z: crate::export::number(eps_z),
         sum,
     };
     if !eps_x.is_finite() || !eps_z.is_finite() {
@@ -75,7 +64,10 @@ pub fn open_gap(eps_x: f64, eps_z: f64) -> Result<Rational, JournalError> {
     match excess.signum() {
         -1 => Ok(u),
         0 => Err(closes("= 1 exactly".into())),
-        _ => Err(closes(format!("= 1 + {}", compact(excess.to_f64())))),
+        _ => Err(closes(format!(
+            "= 1 + {}",
+            crate::export::number(excess.to_f64())
+        ))),
     }
 }
 
@@ -262,9 +254,9 @@ struct Asymptotes {
 /// $\varepsilon$ would lose (it may even round to 1).
 fn eps_text(a: &Asymptotes) -> String {
     if a.gap < 1e-4 {
-        format!("1 − {}", compact(a.gap))
+        format!("1 − {}", crate::export::number(a.gap))
     } else {
-        compact(a.eps)
+        crate::export::number(a.eps)
     }
 }
 
@@ -840,7 +832,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     };
     // p₀ = −6 ε sin(θ − φ)(2 + ε cos(θ − φ)) / ((2 + ε²)(1 + ε cos(θ − φ))²), with
     // ε cos(θ − φ) = εx cos θ + εz sin θ and ε sin(θ − φ) = εx sin θ − εz cos θ.
-    let xs = compact(eps_x);
+    let xs = crate::export::number(eps_x);
     let (lin_t, lin_l, lin_s, sin_t, sin_l, sin_s) = if eps_z == 0.0 {
         (
             format!("{xs} cos θ"),
@@ -852,14 +844,14 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         )
     } else {
         let (zs, za) = if eps_z < 0.0 {
-            ("−", compact(-eps_z))
+            ("−", crate::export::number(-eps_z))
         } else {
-            ("+", compact(eps_z))
+            ("+", crate::export::number(eps_z))
         };
         let (zm, zb) = if eps_z < 0.0 {
-            ("+", compact(-eps_z))
+            ("+", crate::export::number(-eps_z))
         } else {
-            ("−", compact(eps_z))
+            ("−", crate::export::number(eps_z))
         };
         let (ls, lm) = (zs.replace('−', "-"), zm.replace('−', "-"));
         (
@@ -874,7 +866,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     let p0 = Quantity::Expression {
         text: format!(
             "−6 ({sin_t})(2 + {lin_t}) / ({} (1 + {lin_t})²)",
-            compact((&Rational::from(2) + &u).to_f64())
+            crate::export::number((&Rational::from(2) + &u).to_f64())
         ),
         latex: format!(
             "-\\frac{{6\\,({sin_l})\\,(2 + {lin_l})}}{{(2 + \\varepsilon^2)\\,(1 + {lin_l})^2}}"
@@ -1006,8 +998,8 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         scene: "journal",
         title: format!(
             "Journal bearing on a thin compressible layer (paper §9): εx = {}, εz = {}",
-            compact(eps_x),
-            compact(eps_z)
+            crate::export::number(eps_x),
+            crate::export::number(eps_z)
         ),
         parameters: vec![
             ("eps_x", serde_json::json!(eps_x)),
@@ -1131,7 +1123,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         key: "sweep",
         title: format!(
             "C_j and the higher orders over εx (εz = {}); ε = √(εx² + εz²)",
-            compact(eps_z)
+            crate::export::number(eps_z)
         ),
         columns: vec![
             col("eps_x", "εx", "\\varepsilon_x"),
@@ -1161,14 +1153,18 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         scene: "journal",
         title: format!(
             "Journal bearing on a thin compressible layer (paper §9): sweep εx = {}..{}, εz = {}",
-            compact(from),
-            compact(to),
-            compact(eps_z)
+            crate::export::number(from),
+            crate::export::number(to),
+            crate::export::number(eps_z)
         ),
         parameters: vec![
             (
                 "eps_x",
-                serde_json::json!(format!("{}..{}", compact(from), compact(to))),
+                serde_json::json!(format!(
+                    "{}..{}",
+                    crate::export::number(from),
+                    crate::export::number(to)
+                )),
             ),
             ("eps_z", serde_json::json!(eps_z)),
             ("points", serde_json::json!(points.len())),
@@ -1189,7 +1185,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let plot = Plot {
         title: format!(
             "Journal bearing: first-order elastic lift C_j (εz = {})",
-            compact(eps_z)
+            crate::export::number(eps_z)
         ),
         x_label: if near_contact { "1 − εx" } else { "εx" }.into(),
         y_label: "C_j".into(),

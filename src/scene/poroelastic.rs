@@ -6,7 +6,7 @@ use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
 use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
-use crate::response::{compact, PoroelasticLayer};
+use crate::response::PoroelasticLayer;
 use std::f64::consts::PI;
 
 fn coefficient(gamma: f64) -> Estimate {
@@ -107,9 +107,9 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
 /// α for a reader: near 1 as `1 − (1 − α)`, since the nearest `f64` to α = 1 − 10⁻¹⁷ is 1.
 fn alpha_text(alpha: f64, solid: f64) -> String {
     if solid < 1e-3 {
-        format!("1 − {}", compact(solid))
+        format!("1 − {}", crate::export::number(solid))
     } else {
-        compact(alpha)
+        crate::export::number(alpha)
     }
 }
 
@@ -118,7 +118,7 @@ fn solid_text(solid: f64) -> String {
     if solid >= 1e-3 {
         format!("{solid:.6}")
     } else {
-        compact(solid)
+        crate::export::number(solid)
     }
 }
 
@@ -168,7 +168,10 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
     r.facts = facts(alpha, solid);
     r.records = vec![Record {
         key: Some("lift_coefficient"),
-        title: format!("C_p(γ) at γ = {}, and its limits", compact(gamma)),
+        title: format!(
+            "C_p(γ) at γ = {}, and its limits",
+            crate::export::number(gamma)
+        ),
         fields: vec![
             (
                 Column::new("value", "C_p(γ)", "C_p(\\gamma)"),

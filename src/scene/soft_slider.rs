@@ -5,7 +5,7 @@ use crate::export::formula;
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
 use crate::numeric::degenerate::Estimate;
 use crate::numeric::slider::{slider_lift3, slider_orders};
-use crate::response::{compact, exact_first_order, HalfSpace, Response};
+use crate::response::{exact_first_order, HalfSpace, Response};
 
 /// What the slider scene derives: the exact first order and the numeric third order.
 pub struct SoftSlider {
@@ -209,7 +209,7 @@ pub fn report(s: &SoftSlider) -> Report {
                 slope.to_text(),
                 intercept.value,
                 intercept.error,
-                compact(s.y),
+                crate::export::number(s.y),
                 s.lift3.value,
                 s.lift3.error
             ),
@@ -243,7 +243,7 @@ pub fn report(s: &SoftSlider) -> Report {
     ];
     r.records = vec![Record {
         key: Some("third_order"),
-        title: format!("Third order at Y = {}", compact(s.y)),
+        title: format!("Third order at Y = {}", crate::export::number(s.y)),
         fields: vec![
             (
                 Column::new("L3", "L₃(Y)", "L_3(Y)"),
@@ -274,7 +274,7 @@ pub fn report(s: &SoftSlider) -> Report {
     r.notes = vec![
         format!("L₂ = 0 and C₁ = 0 are forced by the symmetry x → −x, η → −η; on the spectral grid |L₂| = {:.1e}", s.lift2_grid.abs()),
         if s.lift3.value < 0.0 {
-            format!("the truncated series L₁η + L₃η³ peaks at η = √(L₁/(−3L₃)) = {eta_peak:.4} for Y = {}; the paper's maximum at η = 0.25 (Y = 1000) comes from its full nonlinear solution, which the two-term series does not reach", compact(s.y))
+            format!("the truncated series L₁η + L₃η³ peaks at η = √(L₁/(−3L₃)) = {eta_peak:.4} for Y = {}; the paper's maximum at η = 0.25 (Y = 1000) comes from its full nonlinear solution, which the two-term series does not reach", crate::export::number(s.y))
         } else {
             "L₃ > 0 at this Y: the truncated series has no maximum".into()
         },

@@ -4,17 +4,6 @@ use crate::export::{Cell, Column, Record, Report, Table};
 use crate::numeric::nonlinear::{Refined, RefinedParams, RefinedSolution};
 use crate::numeric::RigidGap;
 
-/// A softness for titles and notes: shortest round-trip digits, scientific outside
-/// [1e-4, 1e6) so that η = 1e-320 is not a 320-digit decimal.
-pub(crate) fn compact(v: f64) -> String {
-    let a = v.abs();
-    if a != 0.0 && !(1e-4..1e6).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
 fn estimate(r: &Refined) -> Cell {
     Cell::Estimate {
         value: r.value,
@@ -110,7 +99,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             "thin-layer",
             format!(
                 "Thin compressible layer: full nonlinear solution at η = {}",
-                compact(s.softness)
+                crate::export::number(s.softness)
             ),
         ),
         n => (
@@ -118,7 +107,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             format!(
                 "Degenerate contact h₀ = 1 + x^{}: full nonlinear solution at η = {}",
                 2 * n,
-                compact(s.softness)
+                crate::export::number(s.softness)
             ),
         ),
     };
@@ -176,8 +165,8 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
              are odd in η, C − C₀ and h_min − 1 even, each a power series, so L = (η/η_s) L(η_s) \
              (1 + O(η_s²)) with η_s² = {:e}, far below rounding; the refinement study below is \
              the one at η_s, and the errors include the final rounding of the results.",
-            compact(crate::numeric::nonlinear::LINEAR_BELOW),
-            compact(eta_s),
+            crate::export::number(crate::numeric::nonlinear::LINEAR_BELOW),
+            crate::export::number(eta_s),
             eta_s * eta_s
         ));
     }

@@ -1,7 +1,6 @@
 //! `asym sweep thin-layer`: the lift over a range of softness by the full solver with
 //! continuation, and its maximum located by an optimiser with a convergence study.
 
-use super::solve::compact;
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Report, Table};
 use crate::numeric::nonlinear::{LiftMaximum, RefinedParams, RefinedSolution};
@@ -61,8 +60,8 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
         "thin-layer",
         format!(
             "Thin compressible layer: lift L(η) for η from {} to {}",
-            compact(from),
-            compact(to)
+            crate::export::number(from),
+            crate::export::number(to)
         ),
     );
     r.command = "sweep";
@@ -160,10 +159,10 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
             r.notes.push(format!(
                 "the maximum lies {} the swept range [{}, {}] (searched in [{}, {}]).",
                 if inside { "inside" } else { "outside" },
-                compact(from),
-                compact(to),
-                compact(st.maximum.bracket.0),
-                compact(st.maximum.bracket.1),
+                crate::export::number(from),
+                crate::export::number(to),
+                crate::export::number(st.maximum.bracket.0),
+                crate::export::number(st.maximum.bracket.1),
             ));
             r.notes.push(format!(
                 "maximum: η_max = {} ± {:.1e}, L_max = {} ± {:.1e}; the finer ladder (N up to {}) \
@@ -219,7 +218,7 @@ fn absent_note(maximum: &Maximum) -> Option<String> {
             at_from,
             at_to,
         }) => {
-            let (from, to) = (compact(*from), compact(*to));
+            let (from, to) = (crate::export::number(*from), crate::export::number(*to));
             let side = if *at_from > 0.0 && *at_to > 0.0 {
                 format!("L(η) rises at both ends, so any maximum lies above η = {to}")
             } else if *at_from < 0.0 && *at_to < 0.0 {

@@ -463,11 +463,16 @@ fn item9_sweep_around_the_maximum_keeps_the_table_and_finds_it() {
         assert!(f(m, "curvature") < 0.0);
     }
     // A one-point sweep says so, and does not claim monotony between samples.
-    let out = asym(&["sweep", "thin-layer", "--eta", "2.05", "--points", "2"]);
+    let out = asym(&["sweep", "thin-layer", "--eta", "2.05"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0));
     assert!(!text.contains("monotone"), "{text}");
     assert!(text.contains("single softness"), "{text}");
+    // Item 15: --points with a single value was silently ignored; it is refused.
+    let out = asym(&["sweep", "thin-layer", "--eta", "2.05", "--points", "2"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--points needs a range"), "{err}");
 }
 
 /// Item 10: continuation stalled near η = 60–100 for n = 8 at 1e3 and n = 10–12 at η ≥ 100.
