@@ -332,7 +332,8 @@ enum AxisMap {
 
 impl AxisMap {
     fn new(lo: f64, hi: f64, log: bool) -> AxisMap {
-        if log && (!(hi / lo <= 1e250) || lo < 1e-300 || hi > 1e300) {
+        let ratio_finite_and_modest = (hi / lo).is_finite() && hi / lo <= 1e250;
+        if log && (!ratio_finite_and_modest || lo < 1e-300 || hi > 1e300) {
             AxisMap::Exponent
         } else if !log && !(hi - lo).is_finite() {
             AxisMap::Scaled(0.25)
