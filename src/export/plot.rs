@@ -199,16 +199,7 @@ impl Plot {
                     chart.draw_series(LineSeries::new(points.clone(), color.stroke_width(2)))?;
                 }
                 CurveStyle::Line | CurveStyle::Dashed => {
-                    // A line curve past the palette's end is told apart by its dashes.
-                    let (dash, gap) = match curve.style {
-                        CurveStyle::Dashed => DASHES[variant % DASHES.len()],
-                        _ => DASHES[(variant - 1) % DASHES.len()],
-                    };
-                    let width = if curve.style == CurveStyle::Line {
-                        2
-                    } else {
-                        1
-                    };
+                    let (dash, gap, width) = dashes(curve.style, variant);
                     chart.draw_series(DashedLineSeries::new(
                         points.clone(),
                         dash,
@@ -262,15 +253,7 @@ impl Plot {
                     ))?;
                 }
                 CurveStyle::Line | CurveStyle::Dashed => {
-                    let (dash, gap) = match curve.style {
-                        CurveStyle::Dashed => DASHES[variant % DASHES.len()],
-                        _ => DASHES[(variant - 1) % DASHES.len()],
-                    };
-                    let width = if curve.style == CurveStyle::Line {
-                        2
-                    } else {
-                        1
-                    };
+                    let (dash, gap, width) = dashes(curve.style, variant);
                     area.draw(&DashedPathElement::new(
                         vec![(x0, ym), (x1, ym)],
                         dash,
@@ -294,6 +277,22 @@ impl Plot {
             y += 6;
         }
         Ok(())
+    }
+}
+
+/// Dash, gap and stroke width of a dashed curve: asymptotes (`Dashed`) are thin and cycle
+/// through the patterns; a `Line` curve past the palette's first round is told apart by its
+/// dashes (the first round is solid, drawn apart).
+fn dashes(style: CurveStyle, variant: usize) -> (i32, i32, u32) {
+    match style {
+        CurveStyle::Dashed => {
+            let (d, g) = DASHES[variant % DASHES.len()];
+            (d, g, 1)
+        }
+        _ => {
+            let (d, g) = DASHES[variant.saturating_sub(1) % DASHES.len()];
+            (d, g, 2)
+        }
     }
 }
 

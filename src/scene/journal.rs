@@ -889,7 +889,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         // Every exact order against the spectral numerics (independent of the closed forms),
         // both at the f64 eccentricity the numerics ran at.
         let uc = {
-            let q = ball::f64_rational(e);
+            let q = Rational::from_f64_exact(e);
             &q * &q
         };
         let pairs = [

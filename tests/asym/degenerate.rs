@@ -183,36 +183,9 @@ fn general_closed_forms_are_derived_and_print_factored() {
     }
 }
 
-/// The exact rational nearest an `f64`, without rounding.
-fn rational_from_f64(x: f64) -> Rational {
-    if x == 0.0 {
-        return Rational::zero();
-    }
-    let bits = x.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i64;
-    let mant = bits & ((1u64 << 52) - 1);
-    let (m, e) = if exp == 0 {
-        (mant, -1074)
-    } else {
-        (mant | (1 << 52), exp - 1075)
-    };
-    let m = asym::exact::Integer::from(m);
-    let two = asym::exact::Integer::from(2);
-    let q = if e >= 0 {
-        Rational::from_integer(&m * &two.pow(e as u32))
-    } else {
-        Rational::new(m, two.pow((-e) as u32))
-    };
-    if x < 0.0 {
-        -q
-    } else {
-        q
-    }
-}
-
 fn to_dd(q: &Rational) -> Dd {
     let hi = q.to_f64();
-    Dd::new(hi) + Dd::new((q - &rational_from_f64(hi)).to_f64())
+    Dd::new(hi) + Dd::new((q - &Rational::from_f64_exact(hi)).to_f64())
 }
 
 /// q π csc(aπ) in double-double.

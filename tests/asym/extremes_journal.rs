@@ -13,9 +13,7 @@
 
 use asym::exact::{Integer, Poly, Rational};
 use asym::numeric::dd::Dd;
-use asym::perturb::journal::ball::{
-    eval_eccentricity, eval_t, f64_rational, rounded_at, BallError,
-};
+use asym::perturb::journal::ball::{eval_eccentricity, eval_t, rounded_at, BallError};
 use asym::perturb::journal::*;
 use asym::scene::journal::{decimal_rational, report, JournalError};
 use proptest::prelude::*;
@@ -163,7 +161,7 @@ fn exact_orders_are_correctly_rounded_at_the_rational_edges() {
 /// A rational as a double-double (relative error ~1e-32 while it is a normal f64 of 2⁻⁹⁶⁹ or more).
 fn dd(q: &Rational) -> Dd {
     let hi = q.to_f64();
-    Dd::new(hi) + Dd::new((q - &f64_rational(hi)).to_f64())
+    Dd::new(hi) + Dd::new((q - &Rational::from_f64_exact(hi)).to_f64())
 }
 
 fn dd_poly(p: &Poly, x: Dd) -> Dd {
@@ -645,7 +643,7 @@ fn spectral_bounds_cover_the_error_near_contact() {
     let f = forms();
     for e in [0.99995, 0.99999] {
         let n = solve(e, 0.0, &JournalParams::default()).unwrap();
-        let q = f64_rational(e);
+        let q = Rational::from_f64_exact(e);
         let u = &q * &q;
         let class =
             |g: &EccentricityFunction| rounded_at(&u, &|p| eval_eccentricity(g, p)).unwrap();

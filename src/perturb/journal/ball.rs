@@ -421,28 +421,6 @@ pub fn poly_at(p: &Poly, x: &Ball) -> Ball {
         })
 }
 
-/// The exact rational value of a finite `f64`.
-///
-/// # Panics
-/// If `x` is not finite.
-pub fn f64_rational(x: f64) -> Rational {
-    assert!(x.is_finite(), "f64_rational of a non-finite value");
-    if x == 0.0 {
-        return Rational::zero();
-    }
-    let bits = x.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i64;
-    let frac = bits & 0xf_ffff_ffff_ffff;
-    let (mant, e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1 << 52), exp - 1075)
-    };
-    let m = Integer::from(mant);
-    let m = if x < 0.0 { -&m } else { m };
-    Dyadic { m, e }.to_rational()
-}
-
 /// The eccentricity at an exact $\varepsilon^2 = u \in [0, 1)$, enclosed at one precision:
 /// $\varepsilon$, $s = \sqrt{1-u}$, $t = \varepsilon/(1+s)$, and $1-\varepsilon = (1-u)/(1+\varepsilon)$,
 /// $1-t = (s + 1 - \varepsilon)/(1+s)$ without cancellation.
