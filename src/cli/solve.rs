@@ -10,8 +10,9 @@ use crate::numeric::nonlinear::{
 };
 use crate::numeric::thin_layer::sensitivity;
 use crate::numeric::RigidGap;
-use crate::perturb::{ThinLayerLift, MAX_ORDER};
+use crate::perturb::ThinLayerLift;
 use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
+use crate::scene::tradeoff::MAX_RESUM_ORDER;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
@@ -66,11 +67,12 @@ const GAP_EXPONENT: IntegerDomain = IntegerDomain {
 fn parse_gap_exponent(s: &str) -> Result<u32, String> {
     GAP_EXPONENT.parse(s).map(|n| n as u32)
 }
-/// `--orders` of `resum`: Domb–Sykes needs eleven orders.
+/// `--orders` of `resum`: Domb–Sykes needs eleven orders; the exact Padé table's cost sets
+/// the top ([`MAX_RESUM_ORDER`]).
 const RESUM_ORDERS: IntegerDomain = IntegerDomain {
     flag: "--orders",
     lower: 11,
-    upper: MAX_ORDER as i64,
+    upper: MAX_RESUM_ORDER as i64,
     or: None,
 };
 fn parse_resum_orders(s: &str) -> Result<usize, String> {
@@ -169,7 +171,7 @@ pub enum ResumScene {
 #[derive(Args, Debug)]
 pub struct ResumArgs {
     #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_hyphen_values = true,
-        help = RESUM_ORDERS.help("Orders K of the exact series used (Padé up to [K/4 / K/4])"))]
+        help = RESUM_ORDERS.help("Orders K of the exact series used (Padé up to [K/4 / K/4]; the exact table takes about a minute at the top order)"))]
     pub orders: usize,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -344,7 +346,13 @@ pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     .map_err(|e| CliError::Failed(e.into()))?;
     bar.finish_and_clear();
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
-    let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum).map_err(failure)?;
+    let bar = output::progress(0, "resum", "Padé rows");
+    let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
+        output::set_total(&bar, rows as u64);
+        bar.set_position(done as u64);
+    })
+    .map_err(failure)?;
+    bar.finish_and_clear();
     let report = crate::scene::tradeoff::resum_report(&r);
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }

@@ -62,9 +62,17 @@ pub struct Resummation {
 }
 
 /// Build the Padé table and the Domb–Sykes analysis from the exact $L_k/\pi$, $k = 0..K$.
+/// Highest series order `asym resum` accepts: the exact Padé table grows like $K^7$ in cost
+/// (8 s at $K = 61$, 63 s at $K = 81$ on a 2-core machine; $K = 150$ ran for more than two
+/// minutes without finishing), so beyond it the table would not be worth the wait.
+pub const MAX_RESUM_ORDER: usize = 81;
+
+/// The resummation through the lift series: Domb–Sykes, every Padé $[m/m]$ and $[m-1/m]$, and
+/// the solver's values to compare with. `progress(done, total)` follows the Padé rows.
 pub fn resummation(
     lift_over_pi: &[Rational],
     solver_maximum: LiftMaximum,
+    mut progress: impl FnMut(usize, usize),
 ) -> Result<Resummation, NonlinearError> {
     let orders = lift_over_pi.len() - 1;
     let f = odd_lift_coefficients(lift_over_pi);
@@ -73,7 +81,9 @@ pub fn resummation(
         reason: format!("Domb–Sykes needs at least 11 orders, got {orders}"),
     })?;
     let mut pade = Vec::new();
-    for m in 1..=(f.len() - 1) / 2 {
+    let rows = (f.len() - 1) / 2;
+    for m in 1..=rows {
+        progress(m - 1, rows);
         let (Ok(d), Ok(s)) = (Pade::new(&f, m, m), Pade::new(&f, m - 1, m)) else {
             continue;
         };

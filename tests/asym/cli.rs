@@ -177,3 +177,17 @@ fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
     let e = asym::perturb::ThinLayerSeries::derive(limit + 1, |_| {}).unwrap_err();
     assert!(e.to_string().contains(&limit.to_string()), "{e}");
 }
+
+#[test]
+fn resum_refuses_orders_whose_pade_table_would_not_finish() {
+    // `resum --orders 150` ran for more than two minutes without finishing (K⁷ growth).
+    let top = asym::scene::tradeoff::MAX_RESUM_ORDER;
+    for k in [top + 1, asym::perturb::MAX_ORDER] {
+        let out = asym(&["resum", "thin-layer", "--orders", &k.to_string()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.contains(&format!("from 11 to {top}")), "{err}");
+    }
+    let help = asym(&["resum", "thin-layer", "--help"]);
+    assert!(String::from_utf8_lossy(&help.stdout).contains(&format!("from 11 to {top}")));
+}
