@@ -364,7 +364,10 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
         to: 10.0,
     }
     .points(a.points, Spacing::Log);
-    let t = crate::scene::tradeoff::measure(&etas).map_err(failure)?;
+    let bar = output::progress(etas.len() as u64, "tradeoff", "reference solves");
+    let t = crate::scene::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
+        .map_err(failure)?;
+    bar.finish_and_clear();
     let report = crate::scene::tradeoff::tradeoff_report(&t);
     let plot = a
         .plot

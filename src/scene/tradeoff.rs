@@ -412,7 +412,12 @@ pub struct Tradeoff {
 type Evaluator = Box<dyn Fn(f64) -> Option<f64>>;
 
 /// Evaluate every method at every η (log-spaced), timing each.
-pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
+/// Errors and costs of every method at `etas`; `progress(done, total)` follows the reference
+/// solves, which take most of the time.
+pub fn measure(
+    etas: &[f64],
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Tradeoff, NonlinearError> {
     let k_max = 41;
     let t = Instant::now();
     // The lift coefficients alone, by the multimodular engine (no pressure terms needed).
@@ -425,7 +430,9 @@ pub fn measure(etas: &[f64]) -> Result<Tradeoff, NonlinearError> {
     let f = odd_lift_coefficients(&series.lift_over_pi);
     let reference: Vec<(f64, f64)> = etas
         .iter()
-        .map(|&eta| {
+        .enumerate()
+        .map(|(i, &eta)| {
+            progress(i, etas.len());
             solve_refined(
                 eta,
                 &RefinedParams {
