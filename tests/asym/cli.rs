@@ -191,3 +191,54 @@ fn resum_refuses_orders_whose_pade_table_would_not_finish() {
     let help = asym(&["resum", "thin-layer", "--help"]);
     assert!(String::from_utf8_lossy(&help.stdout).contains(&format!("from 11 to {top}")));
 }
+
+/// Runs `asym` with a pseudo-terminal on stderr (through util-linux `script`), returning what
+/// the terminal showed, or `None` where `script` is missing.
+fn on_a_terminal(args: &[&str]) -> Option<String> {
+    let bin = insta_cmd::get_cargo_bin("asym");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.txt");
+    let command = format!("{} {} -o {}", bin.display(), args.join(" "), out.display());
+    let run = std::process::Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .output()
+        .ok()?;
+    assert!(
+        run.status.success(),
+        "{command}: {}",
+        String::from_utf8_lossy(&run.stdout)
+    );
+    Some(String::from_utf8_lossy(&run.stdout).replace('\r', "\n"))
+}
+
+#[test]
+fn progress_bars_show_on_a_terminal_and_never_flash_zero_of_zero() {
+    for (args, label) in [
+        (
+            &["derive", "thin-layer", "--orders", "60", "--lift-only"][..],
+            "primes",
+        ),
+        (
+            &["sweep", "thin-layer", "--eta", "0.1..1", "--points", "12"][..],
+            "sweep points",
+        ),
+        (&["resum", "thin-layer", "--orders", "31"][..], "Padé rows"),
+        (
+            &["tradeoff", "thin-layer", "--points", "3"][..],
+            "reference solves",
+        ),
+    ] {
+        let Some(screen) = on_a_terminal(args) else {
+            eprintln!("`script` is not installed: progress bars not checked");
+            return;
+        };
+        assert!(
+            screen.contains(label),
+            "{args:?}: no {label:?} bar in {screen:?}"
+        );
+        assert!(
+            !screen.contains(" 0/0 "),
+            "{args:?} flashed 0/0: {screen:?}"
+        );
+    }
+}
