@@ -505,14 +505,7 @@ fn value_of(values: &[(String, f64)], name: &str) -> f64 {
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = journal(&[args, &["--format", "json"]].concat());
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    crate::asym_json(&[&["derive", "journal"], args, &["--format", "json"]].concat())
 }
 
 /// Item 3: below ε ≈ 1e-155 the exact value was printed as a 7.7 KB rational with the value NaN

@@ -312,14 +312,7 @@ fn every_domain_edge_is_right_to_its_stated_error() {
 // ---- Regression tests, one per defect of issue 12 owned here. ----
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = asym(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    crate::asym_json(args)
 }
 
 fn f(v: &serde_json::Value, key: &str) -> f64 {

@@ -365,14 +365,7 @@ fn journal_sweep_snapshot() {
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = run(&[args, &["--format", "json"]].concat());
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    crate::asym_json(&[&["derive", "journal"], args, &["--format", "json"]].concat())
 }
 
 #[test]

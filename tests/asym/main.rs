@@ -37,6 +37,19 @@ pub fn asym(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs the `asym` binary with `args`, asserts that it succeeded, and parses its standard
+/// output as JSON (for the JSON contract tests of every topic).
+pub fn asym_json(args: &[&str]) -> serde_json::Value {
+    let out = asym(args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 /// Trapezoid rule in $\theta$ for $\int_{\mathbb{R}} f\,dx$ with $x = \tan\theta$.
 ///
 /// For the rational functions of this crate, $f(\tan\theta)\sec^2\theta$ is a smooth periodic

@@ -540,14 +540,7 @@ fn a_solve_that_cannot_meet_its_tolerance_exits_1_with_the_residual() {
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = asym(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    crate::asym_json(args)
 }
 
 #[test]
