@@ -11,6 +11,7 @@ mod gap_function;
 mod independent;
 mod journal;
 mod kernels;
+mod latex_documents;
 mod modular_lift;
 mod nonlinear;
 mod output_files;
