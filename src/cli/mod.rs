@@ -159,8 +159,46 @@ impl CliError {
     }
 }
 
+impl Command {
+    /// The files the command will write (`-o`, `--plot`) with their flags, so that a bad
+    /// destination is refused before a long computation rather than after it.
+    fn destinations(&self) -> Vec<(&std::path::Path, &'static str)> {
+        let (output, plot) = match self {
+            Command::Derive { scene } => match scene {
+                Scene::ThinLayer(a) => (&a.output, None),
+                Scene::Degenerate(a) => (&a.output, None),
+                Scene::SoftSlider(a) => (&a.output, None),
+                Scene::Incompressible(a) => (&a.output, a.sweep.plot.as_deref()),
+                Scene::Poroelastic(a) => (&a.output, a.sweep.plot.as_deref()),
+                Scene::Journal(a) => (&a.output, a.plot.as_deref()),
+            },
+            Command::Solve { scene } => match scene {
+                solve::SolveScene::ThinLayer(a) => (&a.output, None),
+                solve::SolveScene::Degenerate(a) => (&a.solve.output, None),
+            },
+            Command::Sweep {
+                scene: solve::SweepScene::ThinLayer(a),
+            } => (&a.output, a.plot.as_deref()),
+            Command::Resum {
+                scene: solve::ResumScene::ThinLayer(a),
+            } => (&a.output, None),
+            Command::Tradeoff {
+                scene: solve::TradeoffScene::ThinLayer(a),
+            } => (&a.output, a.plot.as_deref()),
+        };
+        let mut d: Vec<_> = output
+            .output
+            .iter()
+            .map(|p| (p.as_path(), "-o/--output"))
+            .collect();
+        d.extend(plot.map(|p| (p, "--plot")));
+        d
+    }
+}
+
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> Result<(), CliError> {
+    output::check_destinations(&cli.command.destinations())?;
     match cli.command {
         Command::Solve { scene } => solve::run_solve(scene),
         Command::Sweep { scene } => solve::run_sweep(scene),

@@ -70,22 +70,35 @@ pub(super) fn emit_with_plot(
     let Some((plot_path, plot)) = plot else {
         return emit(content, path);
     };
+    let mut files: Vec<(&Path, &str)> = path.map(|p| (p, "-o/--output")).into_iter().collect();
+    files.push((plot_path, "--plot"));
+    check_destinations(&files)?;
     let plot_target = destination(plot_path, "--plot")?;
-    if let Some(path) = path {
-        let target = destination(path, "-o/--output")?;
-        if same_file(&target, &plot_target) {
-            return Err(CliError::BadInput(format!(
-                "-o {} and --plot {} name the same file: the plot would overwrite the report; give them different paths",
-                path.display(),
-                plot_path.display()
-            )));
-        }
-    }
     let svg = plot
         .to_svg()
         .map_err(|e| CliError::Failed(anyhow::Error::new(e).context("drawing the plot")))?;
     emit(content, path)?;
     write_atomically(&plot_target, &svg).map_err(CliError::Failed)
+}
+
+/// Refuses, before anything is computed, destinations that could never be written (the
+/// write itself checks again: the file system may change meanwhile), and a plot that would
+/// overwrite the report.
+pub(super) fn check_destinations(files: &[(&Path, &str)]) -> Result<(), CliError> {
+    let resolved = files
+        .iter()
+        .map(|(path, flag)| destination(path, flag).map(|real| (*path, real)))
+        .collect::<Result<Vec<_>, _>>()?;
+    if let [(report, a), (plot, b)] = resolved.as_slice() {
+        if same_file(a, b) {
+            return Err(CliError::BadInput(format!(
+                "-o {} and --plot {} name the same file: the plot would overwrite the report; give them different paths",
+                report.display(),
+                plot.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// `--plot FILE`: the plots are SVG, so the file must say so; nothing is inferred from another

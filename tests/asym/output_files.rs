@@ -178,3 +178,40 @@ fn the_plot_never_overwrites_the_report_nor_outlives_it() {
     assert_ne!(out.status.code(), Some(0));
     assert!(!plot.exists(), "a plot of a report that failed");
 }
+
+#[test]
+fn a_destination_that_cannot_be_written_is_refused_before_the_computation() {
+    // A 10 000-point sweep takes tens of seconds; a bad -o used to be found only after it.
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("missing").join("sweep.json");
+    let mut child = std::process::Command::new(insta_cmd::get_cargo_bin("asym"))
+        .args([
+            "sweep",
+            "thin-layer",
+            "--eta",
+            "0.01..10",
+            "--points",
+            "10000",
+            "-o",
+        ])
+        .arg(&missing)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if start.elapsed() > std::time::Duration::from_secs(20) {
+            child.kill().unwrap();
+            panic!("the sweep ran before its destination was checked");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert_eq!(status.code(), Some(2));
+    let mut err = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut err).unwrap();
+    assert!(err.contains("does not exist"), "{err}");
+}
