@@ -476,13 +476,7 @@ fn journal(args: &[&str]) -> std::process::Output {
 /// The values printed for people (`name = … ≈ value`): the JSON parser of the tests may be
 /// off by an ulp, the f64 parser of the standard library is not.
 fn text_values(args: &[&str]) -> Vec<(String, f64)> {
-    let out = journal(args);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = crate::asym_ok(&[&["derive", "journal"], args].concat());
     parse_values(&String::from_utf8(out.stdout).unwrap())
 }
 

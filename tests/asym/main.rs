@@ -38,9 +38,8 @@ pub fn asym(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
-/// Runs the `asym` binary with `args`, asserts that it succeeded, and parses its standard
-/// output as JSON (for the JSON contract tests of every topic).
-pub fn asym_json(args: &[&str]) -> serde_json::Value {
+/// Runs the `asym` binary with `args` and asserts that it succeeded (exit 0).
+pub fn asym_ok(args: &[&str]) -> std::process::Output {
     let out = asym(args);
     assert_eq!(
         out.status.code(),
@@ -48,7 +47,13 @@ pub fn asym_json(args: &[&str]) -> serde_json::Value {
         "{args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).unwrap()
+    out
+}
+
+/// Runs the `asym` binary with `args`, asserts that it succeeded, and parses its standard
+/// output as JSON (for the JSON contract tests of every topic).
+pub fn asym_json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_slice(&asym_ok(args).stdout).unwrap()
 }
 
 /// Trapezoid rule in $\theta$ for $\int_{\mathbb{R}} f\,dx$ with $x = \tan\theta$.
