@@ -18,6 +18,8 @@
 //!   resummation, Taylor coefficients by Cauchy integrals at complex $\eta$, quadrature.
 //! - [`scene`]: a scene's results, with its dimensional form, as an [`export::Report`].
 //! - [`export`]: text, markdown, LaTeX and JSON, all rendered from one report.
+//! - [`value`]: the one result type: an [`value::Estimate`] (value, error, proved bound or
+//!   estimate, method) and a [`value::Check`] against a published claim.
 //!
 //! ```
 //! use asym::perturb::ThinLayerSeries;
@@ -33,3 +35,4 @@ pub mod numeric;
 pub mod perturb;
 pub mod response;
 pub mod scene;
+pub mod value;
