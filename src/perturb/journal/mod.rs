@@ -33,6 +33,7 @@
 pub mod ball;
 pub mod eccentricity;
 pub mod series;
+pub mod shape;
 pub mod sommerfeld;
 pub mod trig;
 

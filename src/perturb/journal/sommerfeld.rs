@@ -13,7 +13,8 @@
 //! With the rational parametrisation $\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$,
 //! a rational $t$ makes every quantity of every order an exact rational (times $\pi$ for the forces).
 
-use super::trig::TrigPoly;
+use super::shape::Shape;
+use super::trig::{Coefficient, TrigPoly};
 use crate::exact::{Poly, Rational};
 
 /// Exact orders $0..=K$ at $\varepsilon = 2t/(1+t^2)$, $t \in \mathbb{Q} \cap (0, 1)$.
@@ -29,89 +30,197 @@ pub struct RationalPoint {
     pub force_z: Vec<Rational>,
 }
 
+/// The numbers the recursion runs on: rationals at one $t$, or [`Shape`]s of functions of $t$.
+trait Arithmetic: Coefficient {
+    fn constant(q: Rational) -> Self;
+    /// $1/x$; `None` where the arithmetic cannot divide by `x`.
+    fn recip(&self) -> Option<Self>;
+}
+
+impl Arithmetic for Rational {
+    fn constant(q: Rational) -> Self {
+        q
+    }
+    fn recip(&self) -> Option<Self> {
+        (!self.is_zero()).then(|| Rational::recip(self))
+    }
+}
+
+impl Arithmetic for Shape {
+    fn constant(q: Rational) -> Self {
+        if q.is_zero() {
+            Shape::Zero
+        } else {
+            Shape::form(0, [0; 4])
+        }
+    }
+    fn recip(&self) -> Option<Self> {
+        Shape::recip(self)
+    }
+}
+
+/// The substitution's building blocks in one arithmetic: $t$, $\varepsilon$, $s$, $1+t^2$,
+/// $t^4+4t^2+1$.
+struct Substitution<C> {
+    t: C,
+    eps: C,
+    s: C,
+    one_plus_t2: C,
+    quartic: C,
+}
+
+impl Substitution<Rational> {
+    fn at(t: &Rational) -> Self {
+        let one = Rational::one();
+        let t2 = t * t;
+        let one_plus_t2 = &one + &t2;
+        Substitution {
+            t: t.clone(),
+            eps: &(&Rational::from(2) * t) / &one_plus_t2,
+            s: &(&one - &t2) / &one_plus_t2,
+            quartic: &(&t2 * &(&t2 + &Rational::from(4))) + &one,
+            one_plus_t2,
+        }
+    }
+}
+
+impl Substitution<Shape> {
+    /// $t$, $2t/(1+t^2)$, $(1-t)(1+t)/(1+t^2)$, and the two factors, as shapes.
+    fn shapes() -> Self {
+        Substitution {
+            t: Shape::form(1, [0; 4]),
+            eps: Shape::form(1, [0, 0, -1, 0]),
+            s: Shape::form(0, [1, 1, -1, 0]),
+            one_plus_t2: Shape::form(0, [0, 0, 1, 0]),
+            quartic: Shape::form(0, [0, 0, 0, 1]),
+        }
+    }
+}
+
+/// The recursion's outputs in one arithmetic, and the identity it relies on.
+struct Orders<C> {
+    load: Vec<C>,
+    force_x: Vec<C>,
+    force_z: Vec<C>,
+    /// $\frac1{2\pi}\int w_3\,d\psi$ as computed and by its closed form
+    /// $(t^4+4t^2+1)/((1+t^2)^2s^5)$ (the recursion divides by the latter).
+    mean_w3: (C, C),
+}
+
 /// $\sum_n a_n t^n$: $\frac{s}{2\pi}\int_0^{2\pi} f\,d\psi/D$ for $f = \sum a_n\cos n\psi + \dots$.
-fn weighted_mean(f: &TrigPoly, t: &Rational) -> Rational {
-    let mut acc = Rational::zero();
-    let mut tn = Rational::one();
+fn weighted_mean<C: Arithmetic>(f: &TrigPoly<C>, t: &C) -> C {
+    let mut acc = C::zero();
+    let mut tn = C::constant(Rational::one());
     for n in 0..=f.degree() {
-        acc += &(&f.cos_coeff(n) * &tn);
-        tn = &tn * t;
+        acc.add_assign(&f.cos_coeff(n).mul(&tn));
+        tn = tn.mul(t);
     }
     acc
 }
 
-fn sum_mul(terms: &[(&TrigPoly, &TrigPoly)]) -> TrigPoly {
+fn sum_mul<C: Arithmetic>(terms: &[(&TrigPoly<C>, &TrigPoly<C>)]) -> TrigPoly<C> {
     terms
         .iter()
         .fold(TrigPoly::zero(), |acc, (a, b)| acc.add(&a.mul(b)))
 }
 
-impl RationalPoint {
-    /// Orders $0..=K$ in $\eta$ at the rational point $t$, $0 < t < 1$.
-    pub fn derive(t: &Rational, orders: usize) -> Self {
-        let one = Rational::one();
-        let t2 = t * t;
-        let eps = &(&Rational::from(2) * t) / &(&one + &t2);
-        let s = &(&one - &t2) / &(&one + &t2);
-        let d = TrigPoly::constant(one.clone()).add(&TrigPoly::cos(1, -&eps));
-        let s2 = &s * &s;
-        let s3 = &s2 * &s;
-        let s5 = &s3 * &s2;
-        let d_over_s2 = d.scale(&s2.recip());
-        let w3 = d.mul(&d).scale(&s5.recip());
-        let w2 = d.scale(&s3.recip());
-        let sin1 = TrigPoly::cos(0, Rational::zero()).add(&sin(1, &s));
-        let cos_minus_eps = TrigPoly::cos(1, one.clone()).add(&TrigPoly::constant(-&eps));
-        let mean_w3 = w3.mean();
-
-        let mut gamma: Vec<TrigPoly> = vec![TrigPoly::constant(one.clone())];
-        let mut gamma2: Vec<TrigPoly> = Vec::new();
-        let mut gamma3: Vec<TrigPoly> = Vec::new();
-        let mut p: Vec<TrigPoly> = Vec::new();
-        let (mut load, mut fx, mut fz) = (Vec::new(), Vec::new(), Vec::new());
-        let two_over_s = &Rational::from(2) / &s;
-        for k in 0..=orders {
-            if k > 0 {
-                let terms: Vec<(&TrigPoly, &TrigPoly)> =
-                    (1..=k).map(|j| (&p[j - 1], &gamma[k - j])).collect();
-                gamma.push(d_over_s2.mul(&sum_mul(&terms)).scale(&Rational::from(-1)));
-            }
-            let g2: Vec<(&TrigPoly, &TrigPoly)> =
-                (0..=k).map(|i| (&gamma[i], &gamma[k - i])).collect();
-            gamma2.push(sum_mul(&g2));
-            let g3: Vec<(&TrigPoly, &TrigPoly)> =
-                (0..=k).map(|i| (&gamma2[i], &gamma[k - i])).collect();
-            gamma3.push(sum_mul(&g3));
-            // R = Σ_{i<k} C_i w3 γ³_{k−i} − 6 w2 γ²_k.
-            let mut r = w2.mul(&gamma2[k]).scale(&Rational::from(-6));
-            for (i, c) in load.iter().enumerate() {
-                r = r.add(&w3.mul(&gamma3[k - i]).scale(c));
-            }
-            let c = -&(&r.mean() / &mean_w3);
-            let dp = r.add(&w3.scale(&c));
-            let mut pk = dp.antiderivative();
-            // ∫ p dθ = 0: shift by the weighted mean.
-            let shift = weighted_mean(&pk, t);
-            pk = pk.add(&TrigPoly::constant(-&shift));
-            fx.push(&weighted_mean(&dp.mul(&sin1), t) * &two_over_s);
-            fz.push(-&(&weighted_mean(&dp.mul(&cos_minus_eps), t) * &two_over_s));
-            load.push(c);
-            p.push(pk);
-        }
-        RationalPoint {
-            t: t.clone(),
-            eps,
-            load,
-            force_x: fx,
-            force_z: fz,
-        }
-    }
+/// $c \sin\psi$.
+fn sin<C: Arithmetic>(c: &C) -> TrigPoly<C> {
+    // sin ψ from the derivative of −cos ψ.
+    TrigPoly::cos(1, c.times(&Rational::from(-1))).derivative()
 }
 
-/// $c \sin\psi$.
-fn sin(n: usize, c: &Rational) -> TrigPoly {
-    // sin nψ from the derivative of −cos nψ / n.
-    TrigPoly::cos(n, -&(c / &Rational::from(n as i64))).derivative()
+/// Orders $0..=K$ of the recursion of the module docs, written once for both arithmetics.
+/// `None` only where the arithmetic cannot divide ($s = 0$; a non-monomial divisor of a shape).
+fn recursion<C: Arithmetic>(sub: &Substitution<C>, orders: usize) -> Option<Orders<C>> {
+    let one = || C::constant(Rational::one());
+    let minus_one = Rational::from(-1);
+    let s = &sub.s;
+    let s2 = s.mul(s);
+    let s3 = s2.mul(s);
+    let s5 = s3.mul(&s2);
+    let d = TrigPoly::constant(one()).add(&TrigPoly::cos(1, sub.eps.times(&minus_one)));
+    let d_over_s2 = d.scale(&s2.recip()?);
+    let w3 = d.mul(&d).scale(&s5.recip()?);
+    let w2 = d.scale(&s3.recip()?);
+    let sin1 = sin(s);
+    let cos_minus_eps = TrigPoly::cos(1, one()).add(&TrigPoly::constant(sub.eps.times(&minus_one)));
+    // (1/2π)∫ D² dψ = 1 + ε²/2 = (t⁴ + 4t² + 1)/(1 + t²)².
+    let closed_mean_w3 = sub
+        .quartic
+        .mul(&sub.one_plus_t2.mul(&sub.one_plus_t2).recip()?)
+        .mul(&s5.recip()?);
+    let mean_w3_inverse = closed_mean_w3.recip()?;
+
+    let mut gamma: Vec<TrigPoly<C>> = vec![TrigPoly::constant(one())];
+    let mut gamma2: Vec<TrigPoly<C>> = Vec::new();
+    let mut gamma3: Vec<TrigPoly<C>> = Vec::new();
+    let mut p: Vec<TrigPoly<C>> = Vec::new();
+    let (mut load, mut fx, mut fz) = (Vec::new(), Vec::new(), Vec::new());
+    let two_over_s = s.recip()?.times(&Rational::from(2));
+    for k in 0..=orders {
+        if k > 0 {
+            let terms: Vec<_> = (1..=k).map(|j| (&p[j - 1], &gamma[k - j])).collect();
+            gamma.push(d_over_s2.mul(&sum_mul(&terms)).times(&minus_one));
+        }
+        let g2: Vec<_> = (0..=k).map(|i| (&gamma[i], &gamma[k - i])).collect();
+        gamma2.push(sum_mul(&g2));
+        let g3: Vec<_> = (0..=k).map(|i| (&gamma2[i], &gamma[k - i])).collect();
+        gamma3.push(sum_mul(&g3));
+        // R = Σ_{i<k} C_i w3 γ³_{k−i} − 6 w2 γ²_k.
+        let mut r = w2.mul(&gamma2[k]).times(&Rational::from(-6));
+        for (i, c) in load.iter().enumerate() {
+            r = r.add(&w3.mul(&gamma3[k - i]).scale(c));
+        }
+        let c = r.mean().mul(&mean_w3_inverse).times(&minus_one);
+        let dp = r.add(&w3.scale(&c));
+        let mut pk = dp.antiderivative();
+        // ∫ p dθ = 0: shift by the weighted mean.
+        let shift = weighted_mean(&pk, &sub.t);
+        pk = pk.add(&TrigPoly::constant(shift.times(&minus_one)));
+        fx.push(weighted_mean(&dp.mul(&sin1), &sub.t).mul(&two_over_s));
+        fz.push(
+            weighted_mean(&dp.mul(&cos_minus_eps), &sub.t)
+                .mul(&two_over_s)
+                .times(&minus_one),
+        );
+        load.push(c);
+        p.push(pk);
+    }
+    Some(Orders {
+        load,
+        force_x: fx,
+        force_z: fz,
+        mean_w3: (w3.mean(), closed_mean_w3),
+    })
+}
+
+impl RationalPoint {
+    /// Orders $0..=K$ in $\eta$ at the rational point $t$, $0 < t < 1$.
+    ///
+    /// # Panics
+    /// At $t = \pm 1$ (contact, $s = 0$), outside the domain.
+    pub fn derive(t: &Rational, orders: usize) -> Self {
+        Self::derive_checked(t, orders).0
+    }
+
+    /// The orders and whether the closed form of $\bar w_3$ the recursion divides by equals
+    /// the computed mean at this $t$.
+    fn derive_checked(t: &Rational, orders: usize) -> (Self, bool) {
+        let sub = Substitution::at(t);
+        let o = recursion(&sub, orders).expect("0 < t < 1: s ≠ 0");
+        let identity = o.mean_w3.0 == o.mean_w3.1;
+        (
+            RationalPoint {
+                t: t.clone(),
+                eps: sub.eps,
+                load: o.load,
+                force_x: o.force_x,
+                force_z: o.force_z,
+            },
+            identity,
+        )
+    }
 }
 
 /// A closed form $\pi^a\,N(t)/\prod_i D_i(t)^{m_i}$ in $t = \varepsilon/(1+\sqrt{1-\varepsilon^2})$,
@@ -153,18 +262,20 @@ impl TFunction {
         }
         v * std::f64::consts::PI.powi(self.pi_power as i32)
     }
-    /// Recovers $F$ from exact values $F(t_i)$: $N = F\cdot\prod D_i^{m_i}$ (with generous
-    /// $m_i$) is a polynomial, found by Newton interpolation once `confirm` further
-    /// divided differences vanish — each vanishing one is a value the polynomial reproduces
-    /// exactly — then reduced against the factors. `None` if no degree up to `max_degree` fits.
+    /// Recovers $F$ from its exact values $F(t_i)$, given its [`Shape`]: with the shape's
+    /// multiplier $\prod f_i^{m_i}$, $N = F\prod f_i^{m_i}$ is a polynomial of degree at most
+    /// $D$ (the shape's bound), so Newton interpolation through the $D + 1$ nodes
+    /// $t_i = i/1024$ determines it exactly. `confirm` further nodes re-check the whole chain
+    /// (their divided differences must vanish); `None` if one does not — a bug in the bound.
+    /// Returns the closed form and $D$.
     pub fn reconstruct(
         f: &dyn Fn(&Rational) -> Rational,
         pi_power: u32,
-        exponents: [u32; 4],
-        max_degree: usize,
+        shape: &Shape,
         confirm: usize,
-    ) -> Option<TFunction> {
+    ) -> Option<(TFunction, usize)> {
         let factors = t_factors();
+        let (exponents, bound) = shape.cleared()?;
         let q = |t: &Rational| -> Rational {
             factors
                 .iter()
@@ -174,14 +285,13 @@ impl TFunction {
         // Nodes t_i = i/NODE_DENOMINATOR, the same for every function, so that callers can
         // share one exact solve per node.
         let big = NODE_DENOMINATOR;
-        if max_degree + confirm + 1 >= big as usize {
+        if bound + confirm + 1 >= big as usize {
             return None;
         }
         let mut xs: Vec<Rational> = Vec::new();
         let mut table: Vec<Rational> = Vec::new(); // the current diagonal of divided differences
         let mut coeffs: Vec<Rational> = Vec::new(); // Newton coefficients
-        let mut zeros = 0;
-        for i in 1..=(max_degree + confirm + 1) as i64 {
+        for i in 1..=(bound + confirm + 1) as i64 {
             let x = Rational::ratio(i, big);
             let mut v = &f(&x) * &q(&x);
             // Update the divided-difference diagonal with the new node.
@@ -190,25 +300,15 @@ impl TFunction {
                 v = &(&v - prev) / &(&x - &xs[xs.len() - 1 - k]);
                 diag.push(v.clone());
             }
-            let _ = diag.last();
             xs.push(x);
             let top = diag.last().cloned().unwrap_or_else(Rational::zero);
             table = diag;
-            if top.is_zero() && !coeffs.is_empty() {
-                zeros += 1;
-                coeffs.push(top);
-                if zeros >= confirm {
-                    break;
-                }
-            } else {
-                zeros = 0;
-                coeffs.push(top);
+            if coeffs.len() > bound && !top.is_zero() {
+                return None;
             }
+            coeffs.push(top);
         }
-        if zeros < confirm {
-            return None;
-        }
-        coeffs.truncate(coeffs.len() - zeros);
+        coeffs.truncate(bound + 1);
         // Newton form → monomials: N = c₀ + (t − x₀)(c₁ + (t − x₁)(c₂ + …)).
         let mut n = Poly::zero();
         for k in (0..coeffs.len()).rev() {
@@ -231,11 +331,14 @@ impl TFunction {
                 denom.push((d, m));
             }
         }
-        Some(TFunction {
-            pi_power,
-            numer: n,
-            denom,
-        })
+        Some((
+            TFunction {
+                pi_power,
+                numer: n,
+                denom,
+            },
+            bound,
+        ))
     }
 }
 
@@ -458,38 +561,126 @@ impl TFunction {
 }
 
 /// The orders beyond the first in closed form: $F_{t,2}$, $C_2$, $F_{r,3}$ as functions of
-/// $t$, each recovered from exact values at rational $t$.
+/// $t$, each derived from exact values at rational $t$ and a proved degree bound.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct HigherOrders {
     pub force_t2: TFunction,
     pub load2: TFunction,
     pub force_r3: TFunction,
+    /// The proved bounds $D$ on the degrees of the cleared numerators of $F_{t,2}$, $C_2$,
+    /// $F_{r,3}$ (from [`Shape`]s), each interpolated through $D + 1$ exact values.
+    pub degree_bounds: [usize; 3],
+    /// Further exact values each closed form reproduces (a check of the chain, not needed for
+    /// the proof).
+    pub confirmed_at: usize,
 }
 
+/// Nodes beyond the degree bound at which every closed form is re-checked.
+const CONFIRM: usize = 2;
+
 impl HigherOrders {
-    /// `None` only if a closed form of degree below the bound did not fit (never observed).
+    /// `None` only if a step the proof relies on fails: a non-monomial division in the shape
+    /// recursion, an extra node off the interpolant, or the closed form of $\bar w_3$ differing
+    /// from its computed value at a node (none is ever expected).
     pub fn derive() -> Option<Self> {
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3)?;
+        // The identity mean(w₃) = (t⁴+4t²+1)/((1+t²)²s⁵), which the rational recursion divides
+        // by, holds at every node solved; its two sides differ by a function of the shape
+        // below, so agreement at more nodes than that degree bound proves it for every t.
+        let identity_bound = shapes
+            .mean_w3
+            .0
+            .add(&shapes.mean_w3.1.times(&Rational::from(-1)))
+            .cleared()
+            .map_or(0, |(_, d)| d);
         // One exact solve per node serves all three reconstructions.
+        let identity_ok = std::cell::Cell::new(true);
         let cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>> =
             Default::default();
         let at = |t: &Rational| -> RationalPoint {
             cache
                 .borrow_mut()
                 .entry(t.clone())
-                .or_insert_with(|| RationalPoint::derive(t, 3))
+                .or_insert_with(|| {
+                    let (p, ok) = RationalPoint::derive_checked(t, 3);
+                    identity_ok.set(identity_ok.get() && ok);
+                    p
+                })
                 .clone()
         };
-        // Denominator exponents with margin over the observed (1 − t²)^(6k−1), (t⁴+4t²+1)^(k+1);
-        // (1 + t²) never appears in these denominators.
-        let force_t2 =
-            TFunction::reconstruct(&|t| at(t).force_z[2].clone(), 1, [13, 13, 0, 5], 120, 4)?;
-        let load2 = TFunction::reconstruct(&|t| at(t).load[2].clone(), 0, [10, 10, 0, 5], 120, 4)?;
-        let force_r3 =
-            TFunction::reconstruct(&|t| at(t).force_x[3].clone(), 1, [19, 19, 0, 6], 160, 4)?;
+        let (force_t2, d_t2) = TFunction::reconstruct(
+            &|t| at(t).force_z[2].clone(),
+            1,
+            &shapes.force_z[2],
+            CONFIRM,
+        )?;
+        let (load2, d_c2) =
+            TFunction::reconstruct(&|t| at(t).load[2].clone(), 0, &shapes.load[2], CONFIRM)?;
+        let (force_r3, d_r3) = TFunction::reconstruct(
+            &|t| at(t).force_x[3].clone(),
+            1,
+            &shapes.force_x[3],
+            CONFIRM,
+        )?;
+        let solved = cache.borrow().len();
+        if !identity_ok.get() || solved <= identity_bound {
+            return None;
+        }
         Some(HigherOrders {
             force_t2,
             load2,
             force_r3,
+            degree_bounds: [d_t2, d_c2, d_r3],
+            confirmed_at: CONFIRM,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closed_forms_follow_from_proved_degree_bounds() {
+        let h = HigherOrders::derive().expect("every step of the proof holds");
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3).unwrap();
+        for (f, d, shape) in [
+            (&h.force_t2, h.degree_bounds[0], &shapes.force_z[2]),
+            (&h.load2, h.degree_bounds[1], &shapes.load[2]),
+            (&h.force_r3, h.degree_bounds[2], &shapes.force_x[3]),
+        ] {
+            // The cleared numerator N·Πf^(m − remaining) has degree at most the bound.
+            let (multiplier, bound) = shape.cleared().unwrap();
+            assert_eq!(bound, d);
+            let factors = t_factors();
+            let mut degree = f.numer.degree().unwrap_or(0);
+            for (i, factor) in factors.iter().enumerate() {
+                let left = f
+                    .denom
+                    .iter()
+                    .find(|(p, _)| p == factor)
+                    .map_or(0, |(_, m)| *m);
+                assert!(left <= multiplier[i], "a denominator beyond the shape's");
+                degree += (multiplier[i] - left) as usize * factor.degree().unwrap();
+            }
+            assert!(
+                degree <= d,
+                "cleared numerator of degree {degree} > bound {d}"
+            );
+        }
+        // One bound less would leave the interpolant one node short: the extra node check
+        // must then fail for at least one form whose bound is attained.
+        let attained = h.degree_bounds[1];
+        let short = Shape::form(attained - 1, [-8, -8, 0, -4]);
+        let c2 = |t: &Rational| RationalPoint::derive(t, 3).load[2].clone();
+        assert!(shapes.load[2].cleared().unwrap().0 == [8, 8, 0, 4]);
+        assert!(TFunction::reconstruct(&c2, 0, &short, 1).is_none());
+    }
+
+    #[test]
+    fn the_shape_recursion_never_divides_by_a_non_monomial() {
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3).unwrap();
+        assert_eq!(shapes.load.len(), 4);
+        assert!(shapes.load[0] != Shape::Zero);
     }
 }
