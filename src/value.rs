@@ -60,6 +60,9 @@ impl Estimate {
         Estimate::new(value, error, ErrorKind::Bound, method)
     }
     /// `value` with an estimated (unproved) `error`.
+    // Named after the kind, as `bound` is: `Estimate::estimate(..)` and `Estimate::bound(..)`
+    // read as what they are.
+    #[allow(clippy::self_named_constructors)]
     pub fn estimate(value: f64, error: f64, method: impl Into<String>) -> Estimate {
         Estimate::new(value, error, ErrorKind::Estimate, method)
     }
