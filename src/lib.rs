@@ -18,8 +18,14 @@
 //!   resummation, Taylor coefficients by Cauchy integrals at complex $\eta$, quadrature.
 //! - [`scene`]: a scene's results, with its dimensional form, as an [`export::Report`].
 //! - [`export`]: text, markdown, LaTeX and JSON, all rendered from one report.
+//! - [`domain`]: each parameter's admissible range, declared once on its type, read by the
+//!   library's checks and by the command line's parsing and `--help`.
 //! - [`value`]: the one result type: an [`value::Estimate`] (value, error, proved bound or
 //!   estimate, method) and a [`value::Check`] against a published claim.
+//!
+//! The `asym` command line is the binary's own module tree (`src/main.rs`, `src/cli/`), as in
+//! ripgrep: the library's API has typed errors and no clap, indicatif or anyhow types, and
+//! reports progress through callbacks.
 //!
 //! ```
 //! use asym::perturb::ThinLayerSeries;
@@ -28,7 +34,7 @@
 //! assert_eq!(s.lift_over_pi[1], Rational::ratio(3, 8)); // L = 3π/8 η + …
 //! ```
 
-pub mod cli;
+pub mod domain;
 pub mod exact;
 pub mod export;
 pub mod numeric;

@@ -1,11 +1,16 @@
 //! `asym`: parse, run, map errors to exit codes (0 success, 1 failed computation, 2 bad input).
+//!
+//! The command line is the binary's own: clap, indicatif and anyhow are used here and in
+//! [`cli`] only; the library reports typed errors and progress through callbacks.
+
+mod cli;
 
 use clap::error::ErrorKind;
 use clap::Parser;
 
 fn main() {
-    let cli = match asym::cli::Cli::try_parse() {
-        Ok(cli) => cli,
+    let args = match cli::Cli::try_parse() {
+        Ok(args) => args,
         // Help and version go to stdout with exit code 0; a bare `asym` shows help (code 2).
         Err(e)
             if matches!(
@@ -22,7 +27,7 @@ fn main() {
             std::process::exit(2);
         }
     };
-    if let Err(e) = asym::cli::run(cli) {
+    if let Err(e) = cli::run(args) {
         eprintln!("asym: error: {e:#}");
         std::process::exit(e.exit_code());
     }

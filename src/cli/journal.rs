@@ -1,48 +1,28 @@
 //! `asym derive journal`: the journal bearing (paper §9) at one eccentricity or over a sweep.
 
-use super::range::{parse_points, Bound, Domain, Spacing, Sweep, POINTS_DOMAIN};
+use super::range::{Flag, Spacing, Sweep, POINTS_FLAG};
 use super::{output, CliError, OutputArgs};
-use crate::scene::journal::{open_gap, report, sweep_report, JournalError};
-
-/// Points of a sweep when `--points` is not given.
-const DEFAULT_POINTS: usize = 25;
+use asym::perturb::journal::JournalBearing;
+use asym::scene::journal::{open_gap, report, sweep_report, JournalError};
 use clap::Args;
 use std::path::PathBuf;
 
-/// The horizontal eccentricity: the gap $1 + \varepsilon_x\cos\theta$ closes at $\varepsilon_x = 1$.
-pub const EPS_X: Domain = Domain {
-    flag: "--eps-x",
-    what: "horizontal eccentricity εx",
-    lower: Bound::Closed(0.0),
-    upper: Bound::Open(1.0),
-};
+/// Points of a sweep when `--points` is not given.
+const DEFAULT_POINTS: usize = 25;
 
-/// The vertical eccentricity (either sign).
-pub const EPS_Z: Domain = Domain {
-    flag: "--eps-z",
-    what: "vertical eccentricity εz",
-    lower: Bound::Open(-1.0),
-    upper: Bound::Open(1.0),
-};
-
-fn parse_eps_x(s: &str) -> Result<Sweep, String> {
-    EPS_X.parse_sweep(s)
-}
-
-fn parse_eps_z(s: &str) -> Result<f64, String> {
-    EPS_Z.parse_value(s)
-}
+const EPS_X: Flag = Flag::new("--eps-x", JournalBearing::EPS_X);
+const EPS_Z: Flag = Flag::new("--eps-z", JournalBearing::EPS_Z);
 
 #[derive(Args, Debug)]
 pub struct JournalArgs {
-    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = parse_eps_x, allow_hyphen_values = true,
+    #[arg(long = "eps-x", value_name = "E|A..B", value_parser = EPS_X.sweep_parser(), allow_hyphen_values = true,
         help = format!("{} With --eps-z, εx² + εz² < 1 (checked exactly on the decimals).", EPS_X.help(true)))]
     pub eps_x: Sweep,
-    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = parse_eps_z, allow_hyphen_values = true,
+    #[arg(long = "eps-z", value_name = "E", default_value = "0", value_parser = EPS_Z.value_parser(), allow_hyphen_values = true,
         help = format!("{} With --eps-x, εx² + εz² < 1.", EPS_Z.help(false)))]
     pub eps_z: f64,
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
-        help = POINTS_DOMAIN.help("Number of points of a sweep A..B (default 25; log-spaced when the sweep spans two decades; refused with a single value)"))]
+    #[arg(long, value_name = "N", value_parser = POINTS_FLAG.parser::<usize>(), allow_hyphen_values = true,
+        help = POINTS_FLAG.help("Number of points of a sweep A..B (default 25; log-spaced when the sweep spans two decades; refused with a single value)"))]
     pub points: Option<usize>,
     /// Draw the sweep (C_j with its asymptotes and the paper's forms) to an SVG file; a sweep
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.
@@ -75,13 +55,13 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
             if a.points.is_some() {
                 return Err(CliError::BadInput(format!(
                     "--points needs a range A..B: give --eps-x as A..B (e.g. --eps-x 0.1..0.9), not the single value {}",
-                    crate::export::number(v)
+                    asym::export::number(v)
                 )));
             }
             if a.plot.is_some() {
                 return Err(CliError::BadInput(format!(
                     "--plot draws a sweep: give --eps-x A..B (a range in [0, 1)), not the single value {}",
-                    crate::export::number(v)
+                    asym::export::number(v)
                 )));
             }
             let r = report(v, a.eps_z).map_err(failed)?;

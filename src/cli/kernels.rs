@@ -1,44 +1,16 @@
 //! `asym derive soft-slider | incompressible | poroelastic`: arguments and runs.
 
-use super::range::{parse_points, Bound, Domain, Spacing, Sweep, POINTS_DOMAIN};
+use super::range::{Flag, Spacing, Sweep, POINTS_FLAG};
 use super::{output, CliError, OutputArgs};
+use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
 use clap::Args;
 use std::path::PathBuf;
 
-const Y: Domain = Domain {
-    flag: "--y",
-    what: "cylinder-length parameter Y = 2l²(1 − y²)/(R h₀)",
-    lower: Bound::Open(0.0),
-    upper: Bound::None,
-};
-const ZETA: Domain = Domain {
-    flag: "--zeta",
-    what: "relative layer thickness ζ = H_l/√(2h₀R)",
-    lower: Bound::Open(0.0),
-    upper: Bound::None,
-};
-const GAMMA: Domain = Domain {
-    flag: "--gamma",
-    what: "time ratio γ = τ/τ_p",
-    lower: Bound::Closed(0.0),
-    upper: Bound::None,
-};
-const ALPHA: Domain = Domain {
-    flag: "--alpha",
-    what: "fluid volume fraction α",
-    lower: Bound::Closed(0.0),
-    upper: Bound::Open(1.0),
-};
+const Y: Flag = Flag::new("--y", HalfSpace::Y);
+const ZETA: Flag = Flag::new("--zeta", IncompressibleLayer::ZETA);
+const GAMMA: Flag = Flag::new("--gamma", PoroelasticLayer::GAMMA);
+const ALPHA: Flag = Flag::new("--alpha", PoroelasticLayer::ALPHA);
 
-fn parse_y(s: &str) -> Result<f64, String> {
-    Y.parse_value(s)
-}
-fn parse_zeta(s: &str) -> Result<Sweep, String> {
-    ZETA.parse_sweep(s)
-}
-fn parse_gamma(s: &str) -> Result<Sweep, String> {
-    GAMMA.parse_sweep(s)
-}
 /// The fluid fraction as typed: its nearest `f64` and $1 - \alpha$ correctly rounded from the
 /// exact decimal, so that α = 0.9999999999999999 scales the lift by 10⁻¹⁶ (not by
 /// 1 − fl(α) = 1.1·10⁻¹⁶) and α = 0.99999999999999999, whose `f64` is 1, is still accepted.
@@ -49,7 +21,7 @@ pub struct FluidFraction {
 }
 
 fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
-    use crate::exact::Rational;
+    use asym::exact::Rational;
     let t = s.trim();
     let Some(q) = exact_decimal(t) else {
         return ALPHA.parse_value(t).map(|alpha| FluidFraction {
@@ -62,7 +34,7 @@ fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
         return Err(format!(
             "{t} is out of range: {} ({}) accepts {}",
             ALPHA.flag,
-            ALPHA.what,
+            ALPHA.domain.what,
             ALPHA.accepted()
         ));
     }
@@ -74,8 +46,8 @@ fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
 
 /// A decimal `[±]digits[.digits][e±n]` as an exact rational (`None` for anything else, or
 /// exponents beyond ±400, where `f64` parsing is already exact enough for 1 − α).
-fn exact_decimal(t: &str) -> Option<crate::exact::Rational> {
-    use crate::exact::{Integer, Rational};
+fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
+    use asym::exact::{Integer, Rational};
     let (mantissa, exponent) = match t.find(['e', 'E']) {
         Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
         None => (t, 0),
@@ -105,7 +77,7 @@ fn exact_decimal(t: &str) -> Option<crate::exact::Rational> {
 
 #[derive(Args, Debug)]
 pub struct SoftSliderArgs {
-    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = parse_y, allow_hyphen_values = true,
+    #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = Y.value_parser(), allow_hyphen_values = true,
         help = format!("{} The paper's long cylinder: 1000.", Y.help(false)))]
     pub y: f64,
     /// Also locate the maximum of the lift over η by full nonlinear solves (5–25 s; exits 1
@@ -119,8 +91,8 @@ pub struct SoftSliderArgs {
 /// A sweep's extra options.
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
-        help = POINTS_DOMAIN.help("Number of log-spaced points of a range A..B (default 25)"))]
+    #[arg(long, value_name = "N", value_parser = POINTS_FLAG.parser::<usize>(), allow_hyphen_values = true,
+        help = POINTS_FLAG.help("Number of log-spaced points of a range A..B (default 25)"))]
     pub points: Option<usize>,
     /// Also draw the coefficient and its asymptotes to FILE (SVG; needs a range A..B).
     #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
@@ -129,7 +101,7 @@ pub struct SweepArgs {
 
 #[derive(Args, Debug)]
 pub struct IncompressibleArgs {
-    #[arg(long, value_name = "Z|A..B", value_parser = parse_zeta, allow_hyphen_values = true,
+    #[arg(long, value_name = "Z|A..B", value_parser = ZETA.sweep_parser(), allow_hyphen_values = true,
         help = format!("{} Below 1e-100, C_i ≈ (15π²/4)ζ³ is too small for double precision: exit 1.", ZETA.help(true)))]
     pub zeta: Sweep,
     #[command(flatten)]
@@ -140,7 +112,7 @@ pub struct IncompressibleArgs {
 
 #[derive(Args, Debug)]
 pub struct PoroelasticArgs {
-    #[arg(long, value_name = "G|A..B", value_parser = parse_gamma, allow_hyphen_values = true,
+    #[arg(long, value_name = "G|A..B", value_parser = GAMMA.sweep_parser(), allow_hyphen_values = true,
         help = GAMMA.help(true))]
     pub gamma: Sweep,
     #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true,
@@ -175,13 +147,13 @@ fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f64>>, CliEr
 }
 
 pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
-    let s = crate::scene::soft_slider::SoftSlider::derive(a.y)
+    let s = asym::scene::soft_slider::SoftSlider::derive(a.y)
         .map_err(|e| CliError::Failed(e.into()))?;
-    let mut report = crate::scene::soft_slider::report(&s);
+    let mut report = asym::scene::soft_slider::report(&s);
     if a.maximum {
         let bar = output::progress(0, "soft-slider maximum", "solves");
         let found =
-            crate::scene::soft_slider::add_maximum(&mut report, a.y, &mut |done, expected| {
+            asym::scene::soft_slider::add_maximum(&mut report, a.y, &mut |done, expected| {
                 output::set_total(&bar, expected as u64);
                 bar.set_position(done as u64);
             });
@@ -192,7 +164,7 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
 }
 
 pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
-    use crate::scene::incompressible::{report, sweep};
+    use asym::scene::incompressible::{report, sweep};
     let (report, plot) = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p).map_err(|e| CliError::Failed(e.into()))?;
@@ -205,7 +177,7 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
 }
 
 pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
-    use crate::scene::poroelastic::{report, sweep};
+    use asym::scene::poroelastic::{report, sweep};
     let (report, plot) = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
@@ -219,10 +191,10 @@ pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
 
 /// The report, and the plot when `--plot` asked for one (written only after the report).
 fn emit_sweep(
-    report: &crate::export::Report,
+    report: &asym::export::Report,
     out: &super::OutputArgs,
     sweep: &SweepArgs,
-    plot: Option<&crate::export::plot::Plot>,
+    plot: Option<&asym::export::plot::Plot>,
 ) -> Result<(), CliError> {
     output::emit_with_plot(
         &report.render(out.format),

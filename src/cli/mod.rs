@@ -1,13 +1,14 @@
 //! Command-line interface: one definition per flag, driving `--help`.
 
-pub mod journal;
-pub mod kernels;
+mod journal;
+mod kernels;
 mod output;
-pub mod range;
-pub mod solve;
+mod range;
+mod solve;
 
-use crate::export::Format;
-use crate::perturb::{ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
+use asym::export::Format;
+use asym::perturb::degenerate::DegenerateFirstOrder;
+use asym::perturb::{ThinLayerLift, ThinLayerSeries};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -90,11 +91,9 @@ pub enum Exponent {
 }
 
 /// `--n` of `derive degenerate`.
-const EXPONENT: range::IntegerDomain = range::IntegerDomain {
-    flag: "--n",
-    lower: 1,
-    upper: crate::perturb::degenerate::MAX_N as i64,
+const EXPONENT: range::IntegerFlag = range::IntegerFlag {
     or: Some("general"),
+    ..range::IntegerFlag::new("--n", DegenerateFirstOrder::N)
 };
 
 fn parse_n(s: &str) -> Result<Exponent, String> {
@@ -106,8 +105,8 @@ fn parse_n(s: &str) -> Result<Exponent, String> {
 
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
-    #[arg(long, value_name = "K", default_value = "5", value_parser = parse_orders, allow_hyphen_values = true,
-        help = ORDERS.help(&format!("Highest order K of the expansion in η (the lift through η^K; with the pressure terms p_k, that is without --lift-only, at most {MAX_SERIES_ORDER})")))]
+    #[arg(long, value_name = "K", default_value = "5", value_parser = ORDERS.parser::<usize>(), allow_hyphen_values = true,
+        help = ORDERS.help(&format!("Highest order K of the expansion in η (the lift through η^K; with the pressure terms p_k, that is without --lift-only, at most {})", ThinLayerSeries::ORDERS.upper)))]
     pub orders: usize,
     /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
     /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
@@ -120,23 +119,24 @@ pub struct ThinLayerArgs {
 #[derive(Args, Debug)]
 pub struct OutputArgs {
     /// Output format.
-    #[arg(long, value_enum, default_value = "text")]
+    #[arg(long, default_value = "text", value_parser = format_parser())]
     pub format: Format,
     /// Write to FILE (atomically) instead of standard output.
     #[arg(long, short = 'o', value_name = "FILE")]
     pub output: Option<PathBuf>,
 }
 
-/// `--orders` of `derive thin-layer`.
-const ORDERS: range::IntegerDomain = range::IntegerDomain {
-    flag: "--orders",
-    lower: 1,
-    upper: MAX_ORDER as i64,
-    or: None,
-};
+/// `--orders` of `derive thin-layer`: the lift's limit; beyond the whole series' own
+/// ([`ThinLayerSeries::ORDERS`]) `--lift-only` is needed, which [`run`] says.
+const ORDERS: range::IntegerFlag = range::IntegerFlag::new("--orders", ThinLayerLift::ORDERS);
 
-fn parse_orders(s: &str) -> Result<usize, String> {
-    ORDERS.parse(s).map(|k| k as usize)
+/// `--format`: the library's formats by name.
+fn format_parser() -> impl clap::builder::TypedValueParser<Value = Format> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(Format::ALL.map(Format::name)).map(|name| {
+        name.parse::<Format>()
+            .expect("a possible value names a format")
+    })
 }
 
 /// A failure at the edge, sorted by exit code.
@@ -207,27 +207,27 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Derive { scene } => match scene {
             Scene::ThinLayer(a) if a.lift_only => {
                 let bar = output::progress(0, "thin-layer", "primes");
-                let lift = crate::perturb::ThinLayerLift::derive(a.orders, |done, expected| {
+                let lift = asym::perturb::ThinLayerLift::derive(a.orders, |done, expected| {
                     output::set_total(&bar, expected as u64);
                     bar.set_position(done as u64);
                 })
                 .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
-                let report = crate::scene::thin_layer::lift_report(&lift);
+                let report = asym::scene::thin_layer::lift_report(&lift);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
-            Scene::ThinLayer(a) if a.orders > MAX_SERIES_ORDER => Err(CliError::BadInput(format!(
+            Scene::ThinLayer(a) if ThinLayerSeries::ORDERS.check(a.orders).is_err() => Err(CliError::BadInput(format!(
                 "--orders {} without --lift-only: the whole series, every pressure term p_k(x) exactly, \
-                 is accepted up to order {MAX_SERIES_ORDER} (about 30 s); beyond it the terms take many minutes \
+                 is accepted up to order {} (about 30 s); beyond it the terms take many minutes \
                  and gigabytes. Add --lift-only for the lift, load and torque coefficients through η^{} (seconds)",
-                a.orders, a.orders
+                a.orders, ThinLayerSeries::ORDERS.upper, a.orders
             ))),
             Scene::ThinLayer(a) => {
                 let bar = output::progress(a.orders as u64 + 1, "thin-layer", "order");
                 let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))
                     .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
-                let report = crate::scene::thin_layer::report(&series);
+                let report = asym::scene::thin_layer::report(&series);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::SoftSlider(a) => kernels::run_soft_slider(a),
@@ -235,14 +235,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
             Scene::Journal(a) => journal::run(a),
             Scene::Degenerate(a) => {
-                use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
+                use asym::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
                 let failed =
-                    |e: crate::perturb::degenerate::DegenerateError| CliError::Failed(e.into());
+                    |e: asym::perturb::degenerate::DegenerateError| CliError::Failed(e.into());
                 let report = match a.n {
-                    Exponent::Value(n) => crate::scene::degenerate::report(
+                    Exponent::Value(n) => asym::scene::degenerate::report(
                         &DegenerateFirstOrder::derive(n).map_err(failed)?,
                     ),
-                    Exponent::General => crate::scene::degenerate::general_report(
+                    Exponent::General => asym::scene::degenerate::general_report(
                         &DegenerateGeneral::derive().map_err(failed)?,
                     ),
                 };

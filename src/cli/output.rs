@@ -65,7 +65,7 @@ pub(super) fn emit(content: &str, path: Option<&Path>) -> Result<(), CliError> {
 pub(super) fn emit_with_plot(
     content: &str,
     path: Option<&Path>,
-    plot: Option<(&Path, &crate::export::plot::Plot)>,
+    plot: Option<(&Path, &asym::export::plot::Plot)>,
 ) -> Result<(), CliError> {
     let Some((plot_path, plot)) = plot else {
         return emit(content, path);

@@ -3,25 +3,15 @@
 //! Every message names the flag, the value as typed and the accepted range, so that a user
 //! never has to guess what went wrong.
 
-/// One end of a parameter's domain.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Bound {
-    None,
-    /// The end itself is excluded (e.g. $\zeta > 0$).
-    Open(f64),
-    /// The end itself is allowed (e.g. $\gamma \ge 0$).
-    Closed(f64),
-}
+use asym::domain::{Domain, IntegerDomain};
 
-/// Where a real parameter may lie, and how to say so.
+/// A real-valued flag: its name on the command line and the library's declared domain of the
+/// parameter it sets, which drives the parsing, the messages and the `--help` text.
 #[derive(Clone, Copy, Debug)]
-pub struct Domain {
+pub struct Flag {
     /// The flag, e.g. `--zeta`.
     pub flag: &'static str,
-    /// What the parameter is, e.g. `relative layer thickness ζ`.
-    pub what: &'static str,
-    pub lower: Bound,
-    pub upper: Bound,
+    pub domain: Domain,
 }
 
 /// A single value or a closed interval to sample.
@@ -42,32 +32,17 @@ pub enum Spacing {
 /// The accepted number of points of a sweep.
 pub const POINTS: std::ops::RangeInclusive<usize> = 2..=10_000;
 
-impl Domain {
-    /// The accepted range in words, e.g. `a number > 0` or `a number in [0, 1)`; bounds are
-    /// shown compactly (`1e-300`, never 300 digits).
-    pub fn accepted(&self) -> String {
-        use crate::export::number;
-        let lo = |b: Bound| match b {
-            Bound::Open(v) => Some(format!("({}", number(v))),
-            Bound::Closed(v) => Some(format!("[{}", number(v))),
-            Bound::None => None,
-        };
-        let hi = |b: Bound| match b {
-            Bound::Open(v) => Some(format!("{})", number(v))),
-            Bound::Closed(v) => Some(format!("{}]", number(v))),
-            Bound::None => None,
-        };
-        match (lo(self.lower), hi(self.upper), self.lower, self.upper) {
-            (Some(l), Some(h), _, _) => format!("a number in {l}, {h}"),
-            (Some(_), None, Bound::Open(v), _) => format!("a number > {}", number(v)),
-            (Some(_), None, _, _) => format!("a number ≥ {}", number(bound_value(self.lower))),
-            (None, Some(_), _, Bound::Open(v)) => format!("a number < {}", number(v)),
-            (None, Some(_), _, _) => format!("a number ≤ {}", number(bound_value(self.upper))),
-            (None, None, _, _) => "a finite number".into(),
-        }
+impl Flag {
+    pub const fn new(flag: &'static str, domain: Domain) -> Flag {
+        Flag { flag, domain }
     }
 
-    /// The `--help` text of the flag: what it is, then the accepted range from this one
+    /// The accepted range in words, from the library's declaration.
+    pub fn accepted(&self) -> String {
+        self.domain.accepted()
+    }
+
+    /// The `--help` text of the flag: what it is, then the accepted range from the one
     /// declaration (so that help and check cannot disagree).
     pub fn help(&self, sweep: bool) -> String {
         let range = if sweep {
@@ -75,64 +50,42 @@ impl Domain {
         } else {
             self.accepted()
         };
-        format!("The {}: {range}.", self.what)
+        format!("The {}: {range}.", self.domain.what)
     }
 
-    fn contains(&self, v: f64) -> bool {
-        let above = match self.lower {
-            Bound::None => true,
-            Bound::Open(l) => v > l,
-            Bound::Closed(l) => v >= l,
-        };
-        let below = match self.upper {
-            Bound::None => true,
-            Bound::Open(u) => v < u,
-            Bound::Closed(u) => v <= u,
-        };
-        above && below
+    /// A refusal of `shown`, naming the flag, the parameter and the accepted range.
+    fn refuse(&self, shown: &str, why: &str) -> String {
+        format!(
+            "{shown} {why}: {} ({}) accepts {}",
+            self.flag,
+            self.domain.what,
+            self.accepted()
+        )
     }
 
     /// One value, finite and inside the domain.
     pub fn parse_value(&self, s: &str) -> Result<f64, String> {
         let t = s.trim();
-        let v: f64 = t.parse().map_err(|_| {
-            format!(
-                "{t:?} is not a number: {} ({}) accepts {}",
-                self.flag,
-                self.what,
-                self.accepted()
-            )
-        })?;
+        let v: f64 = t
+            .parse()
+            .map_err(|_| self.refuse(&format!("{t:?}"), "is not a number"))?;
         let infinite_word = t
             .trim_start_matches(['+', '-'])
             .to_ascii_lowercase()
             .starts_with("inf");
         if v.is_infinite() && !infinite_word {
             // A literal such as 1e99999 is a number, too large for the domain.
-            return Err(format!(
-                "{t} is out of range (beyond the largest floating-point number): {} ({}) accepts {}",
-                self.flag,
-                self.what,
-                self.accepted()
+            return Err(self.refuse(
+                t,
+                "is out of range (beyond the largest floating-point number)",
             ));
         }
         if !v.is_finite() {
-            return Err(format!(
-                "{t} is not finite: {} ({}) accepts {}",
-                self.flag,
-                self.what,
-                self.accepted()
-            ));
+            return Err(self.refuse(t, "is not finite"));
         }
-        if !self.contains(v) {
-            return Err(format!(
-                "{t} is out of range: {} ({}) accepts {}",
-                self.flag,
-                self.what,
-                self.accepted()
-            ));
-        }
-        Ok(v)
+        self.domain
+            .check(v)
+            .map_err(|_| self.refuse(t, "is out of range"))
     }
 
     /// `V`, or `A..B` with `A < B`, both ends in the domain.
@@ -161,12 +114,15 @@ impl Domain {
         }
         Ok(Sweep::Range { from, to })
     }
-}
 
-fn bound_value(b: Bound) -> f64 {
-    match b {
-        Bound::Open(v) | Bound::Closed(v) => v,
-        Bound::None => f64::NAN,
+    /// The clap value parser of a single value.
+    pub fn value_parser(self) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync {
+        move |s| self.parse_value(s)
+    }
+
+    /// The clap value parser of a value or a range `A..B`.
+    pub fn sweep_parser(self) -> impl Fn(&str) -> Result<Sweep, String> + Clone + Send + Sync {
+        move |s| self.parse_sweep(s)
     }
 }
 
@@ -200,33 +156,38 @@ impl Sweep {
             }
         }
     }
-    pub fn is_range(&self) -> bool {
-        matches!(self, Sweep::Range { .. })
-    }
 }
 
-/// Where an integer parameter may lie: one declaration drives the check and its message.
+/// An integer flag: its name and the library's declared domain. The one integer parser of
+/// the command line.
 #[derive(Clone, Copy, Debug)]
-pub struct IntegerDomain {
+pub struct IntegerFlag {
     /// The flag, e.g. `--orders`.
     pub flag: &'static str,
-    pub lower: i64,
-    pub upper: i64,
+    pub domain: IntegerDomain,
     /// A word accepted besides the integers (e.g. `general` for `--n`), for the message.
     pub or: Option<&'static str>,
 }
 
-impl IntegerDomain {
+impl IntegerFlag {
+    pub const fn new(flag: &'static str, domain: IntegerDomain) -> IntegerFlag {
+        IntegerFlag {
+            flag,
+            domain,
+            or: None,
+        }
+    }
+
     /// The accepted values in words, e.g. `an integer from 1 to 150`.
     pub fn accepted(&self) -> String {
-        let words = format!("an integer from {} to {}", self.lower, self.upper);
+        let words = self.domain.accepted();
         match self.or {
             Some(w) => format!("{words}, or `{w}`"),
             None => words,
         }
     }
 
-    /// The `--help` text of the flag: `what`, then the accepted values from this declaration.
+    /// The `--help` text of the flag: `what`, then the accepted values from the declaration.
     pub fn help(&self, what: &str) -> String {
         format!("{what}: {}.", self.accepted())
     }
@@ -251,9 +212,23 @@ impl IntegerDomain {
             ));
         }
         match t.parse::<i64>() {
-            Ok(n) if (self.lower..=self.upper).contains(&n) => Ok(n),
-            Ok(n) => Err(out_of_range(&n.to_string())),
+            Ok(n) => self
+                .domain
+                .check(n)
+                .map_err(|_| out_of_range(&n.to_string())),
             Err(_) => Err(out_of_range(&compact_digits(t))),
+        }
+    }
+
+    /// The clap value parser, into the integer type the program uses (every value of the
+    /// domain fits it; a domain that does not is a bug caught by the tests of each flag).
+    pub fn parser<T>(self) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync
+    where
+        T: TryFrom<i64>,
+    {
+        move |s| {
+            let n = self.parse(s)?;
+            T::try_from(n).map_err(|_| format!("{n} does not fit {}", self.flag))
         }
     }
 }
@@ -278,35 +253,29 @@ fn compact_digits(t: &str) -> String {
     }
 }
 
-/// `--points N`.
-pub const POINTS_DOMAIN: IntegerDomain = IntegerDomain {
-    flag: "--points",
-    lower: *POINTS.start() as i64,
-    upper: *POINTS.end() as i64,
-    or: None,
-};
-
-/// `--points N`: an integer from 2 to 10 000.
-pub fn parse_points(s: &str) -> Result<usize, String> {
-    POINTS_DOMAIN.parse(s).map(|n| n as usize)
-}
+/// `--points N`: how many points a sweep has (a command-line choice, so declared here).
+pub const POINTS_FLAG: IntegerFlag = IntegerFlag::new(
+    "--points",
+    IntegerDomain::new(
+        "N",
+        "number of points of a sweep",
+        *POINTS.start() as i64,
+        *POINTS.end() as i64,
+    ),
+);
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    const ZETA: Domain = Domain {
-        flag: "--zeta",
-        what: "relative layer thickness ζ",
-        lower: Bound::Open(0.0),
-        upper: Bound::None,
-    };
-    const ALPHA: Domain = Domain {
-        flag: "--alpha",
-        what: "α",
-        lower: Bound::Closed(0.0),
-        upper: Bound::Open(1.0),
-    };
+    use asym::response::{IncompressibleLayer, PoroelasticLayer};
+
+    const ZETA: Flag = Flag::new("--zeta", IncompressibleLayer::ZETA);
+    const ALPHA: Flag = Flag::new("--alpha", PoroelasticLayer::ALPHA);
+
+    fn parse_points(s: &str) -> Result<usize, String> {
+        POINTS_FLAG.parser::<usize>()(s)
+    }
 
     #[test]
     fn values_and_ranges_parse() {
@@ -409,11 +378,11 @@ mod tests {
             for d in [ZETA, ALPHA] {
                 match d.parse_value(&typed) {
                     Ok(x) => {
-                        proptest::prop_assert!(v.is_finite() && d.contains(v), "{typed} accepted");
+                        proptest::prop_assert!(d.domain.contains(v), "{typed} accepted");
                         proptest::prop_assert_eq!(x.to_bits(), v.to_bits());
                     }
                     Err(e) => {
-                        proptest::prop_assert!(!(v.is_finite() && d.contains(v)), "{typed}: {e}");
+                        proptest::prop_assert!(!d.domain.contains(v), "{typed}: {e}");
                         proptest::prop_assert!(e.contains(d.flag) && e.contains(&d.accepted()), "{e}");
                     }
                 }

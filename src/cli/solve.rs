@@ -2,91 +2,42 @@
 //! its maximum, the resummed series and the measured speed–accuracy trade.
 
 use super::output;
-use super::range::{parse_points, Bound, Domain, IntegerDomain, Spacing, Sweep, POINTS_DOMAIN};
+use super::range::{Flag, IntegerFlag, Spacing, Sweep, POINTS_FLAG};
 use super::{CliError, OutputArgs};
-use crate::numeric::nonlinear::{
-    maximize_lift, smallest_max_nodes, solve_refined, solve_refined_from, MaximumParams,
-    NonlinearError, RefinedParams, RefinedSolution, MAX_NODES,
+use asym::numeric::nonlinear::{
+    maximize_lift, solve_refined, solve_refined_from, MaximumParams, NonlinearError, RefinedParams,
+    RefinedSolution,
 };
-use crate::numeric::thin_layer::sensitivity;
-use crate::numeric::RigidGap;
-use crate::perturb::ThinLayerLift;
-use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
-use crate::scene::tradeoff::MAX_RESUM_ORDER;
+use asym::numeric::thin_layer::sensitivity;
+use asym::numeric::RigidGap;
+use asym::perturb::ThinLayerLift;
+use asym::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
+use asym::scene::tradeoff::Resummation;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
 /// Points of a sweep when `--points` is not given.
 const DEFAULT_SWEEP_POINTS: usize = 25;
 
-const ETA: Domain = Domain {
-    flag: "--eta",
-    what: "softness η",
-    lower: Bound::Closed(0.0),
-    upper: Bound::Closed(1e4),
-};
-
-/// Below 1e-13 the rounding floor N·ε of even the 129-node grid (2.9e-14) and of the
-/// grids large softness needs leaves no room: such a tolerance could never be met.
-const TOLERANCE: Domain = Domain {
-    flag: "--tolerance",
-    what: "relative error of the lift",
-    lower: Bound::Closed(1e-13),
-    upper: Bound::Closed(1e-2),
-};
-
-fn parse_eta(s: &str) -> Result<f64, String> {
-    ETA.parse_value(s)
-}
-fn parse_eta_sweep(s: &str) -> Result<Sweep, String> {
-    ETA.parse_sweep(s)
-}
-fn parse_tolerance(s: &str) -> Result<f64, String> {
-    TOLERANCE.parse_value(s)
-}
-/// `--max-nodes`: from the finest grid of the shortest ladder that can give an error
-/// estimate and converge (three grids from 33 nodes: 129) to [`MAX_NODES`].
-fn max_nodes_domain() -> IntegerDomain {
-    IntegerDomain {
-        flag: "--max-nodes",
-        lower: smallest_max_nodes(&RefinedParams::default()) as i64,
-        upper: MAX_NODES as i64,
-        or: None,
-    }
-}
-fn parse_max_nodes(s: &str) -> Result<usize, String> {
-    max_nodes_domain().parse(s).map(|n| n as usize)
+const ETA: Flag = Flag::new("--eta", RefinedParams::SOFTNESS);
+const TOLERANCE: Flag = Flag::new("--tolerance", RefinedParams::TOLERANCE);
+/// `--max-nodes`: its least value depends on the default ladder.
+fn max_nodes() -> IntegerFlag {
+    IntegerFlag::new("--max-nodes", RefinedParams::default().max_nodes_domain())
 }
 /// `--n` of `solve degenerate`.
-const GAP_EXPONENT: IntegerDomain = IntegerDomain {
-    flag: "--n",
-    lower: 1,
-    upper: RigidGap::MAX_EXPONENT as i64,
-    or: None,
-};
-fn parse_gap_exponent(s: &str) -> Result<u32, String> {
-    GAP_EXPONENT.parse(s).map(|n| n as u32)
-}
-/// `--orders` of `resum`: Domb–Sykes needs eleven orders; the exact Padé table's cost sets
-/// the top ([`MAX_RESUM_ORDER`]).
-const RESUM_ORDERS: IntegerDomain = IntegerDomain {
-    flag: "--orders",
-    lower: 11,
-    upper: MAX_RESUM_ORDER as i64,
-    or: None,
-};
-fn parse_resum_orders(s: &str) -> Result<usize, String> {
-    RESUM_ORDERS.parse(s).map(|k| k as usize)
-}
+const GAP_EXPONENT: IntegerFlag = IntegerFlag::new("--n", RigidGap::EXPONENT);
+/// `--orders` of `resum`.
+const RESUM_ORDERS: IntegerFlag = IntegerFlag::new("--orders", Resummation::ORDERS);
 
 /// Accuracy controls shared by `solve` and `sweep`.
 #[derive(Args, Debug, Clone)]
 pub struct AccuracyArgs {
-    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = parse_tolerance, allow_hyphen_values = true,
+    #[arg(long, value_name = "T", default_value = "1e-10", value_parser = TOLERANCE.value_parser(), allow_hyphen_values = true,
         help = format!("{} Estimated by the refinement study, never below the rounding floor N·ε of an N-node grid; where the grids needed make that floor larger than the target, exit 1 says so.", TOLERANCE.help(false)))]
     pub tolerance: f64,
-    #[arg(long, value_name = "N", default_value = "4097", value_parser = parse_max_nodes, allow_hyphen_values = true,
-        help = max_nodes_domain().help("Largest grid of the refinement study (exit 1 with what was reached if the tolerance is not met by then; the least is three grids from 33 nodes, the fewest that give an error estimate and can converge; grids are only added while needed)"))]
+    #[arg(long, value_name = "N", default_value = "4097", value_parser = max_nodes().parser::<usize>(), allow_hyphen_values = true,
+        help = max_nodes().help("Largest grid of the refinement study (exit 1 with what was reached if the tolerance is not met by then; the least is three grids from 33 nodes, the fewest that give an error estimate and can converge; grids are only added while needed)"))]
     pub max_nodes: usize,
 }
 
@@ -111,7 +62,7 @@ pub enum SolveScene {
 
 #[derive(Args, Debug)]
 pub struct SolveArgs {
-    #[arg(long, value_name = "E", value_parser = parse_eta, allow_hyphen_values = true,
+    #[arg(long, value_name = "E", value_parser = ETA.value_parser(), allow_hyphen_values = true,
         help = ETA.help(false))]
     pub eta: f64,
     #[command(flatten)]
@@ -122,7 +73,7 @@ pub struct SolveArgs {
 
 #[derive(Args, Debug)]
 pub struct DegenerateSolveArgs {
-    #[arg(long = "n", value_name = "N", value_parser = parse_gap_exponent, allow_hyphen_values = true,
+    #[arg(long = "n", value_name = "N", value_parser = GAP_EXPONENT.parser::<u32>(), allow_hyphen_values = true,
         help = GAP_EXPONENT.help("The exponent n of the rigid gap 1 + x^(2n)"))]
     pub n: u32,
     #[command(flatten)]
@@ -144,11 +95,11 @@ pub enum SpacingArg {
 
 #[derive(Args, Debug)]
 pub struct SweepArgs {
-    #[arg(long, value_name = "A..B", value_parser = parse_eta_sweep, allow_hyphen_values = true,
+    #[arg(long, value_name = "A..B", value_parser = ETA.sweep_parser(), allow_hyphen_values = true,
         help = ETA.help(true))]
     pub eta: Sweep,
-    #[arg(long, value_name = "N", value_parser = parse_points, allow_hyphen_values = true,
-        help = POINTS_DOMAIN.help("Number of points of the range (default 25; refused with a single value)"))]
+    #[arg(long, value_name = "N", value_parser = POINTS_FLAG.parser::<usize>(), allow_hyphen_values = true,
+        help = POINTS_FLAG.help("Number of points of the range (default 25; refused with a single value)"))]
     pub points: Option<usize>,
     /// Spacing of the points (log falls back to linear when the range starts at 0).
     #[arg(long, value_enum, default_value = "log")]
@@ -170,7 +121,7 @@ pub enum ResumScene {
 
 #[derive(Args, Debug)]
 pub struct ResumArgs {
-    #[arg(long, value_name = "K", default_value = "41", value_parser = parse_resum_orders, allow_hyphen_values = true,
+    #[arg(long, value_name = "K", default_value = "41", value_parser = RESUM_ORDERS.parser::<usize>(), allow_hyphen_values = true,
         help = RESUM_ORDERS.help("Orders K of the exact series used (Padé up to [K/4 / K/4]; the exact table takes about a minute at the top order)"))]
     pub orders: usize,
     #[command(flatten)]
@@ -185,8 +136,8 @@ pub enum TradeoffScene {
 
 #[derive(Args, Debug)]
 pub struct TradeoffArgs {
-    #[arg(long, value_name = "N", default_value = "9", value_parser = parse_points, allow_hyphen_values = true,
-        help = POINTS_DOMAIN.help("Number of log-spaced softness values from 1e-3 to 10"))]
+    #[arg(long, value_name = "N", default_value = "9", value_parser = POINTS_FLAG.parser::<usize>(), allow_hyphen_values = true,
+        help = POINTS_FLAG.help("Number of log-spaced softness values from 1e-3 to 10"))]
     pub points: usize,
     /// Also draw error against η for every method to this SVG file (written atomically, after
     /// the report).
@@ -221,7 +172,7 @@ pub fn run_solve(scene: SolveScene) -> Result<(), CliError> {
     };
     let params = args.accuracy.params(gap);
     let s = solve_refined(args.eta, &params).map_err(failure)?;
-    let report = crate::scene::solve::report(&s, &params);
+    let report = asym::scene::solve::report(&s, &params);
     output::emit(
         &report.render(args.output.format),
         args.output.output.as_deref(),
@@ -293,7 +244,7 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
     if let (Sweep::Single(v), Some(_)) = (a.eta, a.points) {
         return Err(CliError::BadInput(format!(
             "--points needs a range: give --eta as A..B, not the single value {}",
-            crate::export::number(v)
+            asym::export::number(v)
         )));
     }
     let etas = a
@@ -317,11 +268,11 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         }
         Err(absent) => (Maximum::Absent(absent), None),
     };
-    let report = crate::scene::sweep::report(&points, &maximum, &params);
+    let report = asym::scene::sweep::report(&points, &maximum, &params);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| crate::scene::sweep::plot(&points, maximum.found()));
+        .map(|_| asym::scene::sweep::plot(&points, maximum.found()));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),
@@ -347,13 +298,13 @@ pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     bar.finish_and_clear();
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
     let bar = output::progress(0, "resum", "Padé rows");
-    let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
+    let r = asym::scene::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
         output::set_total(&bar, rows as u64);
         bar.set_position(done as u64);
     })
     .map_err(failure)?;
     bar.finish_and_clear();
-    let report = crate::scene::tradeoff::resum_report(&r);
+    let report = asym::scene::tradeoff::resum_report(&r);
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }
 
@@ -365,14 +316,14 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     }
     .points(a.points, Spacing::Log);
     let bar = output::progress(etas.len() as u64, "tradeoff", "reference solves");
-    let t = crate::scene::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
+    let t = asym::scene::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
         .map_err(failure)?;
     bar.finish_and_clear();
-    let report = crate::scene::tradeoff::tradeoff_report(&t);
+    let report = asym::scene::tradeoff::tradeoff_report(&t);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| crate::scene::tradeoff::tradeoff_plot(&t));
+        .map(|_| asym::scene::tradeoff::tradeoff_plot(&t));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),
