@@ -62,7 +62,7 @@ pub struct IntegerDomain {
 }
 
 /// A value outside its parameter's declared domain.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{symbol} = {value} is out of range: {symbol} ({what}) accepts {accepted}")]
 pub struct DomainError {
     pub symbol: &'static str,

@@ -60,7 +60,8 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
             }
             if a.plot.is_some() {
                 return Err(CliError::BadInput(format!(
-                    "--plot draws a sweep: give --eps-x A..B (a range in [0, 1)), not the single value {}",
+                    "--plot draws a sweep: give --eps-x A..B (a range, both ends {}), not the single value {}",
+                    EPS_X.accepted(),
                     asym::export::number(v)
                 )));
             }

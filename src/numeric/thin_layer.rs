@@ -146,18 +146,14 @@ impl RigidGap {
     /// $h_0 = 1 + x^2$.
     pub const PARABOLIC: RigidGap = RigidGap { exponent: 1 };
 
-    /// $h_0 = 1 + x^{2n}$ for $1 \le n \le$ [`Self::MAX_EXPONENT`].
+    /// $h_0 = 1 + x^{2n}$ for $n$ in [`RigidGap::EXPONENT`].
     pub fn degenerate(n: u32) -> Result<RigidGap, SolveError> {
-        if (1..=Self::MAX_EXPONENT).contains(&n) {
-            Ok(RigidGap { exponent: n })
-        } else {
-            Err(SolveError::InvalidParameter {
+        match Self::EXPONENT.check(n) {
+            Ok(exponent) => Ok(RigidGap { exponent }),
+            Err(e) => Err(SolveError::InvalidParameter {
                 name: "n",
-                reason: format!(
-                    "must be an integer from 1 to {}, got {n}",
-                    Self::MAX_EXPONENT
-                ),
-            })
+                reason: format!("must be {}, got {n}", e.accepted),
+            }),
         }
     }
     pub fn exponent(&self) -> u32 {

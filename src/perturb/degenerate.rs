@@ -12,7 +12,8 @@ use crate::exact::csc::PiCsc;
 use crate::exact::ratfun::RationalFunction;
 use crate::exact::{Poly, Rational};
 
-/// Accepted exponents: $1 \le n \le$ `MAX_N`.
+/// The largest exponent of the exact first order; the accepted range is
+/// [`DegenerateFirstOrder::N`].
 pub const MAX_N: u32 = 200;
 
 /// $f(x) = \sum_{s=0}^{2n-1} x^s A_s(t)$, $t = 1/(1+x^{2n})$, $A_s \in \mathbb{Q}[t]$.
@@ -28,8 +29,8 @@ pub struct DegenerateFn {
 /// Where a first-order derivation left the class or lost solvability.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum DegenerateError {
-    #[error("n = {0} is out of range: --n accepts an integer from 1 to {MAX_N}")]
-    OutOfRange(i64),
+    #[error(transparent)]
+    OutOfRange(#[from] crate::domain::DomainError),
     #[error("{0}")]
     Class(&'static str),
 }
@@ -237,10 +238,7 @@ fn single(v: &[PiCsc], what: &'static str) -> Result<Option<PiCsc>, DegenerateEr
 
 impl DegenerateFirstOrder {
     pub fn derive(n: i64) -> Result<Self, DegenerateError> {
-        if !(1..=MAX_N as i64).contains(&n) {
-            return Err(DegenerateError::OutOfRange(n));
-        }
-        let n = n as u32;
+        let n = Self::N.check(n)? as u32;
         let t = |c: i64, m: usize| DegenerateFn::monomial(n, Rational::from(c), 0, m);
         // Solvability of p₀′ = C₀t³ − 6t²: C₀ = 6∫t² / ∫t³ (the same constant π csc(π/2n)).
         let i2 = single(&t(1, 2).integral()?, "∫t²")?.expect("∫t² > 0");

@@ -17,7 +17,7 @@
 //! [`CHECK_PRIMES`] further primes of $62$ bits that played no part in finding it.
 //! Tests compare the result with the exact engine, term by term, on both backends.
 
-use super::thin_layer::{ThinLayerError, MAX_ORDER};
+use super::thin_layer::ThinLayerError;
 use crate::exact::modular::{
     garner_digits, lazy_primes, mixed_radix_limbs, NttPlan, Prime, LAZY_PRIME_BITS,
 };
@@ -50,9 +50,9 @@ impl ThinLayerLift {
         orders: usize,
         mut progress: impl FnMut(usize, usize),
     ) -> Result<ThinLayerLift, ThinLayerError> {
-        if orders == 0 || orders > MAX_ORDER {
-            return Err(ThinLayerError::OrderOutOfRange { order: orders });
-        }
+        Self::ORDERS
+            .check(orders)
+            .map_err(ThinLayerError::OrderOutOfRange)?;
         let scalars = 3 * (orders + 1);
         let mut accepted: Vec<Option<Rational>> = vec![None; scalars];
         let mut residues: Vec<Residues> = Vec::new();

@@ -47,10 +47,12 @@ pub struct ThinLayerSeries {
 /// Where the expansion failed (a bug in the engine if it ever happens: the class is closed).
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum ThinLayerError {
-    #[error("order {order} requested; accepted orders are 1..={MAX_ORDER}")]
-    OrderOutOfRange { order: usize },
-    #[error("order {order} requested for the whole series with every p_k(x); it is accepted up to order {MAX_SERIES_ORDER} (beyond it, only the lift, load and torque coefficients, up to {MAX_ORDER})")]
-    SeriesOrderOutOfRange { order: usize },
+    /// Beyond [`crate::perturb::ThinLayerLift::ORDERS`].
+    #[error(transparent)]
+    OrderOutOfRange(crate::domain::DomainError),
+    /// Beyond [`ThinLayerSeries::ORDERS`], within the lift's.
+    #[error("{0} (beyond it, only the lift, load and torque coefficients, up to {MAX_ORDER})")]
+    SeriesOrderOutOfRange(crate::domain::DomainError),
     /// A multimodular identity failed modulo a prime ([`super::modular_lift`]): a bug.
     #[error("at order {order}, {stage} fails modulo the prime {prime}")]
     Inconsistent {
@@ -72,12 +74,12 @@ impl ThinLayerSeries {
         orders: usize,
         mut progress: impl FnMut(usize),
     ) -> Result<ThinLayerSeries, ThinLayerError> {
-        if orders == 0 || orders > MAX_ORDER {
-            return Err(ThinLayerError::OrderOutOfRange { order: orders });
-        }
-        if orders > MAX_SERIES_ORDER {
-            return Err(ThinLayerError::SeriesOrderOutOfRange { order: orders });
-        }
+        crate::perturb::ThinLayerLift::ORDERS
+            .check(orders)
+            .map_err(ThinLayerError::OrderOutOfRange)?;
+        Self::ORDERS
+            .check(orders)
+            .map_err(ThinLayerError::SeriesOrderOutOfRange)?;
         let class = |order: usize, stage: &'static str| {
             move |source: ClassError| ThinLayerError::Class {
                 order,

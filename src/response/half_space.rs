@@ -2,7 +2,7 @@
 //! $K[p](x) = \int p(x')\log\frac{Y}{(x-x')^2}\,dx'$, with symbol $\hat K = 2\pi/|k|$ on
 //! zero-mean pressures (the $\log Y$ part multiplies $\int p$ and first acts at order $\eta^2$).
 
-use super::{check, ClassResponse, ParameterError, Response};
+use super::{ClassResponse, ParameterError, Response};
 use crate::exact::{ClassError, GapFunction, Poly, Rational};
 
 /// A half-space with length parameter $Y = 2l^2(1-y^2)/(Rh_0)$ (eq. 5.5).
@@ -19,9 +19,9 @@ impl Default for HalfSpace {
 }
 
 impl HalfSpace {
-    /// Refuses $Y \le 0$ and non-finite $Y$ (the kernel $\log[Y/(x-x')^2]$ needs $Y > 0$).
+    /// Refuses $Y$ outside [`HalfSpace::Y`].
     pub fn new(y: f64) -> Result<Self, ParameterError> {
-        check("Y", y, y > 0.0, "a finite number > 0")?;
+        Self::Y.check(y)?;
         Ok(HalfSpace { y })
     }
     pub fn y(&self) -> f64 {

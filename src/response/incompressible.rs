@@ -25,7 +25,7 @@
 //! $\sinh u - u$ for $u < 2$, and for $u \ge 2$ the $e^{-u}$-scaled form
 //! $\varphi = (1 - e^{-2u} - 2ue^{-u})/(1 + e^{-2u} + (2+u^2)e^{-u})$.
 
-use super::{check, ParameterError, Response};
+use super::{ParameterError, Response};
 use crate::exact::Rational;
 use crate::numeric::degenerate::Estimate;
 use crate::numeric::wavenumber::gauss_legendre_f64;
@@ -45,9 +45,9 @@ impl Default for IncompressibleLayer {
 }
 
 impl IncompressibleLayer {
-    /// Refuses $\zeta \le 0$ and non-finite $\zeta$.
+    /// Refuses $\zeta$ outside [`IncompressibleLayer::ZETA`].
     pub fn new(zeta: f64) -> Result<Self, ParameterError> {
-        check("ζ", zeta, zeta > 0.0, "a finite number > 0")?;
+        Self::ZETA.check(zeta)?;
         Ok(IncompressibleLayer { zeta })
     }
     pub fn zeta(&self) -> f64 {

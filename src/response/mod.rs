@@ -84,26 +84,6 @@ pub fn rigid_pressure(x: f64) -> f64 {
     2.0 * x * t * t
 }
 
-/// Where a response's parameters are out of their domain.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ParameterError {
-    #[error("{name} = {} is out of range: {name} accepts {range}", crate::export::number(*.value))]
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        range: &'static str,
-    },
-}
-
-pub(crate) fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    range: &'static str,
-) -> Result<(), ParameterError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(ParameterError::OutOfRange { name, value, range })
-    }
-}
+/// Where a response's parameters are out of their domain: the value and the range declared
+/// on the type ([`crate::domain`]).
+pub type ParameterError = crate::domain::DomainError;

@@ -21,7 +21,8 @@
 //! Below $\beta = 10^{-4}$ this is used with the midpoint $\theta = \tfrac12$ and error $\beta^5 \le 10^{-20}$:
 //! the quadrature's $\beta^2 + k^2$ underflows to $0/0$ near $\beta \approx 10^{-160}$.
 
-use super::{check, ParameterError, Response};
+use super::{ParameterError, Response};
+use crate::domain::{Bound, Domain};
 use crate::numeric::degenerate::Estimate;
 use std::f64::consts::PI;
 
@@ -46,15 +47,11 @@ impl Default for PoroelasticLayer {
 }
 
 impl PoroelasticLayer {
-    /// Refuses $\gamma < 0$, $\alpha \notin [0, 1)$ and non-finite values.
+    /// Refuses $\gamma$ outside [`PoroelasticLayer::GAMMA`] and $\alpha$ outside
+    /// [`PoroelasticLayer::ALPHA`].
     pub fn new(gamma: f64, alpha: f64) -> Result<Self, ParameterError> {
-        check("γ", gamma, gamma >= 0.0, "a finite number ≥ 0")?;
-        check(
-            "α",
-            alpha,
-            (0.0..1.0).contains(&alpha),
-            "a number in [0, 1)",
-        )?;
+        Self::GAMMA.check(gamma)?;
+        Self::ALPHA.check(alpha)?;
         Ok(PoroelasticLayer {
             gamma,
             alpha,
@@ -63,23 +60,20 @@ impl PoroelasticLayer {
     }
     /// The layer with fluid fraction α known through `alpha` (its nearest `f64`, which may
     /// round to 1) and `solid` $= 1 - \alpha$ (correctly rounded from the exact decimal α the
-    /// user typed). Refuses $\gamma < 0$, `solid` outside $(0, 1]$, and a `solid` further than
-    /// rounding from `1 − alpha`.
+    /// user typed). Refuses $\gamma$ outside [`PoroelasticLayer::GAMMA`], `solid` outside
+    /// [`PoroelasticLayer::SOLID_FRACTION`] or further than rounding from `1 − alpha`.
     pub fn from_fractions(gamma: f64, alpha: f64, solid: f64) -> Result<Self, ParameterError> {
-        check("γ", gamma, gamma >= 0.0, "a finite number ≥ 0")?;
-        check(
-            "α",
-            alpha,
-            (0.0..=1.0).contains(&alpha),
-            "a number in [0, 1)",
-        )?;
-        let near = (solid - (1.0 - alpha)).abs() <= 2.0 * f64::EPSILON;
-        check(
-            "1 − α",
-            solid,
-            solid > 0.0 && solid <= 1.0 && near,
-            "a number in (0, 1] equal to 1 − α up to rounding",
-        )?;
+        Self::GAMMA.check(gamma)?;
+        Self::SOLID_FRACTION.check(solid)?;
+        // α's nearest f64 may be 1 when 1 − α is not 0, so α itself is judged through 1 − α:
+        // it must lie within rounding of 1 − `solid`.
+        let near = 2.0 * f64::EPSILON;
+        let rounded = Domain {
+            lower: Bound::Closed((1.0 - solid - near).max(0.0)),
+            upper: Bound::Closed((1.0 - solid + near).min(1.0)),
+            ..Self::ALPHA
+        };
+        rounded.check(alpha)?;
         Ok(PoroelasticLayer {
             gamma,
             alpha,

@@ -30,7 +30,9 @@ pub enum JournalError {
     #[error(transparent)]
     Numeric(#[from] JournalNumericError),
     /// Bad input: the exact $\varepsilon_x^2 + \varepsilon_z^2$ of the decimals given is not below 1.
-    #[error("εx = {eps_x}, εz = {eps_z}: the gap closes (εx² + εz² {sum}, not below 1); --eps-x accepts [0, 1) and --eps-z (−1, 1) with εx² + εz² < 1")]
+    #[error("εx = {eps_x}, εz = {eps_z}: the gap closes (εx² + εz² {sum}, not below 1); εx accepts {x} and εz {z}, with εx² + εz² < 1",
+        x = crate::perturb::journal::JournalBearing::EPS_X.accepted(),
+        z = crate::perturb::journal::JournalBearing::EPS_Z.accepted())]
     GapCloses {
         eps_x: String,
         eps_z: String,

@@ -17,7 +17,8 @@ fn bad_orders_exit_2_naming_value_and_range() {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "--orders {bad}: {err}");
         assert!(err.contains(needle), "--orders {bad}: {err}");
-        assert!(err.contains("from 1 to 150"), "--orders {bad}: {err}");
+        let accepted = asym::perturb::ThinLayerLift::ORDERS.accepted();
+        assert!(err.contains(&accepted), "--orders {bad}: {err}");
         assert!(!err.contains("panicked"));
     }
 }
@@ -26,8 +27,9 @@ fn bad_orders_exit_2_naming_value_and_range() {
 fn help_states_the_order_limit() {
     let out = asym(&["derive", "thin-layer", "--help"]);
     let help = String::from_utf8_lossy(&out.stdout);
-    let limit = format!("from 1 to {}", asym::perturb::MAX_ORDER);
+    let limit = asym::perturb::ThinLayerLift::ORDERS.accepted();
     assert!(help.contains(&limit), "{help}");
+    assert!(limit.contains(&format!("to {}", asym::perturb::MAX_ORDER)));
 }
 
 #[test]
@@ -241,4 +243,189 @@ fn progress_bars_show_on_a_terminal_and_never_flash_zero_of_zero() {
             "{args:?} flashed 0/0: {screen:?}"
         );
     }
+}
+
+/// Every `--help` states each flag's range as the library declares it ([`asym::domain`]):
+/// the text is `Domain::accepted()` of the type the parameter belongs to, never typed again.
+#[test]
+fn help_of_each_command_shows_the_library_domains() {
+    use asym::numeric::nonlinear::RefinedParams;
+    use asym::numeric::RigidGap;
+    use asym::perturb::degenerate::DegenerateFirstOrder;
+    use asym::perturb::journal::JournalBearing;
+    use asym::perturb::{ThinLayerLift, ThinLayerSeries};
+    use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
+    use asym::scene::tradeoff::Resummation;
+    let max_nodes = RefinedParams::default().max_nodes_domain();
+    let real = |d: asym::domain::Domain| vec![d.accepted(), d.what.to_string()];
+    let integer = |d: asym::domain::IntegerDomain| vec![d.accepted()];
+    let series_limit = format!("at most {}", ThinLayerSeries::ORDERS.upper);
+    for (command, wanted) in [
+        (
+            &["derive", "thin-layer"][..],
+            [integer(ThinLayerLift::ORDERS), vec![series_limit]].concat(),
+        ),
+        (
+            &["derive", "degenerate"],
+            vec![format!(
+                "{}, or `general`",
+                DegenerateFirstOrder::N.accepted()
+            )],
+        ),
+        (&["derive", "soft-slider"], real(HalfSpace::Y)),
+        (
+            &["derive", "incompressible"],
+            real(IncompressibleLayer::ZETA),
+        ),
+        (
+            &["derive", "poroelastic"],
+            [real(PoroelasticLayer::GAMMA), real(PoroelasticLayer::ALPHA)].concat(),
+        ),
+        (
+            &["derive", "journal"],
+            [real(JournalBearing::EPS_X), real(JournalBearing::EPS_Z)].concat(),
+        ),
+        (
+            &["solve", "thin-layer"],
+            [
+                real(RefinedParams::SOFTNESS),
+                real(RefinedParams::TOLERANCE),
+                integer(max_nodes),
+            ]
+            .concat(),
+        ),
+        (
+            &["solve", "degenerate"],
+            [integer(RigidGap::EXPONENT), real(RefinedParams::SOFTNESS)].concat(),
+        ),
+        (
+            &["sweep", "thin-layer"],
+            [real(RefinedParams::SOFTNESS), integer(max_nodes)].concat(),
+        ),
+        (&["resum", "thin-layer"], integer(Resummation::ORDERS)),
+    ] {
+        let mut args = command.to_vec();
+        args.push("--help");
+        let out = crate::asym_ok(&args);
+        let help = String::from_utf8_lossy(&out.stdout);
+        for text in wanted {
+            assert!(
+                help.contains(&text),
+                "{command:?} --help lacks {text:?}:\n{help}"
+            );
+        }
+    }
+}
+
+/// Out-of-range values given to the library itself (not through the command line) are
+/// refused with a typed error naming the value and the declared range.
+#[test]
+fn library_errors_name_the_value_and_the_declared_range() {
+    use asym::domain::{Domain, IntegerDomain};
+    use asym::numeric::RigidGap;
+    use asym::perturb::degenerate::DegenerateFirstOrder;
+    use asym::perturb::{ThinLayerLift, ThinLayerSeries};
+    use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
+    let real = |e: String, value: &str, d: Domain| {
+        assert!(e.contains(&format!("{} = {value}", d.symbol)), "{e}");
+        assert!(e.contains(&d.accepted()), "{e}");
+    };
+    let integer = |e: String, value: &str, d: IntegerDomain| {
+        assert!(e.contains(&format!("{} = {value}", d.symbol)), "{e}");
+        assert!(e.contains(&d.accepted()), "{e}");
+    };
+    real(
+        HalfSpace::new(-2.5).unwrap_err().to_string(),
+        "-2.5",
+        HalfSpace::Y,
+    );
+    real(
+        IncompressibleLayer::new(0.0).unwrap_err().to_string(),
+        "0",
+        IncompressibleLayer::ZETA,
+    );
+    real(
+        PoroelasticLayer::new(-1.0, 0.0).unwrap_err().to_string(),
+        "-1",
+        PoroelasticLayer::GAMMA,
+    );
+    real(
+        PoroelasticLayer::new(1.0, 1.0).unwrap_err().to_string(),
+        "1",
+        PoroelasticLayer::ALPHA,
+    );
+    real(
+        PoroelasticLayer::from_fractions(1.0, 0.5, 0.0)
+            .unwrap_err()
+            .to_string(),
+        "0",
+        PoroelasticLayer::SOLID_FRACTION,
+    );
+    for n in [0, 201, -7] {
+        let e = DegenerateFirstOrder::derive(n).unwrap_err().to_string();
+        integer(e, &n.to_string(), DegenerateFirstOrder::N);
+    }
+    for k in [0, 151] {
+        let e = ThinLayerLift::derive(k, |_, _| {}).unwrap_err().to_string();
+        integer(e.clone(), &k.to_string(), ThinLayerLift::ORDERS);
+        let e = ThinLayerSeries::derive(k, |_| {}).unwrap_err().to_string();
+        integer(e, &k.to_string(), ThinLayerLift::ORDERS);
+    }
+    let e = ThinLayerSeries::derive(102, |_| {})
+        .unwrap_err()
+        .to_string();
+    integer(e, "102", ThinLayerSeries::ORDERS);
+    let e = RigidGap::degenerate(13).unwrap_err().to_string();
+    assert!(
+        e.contains("13") && e.contains(&RigidGap::EXPONENT.accepted()),
+        "{e}"
+    );
+}
+
+/// The library is the library: clap, indicatif and anyhow are the binary's (`src/main.rs`,
+/// `src/cli/`), never used by the modules of `src/lib.rs`.
+#[test]
+fn the_library_uses_no_clap_indicatif_or_anyhow() {
+    let src = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let binary = [src.join("main.rs"), src.join("cli")];
+    let mut files = vec![src.clone()];
+    let mut offenders = Vec::new();
+    let mut seen = 0;
+    while let Some(path) = files.pop() {
+        if binary.iter().any(|b| path.starts_with(b)) {
+            continue;
+        }
+        if path.is_dir() {
+            files.extend(std::fs::read_dir(&path).unwrap().map(|e| e.unwrap().path()));
+            continue;
+        }
+        if path.extension().and_then(|e| e.to_str()) != Some("rs") {
+            continue;
+        }
+        seen += 1;
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            let uses = ["clap", "indicatif", "anyhow"].iter().any(|krate| {
+                [
+                    format!("{krate}::"),
+                    format!("use {krate}"),
+                    format!("{krate}!"),
+                ]
+                .iter()
+                .any(|p| code.contains(p.as_str()))
+            });
+            let declares_cli = code.trim_start().starts_with("pub mod cli")
+                || code.trim_start().starts_with("mod cli");
+            if uses || declares_cli {
+                offenders.push(format!("{}:{}: {line}", path.display(), i + 1));
+            }
+        }
+    }
+    assert!(
+        seen > 20,
+        "only {seen} library files found under {}",
+        src.display()
+    );
+    assert!(offenders.is_empty(), "{}", offenders.join("\n"));
 }
