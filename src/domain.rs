@@ -6,7 +6,10 @@
 //! `--help` from it, so that the check, the message and the help cannot disagree.
 //!
 //! The declarations are gathered here, one `impl` block per type, so that every range of the
-//! toolkit can be read in one place:
+//! toolkit can be read in one place. A new parameter adds one associated constant here (e.g.
+//! `impl ViscoelasticLayer { pub const DE: Domain = … }`), checks with `Self::DE.check(de)?`
+//! in its constructor, and its flag is `Flag::new("--de", ViscoelasticLayer::DE)` in
+//! `src/cli/` (parser: `.value_parser()` or `.sweep_parser()`, help: `.help(sweep)`).
 //!
 //! | type | parameter | range |
 //! |---|---|---|
