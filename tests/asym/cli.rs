@@ -429,3 +429,20 @@ fn the_library_uses_no_clap_indicatif_or_anyhow() {
     );
     assert!(offenders.is_empty(), "{}", offenders.join("\n"));
 }
+
+/// `--format` offers exactly the library's formats, by the names the library gives them, and
+/// each name parses back to its format (the library owns the names; clap only lists them).
+#[test]
+fn formats_are_the_library_formats_by_name() {
+    use asym::export::Format;
+    let out = crate::asym_ok(&["derive", "thin-layer", "--help"]);
+    let help = String::from_utf8_lossy(&out.stdout);
+    let names: Vec<&str> = Format::ALL.iter().map(|f| f.name()).collect();
+    let listed = format!("[possible values: {}]", names.join(", "));
+    assert!(help.contains(&listed), "{help}");
+    for f in Format::ALL {
+        assert_eq!(f.name().parse::<Format>(), Ok(f));
+    }
+    let e = "pdf".parse::<Format>().unwrap_err().to_string();
+    assert!(e.contains("pdf") && e.contains(&names.join(", ")), "{e}");
+}
