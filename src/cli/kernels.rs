@@ -153,7 +153,7 @@ pub struct PoroelasticArgs {
 }
 
 /// The points of a sweep; `--points` and `--plot` make sense only with a range.
-fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f64>>, CliError> {
+pub(super) fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f64>>, CliError> {
     match s {
         Sweep::Single(_) => {
             if a.points.is_some() || a.plot.is_some() {
@@ -218,7 +218,7 @@ pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
 }
 
 /// The report, and the plot when `--plot` asked for one (written only after the report).
-fn emit_sweep(
+pub(super) fn emit_sweep(
     report: &crate::export::Report,
     out: &super::OutputArgs,
     sweep: &SweepArgs,

@@ -2,6 +2,7 @@
 
 pub mod journal;
 pub mod kernels;
+pub mod material;
 mod output;
 pub mod range;
 pub mod solve;
@@ -71,6 +72,8 @@ pub enum Scene {
     Poroelastic(kernels::PoroelasticArgs),
     /// Journal bearing on a thin layer, h = 1 + εx cos θ + εz sin θ + η p, periodic (paper §9).
     Journal(journal::JournalArgs),
+    #[command(flatten)]
+    Material(material::MaterialArgs),
 }
 
 #[derive(Args, Debug)]
@@ -171,6 +174,7 @@ impl Command {
                 Scene::Incompressible(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::Poroelastic(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::Journal(a) => (&a.output, a.plot.as_deref()),
+                Scene::Material(a) => (&a.output, a.sweep.plot.as_deref()),
             },
             Command::Solve { scene } => match scene {
                 solve::SolveScene::ThinLayer(a) => (&a.output, None),
@@ -234,6 +238,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::Incompressible(a) => kernels::run_incompressible(a),
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
             Scene::Journal(a) => journal::run(a),
+            Scene::Material(a) => material::run(a),
             Scene::Degenerate(a) => {
                 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
                 let failed =

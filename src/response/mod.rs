@@ -29,6 +29,7 @@ pub mod half_space;
 pub mod incompressible;
 pub mod poroelastic;
 pub mod thin_incompressible;
+pub mod viscoelastic;
 pub mod winkler;
 
 pub use first_order::{exact_first_order, ClassResponse, ExactFirstOrder};
@@ -36,6 +37,7 @@ pub use half_space::HalfSpace;
 pub use incompressible::IncompressibleLayer;
 pub use poroelastic::PoroelasticLayer;
 pub use thin_incompressible::ThinIncompressible;
+pub use viscoelastic::ViscoelasticLayer;
 pub use winkler::Winkler;
 
 use crate::numeric::degenerate::Estimate;

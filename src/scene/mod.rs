@@ -6,6 +6,7 @@ pub mod degenerate;
 pub mod dimensional;
 pub mod incompressible;
 pub mod journal;
+pub mod material;
 pub mod poroelastic;
 pub mod soft_slider;
 pub mod solve;

@@ -1,0 +1,140 @@
+//! `asym derive <material> --<parameter> V|A..B [--points N] [--plot FILE]`: one subcommand per
+//! registered kernel material, built from its [`Material`] declaration (name, parameter,
+//! domain), so that a new material needs one line in [`MATERIALS`].
+
+use super::kernels::{emit_sweep, points, SweepArgs};
+use super::range::{Bound, Domain, Sweep};
+use super::{CliError, OutputArgs};
+use crate::export::plot::Plot;
+use crate::export::Report;
+use crate::scene::material::{Material, MaterialError, Parameter};
+use clap::error::ErrorKind;
+use clap::{Arg, ArgMatches, Args, Command, FromArgMatches, Subcommand};
+use std::marker::PhantomData;
+
+/// The registered materials, one line each.
+const MATERIALS: &[&dyn Registered] = &[&Entry::<crate::response::ViscoelasticLayer>(PhantomData)];
+
+/// What the CLI needs of a material, object-safe.
+trait Registered: Sync {
+    fn scene(&self) -> &'static str;
+    fn about(&self) -> &'static str;
+    fn parameter(&self) -> Parameter;
+    fn report(&self, value: f64) -> Result<Report, MaterialError>;
+    fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError>;
+}
+
+struct Entry<M>(PhantomData<fn() -> M>);
+
+impl<M: Material> Registered for Entry<M> {
+    fn scene(&self) -> &'static str {
+        M::SCENE
+    }
+    fn about(&self) -> &'static str {
+        M::ABOUT
+    }
+    fn parameter(&self) -> Parameter {
+        M::PARAMETER
+    }
+    fn report(&self, value: f64) -> Result<Report, MaterialError> {
+        crate::scene::material::report::<M>(value)
+    }
+    fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError> {
+        crate::scene::material::sweep::<M>(points)
+    }
+}
+
+/// The parameter's domain for parsing and `--help`, from the material's one declaration.
+fn domain(p: &Parameter) -> Domain {
+    Domain {
+        flag: p.flag,
+        what: p.what,
+        lower: Bound::Closed(p.lower),
+        upper: Bound::Closed(p.upper),
+    }
+}
+
+/// A parsed `asym derive <material> …`.
+pub struct MaterialArgs {
+    material: &'static dyn Registered,
+    value: Sweep,
+    pub sweep: SweepArgs,
+    pub output: OutputArgs,
+}
+
+impl std::fmt::Debug for MaterialArgs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MaterialArgs")
+            .field("material", &self.material.scene())
+            .field("value", &self.value)
+            .field("sweep", &self.sweep)
+            .field("output", &self.output)
+            .finish()
+    }
+}
+
+impl FromArgMatches for MaterialArgs {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let Some((name, sub)) = m.subcommand() else {
+            return Err(clap::Error::new(ErrorKind::MissingSubcommand));
+        };
+        let material = MATERIALS
+            .iter()
+            .copied()
+            .find(|e| e.scene() == name)
+            .ok_or_else(|| clap::Error::new(ErrorKind::InvalidSubcommand))?;
+        let value = *sub
+            .get_one::<Sweep>("value")
+            .ok_or_else(|| clap::Error::new(ErrorKind::MissingRequiredArgument))?;
+        Ok(MaterialArgs {
+            material,
+            value,
+            sweep: SweepArgs::from_arg_matches(sub)?,
+            output: OutputArgs::from_arg_matches(sub)?,
+        })
+    }
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = MaterialArgs::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl Subcommand for MaterialArgs {
+    fn augment_subcommands(mut cmd: Command) -> Command {
+        for e in MATERIALS {
+            let p = e.parameter();
+            let d = domain(&p);
+            let value = Arg::new("value")
+                .long(p.flag.trim_start_matches("--"))
+                .value_name("V|A..B")
+                .required(true)
+                .allow_hyphen_values(true)
+                .value_parser(move |s: &str| d.parse_sweep(s))
+                .help(d.help(true));
+            let sub = Command::new(e.scene()).about(e.about()).arg(value);
+            cmd = cmd.subcommand(OutputArgs::augment_args(SweepArgs::augment_args(sub)));
+        }
+        cmd
+    }
+    fn augment_subcommands_for_update(cmd: Command) -> Command {
+        MaterialArgs::augment_subcommands(cmd)
+    }
+    fn has_subcommand(name: &str) -> bool {
+        MATERIALS.iter().any(|e| e.scene() == name)
+    }
+}
+
+/// Runs `asym derive <material> …`.
+pub fn run(a: MaterialArgs) -> Result<(), CliError> {
+    let flag = a.material.parameter().flag;
+    let refused = |e: MaterialError| CliError::BadInput(e.to_string());
+    let (report, plot) = match (a.value, points(flag, a.value, &a.sweep)?) {
+        (_, Some(p)) => {
+            let (r, plot) = a.material.sweep(&p).map_err(refused)?;
+            (r, Some(plot))
+        }
+        (Sweep::Single(v), None) => (a.material.report(v).map_err(refused)?, None),
+        (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
+    };
+    emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())
+}

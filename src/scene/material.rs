@@ -1,0 +1,406 @@
+//! The generic scene of a first-order kernel material: a response with one parameter, its
+//! first-order lift $L_1$ by every route it has, its exact small- and large-parameter laws, a
+//! sweep and its plot.
+//!
+//! A material implements [`Material`] (name, parameter and its domain, $L_1$ with its error,
+//! the laws, notes); [`report`] and [`sweep`] turn it into a [`Report`], and the CLI
+//! (`src/cli/material.rs`) gives it a subcommand from one registration line. Nothing here is
+//! specific to a material.
+
+use crate::exact::PiMultiple;
+use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{Cell, Column, Fact, Quantity, Report, Series, Table};
+use crate::value::Estimate;
+
+/// A material's one real parameter and where it may lie: the closed interval
+/// `[lower, upper]`, declared once (it drives the check, the messages and `--help`).
+#[derive(Clone, Copy, Debug)]
+pub struct Parameter {
+    /// JSON key, e.g. `de`.
+    pub key: &'static str,
+    /// Command-line flag, e.g. `--de`.
+    pub flag: &'static str,
+    /// Plain-text symbol, e.g. `De`.
+    pub symbol: &'static str,
+    pub latex: &'static str,
+    pub sympy: &'static str,
+    /// What it is, for messages and `--help`.
+    pub what: &'static str,
+    pub lower: f64,
+    pub upper: f64,
+    /// A typical range, for messages (`1e-3..1e3`).
+    pub sweep_example: &'static str,
+    /// The JSON keys of a sweep's ends (`de_from`, `de_to`).
+    pub range_keys: (&'static str, &'static str),
+}
+
+impl Parameter {
+    /// Whether `v` is a finite number in the domain.
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite() && self.lower <= v && v <= self.upper
+    }
+    /// The domain in words: `a number in [0, 1e150]`.
+    pub fn accepted(&self) -> String {
+        use crate::export::number;
+        format!("a number in [{}, {}]", number(self.lower), number(self.upper))
+    }
+    /// `v` if it is in the domain, else the error naming the value and the domain.
+    pub fn check(&self, v: f64) -> Result<f64, MaterialError> {
+        if self.contains(v) {
+            Ok(v)
+        } else {
+            Err(MaterialError::OutOfRange {
+                symbol: self.symbol,
+                value: v,
+                accepted: self.accepted(),
+            })
+        }
+    }
+}
+
+/// Where a material's parameter is out of its domain.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MaterialError {
+    #[error("{symbol} = {} is out of range: {symbol} accepts {accepted}", crate::export::number(*.value))]
+    OutOfRange {
+        symbol: &'static str,
+        value: f64,
+        accepted: String,
+    },
+}
+
+/// A factor multiplying a term of a law that is not a power of the parameter (a logarithm).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Factor {
+    pub text: &'static str,
+    pub latex: &'static str,
+    pub sympy: &'static str,
+}
+
+/// One exact term $q\pi^k\,P^{\,n}\,[\text{factor}]$ of a law in the parameter $P$.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Term {
+    pub coeff: PiMultiple,
+    /// The power $n$ of the parameter (negative for a large-parameter law).
+    pub power: i32,
+    pub factor: Option<Factor>,
+}
+
+/// An exact law for $L_1$ at one end of the parameter's domain: its first terms.
+#[derive(Clone, Debug)]
+pub struct Law {
+    /// JSON key.
+    pub key: &'static str,
+    pub title: String,
+    pub terms: Vec<Term>,
+    /// Whether the full series converges (else it is asymptotic).
+    pub convergent: bool,
+    /// Where it comes from and how far it holds.
+    pub note: String,
+}
+
+impl Law {
+    fn render(&self, p: &Parameter, style: Style) -> String {
+        let mut out = String::new();
+        for (i, t) in self.terms.iter().enumerate() {
+            let c = &t.coeff;
+            let negative = c.coeff().is_negative();
+            let magnitude = PiMultiple::new(c.coeff().abs(), c.pi_power());
+            let coeff = match style {
+                Style::Text => magnitude.to_text(),
+                Style::Latex => magnitude.to_latex(),
+                Style::Sympy => magnitude.to_sympy(),
+            };
+            let power = match (t.power, style) {
+                (0, _) => String::new(),
+                (1, Style::Text) => format!(" {}", p.symbol),
+                (n, Style::Text) => format!(" {}{}", p.symbol, signed_superscript(n)),
+                (1, Style::Latex) => p.latex.to_string(),
+                (n, Style::Latex) => format!("{}^{{{n}}}", p.latex),
+                (1, Style::Sympy) => format!("*{}", p.sympy),
+                (n, Style::Sympy) => format!("*{}**({n})", p.sympy),
+            };
+            let factor = match (t.factor, style) {
+                (None, _) => String::new(),
+                (Some(f), Style::Text) => format!(" {}", f.text),
+                (Some(f), Style::Latex) => f.latex.to_string(),
+                (Some(f), Style::Sympy) => format!("*{}", f.sympy),
+            };
+            let sign = match (i, negative, style) {
+                (0, false, _) => "",
+                (0, true, Style::Text) => "−",
+                (0, true, _) => "-",
+                (_, false, _) => " + ",
+                (_, true, Style::Text) => " − ",
+                (_, true, _) => " - ",
+            };
+            out.push_str(sign);
+            out.push_str(&coeff);
+            out.push_str(&power);
+            out.push_str(&factor);
+        }
+        out
+    }
+    /// The law as a [`Fact`] (SymPy without the omitted terms).
+    fn fact(&self, p: &Parameter, check: String) -> Fact {
+        let (more, more_latex) = if self.convergent {
+            (" + … (convergent)", " + \\dots")
+        } else {
+            (" + … (asymptotic)", " + \\dots")
+        };
+        Fact {
+            key: self.key,
+            title: self.title.clone(),
+            text: format!("L₁ = {}{more}", self.render(p, Style::Text)),
+            latex: format!("L_1 = {}{more_latex}", self.render(p, Style::Latex)),
+            sympy: self.render(p, Style::Sympy),
+            check: Some(format!("{}. {check}", self.note)),
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Style {
+    Text,
+    Latex,
+    Sympy,
+}
+
+fn signed_superscript(n: i32) -> String {
+    let s = crate::exact::pi_multiple::superscript(n.unsigned_abs());
+    if n < 0 {
+        format!("⁻{s}")
+    } else {
+        s
+    }
+}
+
+/// A first-order kernel material: everything its scene needs.
+pub trait Material: Sized {
+    /// The scene and subcommand name, e.g. `viscoelastic`.
+    const SCENE: &'static str;
+    /// The report's title.
+    const TITLE: &'static str;
+    /// One line for `--help`.
+    const ABOUT: &'static str;
+    /// The one parameter and its domain.
+    const PARAMETER: Parameter;
+
+    /// The material at a parameter value, refused outside [`Material::PARAMETER`]'s domain.
+    fn at(value: f64) -> Result<Self, MaterialError>;
+    /// The parameter value it was built with.
+    fn value(&self) -> f64;
+    /// $L_1$ with its error, by the best route at this parameter.
+    fn lift(&self) -> Estimate;
+    /// $L_1$ by every route that applies here (for the report's cross-check).
+    fn routes(&self) -> Vec<Estimate>;
+    /// The small-parameter law at this value with its error, where it is useful.
+    fn small_law_at(&self) -> Option<Estimate>;
+    /// The large-parameter law at this value with its error, where it is useful.
+    fn large_law_at(&self) -> Option<Estimate>;
+    /// The model, as (LaTeX, text) display equations.
+    fn model() -> Vec<(String, String)>;
+    /// The method, paragraph by paragraph.
+    fn method() -> Vec<String>;
+    /// The exact small-parameter series.
+    fn small_law() -> Law;
+    /// The exact large-parameter law.
+    fn large_law() -> Law;
+    fn notes(&self) -> Vec<String>;
+}
+
+/// Two values agree when they differ by no more than their combined error.
+fn agree(a: &Estimate, b: &Estimate) -> bool {
+    (a.value() - b.value()).abs() <= a.error() + b.error()
+}
+
+fn estimate_cell(e: &Estimate) -> Cell {
+    Cell::Estimate {
+        value: e.value(),
+        error: e.error(),
+    }
+}
+
+fn quantity(e: &Estimate) -> Quantity {
+    Quantity::Numeric {
+        value: e.value(),
+        error: e.error(),
+        method: format!("{} (error: {})", e.method(), e.kind().word()),
+    }
+}
+
+/// How a law compares with the computed $L_1$ at `m`.
+fn law_check<M: Material>(m: &M, law: Option<Estimate>, lift: &Estimate, which: &str) -> String {
+    let p = M::PARAMETER;
+    let at = format!("{} = {}", p.symbol, crate::export::number(m.value()));
+    match law {
+        Some(l) => format!(
+            "At {at}: {which} {} ± {:.1e} ({}) against L₁ = {} ± {:.1e}: {}",
+            l.value(),
+            l.error(),
+            l.kind().word(),
+            lift.value(),
+            lift.error(),
+            if agree(&l, lift) { "agree" } else { "DIFFER" }
+        ),
+        None => format!("At {at} the {which} is not evaluated (outside its useful range)"),
+    }
+}
+
+fn series<M: Material>(lift: &Estimate) -> Series {
+    Series::lift(
+        &format!(
+            "L = \\int p\\,dx = L_1({})\\,\\eta + O(\\eta^2)",
+            M::PARAMETER.latex
+        ),
+        vec![
+            Quantity::Number(PiMultiple::rational(crate::exact::Rational::zero())),
+            quantity(lift),
+        ],
+    )
+}
+
+/// The report for `asym derive <material> --<parameter> V`.
+pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
+    let p = M::PARAMETER;
+    let m = M::at(value)?;
+    let lift = m.lift();
+    let mut r = Report::new(M::SCENE, M::TITLE);
+    r.parameters = vec![(p.key, serde_json::json!(value))];
+    r.model = M::model();
+    r.method = M::method();
+    r.series = vec![series::<M>(&lift)];
+    r.facts = vec![
+        M::small_law().fact(&p, law_check(&m, m.small_law_at(), &lift, "the series gives")),
+        M::large_law().fact(&p, law_check(&m, m.large_law_at(), &lift, "the law gives")),
+    ];
+    let routes = m.routes();
+    r.tables = vec![Table {
+        key: "routes",
+        title: format!(
+            "L₁ at {} = {} by every route",
+            p.symbol,
+            crate::export::number(value)
+        ),
+        columns: vec![
+            Column::new("method", "method", "\\text{method}"),
+            Column::new("lift", "L₁", "L_1"),
+            Column::new("kind", "error is", "\\text{error is}"),
+            Column::new("agrees", "agrees with L₁", "\\text{agrees with } L_1"),
+        ],
+        rows: routes
+            .iter()
+            .map(|e| {
+                vec![
+                    Cell::Text(e.method().to_string()),
+                    estimate_cell(e),
+                    Cell::Text(format!("a {}", e.kind().word())),
+                    Cell::Text(if agree(e, &lift) { "yes" } else { "NO" }.into()),
+                ]
+            })
+            .collect(),
+    }];
+    r.notes = m.notes();
+    r.notes.push(format!(
+        "L₁ = {} ± {:.1e}: the error is {} ({})",
+        lift.value(),
+        lift.error(),
+        match lift.kind() {
+            crate::value::ErrorKind::Bound => "a proved bound",
+            crate::value::ErrorKind::Estimate => "an estimate",
+        },
+        lift.method()
+    ));
+    Ok(r)
+}
+
+/// The report and plot for a sweep over `points` of the parameter.
+pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialError> {
+    let p = M::PARAMETER;
+    let materials = points
+        .iter()
+        .map(|&v| M::at(v))
+        .collect::<Result<Vec<_>, _>>()?;
+    let lifts: Vec<Estimate> = materials.iter().map(|m| m.lift()).collect();
+    let small: Vec<Option<Estimate>> = materials.iter().map(|m| m.small_law_at()).collect();
+    let large: Vec<Option<Estimate>> = materials.iter().map(|m| m.large_law_at()).collect();
+    let mut r = Report::new(M::SCENE, format!("{} — L₁ over a range of {}", M::TITLE, p.symbol));
+    let (from, to) = (points[0], points[points.len() - 1]);
+    r.parameters = vec![
+        (p.range_keys.0, serde_json::json!(from)),
+        (p.range_keys.1, serde_json::json!(to)),
+        ("points", serde_json::json!(points.len())),
+    ];
+    r.model = M::model();
+    r.method = M::method();
+    let first = materials.first().expect("a sweep has points");
+    let small_check = law_check(first, small[0].clone(), &lifts[0], "the series gives");
+    let last = materials.last().expect("a sweep has points");
+    let n = points.len() - 1;
+    let large_check = law_check(last, large[n].clone(), &lifts[n], "the law gives");
+    r.facts = vec![
+        M::small_law().fact(&p, small_check),
+        M::large_law().fact(&p, large_check),
+    ];
+    let opt = |e: &Option<Estimate>| e.as_ref().map_or(Cell::Absent, estimate_cell);
+    r.tables = vec![Table {
+        key: "sweep",
+        title: format!("L₁({}) and the two laws", p.symbol),
+        columns: vec![
+            Column::new(p.key, p.symbol, p.latex),
+            Column::new("lift", "L₁", "L_1"),
+            Column::new("kind", "error is", "\\text{error is}"),
+            Column::new("small", "small-end series", "\\text{small-end series}"),
+            Column::new("large", "large-end law", "\\text{large-end law}"),
+        ],
+        rows: points
+            .iter()
+            .zip(&lifts)
+            .zip(small.iter().zip(&large))
+            .map(|((&v, l), (s, g))| {
+                vec![
+                    Cell::Value(v),
+                    estimate_cell(l),
+                    Cell::Text(l.kind().word().into()),
+                    opt(s),
+                    opt(g),
+                ]
+            })
+            .collect(),
+    }];
+    r.notes = first.notes();
+    r.notes.push(
+        "a law is shown (—) only where it is useful: the small-end series where its proved error is below 10⁻³ of it, the large-end law where it is summed (see its note)"
+            .into(),
+    );
+    let curve = |label: String, vals: &[Option<Estimate>]| Curve {
+        label,
+        points: points
+            .iter()
+            .zip(vals)
+            .filter_map(|(&v, e)| e.as_ref().map(|e| (v, e.value())))
+            .collect(),
+        style: CurveStyle::Dashed,
+    };
+    let plot = Plot {
+        title: format!("{}: first-order lift L₁({})", M::TITLE, p.symbol),
+        x_label: p.what.into(),
+        y_label: "L₁".into(),
+        x_log: from > 0.0,
+        y_log: true,
+        curves: vec![
+            Curve {
+                label: format!("L₁({})", p.symbol),
+                points: points
+                    .iter()
+                    .zip(&lifts)
+                    .map(|(&v, l)| (v, l.value()))
+                    .collect(),
+                style: CurveStyle::Line,
+            },
+            curve(format!("small-{} series", p.symbol), &small),
+            curve(format!("large-{} law", p.symbol), &large),
+        ],
+    };
+    Ok((r, plot))
+}
