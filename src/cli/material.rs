@@ -111,8 +111,11 @@ impl Subcommand for MaterialArgs {
                 .allow_hyphen_values(true)
                 .value_parser(move |s: &str| d.parse_sweep(s))
                 .help(d.help(true));
-            let sub = Command::new(e.scene()).about(e.about()).arg(value);
-            cmd = cmd.subcommand(OutputArgs::augment_args(SweepArgs::augment_args(sub)));
+            // The flattened argument groups bring their own `about`; the material's comes last.
+            let sub = OutputArgs::augment_args(SweepArgs::augment_args(
+                Command::new(e.scene()).arg(value),
+            ));
+            cmd = cmd.subcommand(sub.about(e.about()));
         }
         cmd
     }

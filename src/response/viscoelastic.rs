@@ -354,8 +354,8 @@ impl Material for ViscoelasticLayer {
     }
     fn routes(&self) -> Vec<Estimate> {
         let mut r = vec![self.wavenumber_lift()];
-        r.extend(self.small_de_lift());
-        r.extend(self.large_de_lift());
+        r.extend(self.small_law_at());
+        r.extend(self.large_law_at());
         r
     }
     fn small_law_at(&self) -> Option<Estimate> {

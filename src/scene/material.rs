@@ -192,7 +192,7 @@ pub trait Material: Sized {
     fn value(&self) -> f64;
     /// $L_1$ with its error, by the best route at this parameter.
     fn lift(&self) -> Estimate;
-    /// $L_1$ by every route that applies here (for the report's cross-check).
+    /// $L_1$ by every route that is useful here (for the report's cross-check).
     fn routes(&self) -> Vec<Estimate>;
     /// The small-parameter law at this value with its error, where it is useful.
     fn small_law_at(&self) -> Option<Estimate>;
@@ -235,7 +235,7 @@ fn law_check<M: Material>(m: &M, law: Option<Estimate>, lift: &Estimate, which: 
     let at = format!("{} = {}", p.symbol, crate::export::number(m.value()));
     match law {
         Some(l) => format!(
-            "At {at}: {which} {} ± {:.1e} ({}) against L₁ = {} ± {:.1e}: {}",
+            "At {at} the {which} gives {} ± {:.1e} ({}) against L₁ = {} ± {:.1e}: {}",
             l.value(),
             l.error(),
             l.kind().word(),
@@ -271,8 +271,8 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
     r.method = M::method();
     r.series = vec![series::<M>(&lift)];
     r.facts = vec![
-        M::small_law().fact(&p, law_check(&m, m.small_law_at(), &lift, "the series gives")),
-        M::large_law().fact(&p, law_check(&m, m.large_law_at(), &lift, "the law gives")),
+        M::small_law().fact(&p, law_check(&m, m.small_law_at(), &lift, "series")),
+        M::large_law().fact(&p, law_check(&m, m.large_law_at(), &lift, "law")),
     ];
     let routes = m.routes();
     r.tables = vec![Table {
@@ -294,23 +294,13 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
                 vec![
                     Cell::Text(e.method().to_string()),
                     estimate_cell(e),
-                    Cell::Text(format!("a {}", e.kind().word())),
+                    Cell::Text(e.kind().word().into()),
                     Cell::Text(if agree(e, &lift) { "yes" } else { "NO" }.into()),
                 ]
             })
             .collect(),
     }];
     r.notes = m.notes();
-    r.notes.push(format!(
-        "L₁ = {} ± {:.1e}: the error is {} ({})",
-        lift.value(),
-        lift.error(),
-        match lift.kind() {
-            crate::value::ErrorKind::Bound => "a proved bound",
-            crate::value::ErrorKind::Estimate => "an estimate",
-        },
-        lift.method()
-    ));
     Ok(r)
 }
 
@@ -334,10 +324,10 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
     r.model = M::model();
     r.method = M::method();
     let first = materials.first().expect("a sweep has points");
-    let small_check = law_check(first, small[0].clone(), &lifts[0], "the series gives");
+    let small_check = law_check(first, small[0].clone(), &lifts[0], "series");
     let last = materials.last().expect("a sweep has points");
     let n = points.len() - 1;
-    let large_check = law_check(last, large[n].clone(), &lifts[n], "the law gives");
+    let large_check = law_check(last, large[n].clone(), &lifts[n], "law");
     r.facts = vec![
         M::small_law().fact(&p, small_check),
         M::large_law().fact(&p, large_check),

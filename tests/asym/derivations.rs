@@ -79,7 +79,7 @@ fn derivation_files_are_fresh() {
 
 /// The file without its numeric lines (value ± bound): those carry rounding-level digits that
 /// may differ between optimisation levels, and are checked against tolerances elsewhere.
-fn exact_lines(s: &str) -> Vec<&str> {
+pub(crate) fn exact_lines(s: &str) -> Vec<&str> {
     s.lines()
         .filter(|l| !l.contains('±') && !l.contains("\\pm"))
         .collect()

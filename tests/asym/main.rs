@@ -17,6 +17,7 @@ mod nonlinear;
 mod output_files;
 mod snapshots;
 mod thin_layer;
+mod viscoelastic;
 
 /// Snapshots live in the top-level `snapshots/` folder, named without the module prefix.
 #[macro_export]
