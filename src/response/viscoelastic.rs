@@ -111,18 +111,32 @@ impl ViscoelasticLayer {
     /// rounding). `None` at $\mathrm{De} = 0$ (exact) — never otherwise, but the bound is useless
     /// beyond $\mathrm{De} \approx 0.3$.
     pub fn small_de_lift(&self) -> Option<Estimate> {
-        let d2 = self.de * self.de;
         if self.de == 0.0 {
             return None;
         }
-        let (sum, last, terms, abs) = small_de_partial_sum(d2);
+        let (terms, last) = small_de_terms(self.de * self.de);
+        let j = terms.len();
+        // Smallest terms first: the partial sums stay small until t₀ is added.
+        let sum = terms.iter().rev().sum::<f64>();
         let value = sum + 0.5 * last;
-        let rounding = (4.0 * terms as f64 + 4.0) * f64::EPSILON * (abs + last.abs());
+        // t_j by the recurrence carries at most (5j/2 + 1/2)ε of relative rounding (De² once,
+        // two products a step); adding term j to the small partial sums at most jε of them,
+        // t₀ and t_J/2 last at most ε|value| each.
+        let eps = f64::EPSILON;
+        let small: f64 = terms
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(i, t)| t.abs() * (2.5 * i as f64 + 1.0 + j as f64))
+            .sum();
+        let first = terms.first().map_or(0.0, |t| t.abs());
+        let rounding = eps * (1.5 * first + small + 2.5 * j as f64 * last.abs())
+            + 2.0 * eps * value.abs();
         Some(Estimate::bound(
             value,
-            0.5 * last.abs() + rounding,
+            (0.5 * last.abs() + rounding) * (1.0 + 4.0 * eps),
             format!(
-                "small-De series Σ (−1)^j (π/2)(4+2j)!/2^(5+2j) De^(2j), {terms} terms to its smallest term, remainder θ·t_{terms} with 0 < θ < 1 (proved)"
+                "small-De series Σ (−1)^j (π/2)(4+2j)!/2^(5+2j) De^(2j), {j} terms to its smallest term, remainder θ·t_{j} with 0 < θ < 1 (proved)"
             ),
         ))
     }
@@ -149,22 +163,21 @@ fn three_pi_over_eight() -> f64 {
     PiMultiple::new(Rational::ratio(3, 8), 1).to_f64()
 }
 
-/// $\sum_{j<J} t_j$ with $J$ the index of the smallest term (or of the first term below
-/// $2^{-60}$ of the sum), $t_J$, $J$ and $\sum|t_j|$.
-fn small_de_partial_sum(d2: f64) -> (f64, f64, usize, f64) {
+/// The terms $t_j$, $j < J$, with $J$ the index of the smallest term (or of the first term below
+/// $2^{-60}$ of $t_0$), and $t_J$.
+fn small_de_terms(d2: f64) -> (Vec<f64>, f64) {
     let mut t = three_pi_over_eight();
-    let (mut sum, mut abs) = (0.0f64, 0.0f64);
-    let mut j = 0usize;
+    let floor = t * 2f64.powi(-60);
+    let mut terms = Vec::new();
     loop {
+        let j = terms.len();
         // t_{j+1} = −t_j De² (5+2j)(6+2j)/4.
         let next = -t * d2 * ((5 + 2 * j) * (6 + 2 * j)) as f64 / 4.0;
-        if next.abs() >= t.abs() || t.abs() <= sum.abs() * 2f64.powi(-60) {
-            return (sum, t, j, abs);
+        if next.abs() >= t.abs() || t.abs() <= floor {
+            return (terms, t);
         }
-        sum += t;
-        abs += t.abs();
+        terms.push(t);
         t = next;
-        j += 1;
     }
 }
 

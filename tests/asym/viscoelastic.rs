@@ -184,7 +184,11 @@ fn large_de_law_agrees_with_the_computed_lift_at_the_large_end() {
             "De = {de}: law {law:?} vs wavenumber {q:?}"
         );
         // The law cut after n terms is within (twice) the first omitted term, down to
-        // rounding: the leading π/(8De²), the De⁻⁴ term, the non-analytic De⁻⁵ and De⁻⁶ ln De.
+        // rounding: the leading π/(8De²), the De⁻⁴ term, the non-analytic De⁻⁵ and De⁻⁶ ln De
+        // (from De = 10 on, where the terms decrease by a factor of 10 or more).
+        if de < 10.0 {
+            continue;
+        }
         let t = law_terms(de);
         for n in 1..6 {
             let partial: f64 = t[..n].iter().sum();
