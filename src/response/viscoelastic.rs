@@ -35,8 +35,8 @@
 //! With $\mathrm{Ci}(z) = \gamma + \ln z - \mathrm{Cin}(z)$ ($\mathrm{Cin}$ and $\mathrm{Si}$ entire),
 //! $f(z) = \frac\pi2\cos z + (\gamma + \ln z)\sin z - g(z)$, $g = \mathrm{Cin}\,\sin + \mathrm{Si}\cos = \sum_m g_m z^{2m+1}$
 //! with rational $g_m$. So, with $\lambda = \gamma + \ln(2/\mathrm{De})$,
-//! $$ L_1 = \frac{\pi}{8\mathrm{De}^2} - \frac{\pi}{4\mathrm{De}^4}
-//!   + \sum_{m\ge0}\Big[\pi^2 A_m\,\mathrm{De}^{-5-2m} + \pi\,(B_m\lambda + C_m)\,\mathrm{De}^{-6-2m}\Big], $$
+//! $$ L_1 = \frac{\pi}{8\mathrm{De}^2} - \frac{\pi}{4\mathrm{De}^4} +
+//!   \sum_{m\ge0}\Big[\pi^2 A_m\,\mathrm{De}^{-5-2m} + \pi\,(B_m\lambda + C_m)\,\mathrm{De}^{-6-2m}\Big], $$
 //! $A_m = \frac{(-4)^m}{4(2m)!}$, $B_m = \frac{(-4)^m}{(2m+1)!}$, $C_m = -4^m g_m$: a series that
 //! CONVERGES for every $\mathrm{De} > 0$ (entire functions and one logarithm). Its first terms:
 //! $\frac{\pi}{8}\mathrm{De}^{-2} - \frac\pi4\mathrm{De}^{-4} + \frac{\pi^2}{4}\mathrm{De}^{-5} + \pi(\lambda - 1)\mathrm{De}^{-6} - \frac{\pi^2}{2}\mathrm{De}^{-7}$;
@@ -130,8 +130,8 @@ impl ViscoelasticLayer {
             .map(|(i, t)| t.abs() * (2.5 * i as f64 + 1.0 + j as f64))
             .sum();
         let first = terms.first().map_or(0.0, |t| t.abs());
-        let rounding = eps * (1.5 * first + small + 2.5 * j as f64 * last.abs())
-            + 2.0 * eps * value.abs();
+        let rounding =
+            eps * (1.5 * first + small + 2.5 * j as f64 * last.abs()) + 2.0 * eps * value.abs();
         Some(Estimate::bound(
             value,
             (0.5 * last.abs() + rounding) * (1.0 + 4.0 * eps),

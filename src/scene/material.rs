@@ -42,7 +42,11 @@ impl Parameter {
     /// The domain in words: `a number in [0, 1e150]`.
     pub fn accepted(&self) -> String {
         use crate::export::number;
-        format!("a number in [{}, {}]", number(self.lower), number(self.upper))
+        format!(
+            "a number in [{}, {}]",
+            number(self.lower),
+            number(self.upper)
+        )
     }
     /// `v` if it is in the domain, else the error naming the value and the domain.
     pub fn check(&self, v: f64) -> Result<f64, MaterialError> {
@@ -314,7 +318,10 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
     let lifts: Vec<Estimate> = materials.iter().map(|m| m.lift()).collect();
     let small: Vec<Option<Estimate>> = materials.iter().map(|m| m.small_law_at()).collect();
     let large: Vec<Option<Estimate>> = materials.iter().map(|m| m.large_law_at()).collect();
-    let mut r = Report::new(M::SCENE, format!("{} — L₁ over a range of {}", M::TITLE, p.symbol));
+    let mut r = Report::new(
+        M::SCENE,
+        format!("{} — L₁ over a range of {}", M::TITLE, p.symbol),
+    );
     let (from, to) = (points[0], points[points.len() - 1]);
     r.parameters = vec![
         (p.range_keys.0, serde_json::json!(from)),

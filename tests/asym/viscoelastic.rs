@@ -290,7 +290,9 @@ fn memory(de: f64, x: f64) -> f64 {
 /// |W H| < 30 x⁻⁸ leaves a tail below 1e-28.
 fn x_space_lift(de: f64) -> f64 {
     let left = -(40.0 * de + 8.0).ceil();
-    let mut edges: Vec<f64> = (0..=((8.0 - left) as i64)).map(|i| left + i as f64).collect();
+    let mut edges: Vec<f64> = (0..=((8.0 - left) as i64))
+        .map(|i| left + i as f64)
+        .collect();
     let mut e = 16.0;
     while e <= 16384.0 {
         edges.push(e);
@@ -339,11 +341,17 @@ fn check(de: f64) -> f64 {
     let (truth, terr) = reference(de);
     assert!(l.is_finite() && l.value() > 0.0, "De = {de}: {l:?}");
     let diff = (l.value() - truth).abs();
-    assert!(diff <= l.error() + terr, "De = {de}: {l:?} vs {truth} ± {terr:e}");
+    assert!(
+        diff <= l.error() + terr,
+        "De = {de}: {l:?} vs {truth} ± {terr:e}"
+    );
     assert!(l.error() <= 1e-12 * l.value(), "De = {de}: {l:?}");
     // The wavenumber route itself over the whole domain (its panels resolve 1/De).
     let q = layer(de).wavenumber_lift();
-    assert!((q.value() - truth).abs() <= q.error() + terr, "De = {de}: {q:?}");
+    assert!(
+        (q.value() - truth).abs() <= q.error() + terr,
+        "De = {de}: {q:?}"
+    );
     diff / l.error()
 }
 
@@ -408,12 +416,15 @@ fn json_lift_entry_of_order_one_holds_l1() {
     assert_eq!(j["parameters"]["de"], 0.5);
     let l1 = &j["lift"][1];
     assert_eq!(l1["order"], 1);
-    let truth = 0.524900719847450229766381265199; // mpmath
+    let truth = 0.524_900_719_847_450_2; // mpmath, 0.524900719847450229766381265199
     let (v, e) = (l1["value"].as_f64().unwrap(), l1["error"].as_f64().unwrap());
     assert!((v - truth).abs() <= e && e < 1e-12, "{l1}");
     assert_eq!(j["lift"][0]["exact"], "0");
     // The laws are exact expressions in SymPy syntax.
-    assert!(j["small_de"]["exact"].as_str().unwrap().starts_with("3*pi/8 - 45*pi/16*De**(2)"));
+    assert!(j["small_de"]["exact"]
+        .as_str()
+        .unwrap()
+        .starts_with("3*pi/8 - 45*pi/16*De**(2)"));
     assert!(j["large_de"]["exact"]
         .as_str()
         .unwrap()
@@ -445,7 +456,10 @@ fn sweep_table_and_plot() {
     assert_eq!(rows.len(), 7);
     for row in rows {
         let de = row["de"].as_f64().unwrap();
-        let (v, e) = (row["lift"].as_f64().unwrap(), row["lift_error"].as_f64().unwrap());
+        let (v, e) = (
+            row["lift"].as_f64().unwrap(),
+            row["lift_error"].as_f64().unwrap(),
+        );
         let (truth, terr) = reference(de);
         assert!((v - truth).abs() <= e + terr, "{row}");
     }
@@ -476,7 +490,10 @@ fn snapshot(name: &str, args: &[&str]) {
 
 #[test]
 fn snapshots_text_and_sweep_markdown() {
-    snapshot("viscoelastic_text", &["derive", "viscoelastic", "--de", "1"]);
+    snapshot(
+        "viscoelastic_text",
+        &["derive", "viscoelastic", "--de", "1"],
+    );
     snapshot(
         "viscoelastic_sweep_markdown",
         &[
