@@ -365,10 +365,10 @@ impl Material for ViscoelasticLayer {
     fn lift(&self) -> Estimate {
         ViscoelasticLayer::lift(self)
     }
-    fn routes(&self) -> Vec<Estimate> {
-        let mut r = vec![self.wavenumber_lift()];
-        r.extend(self.small_law_at());
-        r.extend(self.large_law_at());
+    fn routes(&self) -> Vec<(&'static str, Estimate)> {
+        let mut r = vec![("wavenumber integral", self.wavenumber_lift())];
+        r.extend(self.small_law_at().map(|e| ("small-De series", e)));
+        r.extend(self.large_law_at().map(|e| ("large-De law", e)));
         r
     }
     fn small_law_at(&self) -> Option<Estimate> {

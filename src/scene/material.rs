@@ -196,8 +196,9 @@ pub trait Material: Sized {
     fn value(&self) -> f64;
     /// $L_1$ with its error, by the best route at this parameter.
     fn lift(&self) -> Estimate;
-    /// $L_1$ by every route that is useful here (for the report's cross-check).
-    fn routes(&self) -> Vec<Estimate>;
+    /// $L_1$ by every route that is useful here, each with a short name (for the report's
+    /// cross-check).
+    fn routes(&self) -> Vec<(&'static str, Estimate)>;
     /// The small-parameter law at this value with its error, where it is useful.
     fn small_law_at(&self) -> Option<Estimate>;
     /// The large-parameter law at this value with its error, where it is useful.
@@ -287,16 +288,16 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
             crate::export::number(value)
         ),
         columns: vec![
-            Column::new("method", "method", "\\text{method}"),
+            Column::new("route", "route", "\\text{route}"),
             Column::new("lift", "L₁", "L_1"),
             Column::new("kind", "error is", "\\text{error is}"),
             Column::new("agrees", "agrees with L₁", "\\text{agrees with } L_1"),
         ],
         rows: routes
             .iter()
-            .map(|e| {
+            .map(|(name, e)| {
                 vec![
-                    Cell::Text(e.method().to_string()),
+                    Cell::Text(name.to_string()),
                     estimate_cell(e),
                     Cell::Text(e.kind().word().into()),
                     Cell::Text(if agree(e, &lift) { "yes" } else { "NO" }.into()),
