@@ -234,22 +234,33 @@ fn quantity(e: &Estimate) -> Quantity {
     }
 }
 
-/// How a law compares with the computed $L_1$ at `m`.
-fn law_check<M: Material>(m: &M, law: Option<Estimate>, lift: &Estimate, which: &str) -> String {
+/// How a law compares at `m` with another route to $L_1$ (never with itself: where the law is
+/// the reported $L_1$, the comparison is with the next route).
+fn law_check<M: Material>(m: &M, law: Option<Estimate>, which: &str) -> String {
     let p = M::PARAMETER;
     let at = format!("{} = {}", p.symbol, crate::export::number(m.value()));
-    match law {
-        Some(l) => format!(
-            "At {at} the {which} gives {} ± {:.1e} ({}) against L₁ = {} ± {:.1e}: {}",
+    let Some(l) = law else {
+        return format!("At {at} the {which} is not evaluated (outside its useful range)");
+    };
+    let routes = m.routes();
+    let Some((name, other)) = routes.iter().find(|(_, e)| e.method() != l.method()) else {
+        return format!(
+            "At {at} the {which} gives {} ± {:.1e} ({}); no other route applies",
             l.value(),
             l.error(),
-            l.kind().word(),
-            lift.value(),
-            lift.error(),
-            if agree(&l, lift) { "agree" } else { "DIFFER" }
-        ),
-        None => format!("At {at} the {which} is not evaluated (outside its useful range)"),
-    }
+            l.kind().word()
+        );
+    };
+    format!(
+        "At {at} the {which} gives {} ± {:.1e} ({}) against the {name}, {} ± {:.1e} ({}): {}",
+        l.value(),
+        l.error(),
+        l.kind().word(),
+        other.value(),
+        other.error(),
+        other.kind().word(),
+        if agree(&l, other) { "agree" } else { "DIFFER" }
+    )
 }
 
 fn series<M: Material>(lift: &Estimate) -> Series {
@@ -276,8 +287,8 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
     r.method = M::method();
     r.series = vec![series::<M>(&lift)];
     r.facts = vec![
-        M::small_law().fact(&p, law_check(&m, m.small_law_at(), &lift, "series")),
-        M::large_law().fact(&p, law_check(&m, m.large_law_at(), &lift, "law")),
+        M::small_law().fact(&p, law_check(&m, m.small_law_at(), "series")),
+        M::large_law().fact(&p, law_check(&m, m.large_law_at(), "law")),
     ];
     let routes = m.routes();
     r.tables = vec![Table {
@@ -332,10 +343,10 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
     r.model = M::model();
     r.method = M::method();
     let first = materials.first().expect("a sweep has points");
-    let small_check = law_check(first, small[0].clone(), &lifts[0], "series");
+    let small_check = law_check(first, small[0].clone(), "series");
     let last = materials.last().expect("a sweep has points");
     let n = points.len() - 1;
-    let large_check = law_check(last, large[n].clone(), &lifts[n], "law");
+    let large_check = law_check(last, large[n].clone(), "law");
     r.facts = vec![
         M::small_law().fact(&p, small_check),
         M::large_law().fact(&p, large_check),

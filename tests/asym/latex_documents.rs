@@ -32,7 +32,14 @@ const DOCUMENTS: &[&[&str]] = &[
         "5",
     ],
     &["derive", "viscoelastic", "--de", "1"],
-    &["derive", "viscoelastic", "--de", "1e-3..1e3", "--points", "5"],
+    &[
+        "derive",
+        "viscoelastic",
+        "--de",
+        "1e-3..1e3",
+        "--points",
+        "5",
+    ],
     &["derive", "journal", "--eps-x", "0.3"],
     &["derive", "journal", "--eps-x", "0.3", "--eps-z", "0.2"],
     &[
