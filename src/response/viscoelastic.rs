@@ -136,7 +136,8 @@ impl ViscoelasticLayer {
             value,
             (0.5 * last.abs() + rounding) * (1.0 + 4.0 * eps),
             format!(
-                "small-De series Σ (−1)^j (π/2)(4+2j)!/2^(5+2j) De^(2j), {j} terms to its smallest term, remainder θ·t_{j} with 0 < θ < 1 (proved)"
+                "small-De series Σ (−1)^j (π/2)(4+2j)!/2^(5+2j) De^(2j), {j} term{} to its smallest term, remainder θ·t_{j} with 0 < θ < 1 (proved)",
+                if j == 1 { "" } else { "s" }
             ),
         ))
     }
@@ -364,6 +365,9 @@ impl Material for ViscoelasticLayer {
     }
     fn lift(&self) -> Estimate {
         ViscoelasticLayer::lift(self)
+    }
+    fn exact_lift(&self) -> Option<PiMultiple> {
+        (self.de == 0.0).then(|| small_de_coefficient(0))
     }
     fn routes(&self) -> Vec<(&'static str, Estimate)> {
         let mut r = vec![("wavenumber integral", self.wavenumber_lift())];

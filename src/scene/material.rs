@@ -196,6 +196,10 @@ pub trait Material: Sized {
     fn value(&self) -> f64;
     /// $L_1$ with its error, by the best route at this parameter.
     fn lift(&self) -> Estimate;
+    /// $L_1$ exactly, where it is known in closed form at this parameter (a limit).
+    fn exact_lift(&self) -> Option<PiMultiple> {
+        None
+    }
     /// $L_1$ by every route that is useful here, each with a short name (for the report's
     /// cross-check).
     fn routes(&self) -> Vec<(&'static str, Estimate)>;
@@ -263,7 +267,7 @@ fn law_check<M: Material>(m: &M, law: Option<Estimate>, which: &str) -> String {
     )
 }
 
-fn series<M: Material>(lift: &Estimate) -> Series {
+fn series<M: Material>(m: &M, lift: &Estimate) -> Series {
     Series::lift(
         &format!(
             "L = \\int p\\,dx = L_1({})\\,\\eta + O(\\eta^2)",
@@ -271,7 +275,8 @@ fn series<M: Material>(lift: &Estimate) -> Series {
         ),
         vec![
             Quantity::Number(PiMultiple::rational(crate::exact::Rational::zero())),
-            quantity(lift),
+            m.exact_lift()
+                .map_or_else(|| quantity(lift), Quantity::Number),
         ],
     )
 }
@@ -285,7 +290,7 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
     r.parameters = vec![(p.key, serde_json::json!(value))];
     r.model = M::model();
     r.method = M::method();
-    r.series = vec![series::<M>(&lift)];
+    r.series = vec![series(&m, &lift)];
     r.facts = vec![
         M::small_law().fact(&p, law_check(&m, m.small_law_at(), "series")),
         M::large_law().fact(&p, law_check(&m, m.large_law_at(), "law")),

@@ -78,6 +78,10 @@ fn lift_at_de_zero_is_three_pi_over_eight_exactly() {
     assert_eq!(l.kind(), ErrorKind::Bound);
     assert_eq!(l.value(), c0.to_f64(), "{l:?}");
     assert!(l.error() <= f64::EPSILON * l.value());
+    // The report carries it exactly.
+    let j = crate::asym_json(&["derive", "viscoelastic", "--de", "0", "--format", "json"]);
+    assert_eq!(j["lift"][1]["exact"], "3*pi/8");
+    assert_eq!(j["lift"][1]["error"], 0.0);
     // And De → 0 approaches it continuously, within the stated errors.
     for de in [5e-324, 1e-300, 1e-100, 1e-20] {
         let l = layer(de).lift();
