@@ -21,6 +21,7 @@
 //! | [`RigidGap::EXPONENT`] | exponent $n$ of $1 + x^{2n}$ (solver) | $1..=12$ |
 //! | [`RefinedParams::SOFTNESS`], [`RefinedParams::TOLERANCE`] | $\eta$, relative error of the lift | $[0, 10^4]$, $[10^{-13}, 10^{-2}]$ |
 //! | [`Resummation::ORDERS`] | orders of the resummed series | $11..=81$ |
+//! | [`ViscoelasticLayer::DE`] | Deborah number $\mathrm{De}$ | $[0, 10^{150}]$ |
 //! | [`JournalBearing::EPS_X`], [`JournalBearing::EPS_Z`] | eccentricities | $[0, 1)$, $(-1, 1)$ |
 
 use crate::numeric::nonlinear::{smallest_max_nodes, RefinedParams, MAX_NODES};
@@ -28,7 +29,7 @@ use crate::numeric::RigidGap;
 use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
 use crate::perturb::journal::JournalBearing;
 use crate::perturb::{ThinLayerLift, ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
-use crate::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
+use crate::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer};
 use crate::scene::tradeoff::{Resummation, MAX_RESUM_ORDER};
 
 /// One end of a real parameter's domain.
@@ -74,6 +75,17 @@ pub struct DomainError {
     pub value: String,
     /// The accepted range in words, from the declaration ([`Domain::accepted`]).
     pub accepted: String,
+}
+
+impl ViscoelasticLayer {
+    /// $L_1 \approx \pi/(8\mathrm{De}^2)$ stays a normal `f64` (above $2.2\cdot10^{-308}$) up to
+    /// $\mathrm{De} \approx 1.3\cdot10^{153}$; beyond it would underflow.
+    pub const DE: Domain = Domain::new(
+        "De",
+        "Deborah number De = τV/ℓ (relaxation time × speed / horizontal scale √(2Rh₀))",
+        Bound::Closed(0.0),
+        Bound::Closed(1e150),
+    );
 }
 
 impl Domain {
