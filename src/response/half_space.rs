@@ -2,7 +2,7 @@
 //! $K[p](x) = \int p(x')\log\frac{Y}{(x-x')^2}\,dx'$, with symbol $\hat K = 2\pi/|k|$ on
 //! zero-mean pressures (the $\log Y$ part multiplies $\int p$ and first acts at order $\eta^2$).
 
-use super::{check, ClassResponse, ParameterError, Response};
+use super::{check, ClassResponse, ParameterError, Response, ThetaGrid};
 use crate::exact::{ClassError, GapFunction, Poly, Rational};
 
 /// A half-space with length parameter $Y = 2l^2(1-y^2)/(Rh_0)$ (eq. 5.5).
@@ -38,6 +38,27 @@ impl Response for HalfSpace {
     }
     fn symbol_bound_beyond(&self, k: f64) -> f64 {
         2.0 * std::f64::consts::PI / k
+    }
+    /// The full kernel $K_Y$, mean included: with $\mu = \int f$, $f - \frac\mu\pi t$ has zero mean
+    /// and $K_Y[t] = \pi\log Y - \pi\log(1+x^2)$, $t = 1/(1+x^2)$.
+    fn on_grid(&self, grid: &dyn ThetaGrid, f: &[f64]) -> Option<Vec<f64>> {
+        use std::f64::consts::PI;
+        let x = grid.nodes();
+        let mu = grid.integral(f);
+        let zero_mean: Vec<f64> = f
+            .iter()
+            .zip(x)
+            .map(|(v, x)| v - mu / PI / (1.0 + x * x))
+            .collect();
+        let big_f = grid.antiderivative(&zero_mean);
+        let log_y = self.y.ln();
+        Some(
+            grid.hilbert(&big_f)
+                .into_iter()
+                .zip(x)
+                .map(|(hv, x)| -2.0 * PI * hv + mu * (log_y - (x * x).ln_1p()))
+                .collect(),
+        )
     }
 }
 

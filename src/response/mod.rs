@@ -61,6 +61,16 @@ pub trait Response {
         self.symbol_bound_beyond(K_MAX) * moment4_tail(K_MAX)
     }
 
+    /// The response on a grid engine's samples: $K[p]$ at the nodes of `grid` from $p$ at the
+    /// same nodes, or `None` when the response has no grid action (then the grid engine
+    /// refuses it, saying so). The response composes the grid's own operations
+    /// ([`ThetaGrid`]), so that the grid engine keeps its discretisation (nodes, FFT) and the
+    /// response keeps its physics. The default is `None`.
+    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
+        let _ = (grid, p);
+        None
+    }
+
     /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error bound.
     fn first_order_lift(&self) -> Estimate {
         crate::numeric::wavenumber::first_order_lift(
@@ -70,6 +80,25 @@ pub trait Response {
             &self.name(),
         )
     }
+}
+
+/// What a grid engine offers a response acting on its samples ([`Response::on_grid`]).
+///
+/// The grid samples smooth functions on the line at nodes $x_j$ (for the mapped periodic grids
+/// of `numeric`, $x_j = \tan\theta_j$ with $\theta_j$ equispaced in $(-\pi/2, \pi/2)$); every
+/// operation takes and returns values at those nodes, in node order.
+pub trait ThetaGrid {
+    /// The nodes $x_j$.
+    fn nodes(&self) -> &[f64];
+    /// $\int_{\mathbb R} f\,dx$.
+    fn integral(&self, f: &[f64]) -> f64;
+    /// $df/dx$.
+    fn derivative(&self, f: &[f64]) -> Vec<f64>;
+    /// $F(x) = \int_{-\infty}^x f\,dx$, for $f$ of zero integral.
+    fn antiderivative(&self, f: &[f64]) -> Vec<f64>;
+    /// The Hilbert transform on the line, $\frac1\pi\,\mathrm{p.v.}\!\int f(y)/(x-y)\,dy$, for $f$
+    /// vanishing at $\pm\infty$ (normalised to vanish there too).
+    fn hilbert(&self, f: &[f64]) -> Vec<f64>;
 }
 
 /// The weight of the first-order lift, $W(x) = 12x(1-x^2)/(1+x^2)^4$: $L_1 = \int W\,K[p_0]\,dx$.

@@ -6,7 +6,7 @@
 //! deforms by shear only. In the softness $\eta_t = \frac{4\pi}{3}\zeta^3\eta$ the gap is
 //! $h = 1 + x^2 - \eta_t\,p''$.
 
-use super::{ClassResponse, Response};
+use super::{ClassResponse, Response, ThetaGrid};
 use crate::exact::{ClassError, GapFunction};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -24,6 +24,14 @@ impl Response for ThinIncompressible {
         // the caller multiplies by ∫k⁴e^{−2k}, so give a bound valid against k⁶ e^{−2k}:
         // k² ≤ (k/K)² K² and ∫_K^∞ k⁶e^{−2k} ≤ K²(1 + 6/K)·∫_K^∞ k⁴e^{−2k} for K ≥ 6.
         k * k * (1.0 + 6.0 / k)
+    }
+    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
+        Some(
+            grid.derivative(&grid.derivative(p))
+                .iter()
+                .map(|v| -v)
+                .collect(),
+        )
     }
 }
 

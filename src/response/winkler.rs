@@ -1,6 +1,6 @@
 //! The thin compressible (Winkler) layer: $K[p] = p$, $\hat K = 1$ (paper §3).
 
-use super::{ClassResponse, Response};
+use super::{ClassResponse, Response, ThetaGrid};
 use crate::exact::{ClassError, GapFunction};
 
 /// The local "mattress" response $h_1 = p$.
@@ -16,6 +16,9 @@ impl Response for Winkler {
     }
     fn symbol_bound_beyond(&self, _k: f64) -> f64 {
         1.0
+    }
+    fn on_grid(&self, _grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
+        Some(p.to_vec())
     }
 }
 
