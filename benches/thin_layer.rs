@@ -94,7 +94,7 @@ fn large_orders() {
                 "lift through {}",
                 n - 1
             );
-            assert_eq!(l.load_constant, series.load_constant[..n]);
+            assert_eq!(l.flux_constant, series.flux_constant[..n]);
             assert_eq!(l.torque_over_pi, series.torque_over_pi[..n]);
             println!(
                 "  lift_through/{} equals series_through/{k} term by term",

@@ -29,6 +29,7 @@
 //! ```
 
 pub mod cli;
+pub mod contact;
 pub mod exact;
 pub mod export;
 pub mod numeric;

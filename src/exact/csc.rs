@@ -91,6 +91,29 @@ impl PiCsc {
         };
         PiCsc { coeff, surd }
     }
+    /// Whether `self` and `other` are rational multiples of the same constant (both nonzero).
+    pub fn same_constant(&self, other: &PiCsc) -> bool {
+        !self.is_zero() && !other.is_zero() && self.surd == other.surd
+    }
+    /// `self + other` when both are multiples of one constant (or either is zero).
+    pub fn plus(&self, other: &PiCsc) -> Option<PiCsc> {
+        if other.is_zero() {
+            return Some(self.clone());
+        }
+        if self.is_zero() {
+            return Some(other.clone());
+        }
+        if self.surd != other.surd {
+            return None;
+        }
+        let coeff = &self.coeff + &other.coeff;
+        let surd = if coeff.is_zero() {
+            Surd::One
+        } else {
+            self.surd.clone()
+        };
+        Some(PiCsc { coeff, surd })
+    }
     pub fn coeff(&self) -> &Rational {
         &self.coeff
     }

@@ -20,6 +20,10 @@ pub enum ClassError {
     /// An odd integrand decaying only like $1/x$: its integral and antiderivative diverge.
     #[error("odd part decays only like 1/x (coefficient {0} of x·t): not integrable")]
     OddPartNotIntegrable(Rational),
+    /// An operation whose result is not in the class (a product without the factor $t$ it
+    /// needs, a transform the class is not closed under, constants that do not combine).
+    #[error("{0}")]
+    LeavesClass(&'static str),
 }
 
 /// Parity under $x \to -x$.

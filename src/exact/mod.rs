@@ -2,6 +2,7 @@
 //! polynomials over $\mathbb{Q}$, and the function class of the thin-layer expansion.
 
 mod backend;
+pub mod class;
 pub mod csc;
 mod fmt;
 pub mod gap_function;
@@ -16,6 +17,7 @@ pub mod rational;
 pub mod reconstruct;
 pub mod spectral;
 
+pub use class::ClassFunction;
 pub use gap_function::{ClassError, GapFunction, Parity};
 pub use integer::Integer;
 pub use pi_multiple::PiMultiple;

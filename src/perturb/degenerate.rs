@@ -32,6 +32,22 @@ pub enum DegenerateError {
     OutOfRange(i64),
     #[error("{0}")]
     Class(&'static str),
+    #[error(transparent)]
+    Recursion(#[from] crate::perturb::recursion::RecursionError),
+}
+
+impl From<DegenerateError> for crate::exact::ClassError {
+    fn from(e: DegenerateError) -> Self {
+        match e {
+            DegenerateError::Class(s) => crate::exact::ClassError::LeavesClass(s),
+            DegenerateError::OutOfRange(_) => {
+                crate::exact::ClassError::LeavesClass("the exponent n is out of range")
+            }
+            DegenerateError::Recursion(_) => {
+                crate::exact::ClassError::LeavesClass("the recursion failed")
+            }
+        }
+    }
 }
 
 impl DegenerateFn {
@@ -116,6 +132,61 @@ impl DegenerateFn {
             }
         }
         out
+    }
+
+    /// $A_s(t)$, the part of $x^s$ (zero for $s \ge 2n$).
+    pub fn part(&self, s: usize) -> Poly {
+        self.parts.get(s).cloned().unwrap_or_default()
+    }
+    /// $\sum_s x^s A_s(t)$ from the parts $A_0, A_1, \dots$ (at most $2n$ of them).
+    pub fn from_parts(n: u32, parts: Vec<Poly>) -> Self {
+        let mut f = DegenerateFn::zero(n);
+        assert!(parts.len() <= f.parts.len(), "at most 2n parts");
+        for (s, p) in parts.into_iter().enumerate() {
+            f.parts[s] = p;
+        }
+        f
+    }
+    /// $t^k f$.
+    pub fn times_t_power(&self, k: usize) -> Self {
+        DegenerateFn {
+            n: self.n,
+            parts: self.parts.iter().map(|a| a.shift_up(k)).collect(),
+        }
+    }
+    /// The antiderivative vanishing at $\pm\infty$ where the class holds it: the even part
+    /// $A_0(t)$ integrates to $x\,F(t)$ ([`DegenerateFn::antiderivative_of_even`]) and
+    /// $x^{2n-1}A(t)$ to $G(t)$ with $G' = -A/(2nt^2)$ (from $dt/dx = -2n\,x^{2n-1}t^2$), $G(0) = 0$.
+    /// `Ok(None)` when another part $x^s$, $0 < s < 2n - 1$, is present: its antiderivative is
+    /// hypergeometric, outside the class.
+    pub fn decaying_antiderivative_in_class(&self) -> Result<Option<Self>, DegenerateError> {
+        let top = 2 * self.n as usize - 1;
+        if (1..top).any(|s| !self.parts[s].is_zero()) {
+            return Ok(None);
+        }
+        let mut even = DegenerateFn::zero(self.n);
+        even.parts[0] = self.parts[0].clone();
+        let mut out = even.antiderivative_of_even()?;
+        let a = &self.parts[top];
+        if let Some(deg) = a.degree() {
+            if !a.coeff(0).is_zero() || !a.coeff(1).is_zero() {
+                return Err(DegenerateError::Class(
+                    "the x^(2n−1) part decays no faster than 1/x: no decaying antiderivative",
+                ));
+            }
+            let two_n = Rational::from(2 * self.n as i64);
+            let g: Vec<Rational> = (0..deg)
+                .map(|m| {
+                    if m == 0 {
+                        Rational::zero()
+                    } else {
+                        -(&a.coeff(m + 1) / &(&two_n * &Rational::from(m as i64)))
+                    }
+                })
+                .collect();
+            out.parts[0] = out.parts[0].add(&Poly::from_coeffs(&g));
+        }
+        Ok(Some(out))
     }
 
     /// $x f$.
@@ -212,7 +283,7 @@ impl DegenerateFn {
 pub struct DegenerateFirstOrder {
     pub n: u32,
     /// $C_0$, $C_1$.
-    pub load_constant: [Rational; 2],
+    pub flux_constant: [Rational; 2],
     /// $p_0$ and $p_1'$ ($p_1$ is not in the class for $n \ge 2$).
     pub pressure: DegenerateFn,
     pub pressure_slope_1: DegenerateFn,
@@ -278,7 +349,7 @@ impl DegenerateFirstOrder {
             .collect();
         Ok(DegenerateFirstOrder {
             n,
-            load_constant: [c0, c1],
+            flux_constant: [c0, c1],
             lift: [p0.integral()?, lift1],
             torque: [p0.times_x()?.integral()?, torque1],
             lift1_raw,
@@ -296,7 +367,7 @@ mod tests {
     #[test]
     fn paper_values_section_4() {
         let d2 = DegenerateFirstOrder::derive(2).unwrap();
-        assert_eq!(d2.load_constant[0], Rational::ratio(48, 7));
+        assert_eq!(d2.flux_constant[0], Rational::ratio(48, 7));
         // L = 351π/(784√2) η = 351√2π/1568 η.
         assert_eq!(
             d2.lift[1],
@@ -314,7 +385,7 @@ mod tests {
         let d3 = DegenerateFirstOrder::derive(3).unwrap();
         assert_eq!(d3.lift[1][0].to_text(), "273π/968");
         assert_eq!(d3.torque[0][0].to_text(), "π/11");
-        assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.load_constant[1].is_zero());
+        assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.flux_constant[1].is_zero());
     }
 }
 
@@ -365,7 +436,7 @@ impl DegenerateGeneral {
                 x.clone(),
                 single_at(&d.torque0_raw, "Γ₀ is not a multiple of π csc(3π/2n)")?,
             ));
-            c0.push((x.clone(), d.load_constant[0].clone()));
+            c0.push((x.clone(), d.flux_constant[0].clone()));
             let parts: Vec<(u32, &Poly)> = d.pressure.parts().collect();
             match parts.as_slice() {
                 [(1, p)] if p.degree() == Some(2) && p.valuation() == Some(2) => {

@@ -3,6 +3,7 @@
 pub mod degenerate;
 pub mod journal;
 pub mod modular_lift;
+pub mod recursion;
 pub mod thin_layer;
 
 pub use modular_lift::ThinLayerLift;

@@ -33,7 +33,7 @@ pub struct ThinLayerLift {
     /// $L_k/\pi$, $k = 0..=K$.
     pub lift_over_pi: Vec<Rational>,
     /// $C_k$.
-    pub load_constant: Vec<Rational>,
+    pub flux_constant: Vec<Rational>,
     /// $\Gamma_k/\pi$.
     pub torque_over_pi: Vec<Rational>,
     /// How many primes the reconstruction needed, checks included.
@@ -84,7 +84,7 @@ impl ThinLayerLift {
         let mut take = || (&mut values).take(orders + 1).collect::<Vec<_>>();
         Ok(ThinLayerLift {
             lift_over_pi: take(),
-            load_constant: take(),
+            flux_constant: take(),
             torque_over_pi: take(),
             moduli: primes.len(),
         })

@@ -3,7 +3,7 @@
 //! zero-mean pressures (the $\log Y$ part multiplies $\int p$ and first acts at order $\eta^2$).
 
 use super::{check, ClassResponse, ParameterError, Response, ThetaGrid};
-use crate::exact::{ClassError, GapFunction, Poly, Rational};
+use crate::exact::{ClassError, ClassFunction, GapFunction, Poly, Rational};
 
 /// A half-space with length parameter $Y = 2l^2(1-y^2)/(Rh_0)$ (eq. 5.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,13 +63,18 @@ impl Response for HalfSpace {
 }
 
 impl ClassResponse for HalfSpace {
+    fn pi_power(&self) -> u32 {
+        1
+    }
     /// $K[p] = -2\pi\,\mathcal H[F]$ with $F$ the decaying antiderivative of $p$ (which needs
     /// $\int p = 0$: otherwise $\log Y$ and $\log(1+x^2)$ enter and $K[p]$ leaves the class).
     /// For $p_0 = -\frac{d}{dx}t$: $K[p_0] = 2\pi\,\mathcal H[t] = 2\pi\,x\,t$. Returned with one power
-    /// of $\pi$.
-    fn first_order_gap(&self, p: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
-        let f = p.decaying_antiderivative()?;
-        Ok((hilbert(&f)?.scale(&Rational::from(-2)), 1))
+    /// of $\pi$. Only the cylinder's class is closed under $\mathcal H$.
+    fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
+        let f = p.decaying_antiderivative()?.ok_or(ClassError::LeavesClass(
+            "the antiderivative of the pressure leaves the class",
+        ))?;
+        Ok(f.hilbert()?.scale(&Rational::from(-2)))
     }
 }
 

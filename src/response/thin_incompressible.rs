@@ -7,7 +7,7 @@
 //! $h = 1 + x^2 - \eta_t\,p''$.
 
 use super::{ClassResponse, Response, ThetaGrid};
-use crate::exact::{ClassError, GapFunction};
+use crate::exact::{ClassError, ClassFunction};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ThinIncompressible;
@@ -36,12 +36,12 @@ impl Response for ThinIncompressible {
 }
 
 impl ClassResponse for ThinIncompressible {
-    fn first_order_gap(&self, p0: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
-        Ok((
-            p0.derivative()
-                .derivative()
-                .scale(&crate::exact::Rational::from(-1)),
-            0,
-        ))
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
+        Ok(p.derivative()
+            .derivative()
+            .scale(&crate::exact::Rational::from(-1)))
     }
 }

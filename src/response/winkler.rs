@@ -1,7 +1,7 @@
 //! The thin compressible (Winkler) layer: $K[p] = p$, $\hat K = 1$ (paper §3).
 
 use super::{ClassResponse, Response, ThetaGrid};
-use crate::exact::{ClassError, GapFunction};
+use crate::exact::{ClassError, ClassFunction};
 
 /// The local "mattress" response $h_1 = p$.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -23,7 +23,10 @@ impl Response for Winkler {
 }
 
 impl ClassResponse for Winkler {
-    fn first_order_gap(&self, p0: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
-        Ok((p0.clone(), 0))
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
+        Ok(p.clone())
     }
 }

@@ -195,7 +195,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             Series::load(
                 "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + C_2\\eta^2 + O(\\eta^3)",
                 d
-                    .load_constant
+                    .flux_constant
                     .iter()
                     .map(|c| Quantity::Number(crate::exact::PiMultiple::rational(c.clone())))
                     .chain([numeric(&higher.load2)])

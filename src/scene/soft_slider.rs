@@ -146,7 +146,7 @@ pub fn report(s: &SoftSlider) -> Report {
         "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{d}{dx}\\frac{1}{1+x^2}$ and $\\mathcal H[\\frac{1}{1+x^2}] = \\frac{x}{1+x^2}$, $h_1 = K[p_0] = \\frac{2\\pi x}{1+x^2}$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.".into(),
         format!(
             "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right)$, so $L_1 = {}$.",
-            PiMultiple::new(f.load1.clone(), f.pi_power).to_latex(),
+            PiMultiple::new(f.flux_constant1.clone(), f.pi_power).to_latex(),
             formula::latex(&f.pressure1),
             l1.to_latex()
         ),

@@ -252,7 +252,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         }),
     });
 
-    let (scalar, mut notes) = scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
+    let (scalar, mut notes) = scalar_facts(&s.lift_over_pi, &s.flux_constant, &s.torque_over_pi);
     facts.extend(scalar);
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
 
@@ -266,19 +266,19 @@ pub fn report(s: &ThinLayerSeries) -> Report {
             "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The load constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
             format!(
                 "Order $\\eta^0$: $(1+x^2)^3 p_0' = C_0 - 6(1+x^2)$; solvability gives $C_0 = {}$ and $p_0 = {}$.",
-                s.load_constant[0],
+                s.flux_constant[0],
                 formula::latex(&s.pressure[0])
             ),
             format!(
                 "Order $\\eta^1$: $(1+x^2)^3 p_1' = C_1 - 6p_0 - 3(1+x^2)^2 p_0\\,p_0'$; solvability gives $C_1 = {}$ and $p_1 = {}$, so $L_1 = \\int p_1\\,dx = {}$.",
-                s.load_constant[1],
+                s.flux_constant[1],
                 formula::latex(&s.pressure[1]),
                 PiMultiple::new(s.lift_over_pi[1].clone(), 1).to_latex()
             ),
         ],
         series: scalar_series(
             &s.lift_over_pi,
-            &s.load_constant,
+            &s.flux_constant,
             &s.torque_over_pi,
             Some(&s.pressure),
         ),
@@ -294,7 +294,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
 /// from the multimodular engine, without the pressure terms.
 pub fn lift_report(l: &ThinLayerLift) -> Report {
     let k_max = l.lift_over_pi.len() - 1;
-    let (facts, mut notes) = scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
+    let (facts, mut notes) = scalar_facts(&l.lift_over_pi, &l.flux_constant, &l.torque_over_pi);
     if notes[0].contains("computed, not assumed") {
         // This engine keeps each term with one parity, so these zeros are its structure; the
         // full engine (without --lift-only) computes and checks them.
@@ -317,7 +317,7 @@ pub fn lift_report(l: &ThinLayerLift) -> Report {
     r.method = vec![
         "The recursion of the exact engine (order $k$: $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$, $t = 1/(1+x^2)$, $g_k = t\\,p_{k-1}$, $G = g^3$) is run modulo word-size primes, each term held as its values at roots of unity so that every product is pointwise. Only $L_k/\\pi$, $C_k$ and $\\Gamma_k/\\pi$ are rebuilt, by Chinese remaindering and rational reconstruction.".into(),
     ];
-    r.series = scalar_series(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi, None);
+    r.series = scalar_series(&l.lift_over_pi, &l.flux_constant, &l.torque_over_pi, None);
     r.facts = facts;
     r.notes = notes;
     r

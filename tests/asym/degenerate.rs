@@ -16,8 +16,8 @@ fn lift1(n: i64) -> PiCsc {
 fn n_equal_1_is_the_thin_layer() {
     let d = DegenerateFirstOrder::derive(1).unwrap();
     let s = ThinLayerSeries::derive(1, |_| {}).unwrap();
-    assert_eq!(d.load_constant[0], s.load_constant[0]);
-    assert_eq!(d.load_constant[1], s.load_constant[1]);
+    assert_eq!(d.flux_constant[0], s.flux_constant[0]);
+    assert_eq!(d.flux_constant[1], s.flux_constant[1]);
     assert_eq!(lift1(1).to_text(), "3π/8");
     assert_eq!(d.torque[0][0].to_f64(), s.torque_over_pi[0].to_f64() * PI);
     assert_eq!(
@@ -55,7 +55,7 @@ fn closed_forms_in_n_match_the_engine_for_n_1_to_60() {
         let g = Rational::ratio(3 * (2 * n - 3), n * n * (4 * n - 1));
         assert_eq!(d.torque[0], vec![PiCsc::new(g, &arg)], "Γ₀, n = {n}");
         assert_eq!(
-            d.load_constant[0],
+            d.flux_constant[0],
             Rational::ratio(24 * n, 4 * n - 1),
             "C₀, n = {n}"
         );
@@ -179,7 +179,7 @@ fn general_closed_forms_are_derived_and_print_factored() {
             vec![PiCsc::new(g.torque0.eval(&x), &arg)],
             "Γ₀, n = {n}"
         );
-        assert_eq!(d.load_constant[0], g.load0.eval(&x), "C₀, n = {n}");
+        assert_eq!(d.flux_constant[0], g.load0.eval(&x), "C₀, n = {n}");
     }
 }
 
@@ -251,7 +251,7 @@ fn first_order_confirmed_to_25_digits_by_double_double_quadrature() {
         let g0 = whole_line(&|x, t| x * p0(x, t));
         // C₀ = 6∫t²/∫t³ by the same quadrature, against the engine's exact rational.
         let c0 = Dd::new(6.0) * whole_line(&|_, t| t.powi(2)) / whole_line(&|_, t| t.powi(3));
-        let c0_rel = ((c0 - to_dd(&d.load_constant[0])) / c0).abs().to_f64();
+        let c0_rel = ((c0 - to_dd(&d.flux_constant[0])) / c0).abs().to_f64();
         assert!(c0_rel < 1e-25, "n = {n}: C₀ relative difference {c0_rel:e}");
         let sum =
             |v: &[(Rational, Rational)]| v.iter().fold(Dd::ZERO, |s, (a, q)| s + pi_csc_dd(a, q));
@@ -284,7 +284,7 @@ fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
     let h = asym::numeric::degenerate::higher_orders(1, 128);
     let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
     let l3 = s.lift_over_pi[3].to_f64() * PI;
-    let c2 = s.load_constant[2].to_f64();
+    let c2 = s.flux_constant[2].to_f64();
     eprintln!("L3 {:?} exact {l3}; C2 {:?} exact {c2}", h.lift3, h.load2);
     assert!(
         (h.lift3.value - l3).abs() <= h.lift3.error,

@@ -31,7 +31,7 @@ fn lift_load_and_torque_through_order_9_agree_with_cauchy_integrals_of_full_solv
             ),
             (
                 "C",
-                exact.load_constant[k].to_f64(),
+                exact.flux_constant[k].to_f64(),
                 numeric.load_constant.coefficients[k],
             ),
             (

@@ -535,7 +535,7 @@ fn spectral_orders_reproduce_the_exact_thin_layer_through_third_order() {
             s.lift[k]
         );
     }
-    assert!((s.load[2] - exact.load_constant[2].to_f64()).abs() < 1e-11);
+    assert!((s.load[2] - exact.flux_constant[2].to_f64()).abs() < 1e-11);
 }
 
 /// `HalfSpace::first_order_gap` is the response of the pressure it is given (it used to return

@@ -10,7 +10,7 @@ fn multimodular_scalars_equal_the_exact_engine_through_order_41() {
     let exact = ThinLayerSeries::derive(41, |_| {}).unwrap();
     let modular = ThinLayerLift::derive(41, |_, _| {}).unwrap();
     assert_eq!(modular.lift_over_pi, exact.lift_over_pi);
-    assert_eq!(modular.load_constant, exact.load_constant);
+    assert_eq!(modular.flux_constant, exact.flux_constant);
     assert_eq!(modular.torque_over_pi, exact.torque_over_pi);
 }
 
@@ -19,7 +19,7 @@ fn multimodular_scalars_equal_the_exact_engine_through_order_41() {
 fn first_orders_and_smallest_k() {
     let one = ThinLayerLift::derive(1, |_, _| {}).unwrap();
     assert_eq!(one.lift_over_pi[1].to_string(), "3/8");
-    assert_eq!(one.load_constant.len(), 2);
+    assert_eq!(one.flux_constant.len(), 2);
     assert!(ThinLayerLift::derive(0, |_, _| {}).is_err());
     assert!(ThinLayerLift::derive(asym::perturb::MAX_ORDER + 1, |_, _| {}).is_err());
 }

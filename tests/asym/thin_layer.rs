@@ -31,11 +31,11 @@ fn paper_results_section_3() {
     // L = 3π/8 η + …
     assert_eq!(s.lift_over_pi[0], Rational::zero());
     assert_eq!(s.lift_over_pi[1], Rational::ratio(3, 8));
-    assert_eq!(s.load_constant[0], Rational::from(8));
+    assert_eq!(s.flux_constant[0], Rational::from(8));
     assert_eq!(s.torque_over_pi[0], Rational::one());
     // Beyond the paper: the next terms, exact (confirmed independently in `independent`).
     assert_eq!(s.lift_over_pi[3], Rational::ratio(-2283, 2048));
-    assert_eq!(s.load_constant[2], Rational::ratio(957, 160));
+    assert_eq!(s.flux_constant[2], Rational::ratio(957, 160));
     assert_eq!(s.torque_over_pi[2], Rational::ratio(-273, 640));
 }
 
@@ -60,7 +60,7 @@ fn symmetry_zeros_hold_through_order_40() {
             assert!(s.pressure[k].even().is_zero(), "p_{k} should be odd");
         } else {
             assert!(s.torque_over_pi[k].is_zero(), "Γ_{k} ≠ 0");
-            assert!(s.load_constant[k].is_zero(), "C_{k} ≠ 0");
+            assert!(s.flux_constant[k].is_zero(), "C_{k} ≠ 0");
             assert!(s.pressure[k].odd().is_zero(), "p_{k} should be even");
             assert!(!s.lift_over_pi[k].is_zero(), "L_{k} vanished");
         }
@@ -97,7 +97,7 @@ fn every_order_solves_its_equation_exactly() {
             }
         }
         let rhs = t(3)
-            .scale(&s.load_constant[k])
+            .scale(&s.flux_constant[k])
             .sub(&g[k].times_t_power(2).scale(&Rational::from(6)));
         assert_eq!(lhs, rhs, "order {k}");
     }

@@ -1,0 +1,155 @@
+//! The undeformed gap $h_0$: one axis of a scene (the other is the [`crate::response::Response`]).
+//!
+//! A contact is the rigid shape the soft solid deforms. Every engine asks of it what it needs:
+//!
+//! - all: $h_0$ itself, as a function ([`Contact::gap`]);
+//! - the exact engine ([`crate::perturb::recursion`]): the exact class of functions of $x$ built on
+//!   $t = 1/h_0$ in which the pressure terms live, through [`ExactContact`] — the cylinder
+//!   ($n = 1$, the thin layer's class with its fast paths) and the degenerate contacts
+//!   $1 + x^{2n}$ for every $n$;
+//! - the grid engines: the gap on their nodes.
+//!
+//! **Design.** [`Contact`] is an enum of the known geometries, so that a scene, a report or a
+//! command names its contact by value and its parameter ranges are declared once, here. An
+//! engine that is exact for a geometry implements [`ExactContact`] on that geometry's own type
+//! (the associated class differs per geometry). The sphere $1 + r^2$ (axisymmetric, in $r$) and an
+//! elastic shell join as further variants, each with its own type and, where its pressure terms
+//! stay in a closed class, its own [`ExactContact`] implementation.
+
+use crate::exact::{ClassFunction, GapFunction, Poly, Rational};
+use crate::perturb::degenerate::DegenerateFn;
+
+/// The accepted exponents $n$ of $h_0 = 1 + x^{2n}$: $1 \le n \le 200$ (beyond, $\csc(3\pi/2n)$
+/// and the class's $2n$ parts grow without physical interest; the range is the one
+/// [`crate::perturb::degenerate::MAX_N`] enforces).
+pub const N_RANGE: std::ops::RangeInclusive<u32> = 1..=crate::perturb::degenerate::MAX_N;
+
+/// The accepted eccentricities $\varepsilon$ of the journal gap $1 + \varepsilon\cos\theta$:
+/// $0 \le \varepsilon < 1$ (at $\varepsilon = 1$ the gap closes).
+pub const ECCENTRICITY_RANGE: std::ops::Range<f64> = 0.0..1.0;
+
+/// The undeformed gap of a scene.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Contact {
+    /// $h_0 = 1 + x^{2n}$ on the line ($n = 1$: the cylinder).
+    Degenerate(DegenerateContact),
+    /// The periodic journal-bearing gap.
+    Journal(JournalContact),
+}
+
+impl Contact {
+    /// $h_0$ at the point `x` (the line's $x$, or the journal's angle $\theta$).
+    pub fn gap(&self, x: f64) -> f64 {
+        match self {
+            Contact::Degenerate(d) => d.gap(x),
+            Contact::Journal(j) => j.gap(x),
+        }
+    }
+    /// Whether the contact is periodic (the journal) rather than on the whole line.
+    pub fn is_periodic(&self) -> bool {
+        matches!(self, Contact::Journal(_))
+    }
+}
+
+/// Where a contact parameter is outside its declared range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ContactError {
+    #[error("n = {0} is out of range: n accepts an integer from {lo} to {hi}", lo = N_RANGE.start(), hi = N_RANGE.end())]
+    Exponent(i64),
+    #[error("ε = {0} is out of range: ε accepts a number with 0 ≤ ε < 1")]
+    Eccentricity(f64),
+}
+
+/// $h_0 = 1 + x^{2n}$: the cylinder for $n = 1$, flatter contacts (paper §4) for $n \ge 2$.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DegenerateContact {
+    n: u32,
+}
+
+impl DegenerateContact {
+    /// Refuses $n$ outside [`N_RANGE`].
+    pub fn new(n: i64) -> Result<Self, ContactError> {
+        match u32::try_from(n) {
+            Ok(m) if N_RANGE.contains(&m) => Ok(DegenerateContact { n: m }),
+            _ => Err(ContactError::Exponent(n)),
+        }
+    }
+    /// The cylinder, $h_0 = 1 + x^2$.
+    pub fn cylinder() -> Self {
+        DegenerateContact { n: 1 }
+    }
+    pub fn n(&self) -> u32 {
+        self.n
+    }
+    pub fn gap(&self, x: f64) -> f64 {
+        1.0 + x.powi(2 * self.n as i32)
+    }
+}
+
+/// $h_0 = 1 + \varepsilon\cos\theta$, the journal bearing's gap over the clearance (periodic in
+/// $\theta$; its exact ε-series lives in [`crate::perturb::journal`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JournalContact {
+    eccentricity: f64,
+}
+
+impl JournalContact {
+    /// Refuses $\varepsilon$ outside [`ECCENTRICITY_RANGE`] and non-finite values.
+    pub fn new(eccentricity: f64) -> Result<Self, ContactError> {
+        if ECCENTRICITY_RANGE.contains(&eccentricity) {
+            Ok(JournalContact { eccentricity })
+        } else {
+            Err(ContactError::Eccentricity(eccentricity))
+        }
+    }
+    pub fn eccentricity(&self) -> f64 {
+        self.eccentricity
+    }
+    pub fn gap(&self, theta: f64) -> f64 {
+        1.0 + self.eccentricity * theta.cos()
+    }
+}
+
+/// A contact whose pressure terms the exact engine can carry: the class of functions of $x$ on
+/// $t = 1/h_0$ and its constructors.
+pub trait ExactContact {
+    type Class: ClassFunction;
+    /// $c\,t^m$ in the class.
+    fn t_power(&self, c: Rational, m: usize) -> Self::Class;
+}
+
+/// The cylinder in the thin layer's class $E(t) + x\,O(t)$ (with its fast paths).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Cylinder;
+
+impl ExactContact for Cylinder {
+    type Class = GapFunction;
+    fn t_power(&self, c: Rational, m: usize) -> GapFunction {
+        GapFunction::t_power(c, m)
+    }
+}
+
+impl ExactContact for DegenerateContact {
+    type Class = DegenerateFn;
+    fn t_power(&self, c: Rational, m: usize) -> DegenerateFn {
+        DegenerateFn::from_parts(self.n, vec![Poly::monomial(c, m)])
+    }
+}
+
+impl From<Cylinder> for Contact {
+    fn from(_: Cylinder) -> Contact {
+        Contact::Degenerate(DegenerateContact::cylinder())
+    }
+}
+
+impl From<DegenerateContact> for Contact {
+    fn from(d: DegenerateContact) -> Contact {
+        Contact::Degenerate(d)
+    }
+}
+
+impl From<JournalContact> for Contact {
+    fn from(j: JournalContact) -> Contact {
+        Contact::Journal(j)
+    }
+}
