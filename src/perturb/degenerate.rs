@@ -297,61 +297,32 @@ pub struct DegenerateFirstOrder {
     pub torque0_raw: Vec<(Rational, Rational)>,
 }
 
-/// The single-constant value of a sum that must have one term (or none).
-fn single(v: &[PiCsc], what: &'static str) -> Result<Option<PiCsc>, DegenerateError> {
-    match v {
-        [] => Ok(None),
-        [c] => Ok(Some(c.clone())),
-        _ => Err(DegenerateError::Class(what)),
-    }
-}
-
 impl DegenerateFirstOrder {
+    /// The first order by the one recursion ([`crate::perturb::recursion`]) on
+    /// [`crate::contact::DegenerateContact`] with the Winkler response.
     pub fn derive(n: i64) -> Result<Self, DegenerateError> {
-        if !(1..=MAX_N as i64).contains(&n) {
-            return Err(DegenerateError::OutOfRange(n));
-        }
-        let n = n as u32;
-        let t = |c: i64, m: usize| DegenerateFn::monomial(n, Rational::from(c), 0, m);
-        // Solvability of p₀′ = C₀t³ − 6t²: C₀ = 6∫t² / ∫t³ (the same constant π csc(π/2n)).
-        let i2 = single(&t(1, 2).integral()?, "∫t²")?.expect("∫t² > 0");
-        let i3 = single(&t(1, 3).integral()?, "∫t³")?.expect("∫t³ > 0");
-        let c0 = &(&Rational::from(6) * i2.coeff()) / i3.coeff();
-        let dp0 = t(0, 0).add(&t(1, 3).scale(&c0)).add(&t(-6, 2));
-        let p0 = dp0.antiderivative_of_even()?;
-        // p₁′ without C₁: −6t³p₀ − 3t p₀ p₀′; its even part fixes C₁ by solvability.
-        let rest = t(1, 3)
-            .mul(&p0)?
-            .scale(&Rational::from(-6))
-            .add(&t(1, 1).mul(&p0)?.mul(&dp0)?.scale(&Rational::from(-3)));
-        let c1 = match single(&rest.integral()?, "∫p₁′")? {
-            None => Rational::zero(),
-            Some(v) => -(v.coeff() / i3.coeff()),
+        let contact = crate::contact::DegenerateContact::new(n)
+            .map_err(|_| DegenerateError::OutOfRange(n))?;
+        let n = contact.n();
+        let s = crate::perturb::recursion::derive(&contact, &crate::response::Winkler, 1, |_| {})?;
+        let p0 = s.pressure[0].clone();
+        let dp1 = s.pressure_slope[1].clone();
+        let canonical = |v: &[(Rational, Rational)]| -> Vec<PiCsc> {
+            v.iter().map(|(a, q)| PiCsc::new(q.clone(), a)).collect()
         };
-        let dp1 = rest.add(&t(1, 3).scale(&c1));
+        // L₁ = −∫x p₁′ as it arises (a = 3/2n for n ≥ 2): the input of the closed forms in n.
         let lift1_raw: Vec<(Rational, Rational)> = dp1
             .times_x()?
             .integral_raw()?
             .into_iter()
             .map(|(a, q)| (a, -q))
             .collect();
-        let lift1 = lift1_raw
-            .iter()
-            .map(|(a, q)| PiCsc::new(q.clone(), a))
-            .collect();
-        let torque0_raw = p0.times_x()?.integral_raw()?;
-        let torque1 = dp1
-            .times_x()?
-            .times_x()?
-            .integral()?
-            .into_iter()
-            .map(|c| c.scaled(&Rational::ratio(-1, 2)))
-            .collect();
+        let torque0_raw = s.torque[0].clone();
         Ok(DegenerateFirstOrder {
             n,
-            flux_constant: [c0, c1],
-            lift: [p0.integral()?, lift1],
-            torque: [p0.times_x()?.integral()?, torque1],
+            flux_constant: [s.flux_constant[0].clone(), s.flux_constant[1].clone()],
+            lift: [canonical(&s.lift[0]), canonical(&s.lift[1])],
+            torque: [canonical(&s.torque[0]), canonical(&s.torque[1])],
             lift1_raw,
             torque0_raw,
             pressure: p0,
