@@ -432,13 +432,32 @@ mod tests {
         assert_eq!(crt.reconstruct(&v), x);
         // A cyclic convolution of length 8 by NTT equals the direct one.
         let q = &qs[0];
-        // The planned transform is the same map as the plain one, and inverts.
-        let plan = NttPlan::new(q, 16);
-        let x: Vec<u64> = (0..16u64).map(|i| q.enter(i * i + 3)).collect();
+        // The planned transform is the DFT X_k = Σ_j x_j ω^{jk}, computed here independently
+        // of the plan and of Montgomery arithmetic: O(n²) in plain u128 arithmetic mod p, with
+        // ω checked to be a primitive 16th root of unity. It also inverts.
+        let n = 16usize;
+        let plan = NttPlan::new(q, n);
+        let mulmod = |a: u64, b: u64| ((a as u128 * b as u128) % q.p as u128) as u64;
+        let powmod = |b: u64, e: usize| (0..e).fold(1u64, |acc, _| mulmod(acc, b));
+        let omega = q.leave(q.root_of_unity(n));
+        assert_eq!(powmod(omega, n), 1);
+        assert_eq!(powmod(omega, n / 2), q.p - 1, "ω is primitive");
+        let plain: Vec<u64> = (0..n as u64).map(|i| i * i + 3).collect();
+        let naive: Vec<u64> = (0..n)
+            .map(|k| {
+                (0..n).fold(0u64, |acc, j| {
+                    ((acc as u128 + mulmod(plain[j], powmod(omega, j * k % n)) as u128)
+                        % q.p as u128) as u64
+                })
+            })
+            .collect();
+        let x: Vec<u64> = plain.iter().map(|&v| q.enter(v)).collect();
         let (mut y, mut z) = (x.clone(), x.clone());
         ntt(&mut y, q, false);
         plan.forward(&mut z);
-        assert_eq!(y, z);
+        let planned: Vec<u64> = z.iter().map(|&v| q.leave(v)).collect();
+        assert_eq!(planned, naive, "planned NTT against the naive DFT");
+        assert_eq!(y, z, "ntt() is the planned transform");
         plan.inverse(&mut z);
         assert_eq!(z, x);
         let a: Vec<u64> = (1..=8).map(|i| q.enter(i)).collect();

@@ -11,9 +11,10 @@
 //! response. Composite Gauss–Legendre on panels that double in width from each such scale
 //! converges geometrically; the error estimate is the panel-wise difference between the
 //! 20- and 40-point rules (the 40-point value is reported) plus the truncated tail and a
-//! rounding floor.
+//! rounding floor. The tail is bounded analytically (proved); the rule difference is
+//! numerical evidence, not a proof, so the whole is an [`ErrorKind::Estimate`](crate::value::ErrorKind).
 
-use super::degenerate::Estimate;
+use crate::value::Estimate;
 use std::sync::OnceLock;
 
 /// Where the wavenumber integral is truncated; the tail beyond is bounded analytically.
@@ -127,7 +128,8 @@ pub fn moment_integral(symbol: &dyn Fn(f64) -> f64, scales: &[f64], tail: f64) -
     (fine, error)
 }
 
-/// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$ with its error bound.
+/// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$ with its error estimate (the tail
+/// part of it is proved, the rule difference is not).
 pub fn first_order_lift(
     symbol: &dyn Fn(f64) -> f64,
     scales: &[f64],
@@ -136,13 +138,13 @@ pub fn first_order_lift(
 ) -> Estimate {
     let (v, e) = moment_integral(symbol, scales, tail);
     let half_pi = std::f64::consts::FRAC_PI_2;
-    Estimate {
-        value: half_pi * v,
-        error: half_pi * e + 2.0 * f64::EPSILON * (half_pi * v).abs(),
-        method: format!(
-            "wavenumber integral L₁ = (π/2)∫₀^∞ k⁴e^(−2k) K̂(k) dk ({what}), composite Gauss–Legendre (40 points per panel; error: change from 20 points, plus tail beyond k = {K_MAX})"
+    Estimate::estimate(
+        half_pi * v,
+        half_pi * e + 2.0 * f64::EPSILON * (half_pi * v).abs(),
+        format!(
+            "wavenumber integral L₁ = (π/2)∫₀^∞ k⁴e^(−2k) K̂(k) dk ({what}), composite Gauss–Legendre (40 points per panel; error estimate: change from 20 points, plus the proved tail bound beyond k = {K_MAX})"
         ),
-    }
+    )
 }
 
 #[cfg(test)]
@@ -154,10 +156,10 @@ mod tests {
         let pi = std::f64::consts::PI;
         let tail = moment4_tail(K_MAX);
         let w = first_order_lift(&|_| 1.0, &[], tail, "Winkler");
-        assert!((w.value - 3.0 * pi / 8.0).abs() < 1e-15, "{w:?}");
-        assert!(w.error < 1e-13);
+        assert!((w.value() - 3.0 * pi / 8.0).abs() < 1e-15, "{w:?}");
+        assert!(w.error() < 1e-13);
         let h = first_order_lift(&|k| 2.0 * pi / k, &[], tail, "half-space");
-        assert!((h.value - 3.0 * pi * pi / 8.0).abs() < 1e-14, "{h:?}");
+        assert!((h.value() - 3.0 * pi * pi / 8.0).abs() < 1e-14, "{h:?}");
     }
 
     #[test]

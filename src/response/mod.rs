@@ -38,7 +38,7 @@ pub use poroelastic::PoroelasticLayer;
 pub use thin_incompressible::ThinIncompressible;
 pub use winkler::Winkler;
 
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 
 /// A translation-invariant linear response $h_1 = K[p]$, through its Fourier symbol.
 pub trait Response {
@@ -71,7 +71,9 @@ pub trait Response {
         None
     }
 
-    /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error bound.
+    /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error estimate (kind
+    /// [`crate::value::ErrorKind::Estimate`]: the tail is proved, the quadrature rule difference
+    /// is not).
     fn first_order_lift(&self) -> Estimate {
         crate::numeric::wavenumber::first_order_lift(
             &|k| self.symbol(k),

@@ -12,7 +12,7 @@ pub struct SoftSlider {
     pub y: f64,
     pub first: crate::response::ExactFirstOrder,
     /// $L_1$ by the wavenumber integral (independent of the class engine).
-    pub lift1_wavenumber: Estimate,
+    pub lift1_wavenumber: crate::value::Estimate,
     /// $L_3$ at this $Y$.
     pub lift3: Estimate,
     /// $a$ in $L_3(Y) = a - \frac{27\pi^4}{64}\log Y$, i.e. $L_3(1)$.
@@ -197,8 +197,8 @@ pub fn report(s: &SoftSlider) -> Report {
             check: Some(format!(
                 "{}; confirmed by the wavenumber integral (π/2)∫k⁴e^(−2k)(2π/k)dk = {:.16} ± {:.1e}",
                 if ok_l1 { "agrees with the paper's 3π²/8 (§5)" } else { "DIFFERS from the paper's 3π²/8" },
-                s.lift1_wavenumber.value,
-                s.lift1_wavenumber.error
+                s.lift1_wavenumber.value(),
+                s.lift1_wavenumber.error()
             )),
         },
         Fact {
