@@ -7,7 +7,9 @@ use asym::exact::{ClassFunction, GapFunction, Rational};
 use asym::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn};
 use asym::perturb::recursion;
 use asym::perturb::{ThinLayerLift, ThinLayerSeries};
-use asym::response::{exact_first_order, HalfSpace, Response, ThinIncompressible, Winkler};
+use asym::response::{
+    exact_first_order, HalfSpace, Response, ThetaGrid, ThinIncompressible, Winkler,
+};
 use std::f64::consts::PI;
 
 /// $\frac1\pi\int f\,dx$ for a function of the $n = 1$ general class, where every integral is
@@ -183,4 +185,186 @@ fn half_space_refuses_a_flatter_contact() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("order 1"), "{e}");
+}
+
+/// A plain Fourier grid on $x = \tan\theta$, $\theta_j = -\frac\pi2 + (j+\frac12)\frac\pi N$ ($N$ odd),
+/// with $O(N^2)$ transforms: the [`ThetaGrid`] contract written independently of the engines.
+struct PlainGrid {
+    theta: Vec<f64>,
+    x: Vec<f64>,
+}
+
+impl PlainGrid {
+    fn new(n: usize) -> PlainGrid {
+        assert!(n % 2 == 1);
+        let theta: Vec<f64> = (0..n)
+            .map(|j| -PI / 2.0 + (j as f64 + 0.5) * PI / n as f64)
+            .collect();
+        let x = theta.iter().map(|t| t.tan()).collect();
+        PlainGrid { theta, x }
+    }
+    fn waves(&self) -> std::ops::RangeInclusive<i64> {
+        let m = (self.theta.len() / 2) as i64;
+        -m..=m
+    }
+    /// $c_k$ of $f = \sum_k c_k e^{2ik\theta}$.
+    fn coefficients(&self, f: &[f64]) -> Vec<(i64, num_complex::Complex64)> {
+        let n = f.len() as f64;
+        self.waves()
+            .map(|k| {
+                let c = f
+                    .iter()
+                    .zip(&self.theta)
+                    .map(|(v, t)| num_complex::Complex64::from_polar(*v, -2.0 * k as f64 * t))
+                    .sum::<num_complex::Complex64>()
+                    / n;
+                (k, c)
+            })
+            .collect()
+    }
+    fn at(c: &[(i64, num_complex::Complex64)], theta: f64) -> f64 {
+        c.iter()
+            .map(|(k, v)| (v * num_complex::Complex64::from_polar(1.0, 2.0 * *k as f64 * theta)).re)
+            .sum()
+    }
+    /// The series with each coefficient multiplied, minus its value at $x = \pm\infty$.
+    fn apply(
+        &self,
+        f: &[f64],
+        m: impl Fn(i64) -> num_complex::Complex64,
+        at_infinity: bool,
+    ) -> Vec<f64> {
+        let c: Vec<_> = self
+            .coefficients(f)
+            .into_iter()
+            .map(|(k, v)| (k, v * m(k)))
+            .collect();
+        let end = if at_infinity {
+            Self::at(&c, -PI / 2.0)
+        } else {
+            0.0
+        };
+        self.theta.iter().map(|t| Self::at(&c, *t) - end).collect()
+    }
+}
+
+impl ThetaGrid for PlainGrid {
+    fn nodes(&self) -> &[f64] {
+        &self.x
+    }
+    fn integral(&self, f: &[f64]) -> f64 {
+        let h = PI / f.len() as f64;
+        f.iter()
+            .zip(&self.x)
+            .map(|(v, x)| v * (1.0 + x * x))
+            .sum::<f64>()
+            * h
+    }
+    fn derivative(&self, f: &[f64]) -> Vec<f64> {
+        let d = self.apply(
+            f,
+            |k| num_complex::Complex64::new(0.0, 2.0 * k as f64),
+            false,
+        );
+        // d/dx = cos²θ d/dθ.
+        d.iter()
+            .zip(&self.x)
+            .map(|(v, x)| v / (1.0 + x * x))
+            .collect()
+    }
+    fn antiderivative(&self, f: &[f64]) -> Vec<f64> {
+        let g: Vec<f64> = f
+            .iter()
+            .zip(&self.x)
+            .map(|(v, x)| v * (1.0 + x * x))
+            .collect();
+        self.apply(
+            &g,
+            |k| {
+                if k == 0 {
+                    num_complex::Complex64::new(0.0, 0.0)
+                } else {
+                    1.0 / num_complex::Complex64::new(0.0, 2.0 * k as f64)
+                }
+            },
+            true,
+        )
+    }
+    fn hilbert(&self, f: &[f64]) -> Vec<f64> {
+        self.apply(
+            f,
+            |k| num_complex::Complex64::new(0.0, -(k.signum() as f64)),
+            true,
+        )
+    }
+}
+
+/// The grid hook of each class response against its exact class action, and the half-space's
+/// mean part against $K_Y[t] = \pi\log Y - \pi\log(1+x^2)$; a symbol-only response has no grid
+/// action.
+#[test]
+fn grid_actions_match_the_exact_class_actions() {
+    use asym::response::{ClassResponse, IncompressibleLayer};
+    let grid = PlainGrid::new(201);
+    let t = |c: i64, m: usize| GapFunction::t_power(Rational::from(c), m);
+    // A zero-mean class pressure (p₀ plus d/dx of t³) and a unit of mean, t/π.
+    let zero_mean = GapFunction::odd_part(asym::exact::Poly::from_i64(&[0, 0, 2]))
+        .unwrap()
+        .add(&t(1, 3).derivative());
+    let sample = |f: &dyn Fn(f64) -> f64| grid.nodes().iter().map(|&x| f(x)).collect::<Vec<f64>>();
+    let y = 1000.0;
+    let hs = HalfSpace::new(y).unwrap();
+    let p = sample(&|x| zero_mean.eval_f64(x) + 1.0 / (1.0 + x * x));
+    let on_grid = hs.on_grid(&grid, &p).unwrap();
+    let class = hs.act(&zero_mean).unwrap();
+    for (i, &x) in grid.nodes().iter().enumerate() {
+        let expect = PI * (class.eval_f64(x) + y.ln() - (x * x).ln_1p());
+        assert!(
+            (on_grid[i] - expect).abs() < 1e-10 * (1.0 + expect.abs()),
+            "half-space at x = {x}: {} vs {expect}",
+            on_grid[i]
+        );
+    }
+    let p0 = sample(&|x| zero_mean.eval_f64(x));
+    for (name, got, class) in [
+        (
+            "Winkler",
+            Winkler.on_grid(&grid, &p0).unwrap(),
+            Winkler.act(&zero_mean).unwrap(),
+        ),
+        (
+            "thin incompressible",
+            ThinIncompressible.on_grid(&grid, &p0).unwrap(),
+            ThinIncompressible.act(&zero_mean).unwrap(),
+        ),
+    ] {
+        for (i, &x) in grid.nodes().iter().enumerate() {
+            let expect = class.eval_f64(x);
+            assert!(
+                (got[i] - expect).abs() < 1e-9 * (1.0 + expect.abs()),
+                "{name} at x = {x}: {} vs {expect}",
+                got[i]
+            );
+        }
+    }
+    assert!(IncompressibleLayer::default().on_grid(&grid, &p0).is_none());
+}
+
+/// A computed first-order lift says how its error is known: the wavenumber quadrature is an
+/// estimate (its 20/40-point difference is not a proof), the poroelastic small-β expansion a
+/// proved bound.
+#[test]
+fn first_order_lift_error_kinds() {
+    use asym::response::PoroelasticLayer;
+    use asym::value::ErrorKind;
+    for e in [
+        Winkler.first_order_lift(),
+        HalfSpace::default().first_order_lift(),
+        PoroelasticLayer::new(1.0, 0.0).unwrap().lift_coefficient(),
+    ] {
+        assert_eq!(e.kind(), ErrorKind::Estimate, "{e:?}");
+        assert!(e.method().contains("estimate"), "{e:?}");
+    }
+    let fast = PoroelasticLayer::new(1e-6, 0.0).unwrap().lift_coefficient();
+    assert_eq!(fast.kind(), ErrorKind::Bound, "{fast:?}");
 }
