@@ -25,6 +25,15 @@ use crate::perturb::degenerate::DegenerateFn;
 /// (`cargo bench`), so the `gmp` build never switches.
 pub const SPECTRAL_FROM: usize = if cfg!(feature = "gmp") { 1000 } else { 12 };
 
+/// One term $w\,f g$ of a dot product, with the cached spectra of $f$ and $g$.
+pub type DotTerm<'a, F> = (
+    &'a F,
+    &'a <F as ClassFunction>::Spectra,
+    &'a F,
+    &'a <F as ClassFunction>::Spectra,
+    Rational,
+);
+
 /// A class of functions closed under the operations of the exact recursion.
 pub trait ClassFunction: Clone + Sized {
     /// The exact value of $\int_{\mathbb R} f\,dx$.
@@ -57,10 +66,7 @@ pub trait ClassFunction: Clone + Sized {
     /// The Hilbert transform on the line, where it maps into the class.
     fn hilbert(&self) -> Result<Self, ClassError>;
     /// $\sum_i w_i f_i g_i$ at recursion order `order` (which picks the fast path).
-    fn dot(
-        terms: &[(&Self, &Self::Spectra, &Self, &Self::Spectra, Rational)],
-        order: usize,
-    ) -> Result<Self, ClassError>;
+    fn dot(terms: &[DotTerm<'_, Self>], order: usize) -> Result<Self, ClassError>;
 }
 
 impl ClassFunction for GapFunction {

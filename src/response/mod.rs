@@ -1,13 +1,18 @@
-//! Linear responses of a soft solid to the film pressure: $h = 1 + x^2 + \eta\,K[p]$.
+//! Linear responses of a soft solid to the film pressure: $h = h_0 + \eta\,K[p]$.
 //!
-//! Each material model is one type; a scene asks of it only what it needs:
+//! A response is one axis of a scene (the other is the [`crate::contact::Contact`]). Each
+//! material model is one type and offers what it has, in three forms, one per engine:
 //!
-//! - every model is translation invariant and gives the even part of its Fourier symbol,
-//!   $\hat K(k)$ ([`Response`]), from which the first-order lift is one wavenumber integral;
-//! - the models whose first-order gap $K[p_0]$ stays in the exact class $E(t) + x\,O(t)$,
-//!   $t = 1/(1+x^2)$ — Winkler, the half-space (soft slider) and the thin incompressible
-//!   limit — also give it exactly ([`ClassResponse`]), and [`exact_first_order`] derives
-//!   $C_1$, $p_1$ and $L_1$ exactly from it.
+//! - its Fourier symbol: every model is translation invariant and gives the even part of
+//!   $\hat K(k)$ ([`Response::symbol`]), from which the first-order lift is one wavenumber
+//!   integral ([`Response::first_order_lift`]);
+//! - its exact action on a contact's function class, $K[f] = \pi^a A[f]$ with $A$ rational
+//!   ([`ClassResponse`]) — Winkler and the thin incompressible limit on every class, the
+//!   half-space (soft slider) on the cylinder's $E(t) + x\,O(t)$ — which the one exact recursion
+//!   ([`crate::perturb::recursion`]) runs on, and [`exact_first_order`] takes $C_1$, $p_1$ and
+//!   $L_1$ from;
+//! - its action on a grid engine's samples ([`Response::on_grid`] through [`ThetaGrid`]) for
+//!   the orders and contacts where no exact class action exists.
 //!
 //! ## The first-order lift of any linear response
 //! Integrated once, the Reynolds equation is $h^3p' = C - 6h$. At order $\eta^0$,
