@@ -17,13 +17,15 @@
 //! | [`IncompressibleLayer::ZETA`] | relative thickness $\zeta$ | $\zeta > 0$ |
 //! | [`PoroelasticLayer::GAMMA`], [`PoroelasticLayer::ALPHA`] | time ratio $\gamma$, fluid fraction $\alpha$ | $\gamma \ge 0$, $0 \le \alpha < 1$ |
 //! | [`ThinLayerLift::ORDERS`], [`ThinLayerSeries::ORDERS`] | highest order $K$ | $1..=150$, $1..=101$ |
-//! | [`DegenerateFirstOrder::N`] | exponent $n$ of $1 + x^{2n}$ (exact) | $1..=200$ |
+//! | [`DegenerateContact::N`] (= [`DegenerateFirstOrder::N`]) | exponent $n$ of $1 + x^{2n}$ (exact) | $1..=200$ |
+//! | [`JournalContact::ECCENTRICITY`] | eccentricity of $1 + \varepsilon\cos\theta$ | $[0, 1)$ |
 //! | [`RigidGap::EXPONENT`] | exponent $n$ of $1 + x^{2n}$ (solver) | $1..=12$ |
 //! | [`RefinedParams::SOFTNESS`], [`RefinedParams::TOLERANCE`] | $\eta$, relative error of the lift | $[0, 10^4]$, $[10^{-13}, 10^{-2}]$ |
 //! | [`Resummation::ORDERS`] | orders of the resummed series | $11..=81$ |
 //! | [`ViscoelasticLayer::DE`] | Deborah number $\mathrm{De}$ | $[0, 10^{150}]$ |
 //! | [`JournalBearing::EPS_X`], [`JournalBearing::EPS_Z`] | eccentricities | $[0, 1)$, $(-1, 1)$ |
 
+use crate::contact::{DegenerateContact, JournalContact};
 use crate::numeric::nonlinear::{smallest_max_nodes, RefinedParams, MAX_NODES};
 use crate::numeric::RigidGap;
 use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
@@ -250,13 +252,29 @@ impl ThinLayerSeries {
     );
 }
 
-impl DegenerateFirstOrder {
-    /// The exponent of the exact first order ([`MAX_N`]).
+impl DegenerateContact {
+    /// The exponent of $h_0 = 1 + x^{2n}$ for the exact engine ([`MAX_N`]: beyond it
+    /// $\csc(3\pi/2n)$ and the class's $2n$ parts grow without physical interest).
     pub const N: IntegerDomain = IntegerDomain::new(
         "n",
         "exponent n of the rigid gap 1 + x^(2n)",
         1,
         MAX_N as i64,
+    );
+}
+
+impl DegenerateFirstOrder {
+    /// The exponent of the exact first order: that of its contact.
+    pub const N: IntegerDomain = DegenerateContact::N;
+}
+
+impl JournalContact {
+    /// The eccentricity of the gap $1 + \varepsilon\cos\theta$ (at $\varepsilon = 1$ it closes).
+    pub const ECCENTRICITY: Domain = Domain::new(
+        "ε",
+        "eccentricity ε of the journal gap 1 + ε cos θ",
+        Bound::Closed(0.0),
+        Bound::Open(1.0),
     );
 }
 

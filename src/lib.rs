@@ -34,6 +34,7 @@
 //! assert_eq!(s.lift_over_pi[1], Rational::ratio(3, 8)); // L = 3π/8 η + …
 //! ```
 
+pub mod contact;
 pub mod domain;
 pub mod exact;
 pub mod export;

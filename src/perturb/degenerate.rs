@@ -33,6 +33,22 @@ pub enum DegenerateError {
     OutOfRange(#[from] crate::domain::DomainError),
     #[error("{0}")]
     Class(&'static str),
+    #[error(transparent)]
+    Recursion(#[from] crate::perturb::recursion::RecursionError),
+}
+
+impl From<DegenerateError> for crate::exact::ClassError {
+    fn from(e: DegenerateError) -> Self {
+        match e {
+            DegenerateError::Class(s) => crate::exact::ClassError::LeavesClass(s),
+            DegenerateError::OutOfRange(_) => {
+                crate::exact::ClassError::LeavesClass("the exponent n is out of range")
+            }
+            DegenerateError::Recursion(_) => {
+                crate::exact::ClassError::LeavesClass("the recursion failed")
+            }
+        }
+    }
 }
 
 impl DegenerateFn {
@@ -117,6 +133,61 @@ impl DegenerateFn {
             }
         }
         out
+    }
+
+    /// $A_s(t)$, the part of $x^s$ (zero for $s \ge 2n$).
+    pub fn part(&self, s: usize) -> Poly {
+        self.parts.get(s).cloned().unwrap_or_default()
+    }
+    /// $\sum_s x^s A_s(t)$ from the parts $A_0, A_1, \dots$ (at most $2n$ of them).
+    pub fn from_parts(n: u32, parts: Vec<Poly>) -> Self {
+        let mut f = DegenerateFn::zero(n);
+        assert!(parts.len() <= f.parts.len(), "at most 2n parts");
+        for (s, p) in parts.into_iter().enumerate() {
+            f.parts[s] = p;
+        }
+        f
+    }
+    /// $t^k f$.
+    pub fn times_t_power(&self, k: usize) -> Self {
+        DegenerateFn {
+            n: self.n,
+            parts: self.parts.iter().map(|a| a.shift_up(k)).collect(),
+        }
+    }
+    /// The antiderivative vanishing at $\pm\infty$ where the class holds it: the even part
+    /// $A_0(t)$ integrates to $x\,F(t)$ ([`DegenerateFn::antiderivative_of_even`]) and
+    /// $x^{2n-1}A(t)$ to $G(t)$ with $G' = -A/(2nt^2)$ (from $dt/dx = -2n\,x^{2n-1}t^2$), $G(0) = 0$.
+    /// `Ok(None)` when another part $x^s$, $0 < s < 2n - 1$, is present: its antiderivative is
+    /// hypergeometric, outside the class.
+    pub fn decaying_antiderivative_in_class(&self) -> Result<Option<Self>, DegenerateError> {
+        let top = 2 * self.n as usize - 1;
+        if (1..top).any(|s| !self.parts[s].is_zero()) {
+            return Ok(None);
+        }
+        let mut even = DegenerateFn::zero(self.n);
+        even.parts[0] = self.parts[0].clone();
+        let mut out = even.antiderivative_of_even()?;
+        let a = &self.parts[top];
+        if let Some(deg) = a.degree() {
+            if !a.coeff(0).is_zero() || !a.coeff(1).is_zero() {
+                return Err(DegenerateError::Class(
+                    "the x^(2n−1) part decays no faster than 1/x: no decaying antiderivative",
+                ));
+            }
+            let two_n = Rational::from(2 * self.n as i64);
+            let g: Vec<Rational> = (0..deg)
+                .map(|m| {
+                    if m == 0 {
+                        Rational::zero()
+                    } else {
+                        -(&a.coeff(m + 1) / &(&two_n * &Rational::from(m as i64)))
+                    }
+                })
+                .collect();
+            out.parts[0] = out.parts[0].add(&Poly::from_coeffs(&g));
+        }
+        Ok(Some(out))
     }
 
     /// $x f$.
@@ -213,7 +284,7 @@ impl DegenerateFn {
 pub struct DegenerateFirstOrder {
     pub n: u32,
     /// $C_0$, $C_1$.
-    pub load_constant: [Rational; 2],
+    pub flux_constant: [Rational; 2],
     /// $p_0$ and $p_1'$ ($p_1$ is not in the class for $n \ge 2$).
     pub pressure: DegenerateFn,
     pub pressure_slope_1: DegenerateFn,
@@ -227,58 +298,33 @@ pub struct DegenerateFirstOrder {
     pub torque0_raw: Vec<(Rational, Rational)>,
 }
 
-/// The single-constant value of a sum that must have one term (or none).
-fn single(v: &[PiCsc], what: &'static str) -> Result<Option<PiCsc>, DegenerateError> {
-    match v {
-        [] => Ok(None),
-        [c] => Ok(Some(c.clone())),
-        _ => Err(DegenerateError::Class(what)),
-    }
-}
-
 impl DegenerateFirstOrder {
+    /// The first order by the one recursion ([`crate::perturb::recursion`]) on
+    /// [`crate::contact::DegenerateContact`] with the Winkler response.
     pub fn derive(n: i64) -> Result<Self, DegenerateError> {
-        let n = Self::N.check(n)? as u32;
-        let t = |c: i64, m: usize| DegenerateFn::monomial(n, Rational::from(c), 0, m);
-        // Solvability of p₀′ = C₀t³ − 6t²: C₀ = 6∫t² / ∫t³ (the same constant π csc(π/2n)).
-        let i2 = single(&t(1, 2).integral()?, "∫t²")?.expect("∫t² > 0");
-        let i3 = single(&t(1, 3).integral()?, "∫t³")?.expect("∫t³ > 0");
-        let c0 = &(&Rational::from(6) * i2.coeff()) / i3.coeff();
-        let dp0 = t(0, 0).add(&t(1, 3).scale(&c0)).add(&t(-6, 2));
-        let p0 = dp0.antiderivative_of_even()?;
-        // p₁′ without C₁: −6t³p₀ − 3t p₀ p₀′; its even part fixes C₁ by solvability.
-        let rest = t(1, 3)
-            .mul(&p0)?
-            .scale(&Rational::from(-6))
-            .add(&t(1, 1).mul(&p0)?.mul(&dp0)?.scale(&Rational::from(-3)));
-        let c1 = match single(&rest.integral()?, "∫p₁′")? {
-            None => Rational::zero(),
-            Some(v) => -(v.coeff() / i3.coeff()),
+        let contact = crate::contact::DegenerateContact::new(n).map_err(|e| match e {
+            crate::contact::ContactError::OutOfRange(d) => DegenerateError::OutOfRange(d),
+        })?;
+        let n = contact.n();
+        let s = crate::perturb::recursion::derive(&contact, &crate::response::Winkler, 1, |_| {})?;
+        let p0 = s.pressure[0].clone();
+        let dp1 = s.pressure_slope[1].clone();
+        let canonical = |v: &[(Rational, Rational)]| -> Vec<PiCsc> {
+            v.iter().map(|(a, q)| PiCsc::new(q.clone(), a)).collect()
         };
-        let dp1 = rest.add(&t(1, 3).scale(&c1));
+        // L₁ = −∫x p₁′ as it arises (a = 3/2n for n ≥ 2): the input of the closed forms in n.
         let lift1_raw: Vec<(Rational, Rational)> = dp1
             .times_x()?
             .integral_raw()?
             .into_iter()
             .map(|(a, q)| (a, -q))
             .collect();
-        let lift1 = lift1_raw
-            .iter()
-            .map(|(a, q)| PiCsc::new(q.clone(), a))
-            .collect();
-        let torque0_raw = p0.times_x()?.integral_raw()?;
-        let torque1 = dp1
-            .times_x()?
-            .times_x()?
-            .integral()?
-            .into_iter()
-            .map(|c| c.scaled(&Rational::ratio(-1, 2)))
-            .collect();
+        let torque0_raw = s.torque[0].clone();
         Ok(DegenerateFirstOrder {
             n,
-            load_constant: [c0, c1],
-            lift: [p0.integral()?, lift1],
-            torque: [p0.times_x()?.integral()?, torque1],
+            flux_constant: [s.flux_constant[0].clone(), s.flux_constant[1].clone()],
+            lift: [canonical(&s.lift[0]), canonical(&s.lift[1])],
+            torque: [canonical(&s.torque[0]), canonical(&s.torque[1])],
             lift1_raw,
             torque0_raw,
             pressure: p0,
@@ -294,7 +340,7 @@ mod tests {
     #[test]
     fn paper_values_section_4() {
         let d2 = DegenerateFirstOrder::derive(2).unwrap();
-        assert_eq!(d2.load_constant[0], Rational::ratio(48, 7));
+        assert_eq!(d2.flux_constant[0], Rational::ratio(48, 7));
         // L = 351π/(784√2) η = 351√2π/1568 η.
         assert_eq!(
             d2.lift[1],
@@ -312,7 +358,7 @@ mod tests {
         let d3 = DegenerateFirstOrder::derive(3).unwrap();
         assert_eq!(d3.lift[1][0].to_text(), "273π/968");
         assert_eq!(d3.torque[0][0].to_text(), "π/11");
-        assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.load_constant[1].is_zero());
+        assert!(d3.lift[0].is_empty() && d3.torque[1].is_empty() && d3.flux_constant[1].is_zero());
     }
 }
 
@@ -363,7 +409,7 @@ impl DegenerateGeneral {
                 x.clone(),
                 single_at(&d.torque0_raw, "Γ₀ is not a multiple of π csc(3π/2n)")?,
             ));
-            c0.push((x.clone(), d.load_constant[0].clone()));
+            c0.push((x.clone(), d.flux_constant[0].clone()));
             let parts: Vec<(u32, &Poly)> = d.pressure.parts().collect();
             match parts.as_slice() {
                 [(1, p)] if p.degree() == Some(2) && p.valuation() == Some(2) => {

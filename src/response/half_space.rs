@@ -2,8 +2,8 @@
 //! $K[p](x) = \int p(x')\log\frac{Y}{(x-x')^2}\,dx'$, with symbol $\hat K = 2\pi/|k|$ on
 //! zero-mean pressures (the $\log Y$ part multiplies $\int p$ and first acts at order $\eta^2$).
 
-use super::{ClassResponse, ParameterError, Response};
-use crate::exact::{ClassError, GapFunction, Poly, Rational};
+use super::{ClassResponse, ParameterError, Response, ThetaGrid};
+use crate::exact::{ClassError, ClassFunction, GapFunction, Poly, Rational};
 
 /// A half-space with length parameter $Y = 2l^2(1-y^2)/(Rh_0)$ (eq. 5.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,16 +39,42 @@ impl Response for HalfSpace {
     fn symbol_bound_beyond(&self, k: f64) -> f64 {
         2.0 * std::f64::consts::PI / k
     }
+    /// The full kernel $K_Y$, mean included: with $\mu = \int f$, $f - \frac\mu\pi t$ has zero mean
+    /// and $K_Y[t] = \pi\log Y - \pi\log(1+x^2)$, $t = 1/(1+x^2)$.
+    fn on_grid(&self, grid: &dyn ThetaGrid, f: &[f64]) -> Option<Vec<f64>> {
+        use std::f64::consts::PI;
+        let x = grid.nodes();
+        let mu = grid.integral(f);
+        let zero_mean: Vec<f64> = f
+            .iter()
+            .zip(x)
+            .map(|(v, x)| v - mu / PI / (1.0 + x * x))
+            .collect();
+        let big_f = grid.antiderivative(&zero_mean);
+        let log_y = self.y.ln();
+        Some(
+            grid.hilbert(&big_f)
+                .into_iter()
+                .zip(x)
+                .map(|(hv, x)| -2.0 * PI * hv + mu * (log_y - (x * x).ln_1p()))
+                .collect(),
+        )
+    }
 }
 
 impl ClassResponse for HalfSpace {
+    fn pi_power(&self) -> u32 {
+        1
+    }
     /// $K[p] = -2\pi\,\mathcal H[F]$ with $F$ the decaying antiderivative of $p$ (which needs
     /// $\int p = 0$: otherwise $\log Y$ and $\log(1+x^2)$ enter and $K[p]$ leaves the class).
     /// For $p_0 = -\frac{d}{dx}t$: $K[p_0] = 2\pi\,\mathcal H[t] = 2\pi\,x\,t$. Returned with one power
-    /// of $\pi$.
-    fn first_order_gap(&self, p: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
-        let f = p.decaying_antiderivative()?;
-        Ok((hilbert(&f)?.scale(&Rational::from(-2)), 1))
+    /// of $\pi$. Only the cylinder's class is closed under $\mathcal H$.
+    fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
+        let f = p.decaying_antiderivative()?.ok_or(ClassError::LeavesClass(
+            "the antiderivative of the pressure leaves the class",
+        ))?;
+        Ok(f.hilbert()?.scale(&Rational::from(-2)))
     }
 }
 

@@ -1,13 +1,18 @@
-//! Linear responses of a soft solid to the film pressure: $h = 1 + x^2 + \eta\,K[p]$.
+//! Linear responses of a soft solid to the film pressure: $h = h_0 + \eta\,K[p]$.
 //!
-//! Each material model is one type; a scene asks of it only what it needs:
+//! A response is one axis of a scene (the other is the [`crate::contact::Contact`]). Each
+//! material model is one type and offers what it has, in three forms, one per engine:
 //!
-//! - every model is translation invariant and gives the even part of its Fourier symbol,
-//!   $\hat K(k)$ ([`Response`]), from which the first-order lift is one wavenumber integral;
-//! - the models whose first-order gap $K[p_0]$ stays in the exact class $E(t) + x\,O(t)$,
-//!   $t = 1/(1+x^2)$ — Winkler, the half-space (soft slider) and the thin incompressible
-//!   limit — also give it exactly ([`ClassResponse`]), and [`exact_first_order`] derives
-//!   $C_1$, $p_1$ and $L_1$ exactly from it.
+//! - its Fourier symbol: every model is translation invariant and gives the even part of
+//!   $\hat K(k)$ ([`Response::symbol`]), from which the first-order lift is one wavenumber
+//!   integral ([`Response::first_order_lift`]);
+//! - its exact action on a contact's function class, $K[f] = \pi^a A[f]$ with $A$ rational
+//!   ([`ClassResponse`]) — Winkler and the thin incompressible limit on every class, the
+//!   half-space (soft slider) on the cylinder's $E(t) + x\,O(t)$ — which the one exact recursion
+//!   ([`crate::perturb::recursion`]) runs on, and [`exact_first_order`] takes $C_1$, $p_1$ and
+//!   $L_1$ from;
+//! - its action on a grid engine's samples ([`Response::on_grid`] through [`ThetaGrid`]) for
+//!   the orders and contacts where no exact class action exists.
 //!
 //! ## The first-order lift of any linear response
 //! Integrated once, the Reynolds equation is $h^3p' = C - 6h$. At order $\eta^0$,
@@ -40,7 +45,7 @@ pub use thin_incompressible::ThinIncompressible;
 pub use viscoelastic::ViscoelasticLayer;
 pub use winkler::Winkler;
 
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 
 /// A translation-invariant linear response $h_1 = K[p]$, through its Fourier symbol.
 pub trait Response {
@@ -63,7 +68,19 @@ pub trait Response {
         self.symbol_bound_beyond(K_MAX) * moment4_tail(K_MAX)
     }
 
-    /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error bound.
+    /// The response on a grid engine's samples: $K[p]$ at the nodes of `grid` from $p$ at the
+    /// same nodes, or `None` when the response has no grid action (then the grid engine
+    /// refuses it, saying so). The response composes the grid's own operations
+    /// ([`ThetaGrid`]), so that the grid engine keeps its discretisation (nodes, FFT) and the
+    /// response keeps its physics. The default is `None`.
+    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
+        let _ = (grid, p);
+        None
+    }
+
+    /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error estimate (kind
+    /// [`crate::value::ErrorKind::Estimate`]: the tail is proved, the quadrature rule difference
+    /// is not).
     fn first_order_lift(&self) -> Estimate {
         crate::numeric::wavenumber::first_order_lift(
             &|k| self.symbol(k),
@@ -72,6 +89,25 @@ pub trait Response {
             &self.name(),
         )
     }
+}
+
+/// What a grid engine offers a response acting on its samples ([`Response::on_grid`]).
+///
+/// The grid samples smooth functions on the line at nodes $x_j$ (for the mapped periodic grids
+/// of `numeric`, $x_j = \tan\theta_j$ with $\theta_j$ equispaced in $(-\pi/2, \pi/2)$); every
+/// operation takes and returns values at those nodes, in node order.
+pub trait ThetaGrid {
+    /// The nodes $x_j$.
+    fn nodes(&self) -> &[f64];
+    /// $\int_{\mathbb R} f\,dx$.
+    fn integral(&self, f: &[f64]) -> f64;
+    /// $df/dx$.
+    fn derivative(&self, f: &[f64]) -> Vec<f64>;
+    /// $F(x) = \int_{-\infty}^x f\,dx$, for $f$ of zero integral.
+    fn antiderivative(&self, f: &[f64]) -> Vec<f64>;
+    /// The Hilbert transform on the line, $\frac1\pi\,\mathrm{p.v.}\!\int f(y)/(x-y)\,dy$, for $f$
+    /// vanishing at $\pm\infty$ (normalised to vanish there too).
+    fn hilbert(&self, f: &[f64]) -> Vec<f64>;
 }
 
 /// The weight of the first-order lift, $W(x) = 12x(1-x^2)/(1+x^2)^4$: $L_1 = \int W\,K[p_0]\,dx$.

@@ -6,8 +6,8 @@
 //! deforms by shear only. In the softness $\eta_t = \frac{4\pi}{3}\zeta^3\eta$ the gap is
 //! $h = 1 + x^2 - \eta_t\,p''$.
 
-use super::{ClassResponse, Response};
-use crate::exact::{ClassError, GapFunction};
+use super::{ClassResponse, Response, ThetaGrid};
+use crate::exact::{ClassError, ClassFunction};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ThinIncompressible;
@@ -25,15 +25,23 @@ impl Response for ThinIncompressible {
         // k² ≤ (k/K)² K² and ∫_K^∞ k⁶e^{−2k} ≤ K²(1 + 6/K)·∫_K^∞ k⁴e^{−2k} for K ≥ 6.
         k * k * (1.0 + 6.0 / k)
     }
+    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
+        Some(
+            grid.derivative(&grid.derivative(p))
+                .iter()
+                .map(|v| -v)
+                .collect(),
+        )
+    }
 }
 
 impl ClassResponse for ThinIncompressible {
-    fn first_order_gap(&self, p0: &GapFunction) -> Result<(GapFunction, u32), ClassError> {
-        Ok((
-            p0.derivative()
-                .derivative()
-                .scale(&crate::exact::Rational::from(-1)),
-            0,
-        ))
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
+        Ok(p.derivative()
+            .derivative()
+            .scale(&crate::exact::Rational::from(-1)))
     }
 }

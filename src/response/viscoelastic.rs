@@ -102,8 +102,7 @@ impl ViscoelasticLayer {
     /// $k \lesssim 1/\mathrm{De}$ is resolved however large De is. Its error is the change from
     /// 20 to 40 points per panel (an estimate) plus the proved tail.
     pub fn wavenumber_lift(&self) -> Estimate {
-        let q = crate::response::Response::first_order_lift(self);
-        Estimate::estimate(q.value, q.error, q.method)
+        crate::response::Response::first_order_lift(self)
     }
 
     /// The small-De series truncated at its smallest term $t_J$, with the midpoint of the proved

@@ -12,7 +12,7 @@ pub struct SoftSlider {
     pub y: f64,
     pub first: crate::response::ExactFirstOrder,
     /// $L_1$ by the wavenumber integral (independent of the class engine).
-    pub lift1_wavenumber: Estimate,
+    pub lift1_wavenumber: crate::value::Estimate,
     /// $L_3$ at this $Y$.
     pub lift3: Estimate,
     /// $a$ in $L_3(Y) = a - \frac{27\pi^4}{64}\log Y$, i.e. $L_3(1)$.
@@ -146,7 +146,7 @@ pub fn report(s: &SoftSlider) -> Report {
         "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{d}{dx}\\frac{1}{1+x^2}$ and $\\mathcal H[\\frac{1}{1+x^2}] = \\frac{x}{1+x^2}$, $h_1 = K[p_0] = \\frac{2\\pi x}{1+x^2}$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.".into(),
         format!(
             "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right)$, so $L_1 = {}$.",
-            PiMultiple::new(f.load1.clone(), f.pi_power).to_latex(),
+            PiMultiple::new(f.flux_constant1.clone(), f.pi_power).to_latex(),
             formula::latex(&f.pressure1),
             l1.to_latex()
         ),
@@ -197,8 +197,8 @@ pub fn report(s: &SoftSlider) -> Report {
             check: Some(format!(
                 "{}; confirmed by the wavenumber integral (π/2)∫k⁴e^(−2k)(2π/k)dk = {:.16} ± {:.1e}",
                 if ok_l1 { "agrees with the paper's 3π²/8 (§5)" } else { "DIFFERS from the paper's 3π²/8" },
-                s.lift1_wavenumber.value,
-                s.lift1_wavenumber.error
+                s.lift1_wavenumber.value(),
+                s.lift1_wavenumber.error()
             )),
         },
         Fact {

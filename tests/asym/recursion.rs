@@ -1,0 +1,370 @@
+//! The one exact recursion (`asym::perturb::recursion`) against routes independent of it: the
+//! multimodular engine, the same recursion in the general class at n = 1 (no fast paths), the
+//! explicit first-order formulas, and the wavenumber quadrature of each response's symbol.
+
+use asym::contact::{Cylinder, DegenerateContact};
+use asym::exact::{ClassFunction, GapFunction, Rational};
+use asym::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn};
+use asym::perturb::recursion;
+use asym::perturb::{ThinLayerLift, ThinLayerSeries};
+use asym::response::{
+    exact_first_order, HalfSpace, Response, ThetaGrid, ThinIncompressible, Winkler,
+};
+use std::f64::consts::PI;
+
+/// $\frac1\pi\int f\,dx$ for a function of the $n = 1$ general class, where every integral is
+/// $q\,\pi\csc(\pi/2) = q\pi$.
+fn over_pi(raw: &[(Rational, Rational)]) -> Rational {
+    raw.iter().fold(Rational::zero(), |acc, (a, q)| {
+        assert_eq!(
+            *a,
+            Rational::ratio(1, 2),
+            "n = 1 integrals are multiples of π"
+        );
+        &acc + q
+    })
+}
+
+/// Through order 12 the thin layer (cylinder class with Kronecker and, from order 12, cached
+/// spectral dot products) equals the multimodular engine (residues, CRT, rational
+/// reconstruction) and the same recursion run in the general class `DegenerateFn` at n = 1
+/// (plain products, no fast path), scalar by scalar and pressure by pressure.
+#[test]
+fn thin_layer_through_order_12_equals_two_independent_routes() {
+    const K: usize = 12;
+    let s = ThinLayerSeries::derive(K, |_| {}).unwrap();
+    let modular = ThinLayerLift::derive(K, |_, _| {}).unwrap();
+    assert_eq!(s.lift_over_pi, modular.lift_over_pi);
+    assert_eq!(s.flux_constant, modular.flux_constant);
+    assert_eq!(s.torque_over_pi, modular.torque_over_pi);
+
+    let general = recursion::derive(&DegenerateContact::cylinder(), &Winkler, K, |_| {}).unwrap();
+    assert_eq!(general.flux_constant, s.flux_constant);
+    for k in 0..=K {
+        assert_eq!(over_pi(&general.lift[k]), s.lift_over_pi[k], "L_{k}");
+        assert_eq!(over_pi(&general.torque[k]), s.torque_over_pi[k], "Γ_{k}");
+        let p = &general.pressure[k];
+        assert_eq!(p.part(0), *s.pressure[k].even(), "p_{k} even part");
+        assert_eq!(p.part(1), *s.pressure[k].odd(), "p_{k} odd part");
+    }
+    // The generic call with the cylinder is what the thin layer runs.
+    let direct = recursion::derive(&Cylinder, &Winkler, K, |_| {}).unwrap();
+    assert_eq!(direct.pressure, s.pressure);
+}
+
+/// The first order for $1 + x^{2n}$, written out by hand in the class (the derivation the
+/// degenerate engine used before it ran through the recursion):
+/// $p_0' = C_0t^3 - 6t^2$, $p_1' = C_1t^3 - 6t^3p_0 - 3t\,p_0p_0'$, $L_1 = -\int x\,p_1'$.
+fn hand_first_order(n: u32) -> (Rational, Rational, DegenerateFn, DegenerateFn) {
+    let t = |c: i64, m: usize| DegenerateFn::monomial(n, Rational::from(c), 0, m);
+    let ratio = |a: &DegenerateFn, b: &DegenerateFn| {
+        DegenerateFn::integral_ratio(&a.integral_raw().unwrap(), &b.integral_raw().unwrap())
+            .unwrap()
+    };
+    let c0 = &Rational::from(6) * &ratio(&t(1, 2), &t(1, 3));
+    let dp0 = t(1, 3).scale(&c0).add(&t(-6, 2));
+    let p0 = dp0.antiderivative_of_even().unwrap();
+    let rest = t(1, 3).mul(&p0).unwrap().scale(&Rational::from(-6)).add(
+        &t(1, 1)
+            .mul(&p0)
+            .unwrap()
+            .mul(&dp0)
+            .unwrap()
+            .scale(&Rational::from(-3)),
+    );
+    let c1 = -ratio(&rest, &t(1, 3));
+    let dp1 = rest.add(&t(1, 3).scale(&c1));
+    (c0, c1, p0, dp1)
+}
+
+#[test]
+fn degenerate_first_order_n_2_to_6_equals_the_hand_derivation_and_quadrature() {
+    for n in 2..=6u32 {
+        let d = DegenerateFirstOrder::derive(n as i64).unwrap();
+        let (c0, c1, p0, dp1) = hand_first_order(n);
+        assert_eq!(d.flux_constant, [c0, c1], "n = {n}");
+        assert_eq!(d.pressure, p0, "n = {n}");
+        assert_eq!(d.pressure_slope_1, dp1, "n = {n}");
+        // p₁ leaves the class for n ≥ 2: the lift is −∫x p₁′, here against a quadrature of
+        // the hand formula's p₁′ evaluated pointwise (x = tan θ, trapezoid in θ).
+        let l1: f64 = d.lift[1].iter().map(|c| c.to_f64()).sum();
+        let nodes = 4000;
+        let h = PI / nodes as f64;
+        let quad: f64 = (0..nodes)
+            .map(|j| {
+                let th = -PI / 2.0 + (j as f64 + 0.5) * h;
+                let x = th.tan();
+                let sec2 = 1.0 + x * x;
+                -x * eval(&dp1, x) * sec2 * h
+            })
+            .sum();
+        assert!(
+            (l1 - quad).abs() < 1e-10 * l1.abs(),
+            "n = {n}: L₁ {l1} vs quadrature {quad}"
+        );
+    }
+}
+
+/// $f(x)$ for the general class, from its parts.
+fn eval(f: &DegenerateFn, x: f64) -> f64 {
+    let n = f.n() as i32;
+    let t = 1.0 / (1.0 + x.powi(2 * n));
+    f.parts()
+        .map(|(s, a)| {
+            let c = a.coeffs_f64();
+            x.powi(s as i32) * c.iter().rev().fold(0.0, |acc, &v| acc * t + v)
+        })
+        .sum()
+}
+
+/// The first order by the explicit formula on the cylinder, with $h_1$ given:
+/// $p_1' = C_1t^3 - 6t^3h_1 - 3t\,h_1p_0'$.
+fn hand_first_order_cylinder(h1: &GapFunction) -> (Rational, GapFunction, Rational) {
+    let t3 = GapFunction::t_power(Rational::one(), 3);
+    let p0 = GapFunction::odd_part(asym::exact::Poly::from_i64(&[0, 0, 2])).unwrap();
+    let dp0 = p0.derivative();
+    let known = h1
+        .times_t_power(3)
+        .scale(&Rational::from(-6))
+        .sub(&h1.mul(&dp0).times_t_power(1).scale(&Rational::from(3)));
+    let c1 = -(&known.integral_over_pi().unwrap() / &t3.integral_over_pi().unwrap());
+    let p1 = known.add(&t3.scale(&c1)).decaying_antiderivative().unwrap();
+    let l1 = p1.integral_over_pi().unwrap();
+    (c1, p1, l1)
+}
+
+/// Half-space and thin incompressible layer: the recursion's first order equals the explicit
+/// formula fed with $h_1$ from an independent route ($2\pi x/(1+x^2)$, the half-space response of
+/// $p_0 = 2x/(1+x^2)^2$ by contour integration; $-p_0''$ written out in $x$ and matched
+/// pointwise), and $L_1$ lies within the wavenumber quadrature's stated error.
+#[test]
+fn half_space_and_thin_incompressible_first_order_equal_independent_routes() {
+    // h₁/π for the half-space: 2x t.
+    let hs_gap = GapFunction::odd_part(asym::exact::Poly::from_i64(&[0, 2])).unwrap();
+    let hs = exact_first_order(&HalfSpace::default()).unwrap();
+    assert_eq!(hs.gap1, hs_gap);
+    let (c1, p1, l1) = hand_first_order_cylinder(&hs_gap);
+    assert_eq!((&hs.flux_constant1, &hs.pressure1), (&c1, &p1));
+    assert_eq!(hs.lift1.coeff(), &l1);
+    assert_eq!(hs.lift1.pi_power(), 2);
+
+    let ti = exact_first_order(&ThinIncompressible).unwrap();
+    // −p₀″ for p₀ = 2x/(1+x²)², by hand: p₀″ = 24x(x² − 1)/(1+x²)⁴.
+    for x in [-2.0f64, -0.3, 0.0, 0.8, 5.0] {
+        let by_hand = -24.0 * x * (x * x - 1.0) / (1.0 + x * x).powi(4);
+        assert!((ti.gap1.eval_f64(x) - by_hand).abs() < 1e-14, "x = {x}");
+    }
+    let (c1, p1, l1) = hand_first_order_cylinder(&ti.gap1);
+    assert_eq!((&ti.flux_constant1, &ti.pressure1), (&c1, &p1));
+    assert_eq!(ti.lift1.coeff(), &l1);
+
+    for (exact, quad) in [
+        (hs.lift1.to_f64(), HalfSpace::default().first_order_lift()),
+        (ti.lift1.to_f64(), ThinIncompressible.first_order_lift()),
+        (
+            exact_first_order(&Winkler).unwrap().lift1.to_f64(),
+            Winkler.first_order_lift(),
+        ),
+    ] {
+        assert!(
+            (exact - quad.value()).abs() <= quad.error(),
+            "{exact} vs {quad:?}"
+        );
+    }
+}
+
+/// The half-space's class action exists only on the cylinder's class: on $1 + x^4$ the
+/// recursion refuses with the reason instead of returning a number.
+#[test]
+fn half_space_refuses_a_flatter_contact() {
+    let e = recursion::derive(
+        &DegenerateContact::new(2).unwrap(),
+        &HalfSpace::default(),
+        1,
+        |_| {},
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("order 1"), "{e}");
+}
+
+/// A plain Fourier grid on $x = \tan\theta$, $\theta_j = -\frac\pi2 + (j+\frac12)\frac\pi N$ ($N$ odd),
+/// with $O(N^2)$ transforms: the [`ThetaGrid`] contract written independently of the engines.
+struct PlainGrid {
+    theta: Vec<f64>,
+    x: Vec<f64>,
+}
+
+impl PlainGrid {
+    fn new(n: usize) -> PlainGrid {
+        assert!(n % 2 == 1);
+        let theta: Vec<f64> = (0..n)
+            .map(|j| -PI / 2.0 + (j as f64 + 0.5) * PI / n as f64)
+            .collect();
+        let x = theta.iter().map(|t| t.tan()).collect();
+        PlainGrid { theta, x }
+    }
+    fn waves(&self) -> std::ops::RangeInclusive<i64> {
+        let m = (self.theta.len() / 2) as i64;
+        -m..=m
+    }
+    /// $c_k$ of $f = \sum_k c_k e^{2ik\theta}$.
+    fn coefficients(&self, f: &[f64]) -> Vec<(i64, num_complex::Complex64)> {
+        let n = f.len() as f64;
+        self.waves()
+            .map(|k| {
+                let c = f
+                    .iter()
+                    .zip(&self.theta)
+                    .map(|(v, t)| num_complex::Complex64::from_polar(*v, -2.0 * k as f64 * t))
+                    .sum::<num_complex::Complex64>()
+                    / n;
+                (k, c)
+            })
+            .collect()
+    }
+    fn at(c: &[(i64, num_complex::Complex64)], theta: f64) -> f64 {
+        c.iter()
+            .map(|(k, v)| (v * num_complex::Complex64::from_polar(1.0, 2.0 * *k as f64 * theta)).re)
+            .sum()
+    }
+    /// The series with each coefficient multiplied, minus its value at $x = \pm\infty$.
+    fn apply(
+        &self,
+        f: &[f64],
+        m: impl Fn(i64) -> num_complex::Complex64,
+        at_infinity: bool,
+    ) -> Vec<f64> {
+        let c: Vec<_> = self
+            .coefficients(f)
+            .into_iter()
+            .map(|(k, v)| (k, v * m(k)))
+            .collect();
+        let end = if at_infinity {
+            Self::at(&c, -PI / 2.0)
+        } else {
+            0.0
+        };
+        self.theta.iter().map(|t| Self::at(&c, *t) - end).collect()
+    }
+}
+
+impl ThetaGrid for PlainGrid {
+    fn nodes(&self) -> &[f64] {
+        &self.x
+    }
+    fn integral(&self, f: &[f64]) -> f64 {
+        let h = PI / f.len() as f64;
+        f.iter()
+            .zip(&self.x)
+            .map(|(v, x)| v * (1.0 + x * x))
+            .sum::<f64>()
+            * h
+    }
+    fn derivative(&self, f: &[f64]) -> Vec<f64> {
+        let d = self.apply(
+            f,
+            |k| num_complex::Complex64::new(0.0, 2.0 * k as f64),
+            false,
+        );
+        // d/dx = cos²θ d/dθ.
+        d.iter()
+            .zip(&self.x)
+            .map(|(v, x)| v / (1.0 + x * x))
+            .collect()
+    }
+    fn antiderivative(&self, f: &[f64]) -> Vec<f64> {
+        let g: Vec<f64> = f
+            .iter()
+            .zip(&self.x)
+            .map(|(v, x)| v * (1.0 + x * x))
+            .collect();
+        self.apply(
+            &g,
+            |k| {
+                if k == 0 {
+                    num_complex::Complex64::new(0.0, 0.0)
+                } else {
+                    1.0 / num_complex::Complex64::new(0.0, 2.0 * k as f64)
+                }
+            },
+            true,
+        )
+    }
+    fn hilbert(&self, f: &[f64]) -> Vec<f64> {
+        self.apply(
+            f,
+            |k| num_complex::Complex64::new(0.0, -(k.signum() as f64)),
+            true,
+        )
+    }
+}
+
+/// The grid hook of each class response against its exact class action, and the half-space's
+/// mean part against $K_Y[t] = \pi\log Y - \pi\log(1+x^2)$; a symbol-only response has no grid
+/// action.
+#[test]
+fn grid_actions_match_the_exact_class_actions() {
+    use asym::response::{ClassResponse, IncompressibleLayer};
+    let grid = PlainGrid::new(201);
+    let t = |c: i64, m: usize| GapFunction::t_power(Rational::from(c), m);
+    // A zero-mean class pressure (p₀ plus d/dx of t³) and a unit of mean, t/π.
+    let zero_mean = GapFunction::odd_part(asym::exact::Poly::from_i64(&[0, 0, 2]))
+        .unwrap()
+        .add(&t(1, 3).derivative());
+    let sample = |f: &dyn Fn(f64) -> f64| grid.nodes().iter().map(|&x| f(x)).collect::<Vec<f64>>();
+    let y = 1000.0;
+    let hs = HalfSpace::new(y).unwrap();
+    let p = sample(&|x| zero_mean.eval_f64(x) + 1.0 / (1.0 + x * x));
+    let on_grid = hs.on_grid(&grid, &p).unwrap();
+    let class = hs.act(&zero_mean).unwrap();
+    for (i, &x) in grid.nodes().iter().enumerate() {
+        let expect = PI * (class.eval_f64(x) + y.ln() - (x * x).ln_1p());
+        assert!(
+            (on_grid[i] - expect).abs() < 1e-10 * (1.0 + expect.abs()),
+            "half-space at x = {x}: {} vs {expect}",
+            on_grid[i]
+        );
+    }
+    let p0 = sample(&|x| zero_mean.eval_f64(x));
+    for (name, got, class) in [
+        (
+            "Winkler",
+            Winkler.on_grid(&grid, &p0).unwrap(),
+            Winkler.act(&zero_mean).unwrap(),
+        ),
+        (
+            "thin incompressible",
+            ThinIncompressible.on_grid(&grid, &p0).unwrap(),
+            ThinIncompressible.act(&zero_mean).unwrap(),
+        ),
+    ] {
+        for (i, &x) in grid.nodes().iter().enumerate() {
+            let expect = class.eval_f64(x);
+            assert!(
+                (got[i] - expect).abs() < 1e-9 * (1.0 + expect.abs()),
+                "{name} at x = {x}: {} vs {expect}",
+                got[i]
+            );
+        }
+    }
+    assert!(IncompressibleLayer::default().on_grid(&grid, &p0).is_none());
+}
+
+/// A computed first-order lift says how its error is known: the wavenumber quadrature is an
+/// estimate (its 20/40-point difference is not a proof), the poroelastic small-β expansion a
+/// proved bound.
+#[test]
+fn first_order_lift_error_kinds() {
+    use asym::response::PoroelasticLayer;
+    use asym::value::ErrorKind;
+    for e in [
+        Winkler.first_order_lift(),
+        HalfSpace::default().first_order_lift(),
+        PoroelasticLayer::new(1.0, 0.0).unwrap().lift_coefficient(),
+    ] {
+        assert_eq!(e.kind(), ErrorKind::Estimate, "{e:?}");
+        assert!(e.method().contains("estimate"), "{e:?}");
+    }
+    let fast = PoroelasticLayer::new(1e-6, 0.0).unwrap().lift_coefficient();
+    assert_eq!(fast.kind(), ErrorKind::Bound, "{fast:?}");
+}
