@@ -265,8 +265,8 @@ fn maximum_bracket(points: &[RefinedSolution]) -> Result<(f64, f64), MaximumAbse
     };
     // An interior sample at least as high as both neighbours brackets a maximum.
     if let Some(i) = (1..points.len() - 1).find(|&i| {
-        points[i].lift.value >= points[i - 1].lift.value
-            && points[i].lift.value >= points[i + 1].lift.value
+        points[i].lift.value() >= points[i - 1].lift.value()
+            && points[i].lift.value() >= points[i + 1].lift.value()
     }) {
         return Ok((points[i - 1].softness, points[i + 1].softness));
     }

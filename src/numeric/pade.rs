@@ -190,8 +190,13 @@ impl PadeF64 {
         if self.real_pole_below(to * to) {
             return None;
         }
-        let mut slope = |eta: f64| Ok(self.lift_slope(eta));
-        let (eta, _) = super::nonlinear::brent_root(&mut slope, from, to, 1e-14, from, to).ok()?;
+        use super::nonlinear::maximum::{maximize, MaximizerParams};
+        let mut slope = |eta: f64| Ok::<f64, ()>(self.lift_slope(eta));
+        let params = MaximizerParams {
+            tolerance: 1e-14,
+            ..MaximizerParams::default()
+        };
+        let eta = maximize(&mut slope, (from, to), (from, to), &params).ok()?.at;
         Some((eta, self.lift(eta)))
     }
     /// Whether $Q$ has a positive real root below `w` (a spurious pole on the physical axis).

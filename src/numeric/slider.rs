@@ -267,6 +267,14 @@ pub fn slider_lift3(log_y: f64) -> Estimate {
     }
 }
 
+// The solver half: the slider as a problem of the one nonlinear solver
+// (`numeric::nonlinear`): its Newton, continuation and maximiser.
+use super::nonlinear::continuation::{continuation, ContinuationError, ContinuationParams};
+use super::nonlinear::maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams};
+use super::nonlinear::newton::NewtonParams;
+use super::nonlinear::problem::{sensitivity, DiscreteProblem};
+use crate::value::Estimate as Measured;
+
 /// A full nonlinear solution of the soft slider at one softness (no expansion in $\eta$).
 #[derive(Clone, Debug)]
 pub struct SliderSolution {
@@ -292,6 +300,8 @@ pub enum SliderSolveError {
         residual: f64,
         iterations: usize,
     },
+    #[error("the Jacobian at η = {eta} is singular (a fold of the solution branch)")]
+    Singular { eta: f64 },
 }
 
 impl Grid {
@@ -333,9 +343,53 @@ impl Grid {
     }
 }
 
+/// The slider as a discretised problem: $R(p, \eta) = p - F(p)$ at the nodes, Jacobian and
+/// $\partial R/\partial\eta$ by forward differences (the default of [`DiscreteProblem`]).
+struct SliderProblem<'a> {
+    grid: &'a Grid,
+    log_y: f64,
+}
+
+impl SliderProblem<'_> {
+    fn reynolds(&self, p: &[f64], eta: f64) -> Result<(Vec<f64>, f64), SliderSolveError> {
+        self.grid
+            .reynolds(p, eta, self.log_y)
+            .map_err(|min_gap| SliderSolveError::GapClosed { eta, min_gap })
+    }
+    /// $L = \int F(p)\,dx$.
+    fn lift(&self, p: &[f64], eta: f64) -> Result<f64, SliderSolveError> {
+        Ok(self.grid.integral(&self.reynolds(p, eta)?.0))
+    }
+}
+
+impl DiscreteProblem<f64> for SliderProblem<'_> {
+    type Error = SliderSolveError;
+    fn size(&self) -> usize {
+        self.grid.n
+    }
+    fn residual(&self, eta: f64, p: &[f64]) -> Result<Vec<f64>, SliderSolveError> {
+        let (fp, _) = self.reynolds(p, eta)?;
+        Ok(p.iter().zip(&fp).map(|(a, b)| a - b).collect())
+    }
+}
+
+/// Newton for the slider, with the controls its own Newton had before the unification: full
+/// steps to a residual of $10^{-13}$, at most 30 of them, no contraction test and no polishing.
+const SLIDER_NEWTON: NewtonParams = NewtonParams {
+    tolerance: 1e-13,
+    max_iterations: 30,
+    damping: 1.0,
+    contraction: None,
+    polish: false,
+};
+
+/// Longest continuation step in η: a previous solution this close is a good start.
+const SLIDER_STEP: f64 = 0.05;
+
 /// Solves the soft slider $h^3 p' = C - 6h$, $h = 1 + x^2 + \eta K_Y[p]$, on `n` nodes by
-/// Newton's method on $p = F(p)$ (Jacobian by differences, LU by faer), continued in $\eta$
-/// from the rigid solution or from `start`.
+/// the one Newton ([`super::nonlinear::newton`]) on $p = F(p)$ (Jacobian by differences, LU by
+/// faer), continued in η ([`super::nonlinear::continuation`], steps of at most 0.05, halved up
+/// to four times on failure, secant predictor) from the rigid solution or from `start`.
 pub fn solve_slider(
     log_y: f64,
     eta: f64,
@@ -343,7 +397,8 @@ pub fn solve_slider(
     start: Option<&SliderSolution>,
 ) -> Result<SliderSolution, SliderSolveError> {
     let g = Grid::new(n);
-    let (mut p, mut at) = match start {
+    let problem = SliderProblem { grid: &g, log_y };
+    let (p, at) = match start {
         Some(s) if s.nodes == n => (s.pressure.clone(), s.eta),
         _ => {
             let p0: Vec<f64> =
@@ -353,70 +408,58 @@ pub fn solve_slider(
             (p0, 0.0)
         }
     };
-    // Continuation in steps small enough that the previous solution is a good start.
-    let steps = ((eta - at).abs() / 0.05).ceil().max(1.0) as usize;
-    let mut last = None;
-    for s in 1..=steps {
-        let e = at + (eta - at) * s as f64 / steps as f64;
-        let sol = newton(&g, log_y, e, p)?;
-        p = sol.pressure.clone();
-        last = Some(sol);
-    }
-    at = eta;
-    let mut sol = last.expect("at least one step");
-    sol.eta = at;
-    Ok(sol)
+    let steps = ((eta - at).abs() / SLIDER_STEP).ceil().max(1.0);
+    let step = 1.0 / steps;
+    let params = ContinuationParams {
+        initial_step: step,
+        max_step: step,
+        min_step: step / 16.0,
+        max_steps: steps as usize + 16,
+        fast_iterations: 0,
+    };
+    // τ = 1 is exactly the target.
+    let path = |tau: f64| {
+        let e = if tau >= 1.0 { eta } else { at + (eta - at) * tau };
+        (e, eta - at)
+    };
+    let done = continuation(&problem, &path, p, &SLIDER_NEWTON, &params).map_err(|e| {
+        match (e.problem_error(), &e) {
+            (Some(cause), _) => cause.clone(),
+            (None, ContinuationError::Stalled { reached, last, .. }) => {
+                SliderSolveError::NoConvergence {
+                    eta: *reached,
+                    residual: e.residual(),
+                    iterations: last.as_ref().map_or(0, |f| f.iteration),
+                }
+            }
+            (None, ContinuationError::Refused { error, .. }) => error.clone(),
+        }
+    })?;
+    let (fp, c) = problem.reynolds(&done.z, eta)?;
+    Ok(SliderSolution {
+        eta,
+        lift: g.integral(&fp),
+        load: c,
+        residual: done.residual,
+        nodes: n,
+        pressure: fp,
+    })
 }
 
-fn newton(
-    g: &Grid,
-    log_y: f64,
-    eta: f64,
-    mut p: Vec<f64>,
-) -> Result<SliderSolution, SliderSolveError> {
-    use faer::prelude::Solve;
-    let n = g.n;
-    let closed = |min_gap: f64| SliderSolveError::GapClosed { eta, min_gap };
-    let mut residual = f64::INFINITY;
-    for it in 0..30 {
-        let (fp, c) = g.reynolds(&p, eta, log_y).map_err(closed)?;
-        let r: Vec<f64> = p.iter().zip(&fp).map(|(a, b)| a - b).collect();
-        residual = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if residual < 1e-13 {
-            return Ok(SliderSolution {
-                eta,
-                lift: g.integral(&fp),
-                load: c,
-                residual,
-                nodes: n,
-                pressure: fp,
-            });
-        }
-        // J = I − ∂F/∂p, by forward differences.
-        let mut jac = faer::Mat::<f64>::zeros(n, n);
-        for j in 0..n {
-            let step = 1e-7 * p[j].abs().max(1e-3);
-            let mut q = p.clone();
-            q[j] += step;
-            let (fq, _) = g.reynolds(&q, eta, log_y).map_err(closed)?;
-            for i in 0..n {
-                jac[(i, j)] = f64::from(i == j) - (fq[i] - fp[i]) / step;
-            }
-        }
-        let mut rhs = faer::Mat::from_fn(n, 1, |i, _| r[i]);
-        jac.partial_piv_lu().solve_in_place(&mut rhs);
-        for i in 0..n {
-            p[i] -= rhs[(i, 0)];
-        }
-        if it == 29 {
-            break;
-        }
-    }
-    Err(SliderSolveError::NoConvergence {
-        eta,
-        residual,
-        iterations: 30,
-    })
+/// $dL/d\eta$ at a solution by implicit differentiation: $\dot p = -J^{-1}\partial_\eta R$
+/// ([`sensitivity`], differences for both), then the derivative of $L(p, \eta) = \int F(p)$
+/// along $(\dot p, 1)$ by a central difference (step $10^{-6}\max(\eta, 10^{-3})$: rounding
+/// $\sim 10^{-10}$, truncation $\sim 10^{-12}$).
+pub fn slider_lift_slope(log_y: f64, s: &SliderSolution) -> Result<f64, SliderSolveError> {
+    let g = Grid::new(s.nodes);
+    let problem = SliderProblem { grid: &g, log_y };
+    let eta = s.eta;
+    let dp = sensitivity(&problem, eta, &s.pressure)?.ok_or(SliderSolveError::Singular { eta })?;
+    let h = 1e-6 * eta.abs().max(1e-3);
+    let along = |t: f64| -> Vec<f64> { s.pressure.iter().zip(&dp).map(|(p, d)| p + t * d).collect() };
+    let up = problem.lift(&along(h), eta + h)?;
+    let down = problem.lift(&along(-h), eta - h)?;
+    Ok((up - down) / (2.0 * h))
 }
 
 /// The largest η the maximum search goes to; the lift of the slider has its maximum well
@@ -428,7 +471,7 @@ pub const ETA_SEARCH_CEILING: f64 = 10.0;
 pub struct LiftMaximum {
     pub eta: f64,
     pub lift: f64,
-    /// $d^2L/d\eta^2$ at `eta` by a central difference of step `step/4`: negative.
+    /// $d^2L/d\eta^2$ at `eta` by a central difference of $dL/d\eta$: negative.
     pub curvature: f64,
     /// The scan step whose neighbours of the best point bracketed the maximum.
     pub step: f64,
@@ -455,13 +498,17 @@ pub enum MaximumError {
     },
     #[error("the search for a maximum of L(η) found no solution at any softness down to η = {eta}: {source}")]
     NoSolution { eta: f64, source: SliderSolveError },
-    #[error("the golden-section search for the maximum of L(η) ended at η = {eta}, the end of its bracket [{from}, {to}], or at d²L/dη² = {curvature:e} ≥ 0: not a maximum")]
+    #[error("the search for the maximum of L(η) (root of dL/dη) ended at η = {eta}, the end of its bracket [{from}, {to}], or at d²L/dη² = {curvature:e} ≥ 0: not a maximum")]
     NotAMaximum {
         eta: f64,
         from: f64,
         to: f64,
         curvature: f64,
     },
+    #[error("dL/dη does not change sign from + to − in the scan's bracket [{from}, {to}]: {reason}")]
+    NotBracketed { from: f64, to: f64, reason: String },
+    #[error("the maximum needs at least two grids, increasing, for an error estimate; got {0:?}")]
+    Grids(Vec<usize>),
     #[error(transparent)]
     Solve(#[from] SliderSolveError),
 }
@@ -475,7 +522,8 @@ pub enum MaximumError {
 /// $L$ still increases (up to [`ETA_SEARCH_CEILING`] or until the solve fails, as when the
 /// gap closes: then there is no interior maximum, an error), and restarts with $\Delta/20$ when
 /// the best point is the first one (or the first solve fails), which happens at large $Y$.
-/// Golden-section search in the bracket; the result is a maximum only if it lies strictly
+/// In the bracket, the one maximiser ([`maximize`]: Brent's method on $dL/d\eta = 0$, with
+/// $dL/d\eta$ from [`slider_lift_slope`]); the result is a maximum only if it lies strictly
 /// inside the bracket with $d^2L/d\eta^2 < 0$.
 pub fn slider_lift_maximum(
     log_y: f64,
@@ -547,36 +595,35 @@ pub fn slider_lift_maximum(
     } else {
         (scan[best - 1].eta, scan[best + 1].eta)
     };
-    let warm = &scan[best];
-    let mut lift = |eta: f64| {
-        let l = solve_slider(log_y, eta, n, Some(warm)).map(|s| s.lift);
-        on_solve();
-        l
+    let params = MaximizerParams {
+        tolerance: 1e-10 * to,
+        ..MaximizerParams::default()
     };
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let (mut a, mut b) = (from, to);
-    let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
-    let (mut fc, mut fd) = (lift(c)?, lift(d)?);
-    let tol = 1e-9 * to;
-    while b - a > tol {
-        if fc > fd {
-            (b, d, fd) = (d, c, fc);
-            c = b - ratio * (b - a);
-            fc = lift(c)?;
-        } else {
-            (a, c, fc) = (c, d, fd);
-            d = a + ratio * (b - a);
-            fd = lift(d)?;
-        }
+    // Each solve starts from the last one (the scan's best point first).
+    let mut state = scan[best].clone();
+    let stationary = {
+        let mut slope = |eta: f64| -> Result<f64, SliderSolveError> {
+            let s = solve_slider(log_y, eta, n, Some(&state))?;
+            on_solve();
+            let d = slider_lift_slope(log_y, &s)?;
+            state = s;
+            Ok(d)
+        };
+        maximize(&mut slope, (from, to), (from, to), &params)
     }
-    let eta = 0.5 * (a + b);
-    let top = lift(eta)?;
-    let h = step / 4.0;
-    let curvature = (lift(eta + h)? - 2.0 * top + lift(eta - h)?) / (h * h);
-    let inside = eta - from > 100.0 * tol && to - eta > 100.0 * tol;
-    // A NaN curvature is not a maximum either.
-    let concave = curvature < 0.0;
-    if !inside || !concave {
+    .map_err(|e| match e {
+        MaximizerError::Evaluation(e) => MaximumError::Solve(e),
+        other => MaximumError::NotBracketed {
+            from,
+            to,
+            reason: other.to_string(),
+        },
+    })?;
+    let (eta, curvature) = (stationary.at, stationary.curvature);
+    let top = solve_slider(log_y, eta, n, Some(&state))?;
+    on_solve();
+    let margin = 100.0 * params.tolerance;
+    if !(stationary.is_interior_maximum(from + margin, to - margin)) {
         return Err(MaximumError::NotAMaximum {
             eta,
             from,
@@ -586,10 +633,61 @@ pub fn slider_lift_maximum(
     }
     Ok(LiftMaximum {
         eta,
-        lift: top,
+        lift: top.lift,
         curvature,
         step,
         bracket: (from, to),
+    })
+}
+
+/// The maximum of the lift over a ladder of grids, with the ladder's error estimates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SliderMaximum {
+    /// $\eta_{\max}$ (finest grid) with the ladder's error estimate.
+    pub eta: Measured,
+    /// $L(\eta_{\max})$ (finest grid) with the ladder's error estimate.
+    pub lift: Measured,
+    /// $d^2L/d\eta^2$ at the maximum (finest grid).
+    pub curvature: f64,
+    /// Each grid's maximum, coarsest first.
+    pub levels: Vec<LiftMaximum>,
+}
+
+/// [`slider_lift_maximum`] on each of `nodes` (increasing, at least two), with the error of
+/// the finest grid's maximum estimated by the one ladder rule
+/// ([`ladder_maximum`]: the change between grids, at least the root's tolerance). The
+/// convergence in $N$ is algebraic but fast (module docs), so the change from $N/2$ to $N$
+/// exceeds the error at $N$. An estimate, not a bound.
+pub fn slider_maximum(
+    log_y: f64,
+    nodes: &[usize],
+    on_solve: &mut dyn FnMut(),
+) -> Result<SliderMaximum, MaximumError> {
+    if nodes.len() < 2 || nodes.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(MaximumError::Grids(nodes.to_vec()));
+    }
+    let levels = nodes
+        .iter()
+        .map(|&n| slider_lift_maximum(log_y, n, on_solve))
+        .collect::<Result<Vec<_>, _>>()?;
+    let finest = levels.last().expect("two grids");
+    let positions: Vec<f64> = levels.iter().map(|l| l.eta).collect();
+    let lifts: Vec<f64> = levels.iter().map(|l| l.lift).collect();
+    let tolerance = 1e-10 * finest.bracket.1;
+    let (eta, lift) = ladder_maximum(
+        &positions,
+        &lifts,
+        0.0,
+        *nodes.last().expect("two grids"),
+        tolerance,
+        "L",
+    )
+    .expect("two grids");
+    Ok(SliderMaximum {
+        eta,
+        lift,
+        curvature: finest.curvature,
+        levels,
     })
 }
 

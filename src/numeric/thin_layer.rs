@@ -50,15 +50,14 @@
 //! $dL/d\eta$ and $dC/d\eta$ cost one more factorisation: they drive the tangent predictor
 //! of the continuation and the optimiser that locates the maximum lift.
 
-use std::fmt::Debug;
-use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
-
-use faer::linalg::solvers::PartialPivLu;
-use faer::prelude::Solve;
 use faer::{c64, Mat};
 use serde::Serialize;
 
 use super::grid::PeriodicGrid;
+use super::nonlinear::continuation::{continuation, ContinuationError, ContinuationParams};
+use super::nonlinear::newton::{newton, NewtonParams};
+use super::nonlinear::problem::{self, DiscreteProblem};
+pub use super::nonlinear::problem::Softness;
 
 /// Newton must shrink the residual by at least this factor per iteration
 /// (until the tolerance is reached); slower progress is treated as failure.
@@ -68,70 +67,6 @@ const CONTRACTION: f64 = 0.5;
 pub const RIGID_LOAD_CONSTANT: f64 = 8.0;
 /// Rigid-limit torque $\Gamma(0) = \int x\, p_0\, dx = \pi$ of the parabolic gap.
 pub const RIGID_TORQUE: f64 = std::f64::consts::PI;
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f64 {}
-    impl Sealed for faer::c64 {}
-}
-
-/// Scalar type of the softness $\eta$: `f64` (real arithmetic throughout,
-/// about four times cheaper) or [`c64`] (complex $\eta$, e.g. for Cauchy
-/// integrals in the $\eta$ plane).
-pub trait Softness:
-    sealed::Sealed
-    + faer::traits::ComplexField
-    + Copy
-    + Debug
-    + Send
-    + Sync
-    + 'static
-    + Add<Output = Self>
-    + Add<f64, Output = Self>
-    + AddAssign
-    + Sub<Output = Self>
-    + SubAssign
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-    + Mul<f64, Output = Self>
-{
-    /// Embed a real number.
-    fn from_real(x: f64) -> Self;
-    /// The value as a complex number (exact).
-    fn to_complex(self) -> c64;
-    /// $|z|$.
-    fn modulus(self) -> f64;
-}
-
-impl Softness for f64 {
-    #[inline]
-    fn from_real(x: f64) -> Self {
-        x
-    }
-    #[inline]
-    fn to_complex(self) -> c64 {
-        c64::new(self, 0.0)
-    }
-    #[inline]
-    fn modulus(self) -> f64 {
-        self.abs()
-    }
-}
-
-impl Softness for c64 {
-    #[inline]
-    fn from_real(x: f64) -> Self {
-        c64::new(x, 0.0)
-    }
-    #[inline]
-    fn to_complex(self) -> c64 {
-        self
-    }
-    #[inline]
-    fn modulus(self) -> f64 {
-        self.norm()
-    }
-}
 
 /// The rigid gap $h_0 = 1 + x^{2n}$: $n = 1$ is the parabolic (cylinder) contact, $n \ge 2$
 /// the degenerate contacts of the paper's §4.
@@ -277,6 +212,26 @@ pub struct SolverParams {
     pub mapping: Mapping,
     /// The rigid gap $h_0$.
     pub rigid_gap: RigidGap,
+}
+
+impl SolverParams {
+    /// The Newton controls: undamped, contracting by [`CONTRACTION`] per step, polished.
+    pub fn newton(&self) -> NewtonParams {
+        NewtonParams {
+            tolerance: self.tolerance,
+            max_iterations: self.max_iterations,
+            damping: 1.0,
+            contraction: Some(CONTRACTION),
+            polish: true,
+        }
+    }
+    /// The continuation controls: quarter steps of the path to start, halved down to 1/4096.
+    pub fn continuation(&self) -> ContinuationParams {
+        ContinuationParams {
+            max_steps: self.max_continuation_steps,
+            ..ContinuationParams::default()
+        }
+    }
 }
 
 impl Default for SolverParams {
@@ -607,7 +562,9 @@ fn solve_impl<T: Softness>(
         }
     }
     let grid = PeriodicGrid::new(params.nodes);
-    let problem = Problem::new(&grid, params.mapping, params.rigid_gap);
+    let problem =
+        Problem::new(&grid, params.mapping, params.rigid_gap).with_max_tail(params.max_spectral_tail);
+    let newton_params = params.newton();
     let initial = match start {
         None => vec![T::from_real(0.0); params.nodes],
         Some(s) => problem.interpolate(s),
@@ -623,7 +580,7 @@ fn solve_impl<T: Softness>(
     // to fail), so go straight to continuation unless that is disabled.
     let mut iterations = 0;
     if params.max_continuation_steps == 0 || problem.is_physical(softness, &initial) {
-        match problem.newton(softness, initial.clone(), params) {
+        match newton(&problem, softness, initial.clone(), &newton_params) {
             Ok(ok) => {
                 let tail = problem.spectral_tail(&ok.z);
                 if tail <= params.max_spectral_tail {
@@ -647,10 +604,10 @@ fn solve_impl<T: Softness>(
                 return Err(SolveError::NoConvergence {
                     softness: sc,
                     residual: fail.residual,
-                    iterations: fail.iterations,
+                    iterations: fail.iteration,
                 })
             }
-            Err(fail) => iterations = fail.iterations,
+            Err(fail) => iterations = fail.iteration,
         }
     }
     let path = match start {
@@ -660,14 +617,36 @@ fn solve_impl<T: Softness>(
             to: softness,
         },
     };
-    let c = problem.continuation(&path, initial, iterations, params)?;
+    let c = continuation(
+        &problem,
+        &|tau| path.at(tau),
+        initial,
+        &newton_params,
+        &params.continuation(),
+    )
+    .map_err(|e| match e {
+        ContinuationError::Stalled {
+            target,
+            reached,
+            steps,
+            ref last,
+        } => SolveError::ContinuationStalled {
+            target: target.to_complex(),
+            reached: reached.to_complex(),
+            steps,
+            residual: last.as_ref().map_or(f64::NAN, |f| f.residual),
+        },
+        ContinuationError::Refused { error, .. } => error,
+    })?;
+    // Every point of the path was checked to be resolved (`check_step`).
+    let tail = problem.spectral_tail(&c.z);
     Ok(problem.solution(
         softness,
         &c.z,
         c.residual,
-        c.iterations,
+        iterations + c.iterations,
         c.steps,
-        c.spectral_tail,
+        tail,
     ))
 }
 
@@ -679,12 +658,15 @@ pub fn sensitivity<T: Softness>(
     let grid = PeriodicGrid::new(solution.nodes());
     let problem = Problem::new(&grid, solution.mapping, solution.rigid_gap);
     let z = problem.unknowns(solution);
-    let lu = problem.jacobian(solution.softness, &z).partial_piv_lu();
-    let (dz, dl) = problem.tangent(solution.softness, &z, &lu);
-    if !(dz[0].modulus().is_finite() && dl.modulus().is_finite()) {
-        return Err(SolveError::Singular {
-            softness: solution.softness.to_complex(),
-        });
+    let eta = solution.softness;
+    let singular = || SolveError::Singular {
+        softness: eta.to_complex(),
+    };
+    let lu = problem.jacobian_matrix(eta, &z).partial_piv_lu();
+    let dz = problem::tangent(&lu, &problem.eta_derivative(eta, &z)).ok_or_else(singular)?;
+    let dl = problem.lift_derivative(eta, &z, &dz);
+    if !dl.modulus().is_finite() {
+        return Err(singular());
     }
     Ok(Sensitivity {
         lift: dl,
@@ -751,27 +733,6 @@ fn validate(params: &SolverParams) -> Result<(), SolveError> {
     Ok(())
 }
 
-struct NewtonOk<T: Softness> {
-    z: Vec<T>,
-    residual: f64,
-    iterations: usize,
-    /// The last full Jacobian factorisation (at the iterate before the polishing step).
-    lu: PartialPivLu<T>,
-}
-
-struct NewtonFail {
-    residual: f64,
-    iterations: usize,
-}
-
-struct Continued<T> {
-    z: Vec<T>,
-    residual: f64,
-    iterations: usize,
-    steps: usize,
-    spectral_tail: f64,
-}
-
 /// A continuation path $\eta(\tau)$, $\tau \in [0, 1]$.
 enum Path<T> {
     /// From 0: $|\eta|$ linear up to 1, then geometric. `unit` is $\eta/|\eta|$ and `span`
@@ -832,6 +793,8 @@ struct Problem<'a> {
     torque_w: Vec<f64>,
     /// $e^{-2\pi i m/N}$, $m = 0..N$.
     twiddle: Vec<c64>,
+    /// Largest spectral tail accepted at a continuation point.
+    max_tail: f64,
 }
 
 impl<'a> Problem<'a> {
@@ -878,7 +841,13 @@ impl<'a> Problem<'a> {
             lift_w,
             torque_w,
             twiddle,
+            max_tail: f64::INFINITY,
         }
+    }
+
+    fn with_max_tail(mut self, max_tail: f64) -> Self {
+        self.max_tail = max_tail;
+        self
     }
 
     fn n(&self) -> usize {
@@ -973,26 +942,21 @@ impl<'a> Problem<'a> {
             .collect()
     }
 
-    /// Collocation residual $R = D q - a c^{6n-2} K$ and its max-norm.
-    fn residual<T: Softness>(&self, eta: T, z: &[T]) -> (Vec<T>, f64) {
+    /// Collocation residual $R = D q - a c^{6n-2} K$.
+    fn collocation_residual<T: Softness>(&self, eta: T, z: &[T]) -> Vec<T> {
         let n = self.n();
         let k = self.kernel(eta, z);
         let a = self.mapping.scale;
         let mut r = Vec::with_capacity(n);
-        let mut norm = 0.0f64;
         for (i, &ki) in k.iter().enumerate() {
             let mut dq = T::from_real(0.0);
             // z[0] is delta C, not q_0 (which is pinned to 0).
             for (&zj, &d) in z.iter().zip(self.grid.diff_row(i)).skip(1) {
                 dq += zj * d;
             }
-            let ri = dq - ki * (a * self.wf[i]);
-            let m = ri.modulus();
-            // NaN must poison the norm (f64::max would drop it).
-            norm = if m.is_nan() { f64::NAN } else { norm.max(m) };
-            r.push(ri);
+            r.push(dq - ki * (a * self.wf[i]));
         }
-        (r, norm)
+        r
     }
 
     /// $\partial f/\partial p$, $\partial f/\partial C$, $\partial f/\partial \eta$ at each node.
@@ -1017,8 +981,8 @@ impl<'a> Problem<'a> {
         (dfdp, dfdc, dfde)
     }
 
-    /// Jacobian of the residual with respect to `z`.
-    fn jacobian<T: Softness>(&self, eta: T, z: &[T]) -> Mat<T> {
+    /// The analytic Jacobian of the residual with respect to `z`.
+    fn jacobian_matrix<T: Softness>(&self, eta: T, z: &[T]) -> Mat<T> {
         let n = self.n();
         let (dfdp, dfdc, _) = self.partials(eta, z);
         Mat::from_fn(n, n, |i, j| {
@@ -1034,14 +998,16 @@ impl<'a> Problem<'a> {
         })
     }
 
-    /// $dz/d\eta$ and $dL/d\eta$ with the factorised Jacobian `lu`.
-    fn tangent<T: Softness>(&self, eta: T, z: &[T], lu: &PartialPivLu<T>) -> (Vec<T>, T) {
+    /// $\partial R/\partial\eta = -\partial f/\partial\eta$ ($R = D q - (f - f_0)$).
+    fn eta_derivative<T: Softness>(&self, eta: T, z: &[T]) -> Vec<T> {
+        let (_, _, dfde) = self.partials(eta, z);
+        dfde.into_iter().map(|v| -v).collect()
+    }
+
+    /// $dL/d\eta$ from the tangent $dz/d\eta$.
+    fn lift_derivative<T: Softness>(&self, eta: T, z: &[T], dz: &[T]) -> T {
         let n = self.n();
         let (dfdp, dfdc, dfde) = self.partials(eta, z);
-        // R = D q - (f - f0): J dz = -dR/deta = df/deta.
-        let mut rhs = Mat::from_fn(n, 1, |i, _| dfde[i]);
-        lu.solve_in_place(&mut rhs);
-        let dz: Vec<T> = (0..n).map(|i| rhs[(i, 0)]).collect();
         // L = -a sum_i w tan(theta_i) (f_i - f0_i); every df carries c^{4n-2}, so the
         // division by c is harmless (node 0, c = 0, contributes nothing).
         let a = self.mapping.scale;
@@ -1052,76 +1018,7 @@ impl<'a> Problem<'a> {
             let t = self.grid.sin()[i] / self.grid.cos()[i];
             dl -= df * (a * w * t);
         }
-        (dz, dl)
-    }
-
-    fn newton<T: Softness>(
-        &self,
-        eta: T,
-        mut z: Vec<T>,
-        params: &SolverParams,
-    ) -> Result<NewtonOk<T>, NewtonFail> {
-        let n = self.n();
-        let (mut r, mut norm) = self.residual(eta, &z);
-        let mut polished = false;
-        let mut iterations = 0;
-        let mut lu: Option<PartialPivLu<T>> = None;
-        loop {
-            let fail = |residual| NewtonFail {
-                residual,
-                iterations,
-            };
-            if !norm.is_finite() {
-                return Err(fail(norm));
-            }
-            if norm <= params.tolerance {
-                if polished || norm == 0.0 {
-                    if !self.is_physical(eta, &z) {
-                        return Err(fail(norm));
-                    }
-                    let lu = match lu {
-                        Some(f) => f,
-                        None => self.jacobian(eta, &z).partial_piv_lu(),
-                    };
-                    return Ok(NewtonOk {
-                        z,
-                        residual: norm,
-                        iterations,
-                        lu,
-                    });
-                }
-                // One step past the threshold keeps tiny-eta solutions
-                // (residual O(eta^2) after one step) accurate in the relative
-                // sense. A chord step with the last factorisation suffices
-                // (its error is the product of two already tiny steps).
-                polished = true;
-            } else if iterations >= params.max_iterations {
-                return Err(fail(norm));
-            }
-            let factors = match lu {
-                Some(ref f) if polished => f,
-                _ => lu.insert(self.jacobian(eta, &z).partial_piv_lu()),
-            };
-            let mut step = Mat::from_fn(n, 1, |i, _| r[i]);
-            factors.solve_in_place(&mut step);
-            for (i, zi) in z.iter_mut().enumerate() {
-                *zi -= step[(i, 0)];
-            }
-            iterations += 1;
-            let previous = norm;
-            (r, norm) = self.residual(eta, &z);
-            // Started inside the basin of the continued solution, Newton
-            // contracts at every step; a growing residual means the iterate
-            // is wandering and may settle on a spurious discrete branch
-            // (seen at eta = 2 with N <= 65), so hand over to continuation.
-            let contracted = norm <= CONTRACTION * previous; // false for NaN
-            if !polished && !contracted {
-                return Err(NewtonFail {
-                    residual: norm,
-                    iterations,
-                });
-            }
-        }
+        dl
     }
 
     /// For real softness the physical gap $h = g/c^{2n}$ is positive; a discrete
@@ -1135,100 +1032,6 @@ impl<'a> Problem<'a> {
         (0..self.n()).all(|i| {
             let p = self.pressure(z, i).to_complex().re;
             self.g0[i] + eta.re * self.c2n[i] * p > 0.0
-        })
-    }
-
-    /// Continue along `path` from $\tau = 0$ (where `start` solves the problem) to $\tau = 1$,
-    /// with a tangent predictor from implicit differentiation.
-    fn continuation<T: Softness>(
-        &self,
-        path: &Path<T>,
-        start: Vec<T>,
-        mut iterations: usize,
-        params: &SolverParams,
-    ) -> Result<Continued<T>, SolveError> {
-        const MIN_STEP: f64 = 1.0 / 4096.0;
-        let target = path.at(1.0).0.to_complex();
-        let mut t = 0.0f64;
-        let mut z = start;
-        let mut dt = 0.25f64;
-        let mut residual = 0.0;
-        let mut attempts = 0usize;
-        let mut successes = 0usize;
-        let mut last_fail = f64::NAN;
-        let mut spectral_tail = 0.0;
-        // dz/dtau at the current point (None until a factorisation is at hand).
-        let mut slope: Option<Vec<T>> = None;
-        if t == 0.0 {
-            let (eta0, deta) = path.at(0.0);
-            let lu = self.jacobian(eta0, &z).partial_piv_lu();
-            let (dz, _) = self.tangent(eta0, &z, &lu);
-            if dz.iter().all(|v| v.modulus().is_finite()) {
-                slope = Some(dz.into_iter().map(|v| v * deta).collect());
-            }
-        }
-        while t < 1.0 {
-            if attempts >= params.max_continuation_steps || dt < MIN_STEP {
-                return Err(SolveError::ContinuationStalled {
-                    target,
-                    reached: path.at(t).0.to_complex(),
-                    steps: successes,
-                    residual: last_fail,
-                });
-            }
-            attempts += 1;
-            let t_new = (t + dt).min(1.0);
-            let guess: Vec<T> = match &slope {
-                Some(s) => z
-                    .iter()
-                    .zip(s)
-                    .map(|(&a, &d)| a + d * (t_new - t))
-                    .collect(),
-                None => z.clone(),
-            };
-            let (eta_new, deta) = path.at(t_new);
-            match self.newton(eta_new, guess, params) {
-                Ok(ok) => {
-                    iterations += ok.iterations;
-                    // Every point of the path must be resolved: an
-                    // under-resolved intermediate solution can steer the
-                    // path onto a spurious branch.
-                    spectral_tail = self.spectral_tail(&ok.z);
-                    if spectral_tail > params.max_spectral_tail {
-                        return Err(SolveError::Underresolved {
-                            softness: eta_new.to_complex(),
-                            nodes: self.n(),
-                            spectral_tail,
-                        });
-                    }
-                    successes += 1;
-                    let (dz, _) = self.tangent(eta_new, &ok.z, &ok.lu);
-                    slope = if dz.iter().all(|v| v.modulus().is_finite()) {
-                        Some(dz.into_iter().map(|v| v * deta).collect())
-                    } else {
-                        None
-                    };
-                    z = ok.z;
-                    t = t_new;
-                    residual = ok.residual;
-                    // Few iterations mean the predictor was good: lengthen.
-                    if ok.iterations <= 4 {
-                        dt *= 2.0;
-                    }
-                }
-                Err(fail) => {
-                    iterations += fail.iterations;
-                    last_fail = fail.residual;
-                    dt *= 0.5;
-                }
-            }
-        }
-        Ok(Continued {
-            z,
-            residual,
-            iterations,
-            steps: successes,
-            spectral_tail,
         })
     }
 
@@ -1297,6 +1100,39 @@ impl<'a> Problem<'a> {
     }
 }
 
+/// The Winkler layer as the one nonlinear problem: analytic Jacobian and $\partial R/\partial\eta$,
+/// positivity of the gap as the acceptance test, the spectral tail as the check of every
+/// continuation point.
+impl<T: Softness> DiscreteProblem<T> for Problem<'_> {
+    type Error = SolveError;
+    fn size(&self) -> usize {
+        self.n()
+    }
+    fn residual(&self, eta: T, z: &[T]) -> Result<Vec<T>, SolveError> {
+        Ok(self.collocation_residual(eta, z))
+    }
+    fn jacobian(&self, eta: T, z: &[T]) -> Result<Mat<T>, SolveError> {
+        Ok(self.jacobian_matrix(eta, z))
+    }
+    fn parameter_derivative(&self, eta: T, z: &[T]) -> Option<Vec<T>> {
+        Some(self.eta_derivative(eta, z))
+    }
+    fn accepts(&self, eta: T, z: &[T]) -> bool {
+        self.is_physical(eta, z)
+    }
+    fn check_step(&self, eta: T, z: &[T]) -> Result<(), SolveError> {
+        let spectral_tail = self.spectral_tail(z);
+        if spectral_tail > self.max_tail {
+            return Err(SolveError::Underresolved {
+                softness: eta.to_complex(),
+                nodes: self.n(),
+                spectral_tail,
+            });
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1333,15 +1169,15 @@ mod tests {
         let z: Vec<c64> = (0..11)
             .map(|j| c64::new(0.2 * (j as f64 * 0.7).sin(), 0.1 * (j as f64).cos()))
             .collect();
-        let jac = pb.jacobian(eta, &z);
+        let jac = pb.jacobian_matrix(eta, &z);
         let h = 1e-6;
         for j in 0..11 {
             let mut zp = z.clone();
             let mut zm = z.clone();
             zp[j] += h;
             zm[j] -= h;
-            let (rp, _) = pb.residual(eta, &zp);
-            let (rm, _) = pb.residual(eta, &zm);
+            let rp = pb.collocation_residual(eta, &zp);
+            let rm = pb.collocation_residual(eta, &zm);
             for i in 0..11 {
                 let fd = (rp[i] - rm[i]) / (2.0 * h);
                 assert!((fd - jac[(i, j)]).norm() < 1e-8, "({i},{j})");

@@ -6,8 +6,8 @@ use crate::numeric::RigidGap;
 
 fn estimate(r: &Refined) -> Cell {
     Cell::Estimate {
-        value: r.value,
-        error: r.error,
+        value: r.value(),
+        error: r.error(),
     }
 }
 
@@ -142,7 +142,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             ),
             (
                 Column::new("error", "lift error (absolute)", "\\Delta L"),
-                Cell::Value(s.lift.error),
+                Cell::Value(s.lift.error()),
             ),
             (
                 Column::new("nodes", "finest grid N", "N"),
@@ -175,7 +175,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
         r.notes.push(format!(
             "small η: the one-term lift 3π/8 η = {one_term:e} differs from the full solution \
              by {:.2e} relative (the next term is −2283π/2048 η³).",
-            (s.lift.value / one_term - 1.0).abs()
+            (s.lift.value() / one_term - 1.0).abs()
         ));
     }
     r

@@ -96,9 +96,9 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
             .map(|p| {
                 vec![
                     Cell::Value(p.softness),
-                    estimate(p.lift.value, p.lift.error),
-                    estimate(p.load_constant.value, p.load_constant.error),
-                    estimate(p.minimum_gap.value, p.minimum_gap.error),
+                    estimate(p.lift.value(), p.lift.error()),
+                    estimate(p.load_constant.value(), p.load_constant.error()),
+                    estimate(p.minimum_gap.value(), p.minimum_gap.error()),
                     Cell::Count(p.nodes() as u64),
                 ]
             })
@@ -113,15 +113,15 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                 fields: vec![
                     (
                         Column::new("eta", "η_max", "\\eta_{\\max}"),
-                        estimate(m.eta.value, m.eta.error),
+                        estimate(m.eta.value(), m.eta.error()),
                     ),
                     (
                         Column::new("lift", "L_max", "L_{\\max}"),
-                        estimate(m.lift.value, m.lift.error),
+                        estimate(m.lift.value(), m.lift.error()),
                     ),
                     (
                         Column::new("error", "error of η_max", "\\Delta\\eta_{\\max}"),
-                        Cell::Value(m.eta.error),
+                        Cell::Value(m.eta.error()),
                     ),
                     (
                         Column::new("curvature", "d²L/dη² at the maximum", "L''"),
@@ -154,8 +154,8 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                 ],
                 rows,
             });
-            let diff = (st.check.eta.value - m.eta.value).abs();
-            let inside = from <= m.eta.value && m.eta.value <= to;
+            let diff = (st.check.eta.value() - m.eta.value()).abs();
+            let inside = from <= m.eta.value() && m.eta.value() <= to;
             r.notes.push(format!(
                 "the maximum lies {} the swept range [{}, {}] (searched in [{}, {}]).",
                 if inside { "inside" } else { "outside" },
@@ -168,27 +168,27 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                 "maximum: η_max = {} ± {:.1e}, L_max = {} ± {:.1e}; the finer ladder (N up to {}) \
                  gives η_max = {} (difference {diff:.1e}), so at least {} digits of η_max are \
                  defensible.",
-                m.eta.value,
-                m.eta.error,
-                m.lift.value,
-                m.lift.error,
+                m.eta.value(),
+                m.eta.error(),
+                m.lift.value(),
+                m.lift.error(),
                 st.check.levels.last().map_or(0, |l| l.nodes),
-                st.check.eta.value,
-                defensible_digits(m.eta.value, diff.max(m.eta.error)),
+                st.check.eta.value(),
+                defensible_digits(m.eta.value(), diff.max(m.eta.error())),
             ));
-            let agrees = (m.eta.value - PAPER_ETA_MAX).abs() <= 0.005;
+            let agrees = (m.eta.value() - PAPER_ETA_MAX).abs() <= 0.005;
             r.notes.push(format!(
                 "paper: η_max = {PAPER_ETA_MAX} (§3). Ours rounds to {:.2} ({:.3} to three \
                  decimals): {}",
-                m.eta.value,
-                m.eta.value,
+                m.eta.value(),
+                m.eta.value(),
                 if agrees {
                     "agrees at the paper's precision.".to_string()
                 } else {
                     format!(
                         "the paper's 2.06 is off by {:.3} (an error in its last digit; 2.05 is \
                          the correct two-decimal rounding).",
-                        (PAPER_ETA_MAX - m.eta.value).abs()
+                        (PAPER_ETA_MAX - m.eta.value()).abs()
                     )
                 }
             ));
@@ -249,10 +249,10 @@ pub fn defensible_digits(value: f64, error: f64) -> usize {
 pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
     let mut curves = vec![Curve {
         label: "L(η), full solver".into(),
-        points: points.iter().map(|p| (p.softness, p.lift.value)).collect(),
+        points: points.iter().map(|p| (p.softness, p.lift.value())).collect(),
         style: CurveStyle::Line,
     }];
-    let top = points.iter().map(|p| p.lift.value).fold(0.0, f64::max);
+    let top = points.iter().map(|p| p.lift.value()).fold(0.0, f64::max);
     let asymptote: Vec<(f64, f64)> = points
         .iter()
         .map(|p| (p.softness, 3.0 * std::f64::consts::PI / 8.0 * p.softness))
@@ -267,8 +267,8 @@ pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
     }
     if let Some(st) = study {
         curves.push(Curve {
-            label: format!("maximum η = {:.6}", st.maximum.eta.value),
-            points: vec![(st.maximum.eta.value, st.maximum.lift.value)],
+            label: format!("maximum η = {:.6}", st.maximum.eta.value()),
+            points: vec![(st.maximum.eta.value(), st.maximum.lift.value())],
             style: CurveStyle::Markers,
         });
     }

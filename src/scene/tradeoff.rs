@@ -97,8 +97,8 @@ pub fn resummation(
         relative_tolerance: 1e-13,
         ..RefinedParams::default()
     };
-    let l1 = solve_refined(1.0, &params)?.lift.value;
-    let l2 = solve_refined(2.0, &params)?.lift.value;
+    let l1 = solve_refined(1.0, &params)?.lift.value();
+    let l2 = solve_refined(2.0, &params)?.lift.value();
     Ok(Resummation {
         orders,
         domb_sykes: ds,
@@ -256,15 +256,15 @@ pub fn resum_report(r: &Resummation) -> Report {
             (
                 Column::new("eta", "η_max", "\\eta_{\\max}"),
                 Cell::Estimate {
-                    value: sm.eta.value,
-                    error: sm.eta.error,
+                    value: sm.eta.value(),
+                    error: sm.eta.error(),
                 },
             ),
             (
                 Column::new("lift", "L_max", "L_{\\max}"),
                 Cell::Estimate {
-                    value: sm.lift.value,
-                    error: sm.lift.error,
+                    value: sm.lift.value(),
+                    error: sm.lift.error(),
                 },
             ),
         ],
@@ -287,13 +287,13 @@ pub fn resum_report(r: &Resummation) -> Report {
                 .iter()
                 .filter_map(|p| p.subdiagonal.lift_maximum(0.5, 20.0).map(|m| m.0))
                 .collect();
-            let rising = maxima.windows(2).all(|w| w[1] > w[0]) && e < sm.eta.value;
+            let rising = maxima.windows(2).all(|w| w[1] > w[0]) && e < sm.eta.value();
             rep.notes.push(format!(
                 "subdiagonal [m−1/m] (L ∝ 1/η at infinity) turns over: at m = {} it predicts \
                  η_max = {e:.6}, L_max = {l:.6} against the solver's {:.10} and {:.10}; {}",
                 last.m,
-                sm.eta.value,
-                sm.lift.value,
+                sm.eta.value(),
+                sm.lift.value(),
                 if rising {
                     "the prediction rises monotonically with m towards the solver's value, \
                      slowly (the branch cut at w₀ < 0 is what limits Padé)."
@@ -440,7 +440,7 @@ pub fn measure(
                     ..RefinedParams::default()
                 },
             )
-            .map(|s| (s.lift.value, s.lift.error))
+            .map(|s| (s.lift.value(), s.lift.error()))
         })
         .collect::<Result<_, _>>()?;
     let mut errors = vec![vec![None; METHODS.len()]; etas.len()];
@@ -497,7 +497,7 @@ pub fn measure(
                         relative_tolerance: tol,
                         ..RefinedParams::default()
                     };
-                    solve_refined(eta, &p).ok().map(|s| s.lift.value)
+                    solve_refined(eta, &p).ok().map(|s| s.lift.value())
                 }),
                 None,
             ),

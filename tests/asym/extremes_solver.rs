@@ -55,18 +55,18 @@ static WORST: [AtomicU64; 4] = [
 /// `truth_error`); returns and records the ratio of the true error to the stated one.
 fn check(what: &str, slot: usize, r: &Refined, truth: f64, truth_error: f64) -> f64 {
     assert!(
-        r.value.is_finite() && r.error.is_finite() && r.error >= 0.0,
+        r.value().is_finite() && r.error().is_finite() && r.error() >= 0.0,
         "{what}: not finite: {r:?}"
     );
-    let off = (truth - r.value).abs();
+    let off = (truth - r.value()).abs();
     assert!(
-        off <= r.error + truth_error,
+        off <= r.error() + truth_error,
         "{what}: |truth − value| = {off:e} exceeds the stated error {:e} (+ reference {truth_error:e}); \
          value {:e}, truth {truth:e}",
-        r.error,
-        r.value
+        r.error(),
+        r.value()
     );
-    let ratio = if r.error > 0.0 { off / r.error } else { 0.0 };
+    let ratio = if r.error() > 0.0 { off / r.error() } else { 0.0 };
     let prev = f64::from_bits(WORST[slot].load(Ordering::Relaxed));
     if ratio > prev {
         WORST[slot].store(ratio.to_bits(), Ordering::Relaxed);
@@ -180,8 +180,8 @@ fn thin_layer_large(eta: f64) {
         &format!("thin layer, η = {eta:e}"),
         1,
         &s.lift,
-        r.lift.value,
-        r.lift.error,
+        r.lift.value(),
+        r.lift.error(),
     );
     secondary(&format!("thin layer, η = {eta:e}"), &s, &r);
 }
@@ -192,14 +192,14 @@ fn secondary(what: &str, s: &RefinedSolution, r: &RefinedSolution) {
         ("C", &s.load_constant, &r.load_constant),
         ("h_min", &s.minimum_gap, &r.minimum_gap),
     ] {
-        let off = (a.value - b.value).abs();
+        let off = (a.value() - b.value()).abs();
         assert!(
-            a.value.is_finite() && off <= a.error + b.error,
+            a.value().is_finite() && off <= a.error() + b.error(),
             "{what}: {name} = {:e} ± {:e}, other map {:e} ± {:e}",
-            a.value,
-            a.error,
-            b.value,
-            b.error
+            a.value(),
+            a.error(),
+            b.value(),
+            b.error()
         );
     }
 }
@@ -231,8 +231,8 @@ fn degenerate_large(n: u32, eta: f64) {
         &format!("degenerate n = {n}, η = {eta:e}"),
         3,
         &s.lift,
-        r.lift.value,
-        r.lift.error,
+        r.lift.value(),
+        r.lift.error(),
     );
     secondary(&format!("degenerate n = {n}, η = {eta:e}"), &s, &r);
 }
@@ -306,7 +306,7 @@ fn every_domain_edge_is_right_to_its_stated_error() {
     degenerate_large(12, ETA_MAX);
     // η = 0 is the rigid solution, exactly.
     let s = solve_refined(0.0, &params(RigidGap::PARABOLIC)).unwrap();
-    assert_eq!((s.lift.value, s.lift.error), (0.0, 0.0));
+    assert_eq!((s.lift.value(), s.lift.error()), (0.0, 0.0));
 }
 
 // ---- Regression tests, one per defect of issue 12 owned here. ----
@@ -357,7 +357,7 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
             series_reference(eta)
         } else {
             let r = other_map_solve(RigidGap::PARABOLIC, eta);
-            (r.lift.value, r.lift.error)
+            (r.lift.value(), r.lift.error())
         };
         let (value, stated) = (f(row, "lift"), f(row, "lift_error"));
         assert!(
@@ -417,10 +417,10 @@ fn item6_stated_error_covers_finer_grids_and_another_map() {
                 )
                 .unwrap();
                 assert!(
-                    (fine.lift - s.lift.value).abs() <= s.lift.error,
+                    (fine.lift - s.lift.value()).abs() <= s.lift.error(),
                     "η = {eta}: L = {:e} ± {:e}, but {nodes} nodes on {map:?} give {:e}",
-                    s.lift.value,
-                    s.lift.error,
+                    s.lift.value(),
+                    s.lift.error(),
                     fine.lift
                 );
             }

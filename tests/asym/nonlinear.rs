@@ -25,7 +25,7 @@ fn tiny_softness_lift_has_full_relative_accuracy() {
     for eta in [1e-8, 1e-5, 1e-3] {
         let r = solve_refined(eta, &RefinedParams::default()).unwrap();
         let exact = series_lift(&s, eta);
-        let rel = (r.lift.value / exact - 1.0).abs();
+        let rel = (r.lift.value() / exact - 1.0).abs();
         eprintln!(
             "η = {eta:e}: lift {:?}, relative difference {rel:e}",
             r.lift
@@ -33,9 +33,9 @@ fn tiny_softness_lift_has_full_relative_accuracy() {
         // The series through η³ is wrong by O(η⁵): at 1e-3 that is ~1e-11 relative.
         assert!(rel < 1e-12 + 50.0 * eta.powi(4), "η = {eta}: {rel:e}");
         assert!(r.lift.relative_error() < 1e-10);
-        assert!((r.lift.value - exact).abs() <= r.lift.error + 50.0 * eta.powi(5));
+        assert!((r.lift.value() - exact).abs() <= r.lift.error() + 50.0 * eta.powi(5));
         // C − 8 = 957/160 η² to O(η⁴).
-        let dc = r.load_constant_shift.value / (957.0 / 160.0 * eta * eta) - 1.0;
+        let dc = r.load_constant_shift.value() / (957.0 / 160.0 * eta * eta) - 1.0;
         // (The next term is C₄η⁴ ≈ −3.6 · (957/160) η⁴; the shift's absolute rounding is ~εη.)
         assert!(
             dc.abs() < 5.0 * eta * eta + 1e-14 / eta,
@@ -61,10 +61,10 @@ fn full_solution_matches_the_exact_series_to_truncation_error() {
             eta,
         );
         let omitted = (s.lift_over_pi[23].to_f64() * PI * eta.powi(23)).abs();
-        let diff = (r.lift.value - truncated).abs();
+        let diff = (r.lift.value() - truncated).abs();
         eprintln!("η = {eta}: |full − series_21| = {diff:e}, |L_23 η^23| = {omitted:e}");
         assert!(
-            diff <= 2.0 * omitted + 2.0 * r.lift.error + 1e-16,
+            diff <= 2.0 * omitted + 2.0 * r.lift.error() + 1e-16,
             "η = {eta}"
         );
         if let Some(p) = prev {
@@ -90,8 +90,8 @@ fn degenerate_n2_matches_first_and_third_order() {
     let mut rem = Vec::new();
     for eta in [0.04, 0.02, 0.01] {
         let r = solve_refined(eta, &params).unwrap();
-        let lin = (r.lift.value / (l1 * eta) - 1.0).abs();
-        let remainder = r.lift.value - l1 * eta - l3 * eta.powi(3);
+        let lin = (r.lift.value() / (l1 * eta) - 1.0).abs();
+        let remainder = r.lift.value() - l1 * eta - l3 * eta.powi(3);
         eprintln!(
             "n = 2, η = {eta}: lift {:?}, remainder {remainder:e}",
             r.lift
@@ -99,7 +99,7 @@ fn degenerate_n2_matches_first_and_third_order() {
         assert!(lin < 10.0 * eta * eta, "first order: {lin:e}");
         rem.push(remainder);
         // C0 = 48/7 and C − C0 = O(η²).
-        assert!((r.load_constant.value - 48.0 / 7.0).abs() < 50.0 * eta * eta);
+        assert!((r.load_constant.value() - 48.0 / 7.0).abs() < 50.0 * eta * eta);
     }
     for w in rem.windows(2) {
         let ratio = w[0] / w[1];
@@ -228,18 +228,18 @@ fn large_softness_agrees_with_an_independent_shooting_method() {
     );
     assert!(r.lift.relative_error() < 1e-10);
     let m = r.mapping();
-    let (c_a, l_a) = shooting_lift(eta, m, r.load_constant.value, 20_000);
-    let (c_b, l_b) = shooting_lift(eta, m, r.load_constant.value, 40_000);
+    let (c_a, l_a) = shooting_lift(eta, m, r.load_constant.value(), 20_000);
+    let (c_b, l_b) = shooting_lift(eta, m, r.load_constant.value(), 40_000);
     // RK4: the error of the finer run is about (l_a − l_b)/15.
     let rk_err = (l_a - l_b).abs() / 15.0;
     eprintln!("shooting: C {c_b} (coarse {c_a}), L {l_b} (coarse {l_a}), RK4 error ~{rk_err:e}");
     assert!(rk_err < 1e-10 * l_b.abs());
-    let rel = (r.lift.value / l_b - 1.0).abs();
+    let rel = (r.lift.value() / l_b - 1.0).abs();
     assert!(rel < 1e-8, "relative lift difference {rel:e}");
-    assert!((r.load_constant.value / c_b - 1.0).abs() < 1e-8);
+    assert!((r.load_constant.value() / c_b - 1.0).abs() < 1e-8);
     // At η = 1e3 the gap is strongly asymmetric: its minimum sits well upstream.
-    assert!(r.minimum_gap_position.value < -3.0);
-    assert!(r.minimum_gap.value > 10.0);
+    assert!(r.minimum_gap_position.value() < -3.0);
+    assert!(r.minimum_gap.value() > 10.0);
     // Rigorously positive gap everywhere on the finest grid.
     let f = &r.finest;
     for (t, p) in f.theta.iter().zip(&f.pressure).skip(1) {
@@ -265,17 +265,17 @@ fn degenerate_large_softness_error_estimate_is_honest() {
             },
         )
         .unwrap();
-        let (_, l) = shooting_lift_n(2, eta, r.mapping(), r.load_constant.value, 40_000);
-        let diff = (r.lift.value - l).abs();
+        let (_, l) = shooting_lift_n(2, eta, r.mapping(), r.load_constant.value(), 40_000);
+        let diff = (r.lift.value() - l).abs();
         eprintln!(
             "n = 2, η = 1e3, map {:?}: lift {:?}, shooting {l}, difference {diff:e}",
             r.mapping(),
             r.lift
         );
         assert!(
-            diff <= r.lift.error + 1e-12 * l,
+            diff <= r.lift.error() + 1e-12 * l,
             "{diff:e} > {:e}",
-            r.lift.error
+            r.lift.error()
         );
         assert!(r.lift.relative_error() < 1e-10);
     }
@@ -292,12 +292,12 @@ fn lift_is_accurate_across_eleven_decades() {
         let truth = if eta <= 1e-2 {
             series_lift(&s, eta)
         } else {
-            shooting_lift(eta, r.mapping(), r.load_constant.value, 20_000).1
+            shooting_lift(eta, r.mapping(), r.load_constant.value(), 20_000).1
         };
-        let rel = (r.lift.value / truth - 1.0).abs();
+        let rel = (r.lift.value() / truth - 1.0).abs();
         eprintln!(
             "η = {eta:e}: lift {:.16e}, relative difference {rel:e}",
-            r.lift.value
+            r.lift.value()
         );
         assert!(rel < 1e-12, "η = {eta}: {rel:e}");
     }
@@ -308,12 +308,12 @@ fn moderate_softness_agrees_with_shooting_and_the_known_value() {
     // L(2) ≈ 0.518826613112 (previous session, x = tan θ on 257 nodes).
     let r = solve_refined(2.0, &RefinedParams::default()).unwrap();
     assert!(
-        (r.lift.value - 0.518826613112).abs() < 1e-12,
+        (r.lift.value() - 0.518826613112).abs() < 1e-12,
         "{:?}",
         r.lift
     );
-    let (_, l) = shooting_lift(2.0, r.mapping(), r.load_constant.value, 20_000);
-    assert!((r.lift.value / l - 1.0).abs() < 1e-10);
+    let (_, l) = shooting_lift(2.0, r.mapping(), r.load_constant.value(), 20_000);
+    assert!((r.lift.value() / l - 1.0).abs() < 1e-10);
 }
 
 #[test]
@@ -339,9 +339,9 @@ fn maximum_of_the_lift_is_located_to_ten_digits() {
     let m = maximize_lift(1.0, 4.0, &MaximumParams::default()).unwrap();
     eprintln!("{m:?}");
     // The paper's 2.06 is the rounded location; ours is 2.05374 ± 1e-9 or better.
-    assert!(m.eta.error < 1e-9 * m.eta.value, "{:?}", m.eta);
-    assert!((m.eta.value - 2.0537378259).abs() < 1e-9);
-    assert!((m.lift.value - 0.5188663790).abs() < 1e-9);
+    assert!(m.eta.error() < 1e-9 * m.eta.value(), "{:?}", m.eta);
+    assert!((m.eta.value() - 2.0537378259).abs() < 1e-9);
+    assert!((m.lift.value() - 0.5188663790).abs() < 1e-9);
     assert!(m.curvature < 0.0);
     // Independent check without derivatives: golden section on L itself on a finer grid.
     let p = SolverParams {
@@ -374,7 +374,7 @@ fn maximum_of_the_lift_is_located_to_ten_digits() {
     let golden = 0.5 * (a + b);
     eprintln!("golden section: η_max = {golden}");
     // Function values locate a maximum only to ~sqrt(ε): agree to 1e-6.
-    assert!((golden - m.eta.value).abs() < 1e-6);
+    assert!((golden - m.eta.value()).abs() < 1e-6);
 }
 
 #[test]
@@ -395,7 +395,7 @@ fn pade_and_domb_sykes_of_the_exact_series() {
     let full = solve_refined(1.0, &RefinedParams::default())
         .unwrap()
         .lift
-        .value;
+        .value();
     let mut last = f64::INFINITY;
     for m in [2, 4, 6, 8, 10] {
         let p = Pade::diagonal(&f, m).unwrap().to_f64();

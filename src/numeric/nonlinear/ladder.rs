@@ -32,10 +32,12 @@
 
 use serde::Serialize;
 
-use super::thin_layer::{
+use super::maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams};
+use crate::numeric::thin_layer::{
     sensitivity, solve, solve_from, GapMinimum, Mapping, RigidGap, SolveError, SolverParams,
     ThinLayerSolution,
 };
+use crate::value::Estimate;
 
 /// Largest grid of a refinement ladder (LU cost grows like $N^3$: 4097 nodes take ~3 s).
 pub const MAX_NODES: usize = 4097;
@@ -58,52 +60,30 @@ fn lift_scale(s: &ThinLayerSolution<f64>) -> f64 {
     s.lift.abs() + s.lift_magnitude / (s.nodes() as f64).sqrt()
 }
 
-/// A value with an estimated absolute error.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Refined {
-    pub value: f64,
-    pub error: f64,
-}
+/// A value of the ladder with its estimated error: the one result type, kind
+/// [`ErrorKind::Estimate`](crate::value::ErrorKind::Estimate) (the error is a ladder difference,
+/// not a proof). The old name, kept for callers.
+pub type Refined = Estimate;
 
-impl Refined {
-    /// The finest of a sequence of refinements with the estimate of the module docs
-    /// (`tail`: the finest grid's relative spectral tail, 0 to ignore it; `nodes`: the finest
-    /// grid, for the rounding floor; `scale`: the size the rounding is relative to, at least
-    /// the value — more for a small difference computed beneath larger terms).
-    /// `None` for a single level: no estimate exists without a second grid.
-    pub fn from_levels(values: &[f64], tail: f64, nodes: usize, scale: f64) -> Option<Refined> {
-        let v = *values.last().expect("at least one level");
-        let floor = rounding_floor(nodes, scale.max(v.abs())) + tail * v.abs();
-        let d: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
-        let error = match d.as_slice() {
-            [] => return None,
-            [only] => *only,
-            [.., prev, last] if last < prev => last * last / prev,
-            [.., last] => *last,
-        };
-        Some(Refined {
-            value: v,
-            error: error.max(floor),
-        })
-    }
-    /// The estimated relative error ($\infty$ only for a zero value with a nonzero error).
-    pub fn relative_error(&self) -> f64 {
-        if self.error == 0.0 {
-            0.0
-        } else {
-            self.error / self.value.abs()
-        }
-    }
-    /// $\lambda v$ with its error, plus the rounding of the product (half a unit in the last
-    /// place, at least the smallest subnormal when the product is subnormal).
-    fn scaled(&self, lambda: f64) -> Refined {
-        let value = self.value * lambda;
-        let rounding = (f64::EPSILON * value.abs()).max(f64::from_bits(1));
-        Refined {
-            value,
-            error: self.error * lambda.abs() + rounding,
-        }
-    }
+/// The method of a ladder estimate, as a reader sees it.
+pub const LADDER_METHOD: &str = "Fourier collocation in θ on nested grids N, 2N − 1, … (error estimate: d_k²/d_{k−1} of the changes between grids, at least the finest grid's spectral tail and rounding floor)";
+
+/// The finest of a sequence of refinements with the estimate of the module docs (`tail`: the
+/// finest grid's relative spectral tail, 0 to ignore it; `nodes`: the finest grid, for the
+/// rounding floor; `scale`: the size the rounding is relative to, at least the value — more for
+/// a small difference computed beneath larger terms). `None` for a single level: no estimate
+/// exists without a second grid.
+pub fn ladder_estimate(values: &[f64], tail: f64, nodes: usize, scale: f64) -> Option<Estimate> {
+    let v = *values.last().expect("at least one level");
+    let floor = rounding_floor(nodes, scale.max(v.abs())) + tail * v.abs();
+    let d: Vec<f64> = values.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
+    let error = match d.as_slice() {
+        [] => return None,
+        [only] => *only,
+        [.., prev, last] if last < prev => last * last / prev,
+        [.., last] => *last,
+    };
+    Some(Estimate::estimate(v, error.max(floor), LADDER_METHOD))
 }
 
 /// Controls of [`solve_refined`].
@@ -156,17 +136,17 @@ pub struct Level {
 pub struct RefinedSolution {
     pub softness: f64,
     /// $L$.
-    pub lift: Refined,
+    pub lift: Estimate,
     /// $C$.
-    pub load_constant: Refined,
+    pub load_constant: Estimate,
     /// $C - C_0$ (full relative accuracy at small $\eta$).
-    pub load_constant_shift: Refined,
+    pub load_constant_shift: Estimate,
     /// $\Gamma$.
-    pub torque: Refined,
+    pub torque: Estimate,
     /// $\min_x h$.
-    pub minimum_gap: Refined,
+    pub minimum_gap: Estimate,
     /// Where $h$ is smallest.
-    pub minimum_gap_position: Refined,
+    pub minimum_gap_position: Estimate,
     pub levels: Vec<Level>,
     /// `Some(η_s)`: $|\eta|$ was below [`LINEAR_BELOW`]; the ladder was solved at $\eta_s$ and the
     /// results scaled (module docs). `levels`, `finest` and `ladder` are at $\eta_s$.
@@ -397,19 +377,19 @@ fn solve_refined_impl(
         let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
         let tail = ladder.last().map_or(f64::INFINITY, |s| s.spectral_tail);
         let scale = ladder.last().map_or(0.0, lift_scale);
-        if let Some(estimate) = Refined::from_levels(&lifts, tail, nodes, scale) {
+        if let Some(estimate) = ladder_estimate(&lifts, tail, nodes, scale) {
             let converged = ladder.len() >= params.min_levels
-                && estimate.error <= params.relative_tolerance * estimate.value.abs();
+                && estimate.error() <= params.relative_tolerance * estimate.value().abs();
             if converged {
                 break;
             }
             // Once the estimate is the rounding floor itself (the grids agree to rounding)
             // and that exceeds the target, more nodes would only raise it.
             let (rounding, truncation) =
-                (rounding_floor(nodes, scale), tail * estimate.value.abs());
+                (rounding_floor(nodes, scale), tail * estimate.value().abs());
             if ladder.len() >= params.min_levels
                 && rounding >= truncation
-                && estimate.error <= rounding + truncation
+                && estimate.error() <= rounding + truncation
             {
                 return Err(tolerance_failure(eta, params, &ladder, true));
             }
@@ -431,7 +411,7 @@ fn solve_refined_impl(
     let finest = ladder.last().expect("converged ladder").clone();
     let (tail, n) = (finest.spectral_tail, finest.nodes());
     let refine = |values: Vec<f64>, scale: f64| {
-        Refined::from_levels(&values, tail, n, scale).expect("a converged ladder has two levels")
+        ladder_estimate(&values, tail, n, scale).expect("a converged ladder has two levels")
     };
     let of_levels = |f: &dyn Fn(&Level) -> f64| levels.iter().map(f).collect::<Vec<_>>();
     // The shifts C − C₀, Γ − Γ₀ are O(η²) beneath O(η) odd terms that cancel only to
@@ -524,7 +504,7 @@ fn tolerance_failure(
     let last = ladder.last().expect("at least two levels");
     let nodes = last.nodes();
     let lifts: Vec<f64> = ladder.iter().map(|s| s.lift).collect();
-    let reached = Refined::from_levels(&lifts, last.spectral_tail, nodes, lift_scale(last))
+    let reached = ladder_estimate(&lifts, last.spectral_tail, nodes, lift_scale(last))
         .map_or(f64::NAN, |r| r.relative_error());
     let advice = if floor_limited {
         format!(
@@ -563,9 +543,12 @@ impl RefinedSolution {
         let r2 = r * r;
         let gap = self.finest.rigid_gap;
         let shift = self.load_constant_shift.scaled(r2);
-        let even = |total: &Refined, rigid: f64| Refined {
-            value: rigid + (total.value - rigid) * r2,
-            error: total.error,
+        let even = |total: &Estimate, rigid: f64| {
+            Estimate::estimate(
+                rigid + (total.value() - rigid) * r2,
+                total.error(),
+                total.method(),
+            )
         };
         self.scaled_from = Some(self.softness);
         self.softness = eta;
@@ -607,8 +590,8 @@ pub struct MaximumLevel {
 /// The maximum of the lift with error estimates from a ladder of grids.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LiftMaximum {
-    pub eta: Refined,
-    pub lift: Refined,
+    pub eta: Estimate,
+    pub lift: Estimate,
     /// $d^2L/d\eta^2$ at the maximum (finest grid: central difference of $dL/d\eta$ with
     /// step $10^{-3}\eta_{\max}$, relative error about $10^{-6}$).
     pub curvature: f64,
@@ -657,10 +640,11 @@ impl DerivativeOracle {
     }
 }
 
-/// Locate $\max_\eta L(\eta)$ inside `[from, to]`: on each grid of the ladder, Brent's
-/// method on $dL/d\eta = 0$, with $dL/d\eta$ by implicit differentiation of the discrete
-/// equations (exact for the discretisation, so the root is the discrete maximum to the
-/// root-finder's tolerance). Each grid's bracket is narrowed around the coarser grid's root.
+/// Locate $\max_\eta L(\eta)$ inside `[from, to]`: on each grid of the ladder, the one
+/// maximiser ([`maximize`]: Brent's method on $dL/d\eta = 0$, with $dL/d\eta$ by implicit
+/// differentiation of the discrete equations, exact for the discretisation, so the root is the
+/// discrete maximum to the root-finder's tolerance). Each grid's bracket is narrowed around
+/// the coarser grid's root; the error is the ladder's ([`ladder_maximum`]).
 pub fn maximize_lift(
     from: f64,
     to: f64,
@@ -685,6 +669,10 @@ pub fn maximize_lift(
     let mapping = params
         .mapping
         .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, mid));
+    let maximizer = MaximizerParams {
+        tolerance: params.eta_tolerance,
+        ..MaximizerParams::default()
+    };
     let mut levels: Vec<MaximumLevel> = Vec::new();
     let mut curvature = f64::NAN;
     let mut seed: Option<ThinLayerSolution<f64>> = None;
@@ -706,17 +694,34 @@ pub fn maximize_lift(
             state: start,
             evaluations: 0,
         };
-        let (root, _) = brent_root(
+        let stationary = maximize(
             &mut |eta| oracle.eval(eta),
-            lo,
-            hi,
-            params.eta_tolerance,
-            from,
-            to,
-        )?;
-        // L'' by a central difference of the exact discrete L' (step 1e-3 η: error ~1e-6).
-        let h = 1e-3 * root.max(1e-3);
-        curvature = (oracle.eval(root + h)? - oracle.eval(root - h)?) / (2.0 * h);
+            (lo, hi),
+            (from, to),
+            &maximizer,
+        )
+        .map_err(|e| match e {
+            MaximizerError::Evaluation(e) => e,
+            MaximizerError::NotBracketed {
+                lower,
+                at_lower,
+                upper,
+                at_upper,
+            } => NonlinearError::NoMaximum {
+                from,
+                to,
+                reason: format!(
+                    "dL/dη = {at_lower:e} at η = {lower} and {at_upper:e} at η = {upper} (need + then −)"
+                ),
+            },
+            other => NonlinearError::NoMaximum {
+                from,
+                to,
+                reason: other.to_string(),
+            },
+        })?;
+        let root = stationary.at;
+        curvature = stationary.curvature;
         let at_max = solve_from(root, &oracle.params, &oracle.state)?;
         levels.push(MaximumLevel {
             nodes,
@@ -746,112 +751,15 @@ pub fn maximize_lift(
     }
     let tail = levels.last().map_or(0.0, |l| l.spectral_tail);
     let finest = levels.last().map_or(0, |l| l.nodes);
-    let refine = |values: Vec<f64>| {
-        Refined::from_levels(&values, tail, finest, 0.0).expect("validated: two grids or more")
-    };
+    let positions: Vec<f64> = levels.iter().map(|l| l.eta).collect();
+    let lifts: Vec<f64> = levels.iter().map(|l| l.lift).collect();
+    let (eta, lift) = ladder_maximum(&positions, &lifts, tail, finest, params.eta_tolerance, "L")
+        .expect("validated: two grids or more");
     Ok(LiftMaximum {
-        eta: refine(levels.iter().map(|l| l.eta).collect()),
-        lift: refine(levels.iter().map(|l| l.lift).collect()),
+        eta,
+        lift,
         curvature,
         levels,
         bracket: (from, to),
     })
-}
-
-/// Brent's root-finder (inverse quadratic interpolation safeguarded by bisection) for
-/// $L'(\eta) = 0$ with $L' > 0$ at `lo` and $< 0$ at `hi`; the bracket is widened towards
-/// `[min, max]` if needed. Returns the root and the secant slope $L''$ near it.
-pub fn brent_root(
-    f: &mut dyn FnMut(f64) -> Result<f64, NonlinearError>,
-    lo: f64,
-    hi: f64,
-    tol: f64,
-    min: f64,
-    max: f64,
-) -> Result<(f64, f64), NonlinearError> {
-    let no_max = |reason: String| NonlinearError::NoMaximum {
-        from: min,
-        to: max,
-        reason,
-    };
-    let (mut a, mut b) = (lo, hi);
-    let mut fa = f(a)?;
-    if fa <= 0.0 && a > min {
-        a = min;
-        fa = f(a)?;
-    }
-    let mut fb = f(b)?;
-    if fb >= 0.0 && b < max {
-        b = max;
-        fb = f(b)?;
-    }
-    if !(fa > 0.0 && fb < 0.0) {
-        return Err(no_max(format!(
-            "dL/dη = {fa:e} at η = {a} and {fb:e} at η = {b} (need + then −)"
-        )));
-    }
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    let mut slope = (fb - fa) / (b - a);
-    for _ in 0..100 {
-        if (fb > 0.0) == (fc > 0.0) {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
-        let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            return Ok((b, slope));
-        }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * xm * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = p.abs();
-            let min1 = 3.0 * xm * q - (tol1 * q).abs();
-            let min2 = (e * q).abs();
-            if 2.0 * p < min1.min(min2) {
-                e = d;
-                d = p / q;
-            } else {
-                d = xm;
-                e = d;
-            }
-        } else {
-            d = xm;
-            e = d;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
-        fb = f(b)?;
-        if b != a {
-            slope = (fb - fa) / (b - a);
-        }
-    }
-    Err(no_max(
-        "Brent's method did not converge in 100 steps".into(),
-    ))
 }

@@ -1,0 +1,28 @@
+//! The one nonlinear problem: a discretised residual $R(z, \eta)$ per scene and one set of
+//! solvers for it.
+//!
+//! - [`problem`]: the trait [`DiscreteProblem`] (residual, Jacobian exact or by differences,
+//!   $\partial R/\partial\eta$ where known) and the scalar type [`Softness`];
+//! - [`newton`]: the one damped Newton iteration ([`NewtonParams`]);
+//! - [`continuation`]: the one continuation in $\eta$ ([`ContinuationParams`]);
+//! - [`maximum`]: the one maximiser of an output along $\eta$ ([`MaximizerParams`]);
+//! - [`ladder`]: the refinement ladder of the Winkler layer (nested grids with error
+//!   estimates, sweeps, the maximum of the lift); its items are re-exported here.
+//!
+//! The problems: [`winkler`] (the thin compressible layer with $h_0 = 1 + x^{2n}$, analytic
+//! Jacobian, real or complex softness; the module `numeric::thin_layer`) and the soft slider
+//! ([`crate::numeric::slider`], half-space kernel, Jacobian by differences). Both are solved by
+//! the same [`newton::newton`], [`continuation::continuation`] and [`maximum::maximize`].
+
+pub mod continuation;
+pub mod ladder;
+pub mod maximum;
+pub mod newton;
+pub mod problem;
+
+pub use crate::numeric::thin_layer as winkler;
+pub use continuation::{continuation, ContinuationError, ContinuationParams, Continued};
+pub use ladder::*;
+pub use maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams, Stationary};
+pub use newton::{newton, Converged, NewtonFailure, NewtonParams, NewtonStop};
+pub use problem::{DiscreteProblem, Softness};
