@@ -164,12 +164,17 @@ pub fn parameter_derivative_by_differences<T: Softness, P: DiscreteProblem<T> + 
     Ok(r.iter().zip(&rq).map(|(&a, &b)| (b - a) / h).collect())
 }
 
-/// The max-norm of a residual; NaN poisons it (`f64::max` would drop a NaN).
+/// The max-norm of a residual; a NaN anywhere makes it NaN (`f64::max` drops a NaN: the
+/// thin layer's own norm, `norm = if m.is_nan() { NaN } else { norm.max(m) }`, forgot a NaN
+/// as soon as a finite entry followed it).
 pub fn max_norm<T: Softness>(r: &[T]) -> f64 {
     let mut norm = 0.0f64;
     for v in r {
         let m = v.modulus();
-        norm = if m.is_nan() { f64::NAN } else { norm.max(m) };
+        if m.is_nan() {
+            return f64::NAN;
+        }
+        norm = norm.max(m);
     }
     norm
 }
