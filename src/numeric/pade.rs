@@ -196,7 +196,9 @@ impl PadeF64 {
             tolerance: 1e-14,
             ..MaximizerParams::default()
         };
-        let eta = maximize(&mut slope, (from, to), (from, to), &params).ok()?.at;
+        let eta = maximize(&mut slope, (from, to), (from, to), &params)
+            .ok()?
+            .at;
         Some((eta, self.lift(eta)))
     }
     /// Whether $Q$ has a positive real root below `w` (a spurious pole on the physical axis).

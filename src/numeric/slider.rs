@@ -272,7 +272,7 @@ pub fn slider_lift3(log_y: f64) -> Estimate {
 use super::nonlinear::continuation::{continuation, ContinuationError, ContinuationParams};
 use super::nonlinear::maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams};
 use super::nonlinear::newton::NewtonParams;
-use super::nonlinear::problem::{sensitivity, DiscreteProblem};
+use super::nonlinear::problem::{sensitivity_by_central_differences, DiscreteProblem};
 use crate::value::Estimate as Measured;
 
 /// A full nonlinear solution of the soft slider at one softness (no expansion in $\eta$).
@@ -419,7 +419,11 @@ pub fn solve_slider(
     };
     // τ = 1 is exactly the target.
     let path = |tau: f64| {
-        let e = if tau >= 1.0 { eta } else { at + (eta - at) * tau };
+        let e = if tau >= 1.0 {
+            eta
+        } else {
+            at + (eta - at) * tau
+        };
         (e, eta - at)
     };
     let done = continuation(&problem, &path, p, &SLIDER_NEWTON, &params).map_err(|e| {
@@ -454,9 +458,11 @@ pub fn slider_lift_slope(log_y: f64, s: &SliderSolution) -> Result<f64, SliderSo
     let g = Grid::new(s.nodes);
     let problem = SliderProblem { grid: &g, log_y };
     let eta = s.eta;
-    let dp = sensitivity(&problem, eta, &s.pressure)?.ok_or(SliderSolveError::Singular { eta })?;
+    let dp = sensitivity_by_central_differences(&problem, eta, &s.pressure)?
+        .ok_or(SliderSolveError::Singular { eta })?;
     let h = 1e-6 * eta.abs().max(1e-3);
-    let along = |t: f64| -> Vec<f64> { s.pressure.iter().zip(&dp).map(|(p, d)| p + t * d).collect() };
+    let along =
+        |t: f64| -> Vec<f64> { s.pressure.iter().zip(&dp).map(|(p, d)| p + t * d).collect() };
     let up = problem.lift(&along(h), eta + h)?;
     let down = problem.lift(&along(-h), eta - h)?;
     Ok((up - down) / (2.0 * h))
@@ -505,7 +511,9 @@ pub enum MaximumError {
         to: f64,
         curvature: f64,
     },
-    #[error("dL/dη does not change sign from + to − in the scan's bracket [{from}, {to}]: {reason}")]
+    #[error(
+        "dL/dη does not change sign from + to − in the scan's bracket [{from}, {to}]: {reason}"
+    )]
     NotBracketed { from: f64, to: f64, reason: String },
     #[error("the maximum needs at least two grids, increasing, for an error estimate; got {0:?}")]
     Grids(Vec<usize>),
@@ -742,5 +750,100 @@ mod nonlinear_tests {
             assert!((v / l5[0] - 1.0).abs() < 0.01, "{l5:?}");
         }
         assert!((5.5e4..6.2e4).contains(&l5[0]), "{l5:?}");
+    }
+
+    /// Both problems run through the one Newton: the Winkler layer (analytic Jacobian) and
+    /// the slider (Jacobian by differences) are solved by the same `newton::newton`, called
+    /// through one generic function, and give what their solvers give; the Winkler layer
+    /// with the trait's default difference Jacobian reaches the same root as with its exact one.
+    #[test]
+    fn both_problems_run_through_the_one_newton() {
+        use crate::numeric::grid::PeriodicGrid;
+        use crate::numeric::nonlinear::newton::{newton, NewtonParams};
+        use crate::numeric::thin_layer::{self, Mapping, Problem, RigidGap, SolverParams};
+        use faer::Mat;
+
+        fn run<P: DiscreteProblem<f64>>(
+            p: &P,
+            eta: f64,
+            z: Vec<f64>,
+            np: &NewtonParams,
+        ) -> Vec<f64> {
+            newton(p, eta, z, np).unwrap_or_else(|f| panic!("{f}")).z
+        }
+        /// Only the residual: the Jacobian is the trait's default, by differences.
+        struct Differenced<'a>(&'a Problem<'a>);
+        impl DiscreteProblem<f64> for Differenced<'_> {
+            type Error = thin_layer::SolveError;
+            fn size(&self) -> usize {
+                DiscreteProblem::<f64>::size(self.0)
+            }
+            fn residual(&self, eta: f64, z: &[f64]) -> Result<Vec<f64>, Self::Error> {
+                self.0.residual(eta, z)
+            }
+        }
+
+        // The Winkler layer at η = 0.3 on 33 nodes: the one Newton from the rigid solution.
+        let sp = SolverParams {
+            nodes: 33,
+            max_spectral_tail: f64::INFINITY,
+            ..SolverParams::default()
+        };
+        let grid = PeriodicGrid::new(33);
+        let winkler = Problem::new(&grid, Mapping::default(), RigidGap::PARABOLIC);
+        let z = run(&winkler, 0.3, vec![0.0; 33], &sp.newton());
+        let solved = thin_layer::solve(0.3, &sp).unwrap();
+        assert_eq!(solved.continuation_steps, 0);
+        let expected = winkler.unknowns(&solved);
+        for (a, b) in z.iter().zip(&expected) {
+            assert!((a - b).abs() < 1e-15, "{a} vs {b}");
+        }
+        let exact: Mat<f64> = winkler.jacobian(0.3, &z).unwrap();
+        let differenced = Differenced(&winkler).jacobian(0.3, &z).unwrap();
+        assert!((0..33).all(|i| (0..33)
+            .all(|j| (exact[(i, j)] - differenced[(i, j)]).abs()
+                < 1e-5 * (1.0 + exact[(i, j)].abs()))));
+        let np = NewtonParams {
+            contraction: None,
+            tolerance: 1e-12,
+            ..sp.newton()
+        };
+        let zd = run(&Differenced(&winkler), 0.3, vec![0.0; 33], &np);
+        for (a, b) in zd.iter().zip(&expected) {
+            assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        }
+
+        // The slider at Y = 1000, η = 0.05 on 64 nodes: the same Newton from p₀.
+        let log_y = 1000f64.ln();
+        let g = Grid::new(64);
+        let slider = SliderProblem { grid: &g, log_y };
+        let p0: Vec<f64> =
+            g.x.iter()
+                .map(|&x| 2.0 * x / (1.0 + x * x).powi(2))
+                .collect();
+        let p = run(&slider, 0.05, p0, &SLIDER_NEWTON);
+        let lift = g.integral(&g.reynolds(&p, 0.05, log_y).unwrap().0);
+        assert_eq!(lift, solve_slider(log_y, 0.05, 64, None).unwrap().lift);
+    }
+
+    /// The slider's dL/dη by implicit differentiation (central differences for J and ∂R/∂η)
+    /// agrees with the Richardson extrapolation of central differences of full solves
+    /// (h = 1e-3 and 2e-3; their own error is O(h⁴)): to 3e-7 relative, where forward
+    /// differences for J and ∂R/∂η were 3e-6 off.
+    #[test]
+    fn slider_lift_slope_matches_a_difference_of_solves() {
+        let log_y = 1000f64.ln();
+        let s = solve_slider(log_y, 0.2, 64, None).unwrap();
+        let slope = slider_lift_slope(log_y, &s).unwrap();
+        let central = |h: f64| {
+            let up = solve_slider(log_y, 0.2 + h, 64, Some(&s)).unwrap().lift;
+            let down = solve_slider(log_y, 0.2 - h, 64, Some(&s)).unwrap().lift;
+            (up - down) / (2.0 * h)
+        };
+        let extrapolated = (4.0 * central(1e-3) - central(2e-3)) / 3.0;
+        assert!(
+            (slope - extrapolated).abs() < 1e-6 * extrapolated.abs(),
+            "{slope} vs {extrapolated}"
+        );
     }
 }

@@ -56,8 +56,8 @@ use serde::Serialize;
 use super::grid::PeriodicGrid;
 use super::nonlinear::continuation::{continuation, ContinuationError, ContinuationParams};
 use super::nonlinear::newton::{newton, NewtonParams};
-use super::nonlinear::problem::{self, DiscreteProblem};
 pub use super::nonlinear::problem::Softness;
+use super::nonlinear::problem::{self, DiscreteProblem};
 
 /// Newton must shrink the residual by at least this factor per iteration
 /// (until the tolerance is reached); slower progress is treated as failure.
@@ -562,8 +562,8 @@ fn solve_impl<T: Softness>(
         }
     }
     let grid = PeriodicGrid::new(params.nodes);
-    let problem =
-        Problem::new(&grid, params.mapping, params.rigid_gap).with_max_tail(params.max_spectral_tail);
+    let problem = Problem::new(&grid, params.mapping, params.rigid_gap)
+        .with_max_tail(params.max_spectral_tail);
     let newton_params = params.newton();
     let initial = match start {
         None => vec![T::from_real(0.0); params.nodes],
@@ -771,8 +771,9 @@ impl<T: Softness> Path<T> {
     }
 }
 
-/// Grid-, map- and gap-dependent, softness-independent data.
-struct Problem<'a> {
+/// The Winkler layer as a discretised problem: grid-, map- and gap-dependent,
+/// softness-independent data.
+pub(crate) struct Problem<'a> {
     grid: &'a PeriodicGrid,
     mapping: Mapping,
     gap: RigidGap,
@@ -798,7 +799,7 @@ struct Problem<'a> {
 }
 
 impl<'a> Problem<'a> {
-    fn new(grid: &'a PeriodicGrid, mapping: Mapping, gap: RigidGap) -> Self {
+    pub(crate) fn new(grid: &'a PeriodicGrid, mapping: Mapping, gap: RigidGap) -> Self {
         let n = grid.len();
         let e = gap.exponent as i32;
         let (a, b) = (mapping.scale, mapping.shift);
@@ -865,7 +866,7 @@ impl<'a> Problem<'a> {
     }
 
     /// The unknowns of a solution on this grid (same map and gap).
-    fn unknowns<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
+    pub(crate) fn unknowns<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
         let mut z: Vec<T> = (0..self.n())
             .map(|i| s.pressure[i] - T::from_real(self.p0[i]))
             .collect();

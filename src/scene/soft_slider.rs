@@ -339,7 +339,7 @@ pub fn add_maximum(
         ],
     });
     r.notes.push(format!(
-        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on 128 and 256 nodes: η_max = {eta:.7} ± {eta_error:.1e} (128 nodes: {eta_c:.7}), L_max = {lift:.10} ± {lift_error:.1e}"
+        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, Brent root of dL/dη by implicit differentiation), on 128 and 256 nodes: η_max = {eta:.7} ± {eta_error:.1e} (128 nodes: {eta_c:.7}), L_max = {lift:.10} ± {lift_error:.1e}"
     ));
     if (y - 1000.0).abs() < 1e-9 {
         let agrees = (eta - 0.25).abs() < 0.005;

@@ -249,7 +249,10 @@ pub fn defensible_digits(value: f64, error: f64) -> usize {
 pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
     let mut curves = vec![Curve {
         label: "L(η), full solver".into(),
-        points: points.iter().map(|p| (p.softness, p.lift.value())).collect(),
+        points: points
+            .iter()
+            .map(|p| (p.softness, p.lift.value()))
+            .collect(),
         style: CurveStyle::Line,
     }];
     let top = points.iter().map(|p| p.lift.value()).fold(0.0, f64::max);

@@ -66,7 +66,11 @@ fn check(what: &str, slot: usize, r: &Refined, truth: f64, truth_error: f64) -> 
         r.error(),
         r.value()
     );
-    let ratio = if r.error() > 0.0 { off / r.error() } else { 0.0 };
+    let ratio = if r.error() > 0.0 {
+        off / r.error()
+    } else {
+        0.0
+    };
     let prev = f64::from_bits(WORST[slot].load(Ordering::Relaxed));
     if ratio > prev {
         WORST[slot].store(ratio.to_bits(), Ordering::Relaxed);

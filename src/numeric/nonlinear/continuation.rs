@@ -72,7 +72,9 @@ impl<T, E> ContinuationError<T, E> {
     /// The residual of the last failed correction (NaN if none failed).
     pub fn residual(&self) -> f64 {
         match self {
-            ContinuationError::Stalled { last, .. } => last.as_ref().map_or(f64::NAN, |f| f.residual),
+            ContinuationError::Stalled { last, .. } => {
+                last.as_ref().map_or(f64::NAN, |f| f.residual)
+            }
             ContinuationError::Refused { .. } => f64::NAN,
         }
     }
@@ -144,7 +146,11 @@ pub fn continuation<T: Softness, P: DiscreteProblem<T> + ?Sized>(
         attempts += 1;
         let t_new = (t + dt).min(1.0);
         let guess: Vec<T> = match (&slope_now, &previous) {
-            (Some(s), _) => z.iter().zip(s).map(|(&a, &d)| a + d * (t_new - t)).collect(),
+            (Some(s), _) => z
+                .iter()
+                .zip(s)
+                .map(|(&a, &d)| a + d * (t_new - t))
+                .collect(),
             (None, Some((t_prev, z_prev))) => {
                 let w = (t_new - t) / (t - t_prev);
                 z.iter()
@@ -212,7 +218,15 @@ mod tests {
         // Newton from z = 0 at η = 1000 with a 0.5 contraction requirement fails at once;
         // continuation from the root z = 0 of η = 0 reaches z = 9.96667 (z³ + z = 1000).
         let newton_params = NewtonParams::default();
-        assert!(newton(&Cubic { exact_tangent: true }, 1000.0, vec![0.0], &newton_params).is_err());
+        assert!(newton(
+            &Cubic {
+                exact_tangent: true
+            },
+            1000.0,
+            vec![0.0],
+            &newton_params
+        )
+        .is_err());
         let path = |t: f64| (1000.0 * t, 1000.0);
         for exact_tangent in [true, false] {
             let c = continuation(
@@ -250,7 +264,9 @@ mod tests {
             &NewtonParams::default(),
             &ContinuationParams::default(),
         ) {
-            Err(ContinuationError::Stalled { reached, target, .. }) => {
+            Err(ContinuationError::Stalled {
+                reached, target, ..
+            }) => {
                 assert_eq!(target, 1.0);
                 assert!((-0.01..=0.0).contains(&reached), "{reached}");
             }

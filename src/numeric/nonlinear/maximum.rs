@@ -223,34 +223,64 @@ mod tests {
     fn finds_a_known_maximum_and_its_curvature() {
         // Q(η) = η e^{−η}: Q′ = (1 − η) e^{−η}, maximum at η = 1 with Q″ = −1/e.
         let mut q_prime = |eta: f64| Ok::<f64, ()>((1.0 - eta) * (-eta).exp());
-        let m = maximize(&mut q_prime, (0.2, 3.0), (0.0, 10.0), &MaximizerParams::default())
-            .unwrap();
+        let m = maximize(
+            &mut q_prime,
+            (0.2, 3.0),
+            (0.0, 10.0),
+            &MaximizerParams::default(),
+        )
+        .unwrap();
         assert!((m.at - 1.0).abs() < 1e-13, "{m:?}");
         assert!((m.curvature + (-1.0f64).exp()).abs() < 1e-6, "{m:?}");
         assert!(m.is_interior_maximum(0.0, 10.0));
         assert!(m.evaluations < 20, "{m:?}");
         // A bracket on the rising side is widened to the limits.
-        let w = maximize(&mut q_prime, (0.2, 0.5), (0.0, 10.0), &MaximizerParams::default())
-            .unwrap();
+        let w = maximize(
+            &mut q_prime,
+            (0.2, 0.5),
+            (0.0, 10.0),
+            &MaximizerParams::default(),
+        )
+        .unwrap();
         assert!((w.at - 1.0).abs() < 1e-13, "{w:?}");
     }
 
     #[test]
     fn a_monotone_output_has_no_maximum() {
         let mut rising = |eta: f64| Ok::<f64, ()>(1.0 + eta);
-        let e = maximize(&mut rising, (0.0, 1.0), (0.0, 2.0), &MaximizerParams::default())
-            .unwrap_err();
-        assert!(matches!(e, MaximizerError::NotBracketed { upper, .. } if upper == 2.0), "{e:?}");
+        let e = maximize(
+            &mut rising,
+            (0.0, 1.0),
+            (0.0, 2.0),
+            &MaximizerParams::default(),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, MaximizerError::NotBracketed { upper, .. } if upper == 2.0),
+            "{e:?}"
+        );
         // A minimum (Q″ > 0) is a stationary point but not a maximum.
         let mut q_prime = |eta: f64| Ok::<f64, ()>(eta - 1.0);
-        assert!(maximize(&mut q_prime, (0.0, 2.0), (0.0, 2.0), &MaximizerParams::default()).is_err());
+        assert!(maximize(
+            &mut q_prime,
+            (0.0, 2.0),
+            (0.0, 2.0),
+            &MaximizerParams::default()
+        )
+        .is_err());
     }
 
     #[test]
     fn ladder_maximum_takes_the_finest_grid() {
-        let (at, v) =
-            ladder_maximum(&[1.1, 1.01, 1.001], &[0.3, 0.31, 0.311], 0.0, 129, 1e-13, "L")
-                .unwrap();
+        let (at, v) = ladder_maximum(
+            &[1.1, 1.01, 1.001],
+            &[0.3, 0.31, 0.311],
+            0.0,
+            129,
+            1e-13,
+            "L",
+        )
+        .unwrap();
         assert_eq!(at.value(), 1.001);
         // d_k²/d_{k−1} = 0.009²/0.09.
         assert!((at.error() - 0.0009).abs() < 1e-12, "{at:?}");

@@ -21,6 +21,14 @@ pub mod newton;
 pub mod problem;
 
 pub use crate::numeric::thin_layer as winkler;
+
+/// The soft slider's solver (its expansion in η lives in [`crate::numeric::slider`] too).
+pub mod slider {
+    pub use crate::numeric::slider::{
+        slider_lift_maximum, slider_lift_slope, slider_maximum, solve_slider, LiftMaximum,
+        MaximumError, SliderMaximum, SliderSolution, SliderSolveError, ETA_SEARCH_CEILING,
+    };
+}
 pub use continuation::{continuation, ContinuationError, ContinuationParams, Continued};
 pub use ladder::*;
 pub use maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams, Stationary};

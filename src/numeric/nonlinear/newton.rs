@@ -246,7 +246,10 @@ mod tests {
             ..NewtonParams::default()
         };
         let f = newton(&Circle, 2.0, vec![2.0, 0.5], &one).err().unwrap();
-        assert_eq!((f.iteration, f.stop.clone()), (1, NewtonStop::IterationLimit));
+        assert_eq!(
+            (f.iteration, f.stop.clone()),
+            (1, NewtonStop::IterationLimit)
+        );
         assert!(f.residual > 1e-3);
         assert!(f.to_string().contains("at step 1"), "{f}");
         // No real root of z0² + z1² = −1: the residual cannot contract.

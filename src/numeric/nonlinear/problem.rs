@@ -164,6 +164,60 @@ pub fn parameter_derivative_by_differences<T: Softness, P: DiscreteProblem<T> + 
     Ok(r.iter().zip(&rq).map(|(&a, &b)| (b - a) / h).collect())
 }
 
+/// $J_{ij} = (R_i(z + h_j e_j) - R_i(z - h_j e_j))/2h_j$: twice the residuals of
+/// [`jacobian_by_differences`], truncation $O(h^2)$ instead of $O(h)$ (for a sensitivity, where
+/// the Jacobian's error goes straight into $dz/d\eta$, not only into Newton's rate).
+pub fn jacobian_by_central_differences<T: Softness, P: DiscreteProblem<T> + ?Sized>(
+    problem: &P,
+    eta: T,
+    z: &[T],
+) -> Result<Mat<T>, P::Error> {
+    let n = problem.size();
+    let mut jac = Mat::<T>::zeros(n, n);
+    let mut shifted = z.to_vec();
+    for j in 0..n {
+        let step = CENTRAL_STEP * z[j].modulus().max(1e-3);
+        shifted[j] = z[j] + step;
+        let up = problem.residual(eta, &shifted)?;
+        shifted[j] = z[j] + (-step);
+        let down = problem.residual(eta, &shifted)?;
+        shifted[j] = z[j];
+        let h = T::from_real(2.0 * step);
+        for i in 0..n {
+            jac[(i, j)] = (up[i] - down[i]) / h;
+        }
+    }
+    Ok(jac)
+}
+
+/// $\partial R/\partial\eta$ by a central difference (see [`jacobian_by_central_differences`]).
+pub fn parameter_derivative_by_central_differences<T: Softness, P: DiscreteProblem<T> + ?Sized>(
+    problem: &P,
+    eta: T,
+    z: &[T],
+) -> Result<Vec<T>, P::Error> {
+    let step = CENTRAL_STEP * eta.modulus().max(1e-3);
+    let up = problem.residual(eta + step, z)?;
+    let down = problem.residual(eta + (-step), z)?;
+    let h = T::from_real(2.0 * step);
+    Ok(up.iter().zip(&down).map(|(&a, &b)| (a - b) / h).collect())
+}
+
+/// Relative step of central differences, about $\varepsilon^{1/3}$.
+pub const CENTRAL_STEP: f64 = 1e-5;
+
+/// The tangent of [`tangent`] with $J$ and $\partial R/\partial\eta$ by central differences,
+/// for problems that have no exact ones and need an accurate $dz/d\eta$.
+pub fn sensitivity_by_central_differences<T: Softness, P: DiscreteProblem<T> + ?Sized>(
+    problem: &P,
+    eta: T,
+    z: &[T],
+) -> Result<Option<Vec<T>>, P::Error> {
+    let lu = jacobian_by_central_differences(problem, eta, z)?.partial_piv_lu();
+    let dr = parameter_derivative_by_central_differences(problem, eta, z)?;
+    Ok(tangent(&lu, &dr))
+}
+
 /// The max-norm of a residual; a NaN anywhere makes it NaN (`f64::max` drops a NaN: the
 /// thin layer's own norm, `norm = if m.is_nan() { NaN } else { norm.max(m) }`, forgot a NaN
 /// as soon as a finite entry followed it).
