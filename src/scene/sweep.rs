@@ -29,6 +29,8 @@ pub enum MaximumAbsent {
 }
 
 /// The outcome of the maximum search of a sweep.
+// `Found` holds two `LiftMaximum`s (η and L as `value::Estimate`s, with their methods).
+#[allow(clippy::large_enum_variant)]
 pub enum Maximum {
     Found(MaximumStudy),
     /// The samples bracket a maximum but the optimiser failed (the reason).
