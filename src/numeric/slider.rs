@@ -479,6 +479,9 @@ pub struct LiftMaximum {
     pub lift: f64,
     /// $d^2L/d\eta^2$ at `eta` by a central difference of $dL/d\eta$: negative.
     pub curvature: f64,
+    /// The root-finder's own error estimate for `eta` on this grid (its tolerance plus the
+    /// scatter of $dL/d\eta$ over $|L''|$: see [`super::nonlinear::maximum::Stationary::error`]).
+    pub root_error: f64,
     /// The scan step whose neighbours of the best point bracketed the maximum.
     pub step: f64,
     /// The bracket $(\eta_{i-1}, \eta_{i+1})$ around the scan's best point $\eta_i$.
@@ -643,6 +646,7 @@ pub fn slider_lift_maximum(
         eta,
         lift: top.lift,
         curvature,
+        root_error: stationary.error,
         step,
         bracket: (from, to),
     })
@@ -681,7 +685,7 @@ pub fn slider_maximum(
     let finest = levels.last().expect("two grids");
     let positions: Vec<f64> = levels.iter().map(|l| l.eta).collect();
     let lifts: Vec<f64> = levels.iter().map(|l| l.lift).collect();
-    let tolerance = 1e-10 * finest.bracket.1;
+    let tolerance = finest.root_error;
     let (eta, lift) = ladder_maximum(
         &positions,
         &lifts,
@@ -845,5 +849,22 @@ mod nonlinear_tests {
             (slope - extrapolated).abs() < 1e-6 * extrapolated.abs(),
             "{slope} vs {extrapolated}"
         );
+    }
+
+    /// The ladder maximum on 64 and 128 nodes contains the 256-node maximum within its
+    /// estimated errors (η and L), and the errors are estimates, not bounds.
+    #[test]
+    fn slider_maximum_error_covers_a_finer_grid() {
+        let log_y = 1000f64.ln();
+        let m = slider_maximum(log_y, &[64, 128], &mut || {}).unwrap();
+        let fine = slider_lift_maximum(log_y, 256, &mut || {}).unwrap();
+        assert!(m.eta.contains(fine.eta), "{:?} vs {}", m.eta, fine.eta);
+        assert!(m.lift.contains(fine.lift), "{:?} vs {}", m.lift, fine.lift);
+        assert!(m.eta.error() < 1e-5 && m.lift.error() < 1e-7, "{m:?}");
+        assert_eq!(m.eta.kind(), crate::value::ErrorKind::Estimate);
+        assert!(matches!(
+            slider_maximum(log_y, &[128, 64], &mut || {}),
+            Err(MaximumError::Grids(_))
+        ));
     }
 }

@@ -675,6 +675,7 @@ pub fn maximize_lift(
     };
     let mut levels: Vec<MaximumLevel> = Vec::new();
     let mut curvature = f64::NAN;
+    let mut root_error = params.eta_tolerance;
     let mut seed: Option<ThinLayerSolution<f64>> = None;
     let (mut lo, mut hi) = (from, to);
     for &nodes in &params.nodes {
@@ -722,6 +723,7 @@ pub fn maximize_lift(
         })?;
         let root = stationary.at;
         curvature = stationary.curvature;
+        root_error = stationary.error;
         let at_max = solve_from(root, &oracle.params, &oracle.state)?;
         levels.push(MaximumLevel {
             nodes,
@@ -753,7 +755,7 @@ pub fn maximize_lift(
     let finest = levels.last().map_or(0, |l| l.nodes);
     let positions: Vec<f64> = levels.iter().map(|l| l.eta).collect();
     let lifts: Vec<f64> = levels.iter().map(|l| l.lift).collect();
-    let (eta, lift) = ladder_maximum(&positions, &lifts, tail, finest, params.eta_tolerance, "L")
+    let (eta, lift) = ladder_maximum(&positions, &lifts, tail, finest, root_error, "L")
         .expect("validated: two grids or more");
     Ok(LiftMaximum {
         eta,

@@ -48,6 +48,11 @@ pub struct Stationary {
     pub curvature: f64,
     /// Evaluations of $dQ/d\eta$.
     pub evaluations: usize,
+    /// Estimated error of `at`: the tolerance plus $2\sigma/|Q''|$, with $\sigma$ the largest
+    /// deviation of the evaluations of $dQ/d\eta$ near the root (within the geometric mean of
+    /// the tolerance and the bracket) from the line $Q''(\eta - \eta_*)$ — the noise of a derivative computed by differences
+    /// (the soft slider's), rounding level for an exact one (the Winkler layer's).
+    pub error: f64,
 }
 
 impl Stationary {
@@ -86,18 +91,28 @@ pub fn maximize<X>(
     (min, max): (f64, f64),
     params: &MaximizerParams,
 ) -> Result<Stationary, MaximizerError<X>> {
-    let mut evaluations = 0usize;
+    let mut samples: Vec<(f64, f64)> = Vec::new();
     let mut f = |eta: f64| {
-        evaluations += 1;
-        derivative(eta).map_err(MaximizerError::Evaluation)
+        let d = derivative(eta).map_err(MaximizerError::Evaluation)?;
+        samples.push((eta, d));
+        Ok(d)
     };
     let at = brent(&mut f, lo, hi, min, max, params)?;
     let h = params.curvature_step * at.max(1e-3);
     let curvature = (f(at + h)? - f(at - h)?) / (2.0 * h);
+    // Near enough that Q‴(η − η*)²/2 is below the tolerance's level: the geometric mean of
+    // the tolerance and the bracket.
+    let near = (params.tolerance * (hi - lo).abs()).sqrt();
+    let scatter = samples[..samples.len() - 2]
+        .iter()
+        .filter(|(x, _)| (x - at).abs() <= near)
+        .map(|(x, d)| (d - curvature * (x - at)).abs())
+        .fold(0.0, f64::max);
     Ok(Stationary {
         at,
         curvature,
-        evaluations,
+        evaluations: samples.len(),
+        error: params.tolerance + 2.0 * scatter / curvature.abs(),
     })
 }
 
@@ -234,6 +249,24 @@ mod tests {
         assert!((m.curvature + (-1.0f64).exp()).abs() < 1e-6, "{m:?}");
         assert!(m.is_interior_maximum(0.0, 10.0));
         assert!(m.evaluations < 20, "{m:?}");
+        assert!(m.error < 1e-11, "an exact derivative: {m:?}");
+        // A derivative with noise 1e-6 (deterministic, alternating): the root is only known
+        // to about 1e-6/|Q″| = 2.7e-6, and the error says so.
+        let mut k = 0u32;
+        let mut noisy = |eta: f64| {
+            k += 1;
+            let noise = if k % 2 == 0 { 1e-6 } else { -1e-6 };
+            Ok::<f64, ()>((1.0 - eta) * (-eta).exp() + noise)
+        };
+        let n = maximize(
+            &mut noisy,
+            (0.2, 3.0),
+            (0.0, 10.0),
+            &MaximizerParams::default(),
+        )
+        .unwrap();
+        assert!((n.at - 1.0).abs() <= n.error, "{n:?}");
+        assert!(n.error > 1e-6 && n.error < 1e-4, "{n:?}");
         // A bracket on the rising side is widened to the limits.
         let w = maximize(
             &mut q_prime,
