@@ -637,3 +637,62 @@ fn solve_and_resum_snapshots() {
         });
     });
 }
+
+/// The one Newton and the one maximiser through the public API, on problems with known
+/// answers: a 3×3 system with the root (1, 2, 3) (Jacobian by the trait's default
+/// differences), the continuation of its η-family, and the maximum of η e^{−η} at η = 1.
+#[test]
+fn one_newton_one_continuation_one_maximiser_on_known_problems() {
+    use asym::numeric::nonlinear::{
+        continuation, maximize, newton, ContinuationParams, DiscreteProblem, MaximizerParams,
+        NewtonParams,
+    };
+    /// R(z, η) = (z₀ + z₁ + z₂ − 6η, z₀z₁ − 2η², z₀z₁z₂ − 6η³): root η(1, 2, 3).
+    struct Symmetric;
+    impl DiscreteProblem<f64> for Symmetric {
+        type Error = ();
+        fn size(&self) -> usize {
+            3
+        }
+        fn residual(&self, eta: f64, z: &[f64]) -> Result<Vec<f64>, ()> {
+            Ok(vec![
+                z[0] + z[1] + z[2] - 6.0 * eta,
+                z[0] * z[1] - 2.0 * eta * eta,
+                z[0] * z[1] * z[2] - 6.0 * eta.powi(3),
+            ])
+        }
+    }
+    let s = newton(
+        &Symmetric,
+        1.0,
+        vec![1.1, 1.9, 3.1],
+        &NewtonParams::default(),
+    )
+    .unwrap();
+    for (v, t) in s.z.iter().zip([1.0, 2.0, 3.0]) {
+        assert!((v - t).abs() < 1e-12, "{:?}", s.z);
+    }
+    // From η = 1 to η = 50 along the family (secant predictor: no ∂R/∂η given).
+    let path = |t: f64| (1.0 + 49.0 * t, 49.0);
+    let c = continuation(
+        &Symmetric,
+        &path,
+        s.z,
+        &NewtonParams::default(),
+        &ContinuationParams::default(),
+    )
+    .unwrap();
+    for (v, t) in c.z.iter().zip([50.0, 100.0, 150.0]) {
+        assert!((v - t).abs() < 1e-9 * t, "{:?}", c.z);
+    }
+    let mut q_prime = |eta: f64| Ok::<f64, ()>((1.0 - eta) * (-eta).exp());
+    let m = maximize(
+        &mut q_prime,
+        (0.1, 5.0),
+        (0.0, 5.0),
+        &MaximizerParams::default(),
+    )
+    .unwrap();
+    assert!((m.at - 1.0).abs() <= m.error.max(1e-13), "{m:?}");
+    assert!((m.curvature + (-1.0f64).exp()).abs() < 1e-6, "{m:?}");
+}
