@@ -1,5 +1,9 @@
-//! Full nonlinear solver for a thin compressible (Winkler) layer under a
-//! sliding body with rigid gap $h_0 = 1 + x^{2n}$ ($n = 1$: the cylinder).
+//! The Winkler problem: the full nonlinear thin compressible (Winkler) layer under a
+//! sliding body with rigid gap $h_0 = 1 + x^{2n}$ ($n = 1$: the cylinder) on one grid, as a
+//! [`DiscreteProblem`] of the one nonlinear solver ([`crate::numeric::nonlinear`], where this
+//! module is also `nonlinear::winkler`): its residual, analytic Jacobian and
+//! $\partial R/\partial\eta$; the Newton iteration, the continuation and the maximiser are
+//! the shared ones. The refinement ladder over grids is `nonlinear::ladder`.
 //!
 //! # Equations
 //!

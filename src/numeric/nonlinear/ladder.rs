@@ -1,5 +1,6 @@
-//! The full nonlinear problem at real softness with error estimates: nested grids,
-//! continuation in $\eta$, sweeps, and the maximum of the lift.
+//! The refinement ladder of the Winkler layer at real softness: nested grids with error
+//! estimates (value::Estimate, kind estimate), continuation along sweeps, and the maximum of
+//! the lift (by the one maximiser, [`super::maximum`]).
 //!
 //! A solve runs on a ladder of grids $N_0, 2N_0 - 1, 4N_0 - 3, \dots$ (each level starts
 //! Newton from the previous level's pressure, interpolated), so the cold start — continuation

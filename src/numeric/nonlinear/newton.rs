@@ -177,27 +177,9 @@ pub fn newton<T: Softness, P: DiscreteProblem<T> + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::numeric::nonlinear::problem::tests::Circle;
     use crate::numeric::nonlinear::problem::DiscreteProblem;
     use faer::c64;
-
-    /// $R(z) = (z_0^2 + z_1^2 - \eta,\ z_0 - z_1)$, exact Jacobian: root $\sqrt{\eta/2}(1, 1)$.
-    struct Circle;
-    impl DiscreteProblem<f64> for Circle {
-        type Error = ();
-        fn size(&self) -> usize {
-            2
-        }
-        fn residual(&self, eta: f64, z: &[f64]) -> Result<Vec<f64>, ()> {
-            Ok(vec![z[0] * z[0] + z[1] * z[1] - eta, z[0] - z[1]])
-        }
-        fn jacobian(&self, _eta: f64, z: &[f64]) -> Result<Mat<f64>, ()> {
-            Ok(Mat::from_fn(2, 2, |i, j| match (i, j) {
-                (0, _) => 2.0 * z[j],
-                (1, 0) => 1.0,
-                _ => -1.0,
-            }))
-        }
-    }
 
     /// $R(z) = z^3 - \eta$ over the complex numbers, Jacobian by differences.
     struct Cube;

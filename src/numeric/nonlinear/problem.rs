@@ -260,11 +260,12 @@ pub fn sensitivity<T: Softness, P: DiscreteProblem<T> + ?Sized>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    /// $R(z) = (z_0^2 + z_1^2 - \eta,\ z_0 - z_1)$: the root $z_0 = z_1 = \sqrt{\eta/2}$.
-    struct Circle;
+    /// $R(z) = (z_0^2 + z_1^2 - \eta,\ z_0 - z_1)$: the root $z_0 = z_1 = \sqrt{\eta/2}$
+    /// (Jacobian by the default differences).
+    pub(crate) struct Circle;
     impl DiscreteProblem<f64> for Circle {
         type Error = ();
         fn size(&self) -> usize {
