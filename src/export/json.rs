@@ -1,5 +1,8 @@
 //! The machine contract (DESIGN.md §4): `exact` in SymPy syntax or `null`, `value` as the
-//! shortest round-trip `f64` (omitted for functions of $x$), `error` an absolute bound.
+//! shortest round-trip `f64` (omitted for functions of $x$), `error` the absolute error,
+//! `error_kind` how it is known (`bound`: proved; `estimate`: numerical evidence) and
+//! `method` what produced it (`exact` for a closed form), the same keys on every entry;
+//! `checks` the comparisons with published claims, each with its computed `verdict`.
 
 use super::Report;
 use serde_json::{json, Map, Value};
@@ -28,9 +31,8 @@ pub(super) fn render(r: &Report) -> String {
                     e.insert("value".into(), json!(v));
                 }
                 e.insert("error".into(), json!(q.error()));
-                if let super::Quantity::Numeric { method, .. } = q {
-                    e.insert("method".into(), json!(method));
-                }
+                e.insert("error_kind".into(), json!(q.error_kind().word()));
+                e.insert("method".into(), json!(q.method()));
                 Value::Object(e)
             })
             .collect();
@@ -39,9 +41,28 @@ pub(super) fn render(r: &Report) -> String {
     for f in &r.facts {
         root.insert(
             f.key.into(),
-            json!({"exact": f.sympy, "latex": f.latex, "text": f.text, "check": f.check}),
+            json!({"exact": f.sympy, "latex": f.latex, "text": f.text, "remark": f.remark}),
         );
     }
+    let checks: Vec<Value> = r
+        .checks
+        .iter()
+        .map(|c| {
+            json!({
+                "source": c.claim.source,
+                "statement": c.claim.statement,
+                "claimed": number(c.claim.value),
+                "precision": number(c.claim.precision),
+                "ours": number(c.ours.value()),
+                "error": number(c.ours.error()),
+                "error_kind": c.ours.kind().word(),
+                "method": c.ours.method(),
+                "verdict": c.verdict,
+                "evidence": c.evidence,
+            })
+        })
+        .collect();
+    root.insert("checks".into(), Value::Array(checks));
     for t in &r.tables {
         root.insert(t.key.into(), t.json());
     }
@@ -55,4 +76,11 @@ pub(super) fn render(r: &Report) -> String {
     }
     root.insert("notes".into(), json!(r.notes));
     serde_json::to_string_pretty(&Value::Object(root)).expect("JSON of plain values") + "\n"
+}
+
+/// JSON has no NaN or infinity: such a number is `null`.
+fn number(v: f64) -> Value {
+    serde_json::Number::from_f64(v)
+        .map(Value::Number)
+        .unwrap_or(Value::Null)
 }

@@ -37,6 +37,29 @@ pub(super) fn render(r: &Report) -> String {
             f.latex
         );
     }
+    if !r.checks.is_empty() {
+        let _ = writeln!(
+            o,
+            "\\subsection*{{Checks against the paper}}\n\\begin{{tabular}}{{r p{{0.12\\textwidth}} p{{0.36\\textwidth}} p{{0.26\\textwidth}} l}}\n & source & claim & ours & verdict \\\\ \\hline"
+        );
+        for (i, c) in r.checks.iter().enumerate() {
+            let _ = writeln!(
+                o,
+                "{} & {} & {} & {} & {} \\\\",
+                i + 1,
+                text(&c.claim.source),
+                text(&c.claim.statement),
+                text(&super::check_ours(c)),
+                c.verdict.word()
+            );
+        }
+        let _ = writeln!(o, "\\end{{tabular}}\n");
+        for (i, c) in r.checks.iter().enumerate() {
+            if let Some(e) = &c.evidence {
+                let _ = writeln!(o, "\\noindent [{}] {}\n", i + 1, text(e));
+            }
+        }
+    }
     for rec in &r.records {
         let _ = writeln!(
             o,

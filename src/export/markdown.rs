@@ -46,9 +46,34 @@ pub(super) fn render(r: &Report) -> String {
     }
     for f in &r.facts {
         let _ = writeln!(o, "## {}\n\n$$\n{}\n$$\n", f.title, f.latex);
-        if let Some(c) = &f.check {
+        if let Some(c) = &f.remark {
             let _ = writeln!(o, "{c}\n");
         }
+    }
+    if !r.checks.is_empty() {
+        let _ = writeln!(
+            o,
+            "## Checks against the paper\n\n| | source | claim | ours | verdict |\n|---|---|---|---|---|"
+        );
+        let cell = |s: &str| s.replace('|', "\\|");
+        for (i, c) in r.checks.iter().enumerate() {
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} |",
+                i + 1,
+                cell(&c.claim.source),
+                cell(&c.claim.statement),
+                cell(&super::check_ours(c)),
+                c.verdict.word()
+            );
+        }
+        let _ = writeln!(o);
+        for (i, c) in r.checks.iter().enumerate() {
+            if let Some(e) = &c.evidence {
+                let _ = writeln!(o, "{}. {e}", i + 1);
+            }
+        }
+        let _ = writeln!(o);
     }
     for rec in &r.records {
         let _ = writeln!(o, "## {}\n\n| | |\n|---|---|", rec.title);

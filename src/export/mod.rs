@@ -12,9 +12,11 @@ pub use table::{Cell, Column, Record, Table};
 
 use crate::exact::csc::PiCsc;
 use crate::exact::{GapFunction, PiMultiple};
+use crate::value::{Check, ErrorKind, Estimate};
 
-/// One computed quantity: an exact number, an exact function of $x$, or a number with an
-/// absolute error bound and the method that produced it.
+/// One computed quantity: an exact number, an exact function of $x$, or an [`Estimate`]
+/// (value, absolute error, whether that error is a proved bound or an estimate, and the
+/// method that produced it).
 #[derive(Clone, Debug)]
 pub enum Quantity {
     Number(PiMultiple),
@@ -28,11 +30,7 @@ pub enum Quantity {
         latex: String,
         sympy: String,
     },
-    Numeric {
-        value: f64,
-        error: f64,
-        method: String,
-    },
+    Estimate(Estimate),
     /// An exact number outside the $q\pi^k$ and $q\pi\csc$ classes (e.g. algebraic in an
     /// eccentricity), as an expression with its `f64` value.
     Closed {
@@ -50,9 +48,7 @@ impl Quantity {
             Quantity::Csc(c) => c.to_text(),
             Quantity::Function(f) => formula::text(f),
             Quantity::Expression { text, .. } | Quantity::Closed { text, .. } => text.clone(),
-            Quantity::Numeric { value, error, .. } => {
-                format!("{} ± {error:.1e}", digits_within(*value, *error))
-            }
+            Quantity::Estimate(e) => estimate_text(e),
         }
     }
     pub fn latex(&self) -> String {
@@ -61,11 +57,7 @@ impl Quantity {
             Quantity::Csc(c) => c.to_latex(),
             Quantity::Function(f) => formula::latex(f),
             Quantity::Expression { latex, .. } | Quantity::Closed { latex, .. } => latex.clone(),
-            Quantity::Numeric { value, error, .. } => format!(
-                "{} \\pm {}",
-                table::latex_number(&digits_within(*value, *error)),
-                table::latex_number(&format!("{error:.1e}"))
-            ),
+            Quantity::Estimate(e) => estimate_latex(e),
         }
     }
     /// SymPy syntax, or `None` for a numeric result.
@@ -77,7 +69,7 @@ impl Quantity {
             Quantity::Expression { sympy, .. } | Quantity::Closed { sympy, .. } => {
                 Some(sympy.clone())
             }
-            Quantity::Numeric { .. } => None,
+            Quantity::Estimate(_) => None,
         }
     }
     /// The `f64` value of a number (`None` for a function of $x$).
@@ -86,14 +78,36 @@ impl Quantity {
             Quantity::Number(c) => Some(c.to_f64()),
             Quantity::Csc(c) => Some(c.to_f64()),
             Quantity::Function(_) | Quantity::Expression { .. } => None,
-            Quantity::Numeric { value, .. } | Quantity::Closed { value, .. } => Some(*value),
+            Quantity::Estimate(e) => Some(e.value()),
+            Quantity::Closed { value, .. } => Some(*value),
         }
     }
-    /// Absolute error bound: zero for exact results.
+    /// The absolute error: zero for exact results.
     pub fn error(&self) -> f64 {
         match self {
-            Quantity::Numeric { error, .. } => *error,
+            Quantity::Estimate(e) => e.error(),
             _ => 0.0,
+        }
+    }
+    /// How the error is known: an exact result's zero error is a bound.
+    pub fn error_kind(&self) -> ErrorKind {
+        match self {
+            Quantity::Estimate(e) => e.kind(),
+            _ => ErrorKind::Bound,
+        }
+    }
+    /// The method that produced the quantity: `exact` for a closed form.
+    pub fn method(&self) -> &str {
+        match self {
+            Quantity::Estimate(e) => e.method(),
+            _ => "exact",
+        }
+    }
+    /// The estimate, for a numerical result.
+    pub fn estimate(&self) -> Option<&Estimate> {
+        match self {
+            Quantity::Estimate(e) => Some(e),
+            _ => None,
         }
     }
     pub fn is_zero(&self) -> bool {
@@ -102,9 +116,30 @@ impl Quantity {
             Quantity::Csc(c) => c.is_zero(),
             Quantity::Function(f) => f.is_zero(),
             Quantity::Expression { .. } => false,
-            Quantity::Numeric { value, .. } | Quantity::Closed { value, .. } => *value == 0.0,
+            Quantity::Estimate(e) => e.value() == 0.0,
+            Quantity::Closed { value, .. } => *value == 0.0,
         }
     }
+}
+
+/// `v ± ε (bound)` or `v ± ε (estimate)`: the reader always sees how the error is known.
+pub fn estimate_text(e: &Estimate) -> String {
+    format!(
+        "{} ± {:.1e} ({})",
+        digits_within(e.value(), e.error()),
+        e.error(),
+        e.kind().word()
+    )
+}
+
+/// [`estimate_text`] in LaTeX (math mode).
+pub fn estimate_latex(e: &Estimate) -> String {
+    format!(
+        "{} \\pm {}\\ (\\text{{{}}})",
+        table::latex_number(&digits_within(e.value(), e.error())),
+        table::latex_number(&format!("{:.1e}", e.error())),
+        e.kind().word()
+    )
 }
 
 /// `value` with the significant digits its error supports (through the error's leading
@@ -137,7 +172,7 @@ pub fn number(v: f64) -> String {
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
 #[derive(Clone, Debug)]
 pub struct Series {
-    /// JSON key: `lift`, `pressure`, `load`, `torque`.
+    /// JSON key: `lift`, `pressure`, `flux_constant`, `torque`.
     pub key: &'static str,
     /// Heading for people.
     pub title: String,
@@ -155,7 +190,8 @@ impl Series {
         let (title, symbol, latex_symbol) = match key {
             "lift" => ("Lift coefficients", "L", "L"),
             "pressure" => ("Pressure terms", "p", "p"),
-            "load" => ("Load constants", "C", "C"),
+            // C in h³p′ = C − 6h is the flux constant, not a load.
+            "flux_constant" => ("Flux constants C_k", "C", "C"),
             "torque" => ("Pressure-torque coefficients", "Γ", "\\Gamma"),
             _ => unreachable!("not a standard series: {key}"),
         };
@@ -176,9 +212,9 @@ impl Series {
     pub fn pressure(definition: &str, entries: Vec<Quantity>) -> Series {
         Series::standard("pressure", definition, entries)
     }
-    /// $C_k$, the load constants.
-    pub fn load(definition: &str, entries: Vec<Quantity>) -> Series {
-        Series::standard("load", definition, entries)
+    /// $C_k$, the flux constants of $h^3p' = C - 6h$.
+    pub fn flux_constant(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("flux_constant", definition, entries)
     }
     /// $\Gamma_k$, the pressure-torque coefficients.
     pub fn torque(definition: &str, entries: Vec<Quantity>) -> Series {
@@ -194,8 +230,9 @@ pub struct Fact {
     pub text: String,
     pub latex: String,
     pub sympy: String,
-    /// What the fact is checked against (e.g. the paper's value), and whether it agrees.
-    pub check: Option<String>,
+    /// How the fact was obtained or confirmed (not a comparison with the paper: those are
+    /// [`Report::checks`]).
+    pub remark: Option<String>,
 }
 
 /// Everything a scene reports, in the order it is read.
@@ -211,6 +248,8 @@ pub struct Report {
     pub method: Vec<String>,
     pub series: Vec<Series>,
     pub facts: Vec<Fact>,
+    /// Comparisons with published claims, each with its computed verdict.
+    pub checks: Vec<Check>,
     /// Sweeps over a parameter, one row per point.
     pub tables: Vec<Table>,
     /// Named sets of values (e.g. the maximum of a sweep).
@@ -241,6 +280,7 @@ impl Report {
             method: Vec::new(),
             series: Vec::new(),
             facts: Vec::new(),
+            checks: Vec::new(),
             tables: Vec::new(),
             records: Vec::new(),
             notes: Vec::new(),
@@ -257,6 +297,44 @@ impl Report {
     }
     pub fn series(&self, key: &str) -> Option<&Series> {
         self.series.iter().find(|s| s.key == key)
+    }
+    /// The checks against published claims as a table for people (source, claim, ours,
+    /// verdict); the evidence follows it in each renderer.
+    fn checks_table(&self) -> Table {
+        let columns = vec![
+            Column::new("source", "source", "\\text{source}"),
+            Column::new("statement", "claim", "\\text{claim}"),
+            Column::new("ours", "ours", "\\text{ours}"),
+            Column::new("verdict", "verdict", "\\text{verdict}"),
+        ];
+        let rows = self
+            .checks
+            .iter()
+            .map(|c| {
+                vec![
+                    Cell::Text(c.claim.source.clone()),
+                    Cell::Text(c.claim.statement.clone()),
+                    Cell::Text(check_ours(c)),
+                    Cell::Text(c.verdict.word().into()),
+                ]
+            })
+            .collect();
+        Table {
+            key: "checks",
+            title: "Checks against the paper".into(),
+            columns,
+            rows,
+        }
+    }
+}
+
+/// Our side of a check: exact values (error 0) as the rounded number, estimates with their
+/// error and its kind.
+fn check_ours(c: &Check) -> String {
+    if c.ours.error() == 0.0 {
+        number(c.ours.value())
+    } else {
+        estimate_text(&c.ours)
     }
 }
 

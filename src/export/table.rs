@@ -1,7 +1,9 @@
 //! Tabulated results: a sweep over a parameter ([`Table`]) or one set of named values
-//! ([`Record`]), each cell a plain number, a number with its absolute error bound, or text.
+//! ([`Record`]), each cell a plain number, an [`Estimate`] (value, error, its kind and
+//! method), or text.
 
 use super::text::decimal;
+use crate::value::Estimate;
 
 /// One column (or field): its JSON key and its headings for people.
 #[derive(Clone, Debug)]
@@ -27,11 +29,8 @@ impl Column {
 pub enum Cell {
     /// A value known to rounding (an input, or an exact result's `f64`).
     Value(f64),
-    /// A computed value with an absolute error bound.
-    Estimate {
-        value: f64,
-        error: f64,
-    },
+    /// A computed value with its absolute error, the error's kind and the method.
+    Estimate(Estimate),
     Text(String),
     /// A count (nodes, iterations): an integer in JSON.
     Count(u64),
@@ -40,12 +39,23 @@ pub enum Cell {
 }
 
 impl Cell {
-    /// Plain text: an estimate shows the digits its bound supports.
+    /// Plain text: an estimate shows the digits its error supports and the error's kind.
     pub fn text(&self) -> String {
         match self {
+            Cell::Estimate(e) => super::estimate_text(e),
+            _ => self.bare_text(),
+        }
+    }
+    /// Plain text without the error's kind (a table says it once, under the table).
+    fn bare_text(&self) -> String {
+        match self {
             Cell::Value(v) => decimal(*v),
-            Cell::Estimate { value, error } => {
-                format!("{} ± {error:.1e}", super::digits_within(*value, *error))
+            Cell::Estimate(e) => {
+                format!(
+                    "{} ± {:.1e}",
+                    super::digits_within(e.value(), e.error()),
+                    e.error()
+                )
             }
             Cell::Text(t) => t.clone(),
             Cell::Count(n) => n.to_string(),
@@ -54,11 +64,17 @@ impl Cell {
     }
     pub fn latex(&self) -> String {
         match self {
+            Cell::Estimate(e) => super::estimate_latex(e),
+            _ => self.bare_latex(),
+        }
+    }
+    fn bare_latex(&self) -> String {
+        match self {
             Cell::Value(v) => latex_number(&decimal(*v)),
-            Cell::Estimate { value, error } => format!(
+            Cell::Estimate(e) => format!(
                 "{} \\pm {}",
-                latex_number(&super::digits_within(*value, *error)),
-                latex_number(&format!("{error:.1e}"))
+                latex_number(&super::digits_within(e.value(), e.error())),
+                latex_number(&format!("{:.1e}", e.error()))
             ),
             Cell::Text(t) => format!("\\text{{{t}}}"),
             Cell::Count(n) => n.to_string(),
@@ -66,14 +82,17 @@ impl Cell {
         }
     }
     /// The `(key, value)` pairs this cell contributes to a JSON object: an estimate adds
-    /// `"<key>_error"` beside its value.
+    /// `"<key>_error"`, `"<key>_error_kind"` (`bound` or `estimate`) and `"<key>_method"`
+    /// beside its value.
     pub(super) fn json(&self, key: &str) -> Vec<(String, serde_json::Value)> {
         use serde_json::json;
         match self {
             Cell::Value(v) => vec![(key.into(), json_number(*v))],
-            Cell::Estimate { value, error } => vec![
-                (key.into(), json_number(*value)),
-                (format!("{key}_error"), json_number(*error)),
+            Cell::Estimate(e) => vec![
+                (key.into(), json_number(e.value())),
+                (format!("{key}_error"), json_number(e.error())),
+                (format!("{key}_error_kind"), json!(e.kind().word())),
+                (format!("{key}_method"), json!(e.method())),
             ],
             Cell::Text(t) => vec![(key.into(), json!(t))],
             Cell::Count(n) => vec![(key.into(), json!(n))],
@@ -138,7 +157,7 @@ impl Table {
         let cells: Vec<Vec<String>> = self
             .rows
             .iter()
-            .map(|r| r.iter().map(Cell::text).collect())
+            .map(|r| r.iter().map(Cell::bare_text).collect())
             .collect();
         let widths: Vec<usize> = self
             .columns
@@ -165,7 +184,40 @@ impl Table {
         for r in &cells {
             o += &line(r.iter().map(String::as_str).collect());
         }
+        for l in self.legend() {
+            o += &format!("  {l}\n");
+        }
         o
+    }
+    /// One line per column of estimates: the kind of its errors and the method (the JSON
+    /// carries them cell by cell).
+    pub(super) fn legend(&self) -> Vec<String> {
+        self.columns
+            .iter()
+            .enumerate()
+            .filter_map(|(j, c)| {
+                let mut kinds: Vec<&str> = Vec::new();
+                let mut methods: Vec<&str> = Vec::new();
+                for row in &self.rows {
+                    if let Some(Cell::Estimate(e)) = row.get(j) {
+                        if !kinds.contains(&e.kind().word()) {
+                            kinds.push(e.kind().word());
+                        }
+                        if !methods.contains(&e.method()) {
+                            methods.push(e.method());
+                        }
+                    }
+                }
+                if kinds.is_empty() {
+                    return None;
+                }
+                let method = match methods.as_slice() {
+                    [m] => (*m).to_string(),
+                    _ => format!("{} methods, named cell by cell in the JSON", methods.len()),
+                };
+                Some(format!("± in {}: {} — {method}", c.heading, kinds.join(" or ")))
+            })
+            .collect()
     }
     pub(super) fn markdown(&self) -> String {
         let mut o = format!(
@@ -178,8 +230,11 @@ impl Table {
             "---|".repeat(self.columns.len())
         );
         for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.latex())).collect();
+            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.bare_latex())).collect();
             o += &format!("| {} |\n", cells.join(" | "));
+        }
+        for l in self.legend() {
+            o += &format!("\n{l}\n");
         }
         o
     }
@@ -194,10 +249,14 @@ impl Table {
                 .join(" & ")
         );
         for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.latex())).collect();
+            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.bare_latex())).collect();
             o += &format!("{} \\\\\n", cells.join(" & "));
         }
-        o + "\\end{tabular}\n"
+        o += "\\end{tabular}\n";
+        for l in self.legend() {
+            o += &format!("\n{}\n", super::latex::text(&l));
+        }
+        o
     }
 }
 
@@ -216,14 +275,13 @@ mod tests {
 
     #[test]
     fn an_estimate_carries_its_bound_into_json() {
-        let pairs = Cell::Estimate {
-            value: 0.5,
-            error: 1e-9,
-        }
-        .json("lift");
+        let pairs = Cell::Estimate(Estimate::estimate(0.5, 1e-9, "two grids")).json("lift");
         assert_eq!(pairs[0].0, "lift");
         assert_eq!(pairs[1].0, "lift_error");
         assert_eq!(pairs[1].1, serde_json::json!(1e-9));
+        // The kind and the method travel with every estimate (they were dropped before).
+        assert_eq!(pairs[2], ("lift_error_kind".into(), serde_json::json!("estimate")));
+        assert_eq!(pairs[3], ("lift_method".into(), serde_json::json!("two grids")));
     }
 
     #[test]

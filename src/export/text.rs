@@ -28,11 +28,8 @@ pub(super) fn render(r: &Report) -> String {
             let lhs = format!("{}_{k}", s.symbol);
             let t = q.text();
             match q.value() {
-                Some(_) if matches!(q, super::Quantity::Numeric { .. }) => {
-                    let super::Quantity::Numeric { method, .. } = q else {
-                        unreachable!()
-                    };
-                    let _ = writeln!(o, "  {lhs:<5} = {t}  [{method}]");
+                Some(_) if q.estimate().is_some() => {
+                    let _ = writeln!(o, "  {lhs:<5} = {t}  [{}]", q.method());
                 }
                 Some(v) => {
                     let pad = width.saturating_sub(t.chars().count());
@@ -46,8 +43,17 @@ pub(super) fn render(r: &Report) -> String {
     }
     for f in &r.facts {
         let _ = writeln!(o, "\n{}\n  {}", f.title, f.text);
-        if let Some(c) = &f.check {
+        if let Some(c) = &f.remark {
             let _ = writeln!(o, "  {c}");
+        }
+    }
+    if !r.checks.is_empty() {
+        let t = r.checks_table();
+        let _ = write!(o, "\n{}\n{}", t.title, t.text());
+        for (i, c) in r.checks.iter().enumerate() {
+            if let Some(e) = &c.evidence {
+                let _ = writeln!(o, "  [{}] {e}", i + 1);
+            }
         }
     }
     for rec in &r.records {

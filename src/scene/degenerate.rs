@@ -9,6 +9,7 @@ use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::numeric::degenerate::{higher_orders_adaptive, Estimate};
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
+use crate::value::{Check, Claim};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
     Parts {
@@ -43,17 +44,18 @@ fn lift_symbols(n: u32) -> Monomial {
 }
 
 fn numeric(e: &Estimate) -> Quantity {
-    Quantity::Numeric {
-        value: e.value,
-        error: e.error,
-        method: e.method.clone(),
-    }
+    Quantity::Estimate(super::estimated(e))
+}
+
+/// The value of a sum of $q\pi\csc(r\pi)$ terms.
+fn csc_sum(v: &[PiCsc]) -> f64 {
+    v.iter().map(PiCsc::to_f64).sum()
 }
 
 /// The report for `asym derive degenerate --n N`.
 pub fn report(d: &DegenerateFirstOrder) -> Report {
     let n = d.n;
-    // Beyond first order the terms leave the exact class: L₂, L₃, C₂ numerically, bounded.
+    // Beyond first order the terms leave the exact class: L₂, L₃, C₂ numerically, estimated.
     let higher = higher_orders_adaptive(n);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
@@ -76,47 +78,34 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         ),
         &Rational::ratio(3, 2 * n as i64),
     );
-    let torque_ok = d.torque[0].first() == Some(&paper_torque)
-        || (paper_torque.is_zero() && d.torque[0].is_empty());
-    let mut checks = vec![if torque_ok {
-        "Γ₀ agrees with the paper's general formula 3π(2n−3)csc(3π/2n)/(n²(4n−1)) (§4)".to_string()
-    } else {
-        format!(
-            "Γ₀ DIFFERS from the paper's general formula, which gives {}",
-            paper_torque.to_text()
-        )
-    }];
+    let mut checks = vec![Check::against(
+        Claim::exact(
+            "§4",
+            format!("Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = {n}: {}", paper_torque.to_text()),
+            paper_torque.to_f64(),
+        ),
+        super::exact_value(csc_sum(&d.torque[0])),
+    )];
     match n {
         2 => {
             let paper = PiCsc::new(Rational::ratio(351, 784), &Rational::ratio(1, 4))
                 .scaled(&Rational::ratio(1, 2));
-            checks.push(if l1 == paper {
-                "L₁ agrees with the paper's 351π/(784√2) (§4)".into()
-            } else {
-                format!(
-                    "L₁ DIFFERS from the paper's 351π/(784√2) = {}",
-                    paper.to_text()
-                )
-            });
+            checks.push(Check::against(
+                Claim::exact("§4", "L₁ = 351π/(784√2) (n = 2)", paper.to_f64()),
+                super::exact_value(l1.to_f64()),
+            ));
         }
         3 => {
-            let v = l1.to_f64();
-            checks.push(format!(
-                "the paper's L₁ = 0.8859 (§4, numeric) differs from the exact {} = {v:.8} by {:.1e}; rounded to four places it reads {v:.4}",
-                l1.to_text(),
-                (v - 0.8859).abs()
-            ));
+            checks.push(
+                Check::against(
+                    Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
+                    super::exact_value(l1.to_f64()),
+                )
+                .with_evidence(format!("ours is the exact {}", l1.to_text())),
+            );
         }
         _ => {}
     }
-    facts.push(Fact {
-        key: "paper_checks",
-        title: "Against the paper".into(),
-        text: checks.join("\n  "),
-        latex: checks.join("\\\\ ").replace('π', "\\pi "),
-        sympy: String::new(),
-        check: None,
-    });
 
     let sym = lift_symbols(n);
     facts.push(Fact {
@@ -125,36 +114,40 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
         latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
         sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
-        check: Some(match n {
-            // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
-            2 | 3 => {
-                let (r, h) = if n == 2 {
-                    (Rational::ratio(9, 4), Rational::ratio(-17, 4))
-                } else {
-                    (Rational::ratio(5, 2), Rational::ratio(-9, 2))
-                };
-                let table = Monomial::new(
-                    Rational::one(),
-                    0,
-                    0,
-                    &[
-                        (Symbol::Viscosity, Rational::from(2)),
-                        (Symbol::Speed, Rational::from(2)),
-                        (Symbol::LayerThickness, Rational::one()),
-                        (Symbol::Radius, r),
-                        (Symbol::Gap, h),
-                        (Symbol::LayerModulus, Rational::from(-1)),
-                    ],
-                );
-                if table == sym {
-                    "the powers agree with Table 1 of the paper; V is the sliding speed (ω = 0, §4)".into()
-                } else {
-                    format!("the powers DIFFER from Table 1 of the paper: {}", table.symbols_text())
-                }
-            }
-            _ => "V is the sliding speed (pure sliding, ω = 0, §4)".into(),
-        }),
+        remark: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
     });
+    // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
+    if n == 2 || n == 3 {
+        let (r, h) = if n == 2 {
+            (Rational::ratio(9, 4), Rational::ratio(-17, 4))
+        } else {
+            (Rational::ratio(5, 2), Rational::ratio(-9, 2))
+        };
+        let table = Monomial::new(
+            Rational::one(),
+            0,
+            0,
+            &[
+                (Symbol::Viscosity, Rational::from(2)),
+                (Symbol::Speed, Rational::from(2)),
+                (Symbol::LayerThickness, Rational::one()),
+                (Symbol::Radius, r),
+                (Symbol::Gap, h),
+                (Symbol::LayerModulus, Rational::from(-1)),
+            ],
+        );
+        checks.push(
+            Check::against(
+                Claim::exact(
+                    format!("Table 1, degenerate contact n = {n}"),
+                    format!("L ∝ {}", table.symbols_text()),
+                    table.at_primes(),
+                ),
+                super::exact_value(sym.at_primes()),
+            )
+            .with_evidence(super::AT_PRIMES),
+        );
+    }
 
     Report {
         scene: "degenerate",
@@ -192,7 +185,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                     p1,
                 ],
             ),
-            Series::load(
+            Series::flux_constant(
                 "h^3 p' = C - 6h,\\quad C = C_0 + C_1\\eta + C_2\\eta^2 + O(\\eta^3)",
                 d
                     .load_constant
@@ -207,11 +200,12 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             ),
         ],
         facts,
+        checks,
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
         notes: vec![
-            "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an absolute error bound and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
+            "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an estimated absolute error (the change between two grids) and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
         ],
     }
@@ -246,17 +240,24 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
         ),
         sympy: format!("({})*x/(1 + x**(2*n))**2", g.pressure0.to_sympy("n")),
     };
-    // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range.
-    let paper_ok = (2..=g.samples as i64 + 1).all(|n| {
-        g.torque0.eval(&Rational::from(n)) == Rational::ratio(3 * (2 * n - 3), n * n * (4 * n - 1))
-    });
-    let check = if paper_ok {
-        "Γ₀(n) agrees with the paper's general formula 3π(2m−3)csc(3π/2m)/(m²(4m−1)) (§4)"
-            .to_string()
-    } else {
-        "Γ₀(n) DIFFERS from the paper's general formula 3π(2m−3)csc(3π/2m)/(m²(4m−1)) (§4)"
-            .to_string()
-    };
+    // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range:
+    // the largest difference of the rational prefactors, which the claim makes zero.
+    let last = g.samples as i64 + 1;
+    let largest = (2..=last)
+        .map(|n| {
+            let ours = g.torque0.eval(&Rational::from(n));
+            let paper = Rational::ratio(3 * (2 * n - 3), n * n * (4 * n - 1));
+            (&ours - &paper).to_f64().abs()
+        })
+        .fold(0.0, f64::max);
+    let checks = vec![Check::against(
+        Claim::exact(
+            "§4",
+            format!("Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)): our Γ₀(n)/(π csc(3π/2n)) minus the paper's, largest over n = 2..{last}"),
+            0.0,
+        ),
+        super::exact_value(largest),
+    )];
     Report {
         scene: "degenerate",
         title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),
@@ -278,7 +279,7 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
                 "p = p_0 + O(\\eta)",
                 vec![p0],
             ),
-            Series::load(
+            Series::flux_constant(
                 "C = C_0 + C_1\\eta + O(\\eta^2)",
                 vec![rational_formula(&g.load0), zero()],
             ),
@@ -287,14 +288,8 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
                 vec![csc_formula(&g.torque0), zero()],
             ),
         ],
-        facts: vec![Fact {
-            key: "paper_checks",
-            title: "Against the paper".into(),
-            text: check.clone(),
-            latex: check.replace('π', "\\pi "),
-            sympy: String::new(),
-            check: None,
-        }],
+        facts: Vec::new(),
+        checks,
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",

@@ -22,6 +22,18 @@ pub enum Symbol {
 }
 
 impl Symbol {
+    /// A distinct prime per symbol, at which [`Monomial::at_primes`] evaluates.
+    pub fn test_prime(self) -> f64 {
+        match self {
+            Symbol::Viscosity => 2.0,
+            Symbol::Speed => 3.0,
+            Symbol::LayerThickness => 5.0,
+            Symbol::Radius => 7.0,
+            Symbol::Gap => 11.0,
+            Symbol::LayerModulus => 13.0,
+            Symbol::AngularVelocity => 17.0,
+        }
+    }
     fn text(self) -> &'static str {
         match self {
             Symbol::Viscosity => "μ",
@@ -116,6 +128,22 @@ impl Monomial {
             m.push_factor(*s, e.clone());
         }
         m
+    }
+    /// The value with every symbol set to its own prime ([`Symbol::test_prime`]). By unique
+    /// factorisation (and $\pi$ transcendental) two monomials with different powers or
+    /// coefficients take different values there, so comparing these numbers compares the
+    /// monomials: the form in which a table of the paper becomes a [`Claim`].
+    ///
+    /// [`Claim`]: crate::value::Claim
+    pub fn at_primes(&self) -> f64 {
+        let mut v = self.coeff.to_f64() * std::f64::consts::PI.powi(self.pi_power as i32);
+        if self.sqrt2 {
+            v *= std::f64::consts::SQRT_2;
+        }
+        for (s, e) in &self.factors {
+            v *= s.test_prime().powf(e.to_f64());
+        }
+        v
     }
     /// The monomial times a dimensionless constant $q\pi^k$.
     pub fn times(&self, c: &PiMultiple) -> Monomial {

@@ -4,12 +4,14 @@ use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
+use crate::value::{Check, Claim};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use std::f64::consts::PI;
 
+/// The $\zeta \to \infty$ limit: the half-space $L_1$ from the exact engine.
 fn half_space() -> f64 {
-    3.0 * PI * PI / 8.0
+    super::half_space_lift1().to_f64()
 }
 
 /// The limits that every report prints: exact thin coefficients and the thick coefficient.
@@ -53,6 +55,17 @@ impl Limits {
     }
     fn thin_at(&self, z: f64) -> f64 {
         PI * PI * self.thin[0].to_f64() * z.powi(3)
+    }
+    /// The thin law's coefficient $a_0$ in $C_i \sim a_0\zeta^3$ (computed: $15\pi^2/4$).
+    fn thin_coefficient(&self) -> PiMultiple {
+        PiMultiple::new(self.thin[0].clone(), 2)
+    }
+    /// `(15π²/4) ζ³`, from the computed coefficient.
+    fn thin_label(&self) -> String {
+        format!("({}) ζ³", self.thin_coefficient().to_text())
+    }
+    fn thin_label_latex(&self) -> String {
+        format!("{}\\,\\zeta^3", self.thin_coefficient().to_latex())
     }
     fn thick_at(&self, z: f64) -> f64 {
         half_space() * (1.0 - self.thick.value / z.powi(4))
@@ -111,8 +124,9 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
                 a1.to_latex()
             ),
             sympy: format!("({})*zeta**3 - ({})*zeta**5", a0.to_sympy(), a1.to_sympy()),
-            check: Some(format!(
-                "C_i(10⁻³)/((15π²/4)·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient 15π²/4; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″ (exact L₁ = 45π/16 in that softness)"
+            remark: Some(format!(
+                "C_i(10⁻³)/(({a0})·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient {a0}; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″",
+                a0 = a0.to_text()
             )),
         },
         Fact {
@@ -131,14 +145,47 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
                 latex_sci(l.thick.error)
             ),
             sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value),
-            check: Some(format!(
-                "C_i(10³) = {:.12} against 3π²/8 = {:.12}; at ζ = 100, (1 − C_i/(3π²/8))·ζ⁴ = {measured:.4}. The paper's 3π²/8 (1 − 30/ζ⁴) has the right power but the wrong coefficient: 30 = 180/6 is what its approximated kernel gives (1 + u²/2 + cosh u replaced by e^u/2, e^(−u) dropped: 2∫u³(1 + u + u²/2)e^(−u)du = 180), the exact kernel gives m₃/6 = {:.4}. The paper also assigns this limit to ζ → 0; it is ζ → ∞",
+            remark: Some(format!(
+                "C_i(10³) = {:.12} against the half-space L₁ = {} = {:.12}; at ζ = 100, (1 − C_i/L₁)·ζ⁴ = {measured:.4}",
                 big.value,
+                super::half_space_lift1().to_text(),
                 half_space(),
-                l.thick.value
             )),
         },
     ]
+}
+
+/// The paper's thick-layer coefficient and its dimensional prefactor, checked.
+fn paper_checks(l: &Limits) -> Vec<Check> {
+    // The paper's kernel approximation (1 + u²/2 + cosh u → e^u/2, e^(−u) dropped) turns
+    // 1 − φ(u) into 2(1 + u + u²/2)e^(−u), whose m₃/6 is 2(3! + 4! + 5!/2)/6.
+    let approximated = 2.0 * (6.0 + 24.0 + 120.0 / 2.0) / 6.0;
+    let thick = Check::against(
+        Claim::exact("§6", "C_i ~ (3π²/8)(1 − 30/ζ⁴): the coefficient 30", 30.0),
+        super::estimated(&l.thick),
+    );
+    let thick = if thick.claim.value == approximated {
+        thick.explained_as_slip(format!("{approximated} is m₃/6 of the paper's approximated kernel (1 + u²/2 + cosh u replaced by e^u/2, e^(−u) dropped); the exact kernel gives m₃/6 = {:.4}. The paper also assigns this limit to ζ → 0; it is ζ → ∞", l.thick.value))
+    } else {
+        thick
+    };
+    // lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12).
+    let ours = 2.0 / (2.0 * PI);
+    let paper = 1.0 / (2.0 * PI);
+    let dimensional = Check::against(
+        Claim::exact(
+            "§6 and Table 1",
+            "L = (C_i(ζ)/(2π)) μ²V²R²/(G h₀³): the prefactor 1/(2π)",
+            paper,
+        ),
+        super::exact_value(ours),
+    );
+    let dimensional = if ours / paper == 2.0 {
+        dimensional.explained_as_slip("a dropped factor 2: p₀ l_c = 2μVR/h₀ times η = μVR/(2πG h₀²) gives 1/π")
+    } else {
+        dimensional
+    };
+    vec![thick, dimensional]
 }
 
 fn dimensional_fact() -> Fact {
@@ -148,7 +195,7 @@ fn dimensional_fact() -> Fact {
         text: "L = (C_i(ζ)/π) μ²V²R²/(G h₀³)".into(),
         latex: "L = \\frac{C_i(\\zeta)}{\\pi}\\,\\frac{\\mu^2V^2R^2}{G\\,h_0^3}".into(),
         sympy: "C_i(zeta)/pi*mu**2*V**2*R**2/(G*h_0**3)".into(),
-        check: Some("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); the paper's C_i/(2π) (§6 and Table 1) is too small by a factor 2; V stands for V − ωR".into()),
+        remark: Some("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR".into()),
     }
 }
 
@@ -176,28 +223,22 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
         "L = \\int p\\,dx = C_i(\\zeta)\\,\\eta + O(\\eta^2)",
         vec![
             Quantity::Number(PiMultiple::rational(Rational::zero())),
-            Quantity::Numeric {
-                value: c.value,
-                error: c.error,
-                method: c.method.clone(),
-            },
+            Quantity::Estimate(super::estimated(&c)),
         ],
     )];
     r.facts = limit_facts(&l);
     r.facts.push(dimensional_fact());
+    r.checks = paper_checks(&l);
     r.records = vec![Record {
         key: Some("asymptotes"),
         title: format!("The two limits at ζ = {}", crate::export::number(zeta)),
         fields: vec![
             (
                 Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
-                Cell::Estimate {
-                    value: c.value,
-                    error: c.error,
-                },
+                Cell::Estimate(super::estimated(&c)),
             ),
             (
-                Column::new("thin", "(15π²/4) ζ³", "\\tfrac{15\\pi^2}{4}\\zeta^3"),
+                Column::new("thin", l.thin_label(), l.thin_label_latex()),
                 l.thin_cell(zeta),
             ),
             (
@@ -209,7 +250,11 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
                 l.thick_cell(zeta),
             ),
             (
-                Column::new("half_space", "3π²/8", "\\tfrac{3\\pi^2}{8}"),
+                Column::new(
+                    "half_space",
+                    format!("half-space {}", super::half_space_lift1().to_text()),
+                    format!("\\text{{half-space }}{}", super::half_space_lift1().to_latex()),
+                ),
                 Cell::Value(half_space()),
             ),
         ],
@@ -244,13 +289,14 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     r.method = method();
     r.facts = limit_facts(&l);
     r.facts.push(dimensional_fact());
+    r.checks = paper_checks(&l);
     r.tables = vec![Table {
         key: "sweep",
         title: "C_i(ζ) and its asymptotes".into(),
         columns: vec![
             Column::new("zeta", "ζ", "\\zeta"),
             Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
-            Column::new("thin", "(15π²/4)ζ³", "\\tfrac{15\\pi^2}{4}\\zeta^3"),
+            Column::new("thin", l.thin_label(), l.thin_label_latex()),
             Column::new(
                 "thick",
                 "(3π²/8)(1−c/ζ⁴)",
@@ -263,10 +309,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
             .map(|(&z, c)| {
                 vec![
                     Cell::Value(z),
-                    Cell::Estimate {
-                        value: c.value,
-                        error: c.error,
-                    },
+                    Cell::Estimate(super::estimated(c)),
                     l.thin_cell(z),
                     l.thick_cell(z),
                 ]
@@ -295,7 +338,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
                 style: CurveStyle::Line,
             },
             Curve {
-                label: "thin: (15π²/4) ζ³".into(),
+                label: format!("thin: {}", l.thin_label()),
                 points: points
                     .iter()
                     .filter(|&&z| l.thin_at(z) < 2.0 * half_space())

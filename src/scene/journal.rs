@@ -15,6 +15,7 @@ use crate::perturb::journal::{
     eccentricity_for, ClassError, EccentricityFunction, HigherOrders, JournalBearing,
     SmallEccentricitySeries, TFunction,
 };
+use crate::value::{Check, Claim};
 use std::f64::consts::PI;
 
 /// Highest order in $\eta$ reported (orders 2 and 3 numerically).
@@ -404,7 +405,7 @@ fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
 fn shared_facts(
     j: &JournalBearing,
     higher: &HigherOrders,
-) -> Result<(Vec<Fact>, Vec<String>), JournalError> {
+) -> Result<(Vec<Fact>, Vec<Check>, Vec<String>), JournalError> {
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let c0 = &j.load_constant[0];
@@ -436,7 +437,7 @@ fn shared_facts(
             "[{}]",
             forms.iter().map(|f| f.2.clone()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some(
+        remark: Some(
             "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 for ε up to 0.999".into(),
         ),
     });
@@ -448,7 +449,7 @@ fn shared_facts(
     ];
     facts.push(Fact {
         key: "higher_order_closed_forms",
-        title: "Orders 2 and 3 in closed form, t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution; rational in t)".into(),
+        title: "Orders 2 and 3 as rational functions of t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution), interpolated from exact values and verified at 4 further points".into(),
         text: named
             .iter()
             .map(|(n, _, f)| format!("{n} = {}", f.to_text()))
@@ -463,7 +464,7 @@ fn shared_facts(
             "[{}]",
             named.iter().map(|(_, _, f)| f.to_sympy()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some("recovered by Newton interpolation from exact values at rational t (every p_k is a trigonometric polynomial in the Sommerfeld angle ψ), with 4 further exact values reproduced; the same substitution reproduces C_j exactly; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)".into()),
+        remark: Some("interpolated, verified at 4 points: recovered by Newton interpolation from exact values at rational t (every p_k is a trigonometric polynomial in the Sommerfeld angle ψ; no degree bound is proved yet), with 4 further exact values reproduced; the same substitution reproduces C_j exactly; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)".into()),
     });
 
     let s = small_eccentricity_series();
@@ -498,7 +499,7 @@ fn shared_facts(
             "[{}]",
             rendered.iter().map(|r| r.2.clone()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
+        remark: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
     });
 
     // Asymptotes, exact.
@@ -534,7 +535,7 @@ fn shared_facts(
             slope,
             if ks2 { format!("{kq}*sqrt(2)*pi") } else { format!("{kq}*pi") }
         ),
-        check: None,
+        remark: None,
     });
 
     // The paper's claims.
@@ -563,18 +564,35 @@ fn shared_facts(
         let u = &decimal_rational(e) * &decimal_rational(e);
         exps.push(format!("{:.3} at εx = {e}", local_exponent_at(cj, &u)?));
     }
-    let checks = [
-        format!(
-            "§9 \"L_z = 1 … ε_x = 0.053\": the Sommerfeld force {} equals 1 at εx = {root_digits}… (double-double bisection); at εx = 0.053 it is {at_paper:.6}. The paper's value holds to the three figures it gives",
+    let root_error = (root.lo.abs() + f64::EPSILON * root.hi).max(f64::from_bits(1));
+    let mut checks = vec![
+        Check::against(
+            Claim::rounded("§9", "L_z = 1 at εx = 0.053", 0.053, 3),
+            crate::value::Estimate::estimate(
+                root.hi,
+                root_error,
+                "double-double bisection on the exact Sommerfeld force F_t,0(ε) = 1",
+            ),
+        )
+        .with_evidence(format!(
+            "the Sommerfeld force {} equals 1 at εx = {root_digits}…; at εx = 0.053 it is {at_paper:.6}",
             fs.to_text(VAR_TEXT)
-        ),
-        format!(
-            "§9 \"C_j = 115 εx + O(εx²)\": the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
+        )),
+        Check::against(
+            Claim::rounded("§9", "C_j = 115 εx + O(εx²): the slope 115", 115.0, 0),
+            super::exact_value(slope_f),
+        )
+        .with_evidence(format!(
+            "the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
             100.0 * (115.0 / slope_f - 1.0),
             cubic
-        ),
-        format!(
-            "§9 \"C_j ≈ 12.3 (1 − εx)^−3\" as εx → 1: the exponent is wrong. Exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
+        )),
+        Check::against(
+            Claim::exact("§9", "C_j ≈ 12.3 (1 − εx)^−3 as εx → 1: the exponent −3", -3.0),
+            super::exact_value(kexp.to_f64()),
+        )
+        .with_evidence(format!(
+            "exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
             [0.5, 0.7, 0.9, 0.99, 0.999]
                 .iter()
                 .map(|&e| format!("{:.3} at {e}", ratio(e)))
@@ -583,22 +601,12 @@ fn shared_facts(
             &kexp + &Rational::from(3),
             exps.join(", "),
             100.0 * (ratio(tangent) - 1.0)
-        ),
-        "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".into(),
-        "Table 1 (journal row) prints the lift as C_j μω²R²H_lR³/((2G + λ)h₀⁵), with μ to the first power: dimensionally a speed, not a force per length. §9's own formula, and the assembly below, have μ²".into(),
+        )),
     ];
-    facts.push(Fact {
-        key: "paper_checks",
-        title: "Against the paper".into(),
-        text: checks.join("\n  "),
-        latex: checks
-            .iter()
-            .map(|c| format!("\\text{{{}}}", latex_text(c)))
-            .collect::<Vec<_>>()
-            .join("\\\\ "),
-        sympy: String::new(),
-        check: None,
-    });
+    checks.extend(thin_layer_identity(&named));
+    let mut paper_notes = vec![
+        "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".to_string(),
+    ];
 
     // Dimensional force: F_dim = F p* R, with F_1 = C_j η.
     let lift_dim = pressure_scale_times_radius().mul(&softness());
@@ -631,34 +639,77 @@ fn shared_facts(
             load_dim.symbols_latex()
         ),
         sympy: format!("C_j*{}", lift_dim.symbols_sympy()),
-        check: Some(if lift_dim == table {
-            "agrees with §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵); Table 1 prints μ¹ (a typo, see above)".into()
-        } else {
-            "DIFFERS from §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵)".into()
-        }),
+        remark: None,
     });
-    let notes = vec![
+    checks.push(
+        Check::against(
+            Claim::exact("§9", format!("F_r = C_j {}", table.symbols_text()), table.at_primes()),
+            super::exact_value(lift_dim.at_primes()),
+        )
+        .with_evidence(super::AT_PRIMES),
+    );
+    // Table 1 (journal row) prints μ to the first power: C_j μω²R²H_lR³/((2G + λ)h₀⁵).
+    let table1 = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::AngularVelocity, Rational::from(2)),
+            (Symbol::Radius, Rational::from(5)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::LayerModulus, Rational::from(-1)),
+            (Symbol::Gap, Rational::from(-5)),
+        ],
+    );
+    let row = Check::against(
+        Claim::exact(
+            "Table 1, journal row",
+            "C_j μω²R²H_lR³/((2G + λ)h₀⁵)",
+            table1.at_primes(),
+        ),
+        super::exact_value(lift_dim.at_primes()),
+    );
+    let dropped_mu = Monomial::new(Rational::one(), 0, 0, &[(Symbol::Viscosity, Rational::one())]);
+    checks.push(if table1.mul(&dropped_mu) == lift_dim {
+        row.explained_as_slip("a typo: μ¹ for μ² (dimensionally a speed, not a force per length); §9's own formula has μ²")
+    } else {
+        row.with_evidence(super::AT_PRIMES)
+    });
+    paper_notes.extend([
         "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
-        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are the closed forms in t = ε/(1 + √(1 − ε²)) recovered by interpolation (above: confirmed by further exact values, the ε-series and the numerics, with no proved degree bound), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
-    ];
-    Ok((facts, notes))
+        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are rational functions of t = ε/(1 + √(1 − ε²)) interpolated from exact values and verified at 4 further points (also confirmed by the ε-series and the numerics; no degree bound is proved), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
+    ]);
+    Ok((facts, checks, paper_notes))
 }
 
-/// Prose for `\text{…}`: LaTeX's special characters escaped.
-fn latex_text(s: &str) -> String {
-    let mut o = String::new();
-    for c in s.chars() {
-        match c {
-            '\\' => {}
-            '{' | '}' | '%' | '_' | '&' | '#' | '$' => {
-                o.push('\\');
-                o.push(c);
-            }
-            '^' => o.push_str("\\textasciicircum{}"),
-            c => o.push(c),
-        }
-    }
-    o
+/// The cross-engine identity: near contact the journal's film is locally a thin layer under a
+/// parabolic gap, so the contact coefficients of F_t,2, C₂ and F_r,3 are the thin layer's Γ₂,
+/// C₂ and L₃ scaled by 4, 2 and 4 (the claim computed by the thin-layer engine).
+fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
+    let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
+        .expect("the rigid series has no singular step");
+    let thin = [
+        ("4Γ₂", 4.0 * s.torque_over_pi[2].to_f64() * PI),
+        ("2C₂", 2.0 * s.load_constant[2].to_f64()),
+        ("4L₃", 4.0 * s.lift_over_pi[3].to_f64() * PI),
+    ];
+    named
+        .iter()
+        .zip(thin)
+        .map(|((name, _, f), (scaled, value))| {
+            let (q, r2, x) = f.contact_asymptote();
+            let k = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
+            Check::against(
+                Claim::exact(
+                    "thin-layer engine",
+                    format!("{name} ~ K (1 − ε)^({x}) near contact, K = the thin layer's {scaled}"),
+                    value,
+                ),
+                super::exact_value(k),
+            )
+        })
+        .collect()
 }
 
 fn model() -> Vec<(String, String)> {
@@ -674,7 +725,7 @@ fn method() -> Vec<String> {
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
         "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are recovered as rational functions of $t$ by Newton interpolation, confirmed by further exact values.".into(),
-        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
+        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; error estimate = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
     ]
 }
 
@@ -880,7 +931,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
         ),
     };
-    let (mut facts, mut notes) = shared_facts(&j, higher)?;
+    let (mut facts, checks, mut notes) = shared_facts(&j, higher)?;
     // The exact C_j at this eccentricity, as a check of the spectral value.
     let c_exact = lift1.to_f64()?;
     match &num {
@@ -924,10 +975,10 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     .join("\n  "),
                 latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
                 sympy: String::new(),
-                check: Some(if agree {
-                    "all agree within the spectral bounds".into()
+                remark: Some(if agree {
+                    "all agree within the spectral estimates".into()
                 } else {
-                    "DISAGREEMENT beyond the spectral bounds".into()
+                    "DISAGREEMENT beyond the spectral estimates".into()
                 }),
             },
         );
@@ -940,7 +991,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 text: format!("not available here: {why}"),
                 latex: "\\text{spectral check not available}".into(),
                 sympy: String::new(),
-                check: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
+                remark: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
             },
         ),
     }
@@ -1043,7 +1094,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     fz3,
                 ],
             },
-            Series::load(
+            Series::flux_constant(
                 "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
                 // C is even in η: C₁ = C₃ = 0.
                 vec![
@@ -1056,6 +1107,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
         ],
         facts,
+        checks,
         tables: Vec::new(),
         records,
         notes,
@@ -1085,10 +1137,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let num = checked_numerics(&a)?;
         let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
-            Ok(n) => Cell::Estimate {
-                value: n.force_x[1].value,
-                error: n.force_x[1].error,
-            },
+            Ok(n) => Cell::Estimate(super::estimated(&n.force_x[1])),
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
             Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Text("1 − ε < 5e-7".into()),
@@ -1147,7 +1196,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         ],
         rows,
     };
-    let (facts, notes) = shared_facts(&j, higher)?;
+    let (facts, checks, notes) = shared_facts(&j, higher)?;
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",
@@ -1173,6 +1222,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         method: method(),
         series: Vec::new(),
         facts,
+        checks,
         tables: vec![table],
         records: Vec::new(),
         notes,

@@ -4,15 +4,98 @@ use super::dimensional::{Monomial, Symbol};
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
-use crate::numeric::degenerate::Estimate;
 use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
 use crate::response::PoroelasticLayer;
+use crate::value::{Check, Claim, Estimate};
 use std::f64::consts::PI;
 
+/// $C_p(\gamma)$: a proved bound from the small-β expansion, an estimate from the quadrature.
 fn coefficient(gamma: f64) -> Estimate {
-    PoroelasticLayer::new(gamma, 0.0)
-        .expect("γ validated at the edge")
-        .lift_coefficient()
+    of_layer(&PoroelasticLayer::new(gamma, 0.0).expect("γ validated at the edge"))
+}
+
+fn of_layer(layer: &PoroelasticLayer) -> Estimate {
+    kind_for(layer, &layer.lift_coefficient())
+}
+
+// Seam with the response engine: its error is proved below SERIES_BELOW_BETA only.
+fn kind_for(layer: &PoroelasticLayer, e: &crate::numeric::degenerate::Estimate) -> Estimate {
+    if layer.beta() < SERIES_BELOW_BETA {
+        Estimate::bound(e.value, e.error, e.method.clone())
+    } else {
+        super::estimated(e)
+    }
+}
+
+/// The paper's two limits (§7) and its dimensional lift (Table 1), checked. The limits are
+/// reached from $C_p$ at one $\gamma$ through proved one-sided bounds: $C_p$ increases with
+/// $\gamma$, $C_p(\gamma) - C_p(0) \le \beta^2/\pi$ and $C_p(\infty) - C_p(\gamma) \le 360/(\pi^5\gamma^2)$
+/// (from $k^6/(\beta^2+k^2) \le k^4$ and $\le k^6/\beta^2$).
+fn paper_checks() -> Vec<Check> {
+    let widened = |c: Estimate, shift: f64, what: &str| {
+        Estimate::new(
+            c.value() + shift / 2.0,
+            c.error() + shift.abs() / 2.0,
+            c.kind(),
+            format!("{}; {what}", c.method()),
+        )
+    };
+    let g_small = 1e-6;
+    let beta = g_small * PI * PI / 4.0;
+    let fast = widened(
+        coefficient(g_small),
+        -beta * beta / PI,
+        "C_p(0) from C_p(10⁻⁶) − β²/π ≤ C_p(0) ≤ C_p(10⁻⁶)",
+    );
+    let g_big = 1e4;
+    let slow = widened(
+        coefficient(g_big),
+        360.0 / (PI.powi(5) * g_big * g_big),
+        "C_p(∞) from C_p(10⁴) ≤ C_p(∞) ≤ C_p(10⁴) + 360/(π⁵γ²)",
+    );
+    let m = lift_scale();
+    // The paper's row: C_p(γ)(1 − α) μ²V²H_l R^{3/2}/((2G + λ) h₀^{7/2}), prefactor 1.
+    let paper_row = Monomial::new(Rational::one(), 0, 0, &[
+        (Symbol::Viscosity, Rational::from(2)),
+        (Symbol::Speed, Rational::from(2)),
+        (Symbol::LayerThickness, Rational::one()),
+        (Symbol::Radius, Rational::ratio(3, 2)),
+        (Symbol::Gap, Rational::ratio(-7, 2)),
+        (Symbol::LayerModulus, Rational::from(-1)),
+    ]);
+    let dimensional = Check::against(
+        Claim::exact(
+            "§7, Table 1",
+            format!("L = C_p(γ)(1 − α) {}", paper_row.symbols_text()),
+            paper_row.at_primes(),
+        ),
+        super::exact_value(m.at_primes()),
+    );
+    let ratio = m.at_primes() / paper_row.at_primes();
+    let dimensional = if (ratio - 2.0 * std::f64::consts::SQRT_2).abs() < 1e-12 {
+        dimensional.explained_as_slip(format!("{}; ours is larger by exactly 2√2 = p₀l_cη/(μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2))), the factor the paper's own thin-layer row carries ((3π/8)·2√2 = 3√2π/4)", super::AT_PRIMES))
+    } else {
+        dimensional.with_evidence(super::AT_PRIMES)
+    };
+    vec![
+        Check::against(
+            Claim::exact(
+                "§7",
+                "γ → 0: η → (1 − 8/π²)(1 − α)η, i.e. C_p(0) = (3π/8)(1 − 8/π²)",
+                3.0 * PI / 8.0 * (1.0 - 8.0 / (PI * PI)),
+            ),
+            fast,
+        ),
+        Check::against(
+            Claim::exact(
+                "§7",
+                "γ → ∞: η → (1 − α)η, i.e. C_p(∞) = 3π/8 (the thin layer)",
+                3.0 * PI / 8.0,
+            ),
+            slow,
+        ),
+        dimensional,
+    ]
 }
 
 /// Small-γ law $C_p(0) + \pi^3\gamma^2/16$ and large-γ law $3\pi/8 - 360/(\pi^5\gamma^2)$.
@@ -63,7 +146,8 @@ fn lift_scale() -> Monomial {
 }
 
 fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
-    let fast = PiMultiple::new(Rational::ratio(3, 8), 1);
+    // The slow-motion limit is the thin layer's L₁, from the exact engine.
+    let fast = super::thin_layer_lift1();
     let m = lift_scale();
     let g_small = 1e-4;
     let g_big = 1e4;
@@ -75,7 +159,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: format!("C_p(γ) = {} − 3/π + (π³/16) γ² + O(γ⁴) = (3π/8)(1 − 8/π²) + …", fast.to_text()),
             latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{3}{\\pi} + \\frac{\\pi^3}{16}\\gamma^2 + O(\\gamma^4)".into(),
             sympy: "3*pi/8 - 3/pi + pi**3/16*gamma**2".into(),
-            check: Some(format!("C_p(10⁻⁴) = {:.12} against 3π/8 − 3/π = {:.12}; agrees with the paper's η → (1 − 8/π²)(1 − α)η (§7)", cs.value, fast_limit())),
+            remark: Some(format!("C_p(10⁻⁴) = {:.12} against {} − 3/π = {:.12}", cs.value(), fast.to_text(), fast_limit())),
         },
         Fact {
             key: "slow_limit",
@@ -83,7 +167,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: "C_p(γ) = 3π/8 − 360/(π⁵ γ²) + O(γ⁻⁴)".into(),
             latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{360}{\\pi^5\\gamma^2} + O(\\gamma^{-4})".into(),
             sympy: "3*pi/8 - 360/(pi**5*gamma**2)".into(),
-            check: Some(format!("C_p(10⁴) = {:.12} against 3π/8 = {:.12}; agrees with the paper's η → (1 − α)η (§7)", cb.value, slow_limit())),
+            remark: Some(format!("C_p(10⁴) = {:.12} against {} = {:.12}", cb.value(), fast.to_text(), slow_limit())),
         },
         Fact {
             key: "closed_form",
@@ -91,7 +175,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: "C_p(γ) = 3π/8 − (4/π)[3/4 − β²/4 + β⁴/2 − β⁵ f(2β)], β = γπ²/4, f(z) = Ci(z) sin z − (Si(z) − π/2) cos z = ∫₀^∞ e^(−zt)/(1 + t²) dt".into(),
             latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{4}{\\pi}\\Big[\\frac34 - \\frac{\\beta^2}{4} + \\frac{\\beta^4}{2} - \\beta^5 f(2\\beta)\\Big],\\quad f(z) = \\mathrm{Ci}(z)\\sin z - \\Big(\\mathrm{Si}(z) - \\frac\\pi2\\Big)\\cos z".into(),
             sympy: "3*pi/8 - 4/pi*(Rational(3,4) - beta**2/4 + beta**4/2 - beta**5*(Ci(2*beta)*sin(2*beta) - (Si(2*beta) - pi/2)*cos(2*beta)))".into(),
-            check: Some("from k⁶ = (k² + β²)(k⁴ − β²k² + β⁴) − β⁶ and ∫₀^∞ e^(−2k)/(β² + k²) dk = f(2β)/β; exact, but it cancels catastrophically for large β, so the values above come from the wavenumber quadrature (the tests check the two against each other)".into()),
+            remark: Some("from k⁶ = (k² + β²)(k⁴ − β²k² + β⁴) − β⁶ and ∫₀^∞ e^(−2k)/(β² + k²) dk = f(2β)/β; exact, but it cancels catastrophically for large β, so the values above come from the wavenumber quadrature (the tests check the two against each other)".into()),
         },
         Fact {
             key: "dimensional_lift",
@@ -99,7 +183,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),
             latex: format!("L = (1-\\alpha)\\,C_p(\\gamma)\\,{}", m.to_latex()),
             sympy: format!("(1 - alpha)*C_p(gamma)*{}", m.to_sympy()),
-            check: Some(format!("with α = {}: L = {} C_p(γ) · 2√2 μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)). The paper's C_p(γ)(1 − α) μ²V²H_l R^(3/2)/((2G + λ) h₀^(7/2)) (§7, Table 1) omits the factor 2√2 = p₀l_cη/(…) that its own thin-layer row carries (3π/8 · 2√2 = 3√2π/4); V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid))),
+            remark: Some(format!("with α = {}: L = {} C_p(γ) · {}; V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid), m.to_text())),
         },
     ]
 }
@@ -134,8 +218,8 @@ fn alpha_parameters(alpha: f64, solid: f64) -> Vec<(&'static str, serde_json::Va
 fn notes() -> Vec<String> {
     let (a, b) = (coefficient(0.1), coefficient(10.0));
     vec![
-        format!("the paper (§7) says that increasing γ increases the gap thickness and lowers the pressure without increasing the asymmetry, \"thus decreasing the lift\". At first order in η the lift INCREASES with γ, strictly and monotonically, from (3π/8)(1 − 8/π²) = {:.6} to 3π/8 = {:.6} (e.g. C_p(0.1) = {:.6}, C_p(10) = {:.6}): the O(γ) gap term 2γ/(1+x²) is even in x and lifts nothing at first order; the change starts at O(γ²) and is positive", fast_limit(), slow_limit(), a.value, b.value),
-        "C_p is defined here by L = (1 − α) C_p(γ) η, so that it does not depend on α and tends to the thin-layer 3π/8; the paper writes both L = C_p η and a dimensional lift with a separate (1 − α)".into(),
+        format!("the paper (§7) says that increasing γ increases the gap thickness and lowers the pressure without increasing the asymmetry, \"thus decreasing the lift\". At first order in η the lift INCREASES with γ, strictly and monotonically, from (3π/8)(1 − 8/π²) = {:.6} to 3π/8 = {:.6} (e.g. C_p(0.1) = {:.6}, C_p(10) = {:.6}): the O(γ) gap term 2γ/(1+x²) is even in x and lifts nothing at first order; the change starts at O(γ²) and is positive", fast_limit(), slow_limit(), a.value(), b.value()),
+        "C_p is defined here by L = (1 − α) C_p(γ) η, so that it does not depend on α and tends to the thin-layer L₁ = 3π/8; the paper writes both L = C_p η and a dimensional lift with a separate (1 − α)".into(),
     ]
 }
 
@@ -144,8 +228,9 @@ fn notes() -> Vec<String> {
 pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
     let layer =
         PoroelasticLayer::from_fractions(gamma, alpha, solid).expect("validated at the edge");
-    let c = layer.lift_coefficient();
-    let l = layer.lift();
+    let c = of_layer(&layer);
+    let l = kind_for(&layer, &layer.lift());
+    let fast = super::thin_layer_lift1();
     let mut r = Report::new(
         "poroelastic",
         "Thin poroelastic layer: h = 1 + x² + η(1 − α) K_γ[p]",
@@ -158,14 +243,11 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
         "L = \\int p\\,dx = (1-\\alpha)\\,C_p(\\gamma)\\,\\eta + O(\\eta^2)",
         vec![
             Quantity::Number(PiMultiple::rational(Rational::zero())),
-            Quantity::Numeric {
-                value: l.value,
-                error: l.error,
-                method: l.method.clone(),
-            },
+            Quantity::Estimate(l),
         ],
     )];
     r.facts = facts(alpha, solid);
+    r.checks = paper_checks();
     r.records = vec![Record {
         key: Some("lift_coefficient"),
         title: format!(
@@ -174,17 +256,10 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
         ),
         fields: vec![
             (
+                // Proved for the small-β expansion, estimated for the quadrature: the kind
+                // travels with the estimate.
                 Column::new("value", "C_p(γ)", "C_p(\\gamma)"),
-                Cell::Value(c.value),
-            ),
-            (
-                // Proved for the small-β expansion, estimated for the quadrature.
-                if layer.beta() < SERIES_BELOW_BETA {
-                    Column::new("error", "error bound", "\\text{error bound}")
-                } else {
-                    Column::new("error", "error estimate", "\\text{error estimate}")
-                },
-                Cell::Value(c.error),
+                Cell::Estimate(c),
             ),
             (
                 Column::new(
@@ -195,7 +270,7 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
                 Cell::Value(fast_limit()),
             ),
             (
-                Column::new("slow", "3π/8", "\\tfrac{3\\pi}{8}"),
+                Column::new("slow", fast.to_text(), fast.to_latex()),
                 Cell::Value(slow_limit()),
             ),
         ],
@@ -228,6 +303,7 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
     r.model = model();
     r.method = method();
     r.facts = facts(alpha, solid);
+    r.checks = paper_checks();
     let values: Vec<Estimate> = points.iter().map(|&g| coefficient(g)).collect();
     r.tables = vec![Table {
         key: "sweep",
@@ -249,20 +325,13 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
             .map(|(&g, c)| {
                 vec![
                     Cell::Value(g),
-                    Cell::Estimate {
-                        value: c.value,
-                        error: c.error,
-                    },
-                    Cell::Estimate {
-                        value: solid * c.value,
-                        // The product rounds unless 1 − α = 1.
-                        error: solid * c.error
-                            + if solid == 1.0 {
-                                0.0
-                            } else {
-                                f64::EPSILON * solid * c.value
-                            },
-                    },
+                    Cell::Estimate(c.clone()),
+                    // The product rounds unless 1 − α = 1.
+                    Cell::Estimate(if solid == 1.0 {
+                        c.clone()
+                    } else {
+                        c.scaled(solid)
+                    }),
                     asymptote(small(g) - fast_limit(), small(g), fast_limit()),
                     asymptote(slow_limit() - large(g), large(g), slow_limit()),
                 ]
@@ -287,7 +356,7 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
                 points: points
                     .iter()
                     .zip(&values)
-                    .map(|(&g, c)| (g, c.value))
+                    .map(|(&g, c)| (g, c.value()))
                     .collect(),
                 style: CurveStyle::Line,
             },

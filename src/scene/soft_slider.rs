@@ -6,6 +6,7 @@ use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
 use crate::numeric::degenerate::Estimate;
 use crate::numeric::slider::{slider_lift3, slider_orders};
 use crate::response::{exact_first_order, HalfSpace, Response};
+use crate::value::{Check, Claim};
 
 /// What the slider scene derives: the exact first order and the numeric third order.
 pub struct SoftSlider {
@@ -83,34 +84,31 @@ impl SoftSlider {
     }
 }
 
-/// The derived $p_1$ against the paper's $p_1 = 2\pi(2x^2-1)/(1+x^2)^4 = \pi(4t^3 - 6t^4)$.
-fn pressure1_against_paper(f: &crate::response::ExactFirstOrder) -> String {
+/// The derived $p_1$ against the paper's $p_1 = 2\pi(2x^2-1)/(1+x^2)^4 = \pi(4t^3 - 6t^4)$,
+/// compared at the contact, $x = 0$ (where the paper's is $-2\pi$); a sign flip is named.
+fn pressure1_against_paper(f: &crate::response::ExactFirstOrder) -> Check {
     use crate::exact::GapFunction;
     let pi = |q: Rational| PiMultiple::new(q, f.pi_power + 1);
     let paper = GapFunction::t_power(Rational::from(4), 3)
         .add(&GapFunction::t_power(Rational::from(-6), 4));
-    let at_contact = f.pressure1.value_at_origin();
-    let sign = if at_contact.is_negative() {
-        "negative"
-    } else {
-        "positive"
-    };
-    let derived = format!(
-        "The derived p₁ is {sign} at the contact (p₁(0) = {}) and integrates to {}",
-        PiMultiple::new(at_contact.clone(), f.pi_power).to_text(),
-        f.lift1.to_text()
+    let ours = PiMultiple::new(f.pressure1.value_at_origin(), f.pi_power);
+    let check = Check::against(
+        Claim::exact(
+            "§5",
+            "p₁ = 2π(2x² − 1)/(1 + x²)⁴, at the contact p₁(0) = −2π",
+            PiMultiple::new(paper.value_at_origin(), 1).to_f64(),
+        ),
+        super::exact_value(ours.to_f64()),
     );
     if f.pi_power == 1 && f.pressure1 == paper.scale(&Rational::from(-1)) {
         let paper_lift = paper.integral_over_pi().map(|q| pi(q).to_text());
-        format!(
-            "the paper (§5) prints p₁ = 2π(2x² − 1)/(1 + x²)⁴, the negative: its integral is {}, not the {} it states; the sign of its order-η term 24πx(x² − 1)/(1 + x²)² is flipped in the same way. {derived}",
+        check.explained_as_slip(format!(
+            "the paper's p₁ is exactly the negative of the derived one: its integral is {}, not the {} it states; the sign of its order-η term 24πx(x² − 1)/(1 + x²)² is flipped in the same way",
             paper_lift.unwrap_or_else(|e| format!("(not integrable: {e})")),
             f.lift1.to_text()
-        )
-    } else if f.pi_power == 1 && f.pressure1 == paper {
-        format!("agrees with the paper's p₁ = 2π(2x² − 1)/(1 + x²)⁴ (§5). {derived}")
+        ))
     } else {
-        format!("DIFFERS from the paper's p₁ = 2π(2x² − 1)/(1 + x²)⁴ (§5) and from its negative. {derived}")
+        check
     }
 }
 
@@ -143,15 +141,21 @@ pub fn report(s: &SoftSlider) -> Report {
         ),
     ];
     r.method = vec![
-        "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{d}{dx}\\frac{1}{1+x^2}$ and $\\mathcal H[\\frac{1}{1+x^2}] = \\frac{x}{1+x^2}$, $h_1 = K[p_0] = \\frac{2\\pi x}{1+x^2}$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.".into(),
         format!(
-            "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$, i.e. $(1+x^2)^3p_1' + \\frac{{24\\pi x(1-x^2)}}{{(1+x^2)^2}} = C_1$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right)$, so $L_1 = {}$.",
+            "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{{d}}{{dx}}\\frac{{1}}{{1+x^2}}$ and $\\mathcal H[\\frac{{1}}{{1+x^2}}] = \\frac{{x}}{{1+x^2}}$, $h_1 = K[p_0] = \\pi\\left({}\\right)$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.",
+            formula::latex(&f.gap1)
+        ),
+        format!(
+            "Order $\\eta$: $(1+x^2)^3p_1' = C_1 - 6h_1 - 3(1+x^2)^2h_1p_0'$; in the exact class $E(t) + xO(t)$ (times $\\pi$) solvability gives $C_1 = {}$ and $p_1 = \\pi\\left({}\\right)$, so $L_1 = {}$.",
             PiMultiple::new(f.load1.clone(), f.pi_power).to_latex(),
             formula::latex(&f.pressure1),
             l1.to_latex()
         ),
         "Orders $\\eta^2, \\eta^3$: $h_2 = K_Y[p_1]$ carries $L_1(\\log Y - \\log(1+x^2))$ and $h_3 = K_Y[p_2]$; the antiderivatives leave the class (∫log(1+x²)/(1+x²)dx is already a Clausen function), so $L_3 = -\\int x p_3'\\,dx$ is computed Fourier-spectrally in $\\theta = \\arctan x$, with the Hilbert transform as the conjugate function on the circle. $L_2 = 0$ by the symmetry $x \\to -x$, $\\eta \\to -\\eta$.".into(),
-        "The coefficient of $\\log Y$ is exact: a constant $\\delta$ added to the gap rescales the problem ($x = aX$, $p = a^{-3}\\hat p$, $\\hat\\eta = a^{-4}\\eta$, $a^2 = 1 + \\delta$), so $L = (1+\\delta)^{-3}L_1\\eta + \\dots$, and $\\delta = \\eta^2L_1\\log Y$ gives $\\partial L_3/\\partial\\log Y = -3L_1^2 = -\\frac{27\\pi^4}{64}$.".into(),
+        format!(
+            "The coefficient of $\\log Y$ is exact: a constant $\\delta$ added to the gap rescales the problem ($x = aX$, $p = a^{{-3}}\\hat p$, $\\hat\\eta = a^{{-4}}\\eta$, $a^2 = 1 + \\delta$), so $L = (1+\\delta)^{{-3}}L_1\\eta + \\dots$, and $\\delta = \\eta^2L_1\\log Y$ gives $\\partial L_3/\\partial\\log Y = -3L_1^2 = {}$.",
+            slope.to_latex()
+        ),
     ];
     r.series = vec![
         Series::lift(
@@ -160,11 +164,7 @@ pub fn report(s: &SoftSlider) -> Report {
                 Quantity::Number(PiMultiple::rational(Rational::zero())),
                 Quantity::Number(l1.clone()),
                 Quantity::Number(PiMultiple::rational(Rational::zero())),
-                Quantity::Numeric {
-                    value: s.lift3.value,
-                    error: s.lift3.error,
-                    method: s.lift3.method.clone(),
-                },
+                Quantity::Estimate(super::estimated(&s.lift3)),
             ],
         ),
         Series::pressure(
@@ -177,7 +177,6 @@ pub fn report(s: &SoftSlider) -> Report {
     ];
     let intercept = &s.lift3_intercept;
     let ly = s.y.ln();
-    let ok_l1 = l1.coeff() == &Rational::ratio(3, 8) && l1.pi_power() == 2;
     let dim_coeff = PiMultiple::new(l1.coeff().clone(), l1.pi_power() - 1);
     r.facts = vec![
         Fact {
@@ -186,7 +185,12 @@ pub fn report(s: &SoftSlider) -> Report {
             text: format!("p₁ = π·({})", formula::text(&f.pressure1)),
             latex: format!("p_1 = \\pi\\left({}\\right)", formula::latex(&f.pressure1)),
             sympy: format!("pi*({})", formula::sympy(&f.pressure1)),
-            check: Some(pressure1_against_paper(f)),
+            remark: Some(format!(
+                "p₁ is {} at the contact (p₁(0) = {}) and integrates to {}",
+                if f.pressure1.value_at_origin().is_negative() { "negative" } else { "positive" },
+                PiMultiple::new(f.pressure1.value_at_origin(), f.pi_power).to_text(),
+                f.lift1.to_text()
+            )),
         },
         Fact {
             key: "first_order_lift",
@@ -194,12 +198,7 @@ pub fn report(s: &SoftSlider) -> Report {
             text: format!("L₁ = {}", l1.to_text()),
             latex: format!("L_1 = {}", l1.to_latex()),
             sympy: l1.to_sympy(),
-            check: Some(format!(
-                "{}; confirmed by the wavenumber integral (π/2)∫k⁴e^(−2k)(2π/k)dk = {:.16} ± {:.1e}",
-                if ok_l1 { "agrees with the paper's 3π²/8 (§5)" } else { "DIFFERS from the paper's 3π²/8" },
-                s.lift1_wavenumber.value,
-                s.lift1_wavenumber.error
-            )),
+            remark: None,
         },
         Fact {
             key: "lift3_of_y",
@@ -220,7 +219,7 @@ pub fn report(s: &SoftSlider) -> Report {
                 super::incompressible::latex_sci(intercept.error)
             ),
             sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
-            check: Some(format!(
+            remark: Some(format!(
                 "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
                 slope.to_text(),
                 slope.to_f64(),
@@ -234,12 +233,56 @@ pub fn report(s: &SoftSlider) -> Report {
             text: format!("L = ({}) μ²V²(λ + 2G)R²/(G(λ + G)h₀³)", dim_coeff.to_text()),
             latex: format!("L = {}\\,\\frac{{\\mu^2V^2(\\lambda+2G)R^2}}{{G(\\lambda+G)h_0^3}}", dim_coeff.to_latex()),
             sympy: format!("({})*mu**2*V**2*(lambda + 2*G)*R**2/(G*(lambda + G)*h_0**3)", dim_coeff.to_sympy()),
-            check: Some(format!(
-                "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {} ({}). The text of §5 (3π/8) is right; Table 1's 3π²/8 is the dimensionless L₁ put in place of the dimensional prefactor; V stands for V − ωR",
+            remark: Some(format!(
+                "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {}; V stands for V − ωR",
                 dim_coeff.to_text(),
-                if dim_coeff == PiMultiple::new(Rational::ratio(3, 8), 1) { "equal to the paper's text, 3π/8" } else { "DIFFERS from the text's 3π/8" }
             )),
         },
+    ];
+    let wavenumber = &s.lift1_wavenumber;
+    let table = Check::against(
+        Claim::exact(
+            "Table 1, half-space",
+            "L = (3π²/8) μ²V²(λ + 2G)R²/(G(λ + G)h₀³): the prefactor 3π²/8",
+            3.0 * std::f64::consts::PI.powi(2) / 8.0,
+        ),
+        super::exact_value(dim_coeff.to_f64()),
+    );
+    // The table's number is the dimensionless L₁ itself: explained, if so.
+    let table = if table.claim.value == l1.to_f64() {
+        table.explained_as_slip(format!(
+            "3π²/8 is the dimensionless L₁ = {}, put in place of the dimensional prefactor {}",
+            l1.to_text(),
+            dim_coeff.to_text()
+        ))
+    } else {
+        table
+    };
+    r.checks = vec![
+        pressure1_against_paper(f),
+        Check::against(
+            Claim::exact("§5", "L₁ = 3π²/8", 3.0 * std::f64::consts::PI.powi(2) / 8.0),
+            super::exact_value(l1.to_f64()),
+        ),
+        Check::against(
+            Claim {
+                source: "wavenumber engine".into(),
+                statement: "L₁ = (π/2)∫₀^∞ k⁴e^(−2k)(2π/k) dk, by quadrature".into(),
+                value: wavenumber.value,
+                precision: wavenumber.error,
+            },
+            super::exact_value(l1.to_f64()),
+        )
+        .with_evidence(wavenumber.method.clone()),
+        Check::against(
+            Claim::exact(
+                "§5 text",
+                "L = (3π/8) μ²V²(λ + 2G)R²/(G(λ + G)h₀³): the prefactor 3π/8",
+                3.0 * std::f64::consts::PI / 8.0,
+            ),
+            super::exact_value(dim_coeff.to_f64()),
+        ),
+        table,
     ];
     r.records = vec![Record {
         key: Some("third_order"),
@@ -247,17 +290,11 @@ pub fn report(s: &SoftSlider) -> Report {
         fields: vec![
             (
                 Column::new("L3", "L₃(Y)", "L_3(Y)"),
-                Cell::Estimate {
-                    value: s.lift3.value,
-                    error: s.lift3.error,
-                },
+                Cell::Estimate(super::estimated(&s.lift3)),
             ),
             (
                 Column::new("intercept", "a = L₃(1)", "a = L_3(1)"),
-                Cell::Estimate {
-                    value: intercept.value,
-                    error: intercept.error,
-                },
+                Cell::Estimate(super::estimated(intercept)),
             ),
             (
                 Column::new(
@@ -320,17 +357,11 @@ pub fn add_maximum(
         fields: vec![
             (
                 Column::new("eta", "η_max", "\\eta_{\\max}"),
-                Cell::Estimate {
-                    value: eta,
-                    error: eta_error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(eta, eta_error, "golden-section maximum on 256 nodes (error: twice the change from 128 nodes, plus √(2·10⁻¹²/|L″|) for the flatness of L at its maximum)")),
             ),
             (
                 Column::new("lift", "L_max", "L_{\\max}"),
-                Cell::Estimate {
-                    value: lift,
-                    error: lift_error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(lift, lift_error, "L at the maximum on 256 nodes (error: twice the change from 128 nodes, plus 10⁻¹²)")),
             ),
             (
                 Column::new("curvature", "d²L/dη²", "d^2L/d\\eta^2"),
@@ -342,10 +373,9 @@ pub fn add_maximum(
         "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on 128 and 256 nodes: η_max = {eta:.7} ± {eta_error:.1e} (128 nodes: {eta_c:.7}), L_max = {lift:.10} ± {lift_error:.1e}"
     ));
     if (y - 1000.0).abs() < 1e-9 {
-        let agrees = (eta - 0.25).abs() < 0.005;
-        r.notes.push(format!(
-            "paper (§5): η_max = 0.25 at Y = 1000; derived {eta:.4}, which {} to the paper's two decimals",
-            if agrees { "agrees" } else { "DOES NOT agree" }
+        r.checks.push(Check::against(
+            Claim::rounded("§5, figure 5", "η_max = 0.25 at Y = 1000", 0.25, 2),
+            crate::value::Estimate::estimate(eta, eta_error, "golden-section maximum of the full nonlinear solution"),
         ));
     }
     Ok(())

@@ -4,11 +4,13 @@ use crate::export::{Cell, Column, Record, Report, Table};
 use crate::numeric::nonlinear::{Refined, RefinedParams, RefinedSolution};
 use crate::numeric::RigidGap;
 
+// Seam with the solver: its refined values are estimates (refinement ladders, not proofs).
 fn estimate(r: &Refined) -> Cell {
-    Cell::Estimate {
-        value: r.value,
-        error: r.error,
-    }
+    Cell::Estimate(crate::value::Estimate::estimate(
+        r.value,
+        r.error,
+        "full solver on a ladder of grids (error: refinement estimate from the last grids)",
+    ))
 }
 
 /// The model equations of the thin layer with rigid gap $1 + x^{2n}$.
@@ -171,11 +173,14 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
         ));
     }
     if gap.exponent() == 1 && s.softness > 0.0 && s.softness < 0.1 {
-        let one_term = 3.0 * std::f64::consts::PI / 8.0 * s.softness;
+        let (l1, l3) = (super::thin_layer_lift(1), super::thin_layer_lift(3));
+        let one_term = l1.to_f64() * s.softness;
         r.notes.push(format!(
-            "small η: the one-term lift 3π/8 η = {one_term:e} differs from the full solution \
-             by {:.2e} relative (the next term is −2283π/2048 η³).",
-            (s.lift.value / one_term - 1.0).abs()
+            "small η: the one-term lift {} η = {one_term:e} differs from the full solution \
+             by {:.2e} relative (the next term is ({}) η³).",
+            l1.to_text(),
+            (s.lift.value / one_term - 1.0).abs(),
+            l3.to_text()
         ));
     }
     r

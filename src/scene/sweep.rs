@@ -3,10 +3,25 @@
 
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Report, Table};
-use crate::numeric::nonlinear::{LiftMaximum, RefinedParams, RefinedSolution};
+use crate::numeric::nonlinear::{LiftMaximum, Refined, RefinedParams, RefinedSolution};
+use crate::value::{Check, Claim};
 
-/// The paper's location of the maximum lift (§3, figure 3a).
+/// The paper's location of the maximum lift (§3, figure 3a), as it prints it.
 pub const PAPER_ETA_MAX: f64 = 2.06;
+
+/// The paper's $\eta_{\max}$ against ours: the verdict follows from the numbers, with the
+/// two-decimal rounding of ours as evidence.
+pub fn eta_max_check(eta: &crate::value::Estimate) -> Check {
+    Check::against(
+        Claim::rounded("§3, figure 3a", "η_max = 2.06", PAPER_ETA_MAX, 2),
+        eta.clone(),
+    )
+    .with_evidence(format!(
+        "ours rounds to {:.2} ({:.3} to three decimals)",
+        eta.value(),
+        eta.value()
+    ))
+}
 
 /// The maximum found by the optimiser on two ladders of grids (the second one finer).
 pub struct MaximumStudy {
@@ -45,9 +60,17 @@ impl Maximum {
     }
 }
 
-fn estimate(value: f64, error: f64) -> Cell {
-    Cell::Estimate { value, error }
+// Seam with the solver: its refined values are estimates (refinement ladders, not proofs).
+fn estimated(r: &Refined, method: &str) -> crate::value::Estimate {
+    crate::value::Estimate::estimate(r.value, r.error, method)
 }
+
+fn estimate(r: &Refined, method: &str) -> Cell {
+    Cell::Estimate(estimated(r, method))
+}
+
+const LADDER: &str = "full solver on a ladder of grids (error: refinement estimate from the last grids)";
+const MAXIMUM: &str = "root of dL/dη on a ladder of grids (error: refinement estimate of the roots)";
 
 /// The report for `asym sweep thin-layer --eta A..B --points N`.
 pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedParams) -> Report {
@@ -87,7 +110,7 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
         columns: vec![
             Column::new("eta", "η", "\\eta"),
             Column::new("lift", "L", "L"),
-            Column::new("load", "C", "C"),
+            Column::new("flux_constant", "C", "C"),
             Column::new("minimum_gap", "h_min", "h_{\\min}"),
             Column::new("nodes", "N", "N"),
         ],
@@ -96,9 +119,9 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
             .map(|p| {
                 vec![
                     Cell::Value(p.softness),
-                    estimate(p.lift.value, p.lift.error),
-                    estimate(p.load_constant.value, p.load_constant.error),
-                    estimate(p.minimum_gap.value, p.minimum_gap.error),
+                    estimate(&p.lift, LADDER),
+                    estimate(&p.load_constant, LADDER),
+                    estimate(&p.minimum_gap, LADDER),
                     Cell::Count(p.nodes() as u64),
                 ]
             })
@@ -113,11 +136,11 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                 fields: vec![
                     (
                         Column::new("eta", "η_max", "\\eta_{\\max}"),
-                        estimate(m.eta.value, m.eta.error),
+                        estimate(&m.eta, MAXIMUM),
                     ),
                     (
                         Column::new("lift", "L_max", "L_{\\max}"),
-                        estimate(m.lift.value, m.lift.error),
+                        estimate(&m.lift, MAXIMUM),
                     ),
                     (
                         Column::new("error", "error of η_max", "\\Delta\\eta_{\\max}"),
@@ -176,22 +199,7 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                 st.check.eta.value,
                 defensible_digits(m.eta.value, diff.max(m.eta.error)),
             ));
-            let agrees = (m.eta.value - PAPER_ETA_MAX).abs() <= 0.005;
-            r.notes.push(format!(
-                "paper: η_max = {PAPER_ETA_MAX} (§3). Ours rounds to {:.2} ({:.3} to three \
-                 decimals): {}",
-                m.eta.value,
-                m.eta.value,
-                if agrees {
-                    "agrees at the paper's precision.".to_string()
-                } else {
-                    format!(
-                        "the paper's 2.06 is off by {:.3} (an error in its last digit; 2.05 is \
-                         the correct two-decimal rounding).",
-                        (PAPER_ETA_MAX - m.eta.value).abs()
-                    )
-                }
-            ));
+            r.checks.push(eta_max_check(&estimated(&m.eta, MAXIMUM)));
             r.notes.push(
                 "soft slider (paper: η_max = 0.25 at Y = 1000): `asym derive soft-slider --maximum` \
                  locates it by full nonlinear solves."
@@ -253,14 +261,15 @@ pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
         style: CurveStyle::Line,
     }];
     let top = points.iter().map(|p| p.lift.value).fold(0.0, f64::max);
+    let l1 = super::thin_layer_lift1();
     let asymptote: Vec<(f64, f64)> = points
         .iter()
-        .map(|p| (p.softness, 3.0 * std::f64::consts::PI / 8.0 * p.softness))
+        .map(|p| (p.softness, l1.to_f64() * p.softness))
         .filter(|&(_, l)| l <= 1.2 * top)
         .collect();
     if asymptote.len() >= 2 {
         curves.push(Curve {
-            label: "3π/8 η (small η)".into(),
+            label: format!("{} η (small η)", l1.to_text()),
             points: asymptote,
             style: CurveStyle::Dashed,
         });

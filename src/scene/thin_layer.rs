@@ -4,8 +4,10 @@ use super::dimensional::{Monomial, Symbol};
 use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
+use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::perturb::modular_lift::CHECK_PRIMES;
+use crate::value::{Check, Claim};
 use crate::perturb::{ThinLayerLift, ThinLayerSeries};
 
 /// Scalings of §2–3: pressure $p_0 = \sqrt{2R}\,\mu V / h_0^{3/2}$, contact length
@@ -101,7 +103,7 @@ fn scalar_series(
             p.iter().cloned().map(Quantity::Function).collect(),
         ));
     }
-    series.push(Series::load(
+    series.push(Series::flux_constant(
         "h^3 p' = C - 6h,\\qquad C = \\sum_k C_k\\,\\eta^k",
         numbers(load, 0),
     ));
@@ -112,7 +114,35 @@ fn scalar_series(
     series
 }
 
-/// The facts and symmetry note that follow from the scalar coefficients alone (both engines).
+/// The paper's claims about the scalar coefficients (both engines): $L_1 = 3\pi/8$ (§3) and
+/// the dimensional lift of Table 1, compared as the monomials' values at primes.
+pub fn scalar_checks(lift: &[Rational]) -> Vec<Check> {
+    let l1 = PiMultiple::new(lift[1].clone(), 1);
+    let dim = lift_scale().times(&l1);
+    let table = paper_table_1();
+    vec![
+        Check::against(
+            Claim::exact(
+                "§3, eq. (3.20)",
+                "L = (3π/8) η",
+                3.0 * std::f64::consts::PI / 8.0,
+            ),
+            super::exact_value(l1.to_f64()),
+        ),
+        Check::against(
+            Claim::exact(
+                "Table 1, thin layer, compressible",
+                format!("L = {}", table.to_text()),
+                table.at_primes(),
+            ),
+            super::exact_value(dim.at_primes()),
+        )
+        .with_evidence(super::AT_PRIMES),
+    ]
+}
+
+/// The facts that follow from the scalar coefficients alone (both engines), and the
+/// coefficients that break the symmetry (none, when the engine is right).
 fn scalar_facts(
     lift: &[Rational],
     load: &[Rational],
@@ -166,19 +196,11 @@ fn scalar_facts(
         latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1)
             .replace("+ -", "- "),
         sympy: join(2, " + "),
-        check: Some(if lift[1] == Rational::ratio(3, 8) {
-            "L_1 = 3π/8 agrees with the paper (§3)".into()
-        } else {
-            format!(
-                "L_1 DIFFERS from the paper's 3π/8 (§3): derived {}",
-                PiMultiple::new(lift[1].clone(), 1).to_text()
-            )
-        }),
+        remark: None,
     });
 
     let l1 = PiMultiple::new(lift[1].clone(), 1);
     let dim = lift_scale().times(&l1);
-    let agrees = dim == paper_table_1();
     facts.push(Fact {
         key: "dimensional_lift",
         title:
@@ -187,14 +209,7 @@ fn scalar_facts(
         text: format!("L = {}", dim.to_text()),
         latex: format!("L = {}", dim.to_latex()),
         sympy: dim.to_sympy(),
-        check: Some(if agrees {
-            "agrees with Table 1 of the paper and eq. (3.20); V stands for V − ωR".into()
-        } else {
-            format!(
-                "DIFFERS from Table 1 of the paper: {}",
-                paper_table_1().to_text()
-            )
-        }),
+        remark: Some("V stands for V − ωR".into()),
     });
 
     // The symmetry x → −x, η → −η forces these zeros; they are computed, and checked here.
@@ -213,15 +228,19 @@ fn scalar_facts(
             v
         })
         .collect();
-    let notes = vec![if violations.is_empty() {
-        format!("the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) were computed, not assumed, and hold exactly through order {k_max}")
+    (facts, violations)
+}
+
+/// The note on the zeros the symmetry forces: `found` says what the engine does with them.
+fn symmetry_note(violations: &[String], found: &str) -> String {
+    if violations.is_empty() {
+        format!("the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) {found}")
     } else {
         format!(
             "SYMMETRY VIOLATED: {} should vanish but do not",
             violations.join(", ")
         )
-    }];
-    (facts, notes)
+    }
 }
 
 /// The report for `asym derive thin-layer --orders K`.
@@ -242,18 +261,21 @@ pub fn report(s: &ThinLayerSeries) -> Report {
             x0_text.to_latex()
         ),
         sympy: format!("({})*eta", x0_text.to_sympy()),
-        check: Some(if x0 == Rational::ratio(-9, 10) {
-            "agrees with the paper (§3): p(−9η/10) = 0".into()
-        } else {
-            format!(
-                "DIFFERS from the paper's −9η/10 (§3): derived {}",
-                x0_text.to_text()
-            )
-        }),
+        remark: None,
     });
+    let mut checks = vec![Check::against(
+        Claim::exact("§3", "p(−9η/10) = 0: the zero at x₀/η = −9/10", -0.9),
+        super::exact_value(x0.to_f64()),
+    )];
+    checks.extend(scalar_checks(&s.lift_over_pi));
 
-    let (scalar, mut notes) = scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
+    let (scalar, violations) =
+        scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
     facts.extend(scalar);
+    let mut notes = vec![symmetry_note(
+        &violations,
+        &format!("were computed, not assumed, and hold exactly through order {k_max}"),
+    )];
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
 
     Report {
@@ -283,6 +305,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
             Some(&s.pressure),
         ),
         facts,
+        checks,
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
@@ -294,14 +317,13 @@ pub fn report(s: &ThinLayerSeries) -> Report {
 /// from the multimodular engine, without the pressure terms.
 pub fn lift_report(l: &ThinLayerLift) -> Report {
     let k_max = l.lift_over_pi.len() - 1;
-    let (facts, mut notes) = scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
-    if notes[0].contains("computed, not assumed") {
-        // This engine keeps each term with one parity, so these zeros are its structure; the
-        // full engine (without --lift-only) computes and checks them.
-        notes[0] = "the zeros required by the symmetry x → −x, η → −η (L_k for even k; Γ_k, C_k for odd k) are built into this engine, which keeps each term with one parity; `asym derive thin-layer` without --lift-only computes and checks them".into();
-    }
+    let (facts, violations) =
+        scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
+    // This engine keeps each term with one parity, so these zeros are its structure, not a
+    // result; the full engine (without --lift-only) computes and checks them.
+    let mut notes = vec![symmetry_note(&violations, "are built into this engine, which keeps each term with one parity; `asym derive thin-layer` without --lift-only computes and checks them")];
     notes.push(format!(
-        "computed modulo {} primes of 62 bits and rebuilt by rational reconstruction; each value agrees with {} further primes not used to find it",
+        "computed modulo {} primes below 2^{LAZY_PRIME_BITS} and rebuilt by rational reconstruction; each value agrees with {} further primes not used to find it",
         l.moduli, CHECK_PRIMES
     ));
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
@@ -319,6 +341,7 @@ pub fn lift_report(l: &ThinLayerLift) -> Report {
     ];
     r.series = scalar_series(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi, None);
     r.facts = facts;
+    r.checks = scalar_checks(&l.lift_over_pi);
     r.notes = notes;
     r
 }

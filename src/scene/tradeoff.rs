@@ -144,24 +144,15 @@ pub fn resum_report(r: &Resummation) -> Report {
         fields: vec![
             (
                 Column::new("w0", "w₀ = η₀²", "w_0"),
-                Cell::Estimate {
-                    value: ds.singularity_w,
-                    error: ds.inverse_singularity_error * ds.singularity_w * ds.singularity_w,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(ds.singularity_w, ds.inverse_singularity_error * ds.singularity_w * ds.singularity_w, "Domb–Sykes extrapolation of the ratios (error: change from the previous three)")),
             ),
             (
                 Column::new("radius", "radius of convergence in η", "\\rho"),
-                Cell::Estimate {
-                    value: ds.radius,
-                    error: ds.radius_error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(ds.radius, ds.radius_error, "Domb–Sykes extrapolation of the ratios (error: change from the previous three)")),
             ),
             (
                 Column::new("exponent", "exponent ν in (1 − w/w₀)^ν", "\\nu"),
-                Cell::Estimate {
-                    value: ds.exponent,
-                    error: ds.exponent_error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(ds.exponent, ds.exponent_error, "Domb–Sykes extrapolation of the ratios (error: change from the previous three)")),
             ),
             (
                 Column::new("location", "nearest singularities", "\\eta_0"),
@@ -255,17 +246,11 @@ pub fn resum_report(r: &Resummation) -> Report {
         fields: vec![
             (
                 Column::new("eta", "η_max", "\\eta_{\\max}"),
-                Cell::Estimate {
-                    value: sm.eta.value,
-                    error: sm.eta.error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(sm.eta.value, sm.eta.error, "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)")),
             ),
             (
                 Column::new("lift", "L_max", "L_{\\max}"),
-                Cell::Estimate {
-                    value: sm.lift.value,
-                    error: sm.lift.error,
-                },
+                Cell::Estimate(crate::value::Estimate::estimate(sm.lift.value, sm.lift.error, "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)")),
             ),
         ],
     });
@@ -341,7 +326,7 @@ pub const METHODS: [(Method, &str); 12] = [
 impl Method {
     pub fn label(&self) -> String {
         match self {
-            Method::OneTerm => "3π/8 η".into(),
+            Method::OneTerm => format!("{} η", super::thin_layer_lift1().to_text()),
             Method::Series(k) => format!("series K={k}"),
             Method::Pade(l, m) => format!("Padé [{l}/{m}]"),
             Method::Solve(n) => format!("solve N={n}"),
@@ -350,7 +335,7 @@ impl Method {
     }
     fn latex(&self) -> String {
         match self {
-            Method::OneTerm => "\\tfrac{3\\pi}{8}\\eta".into(),
+            Method::OneTerm => format!("{}\\,\\eta", super::thin_layer_lift1().to_latex()),
             Method::Series(k) => format!("K={k}"),
             Method::Pade(l, m) => format!("[{l}/{m}]"),
             Method::Solve(n) => format!("N={n}"),
@@ -447,10 +432,10 @@ pub fn measure(
     let mut costs = Vec::new();
     for (j, (method, _)) in METHODS.iter().enumerate() {
         let (eval, setup): (Evaluator, Option<Cost>) = match *method {
-            Method::OneTerm => (
-                Box::new(|eta: f64| Some(3.0 * std::f64::consts::PI / 8.0 * eta)),
-                None,
-            ),
+            Method::OneTerm => {
+                let l1 = super::thin_layer_lift1().to_f64();
+                (Box::new(move |eta: f64| Some(l1 * eta)), None)
+            }
             Method::Series(k) => {
                 let s = TruncatedSeries::new(&series.lift_over_pi, k);
                 (
@@ -609,15 +594,9 @@ pub fn tradeoff_report(t: &Tradeoff) -> Report {
             .map(|((m, _), (c, s))| {
                 vec![
                     Cell::Text(m.label()),
-                    Cell::Estimate {
-                        value: c.median_us,
-                        error: c.spread_us.max(1e-3 * c.median_us),
-                    },
+                    Cell::Estimate(crate::value::Estimate::estimate(c.median_us, c.spread_us.max(1e-3 * c.median_us), "median of five timed batches (error: half the interquartile range, at least 0.1 %)")),
                     match s {
-                        Some(s) => Cell::Estimate {
-                            value: s.median_us,
-                            error: s.spread_us.max(1e-3 * s.median_us),
-                        },
+                        Some(s) => Cell::Estimate(crate::value::Estimate::estimate(s.median_us, s.spread_us.max(1e-3 * s.median_us), "median of five timed batches (error: half the interquartile range, at least 0.1 %)")),
                         None => Cell::Text("none".into()),
                     },
                 ]
