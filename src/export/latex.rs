@@ -40,15 +40,16 @@ pub(super) fn render(r: &Report) -> String {
     if !r.checks.is_empty() {
         let _ = writeln!(
             o,
-            "\\subsection*{{Checks against the paper}}\n\\begin{{tabular}}{{r p{{0.12\\textwidth}} p{{0.36\\textwidth}} p{{0.26\\textwidth}} l}}\n & source & claim & ours & verdict \\\\ \\hline"
+            "\\subsection*{{Checks against the paper}}\n\\begin{{tabular}}{{r p{{0.12\\textwidth}} p{{0.3\\textwidth}} p{{0.12\\textwidth}} p{{0.2\\textwidth}} l}}\n & source & claim & claimed & ours & verdict \\\\ \\hline"
         );
         for (i, c) in r.checks.iter().enumerate() {
             let _ = writeln!(
                 o,
-                "{} & {} & {} & {} & {} \\\\",
+                "{} & {} & {} & {} & {} & {} \\\\",
                 i + 1,
                 text(&c.claim.source),
                 text(&c.claim.statement),
+                text(&super::claimed(c)),
                 text(&super::check_ours(c)),
                 c.verdict.word()
             );

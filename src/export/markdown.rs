@@ -53,16 +53,17 @@ pub(super) fn render(r: &Report) -> String {
     if !r.checks.is_empty() {
         let _ = writeln!(
             o,
-            "## Checks against the paper\n\n| | source | claim | ours | verdict |\n|---|---|---|---|---|"
+            "## Checks against the paper\n\n| | source | claim | claimed | ours | verdict |\n|---|---|---|---|---|---|"
         );
         let cell = |s: &str| s.replace('|', "\\|");
         for (i, c) in r.checks.iter().enumerate() {
             let _ = writeln!(
                 o,
-                "| {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} |",
                 i + 1,
                 cell(&c.claim.source),
                 cell(&c.claim.statement),
+                super::claimed(c),
                 cell(&super::check_ours(c)),
                 c.verdict.word()
             );

@@ -304,6 +304,7 @@ impl Report {
         let columns = vec![
             Column::new("source", "source", "\\text{source}"),
             Column::new("statement", "claim", "\\text{claim}"),
+            Column::new("claimed", "claimed", "\\text{claimed}"),
             Column::new("ours", "ours", "\\text{ours}"),
             Column::new("verdict", "verdict", "\\text{verdict}"),
         ];
@@ -314,6 +315,7 @@ impl Report {
                 vec![
                     Cell::Text(c.claim.source.clone()),
                     Cell::Text(c.claim.statement.clone()),
+                    Cell::Text(claimed(c)),
                     Cell::Text(check_ours(c)),
                     Cell::Text(c.verdict.word().into()),
                 ]
@@ -325,6 +327,21 @@ impl Report {
             columns,
             rows,
         }
+    }
+}
+
+/// The claim's number with its precision (none for an exact claim).
+fn claimed(c: &Check) -> String {
+    if c.claim.precision == 0.0 {
+        number(c.claim.value)
+    } else {
+        let p = number(c.claim.precision);
+        let p = if p.len() <= 8 {
+            p
+        } else {
+            format!("{:.1e}", c.claim.precision)
+        };
+        format!("{} ± {p}", number(c.claim.value))
     }
 }
 

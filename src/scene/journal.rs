@@ -685,14 +685,16 @@ fn shared_facts(
 
 /// The cross-engine identity: near contact the journal's film is locally a thin layer under a
 /// parabolic gap, so the contact coefficients of F_t,2, C₂ and F_r,3 are the thin layer's Γ₂,
-/// C₂ and L₃ scaled by 4, 2 and 4 (the claim computed by the thin-layer engine).
+/// C₂ and L₃ scaled by 4, 2 and 4 — times √2 for the half-integer powers of 1 − ε, which
+/// come from 1 − t ~ √(2(1 − ε)) (the claim computed by the thin-layer engine).
 fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
     let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
         .expect("the rigid series has no singular step");
+    let r2 = std::f64::consts::SQRT_2;
     let thin = [
-        ("4Γ₂", 4.0 * s.torque_over_pi[2].to_f64() * PI),
-        ("2C₂", 2.0 * s.load_constant[2].to_f64()),
-        ("4L₃", 4.0 * s.lift_over_pi[3].to_f64() * PI),
+        ("4√2 Γ₂", 4.0 * r2 * s.torque_over_pi[2].to_f64() * PI),
+        ("2 C₂", 2.0 * s.load_constant[2].to_f64()),
+        ("4√2 L₃", 4.0 * r2 * s.lift_over_pi[3].to_f64() * PI),
     ];
     named
         .iter()

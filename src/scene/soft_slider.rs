@@ -249,7 +249,8 @@ pub fn report(s: &SoftSlider) -> Report {
         super::exact_value(dim_coeff.to_f64()),
     );
     // The table's number is the dimensionless L₁ itself: explained, if so.
-    let table = if table.claim.value == l1.to_f64() {
+    let is_l1 = Check::against(table.claim.clone(), super::exact_value(l1.to_f64())).agrees();
+    let table = if is_l1 {
         table.explained_as_slip(format!(
             "3π²/8 is the dimensionless L₁ = {}, put in place of the dimensional prefactor {}",
             l1.to_text(),

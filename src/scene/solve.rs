@@ -69,7 +69,7 @@ pub(crate) fn levels_table(s: &RefinedSolution) -> Table {
         columns: vec![
             Column::new("nodes", "N", "N"),
             Column::new("lift", "L", "L"),
-            Column::new("load", "C", "C"),
+            Column::new("flux_constant", "C", "C"),
             Column::new("minimum_gap", "h_min", "h_{\\min}"),
             Column::new("spectral_tail", "spectral tail", "\\text{tail}"),
             Column::new("newton_steps", "Newton steps", "\\text{Newton}"),
@@ -131,7 +131,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             (Column::new("eta", "η", "\\eta"), Cell::Value(s.softness)),
             (Column::new("lift", "lift L", "L"), estimate(&s.lift)),
             (
-                Column::new("load", "load constant C", "C"),
+                Column::new("flux_constant", "flux constant C", "C"),
                 estimate(&s.load_constant),
             ),
             (

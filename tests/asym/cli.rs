@@ -102,7 +102,7 @@ fn json_contract() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["scene"], "thin-layer");
     assert_eq!(v["parameters"]["orders"], 4);
-    for key in ["lift", "pressure", "load", "torque"] {
+    for key in ["lift", "pressure", "flux_constant", "torque"] {
         let a = v[key].as_array().unwrap();
         assert_eq!(
             a.len(),
@@ -132,7 +132,7 @@ fn lift_only_agrees_with_the_full_series_in_json() {
         serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
     };
     let (full, lift) = (json(&[]), json(&["--lift-only"]));
-    for key in ["lift", "load", "torque"] {
+    for key in ["lift", "flux_constant", "torque"] {
         assert_eq!(full[key], lift[key], "{key}");
         assert_eq!(lift[key].as_array().unwrap().len(), 14, "{key}");
     }

@@ -323,7 +323,7 @@ fn json_contract_for_n_and_general() {
         assert_eq!(out.status.code(), Some(0));
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(v["scene"], "degenerate");
-        for key in ["lift", "pressure", "load", "torque"] {
+        for key in ["lift", "pressure", "flux_constant", "torque"] {
             let a = v[key]
                 .as_array()
                 .unwrap_or_else(|| panic!("{key} for --n {arg}"));

@@ -343,7 +343,7 @@ fn check_report(eps_x: f64, eps_z: f64) -> f64 {
     let series = |k: usize| {
         r.series
             .iter()
-            .find(|s| s.key == ["lift", "force_x", "force_z", "load"][k])
+            .find(|s| s.key == ["lift", "force_x", "force_z", "flux_constant"][k])
             .unwrap()
     };
     let entry = |k: usize, i: usize| {

@@ -387,25 +387,25 @@ fn journal_json_contract() {
         let l3 = lift[3]["value"].as_f64().unwrap();
         let n = solve(e, 0.0, &JournalParams::default()).unwrap();
         assert!((l3 - n.force_x[3].value).abs() <= n.force_x[3].error + 1e-12 * l3.abs());
-        for key in ["force_x", "force_z", "load"] {
+        for key in ["force_x", "force_z", "flux_constant"] {
             assert_eq!(v[key].as_array().unwrap().len(), 4, "{key}");
         }
         assert_eq!(v["force_x"][1]["value"], lift[1]["value"]);
         let fz = v["force_z"][0]["value"].as_f64().unwrap();
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
         assert_eq!(v["force_z"][1]["value"], 0.0);
-        for key in [
-            "closed_forms",
-            "paper_checks",
-            "asymptotes",
-            "dimensional_force",
-        ] {
+        for key in ["closed_forms", "asymptotes", "dimensional_force"] {
             assert!(v[key]["text"].is_string(), "{key}");
         }
-        assert!(v["paper_checks"]["text"]
-            .as_str()
+        // The paper's L_z = 1 at εx = 0.053, as data: our root, and a verdict from it.
+        let lz = v["checks"]
+            .as_array()
             .unwrap()
-            .contains("0.05305148996218705"));
+            .iter()
+            .find(|c| c["statement"].as_str().unwrap().contains("L_z = 1"))
+            .expect("the L_z = 1 check");
+        assert!((lz["ours"].as_f64().unwrap() - 0.05305148996218705).abs() < 1e-16);
+        assert_eq!(lz["verdict"], "agrees");
         assert!(v["asymptotes_here"]["paper_contact"].is_number());
     }
 }
@@ -595,7 +595,7 @@ fn journal_concentric_and_vertical_eccentricity() {
             assert_eq!(e["value"], 0.0, "{key} order {}", e["order"]);
         }
     }
-    assert_eq!(v["load"][0]["value"], 6.0);
+    assert_eq!(v["flux_constant"][0]["value"], 6.0);
     let j = bearing();
     let v = json(&["--eps-x", "0", "--eps-z", "-0.3"]);
     let fs = j.sommerfeld_force().eval(0.3);

@@ -1010,9 +1010,13 @@ fn soft_slider_maximum_by_full_solves() {
     assert!(m["curvature"].as_f64().unwrap() < 0.0, "a maximum: {m}");
     let lift = m["lift"].as_f64().unwrap();
     assert!((0.2585..0.2586).contains(&lift), "{m}");
-    let notes = v["notes"].to_string();
-    assert!(
-        notes.contains("agrees to the paper's two decimals"),
-        "{notes}"
-    );
+    // The paper's η_max = 0.25 as data, the verdict computed from our estimate.
+    let check = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["statement"].as_str().unwrap().contains("η_max"))
+        .expect("the η_max check");
+    assert_eq!(check["verdict"], "agrees", "{check}");
+    assert_eq!(check["error_kind"], "estimate", "{check}");
 }

@@ -15,6 +15,7 @@ mod latex_documents;
 mod modular_lift;
 mod nonlinear;
 mod output_files;
+mod results_json;
 mod snapshots;
 mod thin_layer;
 

@@ -550,7 +550,7 @@ fn solve_json_contract() {
     let lift = v["lift"].as_f64().unwrap();
     assert!((lift - 0.518826613112).abs() < 1e-11);
     assert!(v["error"].as_f64().unwrap() < 1e-10 * lift);
-    assert!(v["load"].as_f64().unwrap() > 8.0);
+    assert!(v["flux_constant"].as_f64().unwrap() > 8.0);
     assert!(v["minimum_gap"].as_f64().unwrap() > 1.0);
     assert!(v["minimum_gap_position"].as_f64().unwrap() < 0.0);
     assert!(v["levels"].as_array().unwrap().len() >= 3);
@@ -592,8 +592,16 @@ fn sweep_json_contract_and_plot() {
     assert!((m["eta"].as_f64().unwrap() - 2.0537378259).abs() < 1e-9);
     assert!((m["lift"].as_f64().unwrap() - 0.518866379).abs() < 1e-9);
     assert!(m["error"].as_f64().unwrap() < 1e-9);
-    let notes = v["notes"].to_string();
-    assert!(notes.contains("2.06"), "{notes}");
+    // The paper's 2.06 is a check whose verdict follows from our η_max (2.0537…): it differs
+    // at the paper's two decimals; nothing is typed as "the correct rounding".
+    let check = v["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["statement"] == "η_max = 2.06")
+        .expect("the η_max check");
+    assert_eq!(check["verdict"], "differs", "{check}");
+    assert_eq!(check["claimed"], 2.06);
     let drawn = std::fs::read_to_string(&svg).unwrap();
     assert!(drawn.starts_with("<svg") && drawn.contains("</svg>"));
     // A range without an interior maximum says so instead of inventing one.
