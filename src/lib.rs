@@ -35,4 +35,5 @@ pub mod numeric;
 pub mod perturb;
 pub mod response;
 pub mod scene;
+pub mod study;
 pub mod value;

@@ -11,8 +11,8 @@ use crate::numeric::nonlinear::{
 use crate::numeric::thin_layer::sensitivity;
 use crate::numeric::RigidGap;
 use crate::perturb::ThinLayerLift;
-use crate::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
-use crate::scene::tradeoff::MAX_RESUM_ORDER;
+use crate::study::sweep::{Maximum, MaximumAbsent, MaximumStudy};
+use crate::study::tradeoff::MAX_RESUM_ORDER;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
@@ -221,7 +221,7 @@ pub fn run_solve(scene: SolveScene) -> Result<(), CliError> {
     };
     let params = args.accuracy.params(gap);
     let s = solve_refined(args.eta, &params).map_err(failure)?;
-    let report = crate::scene::solve::report(&s, &params);
+    let report = crate::study::solve::report(&s, &params);
     output::emit(
         &report.render(args.output.format),
         args.output.output.as_deref(),
@@ -317,11 +317,11 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         }
         Err(absent) => (Maximum::Absent(absent), None),
     };
-    let report = crate::scene::sweep::report(&points, &maximum, &params);
+    let report = crate::study::sweep::report(&points, &maximum, &params);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| crate::scene::sweep::plot(&points, maximum.found()));
+        .map(|_| crate::study::sweep::plot(&points, maximum.found()));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),
@@ -347,13 +347,13 @@ pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     bar.finish_and_clear();
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
     let bar = output::progress(0, "resum", "Padé rows");
-    let r = crate::scene::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
+    let r = crate::study::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
         output::set_total(&bar, rows as u64);
         bar.set_position(done as u64);
     })
     .map_err(failure)?;
     bar.finish_and_clear();
-    let report = crate::scene::tradeoff::resum_report(&r);
+    let report = crate::study::tradeoff::resum_report(&r);
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }
 
@@ -365,14 +365,14 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     }
     .points(a.points, Spacing::Log);
     let bar = output::progress(etas.len() as u64, "tradeoff", "reference solves");
-    let t = crate::scene::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
+    let t = crate::study::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
         .map_err(failure)?;
     bar.finish_and_clear();
-    let report = crate::scene::tradeoff::tradeoff_report(&t);
+    let report = crate::study::tradeoff::tradeoff_report(&t);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| crate::scene::tradeoff::tradeoff_plot(&t));
+        .map(|_| crate::study::tradeoff::tradeoff_plot(&t));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),

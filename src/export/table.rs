@@ -274,7 +274,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn an_estimate_carries_its_bound_into_json() {
+    fn an_estimate_carries_its_error_kind_and_method_into_json() {
         let pairs = Cell::Estimate(Estimate::estimate(0.5, 1e-9, "two grids")).json("lift");
         assert_eq!(pairs[0].0, "lift");
         assert_eq!(pairs[1].0, "lift_error");

@@ -66,8 +66,29 @@ impl TaylorCoefficients {
         }
     }
 
+    /// The coefficients $a_k$, $k < M/2$, as the one result type: each with the error that
+    /// the circle supports, $(\text{tail} + \max_k|\operatorname{Im} a_k|r^k)/r^k$ (aliasing
+    /// and sample noise on the circle scale, divided back by $r^k$). Evidence, not a proof:
+    /// an estimate.
+    pub fn estimates(&self) -> Vec<crate::value::Estimate> {
+        let noise = self.tail() + self.max_imaginary_part;
+        let m = self.coefficients.len();
+        (0..m / 2)
+            .map(|k| {
+                crate::value::Estimate::estimate(
+                    self.coefficients[k],
+                    noise / self.radius.powi(k as i32),
+                    format!(
+                        "Cauchy integral on |η| = {}, {m} points (error: upper half of the spectrum and imaginary parts on the circle scale, over r^k)",
+                        self.radius
+                    ),
+                )
+            })
+            .collect()
+    }
+
     /// $\max_{k \ge M/2} |a_k|\, r^k$: the upper half of the spectrum on the
-    /// circle scale. It bounds aliasing plus sample noise; if it is not at
+    /// circle scale. It estimates aliasing plus sample noise; if it is not at
     /// rounding level, the circle is too close to a singularity or $M$ is too
     /// small.
     pub fn tail(&self) -> f64 {
@@ -333,6 +354,18 @@ mod tests {
         assert!(l.max_imaginary_part < 1e-14);
         assert!(c.max_imaginary_part < 1e-14);
         assert!(g.max_imaginary_part < 1e-14);
+        // As estimates: the exact coefficients within the stated errors, called estimates.
+        let est = l.estimates();
+        for (k, exact) in [(1, L1), (3, L3), (5, L5)] {
+            let e = &est[k];
+            assert!(
+                (e.value() - exact).abs() <= e.error(),
+                "L_{k}: {} ± {:e} against {exact}",
+                e.value(),
+                e.error()
+            );
+            assert_eq!(e.kind(), crate::value::ErrorKind::Estimate);
+        }
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The journal bearing order by order in $\eta$, Fourier-spectral in $\theta$, with an error bound.
+//! The journal bearing order by order in $\eta$, Fourier-spectral in $\theta$, with an error estimate.
 //!
 //! On $N$ equispaced nodes $\theta_j = 2\pi j/N$ every quantity is periodic and analytic, so
 //! the trapezoid rule and the spectral antiderivative (divide the $k$-th Fourier coefficient
@@ -12,16 +12,16 @@
 //! no closed-form integral and no adjoint identity, and $\varepsilon_z \ne 0$ is handled
 //! as given, not by rotation.
 //!
-//! Error bound: twice the change between $N$ and $2N$ nodes (the $2N$ value is reported; the
-//! change bounds the error of the coarser value, the convergence is geometric, and the factor
+//! Error estimate (evidence, not a proof): twice the change between $N$ and $2N$ nodes (the $2N$ value is reported; the
+//! change estimates the error of the coarser value, the convergence is geometric, and the factor
 //! covers the rounding carried by both grids), plus a rounding
 //! floor $u\,(64\log_2 N\int|p_k|\,d\theta + 4\sqrt N\int|\text{terms of }p_k'|\,d\theta)$, the
 //! second for the FFT's rounding of terms that cancel (near contact they are
 //! $(1-\varepsilon)^{-3}$ at the peak). Very near contact the higher orders reach a
 //! rounding plateau (relative changes ~1e-10) before the tolerance: once the changes stop
-//! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
+//! falling geometrically below $10^{-8}$, the estimate is twice the larger of the last two changes.
 
-use super::degenerate::Estimate;
+use crate::value::Estimate;
 use super::fft::fft;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -55,7 +55,7 @@ impl Default for JournalParams {
 /// Below this eccentricity (other than 0) the solve is refused: $1 + \varepsilon\cos\theta$
 /// carries $\varepsilon$ to only $u/\varepsilon$ relative accuracy, every order is of size
 /// $\varepsilon$ while the terms that cancel in $p_k'$ are of size 1, and at $\varepsilon \lesssim 10^{-16}$
-/// both grids return exactly 0, a change of 0 and a bound of 0.
+/// both grids return exactly 0, a change of 0 and an error of 0.
 pub const SMALLEST_ECCENTRICITY: f64 = 1e-3;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -76,7 +76,7 @@ pub enum JournalNumericError {
     },
 }
 
-/// Forces and load constants by order in $\eta$, each with an error bound.
+/// Forces and load constants by order in $\eta$, each with an error estimate.
 #[derive(Clone, Debug)]
 pub struct JournalNumeric {
     pub load: Vec<Estimate>,
@@ -234,7 +234,7 @@ pub fn solve(
         let worst = relative.iter().copied().fold(0.0, f64::max);
         // Converged to tolerance; or, near contact at high order, settled on the rounding
         // plateau: resolved (changes already small) and no longer falling geometrically.
-        // On the plateau the bound is twice the larger of the last two changes.
+        // On the plateau the estimate is twice the larger of the last two changes.
         let plateau = previous
             .as_ref()
             .map(|(_, prev_worst)| worst <= PLATEAU_TOL && worst * 10.0 > *prev_worst);
@@ -258,7 +258,7 @@ pub fn solve(
                 }
             };
             let method = format!(
-                "Fourier-spectral in θ, {} nodes, bound = {}",
+                "Fourier-spectral in θ, {} nodes, error estimate = {}",
                 2 * n,
                 if on_plateau {
                     "2 × larger of the last two changes under doubling (rounding plateau) + rounding"
@@ -266,11 +266,10 @@ pub fn solve(
                     "2 × change from N/2 nodes + rounding"
                 }
             );
-            let est = |v: f64, i: usize, scale: f64, cancel: f64| Estimate {
+            // Evidence from grid doubling, not a proof: an estimate.
+            let est = |v: f64, i: usize, scale: f64, cancel: f64| {
                 // + 0.0: no −0 in the output.
-                value: v + 0.0,
-                error: bound(i) + floor(scale, cancel),
-                method: method.clone(),
+                Estimate::estimate(v + 0.0, bound(i) + floor(scale, cancel), method.clone())
             };
             return Ok(JournalNumeric {
                 load: fine

@@ -1,6 +1,6 @@
 //! Degenerate contacts $h_0 = 1 + x^{2n}$ (paper §4): the exact first order as a report.
 
-use super::dimensional::{Monomial, Symbol};
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::ratfun::RationalFunction;
@@ -101,7 +101,12 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                     Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
                     super::exact_value(l1.to_f64()),
                 )
-                .with_evidence(format!("ours is the exact {}", l1.to_text())),
+                .with_evidence(format!(
+                    "ours is the exact {} = {:.8}, which rounds to {:.4}",
+                    l1.to_text(),
+                    l1.to_f64(),
+                    l1.to_f64()
+                )),
             );
         }
         _ => {}

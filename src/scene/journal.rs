@@ -1,7 +1,7 @@
 //! The journal bearing (paper §9) as a report: exact rigid and first-order forces at a given
 //! eccentricity, higher orders numerically, asymptotes, the paper's claims, and sweeps.
 
-use super::dimensional::{Monomial, Symbol};
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::pi_multiple::latex_fraction;
 use crate::exact::{Integer, PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
@@ -954,7 +954,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         ];
         let agree = pairs
             .iter()
-            .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
+            .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
         facts.insert(
             0,
             Fact {
@@ -968,14 +968,14 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     .map(|(name, x, n)| {
                         format!(
                             "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
-                            n.value,
-                            n.error,
-                            x - n.value
+                            n.value(),
+                            n.error(),
+                            x - n.value()
                         )
                     })
                     .collect::<Vec<_>>()
                     .join("\n  "),
-                latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
+                latex: format!("C_j = {} \\pm {:.1e}", spectral.value(), spectral.error()),
                 sympy: String::new(),
                 remark: Some(if agree {
                     "all agree within the spectral estimates".into()
@@ -1139,7 +1139,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let num = checked_numerics(&a)?;
         let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
-            Ok(n) => Cell::Estimate(super::estimated(&n.force_x[1])),
+            Ok(n) => Cell::Estimate(n.force_x[1].clone()),
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
             Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Text("1 − ε < 5e-7".into()),
@@ -1162,7 +1162,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let x = if near_contact { 1.0 - ex } else { ex };
         exact_curve.push((x, c));
         if let Ok(n) = &num {
-            spectral_curve.push((x, n.force_x[1].value));
+            spectral_curve.push((x, n.force_x[1].value()));
         }
         small.push((x, a.small));
         contact.push((x, a.contact));

@@ -2,16 +2,17 @@
 //!
 //! [`Report`]: crate::export::Report
 
+//!
+//! Scenes compute nothing themselves: the engines and [`crate::study`] return results, and a
+//! scene turns them into a report. The nonlinear studies (`solve`, `sweep`, `resum`,
+//! `tradeoff`) and the dimensional monomials live in [`crate::study`].
+
 pub mod degenerate;
-pub mod dimensional;
 pub mod incompressible;
 pub mod journal;
 pub mod poroelastic;
 pub mod soft_slider;
-pub mod solve;
-pub mod sweep;
 pub mod thin_layer;
-pub mod tradeoff;
 
 use crate::value::Estimate;
 
@@ -22,7 +23,7 @@ pub(crate) fn exact_value(v: f64) -> Estimate {
 }
 
 /// Evidence of a check of a dimensional formula compared through
-/// [`Monomial::at_primes`](dimensional::Monomial::at_primes).
+/// [`Monomial::at_primes`](crate::study::dimensional::Monomial::at_primes).
 pub(crate) const AT_PRIMES: &str = "both sides evaluated at μ = 2, V = 3, H_l = 5, R = 7, h₀ = 11, 2G + λ = 13, ω = 17: distinct primes, so equal values mean equal powers and prefactors";
 
 // Seam with the engines: their value-with-error types become the one result type here, in

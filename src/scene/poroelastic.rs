@@ -1,6 +1,6 @@
 //! The thin poroelastic layer (paper §7): $C_p(\gamma)$, its limits, the lift with $(1-\alpha)$.
 
-use super::dimensional::{Monomial, Symbol};
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};

@@ -321,63 +321,41 @@ pub fn report(s: &SoftSlider) -> Report {
     r
 }
 
-/// The maximum of the lift over η by full nonlinear solves (`--maximum`), with a convergence
-/// study on 128 and 256 nodes; added to the report as the record `maximum` and a note that
-/// compares it with the paper's η_max = 0.25 at Y = 1000. `progress(done, expected)` is called
-/// after every solve. Fails when $L(\eta)$ has no interior maximum (negative second derivative
-/// strictly inside the search bracket) on either grid.
-pub fn add_maximum(
-    r: &mut Report,
-    y: f64,
-    progress: &mut dyn FnMut(usize, usize),
-) -> Result<(), crate::numeric::slider::MaximumError> {
-    use crate::export::{Cell, Column, Record};
-    use crate::numeric::slider::slider_lift_maximum;
-    let log_y = y.ln();
-    // A default search is 40 scan solves, about 45 golden-section solves and 3 at the end,
-    // per grid; the bar's length grows if the search has to go further.
-    let mut done = 0;
-    let mut expected = 2 * (40 + 45 + 3);
-    let mut tick = || {
-        done += 1;
-        expected = expected.max(done + 1);
-        progress(done, expected);
-    };
-    let coarse = slider_lift_maximum(log_y, 128, &mut tick)?;
-    let fine = slider_lift_maximum(log_y, 256, &mut tick)?;
-    let (eta_c, lift_c) = (coarse.eta, coarse.lift);
-    let (eta, lift, curvature) = (fine.eta, fine.lift, fine.curvature);
-    // Near a maximum L is flat: an evaluation noise ε in L moves the located maximum by
-    // about √(2ε/|L″|); ε = 1e-12 (Newton residuals are below 1e-13).
-    let flat = (2.0 * 1e-12 / curvature.abs()).sqrt();
-    let eta_error = 2.0 * (eta - eta_c).abs() + flat;
-    let lift_error = 2.0 * (lift - lift_c).abs() + 1e-12;
+/// The maximum of the lift over η by full nonlinear solves (`--maximum`, computed by
+/// [`slider_maximum`](crate::study::slider_maximum::slider_maximum)), added to the report as the
+/// record `maximum`, a note, and at Y = 1000 a check against the paper's η_max = 0.25.
+pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::SliderMaximum) {
+    let [coarse, fine] = crate::study::slider_maximum::GRIDS;
     r.records.push(Record {
         key: Some("maximum"),
         title: "Maximum of the lift (full nonlinear solve, no expansion in η)".into(),
         fields: vec![
             (
                 Column::new("eta", "η_max", "\\eta_{\\max}"),
-                Cell::Estimate(crate::value::Estimate::estimate(eta, eta_error, "golden-section maximum on 256 nodes (error: twice the change from 128 nodes, plus √(2·10⁻¹²/|L″|) for the flatness of L at its maximum)")),
+                Cell::Estimate(m.eta.clone()),
             ),
             (
                 Column::new("lift", "L_max", "L_{\\max}"),
-                Cell::Estimate(crate::value::Estimate::estimate(lift, lift_error, "L at the maximum on 256 nodes (error: twice the change from 128 nodes, plus 10⁻¹²)")),
+                Cell::Estimate(m.lift.clone()),
             ),
             (
                 Column::new("curvature", "d²L/dη²", "d^2L/d\\eta^2"),
-                Cell::Value(curvature),
+                Cell::Value(m.curvature),
             ),
         ],
     });
     r.notes.push(format!(
-        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on 128 and 256 nodes: η_max = {eta:.7} ± {eta_error:.1e} (128 nodes: {eta_c:.7}), L_max = {lift:.10} ± {lift_error:.1e}"
+        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on {coarse} and {fine} nodes: η_max = {:.7} ± {:.1e} ({coarse} nodes: {:.7}), L_max = {:.10} ± {:.1e}",
+        m.eta.value(),
+        m.eta.error(),
+        m.eta_coarse,
+        m.lift.value(),
+        m.lift.error()
     ));
     if (y - 1000.0).abs() < 1e-9 {
         r.checks.push(Check::against(
             Claim::rounded("§5, figure 5", "η_max = 0.25 at Y = 1000", 0.25, 2),
-            crate::value::Estimate::estimate(eta, eta_error, "golden-section maximum of the full nonlinear solution"),
+            m.eta.clone(),
         ));
     }
-    Ok(())
 }

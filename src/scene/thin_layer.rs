@@ -1,6 +1,6 @@
 //! The thin compressible layer (paper §3): exact series to any order, as a report.
 
-use super::dimensional::{Monomial, Symbol};
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;

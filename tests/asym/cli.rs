@@ -181,7 +181,7 @@ fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
 #[test]
 fn resum_refuses_orders_whose_pade_table_would_not_finish() {
     // `resum --orders 150` ran for more than two minutes without finishing (K⁷ growth).
-    let top = asym::scene::tradeoff::MAX_RESUM_ORDER;
+    let top = asym::study::tradeoff::MAX_RESUM_ORDER;
     for k in [top + 1, asym::perturb::MAX_ORDER] {
         let out = asym(&["resum", "thin-layer", "--orders", &k.to_string()]);
         let err = String::from_utf8_lossy(&out.stderr);

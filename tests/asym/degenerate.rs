@@ -148,12 +148,17 @@ fn n3_text_says_where_the_paper_differs() {
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
-    let lines: Vec<&str> = text.lines().filter(|l| l.contains("0.8859")).collect();
-    assert_eq!(lines.len(), 1, "{text}");
+    // The check's row (claim, ours, verdict) and its evidence: the exact value and its rounding.
+    let row: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("L₁ ≈ 0.8859"))
+        .collect();
+    assert_eq!(row.len(), 1, "{text}");
+    assert!(row[0].trim_end().ends_with("differs"), "{}", row[0]);
     assert!(
-        lines[0].contains("273π/968") && lines[0].contains("0.8860"),
-        "{}",
-        lines[0]
+        text.lines()
+            .any(|l| l.contains("273π/968") && l.contains("rounds to 0.8860")),
+        "{text}"
     );
 }
 

@@ -261,7 +261,7 @@ pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
         style: CurveStyle::Line,
     }];
     let top = points.iter().map(|p| p.lift.value).fold(0.0, f64::max);
-    let l1 = super::thin_layer_lift1();
+    let l1 = crate::scene::thin_layer_lift1();
     let asymptote: Vec<(f64, f64)> = points
         .iter()
         .map(|p| (p.softness, l1.to_f64() * p.softness))

@@ -326,7 +326,7 @@ pub const METHODS: [(Method, &str); 12] = [
 impl Method {
     pub fn label(&self) -> String {
         match self {
-            Method::OneTerm => format!("{} η", super::thin_layer_lift1().to_text()),
+            Method::OneTerm => format!("{} η", crate::scene::thin_layer_lift1().to_text()),
             Method::Series(k) => format!("series K={k}"),
             Method::Pade(l, m) => format!("Padé [{l}/{m}]"),
             Method::Solve(n) => format!("solve N={n}"),
@@ -335,7 +335,7 @@ impl Method {
     }
     fn latex(&self) -> String {
         match self {
-            Method::OneTerm => format!("{}\\,\\eta", super::thin_layer_lift1().to_latex()),
+            Method::OneTerm => format!("{}\\,\\eta", crate::scene::thin_layer_lift1().to_latex()),
             Method::Series(k) => format!("K={k}"),
             Method::Pade(l, m) => format!("[{l}/{m}]"),
             Method::Solve(n) => format!("N={n}"),
@@ -433,7 +433,7 @@ pub fn measure(
     for (j, (method, _)) in METHODS.iter().enumerate() {
         let (eval, setup): (Evaluator, Option<Cost>) = match *method {
             Method::OneTerm => {
-                let l1 = super::thin_layer_lift1().to_f64();
+                let l1 = crate::scene::thin_layer_lift1().to_f64();
                 (Box::new(move |eta: f64| Some(l1 * eta)), None)
             }
             Method::Series(k) => {
