@@ -12,8 +12,11 @@ use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
-    eccentricity_for, ClassError, EccentricityFunction, HigherOrders, JournalBearing,
+    ClassError, EccentricityFunction, HigherOrders, JournalBearing,
     SmallEccentricitySeries, TFunction,
+};
+use crate::study::journal::{
+    asymptotes, contact_coefficient, decimal_rational, paper_fits, Asymptotes,
 };
 use crate::value::{Check, Claim};
 use std::f64::consts::PI;
@@ -199,25 +202,6 @@ impl Surd {
     }
 }
 
-/// The shortest decimal that reads back as `x`, as an exact rational (`0.053` → 53/1000).
-pub fn decimal_rational(x: f64) -> Rational {
-    let s = format!("{x}");
-    let (neg, s) = s
-        .strip_prefix('-')
-        .map_or((false, s.as_str()), |t| (true, t));
-    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
-    let num: Integer = format!("{int}{frac}")
-        .parse()
-        .expect("digits of a finite f64");
-    let den = Integer::from(10i64).pow(frac.len() as u32);
-    let q = Rational::new(num, den);
-    if neg {
-        -q
-    } else {
-        q
-    }
-}
-
 /// An exact function of $\varepsilon$ with an odd power of $\varepsilon$, times the component
 /// $c$ over $\varepsilon$: $c\,F(\varepsilon)/\varepsilon$ at $\varepsilon^2 = u$.
 fn component(f: &EccentricityFunction, c: &Rational, u: &Rational) -> Surd {
@@ -236,21 +220,6 @@ fn exact_zero() -> Quantity {
     Quantity::Number(PiMultiple::rational(Rational::zero()))
 }
 
-/// The asymptotes of $C_j$ and the paper's forms, evaluated at $\varepsilon$.
-struct Asymptotes {
-    /// $\varepsilon$ and $1 - \varepsilon$, correctly rounded from the exact input (near
-    /// contact $1-\varepsilon$ is not the difference of two `f64`s, and may be below $2^{-53}$).
-    eps: f64,
-    gap: f64,
-    small: f64,
-    contact: f64,
-    paper_small: f64,
-    paper_contact: f64,
-    /// $d\ln C_j/d\ln(1-\varepsilon)$; none at $\varepsilon = 0$, where it tends to $-\infty$,
-    /// nor where it exceeds the `f64` range.
-    local_exponent: Option<f64>,
-}
-
 /// $\varepsilon$ for people: near contact as $1 - (1-\varepsilon)$, whose digits the `f64` of
 /// $\varepsilon$ would lose (it may even round to 1).
 fn eps_text(a: &Asymptotes) -> String {
@@ -259,47 +228,6 @@ fn eps_text(a: &Asymptotes) -> String {
     } else {
         crate::export::number(a.eps)
     }
-}
-
-fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f64) {
-    let (q, sqrt2, exponent) = f.contact_asymptote();
-    let k = q.to_f64() * PI.powi(f.pi_power() as i32) * if sqrt2 { 2f64.sqrt() } else { 1.0 };
-    (q, sqrt2, exponent, k)
-}
-
-/// $d\ln C_j/d\ln(1-\varepsilon)$ at $\varepsilon^2 = u > 0$, exactly differentiated and correctly rounded.
-fn local_exponent_at(cj: &EccentricityFunction, u: &Rational) -> Result<f64, BallError> {
-    rounded_at(u, &|p| ball::local_exponent(cj, p))
-}
-
-fn asymptotes(j: &JournalBearing, u: &Rational) -> Result<Asymptotes, BallError> {
-    let cj = j.lift_coefficient();
-    let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].clone();
-    let (_, _, exponent, k) = contact_coefficient(cj);
-    let e = rounded_at(u, &|p| Ok(p.eps.clone()))?;
-    // From the exact ε, not its f64 (which for a subnormal ε is far from it).
-    let small = rounded_at(u, &|p| Ok(p.eps.scale(&slope).mul(&Ball::pi(p.prec))))?;
-    let paper_small = rounded_at(u, &|p| Ok(p.eps.scale(&Rational::from(115))))?;
-    let d = rounded_at(u, &|p| Ok(p.one_minus_eps.clone()))?;
-    // At ε = 0 it tends to −∞; below ε ≈ 5.6e-309 it is −(1 − ε)/ε + … beyond the f64 range.
-    let local_exponent = if u.is_zero() {
-        None
-    } else {
-        match local_exponent_at(cj, u) {
-            Ok(v) => Some(v),
-            Err(BallError::Overflow) => None,
-            Err(e) => return Err(e),
-        }
-    };
-    Ok(Asymptotes {
-        eps: e,
-        gap: d,
-        small,
-        contact: k * d.powf(exponent.to_f64()),
-        paper_small,
-        paper_contact: 12.3 * d.powi(-3),
-        local_exponent,
-    })
 }
 
 fn sqrt2_text(q: &Rational, sqrt2: bool, pi: bool) -> (String, String) {
@@ -538,32 +466,19 @@ fn shared_facts(
         remark: None,
     });
 
-    // The paper's claims.
-    let root = eccentricity_for(fs, 1.0);
+    // The paper's claims, against the roots, slopes and fits computed in the study.
+    let fits = paper_fits(j)?;
+    let root = fits.root;
     let root_digits = format!("{:.17}", root.hi);
-    let at_paper = fs.eval(0.053);
+    let at_paper = fits.sommerfeld_at_0053;
     let slope_f = slope.to_f64() * PI;
-    let cubic = cj.taylor(3).expect("analytic")[3].clone();
-    // Where the local exponent d ln C_j/d ln(1 − ε) passes −3 (it falls monotonically from
-    // −2.74 at ε = 0.5 to −7/2), and how close the paper's form is there.
-    let tangent = {
-        let (mut lo, mut hi) = (0.5f64, 0.999);
-        for _ in 0..100 {
-            let m = 0.5 * (lo + hi);
-            if local_exponent_at(cj, &(&decimal_rational(m) * &decimal_rational(m)))? > -3.0 {
-                lo = m;
-            } else {
-                hi = m;
-            }
-        }
-        0.5 * (lo + hi)
-    };
-    let ratio = |e: f64| cj.eval(e) / (12.3 * (1.0 - e).powi(-3));
-    let mut exps: Vec<String> = Vec::new();
-    for e in [0.9, 0.99, 0.999] {
-        let u = &decimal_rational(e) * &decimal_rational(e);
-        exps.push(format!("{:.3} at εx = {e}", local_exponent_at(cj, &u)?));
-    }
+    let cubic = fits.cubic_over_pi.clone();
+    let tangent = fits.tangent;
+    let exps: Vec<String> = fits
+        .local_exponents
+        .iter()
+        .map(|(e, x)| format!("{x:.3} at εx = {e}"))
+        .collect();
     let root_error = (root.lo.abs() + f64::EPSILON * root.hi).max(f64::from_bits(1));
     let mut checks = vec![
         Check::against(
@@ -593,14 +508,14 @@ fn shared_facts(
         )
         .with_evidence(format!(
             "exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
-            [0.5, 0.7, 0.9, 0.99, 0.999]
+            fits.ratios
                 .iter()
-                .map(|&e| format!("{:.3} at {e}", ratio(e)))
+                .map(|(e, r)| format!("{r:.3} at {e}"))
                 .collect::<Vec<_>>()
                 .join(", "),
             &kexp + &Rational::from(3),
             exps.join(", "),
-            100.0 * (ratio(tangent) - 1.0)
+            100.0 * (fits.ratio_at_tangent - 1.0)
         )),
     ];
     checks.extend(thin_layer_identity(&named));
@@ -1181,9 +1096,9 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             col("eps", "ε", "\\varepsilon"),
             col("lift", "C_j exact", "C_j"),
             col("lift_spectral", "C_j spectral", "C_j^{\\mathrm{spec}}"),
-            col("sommerfeld", "F_t,0", "F_{t,0}"),
+            col("force_t_0", "F_t,0", "F_{t,0}"),
             col("force_t_2", "F_t,2", "F_{t,2}"),
-            col("lift_3", "F_r,3", "F_{r,3}"),
+            col("force_r_3", "F_r,3", "F_{r,3}"),
             col(
                 "local_exponent",
                 "d ln C_j/d ln(1−ε)",

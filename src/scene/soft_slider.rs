@@ -3,86 +3,9 @@
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
-use crate::numeric::degenerate::Estimate;
-use crate::numeric::slider::{slider_lift3, slider_orders};
-use crate::response::{exact_first_order, HalfSpace, Response};
 use crate::value::{Check, Claim};
 
-/// What the slider scene derives: the exact first order and the numeric third order.
-pub struct SoftSlider {
-    pub y: f64,
-    pub first: crate::response::ExactFirstOrder,
-    /// $L_1$ by the wavenumber integral (independent of the class engine).
-    pub lift1_wavenumber: Estimate,
-    /// $L_3$ at this $Y$.
-    pub lift3: Estimate,
-    /// $a$ in $L_3(Y) = a - \frac{27\pi^4}{64}\log Y$, i.e. $L_3(1)$.
-    pub lift3_intercept: Estimate,
-    /// $(L_3(Y_2) - L_3(1))/\log Y_2$, the numerical slope in $\log Y$ ($Y_2 = Y$, or 1000 if
-    /// $|\log Y| < 1$).
-    pub slope_numeric: f64,
-    /// $L_2$ on the grid (zero by symmetry).
-    pub lift2_grid: f64,
-}
-
-/// $-3L_1^2$ ($= -27\pi^4/64$ for $L_1 = 3\pi^2/8$): the exact coefficient of $\log Y$ in $L_3$,
-/// from the derived $L_1$.
-///
-/// $\log Y$ enters only through the constant $\eta^2 L_1\log Y$ in $h_2$ ($\int p_0 = \int p_2 = 0$).
-/// A constant $\delta$ added to $h_0$ rescales the problem: $x = aX$, $h = a^2\hat h$,
-/// $p = a^{-3}\hat p$, $\hat\eta = \eta a^{-4}$ with $a^2 = 1+\delta$, so $L = a^{-6}L_1\eta + \dots$ and
-/// $\delta = \eta^2L_1\log Y$ contributes $-3L_1^2\log Y$ to $L_3$.
-pub fn log_y_slope(lift1: &PiMultiple) -> PiMultiple {
-    let c = lift1.coeff();
-    PiMultiple::new(&Rational::from(-3) * &(c * c), 2 * lift1.pi_power())
-}
-
-impl SoftSlider {
-    pub fn derive(y: f64) -> Result<SoftSlider, crate::response::first_order::FirstOrderError> {
-        let hs = HalfSpace::new(y).expect("Y validated at the edge");
-        let first = exact_first_order(&hs)?;
-        let log_y = y.ln();
-        let slope = log_y_slope(&first.lift1).to_f64();
-        let spectral = slider_lift3(log_y);
-        let lift3_intercept = if log_y == 0.0 {
-            spectral.clone()
-        } else {
-            slider_lift3(0.0)
-        };
-        // L₃(Y) = L₃(1) − 3L₁² log Y exactly: at large |log Y| this is more precise than the
-        // spectral value at Y, whose rounding grows like log² Y; report the smaller error.
-        let linear = Estimate {
-            value: lift3_intercept.value + slope * log_y,
-            error: lift3_intercept.error + 4.0 * f64::EPSILON * (slope * log_y).abs(),
-            method: format!(
-                "L₃(1) − 3L₁² log Y: the slope is exact (a constant added to the gap rescales the problem), L₃(1) by {}",
-                lift3_intercept.method
-            ),
-        };
-        // The numerical slope from a log Y of at least 1, so that it is not noise over a
-        // small difference.
-        let (log_y2, other) = if log_y.abs() >= 1.0 {
-            (log_y, spectral.clone())
-        } else {
-            (1000f64.ln(), slider_lift3(1000f64.ln()))
-        };
-        let lift3 = if linear.error < spectral.error {
-            linear
-        } else {
-            spectral
-        };
-        let grid = slider_orders(log_y, 1024);
-        Ok(SoftSlider {
-            y,
-            first,
-            lift1_wavenumber: hs.first_order_lift(),
-            slope_numeric: (other.value - lift3_intercept.value) / log_y2,
-            lift3,
-            lift3_intercept,
-            lift2_grid: grid.lift[2],
-        })
-    }
-}
+pub use crate::study::soft_slider::{log_y_slope, SoftSlider};
 
 /// The derived $p_1$ against the paper's $p_1 = 2\pi(2x^2-1)/(1+x^2)^4 = \pi(4t^3 - 6t^4)$,
 /// compared at the contact, $x = 0$ (where the paper's is $-2\pi$); a sign flip is named.
@@ -164,7 +87,7 @@ pub fn report(s: &SoftSlider) -> Report {
                 Quantity::Number(PiMultiple::rational(Rational::zero())),
                 Quantity::Number(l1.clone()),
                 Quantity::Number(PiMultiple::rational(Rational::zero())),
-                Quantity::Estimate(super::estimated(&s.lift3)),
+                Quantity::Estimate(s.lift3.clone()),
             ],
         ),
         Series::pressure(
@@ -206,19 +129,19 @@ pub fn report(s: &SoftSlider) -> Report {
             text: format!(
                 "L₃(Y) = a + ({}) log Y, a = {:.10} ± {:.1e}; at Y = {}: L₃ = {:.10} ± {:.1e}",
                 slope.to_text(),
-                intercept.value,
-                intercept.error,
+                intercept.value(),
+                intercept.error(),
                 crate::export::number(s.y),
-                s.lift3.value,
-                s.lift3.error
+                s.lift3.value(),
+                s.lift3.error()
             ),
             latex: format!(
                 "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {}",
                 slope.to_latex(),
-                intercept.value,
-                super::incompressible::latex_sci(intercept.error)
+                intercept.value(),
+                super::incompressible::latex_sci(intercept.error())
             ),
-            sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
+            sympy: format!("{} + ({})*log(Y)", intercept.value(), slope.to_sympy()),
             remark: Some(format!(
                 "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
                 slope.to_text(),
@@ -269,12 +192,12 @@ pub fn report(s: &SoftSlider) -> Report {
             Claim {
                 source: "wavenumber engine".into(),
                 statement: "L₁ = (π/2)∫₀^∞ k⁴e^(−2k)(2π/k) dk, by quadrature".into(),
-                value: wavenumber.value,
-                precision: wavenumber.error,
+                value: wavenumber.value(),
+                precision: wavenumber.error(),
             },
             super::exact_value(l1.to_f64()),
         )
-        .with_evidence(wavenumber.method.clone()),
+        .with_evidence(wavenumber.method().to_string()),
         Check::against(
             Claim::exact(
                 "§5 text",
@@ -291,11 +214,11 @@ pub fn report(s: &SoftSlider) -> Report {
         fields: vec![
             (
                 Column::new("L3", "L₃(Y)", "L_3(Y)"),
-                Cell::Estimate(super::estimated(&s.lift3)),
+                Cell::Estimate(s.lift3.clone()),
             ),
             (
                 Column::new("intercept", "a = L₃(1)", "a = L_3(1)"),
-                Cell::Estimate(super::estimated(intercept)),
+                Cell::Estimate(intercept.clone()),
             ),
             (
                 Column::new(
@@ -308,10 +231,10 @@ pub fn report(s: &SoftSlider) -> Report {
             (Column::new("log_y", "log Y", "\\log Y"), Cell::Value(ly)),
         ],
     }];
-    let eta_peak = (l1.to_f64() / (-3.0 * s.lift3.value)).sqrt();
+    let eta_peak = (l1.to_f64() / (-3.0 * s.lift3.value())).sqrt();
     r.notes = vec![
         format!("L₂ = 0 and C₁ = 0 are forced by the symmetry x → −x, η → −η; on the spectral grid |L₂| = {:.1e}", s.lift2_grid.abs()),
-        if s.lift3.value < 0.0 {
+        if s.lift3.value() < 0.0 {
             format!("the truncated series L₁η + L₃η³ peaks at η = √(L₁/(−3L₃)) = {eta_peak:.4} for Y = {}; the paper's maximum at η = 0.25 (Y = 1000) comes from its full nonlinear solution, which the two-term series does not reach", crate::export::number(s.y))
         } else {
             "L₃ > 0 at this Y: the truncated series has no maximum".into()

@@ -15,7 +15,8 @@ use asym::exact::{Integer, Poly, Rational};
 use asym::numeric::dd::Dd;
 use asym::perturb::journal::ball::{eval_eccentricity, eval_t, rounded_at, BallError};
 use asym::perturb::journal::*;
-use asym::scene::journal::{decimal_rational, report, JournalError};
+use asym::scene::journal::{report, JournalError};
+use asym::study::journal::decimal_rational;
 use proptest::prelude::*;
 use std::sync::OnceLock;
 
@@ -688,7 +689,7 @@ fn sweep_columns_are_right_at_both_ends() {
                     },
                 ),
                 (
-                    "lift_3",
+                    "force_r_3",
                     if small {
                         dd_series(&s.force_x[3], &ex, true)
                     } else {
