@@ -180,11 +180,10 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
     let mut report = crate::scene::soft_slider::report(&s);
     if a.maximum {
         let bar = output::progress(0, "soft-slider maximum", "solves");
-        let found =
-            crate::study::slider_maximum::slider_maximum(a.y, &mut |done, expected| {
-                output::set_total(&bar, expected as u64);
-                bar.set_position(done as u64);
-            });
+        let found = crate::study::slider_maximum::slider_maximum(a.y, &mut |done, expected| {
+            output::set_total(&bar, expected as u64);
+            bar.set_position(done as u64);
+        });
         bar.finish_and_clear();
         let maximum = found.map_err(|e| CliError::Failed(e.into()))?;
         crate::scene::soft_slider::add_maximum(&mut report, a.y, &maximum);

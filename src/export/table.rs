@@ -215,7 +215,11 @@ impl Table {
                     [m] => (*m).to_string(),
                     _ => format!("{} methods, named cell by cell in the JSON", methods.len()),
                 };
-                Some(format!("± in {}: {} — {method}", c.heading, kinds.join(" or ")))
+                Some(format!(
+                    "± in {}: {} — {method}",
+                    c.heading,
+                    kinds.join(" or ")
+                ))
             })
             .collect()
     }
@@ -280,8 +284,14 @@ mod tests {
         assert_eq!(pairs[1].0, "lift_error");
         assert_eq!(pairs[1].1, serde_json::json!(1e-9));
         // The kind and the method travel with every estimate (they were dropped before).
-        assert_eq!(pairs[2], ("lift_error_kind".into(), serde_json::json!("estimate")));
-        assert_eq!(pairs[3], ("lift_method".into(), serde_json::json!("two grids")));
+        assert_eq!(
+            pairs[2],
+            ("lift_error_kind".into(), serde_json::json!("estimate"))
+        );
+        assert_eq!(
+            pairs[3],
+            ("lift_method".into(), serde_json::json!("two grids"))
+        );
     }
 
     #[test]

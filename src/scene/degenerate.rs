@@ -1,6 +1,5 @@
 //! Degenerate contacts $h_0 = 1 + x^{2n}$ (paper §4): the exact first order as a report.
 
-use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::ratfun::RationalFunction;
@@ -9,6 +8,7 @@ use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::numeric::degenerate::{higher_orders_adaptive, Estimate};
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::value::{Check, Claim};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
@@ -81,7 +81,10 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     let mut checks = vec![Check::against(
         Claim::exact(
             "§4",
-            format!("Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = {n}: {}", paper_torque.to_text()),
+            format!(
+                "Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = {n}: {}",
+                paper_torque.to_text()
+            ),
             paper_torque.to_f64(),
         ),
         super::exact_value(csc_sum(&d.torque[0])),

@@ -4,9 +4,9 @@ use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::numeric::degenerate::Estimate;
-use crate::value::{Check, Claim};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
+use crate::value::{Check, Claim};
 use std::f64::consts::PI;
 
 /// The $\zeta \to \infty$ limit: the half-space $L_1$ from the exact engine.
@@ -181,7 +181,9 @@ fn paper_checks(l: &Limits) -> Vec<Check> {
         super::exact_value(ours),
     );
     let dimensional = if ours / paper == 2.0 {
-        dimensional.explained_as_slip("a dropped factor 2: p₀ l_c = 2μVR/h₀ times η = μVR/(2πG h₀²) gives 1/π")
+        dimensional.explained_as_slip(
+            "a dropped factor 2: p₀ l_c = 2μVR/h₀ times η = μVR/(2πG h₀²) gives 1/π",
+        )
     } else {
         dimensional
     };
@@ -253,7 +255,10 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
                 Column::new(
                     "half_space",
                     format!("half-space {}", super::half_space_lift1().to_text()),
-                    format!("\\text{{half-space }}{}", super::half_space_lift1().to_latex()),
+                    format!(
+                        "\\text{{half-space }}{}",
+                        super::half_space_lift1().to_latex()
+                    ),
                 ),
                 Cell::Value(half_space()),
             ),

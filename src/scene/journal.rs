@@ -1,7 +1,6 @@
 //! The journal bearing (paper §9) as a report: exact rigid and first-order forces at a given
 //! eccentricity, higher orders numerically, asymptotes, the paper's claims, and sweeps.
 
-use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::pi_multiple::latex_fraction;
 use crate::exact::{Integer, PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
@@ -12,9 +11,10 @@ use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
-    ClassError, EccentricityFunction, HigherOrders, JournalBearing,
-    SmallEccentricitySeries, TFunction,
+    ClassError, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
+    TFunction,
 };
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::study::journal::{
     asymptotes, contact_coefficient, decimal_rational, paper_fits, Asymptotes,
 };
@@ -328,12 +328,12 @@ fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
     )
 }
 
+/// The facts, the checks against the paper and the notes every journal report carries.
+type SharedFacts = (Vec<Fact>, Vec<Check>, Vec<String>);
+
 /// Facts common to a single eccentricity and a sweep: closed forms, series, asymptotes,
 /// the paper's claims, the dimensional force.
-fn shared_facts(
-    j: &JournalBearing,
-    higher: &HigherOrders,
-) -> Result<(Vec<Fact>, Vec<Check>, Vec<String>), JournalError> {
+fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts, JournalError> {
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let c0 = &j.load_constant[0];
@@ -353,7 +353,7 @@ fn shared_facts(
     ];
     facts.push(Fact {
         key: "closed_forms",
-        title: "Closed forms in the eccentricity ε = √(εx² + εz²): load constant, Sommerfeld force, elastic lift".into(),
+        title: "Closed forms in the eccentricity ε = √(εx² + εz²): flux constant, Sommerfeld force, elastic lift".into(),
         text: forms.iter().map(|f| f.0.clone()).collect::<Vec<_>>().join("\n  "),
         latex: forms
             .iter()
@@ -558,7 +558,11 @@ fn shared_facts(
     });
     checks.push(
         Check::against(
-            Claim::exact("§9", format!("F_r = C_j {}", table.symbols_text()), table.at_primes()),
+            Claim::exact(
+                "§9",
+                format!("F_r = C_j {}", table.symbols_text()),
+                table.at_primes(),
+            ),
             super::exact_value(lift_dim.at_primes()),
         )
         .with_evidence(super::AT_PRIMES),
@@ -585,7 +589,12 @@ fn shared_facts(
         ),
         super::exact_value(lift_dim.at_primes()),
     );
-    let dropped_mu = Monomial::new(Rational::one(), 0, 0, &[(Symbol::Viscosity, Rational::one())]);
+    let dropped_mu = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[(Symbol::Viscosity, Rational::one())],
+    );
     checks.push(if table1.mul(&dropped_mu) == lift_dim {
         row.explained_as_slip("a typo: μ¹ for μ² (dimensionally a speed, not a force per length); §9's own formula has μ²")
     } else {

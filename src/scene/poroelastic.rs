@@ -1,11 +1,11 @@
 //! The thin poroelastic layer (paper §7): $C_p(\gamma)$, its limits, the lift with $(1-\alpha)$.
 
-use crate::study::dimensional::{Monomial, Symbol};
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
 use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
 use crate::response::PoroelasticLayer;
+use crate::study::dimensional::{Monomial, Symbol};
 use crate::value::{Check, Claim, Estimate};
 use std::f64::consts::PI;
 
@@ -55,14 +55,19 @@ fn paper_checks() -> Vec<Check> {
     );
     let m = lift_scale();
     // The paper's row: C_p(γ)(1 − α) μ²V²H_l R^{3/2}/((2G + λ) h₀^{7/2}), prefactor 1.
-    let paper_row = Monomial::new(Rational::one(), 0, 0, &[
-        (Symbol::Viscosity, Rational::from(2)),
-        (Symbol::Speed, Rational::from(2)),
-        (Symbol::LayerThickness, Rational::one()),
-        (Symbol::Radius, Rational::ratio(3, 2)),
-        (Symbol::Gap, Rational::ratio(-7, 2)),
-        (Symbol::LayerModulus, Rational::from(-1)),
-    ]);
+    let paper_row = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::from(2)),
+            (Symbol::Speed, Rational::from(2)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::Radius, Rational::ratio(3, 2)),
+            (Symbol::Gap, Rational::ratio(-7, 2)),
+            (Symbol::LayerModulus, Rational::from(-1)),
+        ],
+    );
     let dimensional = Check::against(
         Claim::exact(
             "§7, Table 1",

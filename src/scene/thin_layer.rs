@@ -1,14 +1,14 @@
 //! The thin compressible layer (paper §3): exact series to any order, as a report.
 
-use crate::study::dimensional::{Monomial, Symbol};
+use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::perturb::modular_lift::CHECK_PRIMES;
-use crate::value::{Check, Claim};
 use crate::perturb::{ThinLayerLift, ThinLayerSeries};
+use crate::study::dimensional::{Monomial, Symbol};
+use crate::value::{Check, Claim};
 
 /// Scalings of §2–3: pressure $p_0 = \sqrt{2R}\,\mu V / h_0^{3/2}$, contact length
 /// $l_c = \sqrt{2 h_0 R}$, softness $\eta = \sqrt2\,\mu V H_l R^{1/2} / ((2G+\lambda) h_0^{5/2})$
@@ -269,8 +269,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     )];
     checks.extend(scalar_checks(&s.lift_over_pi));
 
-    let (scalar, violations) =
-        scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
+    let (scalar, violations) = scalar_facts(&s.lift_over_pi, &s.load_constant, &s.torque_over_pi);
     facts.extend(scalar);
     let mut notes = vec![symmetry_note(
         &violations,
@@ -285,7 +284,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         model: model(),
         method: vec![
             "With $t = 1/(1+x^2)$ and $g = 1 + \\eta\\, t p$ (so $h = g/t$), order $k$ of $g^3 p' = t^3 C - 6t^2 g$ reads $p_k' = C_k t^3 - 6t^2 g_k - \\sum_{j=1}^{k} G_j\\, p_{k-j}'$ with $g_0 = 1$, $g_k = t\\,p_{k-1}$ and $G = g^3 = \\sum_k G_k \\eta^k$ from $k G_k = \\sum_{j=1}^{k}(4j-k)\\,g_j G_{k-j}$.".into(),
-            "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The load constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
+            "Every term is $E(t) + x\\,O(t)$ with $E, O \\in \\mathbb{Q}[t]$. The flux constant $C_k$ is fixed by solvability, $\\int p_k'\\,dx = 0$, using $\\int t^m dx = \\pi\\binom{2m-2}{m-1}4^{1-m}$ (so $\\int t^3 dx = 3\\pi/8$); $p_k$ is then the antiderivative that vanishes at both ends, and $L_k = \\int p_k\\,dx$, $\\Gamma_k = \\int x\\,p_k\\,dx$ are rational multiples of $\\pi$.".into(),
             format!(
                 "Order $\\eta^0$: $(1+x^2)^3 p_0' = C_0 - 6(1+x^2)$; solvability gives $C_0 = {}$ and $p_0 = {}$.",
                 s.load_constant[0],
@@ -317,8 +316,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
 /// from the multimodular engine, without the pressure terms.
 pub fn lift_report(l: &ThinLayerLift) -> Report {
     let k_max = l.lift_over_pi.len() - 1;
-    let (facts, violations) =
-        scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
+    let (facts, violations) = scalar_facts(&l.lift_over_pi, &l.load_constant, &l.torque_over_pi);
     // This engine keeps each term with one parity, so these zeros are its structure, not a
     // result; the full engine (without --lift-only) computes and checks them.
     let mut notes = vec![symmetry_note(&violations, "are built into this engine, which keeps each term with one parity; `asym derive thin-layer` without --lift-only computes and checks them")];

@@ -173,7 +173,10 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
         ));
     }
     if gap.exponent() == 1 && s.softness > 0.0 && s.softness < 0.1 {
-        let (l1, l3) = (crate::scene::thin_layer_lift(1), crate::scene::thin_layer_lift(3));
+        let (l1, l3) = (
+            crate::scene::thin_layer_lift(1),
+            crate::scene::thin_layer_lift(3),
+        );
         let one_term = l1.to_f64() * s.softness;
         r.notes.push(format!(
             "small η: the one-term lift {} η = {one_term:e} differs from the full solution \

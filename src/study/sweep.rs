@@ -69,8 +69,10 @@ fn estimate(r: &Refined, method: &str) -> Cell {
     Cell::Estimate(estimated(r, method))
 }
 
-const LADDER: &str = "full solver on a ladder of grids (error: refinement estimate from the last grids)";
-const MAXIMUM: &str = "root of dL/dη on a ladder of grids (error: refinement estimate of the roots)";
+const LADDER: &str =
+    "full solver on a ladder of grids (error: refinement estimate from the last grids)";
+const MAXIMUM: &str =
+    "root of dL/dη on a ladder of grids (error: refinement estimate of the roots)";
 
 /// The report for `asym sweep thin-layer --eta A..B --points N`.
 pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedParams) -> Report {

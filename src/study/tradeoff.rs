@@ -246,11 +246,19 @@ pub fn resum_report(r: &Resummation) -> Report {
         fields: vec![
             (
                 Column::new("eta", "η_max", "\\eta_{\\max}"),
-                Cell::Estimate(crate::value::Estimate::estimate(sm.eta.value, sm.eta.error, "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)")),
+                Cell::Estimate(crate::value::Estimate::estimate(
+                    sm.eta.value,
+                    sm.eta.error,
+                    "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)",
+                )),
             ),
             (
                 Column::new("lift", "L_max", "L_{\\max}"),
-                Cell::Estimate(crate::value::Estimate::estimate(sm.lift.value, sm.lift.error, "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)")),
+                Cell::Estimate(crate::value::Estimate::estimate(
+                    sm.lift.value,
+                    sm.lift.error,
+                    "full solver, root of dL/dη on a ladder of grids (error: refinement estimate)",
+                )),
             ),
         ],
     });
@@ -384,8 +392,8 @@ fn time_per_call(mut f: impl FnMut() -> f64) -> Cost {
 /// Errors and costs of every method.
 pub struct Tradeoff {
     pub etas: Vec<f64>,
-    /// The reference lift (refined solve, relative tolerance 1e-13) and its error.
-    pub reference: Vec<(f64, f64)>,
+    /// The reference lift (refined solve, relative tolerance 1e-13) with its error estimate.
+    pub reference: Vec<crate::value::Estimate>,
     /// `errors[i][j]`: relative error of method j at η_i (`None`: the method failed there).
     pub errors: Vec<Vec<Option<f64>>>,
     /// Per method: cost per evaluation (median over η for the solver) and setup cost.
@@ -413,7 +421,7 @@ pub fn measure(
         })?;
     let derive_us = t.elapsed().as_secs_f64() * 1e6;
     let f = odd_lift_coefficients(&series.lift_over_pi);
-    let reference: Vec<(f64, f64)> = etas
+    let reference: Vec<crate::value::Estimate> = etas
         .iter()
         .enumerate()
         .map(|(i, &eta)| {
@@ -425,7 +433,13 @@ pub fn measure(
                     ..RefinedParams::default()
                 },
             )
-            .map(|s| (s.lift.value, s.lift.error))
+            .map(|s| {
+                crate::value::Estimate::estimate(
+                    s.lift.value,
+                    s.lift.error,
+                    "refined solve, relative tolerance 1e-13 (error: refinement estimate)",
+                )
+            })
         })
         .collect::<Result<_, _>>()?;
     let mut errors = vec![vec![None; METHODS.len()]; etas.len()];
@@ -489,7 +503,7 @@ pub fn measure(
         };
         let mut times = Vec::new();
         for (i, &eta) in etas.iter().enumerate() {
-            let (lref, _) = reference[i];
+            let lref = reference[i].value();
             errors[i][j] = eval(eta).map(|l| (l / lref - 1.0).abs());
             if matches!(method, Method::Solve(_) | Method::Refined(_)) {
                 times.push(time_per_call(|| eval(eta).unwrap_or(f64::NAN)));

@@ -149,10 +149,7 @@ fn n3_text_says_where_the_paper_differs() {
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     // The check's row (claim, ours, verdict) and its evidence: the exact value and its rounding.
-    let row: Vec<&str> = text
-        .lines()
-        .filter(|l| l.contains("L₁ ≈ 0.8859"))
-        .collect();
+    let row: Vec<&str> = text.lines().filter(|l| l.contains("L₁ ≈ 0.8859")).collect();
     assert_eq!(row.len(), 1, "{text}");
     assert!(row[0].trim_end().ends_with("differs"), "{}", row[0]);
     assert!(

@@ -14,10 +14,24 @@ const COMMANDS: &[&[&str]] = &[
     &["derive", "degenerate", "--n", "general"],
     &["derive", "soft-slider"],
     &["derive", "incompressible", "--zeta", "1"],
-    &["derive", "incompressible", "--zeta", "0.1..10", "--points", "3"],
+    &[
+        "derive",
+        "incompressible",
+        "--zeta",
+        "0.1..10",
+        "--points",
+        "3",
+    ],
     &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.3"],
     &["derive", "poroelastic", "--gamma", "1e-7", "--alpha", "0.3"],
-    &["derive", "poroelastic", "--gamma", "0.1..10", "--points", "3"],
+    &[
+        "derive",
+        "poroelastic",
+        "--gamma",
+        "0.1..10",
+        "--points",
+        "3",
+    ],
     &["derive", "journal", "--eps-x", "0.3", "--eps-z", "0.2"],
     &["derive", "journal", "--eps-x", "0.1..0.9", "--points", "3"],
     &["solve", "thin-layer", "--eta", "1"],
@@ -87,7 +101,9 @@ fn every_numeric_entry_says_how_its_error_is_known_and_every_check_has_a_verdict
         let mut entries = 0;
         numeric_entries_are_complete(&v, &args.join(" "), &mut entries);
         assert!(entries > 0, "{args:?}: no numeric entry");
-        let checks = v["checks"].as_array().unwrap_or_else(|| panic!("{args:?}: no checks"));
+        let checks = v["checks"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{args:?}: no checks"));
         for c in checks {
             for key in [
                 "source",
@@ -167,7 +183,10 @@ fn a_perturbed_value_or_claim_differs() {
     let mut wrong = exact(3);
     wrong[1] = &wrong[1] + &Rational::ratio(1, 1_000_000);
     let checks = asym::scene::thin_layer::scalar_checks(&wrong);
-    assert!(checks.iter().all(|c| c.verdict == Verdict::Differs), "{checks:?}");
+    assert!(
+        checks.iter().all(|c| c.verdict == Verdict::Differs),
+        "{checks:?}"
+    );
     // The claim perturbed in its last digit, against an exact value.
     let l1 = 3.0 * std::f64::consts::PI / 8.0;
     let claim = Claim::rounded("§3", "L ≈ 1.1781 η", 1.1782, 4);
