@@ -40,7 +40,8 @@ pub(super) fn render(r: &Report) -> String {
     if !r.checks.is_empty() {
         let _ = writeln!(
             o,
-            "\\subsection*{{Checks against the paper}}\n\\begin{{tabular}}{{r p{{0.12\\textwidth}} p{{0.3\\textwidth}} p{{0.12\\textwidth}} p{{0.2\\textwidth}} l}}\n & source & claim & claimed & ours & verdict \\\\ \\hline"
+            "\\subsection*{{{}}}\n\\begin{{tabular}}{{r p{{0.12\\textwidth}} p{{0.3\\textwidth}} p{{0.12\\textwidth}} p{{0.2\\textwidth}} l}}\n & source & claim & claimed & ours & verdict \\\\ \\hline",
+            text(super::CHECKS_TITLE)
         );
         for (i, c) in r.checks.iter().enumerate() {
             let _ = writeln!(

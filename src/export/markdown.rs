@@ -53,7 +53,8 @@ pub(super) fn render(r: &Report) -> String {
     if !r.checks.is_empty() {
         let _ = writeln!(
             o,
-            "## Checks against the paper\n\n| | source | claim | claimed | ours | verdict |\n|---|---|---|---|---|---|"
+            "## {}\n\n| | source | claim | claimed | ours | verdict |\n|---|---|---|---|---|---|",
+            super::CHECKS_TITLE
         );
         let cell = |s: &str| s.replace('|', "\\|");
         for (i, c) in r.checks.iter().enumerate() {

@@ -31,13 +31,15 @@ pub enum Quantity {
         sympy: String,
     },
     Estimate(Estimate),
-    /// An exact number outside the $q\pi^k$ and $q\pi\csc$ classes (e.g. algebraic in an
-    /// eccentricity), as an expression with its `f64` value.
+    /// A number outside the $q\pi^k$ and $q\pi\csc$ classes (e.g. algebraic in an
+    /// eccentricity), as an expression with its correctly rounded `f64` value, and how the
+    /// expression is known (`exact`, or e.g. interpolated and verified at further points).
     Closed {
         text: String,
         latex: String,
         sympy: String,
         value: f64,
+        method: &'static str,
     },
 }
 
@@ -100,6 +102,7 @@ impl Quantity {
     pub fn method(&self) -> &str {
         match self {
             Quantity::Estimate(e) => e.method(),
+            Quantity::Closed { method, .. } => method,
             _ => "exact",
         }
     }
@@ -323,12 +326,16 @@ impl Report {
             .collect();
         Table {
             key: "checks",
-            title: "Checks against the paper".into(),
+            title: CHECKS_TITLE.into(),
             columns,
             rows,
         }
     }
 }
+
+/// The heading of the checks in every format: most are the paper's claims, some another
+/// engine's independent value (the source says which).
+const CHECKS_TITLE: &str = "Checks against the paper and independent engines";
 
 /// The claim's number with its precision (none for an exact claim).
 fn claimed(c: &Check) -> String {

@@ -104,6 +104,10 @@ fn class_value(f: &EccentricityFunction, u: &Rational) -> Result<f64, BallError>
     rounded_at(u, &|p| eval_eccentricity(f, p))
 }
 
+/// How orders 2 and 3 are known: their forms in $t$ are interpolated, not derived with a
+/// degree bound (the number of confirming points is the engine's, in `HigherOrders::derive`).
+const INTERPOLATED: &str = "rational function of t interpolated from exact values, verified at 4 further points (no proved degree bound), evaluated at the exact input in ball arithmetic and correctly rounded";
+
 /// A closed form in $t$ at the input, times a rotation factor, with its correctly rounded
 /// value. `factor` is (SymPy, text, LaTeX) of the rotation factor.
 fn closed_t(
@@ -131,6 +135,7 @@ fn closed_t(
         latex: format!("{pre_l}{}(\\varepsilon)", name.1),
         sympy: format!("{pre_s}({sympy})"),
         value,
+        method: INTERPOLATED,
     }
 }
 
@@ -177,6 +182,7 @@ impl Surd {
                 latex: name.1.to_string(),
                 sympy: root(pm.to_sympy()),
                 value,
+                method: "exact",
             };
         }
         if self.radicand.is_one() {
@@ -185,6 +191,7 @@ impl Surd {
                 latex: pm.to_latex(),
                 sympy: pm.to_sympy(),
                 value,
+                method: "exact",
             };
         }
         let r = &self.radicand;
@@ -198,6 +205,7 @@ impl Surd {
             latex: latex_fraction(&self.q, &format!("{pi_sym}\\sqrt{{{r}}}")),
             sympy: format!("{}*sqrt({r})", pm.to_sympy()),
             value,
+            method: "exact",
         }
     }
 }

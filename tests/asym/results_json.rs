@@ -155,6 +155,15 @@ fn paper_comparisons_are_checks_with_computed_verdicts() {
     assert_eq!(verdict(&slider, "the prefactor 3π²/8"), "paper_slip");
     assert_eq!(verdict(&slider, "the prefactor 3π/8"), "agrees");
     let journal = json(&["derive", "journal", "--eps-x", "0.5"]);
+    // Orders 2–3 are interpolated forms, and say so; orders 0–1 are exact.
+    assert_eq!(journal["lift"][1]["method"], "exact");
+    for (key, k) in [("lift", 3), ("force_z", 2), ("flux_constant", 2)] {
+        let method = journal[key][k]["method"].as_str().unwrap();
+        assert!(
+            method.contains("interpolated") && method.contains("verified"),
+            "{method}"
+        );
+    }
     assert_eq!(verdict(&journal, "the slope 115"), "differs");
     assert_eq!(verdict(&journal, "the exponent −3"), "differs");
     // The cross-engine identity: contact asymptotes of the journal = scaled thin-layer
