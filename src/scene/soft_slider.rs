@@ -263,7 +263,7 @@ pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::Sli
             ),
             (
                 Column::new("curvature", "d²L/dη²", "d^2L/d\\eta^2"),
-                Cell::Value(m.curvature),
+                Cell::Estimate(m.curvature.clone()),
             ),
         ],
     });

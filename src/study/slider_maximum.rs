@@ -18,8 +18,8 @@ pub struct SliderMaximum {
     pub eta: Estimate,
     /// $L_{\max}$: twice the change between the grids plus the noise level.
     pub lift: Estimate,
-    /// $d^2L/d\eta^2$ at the maximum (finer grid).
-    pub curvature: f64,
+    /// $d^2L/d\eta^2$ at the maximum (finer grid): twice the change between the grids.
+    pub curvature: Estimate,
     /// $\eta_{\max}$ on the coarser grid.
     pub eta_coarse: f64,
 }
@@ -55,7 +55,11 @@ pub fn slider_maximum(
             2.0 * (fine.lift - coarse.lift).abs() + LIFT_NOISE,
             format!("L at the maximum on {n1} nodes (error: twice the change from {n0} nodes, plus 10⁻¹²)"),
         ),
-        curvature: fine.curvature,
+        curvature: Estimate::estimate(
+            fine.curvature,
+            2.0 * (fine.curvature - coarse.curvature).abs(),
+            format!("second difference of L at the maximum on {n1} nodes (error: twice the change from {n0} nodes)"),
+        ),
         eta_coarse: coarse.eta,
     })
 }

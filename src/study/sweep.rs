@@ -150,7 +150,12 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
                     ),
                     (
                         Column::new("curvature", "d²L/dη² at the maximum", "L''"),
-                        Cell::Value(m.curvature),
+                        // Central difference of dL/dη with step 10⁻³η_max (numeric::nonlinear).
+                        Cell::Estimate(crate::value::Estimate::estimate(
+                            m.curvature,
+                            1e-6 * m.curvature.abs(),
+                            "central difference of dL/dη, step 10⁻³η_max (error: its relative error, about 10⁻⁶)",
+                        )),
                     ),
                 ],
             });

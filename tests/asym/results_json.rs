@@ -124,6 +124,10 @@ fn every_numeric_entry_says_how_its_error_is_known_and_every_check_has_a_verdict
                 "{args:?}: {c}"
             );
             assert!(is_kind(&c["error_kind"]), "{args:?}: {c}");
+            // Both sides are finite numbers (JSON null would be a NaN or an infinity).
+            for key in ["claimed", "precision", "ours", "error"] {
+                assert!(c[key].is_number(), "{args:?}: `{key}` in {c}");
+            }
         }
     }
 }
