@@ -277,7 +277,7 @@ pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::Sli
     ));
     if (y - 1000.0).abs() < 1e-9 {
         r.checks.push(Check::against(
-            Claim::rounded("§5, figure 5", "η_max = 0.25 at Y = 1000", 0.25, 2),
+            Claim::rounded("§5", "η_max = 0.25 at Y = 1000", 0.25, 2),
             m.eta.clone(),
         ));
     }

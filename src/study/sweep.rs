@@ -13,7 +13,7 @@ pub const PAPER_ETA_MAX: f64 = 2.06;
 /// two-decimal rounding of ours as evidence.
 pub fn eta_max_check(eta: &crate::value::Estimate) -> Check {
     Check::against(
-        Claim::rounded("§3, figure 3a", "η_max = 2.06", PAPER_ETA_MAX, 2),
+        Claim::rounded("§3 and figure 3(a)", "η_max = 2.06", PAPER_ETA_MAX, 2),
         eta.clone(),
     )
     .with_evidence(format!(
