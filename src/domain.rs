@@ -32,7 +32,7 @@ use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
 use crate::perturb::journal::JournalBearing;
 use crate::perturb::{ThinLayerLift, ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
 use crate::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer};
-use crate::scene::tradeoff::{Resummation, MAX_RESUM_ORDER};
+use crate::study::tradeoff::{Resummation, MAX_RESUM_ORDER};
 
 /// One end of a real parameter's domain.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -152,13 +152,13 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
     let mut report = asym::scene::soft_slider::report(&s);
     if a.maximum {
         let bar = output::progress(0, "soft-slider maximum", "solves");
-        let found =
-            asym::scene::soft_slider::add_maximum(&mut report, a.y, &mut |done, expected| {
-                output::set_total(&bar, expected as u64);
-                bar.set_position(done as u64);
-            });
+        let found = asym::study::slider_maximum::slider_maximum(a.y, &mut |done, expected| {
+            output::set_total(&bar, expected as u64);
+            bar.set_position(done as u64);
+        });
         bar.finish_and_clear();
-        found.map_err(|e| CliError::Failed(e.into()))?;
+        let maximum = found.map_err(|e| CliError::Failed(e.into()))?;
+        asym::scene::soft_slider::add_maximum(&mut report, a.y, &maximum);
     }
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }

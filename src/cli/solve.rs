@@ -11,8 +11,8 @@ use asym::numeric::nonlinear::{
 use asym::numeric::thin_layer::sensitivity;
 use asym::numeric::RigidGap;
 use asym::perturb::ThinLayerLift;
-use asym::scene::sweep::{Maximum, MaximumAbsent, MaximumStudy};
-use asym::scene::tradeoff::Resummation;
+use asym::study::sweep::{Maximum, MaximumAbsent, MaximumStudy};
+use asym::study::tradeoff::Resummation;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 
@@ -172,7 +172,7 @@ pub fn run_solve(scene: SolveScene) -> Result<(), CliError> {
     };
     let params = args.accuracy.params(gap);
     let s = solve_refined(args.eta, &params).map_err(failure)?;
-    let report = asym::scene::solve::report(&s, &params);
+    let report = asym::study::solve::report(&s, &params);
     output::emit(
         &report.render(args.output.format),
         args.output.output.as_deref(),
@@ -268,11 +268,11 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         }
         Err(absent) => (Maximum::Absent(absent), None),
     };
-    let report = asym::scene::sweep::report(&points, &maximum, &params);
+    let report = asym::study::sweep::report(&points, &maximum, &params);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| asym::scene::sweep::plot(&points, maximum.found()));
+        .map(|_| asym::study::sweep::plot(&points, maximum.found()));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),
@@ -298,13 +298,13 @@ pub fn run_resum(scene: ResumScene) -> Result<(), CliError> {
     bar.finish_and_clear();
     let maximum = maximize_lift(1.0, 4.0, &MaximumParams::default()).map_err(failure)?;
     let bar = output::progress(0, "resum", "Padé rows");
-    let r = asym::scene::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
+    let r = asym::study::tradeoff::resummation(&series.lift_over_pi, maximum, |done, rows| {
         output::set_total(&bar, rows as u64);
         bar.set_position(done as u64);
     })
     .map_err(failure)?;
     bar.finish_and_clear();
-    let report = asym::scene::tradeoff::resum_report(&r);
+    let report = asym::study::tradeoff::resum_report(&r);
     output::emit(&report.render(a.output.format), a.output.output.as_deref())
 }
 
@@ -316,14 +316,14 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     }
     .points(a.points, Spacing::Log);
     let bar = output::progress(etas.len() as u64, "tradeoff", "reference solves");
-    let t = asym::scene::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
+    let t = asym::study::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
         .map_err(failure)?;
     bar.finish_and_clear();
-    let report = asym::scene::tradeoff::tradeoff_report(&t);
+    let report = asym::study::tradeoff::tradeoff_report(&t);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| asym::scene::tradeoff::tradeoff_plot(&t));
+        .map(|_| asym::study::tradeoff::tradeoff_plot(&t));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),

@@ -1,7 +1,6 @@
 //! The journal bearing (paper §9) as a report: exact rigid and first-order forces at a given
 //! eccentricity, higher orders numerically, asymptotes, the paper's claims, and sweeps.
 
-use super::dimensional::{Monomial, Symbol};
 use crate::exact::pi_multiple::latex_fraction;
 use crate::exact::{Integer, PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
@@ -12,9 +11,14 @@ use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
-    eccentricity_for, ClassError, EccentricityFunction, HigherOrders, JournalBearing,
-    SmallEccentricitySeries, TFunction,
+    ClassError, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
+    TFunction,
 };
+use crate::study::dimensional::{Monomial, Symbol};
+use crate::study::journal::{
+    asymptotes, contact_coefficient, decimal_rational, paper_fits, Asymptotes,
+};
+use crate::value::{Check, Claim};
 use std::f64::consts::PI;
 
 /// Highest order in $\eta$ reported (orders 2 and 3 numerically).
@@ -102,6 +106,11 @@ fn class_value(f: &EccentricityFunction, u: &Rational) -> Result<f64, BallError>
     rounded_at(u, &|p| eval_eccentricity(f, p))
 }
 
+/// How orders 2 and 3 are known: their forms in $t$ are derived exactly — interpolated through
+/// exact values with a proved bound on the degree (`HigherOrders::degree_bounds`) — and
+/// evaluated in ball arithmetic.
+const INTERPOLATED: &str = "exact rational function of t (Newton interpolation through exact values, as many as a proved degree bound requires), evaluated at the exact input in ball arithmetic and correctly rounded";
+
 /// A closed form in $t$ at the input, times a rotation factor, with its correctly rounded
 /// value. `factor` is (SymPy, text, LaTeX) of the rotation factor.
 fn closed_t(
@@ -129,6 +138,7 @@ fn closed_t(
         latex: format!("{pre_l}{}(\\varepsilon)", name.1),
         sympy: format!("{pre_s}({sympy})"),
         value,
+        method: INTERPOLATED,
     }
 }
 
@@ -175,6 +185,7 @@ impl Surd {
                 latex: name.1.to_string(),
                 sympy: root(pm.to_sympy()),
                 value,
+                method: "exact",
             };
         }
         if self.radicand.is_one() {
@@ -183,6 +194,7 @@ impl Surd {
                 latex: pm.to_latex(),
                 sympy: pm.to_sympy(),
                 value,
+                method: "exact",
             };
         }
         let r = &self.radicand;
@@ -196,26 +208,8 @@ impl Surd {
             latex: latex_fraction(&self.q, &format!("{pi_sym}\\sqrt{{{r}}}")),
             sympy: format!("{}*sqrt({r})", pm.to_sympy()),
             value,
+            method: "exact",
         }
-    }
-}
-
-/// The shortest decimal that reads back as `x`, as an exact rational (`0.053` → 53/1000).
-pub fn decimal_rational(x: f64) -> Rational {
-    let s = format!("{x}");
-    let (neg, s) = s
-        .strip_prefix('-')
-        .map_or((false, s.as_str()), |t| (true, t));
-    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
-    let num: Integer = format!("{int}{frac}")
-        .parse()
-        .expect("digits of a finite f64");
-    let den = Integer::from(10i64).pow(frac.len() as u32);
-    let q = Rational::new(num, den);
-    if neg {
-        -q
-    } else {
-        q
     }
 }
 
@@ -237,21 +231,6 @@ fn exact_zero() -> Quantity {
     Quantity::Number(PiMultiple::rational(Rational::zero()))
 }
 
-/// The asymptotes of $C_j$ and the paper's forms, evaluated at $\varepsilon$.
-struct Asymptotes {
-    /// $\varepsilon$ and $1 - \varepsilon$, correctly rounded from the exact input (near
-    /// contact $1-\varepsilon$ is not the difference of two `f64`s, and may be below $2^{-53}$).
-    eps: f64,
-    gap: f64,
-    small: f64,
-    contact: f64,
-    paper_small: f64,
-    paper_contact: f64,
-    /// $d\ln C_j/d\ln(1-\varepsilon)$; none at $\varepsilon = 0$, where it tends to $-\infty$,
-    /// nor where it exceeds the `f64` range.
-    local_exponent: Option<f64>,
-}
-
 /// $\varepsilon$ for people: near contact as $1 - (1-\varepsilon)$, whose digits the `f64` of
 /// $\varepsilon$ would lose (it may even round to 1).
 fn eps_text(a: &Asymptotes) -> String {
@@ -260,47 +239,6 @@ fn eps_text(a: &Asymptotes) -> String {
     } else {
         crate::export::number(a.eps)
     }
-}
-
-fn contact_coefficient(f: &EccentricityFunction) -> (Rational, bool, Rational, f64) {
-    let (q, sqrt2, exponent) = f.contact_asymptote();
-    let k = q.to_f64() * PI.powi(f.pi_power() as i32) * if sqrt2 { 2f64.sqrt() } else { 1.0 };
-    (q, sqrt2, exponent, k)
-}
-
-/// $d\ln C_j/d\ln(1-\varepsilon)$ at $\varepsilon^2 = u > 0$, exactly differentiated and correctly rounded.
-fn local_exponent_at(cj: &EccentricityFunction, u: &Rational) -> Result<f64, BallError> {
-    rounded_at(u, &|p| ball::local_exponent(cj, p))
-}
-
-fn asymptotes(j: &JournalBearing, u: &Rational) -> Result<Asymptotes, BallError> {
-    let cj = j.lift_coefficient();
-    let slope = cj.taylor(1).expect("C_j is analytic at 0")[1].clone();
-    let (_, _, exponent, k) = contact_coefficient(cj);
-    let e = rounded_at(u, &|p| Ok(p.eps.clone()))?;
-    // From the exact ε, not its f64 (which for a subnormal ε is far from it).
-    let small = rounded_at(u, &|p| Ok(p.eps.scale(&slope).mul(&Ball::pi(p.prec))))?;
-    let paper_small = rounded_at(u, &|p| Ok(p.eps.scale(&Rational::from(115))))?;
-    let d = rounded_at(u, &|p| Ok(p.one_minus_eps.clone()))?;
-    // At ε = 0 it tends to −∞; below ε ≈ 5.6e-309 it is −(1 − ε)/ε + … beyond the f64 range.
-    let local_exponent = if u.is_zero() {
-        None
-    } else {
-        match local_exponent_at(cj, u) {
-            Ok(v) => Some(v),
-            Err(BallError::Overflow) => None,
-            Err(e) => return Err(e),
-        }
-    };
-    Ok(Asymptotes {
-        eps: e,
-        gap: d,
-        small,
-        contact: k * d.powf(exponent.to_f64()),
-        paper_small,
-        paper_contact: 12.3 * d.powi(-3),
-        local_exponent,
-    })
 }
 
 fn sqrt2_text(q: &Rational, sqrt2: bool, pi: bool) -> (String, String) {
@@ -401,12 +339,12 @@ fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
     )
 }
 
+/// The facts, the checks against the paper and the notes every journal report carries.
+type SharedFacts = (Vec<Fact>, Vec<Check>, Vec<String>);
+
 /// Facts common to a single eccentricity and a sweep: closed forms, series, asymptotes,
 /// the paper's claims, the dimensional force.
-fn shared_facts(
-    j: &JournalBearing,
-    higher: &HigherOrders,
-) -> Result<(Vec<Fact>, Vec<String>), JournalError> {
+fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts, JournalError> {
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
     let c0 = &j.load_constant[0];
@@ -426,7 +364,7 @@ fn shared_facts(
     ];
     facts.push(Fact {
         key: "closed_forms",
-        title: "Closed forms in the eccentricity ε = √(εx² + εz²): load constant, Sommerfeld force, elastic lift".into(),
+        title: "Closed forms in the eccentricity ε = √(εx² + εz²): flux constant, Sommerfeld force, elastic lift".into(),
         text: forms.iter().map(|f| f.0.clone()).collect::<Vec<_>>().join("\n  "),
         latex: forms
             .iter()
@@ -438,7 +376,7 @@ fn shared_facts(
             "[{}]",
             forms.iter().map(|f| f.2.clone()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some(
+        remark: Some(
             "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 for ε up to 0.999".into(),
         ),
     });
@@ -450,7 +388,7 @@ fn shared_facts(
     ];
     facts.push(Fact {
         key: "higher_order_closed_forms",
-        title: "Orders 2 and 3 in closed form, t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution; rational in t)".into(),
+        title: "Orders 2 and 3 in closed form, rational in t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution)".into(),
         text: named
             .iter()
             .map(|(n, _, f)| format!("{n} = {}", f.to_text()))
@@ -465,7 +403,13 @@ fn shared_facts(
             "[{}]",
             named.iter().map(|(_, _, f)| f.to_sympy()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some("recovered by Newton interpolation from exact values at rational t (every p_k is a trigonometric polynomial in the Sommerfeld angle ψ), with 4 further exact values reproduced; the same substitution reproduces C_j exactly; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)".into()),
+        remark: Some(format!(
+            "exact: the same recursion run on shapes N(t)·Π fᵢ(t)^eᵢ (fᵢ = 1 − t, 1 + t, 1 + t², t⁴ + 4t² + 1) proves that each cleared numerator has degree at most {} (F_t,2), {} (C₂), {} (F_r,3), so Newton interpolation through that many exact values at rational t plus one determines it; {} further exact values are reproduced as a check; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)",
+            higher.degree_bounds[0],
+            higher.degree_bounds[1],
+            higher.degree_bounds[2],
+            higher.confirmed_at
+        )),
     });
 
     let s = small_eccentricity_series();
@@ -500,7 +444,7 @@ fn shared_facts(
             "[{}]",
             rendered.iter().map(|r| r.2.clone()).collect::<Vec<_>>().join(", ")
         ),
-        check: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
+        remark: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
     });
 
     // Asymptotes, exact.
@@ -536,71 +480,65 @@ fn shared_facts(
             slope,
             if ks2 { format!("{kq}*sqrt(2)*pi") } else { format!("{kq}*pi") }
         ),
-        check: None,
+        remark: None,
     });
 
-    // The paper's claims.
-    let root = eccentricity_for(fs, 1.0);
+    // The paper's claims, against the roots, slopes and fits computed in the study.
+    let fits = paper_fits(j)?;
+    let root = fits.root;
     let root_digits = format!("{:.17}", root.hi);
-    let at_paper = fs.eval(0.053);
+    let at_paper = fits.sommerfeld_at_0053;
     let slope_f = slope.to_f64() * PI;
-    let cubic = cj.taylor(3).expect("analytic")[3].clone();
-    // Where the local exponent d ln C_j/d ln(1 − ε) passes −3 (it falls monotonically from
-    // −2.74 at ε = 0.5 to −7/2), and how close the paper's form is there.
-    let tangent = {
-        let (mut lo, mut hi) = (0.5f64, 0.999);
-        for _ in 0..100 {
-            let m = 0.5 * (lo + hi);
-            if local_exponent_at(cj, &(&decimal_rational(m) * &decimal_rational(m)))? > -3.0 {
-                lo = m;
-            } else {
-                hi = m;
-            }
-        }
-        0.5 * (lo + hi)
-    };
-    let ratio = |e: f64| cj.eval(e) / (12.3 * (1.0 - e).powi(-3));
-    let mut exps: Vec<String> = Vec::new();
-    for e in [0.9, 0.99, 0.999] {
-        let u = &decimal_rational(e) * &decimal_rational(e);
-        exps.push(format!("{:.3} at εx = {e}", local_exponent_at(cj, &u)?));
-    }
-    let checks = [
-        format!(
-            "§9 \"L_z = 1 … ε_x = 0.053\": the Sommerfeld force {} equals 1 at εx = {root_digits}… (double-double bisection); at εx = 0.053 it is {at_paper:.6}. The paper's value holds to the three figures it gives",
+    let cubic = fits.cubic_over_pi.clone();
+    let tangent = fits.tangent;
+    let exps: Vec<String> = fits
+        .local_exponents
+        .iter()
+        .map(|(e, x)| format!("{x:.3} at εx = {e}"))
+        .collect();
+    let root_error = (root.lo.abs() + f64::EPSILON * root.hi).max(f64::from_bits(1));
+    let mut checks = vec![
+        Check::against(
+            Claim::rounded("§9", "L_z = 1 at εx = 0.053", 0.053, 3),
+            crate::value::Estimate::estimate(
+                root.hi,
+                root_error,
+                "double-double bisection on the exact Sommerfeld force F_t,0(ε) = 1",
+            ),
+        )
+        .with_evidence(format!(
+            "the Sommerfeld force {} equals 1 at εx = {root_digits}…; at εx = 0.053 it is {at_paper:.6}",
             fs.to_text(VAR_TEXT)
-        ),
-        format!(
-            "§9 \"C_j = 115 εx + O(εx²)\": the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
+        )),
+        Check::against(
+            Claim::rounded("§9", "C_j = 115 εx + O(εx²): the slope 115", 115.0, 0),
+            super::exact_value(slope_f),
+        )
+        .with_evidence(format!(
+            "the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
             100.0 * (115.0 / slope_f - 1.0),
             cubic
-        ),
-        format!(
-            "§9 \"C_j ≈ 12.3 (1 − εx)^−3\" as εx → 1: the exponent is wrong. Exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
-            [0.5, 0.7, 0.9, 0.99, 0.999]
+        )),
+        Check::against(
+            Claim::exact("§9", "C_j ≈ 12.3 (1 − εx)^−3 as εx → 1: the exponent −3", -3.0),
+            super::exact_value(kexp.to_f64()),
+        )
+        .with_evidence(format!(
+            "exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
+            fits.ratios
                 .iter()
-                .map(|&e| format!("{:.3} at {e}", ratio(e)))
+                .map(|(e, r)| format!("{r:.3} at {e}"))
                 .collect::<Vec<_>>()
                 .join(", "),
             &kexp + &Rational::from(3),
             exps.join(", "),
-            100.0 * (ratio(tangent) - 1.0)
-        ),
-        "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".into(),
-        "Table 1 (journal row) prints the lift as C_j μω²R²H_lR³/((2G + λ)h₀⁵), with μ to the first power: dimensionally a speed, not a force per length. §9's own formula, and the assembly below, have μ²".into(),
+            100.0 * (fits.ratio_at_tangent - 1.0)
+        )),
     ];
-    facts.push(Fact {
-        key: "paper_checks",
-        title: "Against the paper".into(),
-        text: checks.join("\n  "),
-        latex: checks
-            .iter()
-            .map(|c| format!("\\text{{{}}}", latex_text(c)))
-            .collect::<Vec<_>>()
-            .join("\\\\ "),
-        sympy: String::new(),
-        check: None,
-    });
+    checks.extend(thin_layer_identity(&named));
+    let mut paper_notes = vec![
+        "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".to_string(),
+    ];
 
     // Dimensional force: F_dim = F p* R, with F_1 = C_j η.
     let lift_dim = pressure_scale_times_radius().mul(&softness());
@@ -633,34 +571,88 @@ fn shared_facts(
             load_dim.symbols_latex()
         ),
         sympy: format!("C_j*{}", lift_dim.symbols_sympy()),
-        check: Some(if lift_dim == table {
-            "agrees with §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵); Table 1 prints μ¹ (a typo, see above)".into()
-        } else {
-            "DIFFERS from §9's formula μ²ω²R⁵H_l/((2G + λ)h₀⁵)".into()
-        }),
+        remark: None,
     });
-    let notes = vec![
+    checks.push(
+        Check::against(
+            Claim::exact(
+                "§9",
+                format!("F_r = C_j {}", table.symbols_text()),
+                table.at_primes(),
+            ),
+            super::exact_value(lift_dim.at_primes()),
+        )
+        .with_evidence(super::AT_PRIMES),
+    );
+    // Table 1 (journal row) prints μ to the first power: C_j μω²R²H_lR³/((2G + λ)h₀⁵).
+    let table1 = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::AngularVelocity, Rational::from(2)),
+            (Symbol::Radius, Rational::from(5)),
+            (Symbol::LayerThickness, Rational::one()),
+            (Symbol::LayerModulus, Rational::from(-1)),
+            (Symbol::Gap, Rational::from(-5)),
+        ],
+    );
+    let row = Check::against(
+        Claim::exact(
+            "Table 1, journal row",
+            "C_j μω²R²H_lR³/((2G + λ)h₀⁵)",
+            table1.at_primes(),
+        ),
+        super::exact_value(lift_dim.at_primes()),
+    );
+    let dropped_mu = Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[(Symbol::Viscosity, Rational::one())],
+    );
+    checks.push(if table1.mul(&dropped_mu) == lift_dim {
+        row.explained_as_slip("a typo: μ¹ for μ² (dimensionally a speed, not a force per length); §9's own formula has μ²")
+    } else {
+        row.with_evidence(super::AT_PRIMES)
+    });
+    paper_notes.extend([
         "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
-        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are the closed forms in t = ε/(1 + √(1 − ε²)) recovered by interpolation (above: confirmed by further exact values, the ε-series and the numerics, with no proved degree bound), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
-    ];
-    Ok((facts, notes))
+        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are exact rational functions of t = ε/(1 + √(1 − ε²)) (interpolated through exact values with a proved degree bound; also confirmed by the ε-series and the numerics), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
+    ]);
+    Ok((facts, checks, paper_notes))
 }
 
-/// Prose for `\text{…}`: LaTeX's special characters escaped.
-fn latex_text(s: &str) -> String {
-    let mut o = String::new();
-    for c in s.chars() {
-        match c {
-            '\\' => {}
-            '{' | '}' | '%' | '_' | '&' | '#' | '$' => {
-                o.push('\\');
-                o.push(c);
-            }
-            '^' => o.push_str("\\textasciicircum{}"),
-            c => o.push(c),
-        }
-    }
-    o
+/// The cross-engine identity: near contact the journal's film is locally a thin layer under a
+/// parabolic gap, so the contact coefficients of F_t,2, C₂ and F_r,3 are the thin layer's Γ₂,
+/// C₂ and L₃ scaled by 4, 2 and 4 — times √2 for the half-integer powers of 1 − ε, which
+/// come from 1 − t ~ √(2(1 − ε)) (the claim computed by the thin-layer engine).
+fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
+    let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
+        .expect("the rigid series has no singular step");
+    let r2 = std::f64::consts::SQRT_2;
+    let thin = [
+        ("4√2 Γ₂", 4.0 * r2 * s.torque_over_pi[2].to_f64() * PI),
+        ("2 C₂", 2.0 * s.flux_constant[2].to_f64()),
+        ("4√2 L₃", 4.0 * r2 * s.lift_over_pi[3].to_f64() * PI),
+    ];
+    named
+        .iter()
+        .zip(thin)
+        .map(|((name, _, f), (scaled, value))| {
+            let (q, r2, x) = f.contact_asymptote();
+            let k = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
+            Check::against(
+                Claim::exact(
+                    "thin-layer engine",
+                    format!("{name} ~ K (1 − ε)^({x}) near contact, K = the thin layer's {scaled}"),
+                    value,
+                ),
+                super::exact_value(k),
+            )
+        })
+        .collect()
 }
 
 fn model() -> Vec<(String, String)> {
@@ -675,8 +667,8 @@ fn method() -> Vec<String> {
         "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
-        "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are recovered as rational functions of $t$ by Newton interpolation, confirmed by further exact values.".into(),
-        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; bound = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
+        "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are derived as rational functions of $t$: the recursion run on the shapes $N(t)\\prod_i f_i(t)^{e_i}$ bounds the degree of each cleared numerator, and Newton interpolation through one more exact value than that bound determines it (further values re-check it).".into(),
+        "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; error estimate = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
     ]
 }
 
@@ -882,7 +874,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
         ),
     };
-    let (mut facts, mut notes) = shared_facts(&j, higher)?;
+    let (mut facts, checks, mut notes) = shared_facts(&j, higher)?;
     // The exact C_j at this eccentricity, as a check of the spectral value.
     let c_exact = lift1.to_f64()?;
     match &num {
@@ -903,7 +895,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         ];
         let agree = pairs
             .iter()
-            .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
+            .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
         facts.insert(
             0,
             Fact {
@@ -917,19 +909,19 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     .map(|(name, x, n)| {
                         format!(
                             "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
-                            n.value,
-                            n.error,
-                            x - n.value
+                            n.value(),
+                            n.error(),
+                            x - n.value()
                         )
                     })
                     .collect::<Vec<_>>()
                     .join("\n  "),
-                latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
+                latex: format!("C_j = {} \\pm {:.1e}", spectral.value(), spectral.error()),
                 sympy: String::new(),
-                check: Some(if agree {
-                    "all agree within the spectral bounds".into()
+                remark: Some(if agree {
+                    "all agree within the spectral estimates".into()
                 } else {
-                    "DISAGREEMENT beyond the spectral bounds".into()
+                    "DISAGREEMENT beyond the spectral estimates".into()
                 }),
             },
         );
@@ -942,7 +934,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 text: format!("not available here: {why}"),
                 latex: "\\text{spectral check not available}".into(),
                 sympy: String::new(),
-                check: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
+                remark: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
             },
         ),
     }
@@ -1045,7 +1037,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     fz3,
                 ],
             },
-            Series::load(
+            Series::flux_constant(
                 "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
                 // C is even in η: C₁ = C₃ = 0.
                 vec![
@@ -1058,6 +1050,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
         ],
         facts,
+        checks,
         tables: Vec::new(),
         records,
         notes,
@@ -1087,10 +1080,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let num = checked_numerics(&a)?;
         let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
-            Ok(n) => Cell::Estimate {
-                value: n.force_x[1].value,
-                error: n.force_x[1].error,
-            },
+            Ok(n) => Cell::Estimate(n.force_x[1].clone()),
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
             Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Text("1 − ε < 5e-7".into()),
@@ -1113,7 +1103,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let x = if near_contact { 1.0 - ex } else { ex };
         exact_curve.push((x, c));
         if let Ok(n) = &num {
-            spectral_curve.push((x, n.force_x[1].value));
+            spectral_curve.push((x, n.force_x[1].value()));
         }
         small.push((x, a.small));
         contact.push((x, a.contact));
@@ -1132,9 +1122,9 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             col("eps", "ε", "\\varepsilon"),
             col("lift", "C_j exact", "C_j"),
             col("lift_spectral", "C_j spectral", "C_j^{\\mathrm{spec}}"),
-            col("sommerfeld", "F_t,0", "F_{t,0}"),
+            col("force_t_0", "F_t,0", "F_{t,0}"),
             col("force_t_2", "F_t,2", "F_{t,2}"),
-            col("lift_3", "F_r,3", "F_{r,3}"),
+            col("force_r_3", "F_r,3", "F_{r,3}"),
             col(
                 "local_exponent",
                 "d ln C_j/d ln(1−ε)",
@@ -1149,7 +1139,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         ],
         rows,
     };
-    let (facts, notes) = shared_facts(&j, higher)?;
+    let (facts, checks, notes) = shared_facts(&j, higher)?;
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",
@@ -1175,6 +1165,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         method: method(),
         series: Vec::new(),
         facts,
+        checks,
         tables: vec![table],
         records: Vec::new(),
         notes,

@@ -147,7 +147,7 @@ impl Law {
             text: format!("L₁ = {}{more}", self.render(p, Style::Text)),
             latex: format!("L_1 = {}{more_latex}", self.render(p, Style::Latex)),
             sympy: self.render(p, Style::Sympy),
-            check: Some(format!("{}. {check}", self.note)),
+            remark: Some(format!("{}. {check}", self.note)),
         }
     }
 }
@@ -213,18 +213,11 @@ fn agree(a: &Estimate, b: &Estimate) -> bool {
 }
 
 fn estimate_cell(e: &Estimate) -> Cell {
-    Cell::Estimate {
-        value: e.value(),
-        error: e.error(),
-    }
+    Cell::Estimate(e.clone())
 }
 
 fn quantity(e: &Estimate) -> Quantity {
-    Quantity::Numeric {
-        value: e.value(),
-        error: e.error(),
-        method: format!("{} (error: {})", e.method(), e.kind().word()),
-    }
+    Quantity::Estimate(e.clone())
 }
 
 /// How a law compares at `m` with another route to $L_1$ (never with itself: where the law is

@@ -104,7 +104,7 @@ fn json_contract() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["scene"], "thin-layer");
     assert_eq!(v["parameters"]["orders"], 4);
-    for key in ["lift", "pressure", "load", "torque"] {
+    for key in ["lift", "pressure", "flux_constant", "torque"] {
         let a = v[key].as_array().unwrap();
         assert_eq!(
             a.len(),
@@ -134,7 +134,7 @@ fn lift_only_agrees_with_the_full_series_in_json() {
         serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
     };
     let (full, lift) = (json(&[]), json(&["--lift-only"]));
-    for key in ["lift", "load", "torque"] {
+    for key in ["lift", "flux_constant", "torque"] {
         assert_eq!(full[key], lift[key], "{key}");
         assert_eq!(lift[key].as_array().unwrap().len(), 14, "{key}");
     }
@@ -183,7 +183,7 @@ fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
 #[test]
 fn resum_refuses_orders_whose_pade_table_would_not_finish() {
     // `resum --orders 150` ran for more than two minutes without finishing (K⁷ growth).
-    let top = asym::scene::tradeoff::MAX_RESUM_ORDER;
+    let top = asym::study::tradeoff::MAX_RESUM_ORDER;
     for k in [top + 1, asym::perturb::MAX_ORDER] {
         let out = asym(&["resum", "thin-layer", "--orders", &k.to_string()]);
         let err = String::from_utf8_lossy(&out.stderr);
@@ -255,7 +255,7 @@ fn help_of_each_command_shows_the_library_domains() {
     use asym::perturb::journal::JournalBearing;
     use asym::perturb::{ThinLayerLift, ThinLayerSeries};
     use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
-    use asym::scene::tradeoff::Resummation;
+    use asym::study::tradeoff::Resummation;
     let max_nodes = RefinedParams::default().max_nodes_domain();
     let real = |d: asym::domain::Domain| vec![d.accepted(), d.what.to_string()];
     let integer = |d: asym::domain::IntegerDomain| vec![d.accepted()];

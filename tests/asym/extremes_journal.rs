@@ -15,7 +15,8 @@ use asym::exact::{Integer, Poly, Rational};
 use asym::numeric::dd::Dd;
 use asym::perturb::journal::ball::{eval_eccentricity, eval_t, rounded_at, BallError};
 use asym::perturb::journal::*;
-use asym::scene::journal::{decimal_rational, report, JournalError};
+use asym::scene::journal::{report, JournalError};
+use asym::study::journal::decimal_rational;
 use proptest::prelude::*;
 use std::sync::OnceLock;
 
@@ -343,7 +344,7 @@ fn check_report(eps_x: f64, eps_z: f64) -> f64 {
     let series = |k: usize| {
         r.series
             .iter()
-            .find(|s| s.key == ["lift", "force_x", "force_z", "load"][k])
+            .find(|s| s.key == ["lift", "force_x", "force_z", "flux_constant"][k])
             .unwrap()
     };
     let entry = |k: usize, i: usize| {
@@ -643,10 +644,10 @@ fn spectral_bounds_cover_the_error_near_contact() {
             ("C₂", t(&f.h.load2), &n.load[2]),
         ] {
             assert!(
-                (exact - num.value).abs() <= num.error,
+                (exact - num.value()).abs() <= num.error(),
                 "{name} at ε = {e}: exact {exact}, spectral {} ± {:.1e}",
-                num.value,
-                num.error
+                num.value(),
+                num.error()
             );
         }
     }
@@ -688,7 +689,7 @@ fn sweep_columns_are_right_at_both_ends() {
                     },
                 ),
                 (
-                    "lift_3",
+                    "force_r_3",
                     if small {
                         dd_series(&s.force_x[3], &ex, true)
                     } else {

@@ -16,6 +16,7 @@ mod modular_lift;
 mod nonlinear;
 mod output_files;
 mod recursion;
+mod results_json;
 mod snapshots;
 mod thin_layer;
 mod viscoelastic;
