@@ -236,35 +236,29 @@ impl NonlinearError {
     }
 }
 
+/// The refined solve's inputs against their declared domains ([`crate::domain`]: the same
+/// declarations drive the command line's checks and `--help`).
 fn validate(eta: f64, params: &RefinedParams) -> Result<(), NonlinearError> {
-    let bad = |name, reason: String| Err(NonlinearError::InvalidParameter { name, reason });
-    if !eta.is_finite() {
-        return bad("eta", format!("must be finite, got {eta}"));
+    let bad = |name, e: crate::domain::DomainError| {
+        Err(NonlinearError::InvalidParameter {
+            name,
+            reason: e.to_string(),
+        })
+    };
+    if let Err(e) = RefinedParams::SOFTNESS.check(eta) {
+        return bad("eta", e);
     }
-    if !(params.relative_tolerance > 0.0 && params.relative_tolerance < 1.0) {
-        return bad(
-            "relative_tolerance",
-            format!("must lie in (0, 1), got {}", params.relative_tolerance),
-        );
+    if let Err(e) = RefinedParams::TOLERANCE.check(params.relative_tolerance) {
+        return bad("relative_tolerance", e);
     }
     if params.coarsest_nodes < 9 || params.coarsest_nodes % 2 == 0 {
-        return bad(
-            "coarsest_nodes",
-            format!("must be odd and at least 9, got {}", params.coarsest_nodes),
-        );
+        return Err(NonlinearError::InvalidParameter {
+            name: "coarsest_nodes",
+            reason: format!("must be odd and at least 9, got {}", params.coarsest_nodes),
+        });
     }
-    let least = smallest_max_nodes(params);
-    if params.max_nodes < least || params.max_nodes > MAX_NODES {
-        return bad(
-            "max_nodes",
-            format!(
-                "must be from {least} (the {} grids of the shortest ladder from {} nodes) to \
-                 {MAX_NODES}, got {}",
-                params.min_levels.max(2),
-                params.coarsest_nodes,
-                params.max_nodes
-            ),
-        );
+    if let Err(e) = params.max_nodes_domain().check(params.max_nodes) {
+        return bad("max_nodes", e);
     }
     Ok(())
 }

@@ -43,6 +43,22 @@ impl Shape {
         }
         Some((multiplier, bound))
     }
+    /// Both forms' (degree, exponents), or `None` if either is zero.
+    fn both(&self, o: &Shape) -> Option<((usize, [i32; 4]), (usize, [i32; 4]))> {
+        match (self, o) {
+            (
+                Shape::Form {
+                    degree: da,
+                    exponents: ea,
+                },
+                Shape::Form {
+                    degree: db,
+                    exponents: eb,
+                },
+            ) => Some(((*da, *ea), (*db, *eb))),
+            _ => None,
+        }
+    }
     /// $1/x$ for a monomial (degree-0 numerator); `None` otherwise: the recursion never divides
     /// by anything else, and if it did the bound would not apply.
     pub fn recip(&self) -> Option<Shape> {
@@ -68,49 +84,27 @@ impl Coefficient for Shape {
     }
     // N_a Πf^{a} + N_b Πf^{b} = Πf^{min(a,b)} (N_a Πf^{a−min} + N_b Πf^{b−min}).
     fn add(&self, o: &Self) -> Self {
-        match (self, o) {
-            (Shape::Zero, x) | (x, Shape::Zero) => x.clone(),
-            (
-                Shape::Form {
-                    degree: da,
-                    exponents: ea,
-                },
-                Shape::Form {
-                    degree: db,
-                    exponents: eb,
-                },
-            ) => {
-                let mut e = [0i32; 4];
-                let (mut ga, mut gb) = (*da, *db);
-                for i in 0..4 {
-                    e[i] = ea[i].min(eb[i]);
-                    ga += (ea[i] - e[i]) as usize * FACTOR_DEGREES[i];
-                    gb += (eb[i] - e[i]) as usize * FACTOR_DEGREES[i];
-                }
-                Shape::Form {
-                    degree: ga.max(gb),
-                    exponents: e,
-                }
-            }
+        let Some(((da, ea), (db, eb))) = self.both(o) else {
+            return if self.is_zero() {
+                o.clone()
+            } else {
+                self.clone()
+            };
+        };
+        let mut e = [0i32; 4];
+        let (mut ga, mut gb) = (da, db);
+        for i in 0..4 {
+            e[i] = ea[i].min(eb[i]);
+            ga += (ea[i] - e[i]) as usize * FACTOR_DEGREES[i];
+            gb += (eb[i] - e[i]) as usize * FACTOR_DEGREES[i];
         }
+        Shape::form(ga.max(gb), e)
     }
     // N_a Πf^{a} · N_b Πf^{b} = N_a N_b Πf^{a+b}.
     fn mul(&self, o: &Self) -> Self {
-        match (self, o) {
-            (Shape::Zero, _) | (_, Shape::Zero) => Shape::Zero,
-            (
-                Shape::Form {
-                    degree: da,
-                    exponents: ea,
-                },
-                Shape::Form {
-                    degree: db,
-                    exponents: eb,
-                },
-            ) => Shape::Form {
-                degree: da + db,
-                exponents: [0, 1, 2, 3].map(|i| ea[i] + eb[i]),
-            },
+        match self.both(o) {
+            Some(((da, ea), (db, eb))) => Shape::form(da + db, [0, 1, 2, 3].map(|i| ea[i] + eb[i])),
+            None => Shape::Zero,
         }
     }
     fn times(&self, q: &Rational) -> Self {
