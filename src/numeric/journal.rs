@@ -21,7 +21,7 @@
 //! rounding plateau (relative changes ~1e-10) before the tolerance: once the changes stop
 //! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
 
-use super::degenerate::Estimate;
+use crate::value::Estimate;
 use super::fft::fft;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -266,11 +266,9 @@ pub fn solve(
                     "2 × change from N/2 nodes + rounding"
                 }
             );
-            let est = |v: f64, i: usize, scale: f64, cancel: f64| Estimate {
+            let est = |v: f64, i: usize, scale: f64, cancel: f64| {
                 // + 0.0: no −0 in the output.
-                value: v + 0.0,
-                error: bound(i) + floor(scale, cancel),
-                method: method.clone(),
+                Estimate::estimate(v + 0.0, bound(i) + floor(scale, cancel), method.clone())
             };
             return Ok(JournalNumeric {
                 load: fine

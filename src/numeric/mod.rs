@@ -7,6 +7,7 @@
 //! radius of convergence.
 
 mod grid;
+pub mod grid_series;
 
 pub mod cauchy;
 pub mod dd;

@@ -1,157 +1,19 @@
 //! The soft slider to third order, numerically: $L_3(Y)$ for the half-space kernel
 //! $K_Y[p](x) = \int p(x')\log\frac{Y}{(x-x')^2}dx'$.
 //!
-//! With $x = \tan\theta$ every term is a $\pi$-periodic function of $\theta$, sampled at the
-//! $N$ midpoints $\theta_j = -\frac\pi2 + (j+\frac12)\frac\pi N$, and handled in its Fourier
-//! series in $e^{2ik\theta}$ (an FFT): antiderivatives divide by $2ik$; the Hilbert transform
-//! on the line is the conjugate function on the circle (the Cayley map $x = \tan\theta$
-//! sends the upper half-plane to the disc with $w = -e^{2i\theta}$), $\mathcal H \to -i\,\mathrm{sgn}\,k$,
-//! normalised to vanish at $x = \pm\infty$. For a zero-mean $f = F'$,
-//! $K[f] = -2\pi\,\mathcal H[F]$ (symbol $2\pi/|k|$); a mean $\mu$ is split off through
-//! $K_Y[t] = \pi\log Y - \pi\log(1+x^2)$, $t = 1/(1+x^2)$.
-//!
-//! The orders of $h^3p' = C - 6h$ with $h = h_0 + \sum_k \eta^k h_k$, $h_k = K_Y[p_{k-1}]$, are
-//! $$p_1' = t^3(C_1 - 6h_1) - 3t\,h_1p_0',\qquad p_2' = t^3(C_2 - 6h_2) - 3t\,h_1p_1' - (3t\,h_2 + 3t^2h_1^2)\,p_0',$$
-//! $$p_3' = t^3(C_3 - 6h_3) - 3t\,h_1p_2' - (3t\,h_2 + 3t^2h_1^2)\,p_1' - (3t\,h_3 + 6t^2h_1h_2 + t^3h_1^3)\,p_0',$$
-//! and $L_3 = -\int x\,p_3'\,dx$. The terms carrying $\log(1+x^2) = -2\log\cos\theta$ are only
-//! finitely smooth at $\theta = \pm\pi/2$, so convergence is algebraic (fast: they come with
-//! high powers of $\cos\theta$); the error bound is the change to the neighbouring grids plus a
-//! rounding floor.
+//! The expansion is the grid engine's ([`super::grid_series`]) on $h_0 = 1 + x^2$ with the
+//! half-space's grid action ([`ThetaGrid::half_space`]: the Hilbert transform on the line as the
+//! conjugate function on the circle), and $L_3 = -\int x\,p_3'\,dx$. The terms carrying
+//! $\log(1+x^2) = -2\log\cos\theta$ are only finitely smooth at $\theta = \pm\pi/2$, so
+//! convergence is algebraic (fast: they come with high powers of $\cos\theta$); the error
+//! estimate is the change to the neighbouring grids plus a rounding floor.
 
-use super::degenerate::Estimate;
-use super::fft::fft;
-use num_complex::Complex64;
-use std::f64::consts::PI;
+pub use super::grid_series::GridKernel;
+use super::grid_series::{series_on, PowerContact, ThetaGrid};
+use crate::value::Estimate;
 
-/// Samples of smooth $\pi$-periodic functions of $\theta$ at the midpoint nodes.
-struct Grid {
-    n: usize,
-    h: f64,
-    x: Vec<f64>,
-    t: Vec<f64>,
-    /// $dx/d\theta = \sec^2\theta$.
-    jac: Vec<f64>,
-    /// $\log(1+x^2)$.
-    log_gap: Vec<f64>,
-}
-
-impl Grid {
-    fn new(n: usize) -> Grid {
-        let h = PI / n as f64;
-        let mut g = Grid {
-            n,
-            h,
-            x: Vec::with_capacity(n),
-            t: Vec::with_capacity(n),
-            jac: Vec::with_capacity(n),
-            log_gap: Vec::with_capacity(n),
-        };
-        for j in 0..n {
-            let th = -PI / 2.0 + (j as f64 + 0.5) * h;
-            let (s, c) = th.sin_cos();
-            g.x.push(s / c);
-            g.t.push(c * c);
-            g.jac.push(1.0 / (c * c));
-            g.log_gap.push(-2.0 * c.abs().ln());
-        }
-        g
-    }
-    /// Wavenumber of FFT slot $m$ (in $e^{2ik\theta}$), the Nyquist slot as 0.
-    fn wave(&self, m: usize) -> i64 {
-        let n = self.n as i64;
-        let k = m as i64;
-        if 2 * k == n {
-            0
-        } else if 2 * k < n {
-            k
-        } else {
-            k - n
-        }
-    }
-    /// $e^{2ik\theta_0}= (-1)^k e^{i\pi k/N}$ for slot $m$, with the phase reduced exactly.
-    fn shift(&self, m: usize) -> Complex64 {
-        let k = self.wave(m);
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
-        Complex64::from_polar(s, PI * (k as f64 / self.n as f64))
-    }
-    /// Coefficients $c_k$ of $f = \sum_k c_k e^{2ik\theta}$ (slot order of the FFT).
-    fn coefficients(&self, f: &[f64]) -> Vec<Complex64> {
-        let mut a: Vec<Complex64> = f.iter().map(|&v| Complex64::new(v, 0.0)).collect();
-        fft(&mut a, false);
-        // θ_j = −π/2 + (j + ½)h: e^{−2ikθ_j} = (−1)^k e^{−iπk/N} e^{−2πijk/N}.
-        for (m, c) in a.iter_mut().enumerate() {
-            *c *= self.shift(m).conj() / self.n as f64;
-            if 2 * m == self.n {
-                *c = Complex64::new(0.0, 0.0);
-            }
-        }
-        a
-    }
-    /// Values at the nodes of $\sum_k c_k e^{2ik\theta}$.
-    fn values(&self, c: &[Complex64]) -> Vec<f64> {
-        let mut a: Vec<Complex64> = c
-            .iter()
-            .enumerate()
-            .map(|(m, v)| v * self.shift(m))
-            .collect();
-        fft(&mut a, true);
-        a.iter().map(|v| v.re).collect()
-    }
-    /// $\sum_k c_k e^{2ik\theta}$ at $\theta = \pm\pi/2$ (the same point of the circle).
-    fn at_infinity(&self, c: &[Complex64]) -> f64 {
-        c.iter()
-            .enumerate()
-            .map(|(m, v)| {
-                let k = self.wave(m);
-                let s = if k % 2 == 0 { 1.0 } else { -1.0 };
-                s * v.re
-            })
-            .sum()
-    }
-    fn integral(&self, f: &[f64]) -> f64 {
-        f.iter().zip(&self.jac).map(|(a, j)| a * j).sum::<f64>() * self.h
-    }
-    /// $F = \int_{-\infty}^x f\,dx$ for $f$ of zero integral.
-    fn antiderivative(&self, f: &[f64]) -> Vec<f64> {
-        let g: Vec<f64> = f.iter().zip(&self.jac).map(|(a, j)| a * j).collect();
-        let mut c = self.coefficients(&g);
-        for (m, v) in c.iter_mut().enumerate() {
-            let k = self.wave(m);
-            *v = if k == 0 {
-                Complex64::new(0.0, 0.0)
-            } else {
-                *v / Complex64::new(0.0, 2.0 * k as f64)
-            };
-        }
-        let end = self.at_infinity(&c);
-        self.values(&c).into_iter().map(|v| v - end).collect()
-    }
-    /// The Hilbert transform on the line, $\frac1\pi\,\mathrm{p.v.}\!\int F(y)/(x-y)\,dy$.
-    fn hilbert(&self, f: &[f64]) -> Vec<f64> {
-        let mut c = self.coefficients(f);
-        for (m, v) in c.iter_mut().enumerate() {
-            let k = self.wave(m);
-            *v *= Complex64::new(0.0, -(k.signum() as f64));
-        }
-        let end = self.at_infinity(&c);
-        self.values(&c).into_iter().map(|v| v - end).collect()
-    }
-    /// $K_Y[f]$ for the half-space kernel.
-    fn half_space(&self, f: &[f64], log_y: f64) -> Vec<f64> {
-        let mu = self.integral(f);
-        let zero_mean: Vec<f64> = f
-            .iter()
-            .zip(&self.t)
-            .map(|(v, t)| v - mu / PI * t)
-            .collect();
-        let big_f = self.antiderivative(&zero_mean);
-        self.hilbert(&big_f)
-            .into_iter()
-            .zip(&self.log_gap)
-            .map(|(hv, lg)| -2.0 * PI * hv + mu * (log_y - lg))
-            .collect()
-    }
-}
+/// The slider's grid: the solver below uses its $t = 1/(1+x^2)$ and its half-space action.
+type Grid = ThetaGrid;
 
 /// $L_1$, $L_2$, $L_3$ (and $C_1$, $C_2$) of the slider on an $N$-node grid.
 #[derive(Clone, Debug)]
@@ -161,15 +23,6 @@ pub struct SliderOrders {
     /// $p_1$ at the nodes, with the nodes (for checks against the exact $p_1$).
     pub nodes: Vec<f64>,
     pub pressure1: Vec<f64>,
-}
-
-/// Which response closes the gap on the grid.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum GridKernel {
-    /// $K_Y$ with the given $\log Y$.
-    HalfSpace { log_y: f64 },
-    /// $K[p] = p$: the thin layer, whose exact series checks the order equations.
-    Winkler,
 }
 
 /// The slider expansion through $\eta^3$ at $\log Y$ = `log_y`, on `n` (a power of 2) nodes.
@@ -185,66 +38,15 @@ pub fn half_space_on_grid(f: &dyn Fn(f64) -> f64, log_y: f64, n: usize) -> (Vec<
     (g.x, k)
 }
 
-/// The expansion through $\eta^3$ for either grid kernel, on `n` (a power of 2) nodes.
+/// The expansion through $\eta^3$ on $h_0 = 1 + x^2$ for either grid kernel, on `n` (a power
+/// of 2) nodes.
 pub fn expansion_orders(kernel: GridKernel, n: usize) -> SliderOrders {
-    let g = Grid::new(n);
-    let respond = |f: &[f64]| -> Vec<f64> {
-        match kernel {
-            GridKernel::HalfSpace { log_y } => g.half_space(f, log_y),
-            GridKernel::Winkler => f.to_vec(),
-        }
-    };
-    let m = g.n;
-    let (x, t) = (&g.x, &g.t);
-    let p0: Vec<f64> = (0..m).map(|i| 2.0 * x[i] * t[i] * t[i]).collect();
-    let dp0: Vec<f64> = (0..m)
-        .map(|i| (2.0 - 6.0 * x[i] * x[i]) * t[i].powi(3))
-        .collect();
-    let t3: Vec<f64> = t.iter().map(|v| v.powi(3)).collect();
-    let w3 = g.integral(&t3);
-    let solve = |rest: Vec<f64>| -> (f64, Vec<f64>) {
-        let c = -g.integral(&rest) / w3;
-        (c, (0..m).map(|i| rest[i] + c * t3[i]).collect())
-    };
-    let h1 = respond(&p0);
-    let (c1, dp1) = solve(
-        (0..m)
-            .map(|i| -6.0 * t3[i] * h1[i] - 3.0 * t[i] * h1[i] * dp0[i])
-            .collect(),
-    );
-    let p1 = g.antiderivative(&dp1);
-    let h2 = respond(&p1);
-    let (c2, dp2) = solve(
-        (0..m)
-            .map(|i| {
-                let ti = t[i];
-                -6.0 * t3[i] * h2[i]
-                    - 3.0 * ti * h1[i] * dp1[i]
-                    - (3.0 * ti * h2[i] + 3.0 * ti * ti * h1[i] * h1[i]) * dp0[i]
-            })
-            .collect(),
-    );
-    let p2 = g.antiderivative(&dp2);
-    let h3 = respond(&p2);
-    let dp3: Vec<f64> = (0..m)
-        .map(|i| {
-            let ti = t[i];
-            -6.0 * t3[i] * h3[i]
-                - 3.0 * ti * h1[i] * dp2[i]
-                - (3.0 * ti * h2[i] + 3.0 * ti * ti * h1[i] * h1[i]) * dp1[i]
-                - (3.0 * ti * h3[i] + 6.0 * ti * ti * h1[i] * h2[i] + t3[i] * h1[i].powi(3))
-                    * dp0[i]
-        })
-        .collect();
-    let moment = |dp: &[f64]| -> f64 {
-        let v: Vec<f64> = (0..m).map(|i| -x[i] * dp[i]).collect();
-        g.integral(&v)
-    };
+    let mut s = series_on(&Grid::new(n), &PowerContact { n: 1 }, &kernel, 3);
     SliderOrders {
-        lift: [g.integral(&p0), moment(&dp1), g.integral(&p2), moment(&dp3)],
-        load: [8.0, c1, c2],
-        nodes: g.x.clone(),
-        pressure1: p1,
+        lift: [s.lift[0], s.lift[1], s.lift[2], s.lift[3]],
+        load: [s.load[0], s.load[1], s.load[2]],
+        pressure1: s.pressure.swap_remove(1),
+        nodes: s.nodes,
     }
 }
 
@@ -260,11 +62,11 @@ pub fn slider_lift3(log_y: f64) -> Estimate {
     let l = |n: usize| slider_orders(log_y, n).lift[3];
     let (a, b, c) = (l(512), l(1024), l(2048));
     let floor = 1e-13 * (1.0 + b.abs()).max((1.0 + log_y.abs()).powi(2));
-    Estimate {
-        value: b,
-        error: (b - a).abs().max((c - b).abs()) + floor,
-        method: "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048, plus a rounding floor)".into(),
-    }
+    Estimate::estimate(
+        b,
+        (b - a).abs().max((c - b).abs()) + floor,
+        "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048, plus a rounding floor)",
+    )
 }
 
 /// A full nonlinear solution of the soft slider at one softness (no expansion in $\eta$).

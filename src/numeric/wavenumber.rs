@@ -13,7 +13,7 @@
 //! 20- and 40-point rules (the 40-point value is reported) plus the truncated tail and a
 //! rounding floor.
 
-use super::degenerate::Estimate;
+use crate::value::Estimate;
 use std::sync::OnceLock;
 
 /// Where the wavenumber integral is truncated; the tail beyond is bounded analytically.
@@ -136,13 +136,13 @@ pub fn first_order_lift(
 ) -> Estimate {
     let (v, e) = moment_integral(symbol, scales, tail);
     let half_pi = std::f64::consts::FRAC_PI_2;
-    Estimate {
-        value: half_pi * v,
-        error: half_pi * e + 2.0 * f64::EPSILON * (half_pi * v).abs(),
-        method: format!(
+    Estimate::estimate(
+        half_pi * v,
+        half_pi * e + 2.0 * f64::EPSILON * (half_pi * v).abs(),
+        format!(
             "wavenumber integral L₁ = (π/2)∫₀^∞ k⁴e^(−2k) K̂(k) dk ({what}), composite Gauss–Legendre (40 points per panel; error: change from 20 points, plus tail beyond k = {K_MAX})"
         ),
-    }
+    )
 }
 
 #[cfg(test)]
@@ -154,10 +154,10 @@ mod tests {
         let pi = std::f64::consts::PI;
         let tail = moment4_tail(K_MAX);
         let w = first_order_lift(&|_| 1.0, &[], tail, "Winkler");
-        assert!((w.value - 3.0 * pi / 8.0).abs() < 1e-15, "{w:?}");
-        assert!(w.error < 1e-13);
+        assert!((w.value() - 3.0 * pi / 8.0).abs() < 1e-15, "{w:?}");
+        assert!(w.error() < 1e-13);
         let h = first_order_lift(&|k| 2.0 * pi / k, &[], tail, "half-space");
-        assert!((h.value - 3.0 * pi * pi / 8.0).abs() < 1e-14, "{h:?}");
+        assert!((h.value() - 3.0 * pi * pi / 8.0).abs() < 1e-14, "{h:?}");
     }
 
     #[test]

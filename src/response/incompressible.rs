@@ -27,7 +27,7 @@
 
 use super::{check, ParameterError, Response};
 use crate::exact::Rational;
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 use crate::numeric::wavenumber::gauss_legendre_f64;
 use std::f64::consts::PI;
 
@@ -208,11 +208,11 @@ pub fn thick_moment(n: u32) -> Estimate {
     // Tail beyond U = 256: 1 − φ ≤ 2e^{−u}(1 + u + u²/2 + 1) and ∫_U^∞ u^{n+2}e^{−u} ≤ 2U^{n+2}e^{−U}.
     let u = 256.0f64;
     let tail = 4.0 * u.powi(n as i32 + 2) * (-u).exp();
-    Estimate {
-        value: fine,
-        error: diff + tail + 8.0 * f64::EPSILON * abs,
-        method: format!("m_{n} = ∫₀^∞ u^{n} (1 − φ(u)) du, composite Gauss–Legendre (error: 40 against 20 points)"),
-    }
+    Estimate::estimate(
+        fine,
+        diff + tail + 8.0 * f64::EPSILON * abs,
+        format!("m_{n} = ∫₀^∞ u^{n} (1 − φ(u)) du, composite Gauss–Legendre (error: 40 against 20 points)"),
+    )
 }
 
 /// The thick-layer expansion through $\zeta^{-(4+J)}$, $J$ = `extra`:
@@ -225,7 +225,7 @@ pub fn thick_expansion(zeta: f64, extra: u32) -> f64 {
             fact *= j as f64;
         }
         let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-        s += sign * thick_moment(3 + j).value / (fact * zeta.powi(4 + j as i32));
+        s += sign * thick_moment(3 + j).value() / (fact * zeta.powi(4 + j as i32));
     }
     3.0 * PI * PI / 8.0 - PI * PI / 16.0 * s
 }

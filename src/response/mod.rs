@@ -38,7 +38,7 @@ pub use poroelastic::PoroelasticLayer;
 pub use thin_incompressible::ThinIncompressible;
 pub use winkler::Winkler;
 
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 
 /// A translation-invariant linear response $h_1 = K[p]$, through its Fourier symbol.
 pub trait Response {

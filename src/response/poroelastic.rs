@@ -22,7 +22,7 @@
 //! the quadrature's $\beta^2 + k^2$ underflows to $0/0$ near $\beta \approx 10^{-160}$.
 
 use super::{check, ParameterError, Response};
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 use std::f64::consts::PI;
 
 /// A poroelastic layer with time ratio $\gamma \ge 0$ and fluid fraction $0 \le \alpha < 1$.
@@ -114,11 +114,12 @@ impl PoroelasticLayer {
     pub fn lift(&self) -> Estimate {
         let c = self.lift_coefficient();
         let s = self.solid;
-        Estimate {
-            value: s * c.value,
-            error: s * c.error + f64::EPSILON * (s * c.value).abs(),
-            method: c.method,
-        }
+        Estimate::new(
+            s * c.value(),
+            s * c.error() + f64::EPSILON * (s * c.value()).abs(),
+            c.kind(),
+            c.method(),
+        )
     }
 }
 
@@ -159,13 +160,13 @@ pub const SERIES_BELOW_BETA: f64 = 1e-4;
 pub fn fast_motion(beta: f64) -> Estimate {
     let b2 = beta * beta;
     let value = fast_limit() + b2 / PI * (1.0 - 2.0 * b2) + beta * b2 * b2;
-    Estimate {
+    Estimate::bound(
         value,
-        error: beta * b2 * b2 + 4.0 * f64::EPSILON * value,
-        method: format!(
+        beta * b2 * b2 + 4.0 * f64::EPSILON * value,
+        format!(
             "small-β expansion C_p = 3π/8 − 3/π + β²/π − 2β⁴/π + θ·2β⁵ (0 < θ < 1, proved), β = γπ²/4 < {SERIES_BELOW_BETA:e}"
         ),
-    }
+    )
 }
 
 /// $C_p(\infty) = 3\pi/8$, exactly (the slow-motion, Winkler limit).

@@ -7,7 +7,8 @@ use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
 use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
-use crate::numeric::degenerate::{higher_orders_adaptive, Estimate};
+use crate::numeric::degenerate::higher_orders_adaptive;
+use crate::value::Estimate;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
@@ -44,9 +45,9 @@ fn lift_symbols(n: u32) -> Monomial {
 
 fn numeric(e: &Estimate) -> Quantity {
     Quantity::Numeric {
-        value: e.value,
-        error: e.error,
-        method: e.method.clone(),
+        value: e.value(),
+        error: e.error(),
+        method: e.method().to_string(),
     }
 }
 

@@ -3,7 +3,7 @@
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use std::f64::consts::PI;
@@ -26,11 +26,7 @@ impl Limits {
         let m3 = thick_moment(3);
         Limits {
             thin: thin_series(2),
-            thick: Estimate {
-                value: m3.value / 6.0,
-                error: m3.error / 6.0,
-                method: m3.method,
-            },
+            thick: Estimate::new(m3.value() / 6.0, m3.error() / 6.0, m3.kind(), m3.method()),
             m4: thick_moment(4),
         }
     }
@@ -45,7 +41,7 @@ impl Limits {
         }
     }
     fn thick_cell(&self, z: f64) -> Cell {
-        if self.thick.value / z.powi(4) < 0.5 {
+        if self.thick.value() / z.powi(4) < 0.5 {
             Cell::Value(self.thick_at(z))
         } else {
             Cell::Absent
@@ -55,7 +51,7 @@ impl Limits {
         PI * PI * self.thin[0].to_f64() * z.powi(3)
     }
     fn thick_at(&self, z: f64) -> f64 {
-        half_space() * (1.0 - self.thick.value / z.powi(4))
+        half_space() * (1.0 - self.thick.value() / z.powi(4))
     }
 }
 
@@ -90,12 +86,12 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
     let a0 = PiMultiple::new(l.thin[0].clone(), 2);
     let a1 = PiMultiple::new(-&l.thin[1], 2);
     let z_small = 1e-3;
-    let ratio = coefficient(z_small).value / l.thin_at(z_small);
+    let ratio = coefficient(z_small).value() / l.thin_at(z_small);
     let z_big = 1e3;
     let big = coefficient(z_big);
     let z_mid = 100.0;
     let mid = coefficient(z_mid);
-    let measured = (1.0 - mid.value / half_space()) * z_mid.powi(4);
+    let measured = (1.0 - mid.value() / half_space()) * z_mid.powi(4);
     vec![
         Fact {
             key: "thin_limit",
@@ -120,22 +116,22 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
             title: "Thick layer, ζ → ∞ (half-space)".into(),
             text: format!(
                 "C_i(ζ) = (3π²/8)(1 − c/ζ⁴) + (π²/16) m₄/ζ⁵ + O(ζ⁻⁶), c = m₃/6 = {} ± {:.1e}, m₄ = {} ± {:.1e}",
-                format_args!("{:.12}", l.thick.value),
-                l.thick.error,
-                format_args!("{:.10}", l.m4.value),
-                l.m4.error
+                format_args!("{:.12}", l.thick.value()),
+                l.thick.error(),
+                format_args!("{:.10}", l.m4.value()),
+                l.m4.error()
             ),
             latex: format!(
                 "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {}",
-                l.thick.value,
-                latex_sci(l.thick.error)
+                l.thick.value(),
+                latex_sci(l.thick.error())
             ),
-            sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value),
+            sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value()),
             check: Some(format!(
                 "C_i(10³) = {:.12} against 3π²/8 = {:.12}; at ζ = 100, (1 − C_i/(3π²/8))·ζ⁴ = {measured:.4}. The paper's 3π²/8 (1 − 30/ζ⁴) has the right power but the wrong coefficient: 30 = 180/6 is what its approximated kernel gives (1 + u²/2 + cosh u replaced by e^u/2, e^(−u) dropped: 2∫u³(1 + u + u²/2)e^(−u)du = 180), the exact kernel gives m₃/6 = {:.4}. The paper also assigns this limit to ζ → 0; it is ζ → ∞",
-                big.value,
+                big.value(),
                 half_space(),
-                l.thick.value
+                l.thick.value()
             )),
         },
     ]
@@ -177,9 +173,9 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
         vec![
             Quantity::Number(PiMultiple::rational(Rational::zero())),
             Quantity::Numeric {
-                value: c.value,
-                error: c.error,
-                method: c.method.clone(),
+                value: c.value(),
+                error: c.error(),
+                method: c.method().to_string(),
             },
         ],
     )];
@@ -192,8 +188,8 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
             (
                 Column::new("C_i", "C_i(ζ)", "C_i(\\zeta)"),
                 Cell::Estimate {
-                    value: c.value,
-                    error: c.error,
+                    value: c.value(),
+                    error: c.error(),
                 },
             ),
             (
@@ -264,8 +260,8 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
                 vec![
                     Cell::Value(z),
                     Cell::Estimate {
-                        value: c.value,
-                        error: c.error,
+                        value: c.value(),
+                        error: c.error(),
                     },
                     l.thin_cell(z),
                     l.thick_cell(z),
@@ -276,7 +272,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     r.notes = paper_notes();
     r.notes
         .push("an asymptote is shown (—) only where its first correction is below one half".into());
-    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().filter(|c| c.value > 0.0).map(|c| c.error / c.value).fold(0.0, f64::max)));
+    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().filter(|c| c.value() > 0.0).map(|c| c.error() / c.value()).fold(0.0, f64::max)));
     // Asymptotes drawn where they are within a factor 2 of the curve's scale.
     let plot = Plot {
         title: "Incompressible layer: first-order lift coefficient C_i(ζ)".into(),
@@ -290,7 +286,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
                 points: points
                     .iter()
                     .zip(&values)
-                    .map(|(&z, c)| (z, c.value))
+                    .map(|(&z, c)| (z, c.value()))
                     .collect(),
                 style: CurveStyle::Line,
             },
@@ -304,7 +300,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
                 style: CurveStyle::Dashed,
             },
             Curve {
-                label: format!("thick: (3π²/8)(1 − {:.2}/ζ⁴)", l.thick.value),
+                label: format!("thick: (3π²/8)(1 − {:.2}/ζ⁴)", l.thick.value()),
                 points: points
                     .iter()
                     .filter(|&&z| l.thick_at(z) > 0.5 * half_space())

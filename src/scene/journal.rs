@@ -901,7 +901,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         ];
         let agree = pairs
             .iter()
-            .all(|(_, x, n)| (x - n.value).abs() <= n.error + 1e-12 * x.abs());
+            .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
         facts.insert(
             0,
             Fact {
@@ -915,14 +915,14 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                     .map(|(name, x, n)| {
                         format!(
                             "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
-                            n.value,
-                            n.error,
-                            x - n.value
+                            n.value(),
+                            n.error(),
+                            x - n.value()
                         )
                     })
                     .collect::<Vec<_>>()
                     .join("\n  "),
-                latex: format!("C_j = {} \\pm {:.1e}", spectral.value, spectral.error),
+                latex: format!("C_j = {} \\pm {:.1e}", spectral.value(), spectral.error()),
                 sympy: String::new(),
                 check: Some(if agree {
                     "all agree within the spectral bounds".into()
@@ -1086,8 +1086,8 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
             Ok(n) => Cell::Estimate {
-                value: n.force_x[1].value,
-                error: n.force_x[1].error,
+                value: n.force_x[1].value(),
+                error: n.force_x[1].error(),
             },
             Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
             Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
@@ -1111,7 +1111,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let x = if near_contact { 1.0 - ex } else { ex };
         exact_curve.push((x, c));
         if let Ok(n) = &num {
-            spectral_curve.push((x, n.force_x[1].value));
+            spectral_curve.push((x, n.force_x[1].value()));
         }
         small.push((x, a.small));
         contact.push((x, a.contact));

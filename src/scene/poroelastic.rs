@@ -4,7 +4,7 @@ use super::dimensional::{Monomial, Symbol};
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
 use crate::response::PoroelasticLayer;
 use std::f64::consts::PI;
@@ -75,7 +75,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: format!("C_p(γ) = {} − 3/π + (π³/16) γ² + O(γ⁴) = (3π/8)(1 − 8/π²) + …", fast.to_text()),
             latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{3}{\\pi} + \\frac{\\pi^3}{16}\\gamma^2 + O(\\gamma^4)".into(),
             sympy: "3*pi/8 - 3/pi + pi**3/16*gamma**2".into(),
-            check: Some(format!("C_p(10⁻⁴) = {:.12} against 3π/8 − 3/π = {:.12}; agrees with the paper's η → (1 − 8/π²)(1 − α)η (§7)", cs.value, fast_limit())),
+            check: Some(format!("C_p(10⁻⁴) = {:.12} against 3π/8 − 3/π = {:.12}; agrees with the paper's η → (1 − 8/π²)(1 − α)η (§7)", cs.value(), fast_limit())),
         },
         Fact {
             key: "slow_limit",
@@ -83,7 +83,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
             text: "C_p(γ) = 3π/8 − 360/(π⁵ γ²) + O(γ⁻⁴)".into(),
             latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{360}{\\pi^5\\gamma^2} + O(\\gamma^{-4})".into(),
             sympy: "3*pi/8 - 360/(pi**5*gamma**2)".into(),
-            check: Some(format!("C_p(10⁴) = {:.12} against 3π/8 = {:.12}; agrees with the paper's η → (1 − α)η (§7)", cb.value, slow_limit())),
+            check: Some(format!("C_p(10⁴) = {:.12} against 3π/8 = {:.12}; agrees with the paper's η → (1 − α)η (§7)", cb.value(), slow_limit())),
         },
         Fact {
             key: "closed_form",
@@ -134,7 +134,7 @@ fn alpha_parameters(alpha: f64, solid: f64) -> Vec<(&'static str, serde_json::Va
 fn notes() -> Vec<String> {
     let (a, b) = (coefficient(0.1), coefficient(10.0));
     vec![
-        format!("the paper (§7) says that increasing γ increases the gap thickness and lowers the pressure without increasing the asymmetry, \"thus decreasing the lift\". At first order in η the lift INCREASES with γ, strictly and monotonically, from (3π/8)(1 − 8/π²) = {:.6} to 3π/8 = {:.6} (e.g. C_p(0.1) = {:.6}, C_p(10) = {:.6}): the O(γ) gap term 2γ/(1+x²) is even in x and lifts nothing at first order; the change starts at O(γ²) and is positive", fast_limit(), slow_limit(), a.value, b.value),
+        format!("the paper (§7) says that increasing γ increases the gap thickness and lowers the pressure without increasing the asymmetry, \"thus decreasing the lift\". At first order in η the lift INCREASES with γ, strictly and monotonically, from (3π/8)(1 − 8/π²) = {:.6} to 3π/8 = {:.6} (e.g. C_p(0.1) = {:.6}, C_p(10) = {:.6}): the O(γ) gap term 2γ/(1+x²) is even in x and lifts nothing at first order; the change starts at O(γ²) and is positive", fast_limit(), slow_limit(), a.value(), b.value()),
         "C_p is defined here by L = (1 − α) C_p(γ) η, so that it does not depend on α and tends to the thin-layer 3π/8; the paper writes both L = C_p η and a dimensional lift with a separate (1 − α)".into(),
     ]
 }
@@ -159,9 +159,9 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
         vec![
             Quantity::Number(PiMultiple::rational(Rational::zero())),
             Quantity::Numeric {
-                value: l.value,
-                error: l.error,
-                method: l.method.clone(),
+                value: l.value(),
+                error: l.error(),
+                method: l.method().to_string(),
             },
         ],
     )];
@@ -175,7 +175,7 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
         fields: vec![
             (
                 Column::new("value", "C_p(γ)", "C_p(\\gamma)"),
-                Cell::Value(c.value),
+                Cell::Value(c.value()),
             ),
             (
                 // Proved for the small-β expansion, estimated for the quadrature.
@@ -184,7 +184,7 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
                 } else {
                     Column::new("error", "error estimate", "\\text{error estimate}")
                 },
-                Cell::Value(c.error),
+                Cell::Value(c.error()),
             ),
             (
                 Column::new(
@@ -250,17 +250,17 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
                 vec![
                     Cell::Value(g),
                     Cell::Estimate {
-                        value: c.value,
-                        error: c.error,
+                        value: c.value(),
+                        error: c.error(),
                     },
                     Cell::Estimate {
-                        value: solid * c.value,
+                        value: solid * c.value(),
                         // The product rounds unless 1 − α = 1.
-                        error: solid * c.error
+                        error: solid * c.error()
                             + if solid == 1.0 {
                                 0.0
                             } else {
-                                f64::EPSILON * solid * c.value
+                                f64::EPSILON * solid * c.value()
                             },
                     },
                     asymptote(small(g) - fast_limit(), small(g), fast_limit()),
@@ -287,7 +287,7 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
                 points: points
                     .iter()
                     .zip(&values)
-                    .map(|(&g, c)| (g, c.value))
+                    .map(|(&g, c)| (g, c.value()))
                     .collect(),
                 style: CurveStyle::Line,
             },

@@ -3,7 +3,7 @@
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
-use crate::numeric::degenerate::Estimate;
+use crate::value::Estimate;
 use crate::numeric::slider::{slider_lift3, slider_orders};
 use crate::response::{exact_first_order, HalfSpace, Response};
 
@@ -50,14 +50,15 @@ impl SoftSlider {
         };
         // L₃(Y) = L₃(1) − 3L₁² log Y exactly: at large |log Y| this is more precise than the
         // spectral value at Y, whose rounding grows like log² Y; report the smaller error.
-        let linear = Estimate {
-            value: lift3_intercept.value + slope * log_y,
-            error: lift3_intercept.error + 4.0 * f64::EPSILON * (slope * log_y).abs(),
-            method: format!(
+        let linear = Estimate::new(
+            lift3_intercept.value() + slope * log_y,
+            lift3_intercept.error() + 4.0 * f64::EPSILON * (slope * log_y).abs(),
+            lift3_intercept.kind(),
+            format!(
                 "L₃(1) − 3L₁² log Y: the slope is exact (a constant added to the gap rescales the problem), L₃(1) by {}",
-                lift3_intercept.method
+                lift3_intercept.method()
             ),
-        };
+        );
         // The numerical slope from a log Y of at least 1, so that it is not noise over a
         // small difference.
         let (log_y2, other) = if log_y.abs() >= 1.0 {
@@ -65,7 +66,7 @@ impl SoftSlider {
         } else {
             (1000f64.ln(), slider_lift3(1000f64.ln()))
         };
-        let lift3 = if linear.error < spectral.error {
+        let lift3 = if linear.error() < spectral.error() {
             linear
         } else {
             spectral
@@ -75,7 +76,7 @@ impl SoftSlider {
             y,
             first,
             lift1_wavenumber: hs.first_order_lift(),
-            slope_numeric: (other.value - lift3_intercept.value) / log_y2,
+            slope_numeric: (other.value() - lift3_intercept.value()) / log_y2,
             lift3,
             lift3_intercept,
             lift2_grid: grid.lift[2],
@@ -161,9 +162,9 @@ pub fn report(s: &SoftSlider) -> Report {
                 Quantity::Number(l1.clone()),
                 Quantity::Number(PiMultiple::rational(Rational::zero())),
                 Quantity::Numeric {
-                    value: s.lift3.value,
-                    error: s.lift3.error,
-                    method: s.lift3.method.clone(),
+                    value: s.lift3.value(),
+                    error: s.lift3.error(),
+                    method: s.lift3.method().to_string(),
                 },
             ],
         ),
@@ -197,8 +198,8 @@ pub fn report(s: &SoftSlider) -> Report {
             check: Some(format!(
                 "{}; confirmed by the wavenumber integral (π/2)∫k⁴e^(−2k)(2π/k)dk = {:.16} ± {:.1e}",
                 if ok_l1 { "agrees with the paper's 3π²/8 (§5)" } else { "DIFFERS from the paper's 3π²/8" },
-                s.lift1_wavenumber.value,
-                s.lift1_wavenumber.error
+                s.lift1_wavenumber.value(),
+                s.lift1_wavenumber.error()
             )),
         },
         Fact {
@@ -207,19 +208,19 @@ pub fn report(s: &SoftSlider) -> Report {
             text: format!(
                 "L₃(Y) = a + ({}) log Y, a = {:.10} ± {:.1e}; at Y = {}: L₃ = {:.10} ± {:.1e}",
                 slope.to_text(),
-                intercept.value,
-                intercept.error,
+                intercept.value(),
+                intercept.error(),
                 crate::export::number(s.y),
-                s.lift3.value,
-                s.lift3.error
+                s.lift3.value(),
+                s.lift3.error()
             ),
             latex: format!(
                 "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {}",
                 slope.to_latex(),
-                intercept.value,
-                super::incompressible::latex_sci(intercept.error)
+                intercept.value(),
+                super::incompressible::latex_sci(intercept.error())
             ),
-            sympy: format!("{} + ({})*log(Y)", intercept.value, slope.to_sympy()),
+            sympy: format!("{} + ({})*log(Y)", intercept.value(), slope.to_sympy()),
             check: Some(format!(
                 "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
                 slope.to_text(),
@@ -248,15 +249,15 @@ pub fn report(s: &SoftSlider) -> Report {
             (
                 Column::new("L3", "L₃(Y)", "L_3(Y)"),
                 Cell::Estimate {
-                    value: s.lift3.value,
-                    error: s.lift3.error,
+                    value: s.lift3.value(),
+                    error: s.lift3.error(),
                 },
             ),
             (
                 Column::new("intercept", "a = L₃(1)", "a = L_3(1)"),
                 Cell::Estimate {
-                    value: intercept.value,
-                    error: intercept.error,
+                    value: intercept.value(),
+                    error: intercept.error(),
                 },
             ),
             (
@@ -270,10 +271,10 @@ pub fn report(s: &SoftSlider) -> Report {
             (Column::new("log_y", "log Y", "\\log Y"), Cell::Value(ly)),
         ],
     }];
-    let eta_peak = (l1.to_f64() / (-3.0 * s.lift3.value)).sqrt();
+    let eta_peak = (l1.to_f64() / (-3.0 * s.lift3.value())).sqrt();
     r.notes = vec![
         format!("L₂ = 0 and C₁ = 0 are forced by the symmetry x → −x, η → −η; on the spectral grid |L₂| = {:.1e}", s.lift2_grid.abs()),
-        if s.lift3.value < 0.0 {
+        if s.lift3.value() < 0.0 {
             format!("the truncated series L₁η + L₃η³ peaks at η = √(L₁/(−3L₃)) = {eta_peak:.4} for Y = {}; the paper's maximum at η = 0.25 (Y = 1000) comes from its full nonlinear solution, which the two-term series does not reach", crate::export::number(s.y))
         } else {
             "L₃ > 0 at this Y: the truncated series has no maximum".into()

@@ -287,26 +287,26 @@ fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
     let c2 = s.load_constant[2].to_f64();
     eprintln!("L3 {:?} exact {l3}; C2 {:?} exact {c2}", h.lift3, h.load2);
     assert!(
-        (h.lift3.value - l3).abs() <= h.lift3.error,
+        (h.lift3.value() - l3).abs() <= h.lift3.error(),
         "{:?} vs {l3}",
         h.lift3
     );
     assert!(
-        (h.load2.value - c2).abs() <= h.load2.error,
+        (h.load2.value() - c2).abs() <= h.load2.error(),
         "{:?} vs {c2}",
         h.load2
     );
     assert!(
-        h.lift2.value.abs() <= h.lift2.error,
+        h.lift2.value().abs() <= h.lift2.error(),
         "L₂ vanishes: {:?}",
         h.lift2
     );
-    assert!(h.lift3.error < 1e-10 * l3.abs());
+    assert!(h.lift3.error() < 1e-10 * l3.abs());
     for n in [2, 3] {
         let h = asym::numeric::degenerate::higher_orders(n, 128);
         eprintln!("n = {n}: L3 {:?}, C2 {:?}", h.lift3, h.load2);
         assert!(
-            h.lift3.error < 1e-9 * h.lift3.value.abs(),
+            h.lift3.error() < 1e-9 * h.lift3.value().abs(),
             "n = {n}: {:?}",
             h.lift3
         );

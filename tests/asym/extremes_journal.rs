@@ -643,10 +643,10 @@ fn spectral_bounds_cover_the_error_near_contact() {
             ("C₂", t(&f.h.load2), &n.load[2]),
         ] {
             assert!(
-                (exact - num.value).abs() <= num.error,
+                (exact - num.value()).abs() <= num.error(),
                 "{name} at ε = {e}: exact {exact}, spectral {} ± {:.1e}",
-                num.value,
-                num.error
+                num.value(),
+                num.error()
             );
         }
     }

@@ -119,7 +119,7 @@ fn check_poroelastic(gamma: f64) -> f64 {
         .unwrap()
         .lift_coefficient();
     let (r, re) = poroelastic_reference(gamma);
-    within(&format!("C_p(γ = {gamma:e})"), c.value, c.error, r, re)
+    within(&format!("C_p(γ = {gamma:e})"), c.value(), c.error(), r, re)
 }
 
 /// The lift (1 − α)C_p with the solid fraction `solid` = 1 − α.
@@ -131,8 +131,8 @@ fn check_poroelastic_lift(gamma: f64, solid: f64) -> f64 {
     let (r, re) = poroelastic_reference(gamma);
     within(
         &format!("(1 − α)C_p at γ = {gamma:e}, 1 − α = {solid:e}"),
-        l.value,
-        l.error,
+        l.value(),
+        l.error(),
         solid * r,
         solid * re + EPS * solid * r,
     )
@@ -235,7 +235,7 @@ fn check_incompressible(zeta: f64) -> f64 {
     }
     let c = layer.checked_lift_coefficient().unwrap();
     let (r, re) = incompressible_reference(zeta);
-    within(&format!("C_i(ζ = {zeta:e})"), c.value, c.error, r, re)
+    within(&format!("C_i(ζ = {zeta:e})"), c.value(), c.error(), r, re)
 }
 
 fn zeta_edges() -> Vec<f64> {
@@ -262,7 +262,7 @@ fn intercept() -> &'static (f64, f64) {
     static A: OnceLock<(f64, f64)> = OnceLock::new();
     A.get_or_init(|| {
         let a = slider_lift3(0.0);
-        (a.value, a.error)
+        (a.value(), a.error())
     })
 }
 
@@ -276,19 +276,19 @@ fn check_slider(y: f64) -> f64 {
     let reference_error = ae + 4.0 * EPS * (slope * y.ln()).abs();
     let r3 = within(
         &format!("L₃(Y = {y:e})"),
-        l.value,
-        l.error,
+        l.value(),
+        l.error(),
         reference,
         reference_error,
-    ) * l.error
-        / (l.error + reference_error);
+    ) * l.error()
+        / (l.error() + reference_error);
     let l1 = asym::response::HalfSpace::new(y)
         .unwrap()
         .first_order_lift();
     let r1 = within(
         &format!("L₁(Y = {y:e})"),
-        l1.value,
-        l1.error,
+        l1.value(),
+        l1.error(),
         3.0 * PI * PI / 8.0,
         EPS * 4.0,
     );
@@ -384,7 +384,7 @@ fn poroelastic_alpha_near_one_scales_by_the_exact_solid_fraction() {
     let c = PoroelasticLayer::new(1.0, 0.0)
         .unwrap()
         .lift_coefficient()
-        .value;
+        .value();
     for (alpha, solid) in [
         ("0.9999999999999999", 1e-16),
         ("0.99999999999999999", 1e-17),
@@ -425,7 +425,7 @@ fn incompressible_thin_layers_are_right_or_refused_with_the_reason() {
     );
     for z in [1e-6, 1e-30, 1e-100] {
         let c = IncompressibleLayer::new(z).unwrap().lift_coefficient();
-        assert!(c.error < 1e-14 * c.value, "ζ = {z:e}: {c:?}");
+        assert!(c.error() < 1e-14 * c.value(), "ζ = {z:e}: {c:?}");
         check_incompressible(z);
     }
 }

@@ -143,9 +143,9 @@ fn degenerate_coefficients(n: u32) -> (f64, f64, f64, f64) {
     let h = higher_orders(n, 128);
     (
         l1,
-        h.lift2.value,
-        h.lift3.value,
-        h.lift2.error + h.lift3.error,
+        h.lift2.value(),
+        h.lift3.value(),
+        h.lift2.error() + h.lift3.error(),
     )
 }
 

@@ -130,29 +130,29 @@ fn spectral_numerics_agree_with_the_closed_forms_up_to_contact() {
             (&r.load[0], &j.load_constant[0]),
         ] {
             let x = exact.eval_dd(Dd::new(e));
-            let err = (Dd::new(num.value) - x).abs().to_f64();
+            let err = (Dd::new(num.value()) - x).abs().to_f64();
             assert!(
-                err <= num.error,
+                err <= num.error(),
                 "ε = {e}: {} vs {x:?}, bound {}",
-                num.value,
-                num.error
+                num.value(),
+                num.error()
             );
             assert!(
-                num.error <= 1e-9 * x.abs().to_f64(),
+                num.error() <= 1e-9 * x.abs().to_f64(),
                 "ε = {e}: bound {} too loose",
-                num.error
+                num.error()
             );
         }
         // Zero by the η-parity: within their bounds, and the bounds small against the scale.
         for z in [&r.force_x[0], &r.force_z[1], &r.force_x[2], &r.force_z[3]] {
             assert!(
-                z.value.abs() <= z.error,
+                z.value().abs() <= z.error(),
                 "ε = {e}: {} not within {}",
-                z.value,
-                z.error
+                z.value(),
+                z.error()
             );
         }
-        assert!(dd_rel(r.force_x[1].value, j.lift_coefficient().eval_dd(Dd::new(e))) < 1e-12);
+        assert!(dd_rel(r.force_x[1].value(), j.lift_coefficient().eval_dd(Dd::new(e))) < 1e-12);
     }
 }
 
@@ -184,9 +184,9 @@ fn higher_orders_agree_with_the_exact_series_at_small_eccentricity() {
             let v = sum(series, pi);
             // Truncation after ε¹⁷ is below 1e-16 relative here.
             assert!(
-                (num.value - v).abs() <= num.error + 1e-13 * v.abs(),
+                (num.value() - v).abs() <= num.error() + 1e-13 * v.abs(),
                 "ε = {e}: {} vs {v}",
-                num.value
+                num.value()
             );
         }
     }
@@ -208,8 +208,8 @@ fn tilted_eccentricity_is_the_rotated_problem() {
         let fx = fr * phi.cos() - ft * phi.sin();
         let fz = fr * phi.sin() + ft * phi.cos();
         let scale = fr.abs() + ft.abs();
-        assert!((r.force_x[k].value - fx).abs() <= r.force_x[k].error + 1e-13 * scale);
-        assert!((r.force_z[k].value - fz).abs() <= r.force_z[k].error + 1e-13 * scale);
+        assert!((r.force_x[k].value() - fx).abs() <= r.force_x[k].error() + 1e-13 * scale);
+        assert!((r.force_z[k].value() - fz).abs() <= r.force_z[k].error() + 1e-13 * scale);
     }
 }
 
@@ -386,7 +386,7 @@ fn journal_json_contract() {
         assert!(lift[3]["exact"].as_str().unwrap().contains("sqrt(1 - ("));
         let l3 = lift[3]["value"].as_f64().unwrap();
         let n = solve(e, 0.0, &JournalParams::default()).unwrap();
-        assert!((l3 - n.force_x[3].value).abs() <= n.force_x[3].error + 1e-12 * l3.abs());
+        assert!((l3 - n.force_x[3].value()).abs() <= n.force_x[3].error() + 1e-12 * l3.abs());
         for key in ["force_x", "force_z", "load"] {
             assert_eq!(v[key].as_array().unwrap().len(), 4, "{key}");
         }
@@ -552,10 +552,10 @@ fn higher_order_closed_forms_against_series_and_numerics() {
         ] {
             let x = f.eval_eps(e);
             assert!(
-                (x - n.value).abs() <= n.error + 1e-12 * x.abs(),
+                (x - n.value()).abs() <= n.error() + 1e-12 * x.abs(),
                 "ε = {e}: {x} vs {} ± {}",
-                n.value,
-                n.error
+                n.value(),
+                n.error()
             );
         }
     }

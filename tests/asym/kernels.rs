@@ -177,21 +177,21 @@ fn x_space_poroelastic(gamma: f64, nodes: usize) -> f64 {
 fn wavenumber_lift_reproduces_the_exact_thin_layer_and_slider_values() {
     let w = Winkler.first_order_lift();
     assert!(
-        (w.value - 3.0 * PI / 8.0).abs() <= w.error.max(1e-15),
+        (w.value() - 3.0 * PI / 8.0).abs() <= w.error().max(1e-15),
         "{w:?}"
     );
     let s = HalfSpace::default().first_order_lift();
     assert!(
-        (s.value - 3.0 * PI * PI / 8.0).abs() <= s.error.max(4e-15),
+        (s.value() - 3.0 * PI * PI / 8.0).abs() <= s.error().max(4e-15),
         "{s:?}"
     );
     let t = ThinIncompressible.first_order_lift();
     assert!(
-        (t.value - 45.0 * PI / 16.0).abs() <= t.error.max(1e-14),
+        (t.value() - 45.0 * PI / 16.0).abs() <= t.error().max(1e-14),
         "{t:?}"
     );
     for e in [w, s, t] {
-        assert!(e.error < 1e-13, "{e:?}");
+        assert!(e.error() < 1e-13, "{e:?}");
     }
 }
 
@@ -256,15 +256,15 @@ fn incompressible_coefficient_agrees_with_the_x_space_method_at_every_decade() {
     for zeta in ZETAS {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
         let x = x_space_incompressible(zeta);
-        let rel = (c.value - x).abs() / c.value;
+        let rel = (c.value() - x).abs() / c.value();
         assert!(
             rel < 1e-10,
             "ζ = {zeta}: wavenumber {c:?}, x-space {x}, rel {rel:e}"
         );
         // The claimed bound is below the relative target and is not violated.
-        assert!(c.error < 1e-10 * c.value, "ζ = {zeta}: {c:?}");
+        assert!(c.error() < 1e-10 * c.value(), "ζ = {zeta}: {c:?}");
         assert!(
-            (c.value - x).abs() <= c.error + 1e-11 * c.value,
+            (c.value() - x).abs() <= c.error() + 1e-11 * c.value(),
             "ζ = {zeta}: {c:?} vs {x}"
         );
     }
@@ -284,8 +284,8 @@ fn incompressible_coefficient_matches_30_digit_reference_values() {
         (1e3, 3.70110165031629693145098858922),
     ] {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
-        let err = (c.value - reference).abs();
-        assert!(err <= c.error, "ζ = {zeta}: {c:?}, true error {err:e}");
+        let err = (c.value() - reference).abs();
+        assert!(err <= c.error(), "ζ = {zeta}: {c:?}, true error {err:e}");
         assert!(err < 1e-12 * reference, "ζ = {zeta}: {err:e}");
     }
 }
@@ -304,37 +304,37 @@ fn incompressible_limits_at_both_ends() {
     let c = IncompressibleLayer::new(1e-3)
         .unwrap()
         .lift_coefficient()
-        .value;
+        .value();
     assert!((c / (4.0 * PI / 3.0 * 1e-9) / (45.0 * PI / 16.0) - 1.0).abs() < 3e-5);
     assert_eq!(a[1], Rational::ratio(-189, 2));
     for zeta in [1e-3, 3e-3, 1e-2] {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
         let three = thin_expansion(zeta, 2);
         let next = (a[2].to_f64() * zeta.powi(7) * PI * PI).abs();
-        assert!((c.value - three).abs() < 2.0 * next + c.error, "ζ = {zeta}");
+        assert!((c.value() - three).abs() < 2.0 * next + c.error(), "ζ = {zeta}");
         // …and the two-term law alone is off by about the third term.
         assert!(
-            (c.value - 15.0 * PI * PI / 4.0 * zeta.powi(3)).abs()
+            (c.value() - 15.0 * PI * PI / 4.0 * zeta.powi(3)).abs()
                 > 0.5 * 94.5 * PI * PI * zeta.powi(5)
         );
     }
     // Thick, ζ → ∞: 3π²/8 (1 − (m₃/6)/ζ⁴) + O(ζ⁻⁵), m₃/6 = 25.0636…, not the paper's 30.
     let m3 = incompressible::thick_moment(3);
     assert!(
-        (m3.value / 6.0 - 25.063_660_158_376_08).abs() < 1e-12,
+        (m3.value() / 6.0 - 25.063_660_158_376_08).abs() < 1e-12,
         "{m3:?}"
     );
-    assert!(m3.error < 1e-11);
+    assert!(m3.error() < 1e-11);
     for zeta in [100.0, 1e3] {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
         let approx = thick_expansion(zeta, 2);
         let next = 200.0 * PI * PI * 1e3 / zeta.powi(7);
         assert!(
-            (c.value - approx).abs() < next + c.error,
+            (c.value() - approx).abs() < next + c.error(),
             "ζ = {zeta}: {} vs {approx}",
-            c.value
+            c.value()
         );
-        let coefficient = (1.0 - c.value / (3.0 * PI * PI / 8.0)) * zeta.powi(4);
+        let coefficient = (1.0 - c.value() / (3.0 * PI * PI / 8.0)) * zeta.powi(4);
         assert!(
             (coefficient - 25.06).abs() < 0.2 * 1e3 / zeta,
             "ζ = {zeta}: {coefficient}"
@@ -393,7 +393,7 @@ fn incompressible_kernel_neither_cancels_nor_overflows() {
     assert!(IncompressibleLayer::new(1e6)
         .unwrap()
         .lift_coefficient()
-        .value
+        .value()
         .is_finite());
 }
 
@@ -404,12 +404,12 @@ fn poroelastic_coefficient_agrees_with_the_x_space_memory_integral() {
             .unwrap()
             .lift_coefficient();
         let x = x_space_poroelastic(gamma, 600);
-        let rel = (c.value - x).abs() / c.value;
+        let rel = (c.value() - x).abs() / c.value();
         assert!(
             rel < 1e-10,
             "γ = {gamma}: wavenumber {c:?}, x-space {x}, rel {rel:e}"
         );
-        assert!(c.error < 1e-10 * c.value, "γ = {gamma}: {c:?}");
+        assert!(c.error() < 1e-10 * c.value(), "γ = {gamma}: {c:?}");
     }
 }
 
@@ -428,8 +428,8 @@ fn poroelastic_coefficient_matches_30_digit_reference_values() {
         let c = PoroelasticLayer::new(gamma, 0.0)
             .unwrap()
             .lift_coefficient();
-        let err = (c.value - reference).abs();
-        assert!(err <= c.error, "γ = {gamma}: {c:?}, true error {err:e}");
+        let err = (c.value() - reference).abs();
+        assert!(err <= c.error(), "γ = {gamma}: {c:?}, true error {err:e}");
     }
 }
 
@@ -454,9 +454,9 @@ fn poroelastic_closed_form_in_sine_and_cosine_integrals() {
             .unwrap()
             .lift_coefficient();
         assert!(
-            (c.value - closed).abs() < 1e-12,
+            (c.value() - closed).abs() < 1e-12,
             "γ = {gamma}: {} vs {closed}",
-            c.value
+            c.value()
         );
     }
 }
@@ -467,12 +467,12 @@ fn poroelastic_limits_and_monotonicity() {
     // γ = 0 exactly: the kernel is (1 − 8/π²) p, a rescaled Winkler layer.
     let fast = c(0.0);
     assert!(
-        (fast.value - (3.0 * PI / 8.0 - 3.0 / PI)).abs() < 1e-15,
+        (fast.value() - (3.0 * PI / 8.0 - 3.0 / PI)).abs() < 1e-15,
         "{fast:?}"
     );
     assert!((poroelastic::fast_limit() - 3.0 * PI / 8.0 * (1.0 - 8.0 / (PI * PI))).abs() < 1e-15);
     for g in [1e-4, 1e-3, 1e-2] {
-        let e = (c(g).value - poroelastic::small_gamma_expansion(g)).abs();
+        let e = (c(g).value() - poroelastic::small_gamma_expansion(g)).abs();
         let b = g * PI * PI / 4.0;
         assert!(
             e < 10.0 * b.powi(6) * (1.0 - b.ln()) + 1e-15,
@@ -480,21 +480,21 @@ fn poroelastic_limits_and_monotonicity() {
         );
     }
     for g in [1e2, 1e3, 1e4] {
-        let e = (c(g).value - poroelastic::large_gamma_expansion(g, 3)).abs();
+        let e = (c(g).value() - poroelastic::large_gamma_expansion(g, 3)).abs();
         let b = g * PI * PI / 4.0;
         assert!(e < 1e5 / b.powi(8) + 1e-15, "γ = {g}: {e:e}");
     }
     // Strictly increasing in γ: the paper's "increasing γ … decreasing the lift" does not hold.
-    let mut last = fast.value;
+    let mut last = fast.value();
     for i in -40..=40 {
         let g = 10f64.powf(i as f64 / 10.0);
-        let v = c(g).value;
+        let v = c(g).value();
         assert!(v > last, "γ = {g}");
         last = v;
     }
     // (1 − α) scales the lift.
     let l = PoroelasticLayer::new(1.0, 0.3).unwrap().lift();
-    assert!((l.value - 0.7 * c(1.0).value).abs() < 1e-15);
+    assert!((l.value() - 0.7 * c(1.0).value()).abs() < 1e-15);
 }
 
 #[test]
@@ -622,25 +622,25 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
         .map(|&ly| slider_lift3(ly))
         .collect();
     for (e, ly) in l.iter().zip([0.0, 3.0, 1000f64.ln()]).skip(1) {
-        let predicted = l[0].value + slope * ly;
+        let predicted = l[0].value() + slope * ly;
         assert!(
-            (e.value - predicted).abs() <= e.error + l[0].error,
+            (e.value() - predicted).abs() <= e.error() + l[0].error(),
             "log Y = {ly}: {e:?} vs {predicted}"
         );
     }
     // The bound covers the change to a finer grid.
     for e in &l {
-        assert!(e.error < 1e-7 * e.value.abs(), "{e:?}");
+        assert!(e.error() < 1e-7 * e.value().abs(), "{e:?}");
     }
     let finer = slider_orders(0.0, 4096).lift[3];
     assert!(
-        (finer - l[0].value).abs() <= l[0].error,
+        (finer - l[0].value()).abs() <= l[0].error(),
         "{finer} vs {:?}",
         l[0]
     );
     // Y = 1000, the paper's value.
-    assert!((l[2].value + 355.835_325_5).abs() < 1e-6, "{:?}", l[2]);
-    assert!((l[0].value + 71.964_850_569).abs() < 2e-9, "{:?}", l[0]);
+    assert!((l[2].value() + 355.835_325_5).abs() < 1e-6, "{:?}", l[2]);
+    assert!((l[0].value() + 71.964_850_569).abs() < 2e-9, "{:?}", l[0]);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -749,7 +749,7 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
     let l1 = &v["lift"][1];
     assert!(l1["exact"].is_null());
     let direct = IncompressibleLayer::new(1.0).unwrap().lift_coefficient();
-    assert_eq!(l1["value"].as_f64().unwrap(), direct.value);
+    assert_eq!(l1["value"].as_f64().unwrap(), direct.value());
     assert!(l1["error"].as_f64().unwrap() > 0.0 && l1["error"].as_f64().unwrap() < 1e-12);
     assert_eq!(v["lift"][0]["error"].as_f64(), Some(0.0));
 

@@ -81,7 +81,7 @@ fn degenerate_n2_matches_first_and_third_order() {
     let d = DegenerateFirstOrder::derive(2).unwrap();
     let l1 = d.lift[1][0].to_f64();
     let h = asym::numeric::degenerate::higher_orders_adaptive(2);
-    let l3 = h.lift3.value;
+    let l3 = h.lift3.value();
     let gap = RigidGap::degenerate(2).unwrap();
     let params = RefinedParams {
         rigid_gap: gap,
