@@ -6,7 +6,7 @@
 //! $h_0 = 1 + x^{2n}$: spectrally accurate in $\theta = \arctan x$. The error is an estimate,
 //! the change between $N$ and $2N$ nodes (the finer value is reported) plus a rounding floor.
 
-use super::grid_series::{series_on, GridKernel, PowerContact, ThetaGrid};
+use super::grid_series::{series_on, GridKernel, PowerContact, SpectralGrid};
 use crate::value::Estimate;
 
 /// $L_2$, $L_3$ and $C_2$ for $h_0 = 1 + x^{2n}$ (not the journal's
@@ -21,7 +21,7 @@ pub struct DegenerateHigherOrders {
 /// $(L_2, L_3, C_2)$ on one grid of `nodes` nodes.
 fn orders(n: u32, nodes: usize) -> [f64; 3] {
     let s = series_on(
-        &ThetaGrid::new(nodes),
+        &SpectralGrid::new(nodes),
         &PowerContact { n },
         &GridKernel::Winkler,
         3,

@@ -33,7 +33,7 @@ use std::f64::consts::PI;
 /// Samples of smooth $\pi$-periodic functions of $\theta = \arctan x$ at the midpoint nodes,
 /// with the FFT operations of the spectral method.
 #[derive(Clone, Debug)]
-pub struct ThetaGrid {
+pub struct SpectralGrid {
     pub(crate) n: usize,
     /// The node spacing $\pi/N$ (the trapezoid weight).
     h: f64,
@@ -51,15 +51,15 @@ pub struct ThetaGrid {
     shift: Vec<Complex64>,
 }
 
-impl ThetaGrid {
+impl SpectralGrid {
     /// `n` midpoint nodes; `n` must be a power of 2, at least 4.
-    pub fn new(n: usize) -> ThetaGrid {
+    pub fn new(n: usize) -> SpectralGrid {
         assert!(
             n.is_power_of_two() && n >= 4,
             "the θ grid needs a power of 2 ≥ 4 nodes, not {n}"
         );
         let h = PI / n as f64;
-        let mut g = ThetaGrid {
+        let mut g = SpectralGrid {
             n,
             h,
             x: Vec::with_capacity(n),
@@ -158,6 +158,28 @@ impl ThetaGrid {
         }
         self.values_vanishing_at_infinity(&c)
     }
+    /// $df/dx = \cos^2\theta\,df/d\theta$ (spectral in $\theta$).
+    pub fn derivative(&self, f: &[f64]) -> Vec<f64> {
+        let mut c = self.coefficients(f);
+        for (v, &k) in c.iter_mut().zip(&self.wave) {
+            *v *= Complex64::new(0.0, 2.0 * k as f64);
+        }
+        self.values_less(&c, 0.0)
+            .into_iter()
+            .zip(&self.t)
+            .map(|(d, c2)| d * c2)
+            .collect()
+    }
+    /// The trigonometric interpolant of the samples `f` at the point `x` (off the nodes: to
+    /// compare grids whose nodes differ).
+    pub fn interpolate(&self, f: &[f64], x: f64) -> f64 {
+        let c = self.coefficients(f);
+        let th = x.atan();
+        c.iter()
+            .zip(&self.wave)
+            .map(|(v, &k)| (v * Complex64::from_polar(1.0, 2.0 * k as f64 * th)).re)
+            .sum()
+    }
     /// The Hilbert transform on the line, $\frac1\pi\,\mathrm{p.v.}\!\int F(y)/(x-y)\,dy$: the
     /// conjugate function on the circle (the Cayley map $x = \tan\theta$ sends the upper
     /// half-plane to the disc with $w = -e^{2i\theta}$), $\mathcal H \to -i\,\mathrm{sgn}\,k$,
@@ -199,10 +221,10 @@ impl ThetaGrid {
     }
 }
 
-impl ThetaGrid {
+impl SpectralGrid {
     /// $K_Y[p]$ from $p$ and $p'$ at the nodes, for $p$ decaying faster than $1/x$.
     ///
-    /// Same operator as [`ThetaGrid::half_space`], arranged so that rounding is not amplified:
+    /// Same operator as [`SpectralGrid::half_space`], arranged so that rounding is not amplified:
     /// there the coefficients of $p\sec^2\theta$ carry the absolute rounding of $p$ (from its own
     /// antiderivative) times $\sec^2\theta \sim N^2$ at the end nodes, an error $\sim\epsilon N\log N$
     /// in every value of $K_Y[p]$ that then compounds from order to order (measured: $10^{-10}$
@@ -264,7 +286,7 @@ impl ThetaGrid {
 /// What the grid engine needs of a contact: $t = 1/h_0$ at the nodes.
 pub trait GridContact {
     /// $t = 1/h_0(x_j)$, computed without overflow at the far nodes.
-    fn inverse_gap(&self, grid: &ThetaGrid) -> Vec<f64>;
+    fn inverse_gap(&self, grid: &SpectralGrid) -> Vec<f64>;
 }
 
 /// The contact $h_0 = 1 + x^{2n}$ (the parabola at $n = 1$, the degenerate contacts of §4).
@@ -274,7 +296,7 @@ pub struct PowerContact {
 }
 
 impl GridContact for PowerContact {
-    fn inverse_gap(&self, grid: &ThetaGrid) -> Vec<f64> {
+    fn inverse_gap(&self, grid: &SpectralGrid) -> Vec<f64> {
         let two_n = 2 * self.n as i32;
         grid.x
             .iter()
@@ -295,7 +317,7 @@ impl GridContact for PowerContact {
 pub trait GridResponse {
     /// $K[p]$ from $p$ and $p'$ at the nodes ($p'$ is computed pointwise by the engine, to full
     /// relative precision where $p$ is small; an action may use either).
-    fn act_on_grid(&self, grid: &ThetaGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64>;
+    fn act_on_grid(&self, grid: &SpectralGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64>;
 }
 
 /// The responses with a grid action here.
@@ -308,7 +330,7 @@ pub enum GridKernel {
 }
 
 impl GridResponse for GridKernel {
-    fn act_on_grid(&self, grid: &ThetaGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64> {
+    fn act_on_grid(&self, grid: &SpectralGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64> {
         match *self {
             GridKernel::HalfSpace { log_y } => grid.half_space_from_slope(pressure, slope, log_y),
             GridKernel::Winkler => pressure.to_vec(),
@@ -317,13 +339,13 @@ impl GridResponse for GridKernel {
 }
 
 impl GridResponse for crate::response::Winkler {
-    fn act_on_grid(&self, _grid: &ThetaGrid, pressure: &[f64], _slope: &[f64]) -> Vec<f64> {
+    fn act_on_grid(&self, _grid: &SpectralGrid, pressure: &[f64], _slope: &[f64]) -> Vec<f64> {
         pressure.to_vec()
     }
 }
 
 impl GridResponse for crate::response::HalfSpace {
-    fn act_on_grid(&self, grid: &ThetaGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64> {
+    fn act_on_grid(&self, grid: &SpectralGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64> {
         grid.half_space_from_slope(pressure, slope, self.y().ln())
     }
 }
@@ -359,13 +381,13 @@ pub fn grid_series(
     order: usize,
     nodes: usize,
 ) -> GridSeries {
-    let grid = ThetaGrid::new(nodes);
+    let grid = SpectralGrid::new(nodes);
     series_on(&grid, contact, response, order)
 }
 
 /// [`grid_series`] on a given grid.
 pub fn series_on(
-    grid: &ThetaGrid,
+    grid: &SpectralGrid,
     contact: &(impl GridContact + ?Sized),
     response: &(impl GridResponse + ?Sized),
     order: usize,

@@ -2,18 +2,18 @@
 //! $K_Y[p](x) = \int p(x')\log\frac{Y}{(x-x')^2}dx'$.
 //!
 //! The expansion is the grid engine's ([`super::grid_series`]) on $h_0 = 1 + x^2$ with the
-//! half-space's grid action ([`ThetaGrid::half_space`]: the Hilbert transform on the line as the
+//! half-space's grid action ([`SpectralGrid::half_space`]: the Hilbert transform on the line as the
 //! conjugate function on the circle), and $L_3 = -\int x\,p_3'\,dx$. The terms carrying
 //! $\log(1+x^2) = -2\log\cos\theta$ are only finitely smooth at $\theta = \pm\pi/2$, so
 //! convergence is algebraic (fast: they come with high powers of $\cos\theta$); the error
 //! estimate is the change to the neighbouring grids plus a rounding floor.
 
 pub use super::grid_series::GridKernel;
-use super::grid_series::{series_on, PowerContact, ThetaGrid};
+use super::grid_series::{series_on, PowerContact, SpectralGrid};
 use crate::value::Estimate;
 
 /// The slider's grid: the solver below uses its $t = 1/(1+x^2)$ and its half-space action.
-type Grid = ThetaGrid;
+type Grid = SpectralGrid;
 
 /// $L_1$, $L_2$, $L_3$ (and $C_1$, $C_2$) of the slider on an $N$-node grid.
 #[derive(Clone, Debug)]

@@ -8,6 +8,7 @@ mod extremes_journal;
 mod extremes_kernels;
 mod extremes_solver;
 mod gap_function;
+mod grid_series;
 mod independent;
 mod journal;
 mod kernels;
