@@ -50,22 +50,21 @@ pub fn expansion_orders(kernel: GridKernel, n: usize) -> SliderOrders {
     }
 }
 
-/// $L_3$ at $\log Y$ = `log_y` with an error estimate, from $N = 1024$ nodes.
+/// $L_3$ at $\log Y$ = `log_y` with an error estimate, from $N = 2048$ nodes.
 ///
-/// Past $N \approx 1000$ rounding (amplified by $\sec^2\theta$ near the ends) is as large as
-/// the truncation error, so the estimate is the larger change to the neighbouring grids
-/// ($512$ and $2048$ nodes) plus a rounding floor. The floor grows like $\log^2 Y$: the order-3
-/// equation carries $h_2^2$-like products with $h_2 \ni L_1\log Y$ that cancel exactly (L₃ is
-/// linear in $\log Y$) but round at their own size; measured, the rounding reaches
-/// $3\cdot10^{-14}(1+|\log Y|)^2$ (7e-9 at $\log Y = -454$, where the grid change is 1e-9).
+/// The estimate is the larger change to the neighbouring grids ($1024$ and $4096$ nodes) plus a
+/// rounding floor $10^{-13}(1 + |L_3|)$. Measured against the exact law
+/// $L_3(Y) = L_3(1) - \frac{27\pi^4}{64}\log Y$ over $|\log Y| \le 745$: the truncation error at
+/// $N = 1024$ is below $10^{-11}$, and the rounding at $N \le 4096$ is below $2\cdot10^{-14}|L_3|$
+/// (it grows with $|\log Y|$ through $L_3$: the order-3 products carry $h_2 \ni L_1\log Y$).
 pub fn slider_lift3(log_y: f64) -> Estimate {
     let l = |n: usize| slider_orders(log_y, n).lift[3];
-    let (a, b, c) = (l(512), l(1024), l(2048));
-    let floor = 1e-13 * (1.0 + b.abs()).max((1.0 + log_y.abs()).powi(2));
+    let (a, b, c) = (l(1024), l(2048), l(4096));
+    let floor = 1e-13 * (1.0 + b.abs());
     Estimate::estimate(
         b,
         (b - a).abs().max((c - b).abs()) + floor,
-        "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 1024 (error: largest change to N = 512 and N = 2048, plus a rounding floor)",
+        "Fourier spectral in θ = arctan x (Hilbert transform as the conjugate function), N = 2048 (error: largest change to N = 1024 and N = 4096, plus a rounding floor)",
     )
 }
 

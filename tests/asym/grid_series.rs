@@ -142,3 +142,4 @@ fn degenerate_higher_orders_reach_the_target_for_every_n() {
         assert!(h.lift2.value().abs() <= h.lift2.error(), "n = {n}: {:?}", h.lift2);
     }
 }
+

@@ -628,11 +628,11 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
             "log Y = {ly}: {e:?} vs {predicted}"
         );
     }
-    // The bound covers the change to a finer grid.
+    // The estimate covers the change to a grid finer than any of its three.
     for e in &l {
         assert!(e.error() < 1e-7 * e.value().abs(), "{e:?}");
     }
-    let finer = slider_orders(0.0, 4096).lift[3];
+    let finer = slider_orders(0.0, 16384).lift[3];
     assert!(
         (finer - l[0].value()).abs() <= l[0].error(),
         "{finer} vs {:?}",
