@@ -1,9 +1,12 @@
-//! First-order lift and torque of the degenerate contacts for every n = 1..50 together.
+//! First-order lift and torque of the degenerate contacts for every n = 1..50 together, and the
+//! higher orders L₂, L₃, C₂ from the grid engine (adaptive to 1e-10) at n = 2, 4, 8.
 //!
 //! `cargo bench --bench degenerate` (and `--features gmp`).
 
+use asym::numeric::degenerate::higher_orders_adaptive;
 use asym::perturb::degenerate::DegenerateFirstOrder;
 use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
 
 fn all_n(c: &mut Criterion) {
     c.bench_function("degenerate/first_order_n_1_to_50", |b| {
@@ -15,5 +18,13 @@ fn all_n(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, all_n);
+fn higher_orders(c: &mut Criterion) {
+    for n in [2u32, 4, 8] {
+        c.bench_function(&format!("degenerate/higher_orders_adaptive_n_{n}"), |b| {
+            b.iter(|| higher_orders_adaptive(black_box(n)))
+        });
+    }
+}
+
+criterion_group!(benches, all_n, higher_orders);
 criterion_main!(benches);

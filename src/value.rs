@@ -60,6 +60,7 @@ impl Estimate {
         Estimate::new(value, error, ErrorKind::Bound, method)
     }
     /// `value` with an estimated (unproved) `error`.
+    #[allow(clippy::self_named_constructors)]
     pub fn estimate(value: f64, error: f64, method: impl Into<String>) -> Estimate {
         Estimate::new(value, error, ErrorKind::Estimate, method)
     }

@@ -417,9 +417,9 @@ pub fn series_on(
             g.push(gk);
             // Miller: k G_k = Σ_{j=1}^{k} (4j − k) g_j G_{k−j}.
             let mut gcube = vec![0.0; m];
-            for j in 1..=k {
+            for (j, gj) in g.iter().enumerate().skip(1) {
                 let w = (4 * j) as f64 - k as f64;
-                for ((c, a), b) in gcube.iter_mut().zip(&g[j]).zip(&cube[k - j]) {
+                for ((c, a), b) in gcube.iter_mut().zip(gj).zip(&cube[k - j]) {
                     *c += w * a * b;
                 }
             }
@@ -427,8 +427,8 @@ pub fn series_on(
             gcube.iter_mut().for_each(|c| *c /= kf);
             cube.push(gcube);
             let mut rest: Vec<f64> = g[k].iter().zip(&t2).map(|(a, b)| -6.0 * a * b).collect();
-            for j in 1..=k {
-                for ((r, a), b) in rest.iter_mut().zip(&cube[j]).zip(&out.slope[k - j]) {
+            for (j, cj) in cube.iter().enumerate().skip(1) {
+                for ((r, a), b) in rest.iter_mut().zip(cj).zip(&out.slope[k - j]) {
                     *r -= a * b;
                 }
             }

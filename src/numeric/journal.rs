@@ -21,8 +21,8 @@
 //! rounding plateau (relative changes ~1e-10) before the tolerance: once the changes stop
 //! falling geometrically below $10^{-8}$, the bound is twice the larger of the last two changes.
 
-use crate::value::Estimate;
 use super::fft::fft;
+use crate::value::Estimate;
 use num_complex::Complex64;
 use std::f64::consts::PI;
 

@@ -27,8 +27,8 @@
 
 use super::{check, ParameterError, Response};
 use crate::exact::Rational;
-use crate::value::Estimate;
 use crate::numeric::wavenumber::gauss_legendre_f64;
+use crate::value::Estimate;
 use std::f64::consts::PI;
 
 /// An incompressible layer of relative thickness $\zeta$.

@@ -8,8 +8,8 @@ use crate::exact::Rational;
 use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
 use crate::numeric::degenerate::higher_orders_adaptive;
-use crate::value::Estimate;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
+use crate::value::Estimate;
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
     Parts {

@@ -3,9 +3,9 @@
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
-use crate::value::Estimate;
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
+use crate::value::Estimate;
 use std::f64::consts::PI;
 
 fn half_space() -> f64 {

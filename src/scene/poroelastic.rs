@@ -4,9 +4,9 @@ use super::dimensional::{Monomial, Symbol};
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
-use crate::value::Estimate;
 use crate::response::poroelastic::{fast_limit, slow_limit, SERIES_BELOW_BETA};
 use crate::response::PoroelasticLayer;
+use crate::value::Estimate;
 use std::f64::consts::PI;
 
 fn coefficient(gamma: f64) -> Estimate {

@@ -3,9 +3,9 @@
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
 use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
-use crate::value::Estimate;
 use crate::numeric::slider::{slider_lift3, slider_orders};
 use crate::response::{exact_first_order, HalfSpace, Response};
+use crate::value::Estimate;
 
 /// What the slider scene derives: the exact first order and the numeric third order.
 pub struct SoftSlider {

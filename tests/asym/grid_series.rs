@@ -72,7 +72,10 @@ fn pressures_converge_spectrally() {
                 .fold(0.0, f64::max)
         };
         for k in 0..=3 {
-            let errs: Vec<f64> = [8usize, 16, 32, 64, 128].iter().map(|&m| error(m, k)).collect();
+            let errs: Vec<f64> = [8usize, 16, 32, 64, 128]
+                .iter()
+                .map(|&m| error(m, k))
+                .collect();
             eprintln!("n = {n}, p_{k}: max errors at N = 8, 16, 32, 64, 128: {errs:?}");
             for w in errs.windows(2) {
                 if w[0] > 1e-10 {
@@ -139,7 +142,10 @@ fn degenerate_higher_orders_reach_the_target_for_every_n() {
             "n = {n}: {:?}",
             h.lift3
         );
-        assert!(h.lift2.value().abs() <= h.lift2.error(), "n = {n}: {:?}", h.lift2);
+        assert!(
+            h.lift2.value().abs() <= h.lift2.error(),
+            "n = {n}: {:?}",
+            h.lift2
+        );
     }
 }
-

@@ -152,7 +152,12 @@ fn spectral_numerics_agree_with_the_closed_forms_up_to_contact() {
                 z.error()
             );
         }
-        assert!(dd_rel(r.force_x[1].value(), j.lift_coefficient().eval_dd(Dd::new(e))) < 1e-12);
+        assert!(
+            dd_rel(
+                r.force_x[1].value(),
+                j.lift_coefficient().eval_dd(Dd::new(e))
+            ) < 1e-12
+        );
     }
 }
 

@@ -311,7 +311,10 @@ fn incompressible_limits_at_both_ends() {
         let c = IncompressibleLayer::new(zeta).unwrap().lift_coefficient();
         let three = thin_expansion(zeta, 2);
         let next = (a[2].to_f64() * zeta.powi(7) * PI * PI).abs();
-        assert!((c.value() - three).abs() < 2.0 * next + c.error(), "ζ = {zeta}");
+        assert!(
+            (c.value() - three).abs() < 2.0 * next + c.error(),
+            "ζ = {zeta}"
+        );
         // …and the two-term law alone is off by about the third term.
         assert!(
             (c.value() - 15.0 * PI * PI / 4.0 * zeta.powi(3)).abs()
