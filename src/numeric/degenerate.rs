@@ -29,10 +29,9 @@ fn orders(n: u32, nodes: usize) -> [f64; 3] {
     [s.lift[2], s.lift[3], s.load[2]]
 }
 
-/// The most nodes [`higher_orders_adaptive`] doubles to. Rounding, amplified by $\sec^2\theta$
-/// near the ends, grows like $N$ (measured: about $10^{-16}N|L_3|$), so the change between two
-/// grids stops falling near $2^{16}$ nodes; the sharp knee of $h_0$ at $|x| = 1$ for large $n$
-/// needs $N$ of order $100n$ for $10^{-10}$.
+/// The most nodes [`higher_orders_adaptive`] doubles to. Measured, every accepted $n \le 200$
+/// reaches the $10^{-10}$ target by $N = 8192$ (the knee of $h_0$ at $|x| = 1$ sharpens with $n$:
+/// $n = 200$ needs $8192$, $n \le 12$ at most $1024$); the cap only bounds the work.
 pub const MAX_NODES: usize = 1 << 16;
 
 fn estimate(coarse: [f64; 3], fine: [f64; 3], nodes: usize) -> DegenerateHigherOrders {

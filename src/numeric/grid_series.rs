@@ -13,7 +13,7 @@
 //! ## The grid
 //! With $x = \tan\theta$ every term is a $\pi$-periodic function of $\theta$, sampled at the $N$
 //! midpoints $\theta_j = -\frac\pi2 + (j+\frac12)\frac\pi N$ ($N$ a power of 2) and handled in its
-//! Fourier series in $e^{2ik\theta}$ by the FFT ([`super::fft`]): integrals over the line are
+//! Fourier series in $e^{2ik\theta}$ by the radix-2 FFT of `numeric::fft`: integrals over the line are
 //! trapezoid sums of $f\sec^2\theta$, antiderivatives divide the coefficients of $f\sec^2\theta$
 //! by $2ik$. For a contact $h_0 = 1 + x^{2n}$ and a response that keeps the terms smooth
 //! (Winkler) the convergence is spectral; the half-space's $\log(1+x^2)$ terms are only finitely
@@ -22,9 +22,12 @@
 //!
 //! ## The seams
 //! A contact enters only through $t = 1/h_0$ at the nodes ([`GridContact`]); a response only
-//! through its action on grid samples ([`GridResponse`]). `src/contact.rs` and the `Response`
-//! trait (the exact engine's) are expected to provide these; until they are merged this module
-//! implements them for $h_0 = 1 + x^{2n}$ ([`PowerContact`]) and for [`GridKernel`].
+//! through its action on grid samples ([`GridResponse`]), which receives $p_k$ and the pointwise
+//! $p_k'$: the half-space action needs $p'$ to keep its rounding at the level of the samples
+//! ([`SpectralGrid::half_space_from_slope`]). This module implements them for
+//! $h_0 = 1 + x^{2n}$ ([`PowerContact`], to become `contact::DegenerateContact`) and for
+//! [`GridKernel`], [`crate::response::Winkler`] and [`crate::response::HalfSpace`] (to become the
+//! responses' own grid hook).
 
 use super::fft::fft;
 use num_complex::Complex64;
@@ -191,7 +194,9 @@ impl SpectralGrid {
         }
         self.values_vanishing_at_infinity(&c)
     }
-    /// The half-space kernel $K_Y[f](x) = \int f(x')\log\frac{Y}{(x-x')^2}dx'$ at the nodes.
+    /// The half-space kernel $K_Y[f](x) = \int f(x')\log\frac{Y}{(x-x')^2}dx'$ at the nodes, from
+    /// $f$ alone (for a function given by its samples; the expansion uses
+    /// [`SpectralGrid::half_space_from_slope`], whose rounding does not grow with $N$).
     ///
     /// For a zero-mean $f = F'$, $K[f] = -2\pi\,\mathcal H[F]$ (symbol $2\pi/|k|$); in the
     /// coefficients of $f\sec^2\theta$ the antiderivative ($1/2ik$) and the conjugate function
