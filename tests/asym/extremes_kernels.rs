@@ -271,7 +271,7 @@ fn check_slider(y: f64) -> f64 {
     let &(a, ae) = intercept();
     let slope = -27.0 * PI.powi(4) / 64.0;
     let reference = a + slope * y.ln();
-    // The reference carries L₃(1)'s own error (4.7e-10), as large as L₃(Y)'s: the ratio is
+    // The reference carries L₃(1)'s own error (1.3e-11), as large as L₃(Y)'s: the ratio is
     // to the two together.
     let reference_error = ae + 4.0 * EPS * (slope * y.ln()).abs();
     let r3 = within(
