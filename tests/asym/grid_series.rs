@@ -149,3 +149,25 @@ fn degenerate_higher_orders_reach_the_target_for_every_n() {
         );
     }
 }
+
+/// The grid's spectral derivative (offered to responses acting on the grid) against the
+/// engine's pointwise $p_k'$, and its integral against the lift by parts.
+#[test]
+fn spectral_derivative_matches_the_pointwise_slope() {
+    let grid = SpectralGrid::new(256);
+    let s = asym::numeric::grid_series::series_on(
+        &grid,
+        &PowerContact { n: 2 },
+        &GridKernel::Winkler,
+        3,
+    );
+    for k in 0..=3 {
+        let d = grid.derivative(&s.pressure[k]);
+        let scale = s.slope[k].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (a, b) in d.iter().zip(&s.slope[k]) {
+            assert!((a - b).abs() < 1e-11 * scale, "p_{k}': {a} vs {b}");
+        }
+        let l = grid.integral(&s.pressure[k]);
+        assert!((l - s.lift[k]).abs() < 1e-12 * (1.0 + l.abs()), "L_{k}");
+    }
+}
