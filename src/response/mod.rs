@@ -11,7 +11,8 @@
 //!   half-space (soft slider) on the cylinder's $E(t) + x\,O(t)$ — which the one exact recursion
 //!   ([`crate::perturb::recursion`]) runs on, and [`exact_first_order`] takes $C_1$, $p_1$ and
 //!   $L_1$ from;
-//! - its action on a grid engine's samples ([`Response::on_grid`] through [`ThetaGrid`]) for
+//! - its action on the grid engine's samples ([`GridResponse`], on
+//!   [`crate::numeric::grid_series::SpectralGrid`]) for
 //!   the orders and contacts where no exact class action exists.
 //!
 //! ## The first-order lift of any linear response
@@ -45,6 +46,7 @@ pub use thin_incompressible::ThinIncompressible;
 pub use viscoelastic::ViscoelasticLayer;
 pub use winkler::Winkler;
 
+use crate::numeric::grid_series::SpectralGrid;
 use crate::value::Estimate;
 
 /// A translation-invariant linear response $h_1 = K[p]$, through its Fourier symbol.
@@ -68,16 +70,6 @@ pub trait Response {
         self.symbol_bound_beyond(K_MAX) * moment4_tail(K_MAX)
     }
 
-    /// The response on a grid engine's samples: $K[p]$ at the nodes of `grid` from $p$ at the
-    /// same nodes, or `None` when the response has no grid action (then the grid engine
-    /// refuses it, saying so). The response composes the grid's own operations
-    /// ([`ThetaGrid`]), so that the grid engine keeps its discretisation (nodes, FFT) and the
-    /// response keeps its physics. The default is `None`.
-    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
-        let _ = (grid, p);
-        None
-    }
-
     /// $L_1 = \frac{\pi}{2}\int_0^\infty k^4 e^{-2k}\hat K(k)\,dk$, with an error estimate (kind
     /// [`crate::value::ErrorKind::Estimate`]: the tail is proved, the quadrature rule difference
     /// is not).
@@ -91,23 +83,13 @@ pub trait Response {
     }
 }
 
-/// What a grid engine offers a response acting on its samples ([`Response::on_grid`]).
-///
-/// The grid samples smooth functions on the line at nodes $x_j$ (for the mapped periodic grids
-/// of `numeric`, $x_j = \tan\theta_j$ with $\theta_j$ equispaced in $(-\pi/2, \pi/2)$); every
-/// operation takes and returns values at those nodes, in node order.
-pub trait ThetaGrid {
-    /// The nodes $x_j$.
-    fn nodes(&self) -> &[f64];
-    /// $\int_{\mathbb R} f\,dx$.
-    fn integral(&self, f: &[f64]) -> f64;
-    /// $df/dx$.
-    fn derivative(&self, f: &[f64]) -> Vec<f64>;
-    /// $F(x) = \int_{-\infty}^x f\,dx$, for $f$ of zero integral.
-    fn antiderivative(&self, f: &[f64]) -> Vec<f64>;
-    /// The Hilbert transform on the line, $\frac1\pi\,\mathrm{p.v.}\!\int f(y)/(x-y)\,dy$, for $f$
-    /// vanishing at $\pm\infty$ (normalised to vanish there too).
-    fn hilbert(&self, f: &[f64]) -> Vec<f64>;
+/// A response that acts on the samples of the grid engine ([`crate::numeric::grid_series`]),
+/// for the orders beyond an exact class: the third form of a response, beside its symbol
+/// ([`Response`]) and its exact class action ([`ClassResponse`]).
+pub trait GridResponse {
+    /// $K[p]$ at the nodes from $p$ and $p'$ there ($p'$ is computed pointwise by the engine, to
+    /// full relative precision where $p$ is small; an action may use either).
+    fn act_on_grid(&self, grid: &SpectralGrid, pressure: &[f64], slope: &[f64]) -> Vec<f64>;
 }
 
 /// The weight of the first-order lift, $W(x) = 12x(1-x^2)/(1+x^2)^4$: $L_1 = \int W\,K[p_0]\,dx$.

@@ -6,8 +6,9 @@
 //! deforms by shear only. In the softness $\eta_t = \frac{4\pi}{3}\zeta^3\eta$ the gap is
 //! $h = 1 + x^2 - \eta_t\,p''$.
 
-use super::{ClassResponse, Response, ThetaGrid};
+use super::{ClassResponse, GridResponse, Response};
 use crate::exact::{ClassError, ClassFunction};
+use crate::numeric::grid_series::SpectralGrid;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ThinIncompressible;
@@ -25,14 +26,6 @@ impl Response for ThinIncompressible {
         // k² ≤ (k/K)² K² and ∫_K^∞ k⁶e^{−2k} ≤ K²(1 + 6/K)·∫_K^∞ k⁴e^{−2k} for K ≥ 6.
         k * k * (1.0 + 6.0 / k)
     }
-    fn on_grid(&self, grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
-        Some(
-            grid.derivative(&grid.derivative(p))
-                .iter()
-                .map(|v| -v)
-                .collect(),
-        )
-    }
 }
 
 impl ClassResponse for ThinIncompressible {
@@ -43,5 +36,12 @@ impl ClassResponse for ThinIncompressible {
         Ok(p.derivative()
             .derivative()
             .scale(&crate::exact::Rational::from(-1)))
+    }
+}
+
+// H = −p″: the spectral derivative of the pointwise slope.
+impl GridResponse for ThinIncompressible {
+    fn act_on_grid(&self, grid: &SpectralGrid, _pressure: &[f64], slope: &[f64]) -> Vec<f64> {
+        grid.derivative(slope).iter().map(|v| -v).collect()
     }
 }

@@ -1,7 +1,8 @@
 //! The thin compressible (Winkler) layer: $K[p] = p$, $\hat K = 1$ (paper §3).
 
-use super::{ClassResponse, Response, ThetaGrid};
+use super::{ClassResponse, GridResponse, Response};
 use crate::exact::{ClassError, ClassFunction};
+use crate::numeric::grid_series::SpectralGrid;
 
 /// The local "mattress" response $h_1 = p$.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -17,9 +18,6 @@ impl Response for Winkler {
     fn symbol_bound_beyond(&self, _k: f64) -> f64 {
         1.0
     }
-    fn on_grid(&self, _grid: &dyn ThetaGrid, p: &[f64]) -> Option<Vec<f64>> {
-        Some(p.to_vec())
-    }
 }
 
 impl ClassResponse for Winkler {
@@ -28,5 +26,12 @@ impl ClassResponse for Winkler {
     }
     fn act<F: ClassFunction>(&self, p: &F) -> Result<F, ClassError> {
         Ok(p.clone())
+    }
+}
+
+// H = p: the identity on samples.
+impl GridResponse for Winkler {
+    fn act_on_grid(&self, _grid: &SpectralGrid, pressure: &[f64], _slope: &[f64]) -> Vec<f64> {
+        pressure.to_vec()
     }
 }

@@ -6,9 +6,10 @@ use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
 use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
 use crate::export::{Fact, Quantity, Report, Series};
-use crate::numeric::degenerate::{higher_orders_adaptive, Estimate};
+use crate::numeric::degenerate::higher_orders_adaptive;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 use crate::study::dimensional::{Monomial, Symbol};
+use crate::value::Estimate;
 use crate::value::{Check, Claim};
 
 fn parts(f: &DegenerateFn) -> Parts<'_> {
@@ -44,7 +45,7 @@ fn lift_symbols(n: u32) -> Monomial {
 }
 
 fn numeric(e: &Estimate) -> Quantity {
-    Quantity::Estimate(super::estimated(e))
+    Quantity::Estimate(e.clone())
 }
 
 /// The value of a sum of $q\pi\csc(r\pi)$ terms.

@@ -27,13 +27,6 @@ pub(crate) fn exact_value(v: f64) -> Estimate {
 /// [`Monomial::at_primes`](crate::study::dimensional::Monomial::at_primes).
 pub(crate) const AT_PRIMES: &str = "both sides evaluated at μ = 2, V = 3, H_l = 5, R = 7, h₀ = 11, 2G + λ = 13, ω = 17: distinct primes, so equal values mean equal powers and prefactors";
 
-// Seam with the engines: their value-with-error types become the one result type here, in
-// one line each, so that the merge has one place to change.
-/// An engine's numerical estimate (grid or rule differences: evidence, not a proof).
-pub(crate) fn estimated(e: &crate::numeric::degenerate::Estimate) -> Estimate {
-    Estimate::estimate(e.value, e.error, e.method.clone())
-}
-
 /// $L_1$ of the thin compressible layer, from the exact engine (the $3\pi/8$ that reports
 /// compare with, computed rather than typed).
 pub(crate) fn thin_layer_lift1() -> crate::exact::PiMultiple {

@@ -2,9 +2,9 @@
 //! numeric third order $L_3(Y)$, presented by [`crate::scene::soft_slider`].
 
 use crate::exact::{PiMultiple, Rational};
-use crate::numeric::degenerate::Estimate;
 use crate::numeric::slider::{slider_lift3, slider_orders};
 use crate::response::{exact_first_order, HalfSpace, Response};
+use crate::value::Estimate;
 
 /// What the slider scene derives: the exact first order and the numeric third order.
 pub struct SoftSlider {
@@ -49,16 +49,15 @@ impl SoftSlider {
         };
         // L₃(Y) = L₃(1) − 3L₁² log Y exactly: at large |log Y| this is more precise than the
         // spectral value at Y, whose rounding grows like log² Y; report the smaller error.
-        let linear = Estimate {
-            value: lift3_intercept.value + slope * log_y,
-            error: lift3_intercept.error + 4.0 * f64::EPSILON * (slope * log_y).abs(),
-            method: format!(
+        let linear = Estimate::new(
+            lift3_intercept.value() + slope * log_y,
+            lift3_intercept.error() + 4.0 * f64::EPSILON * (slope * log_y).abs(),
+            lift3_intercept.kind(),
+            format!(
                 "L₃(1) − 3L₁² log Y: the slope is exact (a constant added to the gap rescales the problem), L₃(1) by {}",
-                lift3_intercept.method
+                lift3_intercept.method()
             ),
-        };
-        // Grid changes: evidence, not proofs.
-        let estimated = crate::scene::estimated;
+        );
         // The numerical slope from a log Y of at least 1, so that it is not noise over a
         // small difference.
         let (log_y2, other) = if log_y.abs() >= 1.0 {
@@ -66,7 +65,7 @@ impl SoftSlider {
         } else {
             (1000f64.ln(), slider_lift3(1000f64.ln()))
         };
-        let lift3 = if linear.error < spectral.error {
+        let lift3 = if linear.error() < spectral.error() {
             linear
         } else {
             spectral
@@ -76,9 +75,9 @@ impl SoftSlider {
             y,
             first,
             lift1_wavenumber: hs.first_order_lift(),
-            slope_numeric: (other.value - lift3_intercept.value) / log_y2,
-            lift3: estimated(&lift3),
-            lift3_intercept: estimated(&lift3_intercept),
+            slope_numeric: (other.value() - lift3_intercept.value()) / log_y2,
+            lift3,
+            lift3_intercept,
             lift2_grid: grid.lift[2],
         })
     }

@@ -262,7 +262,7 @@ fn intercept() -> &'static (f64, f64) {
     static A: OnceLock<(f64, f64)> = OnceLock::new();
     A.get_or_init(|| {
         let a = slider_lift3(0.0);
-        (a.value, a.error)
+        (a.value(), a.error())
     })
 }
 
@@ -271,17 +271,17 @@ fn check_slider(y: f64) -> f64 {
     let &(a, ae) = intercept();
     let slope = -27.0 * PI.powi(4) / 64.0;
     let reference = a + slope * y.ln();
-    // The reference carries L₃(1)'s own error (4.7e-10), as large as L₃(Y)'s: the ratio is
+    // The reference carries L₃(1)'s own error (1.3e-11), as large as L₃(Y)'s: the ratio is
     // to the two together.
     let reference_error = ae + 4.0 * EPS * (slope * y.ln()).abs();
     let r3 = within(
         &format!("L₃(Y = {y:e})"),
-        l.value,
-        l.error,
+        l.value(),
+        l.error(),
         reference,
         reference_error,
-    ) * l.error
-        / (l.error + reference_error);
+    ) * l.error()
+        / (l.error() + reference_error);
     let l1 = asym::response::HalfSpace::new(y)
         .unwrap()
         .first_order_lift();

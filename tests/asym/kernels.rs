@@ -625,25 +625,25 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
         .map(|&ly| slider_lift3(ly))
         .collect();
     for (e, ly) in l.iter().zip([0.0, 3.0, 1000f64.ln()]).skip(1) {
-        let predicted = l[0].value + slope * ly;
+        let predicted = l[0].value() + slope * ly;
         assert!(
-            (e.value - predicted).abs() <= e.error + l[0].error,
+            (e.value() - predicted).abs() <= e.error() + l[0].error(),
             "log Y = {ly}: {e:?} vs {predicted}"
         );
     }
-    // The bound covers the change to a finer grid.
+    // The estimate covers the change to a grid finer than any of its three.
     for e in &l {
-        assert!(e.error < 1e-7 * e.value.abs(), "{e:?}");
+        assert!(e.error() < 1e-7 * e.value().abs(), "{e:?}");
     }
-    let finer = slider_orders(0.0, 4096).lift[3];
+    let finer = slider_orders(0.0, 16384).lift[3];
     assert!(
-        (finer - l[0].value).abs() <= l[0].error,
+        (finer - l[0].value()).abs() <= l[0].error(),
         "{finer} vs {:?}",
         l[0]
     );
     // Y = 1000, the paper's value.
-    assert!((l[2].value + 355.835_325_5).abs() < 1e-6, "{:?}", l[2]);
-    assert!((l[0].value + 71.964_850_569).abs() < 2e-9, "{:?}", l[0]);
+    assert!((l[2].value() + 355.835_325_5).abs() < 1e-6, "{:?}", l[2]);
+    assert!((l[0].value() + 71.964_850_569).abs() < 2e-9, "{:?}", l[0]);
 }
 
 // ---------------------------------------------------------------------------------------
