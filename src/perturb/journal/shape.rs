@@ -17,6 +17,9 @@ use crate::exact::Rational;
 /// Degrees of the factors $1-t$, $1+t$, $1+t^2$, $t^4+4t^2+1$.
 pub const FACTOR_DEGREES: [usize; 4] = [1, 1, 2, 4];
 
+/// A form's (bound on $\deg N$, exponents $e_i$).
+type Parts = (usize, [i32; 4]);
+
 /// $N(t)\prod_i f_i^{e_i}$ with $\deg N \le$ `degree`, or a structural zero.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Shape {
@@ -44,7 +47,7 @@ impl Shape {
         Some((multiplier, bound))
     }
     /// Both forms' (degree, exponents), or `None` if either is zero.
-    fn both(&self, o: &Shape) -> Option<((usize, [i32; 4]), (usize, [i32; 4]))> {
+    fn both(&self, o: &Shape) -> Option<(Parts, Parts)> {
         match (self, o) {
             (
                 Shape::Form {
