@@ -18,22 +18,6 @@ use std::sync::OnceLock;
 
 const EPS: f64 = f64::EPSILON;
 
-fn config() -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(16);
-    ProptestConfig {
-        cases,
-        ..ProptestConfig::default()
-    }
-}
-
-/// `exp(u)` for `u` uniform on `[ln lo, ln hi]`, clamped into `[lo, hi]`.
-fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
-    (lo.ln()..=hi.ln()).prop_map(move |u| u.exp().clamp(lo, hi))
-}
-
 fn rule24() -> &'static [(f64, f64)] {
     static R: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
     R.get_or_init(|| gauss(24))
@@ -302,28 +286,28 @@ fn y_edges() -> Vec<f64> {
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(crate::proptest_config(16))]
 
     #[test]
-    fn poroelastic_coefficient_over_the_whole_gamma_domain(gamma in log_uniform(5e-324, f64::MAX)) {
+    fn poroelastic_coefficient_over_the_whole_gamma_domain(gamma in crate::log_uniform(5e-324, f64::MAX)) {
         check_poroelastic(gamma);
     }
 
     #[test]
     fn poroelastic_lift_with_the_solid_fraction_down_to_1e_300(
-        gamma in log_uniform(1e-6, 1e6),
-        solid in log_uniform(1e-300, 1.0),
+        gamma in crate::log_uniform(1e-6, 1e6),
+        solid in crate::log_uniform(1e-300, 1.0),
     ) {
         check_poroelastic_lift(gamma, solid);
     }
 
     #[test]
-    fn incompressible_coefficient_over_the_whole_zeta_domain(zeta in log_uniform(5e-324, f64::MAX)) {
+    fn incompressible_coefficient_over_the_whole_zeta_domain(zeta in crate::log_uniform(5e-324, f64::MAX)) {
         check_incompressible(zeta);
     }
 
     #[test]
-    fn slider_third_order_over_the_whole_y_domain(y in log_uniform(5e-324, f64::MAX)) {
+    fn slider_third_order_over_the_whole_y_domain(y in crate::log_uniform(5e-324, f64::MAX)) {
         check_slider(y);
     }
 }

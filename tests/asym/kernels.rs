@@ -649,8 +649,6 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
 // ---------------------------------------------------------------------------------------
 // The command line.
 
-use insta_cmd::get_cargo_bin;
-use std::process::Command;
 
 use crate::asym;
 
@@ -852,30 +850,14 @@ fn sweeps_write_a_plot_with_the_asymptotes() {
 // What a user reads. Long decimals are cut to 7 digits (their last places could move with
 // the platform's libm); the values themselves are tested against tolerances above.
 
-fn snapshot(name: &str, args: &[&str]) {
-    let mut c = Command::new(get_cargo_bin("asym"));
-    c.args(args);
-    insta::with_settings!({
-        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
-        prepend_module_to_snapshot => false,
-        filters => vec![
-            (r"(\d\.\d{6})\d+", "$1…"),
-            (r"(\d\.\d)e-\d+", "${1}e-…"),
-            (r"\\times10\^\{-\d+\}", "\\times10^{-…}"),
-        ],
-    }, {
-        insta_cmd::assert_cmd_snapshot!(name, c);
-    });
-}
-
 #[test]
 fn soft_slider_text() {
-    snapshot("soft_slider_text", &["derive", "soft-slider"]);
+    crate::masked_snapshot("soft_slider_text", &["derive", "soft-slider"]);
 }
 
 #[test]
 fn incompressible_latex_and_json() {
-    snapshot(
+    crate::masked_snapshot(
         "incompressible_latex",
         &[
             "derive",
@@ -886,7 +868,7 @@ fn incompressible_latex_and_json() {
             "latex",
         ],
     );
-    snapshot(
+    crate::masked_snapshot(
         "incompressible_sweep_json",
         &[
             "derive",
@@ -903,11 +885,11 @@ fn incompressible_latex_and_json() {
 
 #[test]
 fn poroelastic_text_and_sweep_markdown() {
-    snapshot(
+    crate::masked_snapshot(
         "poroelastic_text",
         &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.25"],
     );
-    snapshot(
+    crate::masked_snapshot(
         "poroelastic_sweep_markdown",
         &[
             "derive",

@@ -76,3 +76,39 @@ pub fn quadrature(f: impl Fn(f64) -> f64, n: usize) -> f64 {
         .sum::<f64>()
         * h
 }
+
+/// The proptest configuration of the extremes suites: `PROPTEST_CASES` cases, or `default`.
+pub fn proptest_config(default: u32) -> proptest::prelude::ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default);
+    proptest::prelude::ProptestConfig {
+        cases,
+        ..proptest::prelude::ProptestConfig::default()
+    }
+}
+
+/// `exp(u)` for `u` uniform on `[ln lo, ln hi]`, clamped into `[lo, hi]`.
+pub fn log_uniform(lo: f64, hi: f64) -> impl proptest::prelude::Strategy<Value = f64> {
+    use proptest::prelude::Strategy;
+    (lo.ln()..=hi.ln()).prop_map(move |u| u.exp().clamp(lo, hi))
+}
+
+/// A snapshot of `asym args` as the user reads it, with the digits beyond the sixth and the
+/// exponents of error bars masked (they move with the platform's rounding, not the result).
+pub fn masked_snapshot(name: &str, args: &[&str]) {
+    let mut c = std::process::Command::new(insta_cmd::get_cargo_bin("asym"));
+    c.args(args);
+    insta::with_settings!({
+        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
+        prepend_module_to_snapshot => false,
+        filters => vec![
+            (r"(\d\.\d{6})\d+", "$1…"),
+            (r"(\d\.\d)e-\d+", "${1}e-…"),
+            (r"\\times10\^\{-\d+\}", "\\times10^{-…}"),
+        ],
+    }, {
+        insta_cmd::assert_cmd_snapshot!(name, c);
+    });
+}

@@ -323,21 +323,6 @@ fn x_space_memory_integral_confirms_the_lift_at_three_de() {
 // ---------------------------------------------------------------------------------------
 // Extremes: every De of the domain, log-uniform, and its edges.
 
-fn config() -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(16);
-    ProptestConfig {
-        cases,
-        ..ProptestConfig::default()
-    }
-}
-
-fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
-    (lo.ln()..=hi.ln()).prop_map(move |u| u.exp().clamp(lo, hi))
-}
-
 /// The lift at `de` is finite, within its stated error of the test's own quadrature, and
 /// within 1e-12 relative; returns |truth − value| / error.
 fn check(de: f64) -> f64 {
@@ -371,15 +356,15 @@ fn domain_edges_and_decades() {
 }
 
 proptest! {
-    #![proptest_config(config())]
+    #![proptest_config(crate::proptest_config(16))]
 
     #[test]
-    fn lift_over_the_whole_de_domain(de in log_uniform(1e-300, 1e150)) {
+    fn lift_over_the_whole_de_domain(de in crate::log_uniform(1e-300, 1e150)) {
         check(de);
     }
 
     #[test]
-    fn lift_where_the_routes_meet(de in log_uniform(1e-2, 1e1)) {
+    fn lift_where_the_routes_meet(de in crate::log_uniform(1e-2, 1e1)) {
         check(de);
     }
 }
@@ -476,29 +461,13 @@ fn sweep_table_and_plot() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-fn snapshot(name: &str, args: &[&str]) {
-    let mut c = std::process::Command::new(insta_cmd::get_cargo_bin("asym"));
-    c.args(args);
-    insta::with_settings!({
-        snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots"),
-        prepend_module_to_snapshot => false,
-        filters => vec![
-            (r"(\d\.\d{6})\d+", "$1…"),
-            (r"(\d\.\d)e-\d+", "${1}e-…"),
-            (r"\\times10\^\{-\d+\}", "\\times10^{-…}"),
-        ],
-    }, {
-        insta_cmd::assert_cmd_snapshot!(name, c);
-    });
-}
-
 #[test]
 fn snapshots_text_and_sweep_markdown() {
-    snapshot(
+    crate::masked_snapshot(
         "viscoelastic_text",
         &["derive", "viscoelastic", "--de", "1"],
     );
-    snapshot(
+    crate::masked_snapshot(
         "viscoelastic_sweep_markdown",
         &[
             "derive",
