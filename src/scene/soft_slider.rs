@@ -268,7 +268,7 @@ pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::Sli
         ],
     });
     r.notes.push(format!(
-        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, golden-section search), on {coarse} and {fine} nodes: η_max = {:.7} ± {:.1e} ({coarse} nodes: {:.7}), L_max = {:.10} ± {:.1e}",
+        "maximum of L(η) by Newton solves of the full equation (Fourier in θ = arctan x, continuation in η, Brent's method on dL/dη = 0), on {coarse} and {fine} nodes: η_max = {:.7} ± {:.1e} ({coarse} nodes: {:.7}), L_max = {:.10} ± {:.1e}",
         m.eta.value(),
         m.eta.error(),
         m.eta_coarse,

@@ -649,7 +649,6 @@ fn third_order_lift_is_linear_in_log_y_with_the_exact_slope() {
 // ---------------------------------------------------------------------------------------
 // The command line.
 
-
 use crate::asym;
 
 #[test]
