@@ -21,7 +21,8 @@ fn all_n(c: &mut Criterion) {
 fn higher_orders(c: &mut Criterion) {
     for n in [2u32, 4, 8] {
         c.bench_function(&format!("degenerate/higher_orders_adaptive_n_{n}"), |b| {
-            b.iter(|| higher_orders_adaptive(black_box(n)))
+            let contact = asym::contact::DegenerateContact::new(n as i64).unwrap();
+            b.iter(|| higher_orders_adaptive(black_box(contact)))
         });
     }
 }

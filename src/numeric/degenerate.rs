@@ -20,13 +20,8 @@ pub struct DegenerateHigherOrders {
 }
 
 /// $(L_2, L_3, C_2)$ on one grid of `nodes` nodes.
-fn orders(n: u32, nodes: usize) -> [f64; 3] {
-    let s = series_on(
-        &SpectralGrid::new(nodes),
-        &DegenerateContact::new(n as i64).expect("n is checked by the caller"),
-        &GridKernel::Winkler,
-        3,
-    );
+fn orders(contact: DegenerateContact, nodes: usize) -> [f64; 3] {
+    let s = series_on(&SpectralGrid::new(nodes), &contact, &GridKernel::Winkler, 3);
     [s.lift[2], s.lift[3], s.load[2]]
 }
 
@@ -58,11 +53,11 @@ fn estimate(coarse: [f64; 3], fine: [f64; 3], nodes: usize) -> DegenerateHigherO
 
 /// $L_2$, $L_3$, $C_2$ with nodes doubled from 64 until the estimated error of $L_3$ falls below
 /// $10^{-10}|L_3|$ (or [`MAX_NODES`] are reached; the error then says what was achieved).
-pub fn higher_orders_adaptive(n: u32) -> DegenerateHigherOrders {
+pub fn higher_orders_adaptive(contact: DegenerateContact) -> DegenerateHigherOrders {
     let mut nodes = 64;
-    let mut coarse = orders(n, nodes);
+    let mut coarse = orders(contact, nodes);
     loop {
-        let fine = orders(n, 2 * nodes);
+        let fine = orders(contact, 2 * nodes);
         let h = estimate(coarse, fine, nodes);
         if h.lift3.error() <= 1e-10 * h.lift3.value().abs() || 2 * nodes >= MAX_NODES {
             return h;
@@ -73,6 +68,6 @@ pub fn higher_orders_adaptive(n: u32) -> DegenerateHigherOrders {
 }
 
 /// $L_2$, $L_3$, $C_2$ with estimated errors from $N = $ `nodes` (a power of 2) against $2N$.
-pub fn higher_orders(n: u32, nodes: usize) -> DegenerateHigherOrders {
-    estimate(orders(n, nodes), orders(n, 2 * nodes), nodes)
+pub fn higher_orders(contact: DegenerateContact, nodes: usize) -> DegenerateHigherOrders {
+    estimate(orders(contact, nodes), orders(contact, 2 * nodes), nodes)
 }

@@ -283,6 +283,8 @@ impl DegenerateFn {
 #[derive(Clone, Debug)]
 pub struct DegenerateFirstOrder {
     pub n: u32,
+    /// The contact $1 + x^{2n}$ it was derived for (what the grid engine continues with).
+    pub contact: crate::contact::DegenerateContact,
     /// $C_0$, $C_1$.
     pub flux_constant: [Rational; 2],
     /// $p_0$ and $p_1'$ ($p_1$ is not in the class for $n \ge 2$).
@@ -322,6 +324,7 @@ impl DegenerateFirstOrder {
         let torque0_raw = s.torque[0].clone();
         Ok(DegenerateFirstOrder {
             n,
+            contact,
             flux_constant: [s.flux_constant[0].clone(), s.flux_constant[1].clone()],
             lift: [canonical(&s.lift[0]), canonical(&s.lift[1])],
             torque: [canonical(&s.torque[0]), canonical(&s.torque[1])],

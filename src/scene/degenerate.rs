@@ -57,7 +57,7 @@ fn csc_sum(v: &[PiCsc]) -> f64 {
 pub fn report(d: &DegenerateFirstOrder) -> Report {
     let n = d.n;
     // Beyond first order the terms leave the exact class: L₂, L₃, C₂ numerically, estimated.
-    let higher = higher_orders_adaptive(n);
+    let higher = higher_orders_adaptive(d.contact);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
     let p1 = Quantity::Expression {

@@ -283,7 +283,8 @@ fn first_order_confirmed_to_25_digits_by_double_double_quadrature() {
 fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
     // At n = 1 the exact engine gives L₃ = −2283π/2048 and C₂ = 957/160: the numeric method's
     // true error must lie inside its bound.
-    let h = asym::numeric::degenerate::higher_orders(1, 128);
+    let h =
+        asym::numeric::degenerate::higher_orders(asym::contact::DegenerateContact::cylinder(), 128);
     let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
     let l3 = s.lift_over_pi[3].to_f64() * PI;
     let c2 = s.flux_constant[2].to_f64();
@@ -305,7 +306,10 @@ fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
     );
     assert!(h.lift3.error() < 1e-10 * l3.abs());
     for n in [2, 3] {
-        let h = asym::numeric::degenerate::higher_orders(n, 128);
+        let h = asym::numeric::degenerate::higher_orders(
+            asym::contact::DegenerateContact::new(n as i64).unwrap(),
+            128,
+        );
         eprintln!("n = {n}: L3 {:?}, C2 {:?}", h.lift3, h.load2);
         assert!(
             h.lift3.error() < 1e-9 * h.lift3.value().abs(),

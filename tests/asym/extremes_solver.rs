@@ -144,7 +144,10 @@ fn other_map_solve(gap: RigidGap, eta: f64) -> RefinedSolution {
 fn degenerate_coefficients(n: u32) -> (f64, f64, f64, f64) {
     let first = DegenerateFirstOrder::derive(n as i64).unwrap();
     let l1: f64 = first.lift[1].iter().map(|c| c.to_f64()).sum();
-    let h = higher_orders(n, 128);
+    let h = higher_orders(
+        asym::contact::DegenerateContact::new(n as i64).unwrap(),
+        128,
+    );
     (
         l1,
         h.lift2.value(),

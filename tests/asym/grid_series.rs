@@ -155,7 +155,9 @@ fn half_space_orders_keep_their_rounding() {
 #[test]
 fn degenerate_higher_orders_reach_the_target_for_every_n() {
     for n in [1u32, 2, 3, 4, 5, 8, 12, 50, 108, 150, 200] {
-        let h = asym::numeric::degenerate::higher_orders_adaptive(n);
+        let h = asym::numeric::degenerate::higher_orders_adaptive(
+            DegenerateContact::new(n as i64).unwrap(),
+        );
         eprintln!("n = {n}: L₃ = {:?}", h.lift3);
         assert_eq!(h.lift3.kind(), asym::value::ErrorKind::Estimate);
         assert!(

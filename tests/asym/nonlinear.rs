@@ -80,7 +80,9 @@ fn degenerate_n2_matches_first_and_third_order() {
     // independent order-by-order spectral solve; the remainder must scale like η⁵.
     let d = DegenerateFirstOrder::derive(2).unwrap();
     let l1 = d.lift[1][0].to_f64();
-    let h = asym::numeric::degenerate::higher_orders_adaptive(2);
+    let h = asym::numeric::degenerate::higher_orders_adaptive(
+        asym::contact::DegenerateContact::new(2).unwrap(),
+    );
     let l3 = h.lift3.value();
     let gap = RigidGap::degenerate(2).unwrap();
     let params = RefinedParams {
