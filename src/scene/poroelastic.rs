@@ -47,19 +47,7 @@ fn paper_checks() -> Vec<Check> {
     );
     let m = lift_scale();
     // The paper's row: C_p(γ)(1 − α) μ²V²H_l R^{3/2}/((2G + λ) h₀^{7/2}), prefactor 1.
-    let paper_row = Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[
-            (Symbol::Viscosity, Rational::from(2)),
-            (Symbol::Speed, Rational::from(2)),
-            (Symbol::LayerThickness, Rational::one()),
-            (Symbol::Radius, Rational::ratio(3, 2)),
-            (Symbol::Gap, Rational::ratio(-7, 2)),
-            (Symbol::LayerModulus, Rational::from(-1)),
-        ],
-    );
+    let paper_row = Monomial::layer_lift(Rational::one(), 0, 0);
     let dimensional = Check::against(
         Claim::exact(
             "§7, Table 1",

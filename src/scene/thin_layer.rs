@@ -51,19 +51,7 @@ fn lift_scale() -> Monomial {
 
 /// Table 1, row "thin layer, compressible", as printed in the paper.
 fn paper_table_1() -> Monomial {
-    Monomial::new(
-        Rational::ratio(3, 4),
-        1,
-        1,
-        &[
-            (Symbol::Viscosity, Rational::from(2)),
-            (Symbol::Speed, Rational::from(2)),
-            (Symbol::LayerThickness, Rational::one()),
-            (Symbol::Radius, Rational::ratio(3, 2)),
-            (Symbol::Gap, Rational::ratio(-7, 2)),
-            (Symbol::LayerModulus, Rational::from(-1)),
-        ],
-    )
+    Monomial::layer_lift(Rational::ratio(3, 4), 1, 1)
 }
 
 fn numbers(v: &[Rational], pi_power: u32) -> Vec<Quantity> {

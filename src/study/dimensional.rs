@@ -83,6 +83,24 @@ pub struct Monomial {
 }
 
 impl Monomial {
+    /// $q\,\pi^a\,\sqrt2^{\,b}\,\mu^2V^2H_l R^{3/2}/(G\,h_0^{7/2})$: the form of the lift per unit
+    /// length of every thin compressible (Winkler-type) layer in the paper's Table 1.
+    pub fn layer_lift(q: Rational, pi_power: u32, sqrt2_power: u32) -> Monomial {
+        Monomial::new(
+            q,
+            pi_power,
+            sqrt2_power,
+            &[
+                (Symbol::Viscosity, Rational::from(2)),
+                (Symbol::Speed, Rational::from(2)),
+                (Symbol::LayerThickness, Rational::one()),
+                (Symbol::Radius, Rational::ratio(3, 2)),
+                (Symbol::Gap, Rational::ratio(-7, 2)),
+                (Symbol::LayerModulus, Rational::from(-1)),
+            ],
+        )
+    }
+
     /// $q\,\pi^a\,\sqrt2^{\,b}\prod s_i^{e_i}$.
     pub fn new(
         q: Rational,

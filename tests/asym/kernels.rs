@@ -130,29 +130,7 @@ fn x_space_incompressible(zeta: f64) -> f64 {
 
 /// The poroelastic gap h₁ = p₀ + (8/π²)∫ₓ^∞ e^{−β(s−x)} p₀′(s) ds, by quadrature in s.
 fn poroelastic_gap(beta: f64, x: f64, rule: &[(f64, f64)]) -> f64 {
-    let end = x + (60.0 / beta).max(1e5);
-    let mut edges = vec![x, end];
-    // Doubling panels away from x (the exponential's scale 1/β) and away from s = 0 (p₀′'s poles at ±i).
-    let mut d = (1.0 / beta).min(1.0) / 8.0;
-    while x + d < end {
-        edges.push(x + d);
-        d *= 2.0;
-    }
-    for sign in [-1.0, 1.0] {
-        let mut d = 0.125;
-        while d < end.abs() + 1.0 {
-            let s = sign * d;
-            if s > x && s < end {
-                edges.push(s);
-            }
-            d *= 2.0;
-        }
-    }
-    if x < 0.0 {
-        edges.push(0.0);
-    }
-    edges.sort_by(|a, b| a.total_cmp(b));
-    edges.dedup();
+    let edges = crate::memory_edges(x, x + (60.0 / beta).max(1e5), 1.0 / beta);
     let memory = panels(&|s| (-beta * (s - x)).exp() * dp0(s), &edges, rule);
     p0(x) + 8.0 / (PI * PI) * memory
 }

@@ -112,3 +112,31 @@ pub fn masked_snapshot(name: &str, args: &[&str]) {
         insta_cmd::assert_cmd_snapshot!(name, c);
     });
 }
+
+/// Panel edges for a memory integral $\int_x^{\rm end} e^{-(s-x)/\tau} f(s)\,ds$ whose `f` has
+/// poles at $s = \pm i$: doubling away from $s = x$ (first step $\min(\tau, 1)/8$, the
+/// exponential's scale) and away from $s = 0$ (the poles), sorted, with 0 itself when inside.
+pub fn memory_edges(x: f64, end: f64, tau: f64) -> Vec<f64> {
+    let mut edges = vec![x, end];
+    let mut d = tau.min(1.0) / 8.0;
+    while x + d < end {
+        edges.push(x + d);
+        d *= 2.0;
+    }
+    for sign in [-1.0, 1.0] {
+        let mut d = 0.125;
+        while d < end.abs() + 1.0 {
+            let s = sign * d;
+            if s > x && s < end {
+                edges.push(s);
+            }
+            d *= 2.0;
+        }
+    }
+    if x < 0.0 && end > 0.0 {
+        edges.push(0.0);
+    }
+    edges.sort_by(f64::total_cmp);
+    edges.dedup();
+    edges
+}

@@ -264,28 +264,7 @@ fn weight(x: f64) -> f64 {
 /// H(x), on panels doubling away from x′ = x (the exponential's scale De) and from x′ = 0
 /// (p₀'s poles at ±i), to x + 60 De, beyond which e^{−60} cuts everything off.
 fn memory(de: f64, x: f64) -> f64 {
-    let end = x + 60.0 * de;
-    let mut edges = vec![x, end];
-    let mut d = de.min(1.0) / 8.0;
-    while x + d < end {
-        edges.push(x + d);
-        d *= 2.0;
-    }
-    for sign in [-1.0, 1.0] {
-        let mut d = 0.125;
-        while d < end.abs() + 1.0 {
-            let s = sign * d;
-            if s > x && s < end {
-                edges.push(s);
-            }
-            d *= 2.0;
-        }
-    }
-    if x < 0.0 && end > 0.0 {
-        edges.push(0.0);
-    }
-    edges.sort_by(f64::total_cmp);
-    edges.dedup();
+    let edges = crate::memory_edges(x, x + 60.0 * de, de);
     panels(&|s| (-(s - x) / de).exp() * p0(s), &edges, rule(24)) / de
 }
 
