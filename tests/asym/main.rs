@@ -20,6 +20,7 @@ mod recursion;
 mod results_json;
 mod snapshots;
 mod thin_layer;
+mod tour;
 mod viscoelastic;
 
 /// Snapshots live in the top-level `snapshots/` folder, named without the module prefix.
