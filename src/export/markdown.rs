@@ -19,7 +19,7 @@ pub(super) fn render(r: &Report) -> String {
     );
     let _ = writeln!(o, "## Model\n");
     for (latex, _) in &r.model {
-        let _ = writeln!(o, "$$\n{latex}\n$$\n");
+        let _ = writeln!(o, "$$\n{}\n$$\n", display(latex));
     }
     if !r.method.is_empty() {
         let _ = writeln!(o, "## Method\n");
@@ -29,7 +29,7 @@ pub(super) fn render(r: &Report) -> String {
     }
     for s in &r.series {
         let _ = writeln!(o, "## {}\n", s.title);
-        let _ = writeln!(o, "$$\n{}\n$$\n", s.definition);
+        let _ = writeln!(o, "$$\n{}\n$$\n", display(&s.definition));
         let numeric = s.entries.iter().any(|q| q.value().is_some());
         if numeric {
             let _ = writeln!(o, "| $k$ | ${}_k$ | value |\n|---|---|---|", s.latex_symbol);
@@ -45,7 +45,7 @@ pub(super) fn render(r: &Report) -> String {
         }
     }
     for f in &r.facts {
-        let _ = writeln!(o, "## {}\n\n$$\n{}\n$$\n", f.title, f.latex);
+        let _ = writeln!(o, "## {}\n\n$$\n{}\n$$\n", f.title, display(&f.latex));
         if let Some(c) = &f.remark {
             let _ = writeln!(o, "{c}\n");
         }
@@ -95,4 +95,27 @@ pub(super) fn render(r: &Report) -> String {
         let _ = writeln!(o);
     }
     o.trim_end().to_string() + "\n"
+}
+
+/// A display formula as KaTeX and LaTeX both read it: equations separated by `\\` set as the
+/// lines of a `gathered` (a bare `\\` breaks the line in KaTeX but does nothing in `$$…$$`
+/// or `\[…\]`).
+fn display(latex: &str) -> String {
+    if latex.contains("\\\\") && !latex.contains("\\begin{") {
+        format!("\\begin{{gathered}}\n{}\n\\end{{gathered}}", latex.trim())
+    } else {
+        latex.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_display_that_lists_equations_on_lines_sets_them_in_gathered() {
+        // `$$ a,\\ b $$` ran on as one line in LaTeX while KaTeX broke it.
+        assert_eq!(display("a = 1,\\\\ b = 2"), "\\begin{gathered}\na = 1,\\\\ b = 2\n\\end{gathered}");
+        assert_eq!(display("a = 1,\\quad b = 2"), "a = 1,\\quad b = 2");
+    }
 }

@@ -68,7 +68,7 @@ impl Cell {
             _ => self.bare_latex(),
         }
     }
-    fn bare_latex(&self) -> String {
+    pub(super) fn bare_latex(&self) -> String {
         match self {
             Cell::Value(v) => latex_number(&decimal(*v)),
             Cell::Estimate(e) => format!(
@@ -108,10 +108,23 @@ fn json_number(v: f64) -> serde_json::Value {
         .unwrap_or(serde_json::Value::Null)
 }
 
-/// `1.5e-3` → `1.5\times10^{-3}`.
+/// A decimal as LaTeX (math mode): `1.5e-3` → `1.5\times10^{-3}`, `1e-13` → `10^{-13}`,
+/// `-1e5` → `-10^{5}`; `inf` and `NaN` as $\infty$ and text.
 pub(super) fn latex_number(s: &str) -> String {
-    match s.split_once('e') {
-        Some((m, e)) => format!("{m}\\times10^{{{}}}", e.trim_start_matches('+')),
+    match s.trim_start_matches('-') {
+        "inf" => return s.replace("inf", "\\infty"),
+        "NaN" => return "\\text{NaN}".into(),
+        _ => {}
+    }
+    match s.split_once(['e', 'E']) {
+        Some((m, e)) => {
+            let e = e.trim_start_matches('+');
+            match m {
+                "1" => format!("10^{{{e}}}"),
+                "-1" => format!("-10^{{{e}}}"),
+                m => format!("{m}\\times10^{{{e}}}"),
+            }
+        }
         None => s.to_string(),
     }
 }
@@ -234,31 +247,19 @@ impl Table {
             "---|".repeat(self.columns.len())
         );
         for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.bare_latex())).collect();
+            // Text is prose, set as text: `$\text{≤1e-13}$` is prose set as math.
+            let cells: Vec<String> = r
+                .iter()
+                .map(|c| match c {
+                    Cell::Text(t) => t.replace('|', "\\|"),
+                    Cell::Absent => "—".into(),
+                    c => format!("${}$", c.bare_latex()),
+                })
+                .collect();
             o += &format!("| {} |\n", cells.join(" | "));
         }
         for l in self.legend() {
             o += &format!("\n{l}\n");
-        }
-        o
-    }
-    pub(super) fn latex(&self) -> String {
-        let mut o = format!(
-            "\\begin{{tabular}}{{{}}}\n{} \\\\ \\hline\n",
-            "r".repeat(self.columns.len()),
-            self.columns
-                .iter()
-                .map(|c| format!("${}$", c.latex))
-                .collect::<Vec<_>>()
-                .join(" & ")
-        );
-        for r in &self.rows {
-            let cells: Vec<String> = r.iter().map(|c| format!("${}$", c.bare_latex())).collect();
-            o += &format!("{} \\\\\n", cells.join(" & "));
-        }
-        o += "\\end{tabular}\n";
-        for l in self.legend() {
-            o += &format!("\n{}\n", super::latex::text(&l));
         }
         o
     }
@@ -312,5 +313,11 @@ mod tests {
     #[test]
     fn latex_numbers_use_times_ten() {
         assert_eq!(Cell::Value(1.5e-9).latex(), "1.5\\times10^{-9}");
+        // Once typeset as `1.5e − 13`, and `1e-13` as a mantissa of one.
+        assert_eq!(latex_number("1.5e-13"), "1.5\\times10^{-13}");
+        assert_eq!(latex_number("1e-13"), "10^{-13}");
+        assert_eq!(latex_number("-1e300"), "-10^{300}");
+        assert_eq!(latex_number("0.25"), "0.25");
+        assert_eq!(latex_number(&decimal(f64::NEG_INFINITY)), "-\\infty");
     }
 }
