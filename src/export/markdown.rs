@@ -80,7 +80,13 @@ pub(super) fn render(r: &Report) -> String {
     for rec in &r.records {
         let _ = writeln!(o, "## {}\n\n| | |\n|---|---|", rec.title);
         for (c, cell) in &rec.fields {
-            let _ = writeln!(o, "| ${}$ | ${}$ |", c.latex, cell.latex());
+            // Text is prose, set as text (`$\text{η = ±0.3 i}$` set it as math).
+            let value = match cell {
+                super::Cell::Text(t) => t.replace('|', "\\|"),
+                super::Cell::Absent => "—".into(),
+                cell => format!("${}$", cell.latex()),
+            };
+            let _ = writeln!(o, "| ${}$ | {value} |", c.latex);
         }
         let _ = writeln!(o);
     }
