@@ -133,7 +133,11 @@ fn aligned(lhs: &str, rel: &str, rows: Vec<String>) -> Vec<String> {
                 format!("{lhs} &{rel} {row}")
             } else {
                 // A row that starts with its operator keeps the operator's spacing.
-                let glue = if row.starts_with(['+', '-']) { "{}" } else { "" };
+                let glue = if row.starts_with(['+', '-']) {
+                    "{}"
+                } else {
+                    ""
+                };
                 format!("&\\quad {glue}{row}")
             }
         })
@@ -257,7 +261,11 @@ fn table(t: &Table) -> String {
         c => format!("${}$", c.bare_latex()),
     };
     let headings: Vec<String> = t.columns.iter().map(|c| format!("${}$", c.latex)).collect();
-    let cells: Vec<Vec<String>> = t.rows.iter().map(|r| r.iter().map(cell).collect()).collect();
+    let cells: Vec<Vec<String>> = t
+        .rows
+        .iter()
+        .map(|r| r.iter().map(cell).collect())
+        .collect();
     // Natural column widths in points at \small (9pt: about 4.5pt a unit) with the padding.
     const PAD_PT: f64 = 8.0;
     let column_pt: Vec<f64> = (0..t.columns.len())
@@ -378,14 +386,16 @@ fn exponents(latex: &str) -> String {
             continue;
         }
         o.push_str(&latex[copied..i]);
-        let _ = write!(o, "\\times10^{{{}}}", latex[i + 1..j].trim_start_matches('+'));
+        let _ = write!(
+            o,
+            "\\times10^{{{}}}",
+            latex[i + 1..j].trim_start_matches('+')
+        );
         copied = j;
     }
     o.push_str(&latex[copied..]);
     o
 }
-
-
 
 /// The pieces of `s` at brace depth 0, each with its byte offset: a `{…}` group, a command
 /// (`\frac`, `\,`, `\\`) or one character.
@@ -444,16 +454,38 @@ fn inner(atom: &str) -> &str {
 }
 
 const BINARY: &[&str] = &[
-    "+", "-", "=", "<", ">", "\\pm", "\\mp", "\\le", "\\ge", "\\leq", "\\geq", "\\sim",
-    "\\approx", "\\to", "\\times", "\\propto", "\\neq", "\\equiv", "\\in", "\\ll", "\\gg",
+    "+", "-", "=", "<", ">", "\\pm", "\\mp", "\\le", "\\ge", "\\leq", "\\geq", "\\sim", "\\approx",
+    "\\to", "\\times", "\\propto", "\\neq", "\\equiv", "\\in", "\\ll", "\\gg",
 ];
 
 /// Commands that take no room of their own (sizes, fonts, accents: their argument counts).
 const SILENT: &[&str] = &[
-    "\\left", "\\right", "\\bigl", "\\bigr", "\\big", "\\Bigl", "\\Bigr", "\\Big", "\\biggl",
-    "\\biggr", "\\displaystyle", "\\textstyle", "\\text", "\\mathrm", "\\mathbf", "\\mathbb",
-    "\\mathcal", "\\mathit", "\\operatorname", "\\hat", "\\bar", "\\tilde", "\\vec",
-    "\\boldsymbol", "\\!", "\\limits",
+    "\\left",
+    "\\right",
+    "\\bigl",
+    "\\bigr",
+    "\\big",
+    "\\Bigl",
+    "\\Bigr",
+    "\\Big",
+    "\\biggl",
+    "\\biggr",
+    "\\displaystyle",
+    "\\textstyle",
+    "\\text",
+    "\\mathrm",
+    "\\mathbf",
+    "\\mathbb",
+    "\\mathcal",
+    "\\mathit",
+    "\\operatorname",
+    "\\hat",
+    "\\bar",
+    "\\tilde",
+    "\\vec",
+    "\\boldsymbol",
+    "\\!",
+    "\\limits",
 ];
 
 /// The width of a formula in units of about one digit at 10pt (5pt): a rough measure, on the
@@ -521,13 +553,18 @@ fn split_equations(latex: &str) -> Vec<String> {
             ")" | "]" => depth -= 1,
             _ => {}
         }
-        let next = a[i + 1..].iter().find(|x| !x.1.trim().is_empty()).map(|x| x.1);
+        let next = a[i + 1..]
+            .iter()
+            .find(|x| !x.1.trim().is_empty())
+            .map(|x| x.1);
         let comma_quad = t == "," && matches!(next, Some("\\quad" | "\\qquad"));
         if depth == 0 && (comma_quad || t == "\\\\") {
             pieces.push(latex[start..off].to_string());
             // Skip the separator and the spaces after it.
             let mut j = i + 1;
-            while j < a.len() && (a[j].1.trim().is_empty() || matches!(a[j].1, "\\quad" | "\\qquad")) {
+            while j < a.len()
+                && (a[j].1.trim().is_empty() || matches!(a[j].1, "\\quad" | "\\qquad"))
+            {
                 j += 1;
             }
             start = a.get(j).map_or(latex.len(), |x| x.0);
@@ -590,7 +627,10 @@ fn break_rows(s: &str, budget: f64) -> Vec<String> {
         }
         let operand_before = prev.is_some_and(|p| {
             !BINARY.contains(&p)
-                && !matches!(p, "(" | "[" | "^" | "_" | "," | "\\bigl" | "\\left" | "\\big" | "&")
+                && !matches!(
+                    p,
+                    "(" | "[" | "^" | "_" | "," | "\\bigl" | "\\left" | "\\big" | "&"
+                )
         });
         let big_slash = t == "\\big" && a.get(i + 1).is_some_and(|x| x.1 == "/");
         if operand_before && (t == "+" || t == "-" || big_slash) {
@@ -622,10 +662,7 @@ fn break_rows(s: &str, budget: f64) -> Vec<String> {
             current.push_str(seg);
         }
         rows.push(current);
-        return rows
-            .iter()
-            .flat_map(|r| break_rows(r, budget))
-            .collect();
+        return rows.iter().flat_map(|r| break_rows(r, budget)).collect();
     }
     // No sum to break at: a wide fraction gives its numerator (and denominator) to the rows.
     let widest = (0..a.len())
@@ -667,7 +704,9 @@ fn unpair_delimiters(s: &str) -> String {
 fn cut_digits(s: &str, budget: f64) -> Vec<String> {
     let a = atoms(s);
     let digit = |t: &str| t.len() == 1 && t.as_bytes()[0].is_ascii_digit();
-    let cuts = (1..a.len()).filter(|&i| digit(a[i - 1].1) && digit(a[i].1)).map(|i| a[i].0);
+    let cuts = (1..a.len())
+        .filter(|&i| digit(a[i - 1].1) && digit(a[i].1))
+        .map(|i| a[i].0);
     let mut rows = Vec::new();
     let mut start = 0;
     let mut fits: Option<usize> = None;
@@ -899,6 +938,114 @@ const TEXT_MARKS: &[(char, &str)] = &[
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every row within the budget (the stopgap's promise).
+    fn assert_rows_fit(rows: &[String], budget: f64) {
+        for row in rows {
+            assert!(width(row) <= budget, "{} > {budget}: {row}", width(row));
+        }
+    }
+
+    #[test]
+    fn a_long_sum_breaks_at_its_outermost_signs_and_loses_nothing() {
+        let terms: Vec<String> = (1..60).map(|k| format!("{k}x^{{{k}}}")).collect();
+        let sum = format!("\\pi\\left({}\\right) + O(x^{{60}})", terms.join(" + "));
+        let rows = break_rows(&sum, ROW_BUDGET);
+        assert!(rows.len() > 5, "{rows:?}");
+        assert_rows_fit(&rows, ROW_BUDGET);
+        // Only the delimiters change: \left( … \right) cannot span rows.
+        let joined = rows
+            .concat()
+            .replace("\\bigl", "\\left")
+            .replace("\\bigr", "\\right");
+        let bare = |s: &str| s.replace(' ', "");
+        assert_eq!(bare(&joined), bare(&sum));
+    }
+
+    #[test]
+    fn a_fraction_of_thousands_of_digits_is_cut_into_rows() {
+        // L_81 was 8031 characters on one line, and stopped TeX with "Dimension too large".
+        let num: String = (0..3000)
+            .map(|i| char::from(b'0' + (i * 7 % 10) as u8))
+            .collect();
+        let den: String = (0..2000)
+            .map(|i| char::from(b'1' + (i % 9) as u8))
+            .collect();
+        let latex = format!("-\\frac{{{num}\\pi}}{{{den}}}");
+        let rows = break_rows(&latex, ROW_BUDGET);
+        assert!(rows.len() > 60, "{}", rows.len());
+        assert_rows_fit(&rows, ROW_BUDGET);
+        let digits: String = rows.concat().chars().filter(char::is_ascii_digit).collect();
+        assert_eq!(digits, format!("{num}{den}"));
+        // A numerator too long over a short denominator: 1/b times the numerator's rows.
+        let rows = break_rows(&format!("\\frac{{{num}}}{{7}}"), ROW_BUDGET);
+        assert!(rows[0].starts_with("\\frac{1}{7}\\bigl("), "{}", rows[0]);
+    }
+
+    #[test]
+    fn a_display_never_puts_a_line_break_inside_one_display() {
+        // `\\` inside `\[…\]` does nothing: the equations ran on as one line.
+        let d = display("C_j = \\pi\\left(36\\varepsilon + 81\\varepsilon^{3}\\right),\\\\ F_{t,0} = 6\\pi\\varepsilon");
+        assert!(d.starts_with("\\begin{align*}"), "{d}");
+        assert!(d.contains("C_j &= "), "{d}");
+        assert!(d.contains("F_{t,0} &= "), "{d}");
+        assert!(!display("a = 1,\\\\ b = 2").starts_with("\\["));
+        assert_eq!(display("L = \\int p\\,dx"), "\\[ L = \\int p\\,dx \\]\n");
+    }
+
+    #[test]
+    fn error_bars_inside_formulas_read_times_ten() {
+        // `9.2e-12` in a fact typeset as "9.2e − 12".
+        assert_eq!(
+            exponents("C_j = 42.24 \\pm 9.2e-12"),
+            "C_j = 42.24 \\pm 9.2\\times10^{-12}"
+        );
+        assert_eq!(
+            exponents("x_2e5 + \\mathrm{De}^2 + 3e"),
+            "x_2e5 + \\mathrm{De}^2 + 3e"
+        );
+        assert_eq!(exponents("1e300"), "1\\times10^{300}");
+    }
+
+    #[test]
+    fn prose_keeps_its_formulas_and_sets_the_rest_as_text() {
+        assert_eq!(
+            prose("with $x^2$ and `code_1`, η_max ≤ 2"),
+            "with $x^2$ and \\texttt{code\\_1}, \\ensuremath{\\eta}\\_max \\ensuremath{\\le} 2"
+        );
+        assert_eq!(prose("a lone $ sign"), "a lone \\$ sign");
+    }
+
+    #[test]
+    fn a_document_reads_like_the_derivation_and_is_ascii() {
+        let mut r = Report::new("thin-layer", "Thin layer: h = 1 + x² + η p");
+        r.model.push(("h = 1 + x^2".into(), "h = 1 + x²".into()));
+        r.method
+            .push("Order $k$ of the recursion, with `--orders`.".into());
+        r.notes.push("all coefficients are exact; η ≥ 0".into());
+        let tex = render(&r);
+        assert!(tex.is_ascii(), "{tex}");
+        for part in [
+            "\\subsection*{Model}",
+            "\\subsection*{Method}",
+            "\\subsection*{Notes}",
+            "\\texttt{asym derive thin-layer}",
+        ] {
+            assert!(tex.contains(part), "{part} missing:\n{tex}");
+        }
+        // Every package the document uses is declared, and only those of texlive-latex-base
+        // and texlive-base.
+        for package in ["geometry", "amsmath,amssymb", "array,longtable"] {
+            assert!(tex.contains(&format!(
+                "\\usepackage{}{{{package}}}",
+                if package == "geometry" {
+                    "[margin=2.5cm]"
+                } else {
+                    ""
+                }
+            )));
+        }
+    }
 
     #[test]
     fn text_escapes_specials_and_writes_unicode_as_latex() {

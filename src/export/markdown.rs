@@ -121,7 +121,10 @@ mod tests {
     #[test]
     fn a_display_that_lists_equations_on_lines_sets_them_in_gathered() {
         // `$$ a,\\ b $$` ran on as one line in LaTeX while KaTeX broke it.
-        assert_eq!(display("a = 1,\\\\ b = 2"), "\\begin{gathered}\na = 1,\\\\ b = 2\n\\end{gathered}");
+        assert_eq!(
+            display("a = 1,\\\\ b = 2"),
+            "\\begin{gathered}\na = 1,\\\\ b = 2\n\\end{gathered}"
+        );
         assert_eq!(display("a = 1,\\quad b = 2"), "a = 1,\\quad b = 2");
     }
 }

@@ -98,7 +98,10 @@ fn every_markdown_formula_renders_with_katex() {
     let Some((formulas, failures)) = katex_check(&files) else {
         return;
     };
-    assert!(formulas > 1000, "only {formulas} formulas found: is the extraction broken?");
+    assert!(
+        formulas > 1000,
+        "only {formulas} formulas found: is the extraction broken?"
+    );
     assert!(
         failures.is_empty(),
         "{} of {formulas} formulas fail in KaTeX:\n{}",

@@ -90,7 +90,9 @@ fn every_latex_document_compiles_with_pdflatex_and_lualatex() {
             !tools_required(),
             "ASYM_REQUIRE_TOOLS is set but {missing} is missing"
         );
-        eprintln!("\n*** {missing} is not installed: the LaTeX documents were NOT compiled with it ***\n");
+        eprintln!(
+            "\n*** {missing} is not installed: the LaTeX documents were NOT compiled with it ***\n"
+        );
     }
     if engines.is_empty() {
         return;
@@ -142,7 +144,10 @@ fn the_log_parser_finds_overfull_boxes() {
 fn a_document_too_wide_for_the_page_fails() {
     // The check must be able to fail: a formula of 400 digits on one line.
     let Some(engine) = ENGINES.iter().find(|e| available(e)) else {
-        assert!(!tools_required(), "ASYM_REQUIRE_TOOLS is set but no TeX engine is installed");
+        assert!(
+            !tools_required(),
+            "ASYM_REQUIRE_TOOLS is set but no TeX engine is installed"
+        );
         eprintln!("\n*** no TeX engine: the failing-document check did NOT run ***\n");
         return;
     };
@@ -153,6 +158,11 @@ fn a_document_too_wide_for_the_page_fails() {
     );
     let why = compile(engine, dir.path(), "wide", tex.as_bytes());
     assert!(why.is_some_and(|w| w.contains("wider than the page")));
-    let why = compile(engine, dir.path(), "broken", b"\\documentclass{article}\\begin{document}$x^\\end{document}");
+    let why = compile(
+        engine,
+        dir.path(),
+        "broken",
+        b"\\documentclass{article}\\begin{document}$x^\\end{document}",
+    );
     assert!(why.is_some_and(|w| w.contains("does not compile")));
 }
