@@ -20,6 +20,8 @@ const ROW_BUDGET: f64 = 72.0;
 
 pub(super) fn render(r: &Report) -> String {
     let mut o = String::new();
+    // \sloppy: prose full of symbols and long decimals breaks into loose lines rather than
+    // into the margin.
     o.push_str(
         "\\documentclass[a4paper]{article}\n\
          \\usepackage[margin=2.5cm]{geometry}\n\
@@ -28,7 +30,7 @@ pub(super) fn render(r: &Report) -> String {
          \\allowdisplaybreaks\n\
          \\setlength{\\parindent}{0pt}\n\
          \\setlength{\\parskip}{0.6\\baselineskip}\n\
-         \\setlength{\\emergencystretch}{3em}\n\
+         \\sloppy\n\
          \\begin{document}\n",
     );
     let _ = writeln!(o, "\\section*{{{}}}", text(&r.title));
@@ -159,12 +161,12 @@ fn align(rows: &[String]) -> String {
 /// the long ones broken across rows.
 fn display(latex: &str) -> String {
     let latex = exponents(latex.trim());
-    let pieces = split_equations(&latex);
-    if let [one] = pieces.as_slice() {
-        if width(one) <= ROW_BUDGET + 10.0 {
-            return format!("\\[ {one} \\]\n");
-        }
+    // A line break inside `\[…\]` does nothing: a display that lists equations on lines is
+    // set in rows, as is one too wide for the page.
+    if !latex.contains("\\\\") && width(&latex) <= ROW_BUDGET + 10.0 {
+        return format!("\\[ {latex} \\]\n");
     }
+    let pieces = split_equations(&latex);
     let last = pieces.len().saturating_sub(1);
     let mut rows = Vec::new();
     for (i, piece) in pieces.iter().enumerate() {
@@ -226,7 +228,11 @@ fn checks(checks: &[Check]) -> String {
             c.verdict.word()
         );
         if let Some(e) = &c.evidence {
-            let _ = writeln!(o, "{}.", prose(e).trim_end_matches('.'));
+            let _ = writeln!(
+                o,
+                "\\\\\n\\emph{{Evidence}}: {}.",
+                prose(e).trim_end_matches('.')
+            );
         }
     }
     o.push_str("\\end{enumerate}\n");
@@ -279,12 +285,12 @@ fn table(t: &Table) -> String {
     let mut groups: Vec<Vec<usize>> = Vec::new();
     let first = column_pt.first().copied().unwrap_or(0.0);
     let mut used = TEXT_WIDTH_PT;
-    for j in 1..t.columns.len() {
-        if used + column_pt[j] > TEXT_WIDTH_PT {
+    for (j, &pt) in column_pt.iter().enumerate().skip(1) {
+        if used + pt > TEXT_WIDTH_PT {
             groups.push(vec![0]);
             used = first;
         }
-        used += column_pt[j];
+        used += pt;
         if let Some(g) = groups.last_mut() {
             g.push(j);
         }
@@ -576,7 +582,7 @@ fn split_equations(latex: &str) -> Vec<String> {
     pieces.push(latex[start..].to_string());
     pieces
         .into_iter()
-        .map(|p| p.trim().to_string())
+        .map(|p| p.trim().trim_end_matches(',').trim_end().to_string())
         .filter(|p| !p.is_empty())
         .collect()
 }
@@ -953,7 +959,8 @@ mod tests {
         let rows = break_rows(&sum, ROW_BUDGET);
         assert!(rows.len() > 5, "{rows:?}");
         assert_rows_fit(&rows, ROW_BUDGET);
-        // Only the delimiters change: \left( … \right) cannot span rows.
+        // Only the delimiters (\left( … \right) cannot span rows) and the spaces at the
+        // ends of rows change.
         let joined = rows
             .concat()
             .replace("\\bigl", "\\left")
@@ -989,6 +996,7 @@ mod tests {
         assert!(d.starts_with("\\begin{align*}"), "{d}");
         assert!(d.contains("C_j &= "), "{d}");
         assert!(d.contains("F_{t,0} &= "), "{d}");
+        assert!(!d.contains(",,"), "{d}");
         assert!(!display("a = 1,\\\\ b = 2").starts_with("\\["));
         assert_eq!(display("L = \\int p\\,dx"), "\\[ L = \\int p\\,dx \\]\n");
     }
