@@ -38,6 +38,7 @@ pub mod contact;
 pub mod domain;
 pub mod exact;
 pub mod export;
+pub mod notation;
 pub mod numeric;
 pub mod perturb;
 pub mod response;

@@ -102,6 +102,15 @@ pub fn latex_fraction(q: &Rational, sym: &str) -> String {
     }
 }
 
+/// Unicode superscript digits of a string of decimal digits.
+pub fn superscript_digits(digits: &str) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    digits
+        .chars()
+        .map(|c| SUP[c.to_digit(10).expect("digit") as usize])
+        .collect()
+}
+
 /// Unicode superscript digits for exponents in plain text.
 pub fn superscript(k: u32) -> String {
     const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];

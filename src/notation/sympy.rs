@@ -1,0 +1,146 @@
+//! SymPy syntax that plain `sympy.sympify(s)` parses to the intended expression.
+//!
+//! Integers divide exactly under `sympify` (`3/8` is `Rational(3, 8)`), so numbers are
+//! written as they read; exponents are always parenthesised unless they are non-negative
+//! integers, since `x**-7/2` would parse as $x^{-7}/2$.
+
+use super::{Expr, Function, Precedence};
+
+pub fn render(e: &Expr) -> String {
+    let mut s = String::new();
+    write(e, &mut s);
+    s
+}
+
+fn write(e: &Expr, o: &mut String) {
+    match e {
+        Expr::Integer(n) => o.push_str(&n.to_string()),
+        Expr::Rational(q) => o.push_str(&format!("{}/{}", q.numer(), q.denom())),
+        Expr::Decimal(v) => o.push_str(&format!("{v:?}")),
+        Expr::Pi => o.push_str("pi"),
+        Expr::Symbol(s) => o.push_str(s.sympy()),
+        Expr::Sum(terms) => {
+            for (i, t) in terms.iter().enumerate() {
+                let (negative, magnitude) = t.split_sign();
+                match (i, negative) {
+                    (0, true) => o.push('-'),
+                    (0, false) => {}
+                    (_, true) => o.push_str(" - "),
+                    (_, false) => o.push_str(" + "),
+                }
+                wrap(&magnitude, Precedence::Product, o);
+            }
+        }
+        Expr::Neg(inner) => {
+            o.push('-');
+            wrap(inner, Precedence::Product, o);
+        }
+        Expr::Product(_) | Expr::Quotient(..) => match e.as_fraction() {
+            Some((up, down)) => {
+                if up.is_empty() {
+                    o.push('1');
+                } else {
+                    factors(&up, o);
+                }
+                o.push('/');
+                if down.len() == 1 {
+                    wrap(&down[0], Precedence::Power, o);
+                } else {
+                    o.push('(');
+                    factors(&down, o);
+                    o.push(')');
+                }
+            }
+            None => match e {
+                Expr::Product(f) => factors(f, o),
+                _ => unreachable!("a quotient always has a denominator"),
+            },
+        },
+        Expr::Power(base, exponent) => {
+            wrap(base, Precedence::Atom, o);
+            o.push_str("**");
+            match exponent.as_rational() {
+                Some(q) if q.is_integer() && !q.is_negative() => o.push_str(&q.to_string()),
+                _ => {
+                    o.push('(');
+                    write(exponent, o);
+                    o.push(')');
+                }
+            }
+        }
+        Expr::Sqrt(inner) => {
+            o.push_str("sqrt(");
+            write(inner, o);
+            o.push(')');
+        }
+        Expr::Apply(f, args) => {
+            o.push_str(name(*f));
+            o.push('(');
+            for (i, a) in args.iter().enumerate() {
+                if i > 0 {
+                    o.push_str(", ");
+                }
+                write(a, o);
+            }
+            o.push(')');
+        }
+        Expr::Integral {
+            integrand,
+            variable,
+            lower,
+            upper,
+        } => {
+            o.push_str("Integral(");
+            write(integrand, o);
+            o.push_str(&format!(", ({}, ", variable.sympy()));
+            write(lower, o);
+            o.push_str(", ");
+            write(upper, o);
+            o.push_str("))");
+        }
+        Expr::Order(inner) => {
+            o.push_str("O(");
+            write(inner, o);
+            o.push(')');
+        }
+    }
+}
+
+fn factors(f: &[Expr], o: &mut String) {
+    for (i, g) in f.iter().enumerate() {
+        if i > 0 {
+            o.push('*');
+        }
+        wrap(g, Precedence::Power, o);
+    }
+}
+
+/// `e`, in parentheses when it binds more loosely than `context`. A rational is a quotient
+/// to Python, so it is wrapped wherever a product's factor or a power's base must be atomic.
+fn wrap(e: &Expr, context: Precedence, o: &mut String) {
+    let tight = match e {
+        Expr::Rational(_) => Precedence::Product,
+        e => e.precedence(),
+    };
+    if tight < context {
+        o.push('(');
+        write(e, o);
+        o.push(')');
+    } else {
+        write(e, o);
+    }
+}
+
+fn name(f: Function) -> &'static str {
+    match f {
+        Function::Sin => "sin",
+        Function::Cos => "cos",
+        Function::Csc => "csc",
+        Function::Log => "log",
+        Function::Exp => "exp",
+        Function::Si => "Si",
+        Function::Ci => "Ci",
+        Function::Gamma => "gamma",
+        Function::Beta => "beta",
+    }
+}
