@@ -4,9 +4,9 @@
 //! and $B(a, m-a) = \frac{\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\,\pi\csc(\pi a)$ by the reflection
 //! formula, so every such integral is a rational multiple of $\pi\csc(\pi a)$.
 
-use super::pi_multiple::latex_fraction;
 use super::rational::Rational;
 use super::Integer;
+use crate::notation::{Expr, Function};
 
 /// $q\,\pi\csc(r\pi)$ in canonical form: $0 < r \le \tfrac12$ (using $\csc(\pi - \theta) =
 /// \csc\theta$ and $\csc(\theta + \pi) = -\csc\theta$), and the known radical values of
@@ -142,112 +142,49 @@ impl PiCsc {
         };
         (Dd::from_rational(&self.coeff) * Dd::PI * surd).to_f64()
     }
-    fn surd_forms(&self) -> (String, String, String) {
-        match &self.surd {
-            Surd::One => (String::new(), String::new(), String::new()),
-            Surd::Root(k) => (
-                format!("√{k}"),
-                format!("\\sqrt{{{k}}}"),
-                format!("sqrt({k})"),
-            ),
+    /// The constant as a formula: $q \cdot \text{radical} \cdot \pi$, or $q\,\pi\csc(r\pi)$.
+    pub fn to_expr(&self) -> Expr {
+        let q = Expr::rational(&self.coeff);
+        let root = |k: i64| Expr::sqrt(Expr::int(k));
+        let factors = match &self.surd {
+            Surd::One => vec![q, Expr::Pi],
+            Surd::Root(k) => vec![q, root(i64::from(*k)), Expr::Pi],
             Surd::Nested { plus } => {
-                let (t, l, s) = if *plus {
-                    ("+", "+", "+")
+                let r = Expr::int(2) * root(2);
+                let inner = if *plus {
+                    Expr::int(4) + r
                 } else {
-                    ("−", "-", "-")
+                    Expr::int(4) - r
                 };
-                (
-                    format!("√(4 {t} 2√2)"),
-                    format!("\\sqrt{{4 {l} 2\\sqrt{{2}}}}"),
-                    format!("sqrt(4 {s} 2*sqrt(2))"),
-                )
+                vec![q, Expr::sqrt(inner), Expr::Pi]
             }
             Surd::SumOfRoots { plus } => {
-                let (t, l, s) = if *plus {
-                    ("+", "+", "+")
+                let sum = if *plus {
+                    root(6) + root(2)
                 } else {
-                    ("−", "-", "-")
+                    root(6) - root(2)
                 };
-                (
-                    format!("(√6 {t} √2)"),
-                    format!("\\left(\\sqrt{{6}} {l} \\sqrt{{2}}\\right)"),
-                    format!("(sqrt(6) {s} sqrt(2))"),
-                )
+                vec![q, sum, Expr::Pi]
             }
-            Surd::Csc(r) => {
-                let n = r.numer();
-                let d = r.denom();
-                let pi_t = if n.is_one() {
-                    "π".to_string()
-                } else {
-                    format!("{n}π")
-                };
-                let pi_s = if n.is_one() {
-                    "pi".to_string()
-                } else {
-                    format!("{n}*pi")
-                };
-                let pi_l = if n.is_one() {
-                    "\\pi".to_string()
-                } else {
-                    format!("{n}\\pi")
-                };
-                (
-                    format!("csc({pi_t}/{d})"),
-                    format!("\\csc\\frac{{{pi_l}}}{{{d}}}"),
-                    format!("csc({pi_s}/{d})"),
-                )
-            }
-        }
+            Surd::Csc(r) => vec![
+                q,
+                Expr::Pi,
+                Expr::call(Function::Csc, Expr::rational(r) * Expr::Pi),
+            ],
+        };
+        Expr::product(factors)
     }
-    /// Plain text, e.g. `351√2π/1568`.
+    /// Plain text, e.g. `351√2·π/1568`.
     pub fn to_text(&self) -> String {
-        let (s, _, _) = self.surd_forms();
-        let q = &self.coeff;
-        if q.is_zero() {
-            return "0".into();
-        }
-        let sign = if q.is_negative() { "−" } else { "" };
-        let n = q.numer().abs();
-        let num = if n.is_one() {
-            String::new()
-        } else {
-            n.to_string()
-        };
-        let body = if s.starts_with("csc") {
-            format!("{num}π·{s}")
-        } else {
-            format!("{num}{s}π")
-        };
-        if q.is_integer() {
-            format!("{sign}{body}")
-        } else {
-            format!("{sign}{body}/{}", q.denom())
-        }
+        self.to_expr().to_text()
     }
-    /// LaTeX, e.g. `\frac{351\sqrt{2}\pi}{1568}`.
+    /// LaTeX, e.g. `\frac{351\sqrt{2}\,\pi}{1568}`.
     pub fn to_latex(&self) -> String {
-        let (_, l, _) = self.surd_forms();
-        latex_fraction(&self.coeff, &format!("{l}\\pi"))
+        self.to_expr().to_latex()
     }
     /// SymPy, e.g. `351*sqrt(2)*pi/1568`.
     pub fn to_sympy(&self) -> String {
-        let (_, _, s) = self.surd_forms();
-        let q = &self.coeff;
-        if q.is_zero() {
-            return "0".into();
-        }
-        let mut parts = vec![q.numer().to_string()];
-        if !s.is_empty() {
-            parts.push(s);
-        }
-        parts.push("pi".into());
-        let num = parts.join("*");
-        if q.is_integer() {
-            num
-        } else {
-            format!("{num}/{}", q.denom())
-        }
+        self.to_expr().to_sympy()
     }
 }
 
@@ -265,7 +202,7 @@ mod tests {
         );
         assert_eq!(
             PiCsc::new(q.clone(), &Rational::ratio(3, 4)).to_text(),
-            "351√2π/1568"
+            "351√2·π/1568"
         );
         assert_eq!(
             PiCsc::new(Rational::ratio(3, 8), &Rational::ratio(3, 2)).to_text(),
@@ -273,7 +210,7 @@ mod tests {
         );
         assert_eq!(
             PiCsc::new(Rational::one(), &Rational::ratio(5, 4)).to_sympy(),
-            "-1*sqrt(2)*pi"
+            "-sqrt(2)*pi"
         );
         for (r, v) in [
             (1, 3),

@@ -2,6 +2,7 @@
 
 use super::integer::Integer;
 use super::rational::Rational;
+use crate::notation::Expr;
 
 /// $q\,\pi^k$ with $q \in \mathbb{Q}$ and $k \ge 0$: every lift, load and torque coefficient of
 /// the thin-layer expansion has this form.
@@ -41,46 +42,24 @@ impl PiMultiple {
         );
         (&self.coeff * &pi.pow(self.pi_power)).to_f64()
     }
+    /// The number as a formula, $q\,\pi^k$.
+    pub fn to_expr(&self) -> Expr {
+        Expr::product([
+            Expr::rational(&self.coeff),
+            Expr::powi(Expr::Pi, i64::from(self.pi_power)),
+        ])
+    }
     /// Plain text: `3π/8`, `−2283π/2048`, `957/160` (with a true minus sign).
     pub fn to_text(&self) -> String {
-        self.render("π", "").replacen('-', "−", 1)
+        self.to_expr().to_text()
     }
     /// SymPy: `3*pi/8`.
     pub fn to_sympy(&self) -> String {
-        self.render("pi", "*")
-    }
-    fn render(&self, pi: &str, times: &str) -> String {
-        let q = &self.coeff;
-        if self.pi_power == 0 || q.is_zero() {
-            return q.to_string();
-        }
-        let pi = match self.pi_power {
-            1 => pi.to_string(),
-            k if times.is_empty() => format!("{pi}{}", superscript(k)),
-            k => format!("{pi}**{k}"),
-        };
-        let sign = if q.is_negative() { "-" } else { "" };
-        let n = q.numer().abs();
-        let num = if n.is_one() {
-            pi
-        } else {
-            format!("{n}{times}{pi}")
-        };
-        if q.is_integer() {
-            format!("{sign}{num}")
-        } else {
-            format!("{sign}{num}/{}", q.denom())
-        }
+        self.to_expr().to_sympy()
     }
     /// LaTeX: `\frac{3\pi}{8}`.
     pub fn to_latex(&self) -> String {
-        let q = &self.coeff;
-        let pi = match self.pi_power {
-            0 => String::new(),
-            1 => "\\pi".to_string(),
-            k => format!("\\pi^{{{k}}}"),
-        };
-        latex_fraction(q, &pi)
+        self.to_expr().to_latex()
     }
 }
 

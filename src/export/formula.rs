@@ -5,8 +5,8 @@
 //! primitive integer polynomial whose lowest coefficient is positive. This is the form the
 //! paper writes, e.g. $p_1 = 3(3-5x^2)/(5(1+x^2)^5)$.
 
-use crate::exact::pi_multiple::superscript;
 use crate::exact::{GapFunction, Integer, Poly, Rational};
+use crate::notation::{Expr, Symbol};
 
 /// One part $c \cdot x^s P(x^{2n}) / (1+x^{2n})^M$.
 struct Term {
@@ -66,172 +66,42 @@ fn terms(f: &Parts) -> Vec<Term> {
     out
 }
 
-/// The three notations differ only in these tokens.
-struct Style {
-    times: &'static str,
-    pow: fn(&str, u32) -> String,
-    frac: fn(&str, &str) -> String,
-    paren: fn(&str) -> String,
-    minus: &'static str,
-    is_latex: bool,
+/// One part $c\,x^s P(x^{2n}) / (1+x^{2n})^M$ as a formula in the variable `var`.
+fn term_expr(t: &Term, var: &Symbol) -> Expr {
+    let x = || Expr::symbol(var.clone());
+    let poly = Expr::sum(t.poly.iter().enumerate().map(|(j, c)| {
+        let power = i64::from(t.two_n * j as u32 + t.x_power);
+        Expr::integer(c) * Expr::powi(x(), power)
+    }));
+    let gap = Expr::one() + Expr::powi(x(), i64::from(t.two_n));
+    Expr::product([
+        Expr::rational(&t.content),
+        poly,
+        Expr::powi(gap, -i64::from(t.gap_power)),
+    ])
 }
 
-const TEXT: Style = Style {
-    times: "",
-    pow: |b, k| format!("{b}{}", superscript(k)),
-    frac: |n, d| format!("{n}/{d}"),
-    paren: |s| format!("({s})"),
-    minus: "−",
-    is_latex: false,
-};
-const SYMPY: Style = Style {
-    times: "*",
-    pow: |b, k| format!("{b}**{k}"),
-    frac: |n, d| format!("{n}/{d}"),
-    paren: |s| format!("({s})"),
-    minus: "-",
-    is_latex: false,
-};
-const LATEX: Style = Style {
-    times: "",
-    pow: |b, k| format!("{b}^{{{k}}}"),
-    frac: |n, d| format!("\\frac{{{n}}}{{{d}}}"),
-    paren: |s| format!("\\left({s}\\right)"),
-    minus: "-",
-    is_latex: true,
-};
-
-fn x_pow(st: &Style, k: u32) -> String {
-    match k {
-        0 => String::new(),
-        1 => "x".to_string(),
-        k => (st.pow)("x", k),
-    }
+/// $\sum_s x^s A_s(t)$, $t = 1/(1+x^{2n})$, as a formula in the variable `var`: each part over
+/// its own denominator, in the form the paper writes.
+pub fn parts_expr(f: &Parts, var: &Symbol) -> Expr {
+    Expr::sum(terms(f).iter().map(|t| term_expr(t, var)))
 }
 
-/// $x^s P(x^2)$ in ascending powers, and whether it is a single monomial.
-fn numerator_poly(st: &Style, t: &Term) -> (String, bool) {
-    let mut s = String::new();
-    let nonzero: Vec<(usize, &Integer)> = t
-        .poly
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| !c.is_zero())
-        .collect();
-    for (idx, (j, c)) in nonzero.iter().enumerate() {
-        let xp = x_pow(st, t.two_n * *j as u32 + t.x_power);
-        let a = c.abs();
-        let mag = match (a.is_one(), xp.is_empty()) {
-            (true, false) => xp,
-            (_, true) => a.to_string(),
-            (false, false) => format!("{a}{}{xp}", st.times),
-        };
-        if idx == 0 {
-            if c.is_negative() {
-                s.push_str(st.minus);
-            }
-            s.push_str(&mag);
-        } else {
-            s.push_str(match (c.is_negative(), st.minus) {
-                (false, _) => " + ",
-                (true, "−") => " − ",
-                (true, _) => " - ",
-            });
-            s.push_str(&mag);
-        }
-    }
-    (s, nonzero.len() == 1)
+/// A class function of $x$ as a formula.
+pub fn expr(f: &GapFunction) -> Expr {
+    parts_expr(&Parts::of_gap_function(f), &Symbol::X)
 }
-
-fn render_term(st: &Style, t: &Term) -> (bool, String) {
-    let gap = &format!("1 + {}", x_pow(st, t.two_n));
-    let (poly, single) = numerator_poly(st, t);
-    let q = &t.content;
-    let n = q.numer().abs();
-    let bare_number = single && poly.chars().all(|c| c.is_ascii_digit());
-    // The numerator as a product, with the sum in parentheses when it needs them.
-    let (num, num_is_sum) = if bare_number {
-        (
-            (&n * &poly.parse::<Integer>().expect("integer")).to_string(),
-            false,
-        )
-    } else if n.is_one() {
-        (poly, !single)
-    } else if single {
-        (format!("{n}{}{poly}", st.times), false)
-    } else {
-        (format!("{n}{}{}", st.times, (st.paren)(&poly)), false)
-    };
-    let gap_pow = match t.gap_power {
-        0 => String::new(),
-        1 => (st.paren)(gap),
-        k => (st.pow)(&(st.paren)(gap), k),
-    };
-    let d = q.denom();
-    let (den, den_is_product) = match (d.is_one(), gap_pow.is_empty()) {
-        (true, true) => (String::new(), false),
-        (true, false) => (gap_pow, false),
-        (false, true) => (d.to_string(), false),
-        (false, false) => (format!("{d}{}{gap_pow}", st.times), true),
-    };
-    let body = if den.is_empty() {
-        num
-    } else if st.is_latex {
-        (st.frac)(&num, &den)
-    } else {
-        let num = if num_is_sum { (st.paren)(&num) } else { num };
-        let den = if den_is_product {
-            (st.paren)(&den)
-        } else {
-            den
-        };
-        (st.frac)(&num, &den)
-    };
-    (q.is_negative(), body)
-}
-
-fn render(st: &Style, f: &Parts) -> String {
-    let ts = terms(f);
-    if ts.is_empty() {
-        return "0".to_string();
-    }
-    let mut out = String::new();
-    for (i, t) in ts.iter().enumerate() {
-        let (neg, body) = render_term(st, t);
-        match (i, neg) {
-            (0, true) => out.push_str(st.minus),
-            (0, false) => {}
-            (_, true) => out.push_str(if st.minus == "−" { " − " } else { " - " }),
-            (_, false) => out.push_str(" + "),
-        }
-        out.push_str(&body);
-    }
-    out
-}
-
 /// Plain text, e.g. `3(3 − 5x²)/(5(1 + x²)⁵)`.
 pub fn text(f: &GapFunction) -> String {
-    render(&TEXT, &Parts::of_gap_function(f))
+    expr(f).to_text()
 }
 /// SymPy syntax, e.g. `3*(3 - 5*x**2)/(5*(1 + x**2)**5)`.
 pub fn sympy(f: &GapFunction) -> String {
-    render(&SYMPY, &Parts::of_gap_function(f))
+    expr(f).to_sympy()
 }
 /// LaTeX, e.g. `\frac{3\left(3 - 5x^{2}\right)}{5\left(1 + x^{2}\right)^{5}}`.
 pub fn latex(f: &GapFunction) -> String {
-    render(&LATEX, &Parts::of_gap_function(f))
-}
-/// Plain text of $\sum_s x^s A_s(t)$, $t = 1/(1+x^{2n})$.
-pub fn parts_text(f: &Parts) -> String {
-    render(&TEXT, f)
-}
-/// SymPy syntax of $\sum_s x^s A_s(t)$.
-pub fn parts_sympy(f: &Parts) -> String {
-    render(&SYMPY, f)
-}
-/// LaTeX of $\sum_s x^s A_s(t)$.
-pub fn parts_latex(f: &Parts) -> String {
-    render(&LATEX, f)
+    expr(f).to_latex()
 }
 
 #[cfg(test)]

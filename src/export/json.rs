@@ -41,7 +41,16 @@ pub(super) fn render(r: &Report) -> String {
     for f in &r.facts {
         root.insert(
             f.key.into(),
-            json!({"exact": f.sympy, "latex": f.latex, "text": f.text, "remark": f.remark}),
+            match f.statements.as_slice() {
+                [one] => json!({"exact": one.sympy(), "latex": one.latex(), "text": one.text(), "remark": f.remark}),
+                list => json!({
+                    "entries": list
+                        .iter()
+                        .map(|s| json!({"label": s.label, "exact": s.sympy(), "latex": s.latex(), "text": s.text()}))
+                        .collect::<Vec<_>>(),
+                    "remark": f.remark,
+                }),
+            },
         );
     }
     let checks: Vec<Value> = r
@@ -75,6 +84,18 @@ pub(super) fn render(r: &Report) -> String {
         }
     }
     root.insert("notes".into(), json!(r.notes));
+    // What each name in an `exact` string means, so that no symbol is left undefined.
+    let symbols: Map<String, Value> = r
+        .symbols()
+        .iter()
+        .map(|s| {
+            (
+                s.sympy().to_string(),
+                json!({"meaning": s.meaning(), "latex": s.latex(), "text": s.text()}),
+            )
+        })
+        .collect();
+    root.insert("symbols".into(), Value::Object(symbols));
     serde_json::to_string_pretty(&Value::Object(root)).expect("JSON of plain values") + "\n"
 }
 

@@ -34,7 +34,7 @@ pub(super) fn render(r: &Report) -> String {
             o,
             "\\subsection*{{{}}}\n\\[ {} \\]",
             text(&f.title),
-            f.latex
+            f.latex()
         );
     }
     if !r.checks.is_empty() {

@@ -45,7 +45,7 @@ pub(super) fn render(r: &Report) -> String {
         }
     }
     for f in &r.facts {
-        let _ = writeln!(o, "## {}\n\n$$\n{}\n$$\n", f.title, f.latex);
+        let _ = writeln!(o, "## {}\n\n$$\n{}\n$$\n", f.title, f.latex());
         if let Some(c) = &f.remark {
             let _ = writeln!(o, "{c}\n");
         }

@@ -12,74 +12,80 @@ pub use table::{Cell, Column, Record, Table};
 
 use crate::exact::csc::PiCsc;
 use crate::exact::{GapFunction, PiMultiple};
+use crate::notation::{self, Expr, Symbol};
 use crate::value::{Check, ErrorKind, Estimate};
 
 /// One computed quantity: an exact number, an exact function of $x$, or an [`Estimate`]
 /// (value, absolute error, whether that error is a proved bound or an estimate, and the
-/// method that produced it).
+/// method that produced it). Every exact quantity is a formula of the one notation
+/// ([`Expr`]), so its text, LaTeX and SymPy forms cannot disagree.
 #[derive(Clone, Debug)]
 pub enum Quantity {
     Number(PiMultiple),
     /// An exact $q\,\pi\csc(r\pi)$ (degenerate contacts).
     Csc(PiCsc),
     Function(GapFunction),
-    /// An exact function of $x$ with no closed form in the class, given as an expression
-    /// (e.g. an integral).
-    Expression {
-        text: String,
-        latex: String,
-        sympy: String,
-    },
+    /// An exact function of $x$ with no closed form in the class (e.g. an integral).
+    Expression(Expr),
     Estimate(Estimate),
     /// A number outside the $q\pi^k$ and $q\pi\csc$ classes (e.g. algebraic in an
-    /// eccentricity), as an expression with its correctly rounded `f64` value, and how the
-    /// expression is known (`exact`, or e.g. interpolated and verified at further points).
+    /// eccentricity), as a formula with its correctly rounded `f64` value, and how the
+    /// formula is known (`exact`, or e.g. interpolated and verified at further points).
     Closed {
-        text: String,
-        latex: String,
-        sympy: String,
+        expr: Expr,
         value: f64,
         method: &'static str,
     },
 }
 
 impl Quantity {
-    pub fn text(&self) -> String {
+    /// The exact formula, or `None` for a numerical result.
+    pub fn expr(&self) -> Option<Expr> {
         match self {
-            Quantity::Number(c) => c.to_text(),
-            Quantity::Csc(c) => c.to_text(),
-            Quantity::Function(f) => formula::text(f),
-            Quantity::Expression { text, .. } | Quantity::Closed { text, .. } => text.clone(),
-            Quantity::Estimate(e) => estimate_text(e),
+            Quantity::Number(c) => Some(c.to_expr()),
+            Quantity::Csc(c) => Some(c.to_expr()),
+            Quantity::Function(f) => Some(formula::expr(f)),
+            Quantity::Expression(e) | Quantity::Closed { expr: e, .. } => Some(e.clone()),
+            Quantity::Estimate(_) => None,
+        }
+    }
+    pub fn text(&self) -> String {
+        match (self, self.expr()) {
+            (Quantity::Estimate(e), _) => estimate_text(e),
+            (_, Some(e)) => e.to_text(),
+            (_, None) => unreachable!("every quantity but an estimate has a formula"),
         }
     }
     pub fn latex(&self) -> String {
-        match self {
-            Quantity::Number(c) => c.to_latex(),
-            Quantity::Csc(c) => c.to_latex(),
-            Quantity::Function(f) => formula::latex(f),
-            Quantity::Expression { latex, .. } | Quantity::Closed { latex, .. } => latex.clone(),
-            Quantity::Estimate(e) => estimate_latex(e),
+        match (self, self.expr()) {
+            (Quantity::Estimate(e), _) => estimate_latex(e),
+            (_, Some(e)) => e.to_latex(),
+            (_, None) => unreachable!("every quantity but an estimate has a formula"),
+        }
+    }
+    /// `lhs = q` as rows of an `align*` environment that fit the page (see
+    /// [`notation::latex::rows`]).
+    pub fn latex_rows(&self, lhs: &str) -> Vec<String> {
+        match (self, self.expr()) {
+            (Quantity::Estimate(e), _) => vec![format!("{lhs} &= {}", estimate_latex(e))],
+            (_, Some(e)) => notation::latex::rows(lhs, &e),
+            (_, None) => unreachable!("every quantity but an estimate has a formula"),
         }
     }
     /// SymPy syntax, or `None` for a numeric result.
     pub fn sympy(&self) -> Option<String> {
-        match self {
-            Quantity::Number(c) => Some(c.to_sympy()),
-            Quantity::Csc(c) => Some(c.to_sympy()),
-            Quantity::Function(f) => Some(formula::sympy(f)),
-            Quantity::Expression { sympy, .. } | Quantity::Closed { sympy, .. } => {
-                Some(sympy.clone())
-            }
-            Quantity::Estimate(_) => None,
-        }
+        self.expr().map(|e| e.to_sympy())
+    }
+    /// The symbols the exact formula uses.
+    pub fn symbols(&self) -> Vec<Symbol> {
+        self.expr().map(|e| e.symbols()).unwrap_or_default()
     }
     /// The `f64` value of a number (`None` for a function of $x$).
     pub fn value(&self) -> Option<f64> {
         match self {
             Quantity::Number(c) => Some(c.to_f64()),
             Quantity::Csc(c) => Some(c.to_f64()),
-            Quantity::Function(_) | Quantity::Expression { .. } => None,
+            Quantity::Function(_) | Quantity::Expression(_) => None,
             Quantity::Estimate(e) => Some(e.value()),
             Quantity::Closed { value, .. } => Some(*value),
         }
@@ -118,7 +124,7 @@ impl Quantity {
             Quantity::Number(c) => c.is_zero(),
             Quantity::Csc(c) => c.is_zero(),
             Quantity::Function(f) => f.is_zero(),
-            Quantity::Expression { .. } => false,
+            Quantity::Expression(e) => e.is_zero(),
             Quantity::Estimate(e) => e.value() == 0.0,
             Quantity::Closed { value, .. } => *value == 0.0,
         }
@@ -225,17 +231,151 @@ impl Series {
     }
 }
 
-/// A derived statement with a closed form, e.g. the dimensional lift or the pressure zero.
+/// How a statement's two sides relate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Relation {
+    Equals,
+    /// Asymptotic equality in a limit the title names ($\sim$).
+    Asymptotic,
+}
+
+/// One statement $\text{lhs} = \text{rhs}$ (or $\sim$), both sides formulas.
+#[derive(Clone, Debug)]
+pub struct Statement {
+    /// Its name within a fact of several statements (a JSON label, e.g. `C_j`).
+    pub label: Option<String>,
+    pub lhs: Expr,
+    pub relation: Relation,
+    pub rhs: Expr,
+}
+
+impl Statement {
+    pub fn new(lhs: Expr, rhs: Expr) -> Statement {
+        Statement {
+            label: None,
+            lhs,
+            relation: Relation::Equals,
+            rhs,
+        }
+    }
+    /// $\text{lhs} \sim \text{rhs}$.
+    pub fn asymptotic(lhs: Expr, rhs: Expr) -> Statement {
+        Statement {
+            relation: Relation::Asymptotic,
+            ..Statement::new(lhs, rhs)
+        }
+    }
+    pub fn labelled(mut self, label: impl Into<String>) -> Statement {
+        self.label = Some(label.into());
+        self
+    }
+    fn relation(&self, text: bool) -> &'static str {
+        match (self.relation, text) {
+            (Relation::Equals, _) => "=",
+            (Relation::Asymptotic, true) => "~",
+            (Relation::Asymptotic, false) => "\\sim",
+        }
+    }
+    pub fn text(&self) -> String {
+        format!(
+            "{} {} {}",
+            self.lhs.to_text(),
+            self.relation(true),
+            self.rhs.to_text()
+        )
+    }
+    pub fn latex(&self) -> String {
+        format!(
+            "{} {} {}",
+            self.lhs.to_latex(),
+            self.relation(false),
+            self.rhs.to_latex()
+        )
+    }
+    /// The statement as rows of an `align*` environment that fit the page.
+    pub fn latex_rows(&self) -> Vec<String> {
+        let mut rows = notation::latex::rows(&self.lhs.to_latex(), &self.rhs);
+        if self.relation == Relation::Asymptotic {
+            rows[0] = rows[0].replacen("&=", "&\\sim", 1);
+        }
+        rows
+    }
+    /// The right-hand side in SymPy syntax: what the statement gives.
+    pub fn sympy(&self) -> String {
+        self.rhs.to_sympy()
+    }
+}
+
+/// A derived result with a closed form, e.g. the dimensional lift or the pressure zero: one
+/// statement, or a labelled list of them (the journal's closed forms).
 #[derive(Clone, Debug)]
 pub struct Fact {
     pub key: &'static str,
     pub title: String,
-    pub text: String,
-    pub latex: String,
-    pub sympy: String,
+    pub statements: Vec<Statement>,
     /// How the fact was obtained or confirmed (not a comparison with the paper: those are
     /// [`Report::checks`]).
     pub remark: Option<String>,
+}
+
+impl Fact {
+    /// A fact of one statement.
+    pub fn new(key: &'static str, title: impl Into<String>, statement: Statement) -> Fact {
+        Fact {
+            key,
+            title: title.into(),
+            statements: vec![statement],
+            remark: None,
+        }
+    }
+    /// A fact of several labelled statements.
+    pub fn list(key: &'static str, title: impl Into<String>, statements: Vec<Statement>) -> Fact {
+        Fact {
+            key,
+            title: title.into(),
+            statements,
+            remark: None,
+        }
+    }
+    pub fn with_remark(mut self, remark: impl Into<String>) -> Fact {
+        self.remark = Some(remark.into());
+        self
+    }
+    /// The statements in plain text, one per line.
+    pub fn text(&self) -> String {
+        self.statements
+            .iter()
+            .map(Statement::text)
+            .collect::<Vec<_>>()
+            .join("\n  ")
+    }
+    /// The statements in LaTeX, side by side.
+    pub fn latex(&self) -> String {
+        self.statements
+            .iter()
+            .map(Statement::latex)
+            .collect::<Vec<_>>()
+            .join(",\\quad ")
+    }
+    /// The SymPy form of a one-statement fact (a list's entries each have their own).
+    pub fn sympy(&self) -> Option<String> {
+        match self.statements.as_slice() {
+            [one] => Some(one.sympy()),
+            _ => None,
+        }
+    }
+    /// The symbols the statements use, each once.
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let mut out: Vec<Symbol> = Vec::new();
+        for s in &self.statements {
+            for sym in s.lhs.symbols().into_iter().chain(s.rhs.symbols()) {
+                if !out.contains(&sym) {
+                    out.push(sym);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// Everything a scene reports, in the order it is read.
@@ -327,6 +467,21 @@ impl Report {
             Format::Latex => latex::render(self),
             Format::Json => json::render(self),
         }
+    }
+    /// Every symbol the report's formulas use, each once, for the document's symbols table.
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let mut out: Vec<Symbol> = Vec::new();
+        let all = self
+            .series
+            .iter()
+            .flat_map(|s| s.entries.iter().flat_map(Quantity::symbols))
+            .chain(self.facts.iter().flat_map(Fact::symbols));
+        for sym in all {
+            if !out.contains(&sym) {
+                out.push(sym);
+            }
+        }
+        out
     }
     pub fn series(&self, key: &str) -> Option<&Series> {
         self.series.iter().find(|s| s.key == key)

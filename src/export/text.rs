@@ -42,7 +42,7 @@ pub(super) fn render(r: &Report) -> String {
         }
     }
     for f in &r.facts {
-        let _ = writeln!(o, "\n{}\n  {}", f.title, f.text);
+        let _ = writeln!(o, "\n{}\n  {}", f.title, f.text());
         if let Some(c) = &f.remark {
             let _ = writeln!(o, "  {c}");
         }
