@@ -8,9 +8,9 @@
 //! agreement proves the identity.
 
 use super::integer::Integer;
-use super::pi_multiple::superscript;
 use super::poly::Poly;
 use super::rational::Rational;
+use crate::notation::{Expr, Symbol};
 
 /// $P(n)/Q(n)$ with $Q$ monic.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -48,41 +48,23 @@ impl RationalFunction {
         None
     }
 
-    /// Plain text, factored: `3(5n − 2)(2n − 3)/(40n⁵(4n − 1)²)`.
-    pub fn to_text(&self, var: &str) -> String {
-        self.render(var, &TEXT)
-    }
-    /// SymPy syntax, factored.
-    pub fn to_sympy(&self, var: &str) -> String {
-        self.render(var, &SYMPY)
-    }
-    /// LaTeX, factored.
-    pub fn to_latex(&self, var: &str) -> String {
-        self.render(var, &LATEX)
-    }
-
-    fn render(&self, var: &str, st: &Style) -> String {
+    /// The function as a formula in `var`, factored over $\mathbb{Q}$:
+    /// $3(2n-3)(5n-2)/(40n^3(4n-1)^2)$.
+    pub fn to_expr(&self, var: &Symbol) -> Expr {
         let (cn, fnum) = factor(&self.num);
         let (cd, fden) = factor(&self.den);
         let c = &cn / &cd;
-        let num = product(st, var, c.numer(), &fnum);
-        let den = product(st, var, c.denom(), &fden);
-        if den == "1" {
-            return num;
-        }
-        match st.kind {
-            Kind::Latex => format!("\\frac{{{num}}}{{{den}}}"),
-            _ => {
-                let den = if fden.is_empty()
-                    || (c.denom().is_one() && fden.len() == 1 && fden[0].1 == 1)
-                {
-                    den
-                } else {
-                    format!("({den})")
-                };
-                format!("{num}/{den}")
-            }
-        }
+        let poly =
+            |f: &[Integer]| {
+                Expr::sum(f.iter().enumerate().rev().map(|(i, a)| {
+                    Expr::integer(a) * Expr::powi(Expr::symbol(var.clone()), i as i64)
+                }))
+            };
+        let ups = fnum.iter().map(|(f, e)| Expr::powi(poly(f), i64::from(*e)));
+        let downs = fden
+            .iter()
+            .map(|(f, e)| Expr::powi(poly(f), -i64::from(*e)));
+        Expr::product(std::iter::once(Expr::rational(&c)).chain(ups).chain(downs))
     }
 }
 
@@ -218,98 +200,6 @@ fn divisors(n: u64) -> Vec<u64> {
     d
 }
 
-enum Kind {
-    Text,
-    Sympy,
-    Latex,
-}
-struct Style {
-    kind: Kind,
-}
-const TEXT: Style = Style { kind: Kind::Text };
-const SYMPY: Style = Style { kind: Kind::Sympy };
-const LATEX: Style = Style { kind: Kind::Latex };
-
-fn poly_text(st: &Style, var: &str, c: &[Integer]) -> String {
-    let mut s = String::new();
-    for (i, a) in c.iter().enumerate().rev() {
-        if a.is_zero() {
-            continue;
-        }
-        let neg = a.is_negative();
-        let mag = a.abs();
-        let v = match (i, &st.kind) {
-            (0, _) => String::new(),
-            (1, _) => var.to_string(),
-            (k, Kind::Text) => format!("{var}{}", superscript(k as u32)),
-            (k, Kind::Sympy) => format!("{var}**{k}"),
-            (k, Kind::Latex) => format!("{var}^{{{k}}}"),
-        };
-        let times = if matches!(st.kind, Kind::Sympy) {
-            "*"
-        } else {
-            ""
-        };
-        let term = match (mag.is_one(), v.is_empty()) {
-            (true, false) => v,
-            (_, true) => mag.to_string(),
-            (false, false) => format!("{mag}{times}{v}"),
-        };
-        let minus = if matches!(st.kind, Kind::Text) {
-            "−"
-        } else {
-            "-"
-        };
-        if s.is_empty() {
-            if neg {
-                s.push_str(minus);
-            }
-        } else {
-            s.push_str(if neg {
-                if matches!(st.kind, Kind::Text) {
-                    " − "
-                } else {
-                    " - "
-                }
-            } else {
-                " + "
-            });
-        }
-        s.push_str(&term);
-    }
-    s
-}
-
-fn product(st: &Style, var: &str, c: &Integer, factors: &[(Vec<Integer>, u32)]) -> String {
-    let times = if matches!(st.kind, Kind::Sympy) {
-        "*"
-    } else {
-        ""
-    };
-    let mut parts = Vec::new();
-    if !c.is_one() || factors.is_empty() {
-        parts.push(c.to_string());
-    }
-    for (f, e) in factors {
-        let body = poly_text(st, var, f);
-        let is_var = f.len() == 2 && f[0].is_zero() && f[1].is_one();
-        let base = if is_var {
-            body
-        } else if matches!(st.kind, Kind::Latex) {
-            format!("\\left({body}\\right)")
-        } else {
-            format!("({body})")
-        };
-        parts.push(match (e, &st.kind) {
-            (1, _) => base,
-            (e, Kind::Text) => format!("{base}{}", superscript(*e)),
-            (e, Kind::Sympy) => format!("{base}**{e}"),
-            (e, Kind::Latex) => format!("{base}^{{{e}}}"),
-        });
-    }
-    parts.join(times)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -326,9 +216,10 @@ mod tests {
         let pts: Vec<_> = (1..=30).map(|n| (Rational::from(n), f(n))).collect();
         let r = RationalFunction::reconstruct(&pts, 12).unwrap();
         assert_eq!(r.eval(&Rational::from(97)), f(97));
-        assert_eq!(r.to_text("n"), "3(2n − 3)(5n − 2)/(40n³(4n − 1)²)");
+        let n = Symbol::N;
+        assert_eq!(r.to_expr(&n).to_text(), "3(2n − 3)(5n − 2)/(40n³(4n − 1)²)");
         assert_eq!(
-            r.to_sympy("n"),
+            r.to_expr(&n).to_sympy(),
             "3*(2*n - 3)*(5*n - 2)/(40*n**3*(4*n - 1)**2)"
         );
     }

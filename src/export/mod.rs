@@ -247,6 +247,9 @@ pub struct Statement {
     pub lhs: Expr,
     pub relation: Relation,
     pub rhs: Expr,
+    /// Whether the right-hand side is the start of a longer series (shown as `+ …`; the SymPy
+    /// form holds the terms given).
+    pub continues: bool,
 }
 
 impl Statement {
@@ -256,6 +259,7 @@ impl Statement {
             lhs,
             relation: Relation::Equals,
             rhs,
+            continues: false,
         }
     }
     /// $\text{lhs} \sim \text{rhs}$.
@@ -264,6 +268,11 @@ impl Statement {
             relation: Relation::Asymptotic,
             ..Statement::new(lhs, rhs)
         }
+    }
+    /// The statement as the start of a longer series.
+    pub fn continued(mut self) -> Statement {
+        self.continues = true;
+        self
     }
     pub fn labelled(mut self, label: impl Into<String>) -> Statement {
         self.label = Some(label.into());
@@ -364,11 +373,11 @@ impl Fact {
             _ => None,
         }
     }
-    /// The symbols the statements use, each once.
+    /// The symbols the statements' right-hand sides (their `exact` strings) use, each once.
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut out: Vec<Symbol> = Vec::new();
         for s in &self.statements {
-            for sym in s.lhs.symbols().into_iter().chain(s.rhs.symbols()) {
+            for sym in s.rhs.symbols() {
                 if !out.contains(&sym) {
                     out.push(sym);
                 }

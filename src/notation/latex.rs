@@ -26,6 +26,8 @@ fn write(e: &Expr, o: &mut String) {
             o.push_str(&format!("\\frac{{{}}}{{{}}}", q.numer().abs(), q.denom()));
         }
         Expr::Decimal(v) => o.push_str(&decimal(*v)),
+        Expr::Infinity => o.push_str("\\infty"),
+        Expr::EulerGamma => o.push_str("\\gamma_{\\mathrm{E}}"),
         Expr::Pi => o.push_str("\\pi"),
         Expr::Symbol(s) => o.push_str(s.latex()),
         Expr::Sum(terms) => {
@@ -376,7 +378,8 @@ pub fn width(e: &Expr) -> f64 {
             (q.numer().to_string().len().max(q.denom().to_string().len())) as f64 + 1.0
         }
         Expr::Decimal(v) => decimal(*v).len() as f64 * 0.7,
-        Expr::Pi => 1.2,
+        Expr::Pi | Expr::Infinity => 1.2,
+        Expr::EulerGamma => 1.8,
         Expr::Symbol(s) => s.text().chars().count() as f64 * 1.1,
         Expr::Sum(terms) => terms
             .iter()

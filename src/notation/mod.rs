@@ -31,6 +31,10 @@ pub enum Expr {
     Rational(Rational),
     Decimal(f64),
     Pi,
+    /// $\infty$, as a limit of integration.
+    Infinity,
+    /// The Euler–Mascheroni constant $\gamma_E$.
+    EulerGamma,
     Symbol(Symbol),
     /// $\sum_i t_i$, at least two terms.
     Sum(Vec<Expr>),
@@ -300,7 +304,12 @@ impl Expr {
                 a.collect_symbols(out);
                 b.collect_symbols(out);
             }
-            Expr::Integer(_) | Expr::Rational(_) | Expr::Decimal(_) | Expr::Pi => {}
+            Expr::Integer(_)
+            | Expr::Rational(_)
+            | Expr::Decimal(_)
+            | Expr::Pi
+            | Expr::Infinity
+            | Expr::EulerGamma => {}
         }
     }
 

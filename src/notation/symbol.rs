@@ -55,6 +55,11 @@ impl Symbol {
         );
         s
     }
+    /// The left-hand side of a statement (`L(η)`, `x₀`): a name for display, never part of an
+    /// `exact` string, so it needs no SymPy spelling of its own.
+    pub fn lhs(text: &'static str, latex: &'static str) -> crate::notation::Expr {
+        crate::notation::Expr::Symbol(Symbol::fixed(text, latex, "lhs", "left-hand side"))
+    }
     pub fn text(&self) -> &str {
         &self.text
     }
@@ -137,6 +142,8 @@ impl Symbol {
         "De",
         "Deborah number of the Kelvin-Voigt layer",
     );
+    /// A variable of integration.
+    pub const S: Symbol = Symbol::fixed("s", "s", "s", "variable of integration");
     /// The wavenumber of a Fourier symbol.
     pub const K: Symbol = Symbol::fixed("k", "k", "k", "wavenumber");
 
@@ -285,6 +292,7 @@ mod tests {
             Symbol::Y,
             Symbol::DE,
             Symbol::K,
+            Symbol::S,
             Symbol::VISCOSITY,
             Symbol::SPEED,
             Symbol::LAYER_THICKNESS,

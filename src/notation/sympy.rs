@@ -17,6 +17,8 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Integer(n) => o.push_str(&n.to_string()),
         Expr::Rational(q) => o.push_str(&format!("{}/{}", q.numer(), q.denom())),
         Expr::Decimal(v) => o.push_str(&format!("{v:?}")),
+        Expr::Infinity => o.push_str("oo"),
+        Expr::EulerGamma => o.push_str("EulerGamma"),
         Expr::Pi => o.push_str("pi"),
         Expr::Symbol(s) => o.push_str(s.sympy()),
         Expr::Sum(terms) => {

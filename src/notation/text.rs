@@ -27,6 +27,8 @@ fn write(e: &Expr, o: &mut String) {
             o.push_str(&format!("{}/{}", q.numer().abs(), q.denom()));
         }
         Expr::Decimal(v) => o.push_str(&crate::export::number(*v).replace('-', "−")),
+        Expr::Infinity => o.push('∞'),
+        Expr::EulerGamma => o.push_str("γ_E"),
         Expr::Pi => o.push('π'),
         Expr::Symbol(s) => o.push_str(s.text()),
         Expr::Sum(terms) => {

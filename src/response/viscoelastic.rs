@@ -50,6 +50,7 @@
 //! so the terms from $M$ on sum to at most $u_M/(1-\rho)$.
 
 use crate::exact::{PiMultiple, Rational};
+use crate::notation::{Expr, Function};
 use crate::numeric::wavenumber::{moment4_tail, K_MAX};
 use crate::scene::material::{Factor, Law, Material, MaterialError, Parameter, Term};
 use crate::value::Estimate;
@@ -331,11 +332,9 @@ impl crate::response::Response for ViscoelasticLayer {
 }
 
 /// $\lambda = \gamma + \ln(2/\mathrm{De})$ in the large-De law.
-const LAMBDA: Factor = Factor {
-    text: "(γ + ln(2/De))",
-    latex: "\\big(\\gamma + \\ln\\tfrac{2}{\\mathrm{De}}\\big)",
-    sympy: "(EulerGamma + log(2/De))",
-};
+/// $\gamma_E + \ln(2/\mathrm{De})$.
+const LAMBDA: Factor =
+    Factor(|de| Expr::EulerGamma + Expr::call(Function::Log, Expr::quotient(Expr::int(2), de)));
 
 impl Material for ViscoelasticLayer {
     const SCENE: &'static str = "viscoelastic";

@@ -4,8 +4,9 @@ use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
-use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
-use crate::export::{Fact, Quantity, Report, Series};
+use crate::export::formula::{parts_expr, Parts};
+use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::numeric::degenerate::higher_orders_adaptive;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 use crate::study::dimensional::{Monomial, Symbol};
@@ -60,14 +61,13 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     let higher = higher_orders_adaptive(d.contact);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
-    let p1 = Quantity::Expression {
-        text: format!("∫_{{−∞}}^x [{}] dx", parts_text(&dp1)),
-        latex: format!("\\int_{{-\\infty}}^{{x}} {}\\,dx", parts_latex(&dp1)),
-        sympy: format!(
-            "Integral({}, (s, -oo, x))",
-            parts_sympy(&dp1).replace('x', "s")
-        ),
-    };
+    // p₁ leaves the class: it is the integral of its slope, in its own variable s.
+    let p1 = Quantity::Expression(Expr::integral(
+        parts_expr(&dp1, &Name::S),
+        Name::S,
+        -Expr::Infinity,
+        Expr::symbol(Name::X),
+    ));
     let l1 = d.lift[1].first().cloned().unwrap_or_else(PiCsc::zero);
     let mut facts = Vec::new();
 
@@ -117,14 +117,14 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     }
 
     let sym = lift_symbols(n);
-    facts.push(Fact {
-        key: "dimensional_lift",
-        title: format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
-        text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
-        latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
-        sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
-        remark: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
-    });
+    facts.push(
+        Fact::new(
+            "dimensional_lift",
+            format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
+            Statement::new(Name::lhs("L", "L"), Expr::product([l1.to_expr(), sym.symbols_expr()])),
+        )
+        .with_remark("V is the sliding speed (pure sliding, ω = 0, §4)"),
+    );
     // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
     if n == 2 || n == 3 {
         let (r, h) = if n == 2 {
@@ -186,11 +186,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             Series::pressure(
                 "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)",
                 vec![
-                    Quantity::Expression {
-                        text: parts_text(&p0),
-                        latex: parts_latex(&p0),
-                        sympy: parts_sympy(&p0),
-                    },
+                    Quantity::Expression(parts_expr(&p0, &Name::X)),
                     p1,
                 ],
             ),
@@ -222,33 +218,30 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
 
 /// `f(n)·π csc(3π/2n)` as an exact expression in n.
 fn csc_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: format!("{} · π csc(3π/(2n))", f.to_text("n")),
-        latex: format!("{}\\,\\pi\\csc\\frac{{3\\pi}}{{2n}}", f.to_latex("n")),
-        sympy: format!("({})*pi*csc(3*pi/(2*n))", f.to_sympy("n")),
-    }
+    let n = || Expr::symbol(Name::N);
+    let angle = Expr::quotient(Expr::int(3) * Expr::Pi, Expr::int(2) * n());
+    Quantity::Expression(Expr::product([
+        f.to_expr(&Name::N),
+        Expr::Pi,
+        Expr::call(Function::Csc, angle),
+    ]))
 }
 
 fn rational_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: f.to_text("n"),
-        latex: f.to_latex("n"),
-        sympy: f.to_sympy("n"),
-    }
+    Quantity::Expression(f.to_expr(&Name::N))
 }
 
 /// The report for `asym derive degenerate --n general`: $C_0$, $p_0$, $L_1$ and $\Gamma_0$ as
 /// formulas in $n$.
 pub fn general_report(g: &DegenerateGeneral) -> Report {
     let zero = || Quantity::Number(crate::exact::PiMultiple::rational(Rational::zero()));
-    let p0 = Quantity::Expression {
-        text: format!("{} · x/(1 + x^(2n))²", g.pressure0.to_text("n")),
-        latex: format!(
-            "{}\\,\\frac{{x}}{{\\left(1 + x^{{2n}}\\right)^{{2}}}}",
-            g.pressure0.to_latex("n")
-        ),
-        sympy: format!("({})*x/(1 + x**(2*n))**2", g.pressure0.to_sympy("n")),
-    };
+    let x = || Expr::symbol(Name::X);
+    let gap = Expr::one() + Expr::pow(x(), Expr::int(2) * Expr::symbol(Name::N));
+    let p0 = Quantity::Expression(Expr::product([
+        g.pressure0.to_expr(&Name::N),
+        x(),
+        Expr::powi(gap, -2),
+    ]));
     // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range:
     // the largest difference of the rational prefactors, which the claim makes zero.
     let last = g.samples as i64 + 1;

@@ -2,7 +2,8 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
+use crate::notation::{Expr, Symbol as Name};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use crate::value::{Check, Claim, Estimate};
@@ -104,49 +105,71 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
     let z_mid = 100.0;
     let mid = coefficient(z_mid);
     let measured = (1.0 - mid.value() / half_space()) * z_mid.powi(4);
+    let zeta = || Expr::symbol(Name::ZETA);
+    let c = Name::new(
+        "c",
+        "c",
+        "c_4",
+        format!(
+            "c = m_3/6 = {:.12} ± {:.1e} ({}), numeric",
+            l.thick.value(),
+            l.thick.error(),
+            l.thick.kind().word()
+        ),
+    );
+    let m4 = Name::new(
+        "m₄",
+        "m_4",
+        "m_4",
+        format!(
+            "m_4 = {:.10} ± {:.1e} ({}), numeric",
+            l.m4.value(),
+            l.m4.error(),
+            l.m4.kind().word()
+        ),
+    );
     vec![
-        Fact {
-            key: "thin_limit",
-            title: "Thin layer, ζ → 0 (geometric stiffening)".into(),
-            text: format!(
-                "C_i(ζ) = ({}) ζ³ − ({}) ζ⁵ + O(ζ⁷)",
-                a0.to_text(),
-                a1.to_text()
+        Fact::new(
+            "thin_limit",
+            "Thin layer, ζ → 0 (geometric stiffening)",
+            Statement::new(
+                ci(),
+                a0.to_expr() * Expr::powi(zeta(), 3) - a1.to_expr() * Expr::powi(zeta(), 5)
+                    + Expr::order(Expr::powi(zeta(), 7)),
             ),
-            latex: format!(
-                "C_i(\\zeta) = {}\\,\\zeta^3 - {}\\,\\zeta^5 + O(\\zeta^7)",
-                a0.to_latex(),
-                a1.to_latex()
+        )
+        .with_remark(format!(
+            "C_i(10⁻³)/(({a0})·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient {a0}; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″",
+            a0 = a0.to_text()
+        )),
+        Fact::new(
+            "thick_limit",
+            "Thick layer, ζ → ∞ (half-space)",
+            Statement::new(
+                ci(),
+                Expr::product([
+                    Expr::ratio(3, 8),
+                    Expr::powi(Expr::Pi, 2),
+                    Expr::one() - Expr::symbol(c.clone()) * Expr::powi(zeta(), -4),
+                ]) + Expr::product([
+                    Expr::ratio(1, 16),
+                    Expr::powi(Expr::Pi, 2),
+                    Expr::symbol(m4.clone()),
+                    Expr::powi(zeta(), -5),
+                ]) + Expr::order(Expr::powi(zeta(), -6)),
             ),
-            sympy: format!("({})*zeta**3 - ({})*zeta**5", a0.to_sympy(), a1.to_sympy()),
-            remark: Some(format!(
-                "C_i(10⁻³)/(({a0})·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient {a0}; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″",
-                a0 = a0.to_text()
-            )),
-        },
-        Fact {
-            key: "thick_limit",
-            title: "Thick layer, ζ → ∞ (half-space)".into(),
-            text: format!(
-                "C_i(ζ) = (3π²/8)(1 − c/ζ⁴) + (π²/16) m₄/ζ⁵ + O(ζ⁻⁶), c = m₃/6 = {} ± {:.1e}, m₄ = {} ± {:.1e}",
-                format_args!("{:.12}", l.thick.value()),
-                l.thick.error(),
-                format_args!("{:.10}", l.m4.value()),
-                l.m4.error()
-            ),
-            latex: format!(
-                "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {}",
-                l.thick.value(),
-                latex_sci(l.thick.error())
-            ),
-            sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value()),
-            remark: Some(format!(
-                "C_i(10³) = {:.12} against the half-space L₁ = {} = {:.12}; at ζ = 100, (1 − C_i/L₁)·ζ⁴ = {measured:.4}",
-                big.value(),
-                super::half_space_lift1().to_text(),
-                half_space(),
-            )),
-        },
+        )
+        .with_remark(format!(
+            "c = m₃/6 = {:.12} ± {:.1e}, m₄ = {:.10} ± {:.1e} ({}); C_i(10³) = {:.12} against the half-space L₁ = {} = {:.12}; at ζ = 100, (1 − C_i/L₁)·ζ⁴ = {measured:.4}",
+            l.thick.value(),
+            l.thick.error(),
+            l.m4.value(),
+            l.m4.error(),
+            l.thick.kind().word(),
+            big.value(),
+            super::half_space_lift1().to_text(),
+            half_space(),
+        )),
     ]
 }
 
@@ -185,15 +208,35 @@ fn paper_checks(l: &Limits) -> Vec<Check> {
     vec![thick, dimensional]
 }
 
+/// $C_i(\zeta)$: the incompressible layer's first-order lift, numeric (the report's `lift`).
+fn ci() -> Expr {
+    Expr::symbol(Name::new(
+        "C_i(ζ)",
+        "C_i(\\zeta)",
+        "C_i",
+        "first-order lift coefficient C_i(zeta) of the incompressible layer, numeric (see lift)",
+    ))
+}
+
 fn dimensional_fact() -> Fact {
-    Fact {
-        key: "dimensional_lift",
-        title: "Dimensional lift per unit length, leading order".into(),
-        text: "L = (C_i(ζ)/π) μ²V²R²/(G h₀³)".into(),
-        latex: "L = \\frac{C_i(\\zeta)}{\\pi}\\,\\frac{\\mu^2V^2R^2}{G\\,h_0^3}".into(),
-        sympy: "C_i(zeta)/pi*mu**2*V**2*R**2/(G*h_0**3)".into(),
-        remark: Some("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR".into()),
-    }
+    let s = |n: Name| Expr::symbol(n);
+    Fact::new(
+        "dimensional_lift",
+        "Dimensional lift per unit length, leading order",
+        Statement::new(
+            Name::lhs("L", "L"),
+            Expr::product([
+                ci(),
+                Expr::powi(Expr::Pi, -1),
+                Expr::powi(s(Name::VISCOSITY), 2),
+                Expr::powi(s(Name::SPEED), 2),
+                Expr::powi(s(Name::RADIUS), 2),
+                Expr::powi(s(Name::SHEAR_MODULUS), -1),
+                Expr::powi(s(Name::GAP), -3),
+            ]),
+        ),
+    )
+    .with_remark("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR")
 }
 
 fn paper_notes() -> Vec<String> {

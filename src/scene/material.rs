@@ -10,7 +10,8 @@
 use crate::domain::{Domain, DomainError};
 use crate::exact::PiMultiple;
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Report, Series, Table};
+use crate::export::{Cell, Column, Fact, Quantity, Report, Series, Statement, Table};
+use crate::notation::{Expr, Symbol as Name};
 use crate::value::Estimate;
 
 /// A material's one real parameter and where it may lie: the closed interval
@@ -33,6 +34,15 @@ pub struct Parameter {
 }
 
 impl Parameter {
+    /// The parameter as a formula's symbol.
+    pub fn expr(&self) -> Expr {
+        Expr::symbol(Name::fixed(
+            self.domain.symbol,
+            self.latex,
+            self.sympy,
+            self.domain.what,
+        ))
+    }
     /// Plain-text symbol, e.g. `De`.
     pub fn symbol(&self) -> &'static str {
         self.domain.symbol
@@ -62,13 +72,10 @@ pub enum MaterialError {
     OutOfRange(#[from] DomainError),
 }
 
-/// A factor multiplying a term of a law that is not a power of the parameter (a logarithm).
+/// A factor multiplying a term of a law that is not a power of the parameter (a logarithm),
+/// as a formula in the parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Factor {
-    pub text: &'static str,
-    pub latex: &'static str,
-    pub sympy: &'static str,
-}
+pub struct Factor(pub fn(parameter: Expr) -> Expr);
 
 /// One exact term $q\pi^k\,P^{\,n}\,[\text{factor}]$ of a law in the parameter $P$.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,70 +100,30 @@ pub struct Law {
 }
 
 impl Law {
-    fn render(&self, p: &Parameter, style: Style) -> String {
-        let mut out = String::new();
-        for (i, t) in self.terms.iter().enumerate() {
-            let c = &t.coeff;
-            let negative = c.coeff().is_negative();
-            let magnitude = PiMultiple::new(c.coeff().abs(), c.pi_power());
-            let coeff = match style {
-                Style::Text => magnitude.to_text(),
-                Style::Latex => magnitude.to_latex(),
-                Style::Sympy => magnitude.to_sympy(),
-            };
-            let power = match (t.power, style) {
-                (0, _) => String::new(),
-                (1, Style::Text) => format!(" {}", p.symbol()),
-                (n, Style::Text) => format!(" {}{}", p.symbol(), signed_superscript(n)),
-                (1, Style::Latex) => p.latex.to_string(),
-                (n, Style::Latex) => format!("{}^{{{n}}}", p.latex),
-                (1, Style::Sympy) => format!("*{}", p.sympy),
-                (n, Style::Sympy) => format!("*{}**({n})", p.sympy),
-            };
-            let factor = match (t.factor, style) {
-                (None, _) => String::new(),
-                (Some(f), Style::Text) => format!(" {}", f.text),
-                (Some(f), Style::Latex) => f.latex.to_string(),
-                (Some(f), Style::Sympy) => format!("*{}", f.sympy),
-            };
-            let sign = match (i, negative, style) {
-                (0, false, _) => "",
-                (0, true, Style::Text) => "−",
-                (0, true, _) => "-",
-                (_, false, _) => " + ",
-                (_, true, Style::Text) => " − ",
-                (_, true, _) => " - ",
-            };
-            out.push_str(sign);
-            out.push_str(&coeff);
-            out.push_str(&power);
-            out.push_str(&factor);
-        }
-        out
+    /// The law's terms as a formula in the parameter.
+    fn expr(&self, p: &Parameter) -> Expr {
+        Expr::sum(self.terms.iter().map(|t| {
+            Expr::product([
+                t.coeff.to_expr(),
+                Expr::powi(p.expr(), i64::from(t.power)),
+                t.factor.map_or_else(Expr::one, |f| (f.0)(p.expr())),
+            ])
+        }))
     }
-    /// The law as a [`Fact`] (SymPy without the omitted terms).
+    /// The law as a [`Fact`] (its `exact` without the omitted terms).
     fn fact(&self, p: &Parameter, check: String) -> Fact {
-        let (more, more_latex) = if self.convergent {
-            (" + … (convergent)", " + \\dots")
+        let kind = if self.convergent {
+            "convergent"
         } else {
-            (" + … (asymptotic)", " + \\dots")
+            "asymptotic"
         };
-        Fact {
-            key: self.key,
-            title: self.title.clone(),
-            text: format!("L₁ = {}{more}", self.render(p, Style::Text)),
-            latex: format!("L_1 = {}{more_latex}", self.render(p, Style::Latex)),
-            sympy: self.render(p, Style::Sympy),
-            remark: Some(format!("{}. {check}", self.note)),
-        }
+        Fact::new(
+            self.key,
+            self.title.clone(),
+            Statement::new(Name::lhs("L₁", "L_1"), self.expr(p)).continued(),
+        )
+        .with_remark(format!("the series is {kind}. {}. {check}", self.note))
     }
-}
-
-#[derive(Clone, Copy)]
-enum Style {
-    Text,
-    Latex,
-    Sympy,
 }
 
 fn signed_superscript(n: i32) -> String {

@@ -2,7 +2,8 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::poroelastic::{fast_limit, slow_limit};
 use crate::response::PoroelasticLayer;
 use crate::study::dimensional::{Monomial, Symbol};
@@ -137,39 +138,64 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
     let g_small = 1e-4;
     let g_big = 1e4;
     let (cs, cb) = (coefficient(g_small), coefficient(g_big));
+    let gamma = || Expr::symbol(Name::GAMMA);
+    let cp = || {
+        Expr::symbol(Name::new(
+            "C_p(γ)",
+            "C_p(\\gamma)",
+            "C_p",
+            "first-order lift coefficient C_p(gamma) of the poroelastic layer, numeric (see lift)",
+        ))
+    };
+    let lhs = || Name::lhs("C_p(γ)", "C_p(\\gamma)");
+    // β = γπ²/4 written out, so that no intermediate name is left free.
+    let beta = || Expr::product([Expr::ratio(1, 4), Expr::powi(Expr::Pi, 2), gamma()]);
+    let z = || Expr::int(2) * beta();
+    let f = Expr::call(Function::Ci, z()) * Expr::call(Function::Sin, z())
+        - (Expr::call(Function::Si, z()) - Expr::quotient(Expr::Pi, Expr::int(2)))
+            * Expr::call(Function::Cos, z());
+    let bracket = Expr::ratio(3, 4) - Expr::ratio(1, 4) * Expr::powi(beta(), 2)
+        + Expr::ratio(1, 2) * Expr::powi(beta(), 4)
+        - Expr::powi(beta(), 5) * f;
+    let closed = fast.to_expr() - Expr::product([Expr::int(4), Expr::powi(Expr::Pi, -1), bracket]);
     vec![
-        Fact {
-            key: "fast_limit",
-            title: "Fast motion, γ → 0 (fluid has no time to flow)".into(),
-            text: format!("C_p(γ) = {} − 3/π + (π³/16) γ² + O(γ⁴) = (3π/8)(1 − 8/π²) + …", fast.to_text()),
-            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{3}{\\pi} + \\frac{\\pi^3}{16}\\gamma^2 + O(\\gamma^4)".into(),
-            sympy: "3*pi/8 - 3/pi + pi**3/16*gamma**2".into(),
-            remark: Some(format!("C_p(10⁻⁴) = {:.12} against {} − 3/π = {:.12}", cs.value(), fast.to_text(), fast_limit())),
-        },
-        Fact {
-            key: "slow_limit",
-            title: "Slow motion, γ → ∞ (fluid in equilibrium: Winkler)".into(),
-            text: "C_p(γ) = 3π/8 − 360/(π⁵ γ²) + O(γ⁻⁴)".into(),
-            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{360}{\\pi^5\\gamma^2} + O(\\gamma^{-4})".into(),
-            sympy: "3*pi/8 - 360/(pi**5*gamma**2)".into(),
-            remark: Some(format!("C_p(10⁴) = {:.12} against {} = {:.12}", cb.value(), fast.to_text(), slow_limit())),
-        },
-        Fact {
-            key: "closed_form",
-            title: "Closed form (sine and cosine integrals)".into(),
-            text: "C_p(γ) = 3π/8 − (4/π)[3/4 − β²/4 + β⁴/2 − β⁵ f(2β)], β = γπ²/4, f(z) = Ci(z) sin z − (Si(z) − π/2) cos z = ∫₀^∞ e^(−zt)/(1 + t²) dt".into(),
-            latex: "C_p(\\gamma) = \\frac{3\\pi}{8} - \\frac{4}{\\pi}\\Big[\\frac34 - \\frac{\\beta^2}{4} + \\frac{\\beta^4}{2} - \\beta^5 f(2\\beta)\\Big],\\quad f(z) = \\mathrm{Ci}(z)\\sin z - \\Big(\\mathrm{Si}(z) - \\frac\\pi2\\Big)\\cos z".into(),
-            sympy: "3*pi/8 - 4/pi*(Rational(3,4) - beta**2/4 + beta**4/2 - beta**5*(Ci(2*beta)*sin(2*beta) - (Si(2*beta) - pi/2)*cos(2*beta)))".into(),
-            remark: Some("from k⁶ = (k² + β²)(k⁴ − β²k² + β⁴) − β⁶ and ∫₀^∞ e^(−2k)/(β² + k²) dk = f(2β)/β; exact, but it cancels catastrophically for large β, so the values above come from the wavenumber quadrature (the tests check the two against each other)".into()),
-        },
-        Fact {
-            key: "dimensional_lift",
-            title: "Dimensional lift per unit length, leading order".into(),
-            text: format!("L = (1 − α) C_p(γ) · {}", m.to_text()),
-            latex: format!("L = (1-\\alpha)\\,C_p(\\gamma)\\,{}", m.to_latex()),
-            sympy: format!("(1 - alpha)*C_p(gamma)*{}", m.to_sympy()),
-            remark: Some(format!("with α = {}: L = {} C_p(γ) · {}; V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid), m.to_text())),
-        },
+        Fact::new(
+            "fast_limit",
+            "Fast motion, γ → 0 (fluid has no time to flow)",
+            Statement::new(
+                lhs(),
+                fast.to_expr() - Expr::int(3) / Expr::Pi
+                    + Expr::product([Expr::ratio(1, 16), Expr::powi(Expr::Pi, 3), Expr::powi(gamma(), 2)])
+                    + Expr::order(Expr::powi(gamma(), 4)),
+            ),
+        )
+        .with_remark(format!("= (3π/8)(1 − 8/π²) + … at γ = 0; C_p(10⁻⁴) = {:.12} against {} − 3/π = {:.12}", cs.value(), fast.to_text(), fast_limit())),
+        Fact::new(
+            "slow_limit",
+            "Slow motion, γ → ∞ (fluid in equilibrium: Winkler)",
+            Statement::new(
+                lhs(),
+                fast.to_expr()
+                    - Expr::product([Expr::int(360), Expr::powi(Expr::Pi, -5), Expr::powi(gamma(), -2)])
+                    + Expr::order(Expr::powi(gamma(), -4)),
+            ),
+        )
+        .with_remark(format!("C_p(10⁴) = {:.12} against {} = {:.12}", cb.value(), fast.to_text(), slow_limit())),
+        Fact::new(
+            "closed_form",
+            "Closed form (sine and cosine integrals)",
+            Statement::new(lhs(), closed),
+        )
+        .with_remark("with β = γπ²/4 and f(z) = Ci(z) sin z − (Si(z) − π/2) cos z = ∫₀^∞ e^(−zt)/(1 + t²) dt at z = 2β, this is 3π/8 − (4/π)[3/4 − β²/4 + β⁴/2 − β⁵ f(2β)]: from k⁶ = (k² + β²)(k⁴ − β²k² + β⁴) − β⁶ and ∫₀^∞ e^(−2k)/(β² + k²) dk = f(2β)/β; exact, but it cancels catastrophically for large β, so the values above come from the wavenumber quadrature (the tests check the two against each other)"),
+        Fact::new(
+            "dimensional_lift",
+            "Dimensional lift per unit length, leading order",
+            Statement::new(
+                Name::lhs("L", "L"),
+                Expr::product([Expr::one() - Expr::symbol(Name::ALPHA), cp(), m.to_expr()]),
+            ),
+        )
+        .with_remark(format!("with α = {}: L = {} C_p(γ) · {}; V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid), m.to_text())),
     ]
 }
 

@@ -2,7 +2,8 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::value::{Check, Claim};
 
 pub use crate::study::soft_slider::{log_y_slope, SoftSlider};
@@ -35,12 +36,13 @@ fn pressure1_against_paper(f: &crate::response::ExactFirstOrder) -> Check {
     }
 }
 
+/// $\pi f(x)$: the slider's pressures carry one power of $\pi$ outside the class.
+fn pi_times_expr(f: &crate::exact::GapFunction) -> Expr {
+    Expr::product([Expr::Pi, formula::expr(f)])
+}
+
 fn pi_times(f: &crate::exact::GapFunction) -> Quantity {
-    Quantity::Expression {
-        text: format!("π·({})", formula::text(f)),
-        latex: format!("\\pi\\left({}\\right)", formula::latex(f)),
-        sympy: format!("pi*({})", formula::sympy(f)),
-    }
+    Quantity::Expression(pi_times_expr(f))
 }
 
 /// The report for `asym derive soft-slider --y Y`.
@@ -101,66 +103,78 @@ pub fn report(s: &SoftSlider) -> Report {
     let intercept = &s.lift3_intercept;
     let ly = s.y.ln();
     let dim_coeff = PiMultiple::new(l1.coeff().clone(), l1.pi_power() - 1);
+    let intercept_symbol = Name::new(
+        "a",
+        "a",
+        "a_3",
+        format!(
+            "intercept L_3(Y = 1) = {:.10} ± {:.1e} ({}), numeric",
+            intercept.value(),
+            intercept.error(),
+            intercept.kind().word()
+        ),
+    );
+    let (g, lame) = (
+        || Expr::symbol(Name::SHEAR_MODULUS),
+        || Expr::symbol(Name::LAME),
+    );
+    let dimensional = Expr::product([
+        dim_coeff.to_expr(),
+        Expr::powi(Expr::symbol(Name::VISCOSITY), 2),
+        Expr::powi(Expr::symbol(Name::SPEED), 2),
+        lame() + Expr::int(2) * g(),
+        Expr::powi(Expr::symbol(Name::RADIUS), 2),
+        Expr::powi(g(), -1),
+        Expr::powi(lame() + g(), -1),
+        Expr::powi(Expr::symbol(Name::GAP), -3),
+    ]);
     r.facts = vec![
-        Fact {
-            key: "first_order_pressure",
-            title: "First-order pressure".into(),
-            text: format!("p₁ = π·({})", formula::text(&f.pressure1)),
-            latex: format!("p_1 = \\pi\\left({}\\right)", formula::latex(&f.pressure1)),
-            sympy: format!("pi*({})", formula::sympy(&f.pressure1)),
-            remark: Some(format!(
-                "p₁ is {} at the contact (p₁(0) = {}) and integrates to {}",
-                if f.pressure1.value_at_origin().is_negative() { "negative" } else { "positive" },
-                PiMultiple::new(f.pressure1.value_at_origin(), f.pi_power).to_text(),
-                f.lift1.to_text()
-            )),
-        },
-        Fact {
-            key: "first_order_lift",
-            title: "First-order lift".into(),
-            text: format!("L₁ = {}", l1.to_text()),
-            latex: format!("L_1 = {}", l1.to_latex()),
-            sympy: l1.to_sympy(),
-            remark: None,
-        },
-        Fact {
-            key: "lift3_of_y",
-            title: "Third-order lift as a function of Y".into(),
-            text: format!(
-                "L₃(Y) = a + ({}) log Y, a = {:.10} ± {:.1e}; at Y = {}: L₃ = {:.10} ± {:.1e}",
-                slope.to_text(),
-                intercept.value(),
-                intercept.error(),
-                crate::export::number(s.y),
-                s.lift3.value(),
-                s.lift3.error()
+        Fact::new(
+            "first_order_pressure",
+            "First-order pressure",
+            Statement::new(Name::lhs("p₁", "p_1"), pi_times_expr(&f.pressure1)),
+        )
+        .with_remark(format!(
+            "p₁ is {} at the contact (p₁(0) = {}) and integrates to {}",
+            if f.pressure1.value_at_origin().is_negative() { "negative" } else { "positive" },
+            PiMultiple::new(f.pressure1.value_at_origin(), f.pi_power).to_text(),
+            f.lift1.to_text()
+        )),
+        Fact::new(
+            "first_order_lift",
+            "First-order lift",
+            Statement::new(Name::lhs("L₁", "L_1"), l1.to_expr()),
+        ),
+        Fact::new(
+            "lift3_of_y",
+            "Third-order lift as a function of Y",
+            Statement::new(
+                Name::lhs("L₃(Y)", "L_3(Y)"),
+                Expr::symbol(intercept_symbol)
+                    + slope.to_expr() * Expr::call(Function::Log, Expr::symbol(Name::Y)),
             ),
-            latex: format!(
-                "L_3(Y) = a {}\\,\\log Y,\\qquad a = {:.10} \\pm {}",
-                slope.to_latex(),
-                intercept.value(),
-                super::incompressible::latex_sci(intercept.error())
-            ),
-            sympy: format!("{} + ({})*log(Y)", intercept.value(), slope.to_sympy()),
-            remark: Some(format!(
-                "L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
-                slope.to_text(),
-                slope.to_f64(),
-                if (s.slope_numeric - slope.to_f64()).abs() < 1e-8 * slope.to_f64().abs() { "confirmed" } else { "NOT confirmed" },
-                s.slope_numeric
-            )),
-        },
-        Fact {
-            key: "dimensional_lift",
-            title: "Dimensional lift per unit length, leading order".into(),
-            text: format!("L = ({}) μ²V²(λ + 2G)R²/(G(λ + G)h₀³)", dim_coeff.to_text()),
-            latex: format!("L = {}\\,\\frac{{\\mu^2V^2(\\lambda+2G)R^2}}{{G(\\lambda+G)h_0^3}}", dim_coeff.to_latex()),
-            sympy: format!("({})*mu**2*V**2*(lambda + 2*G)*R**2/(G*(lambda + G)*h_0**3)", dim_coeff.to_sympy()),
-            remark: Some(format!(
-                "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {}; V stands for V − ωR",
-                dim_coeff.to_text(),
-            )),
-        },
+        )
+        .with_remark(format!(
+            "a = {:.10} ± {:.1e}; at Y = {}: L₃ = {:.10} ± {:.1e}. L₃ is exactly linear in log Y (log Y enters only through the constant η²L₁ log Y in h₂); the exact slope −3L₁² = {} = {:.12} is {} by the spectral values, slope {:.12}. The intercept a = L₃(1) is numeric",
+            intercept.value(),
+            intercept.error(),
+            crate::export::number(s.y),
+            s.lift3.value(),
+            s.lift3.error(),
+            slope.to_text(),
+            slope.to_f64(),
+            if (s.slope_numeric - slope.to_f64()).abs() < 1e-8 * slope.to_f64().abs() { "confirmed" } else { "NOT confirmed" },
+            s.slope_numeric
+        )),
+        Fact::new(
+            "dimensional_lift",
+            "Dimensional lift per unit length, leading order",
+            Statement::new(Name::lhs("L", "L"), dimensional),
+        )
+        .with_remark(format!(
+            "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {}; V stands for V − ωR",
+            dim_coeff.to_text(),
+        )),
     ];
     let wavenumber = &s.lift1_wavenumber;
     let table = Check::against(

@@ -1,10 +1,10 @@
 //! The thin compressible layer (paper §3): exact series to any order, as a report.
 
 use crate::exact::modular::LAZY_PRIME_BITS;
-use crate::exact::pi_multiple::superscript;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::export::{Fact, Quantity, Report, Series};
+use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::notation::{Expr, Symbol as Name};
 use crate::perturb::modular_lift::CHECK_PRIMES;
 use crate::perturb::{ThinLayerLift, ThinLayerSeries};
 use crate::study::dimensional::{Monomial, Symbol};
@@ -139,66 +139,34 @@ fn scalar_facts(
     let k_max = lift.len() - 1;
     let mut facts = Vec::new();
     // The lift series itself, nonzero terms through order K.
-    let terms: Vec<(String, String, String)> = lift
+    let eta = || Expr::symbol(Name::ETA);
+    let terms: Vec<Expr> = lift
         .iter()
         .enumerate()
         .filter(|(_, q)| !q.is_zero())
-        .map(|(k, q)| {
-            let c = PiMultiple::new(q.clone(), 1);
-            let eta = if k == 1 {
-                "η".to_string()
-            } else {
-                format!("η{}", superscript(k as u32))
-            };
-            let eta_tex = if k == 1 {
-                "\\eta".to_string()
-            } else {
-                format!("\\eta^{{{k}}}")
-            };
-            (
-                format!("({}) {eta}", c.to_text()),
-                format!("{}\\,{eta_tex}", c.to_latex()),
-                format!("({})*eta**{k}", c.to_sympy()),
-            )
-        })
+        .map(|(k, q)| PiMultiple::new(q.clone(), 1).to_expr() * Expr::powi(eta(), k as i64))
         .collect();
-    let join = |i: usize, sep: &str| {
+    let series = Expr::sum(
         terms
-            .iter()
-            .map(|t| match i {
-                0 => t.0.clone(),
-                1 => t.1.clone(),
-                _ => t.2.clone(),
-            })
-            .collect::<Vec<_>>()
-            .join(sep)
-    };
-    facts.push(Fact {
-        key: "lift_series",
-        title: format!("Lift series through order {k_max}"),
-        text: format!(
-            "L(η) = {} + O(η{})",
-            join(0, " + "),
-            superscript(k_max as u32 + 1)
-        ),
-        latex: format!("L(\\eta) = {} + O(\\eta^{{{}}})", join(1, " + "), k_max + 1)
-            .replace("+ -", "- "),
-        sympy: join(2, " + "),
-        remark: None,
-    });
+            .into_iter()
+            .chain([Expr::order(Expr::powi(eta(), k_max as i64 + 1))]),
+    );
+    facts.push(Fact::new(
+        "lift_series",
+        format!("Lift series through order {k_max}"),
+        Statement::new(Name::lhs("L(η)", "L(\\eta)"), series),
+    ));
 
     let l1 = PiMultiple::new(lift[1].clone(), 1);
     let dim = lift_scale().times(&l1);
-    facts.push(Fact {
-        key: "dimensional_lift",
-        title:
-            "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)"
-                .into(),
-        text: format!("L = {}", dim.to_text()),
-        latex: format!("L = {}", dim.to_latex()),
-        sympy: dim.to_sympy(),
-        remark: Some("V stands for V − ωR".into()),
-    });
+    facts.push(
+        Fact::new(
+            "dimensional_lift",
+            "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)",
+            Statement::new(Name::lhs("L", "L"), dim.to_expr()),
+        )
+        .with_remark("V stands for V − ωR"),
+    );
 
     // The symmetry x → −x, η → −η forces these zeros; they are computed, and checked here.
     let violations: Vec<String> = (0..=k_max)
@@ -240,17 +208,15 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     let slope = s.pressure[0].derivative().value_at_origin();
     let x0 = -(&s.pressure[1].value_at_origin() / &slope);
     let x0_text = PiMultiple::rational(x0.clone());
-    facts.push(Fact {
-        key: "pressure_zero",
-        title: "Zero of the pressure near the contact".into(),
-        text: format!("p(x₀) = 0 at x₀ = ({})·η + O(η²)", x0_text.to_text()),
-        latex: format!(
-            "p(x_0) = 0 \\quad\\text{{at}}\\quad x_0 = {}\\,\\eta + O(\\eta^2)",
-            x0_text.to_latex()
+    facts.push(Fact::new(
+        "pressure_zero",
+        "Zero of the pressure near the contact, p(x₀) = 0",
+        Statement::new(
+            Name::lhs("x₀", "x_0"),
+            Expr::rational(&x0) * Expr::symbol(Name::ETA)
+                + Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2)),
         ),
-        sympy: format!("({})*eta", x0_text.to_sympy()),
-        remark: None,
-    });
+    ));
     let mut checks = vec![Check::against(
         Claim::exact("§3", "p(−9η/10) = 0: the zero at x₀/η = −9/10", -0.9),
         super::exact_value(x0.to_f64()),

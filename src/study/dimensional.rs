@@ -4,8 +4,8 @@
 //! (pressure scale $p_0$, contact length $l_c$) and its softness $\eta$. Keeping those as
 //! exact monomials lets the tool assemble Table 1 of the paper rather than quote it.
 
-use crate::exact::pi_multiple::{latex_fraction, superscript};
 use crate::exact::{PiMultiple, Rational};
+use crate::notation::Expr;
 
 /// A physical symbol, with its text and LaTeX spellings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -34,37 +34,19 @@ impl Symbol {
             Symbol::AngularVelocity => 17.0,
         }
     }
-    fn text(self) -> &'static str {
+    /// The symbol as a formula of the one notation (the layer modulus is the sum $2G + \lambda$).
+    pub fn expr(self) -> Expr {
+        use crate::notation::Symbol as S;
         match self {
-            Symbol::Viscosity => "μ",
-            Symbol::Speed => "V",
-            Symbol::LayerThickness => "H_l",
-            Symbol::Radius => "R",
-            Symbol::Gap => "h₀",
-            Symbol::LayerModulus => "(2G + λ)",
-            Symbol::AngularVelocity => "ω",
-        }
-    }
-    fn latex(self) -> &'static str {
-        match self {
-            Symbol::Viscosity => "\\mu",
-            Symbol::Speed => "V",
-            Symbol::LayerThickness => "H_l",
-            Symbol::Radius => "R",
-            Symbol::Gap => "h_0",
-            Symbol::LayerModulus => "(2G+\\lambda)",
-            Symbol::AngularVelocity => "\\omega",
-        }
-    }
-    fn sympy(self) -> &'static str {
-        match self {
-            Symbol::Viscosity => "mu",
-            Symbol::Speed => "V",
-            Symbol::LayerThickness => "H_l",
-            Symbol::Radius => "R",
-            Symbol::Gap => "h_0",
-            Symbol::LayerModulus => "(2*G + lambda)",
-            Symbol::AngularVelocity => "omega",
+            Symbol::Viscosity => Expr::symbol(S::VISCOSITY),
+            Symbol::Speed => Expr::symbol(S::SPEED),
+            Symbol::LayerThickness => Expr::symbol(S::LAYER_THICKNESS),
+            Symbol::Radius => Expr::symbol(S::RADIUS),
+            Symbol::Gap => Expr::symbol(S::GAP),
+            Symbol::LayerModulus => {
+                Expr::int(2) * Expr::symbol(S::SHEAR_MODULUS) + Expr::symbol(S::LAME)
+            }
+            Symbol::AngularVelocity => Expr::symbol(S::ANGULAR_VELOCITY),
         }
     }
 }
@@ -183,107 +165,38 @@ impl Monomial {
         (up.collect(), down.collect())
     }
 
-    /// Plain text, e.g. `(3√2π/4) μ²V²H_l R^(3/2) / ((2G + λ) h₀^(7/2))`.
+    /// The monomial as a formula: $q\sqrt2^{\,b}\pi^a \prod_i s_i^{e_i}$.
+    pub fn to_expr(&self) -> Expr {
+        let sqrt2 = if self.sqrt2 {
+            Expr::sqrt(Expr::int(2))
+        } else {
+            Expr::one()
+        };
+        Expr::product([
+            Expr::rational(&self.coeff),
+            sqrt2,
+            Expr::powi(Expr::Pi, i64::from(self.pi_power)),
+            self.symbols_expr(),
+        ])
+    }
+    /// The symbols only, e.g. $\mu^2V^2H_lR^{3/2}/(h_0^{7/2}(2G + \lambda))$.
+    pub fn symbols_expr(&self) -> Expr {
+        Expr::product(self.factors.iter().map(|(s, e)| Expr::powq(s.expr(), e)))
+    }
+    /// Plain text, e.g. `3√2·πμ²V²H_l R^(3/2)/(4h₀^(7/2)(2G + λ))`.
     pub fn to_text(&self) -> String {
-        let c = PiMultiple::new(self.coeff.clone(), self.pi_power).to_text();
-        let c = if self.sqrt2 {
-            insert_sqrt2(&c, "√2")
-        } else {
-            c
-        };
-        format!("({c}) {}", self.symbols_text())
+        self.to_expr().to_text()
     }
-    /// The symbols only, e.g. `μ² V² H_l R^(3/2) / (h₀^(7/2) (2G + λ))`.
+    /// The symbols only, in plain text.
     pub fn symbols_text(&self) -> String {
-        let power = |s: Symbol, e: &Rational| {
-            if e.is_one() {
-                s.text().to_string()
-            } else if e.is_integer() {
-                let k = e.numer().to_i64().unwrap_or(0) as u32;
-                format!("{}{}", s.text(), superscript(k))
-            } else {
-                format!("{}^({e})", s.text())
-            }
-        };
-        let (up, down) = self.split();
-        let up: Vec<String> = up.iter().map(|(s, e)| power(*s, e)).collect();
-        let down: Vec<String> = down.iter().map(|(s, e)| power(*s, e)).collect();
-        let mut out = up.join(" ");
-        if !down.is_empty() {
-            out.push_str(&format!(" / ({})", down.join(" ")));
-        }
-        out
+        self.symbols_expr().to_text()
     }
-    /// LaTeX, e.g. `\frac{3\sqrt{2}\pi}{4}\,\frac{\mu^{2}V^{2}H_l R^{3/2}}{(2G+\lambda)h_0^{7/2}}`.
+    /// LaTeX.
     pub fn to_latex(&self) -> String {
-        let sym = match (self.sqrt2, self.pi_power) {
-            (false, 0) => String::new(),
-            (true, 0) => "\\sqrt{2}".to_string(),
-            (s, k) => format!(
-                "{}{}",
-                if s { "\\sqrt{2}" } else { "" },
-                if k == 1 {
-                    "\\pi".to_string()
-                } else {
-                    format!("\\pi^{{{k}}}")
-                }
-            ),
-        };
-        let c = latex_fraction(&self.coeff, &sym);
-        format!("{c}\\,{}", self.symbols_latex())
-    }
-    /// The symbols only, in LaTeX.
-    pub fn symbols_latex(&self) -> String {
-        let power = |s: Symbol, e: &Rational| {
-            if e.is_one() {
-                s.latex().to_string()
-            } else {
-                format!("{}^{{{e}}}", s.latex())
-            }
-        };
-        let (up, down) = self.split();
-        let up: String = up
-            .iter()
-            .map(|(s, e)| power(*s, e))
-            .collect::<Vec<_>>()
-            .join(" ");
-        let down: String = down
-            .iter()
-            .map(|(s, e)| power(*s, e))
-            .collect::<Vec<_>>()
-            .join(" ");
-        if down.is_empty() {
-            up
-        } else {
-            format!("\\frac{{{up}}}{{{down}}}")
-        }
+        self.to_expr().to_latex()
     }
     /// SymPy syntax.
     pub fn to_sympy(&self) -> String {
-        let mut parts = vec![PiMultiple::new(self.coeff.clone(), self.pi_power).to_sympy()];
-        if self.sqrt2 {
-            parts.push("sqrt(2)".into());
-        }
-        parts.push(self.symbols_sympy());
-        parts.join("*")
+        self.to_expr().to_sympy()
     }
-    /// The symbols only, in SymPy syntax.
-    pub fn symbols_sympy(&self) -> String {
-        let mut parts = Vec::new();
-        for (s, e) in &self.factors {
-            parts.push(if e.is_one() {
-                s.sympy().to_string()
-            } else {
-                format!("{}**({e})", s.sympy())
-            });
-        }
-        parts.join("*")
-    }
-}
-
-/// Put `√2` after the leading integer of `3π/4` → `3√2π/4`.
-fn insert_sqrt2(c: &str, r: &str) -> String {
-    let (sign, body) = c.strip_prefix('-').map_or(("", c), |b| ("-", b));
-    let digits: String = body.chars().take_while(char::is_ascii_digit).collect();
-    format!("{sign}{digits}{r}{}", &body[digits.len()..])
 }
