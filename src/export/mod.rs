@@ -237,6 +237,8 @@ pub enum Relation {
     Equals,
     /// Asymptotic equality in a limit the title names ($\sim$).
     Asymptotic,
+    /// Membership, $f_j \in \mathbb{Q}$.
+    ElementOf,
 }
 
 /// One statement $\text{lhs} = \text{rhs}$ (or $\sim$), both sides formulas.
@@ -269,6 +271,13 @@ impl Statement {
             ..Statement::new(lhs, rhs)
         }
     }
+    /// $\text{lhs} \in \text{rhs}$.
+    pub fn element_of(lhs: Expr, rhs: Expr) -> Statement {
+        Statement {
+            relation: Relation::ElementOf,
+            ..Statement::new(lhs, rhs)
+        }
+    }
     /// The statement as the start of a longer series.
     pub fn continued(mut self) -> Statement {
         self.continues = true;
@@ -283,6 +292,8 @@ impl Statement {
             (Relation::Equals, _) => "=",
             (Relation::Asymptotic, true) => "~",
             (Relation::Asymptotic, false) => "\\sim",
+            (Relation::ElementOf, true) => "∈",
+            (Relation::ElementOf, false) => "\\in",
         }
     }
     pub fn text(&self) -> String {
@@ -313,6 +324,13 @@ impl Statement {
     pub fn sympy(&self) -> String {
         self.rhs.to_sympy()
     }
+}
+
+/// A line of a model: statements side by side, as (LaTeX, text), both from the one tree.
+pub fn model_line(statements: &[Statement]) -> (String, String) {
+    let latex: Vec<String> = statements.iter().map(Statement::latex).collect();
+    let text: Vec<String> = statements.iter().map(Statement::text).collect();
+    (latex.join(",\\quad "), text.join(", "))
 }
 
 /// A derived result with a closed form, e.g. the dimensional lift or the pressure zero: one

@@ -99,6 +99,34 @@ fn write(e: &Expr, o: &mut String) {
             write(inner, o);
             o.push_str("\\right)");
         }
+        Expr::Call(f, args) => {
+            o.push_str(f.latex());
+            o.push('(');
+            for (i, a) in args.iter().enumerate() {
+                if i > 0 {
+                    o.push_str(", ");
+                }
+                write(a, o);
+            }
+            o.push(')');
+        }
+        Expr::Derivative(inner, v) => match &**inner {
+            Expr::Symbol(s) => o.push_str(&format!("\\frac{{d{}}}{{d{}}}", s.latex(), v.latex())),
+            e => {
+                o.push_str(&format!("\\frac{{d}}{{d{}}}\\left(", v.latex()));
+                write(e, o);
+                o.push_str("\\right)");
+            }
+        },
+        Expr::Abs(inner) => {
+            o.push_str("\\left|");
+            write(inner, o);
+            o.push_str("\\right|");
+        }
+        Expr::Series(term, k) => {
+            o.push_str(&format!("\\sum_{{{}}} ", k.latex()));
+            wrap(term, Precedence::Product, o);
+        }
     }
 }
 
@@ -164,6 +192,8 @@ fn name(f: Function) -> &'static str {
         Function::Ci => "\\operatorname{Ci}",
         Function::Gamma => "\\Gamma",
         Function::Beta => "\\mathrm{B}",
+        Function::Sinh => "\\sinh",
+        Function::Cosh => "\\cosh",
     }
 }
 
@@ -318,6 +348,22 @@ fn flatten(e: &Expr, out: &mut Vec<Piece>) {
                 _ => unreachable!("a quotient always has a denominator"),
             },
         },
+        Expr::Integral {
+            integrand,
+            variable,
+            lower,
+            upper,
+        } => {
+            let start = out.len();
+            flatten(integrand, out);
+            let mut head = String::from("\\int_{");
+            write(lower, &mut head);
+            head.push_str("}^{");
+            write(upper, &mut head);
+            head.push_str("} \\Bigl(");
+            prefix(out, start, &head, 4.0);
+            suffix(out, &format!("\\Bigr)\\,d{}", variable.latex()), 2.0);
+        }
         _ => out.push(piece(render(e), width(e), false)),
     }
 }
@@ -418,5 +464,11 @@ pub fn width(e: &Expr) -> f64 {
             ..
         } => 4.0 + 0.7 * width(lower).max(width(upper)) + width(integrand),
         Expr::Order(inner) => 3.0 + width(inner),
+        Expr::Call(f, args) => {
+            f.text().chars().count() as f64 + args.iter().map(width).sum::<f64>() + 1.2
+        }
+        Expr::Derivative(inner, _) => width(inner) + 3.0,
+        Expr::Abs(inner) => width(inner) + 1.0,
+        Expr::Series(term, _) => width(term) + 2.5,
     }
 }

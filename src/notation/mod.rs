@@ -56,6 +56,14 @@ pub enum Expr {
     },
     /// The order symbol $O(e)$ of a truncated series.
     Order(Box<Expr>),
+    /// A named function applied, $p(x)$ (the unknowns of a model).
+    Call(Symbol, Vec<Expr>),
+    /// $\frac{d}{dv} e$.
+    Derivative(Box<Expr>, Symbol),
+    /// $|e|$.
+    Abs(Box<Expr>),
+    /// $\sum_k e$ over an index.
+    Series(Box<Expr>, Symbol),
 }
 
 /// The functions a formula may apply, each with its one spelling per format.
@@ -74,6 +82,8 @@ pub enum Function {
     Gamma,
     /// The Beta function $B(a, b)$.
     Beta,
+    Sinh,
+    Cosh,
 }
 
 impl Expr {
@@ -220,6 +230,10 @@ impl Expr {
     pub fn powi(base: Expr, k: i64) -> Expr {
         Expr::pow(base, Expr::int(k))
     }
+    /// $b^k$ for a symbolic exponent $k$.
+    pub fn powi_symbol(base: Expr, k: Symbol) -> Expr {
+        Expr::Power(Box::new(base), Box::new(Expr::Symbol(k)))
+    }
     /// $b^q$ for a rational $q$.
     pub fn powq(base: Expr, q: &Rational) -> Expr {
         Expr::pow(base, Expr::rational(q))
@@ -245,6 +259,22 @@ impl Expr {
     /// $O(e)$.
     pub fn order(e: Expr) -> Expr {
         Expr::Order(Box::new(e))
+    }
+    /// The named function `f` at `args`.
+    pub fn named(f: Symbol, args: impl IntoIterator<Item = Expr>) -> Expr {
+        Expr::Call(f, args.into_iter().collect())
+    }
+    /// $\frac{d}{dv} e$.
+    pub fn derivative(e: Expr, v: Symbol) -> Expr {
+        Expr::Derivative(Box::new(e), v)
+    }
+    /// $|e|$.
+    pub fn abs(e: Expr) -> Expr {
+        Expr::Abs(Box::new(e))
+    }
+    /// $\sum_k e$.
+    pub fn series(e: Expr, index: Symbol) -> Expr {
+        Expr::Series(Box::new(e), index)
     }
 
     /// The number, if this is an exact one.
@@ -299,7 +329,28 @@ impl Expr {
                     e.collect_symbols(out);
                 }
             }
-            Expr::Neg(e) | Expr::Sqrt(e) | Expr::Order(e) => e.collect_symbols(out),
+            Expr::Neg(e) | Expr::Sqrt(e) | Expr::Order(e) | Expr::Abs(e) => e.collect_symbols(out),
+            Expr::Call(f, args) => {
+                add(f);
+                for a in args {
+                    a.collect_symbols(out);
+                }
+            }
+            Expr::Derivative(e, v) => {
+                e.collect_symbols(out);
+                if !out.contains(v) {
+                    out.push(v.clone());
+                }
+            }
+            Expr::Series(e, k) => {
+                let mut inner = Vec::new();
+                e.collect_symbols(&mut inner);
+                for s in inner.into_iter().filter(|s| s != k) {
+                    if !out.contains(&s) {
+                        out.push(s);
+                    }
+                }
+            }
             Expr::Quotient(a, b) | Expr::Power(a, b) => {
                 a.collect_symbols(out);
                 b.collect_symbols(out);
@@ -399,7 +450,7 @@ impl Expr {
     /// denominator as a quotient.
     pub(crate) fn precedence(&self) -> Precedence {
         match self {
-            Expr::Sum(_) => Precedence::Sum,
+            Expr::Sum(_) | Expr::Series(..) => Precedence::Sum,
             Expr::Product(_) | Expr::Neg(_) | Expr::Quotient(..) | Expr::Rational(_) => {
                 Precedence::Product
             }

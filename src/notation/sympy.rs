@@ -105,6 +105,32 @@ fn write(e: &Expr, o: &mut String) {
             write(inner, o);
             o.push(')');
         }
+        Expr::Call(f, args) => {
+            o.push_str(f.sympy());
+            o.push('(');
+            for (i, a) in args.iter().enumerate() {
+                if i > 0 {
+                    o.push_str(", ");
+                }
+                write(a, o);
+            }
+            o.push(')');
+        }
+        Expr::Derivative(inner, v) => {
+            o.push_str("Derivative(");
+            write(inner, o);
+            o.push_str(&format!(", {})", v.sympy()));
+        }
+        Expr::Abs(inner) => {
+            o.push_str("Abs(");
+            write(inner, o);
+            o.push(')');
+        }
+        Expr::Series(term, k) => {
+            o.push_str("Sum(");
+            write(term, o);
+            o.push_str(&format!(", ({}, 0, oo))", k.sympy()));
+        }
     }
 }
 
@@ -144,5 +170,7 @@ fn name(f: Function) -> &'static str {
         Function::Ci => "Ci",
         Function::Gamma => "gamma",
         Function::Beta => "beta",
+        Function::Sinh => "sinh",
+        Function::Cosh => "cosh",
     }
 }

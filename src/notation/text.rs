@@ -83,11 +83,17 @@ fn write(e: &Expr, o: &mut String) {
                     }
                     o.push_str(&digits);
                 }
-                _ => {
-                    o.push_str("^(");
-                    write(exponent, o);
-                    o.push(')');
-                }
+                _ => match &**exponent {
+                    // η^k reads as ηᵏ.
+                    Expr::Symbol(s) if superscript_letter(s.text()).is_some() => {
+                        o.push(superscript_letter(s.text()).expect("checked"));
+                    }
+                    _ => {
+                        o.push_str("^(");
+                        write(exponent, o);
+                        o.push(')');
+                    }
+                },
             }
         }
         Expr::Sqrt(inner) => {
@@ -133,6 +139,33 @@ fn write(e: &Expr, o: &mut String) {
             write(inner, o);
             o.push(')');
         }
+        Expr::Call(f, args) => {
+            o.push_str(f.text());
+            o.push('(');
+            for (i, a) in args.iter().enumerate() {
+                if i > 0 {
+                    o.push_str(", ");
+                }
+                write(a, o);
+            }
+            o.push(')');
+        }
+        // The prime of the paper: p′, (6h + h³p′)′.
+        Expr::Derivative(inner, _) => {
+            wrap(inner, Precedence::Atom, o);
+            o.push('′');
+        }
+        Expr::Abs(inner) => {
+            o.push('|');
+            write(inner, o);
+            o.push('|');
+        }
+        Expr::Series(term, k) => {
+            o.push_str("Σ_");
+            o.push_str(k.text());
+            o.push(' ');
+            wrap(term, Precedence::Product, o);
+        }
     }
 }
 
@@ -159,6 +192,17 @@ fn factors(f: &[Expr], o: &mut String) {
         }
         wrap(g, Precedence::Power, o);
         previous = Some(g);
+    }
+}
+
+/// The superscript form of a one-letter index.
+fn superscript_letter(name: &str) -> Option<char> {
+    match name {
+        "k" => Some('ᵏ'),
+        "j" => Some('ʲ'),
+        "n" => Some('ⁿ'),
+        "i" => Some('ⁱ'),
+        _ => None,
     }
 }
 
@@ -189,5 +233,7 @@ fn name(f: Function) -> &'static str {
         Function::Ci => "Ci",
         Function::Gamma => "Γ",
         Function::Beta => "B",
+        Function::Sinh => "sinh",
+        Function::Cosh => "cosh",
     }
 }

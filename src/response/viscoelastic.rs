@@ -377,15 +377,47 @@ impl Material for ViscoelasticLayer {
     }
 
     fn model() -> Vec<(String, String)> {
+        use crate::export::{model_line, Statement};
+        use crate::notation::Symbol;
+        use crate::scene::model::{self as m, sym};
+        let deformation = Symbol::fixed("H", "H", "H_def", "deformation of the layer");
+        let de = || sym(Symbol::DE);
+        let tau = Symbol::fixed("τ", "\\tau", "tau", "relaxation time of the layer");
+        let ell = Symbol::fixed("ℓ", "\\ell", "ell", "contact length");
+        let l1 = Symbol::fixed("L₁(De)", "L_1(\\mathrm{De})", "L_1", "first-order lift");
+        let eta = || sym(Symbol::ETA);
         vec![
-            (
-                "h = 1 + x^2 + \\eta H,\\qquad H - \\mathrm{De}\\,\\frac{\\partial H}{\\partial x} = p,\\qquad \\mathrm{De} = \\frac{\\tau V}{\\ell},\\ \\ell = \\sqrt{2Rh_0}".into(),
-                "h = 1 + x² + η H, H − De ∂H/∂x = p, De = τV/ℓ, ℓ = √(2R h₀) (τ the layer's relaxation time)".into(),
-            ),
-            (
-                "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad L = L_1(\\mathrm{De})\\,\\eta + O(\\eta^2)".into(),
-                "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; L = L₁(De) η + O(η²)".into(),
-            ),
+            model_line(&[
+                m::gap(m::rigid_gap(Expr::one()), sym(deformation.clone())),
+                Statement::new(
+                    sym(deformation.clone()) - de() * Expr::derivative(sym(deformation), Symbol::X),
+                    sym(m::P),
+                ),
+                Statement::new(
+                    de(),
+                    Expr::product([
+                        sym(tau),
+                        sym(Symbol::SPEED),
+                        Expr::powi(sym(ell.clone()), -1),
+                    ]),
+                ),
+                Statement::new(
+                    sym(ell),
+                    Expr::sqrt(Expr::product([
+                        Expr::int(2),
+                        sym(Symbol::RADIUS),
+                        sym(Symbol::GAP),
+                    ])),
+                ),
+            ]),
+            model_line(&[
+                m::reynolds(),
+                m::far_field(),
+                Statement::new(
+                    Symbol::lhs("L", "L"),
+                    sym(l1) * eta() + Expr::order(Expr::powi(eta(), 2)),
+                ),
+            ]),
         ]
     }
 

@@ -165,10 +165,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             superscript(2 * n)
         ),
         parameters: vec![("n", serde_json::json!(n))],
-        model: vec![(
-            format!("h^3 p' = C - 6h,\\quad h = 1 + x^{{{}}} + \\eta\\, p,\\quad p(\\pm\\infty) = 0", 2 * n),
-            format!("h³ p′ = C − 6h, h = 1 + x{} + η p, p(±∞) = 0", superscript(2 * n)),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::int(i64::from(n)))),
         method: vec![
             format!("With $t = 1/(1+x^{{{}}})$: $p_0' = C_0 t^3 - 6t^2$ and $p_1' = C_1 t^3 - 6t^3 p_0 - 3t\\,p_0 p_0'$, in the class $\\sum_s x^s A_s(t)$ with $x^{{{}}} = (1-t)/t$.", 2 * n, 2 * n),
             "Integrals are Beta functions: $\\int x^{2j} t^m dx = \\frac1n B(a, m-a) = \\frac1n\\frac{\\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\\,\\pi\\csc\\pi a$, $a = \\frac{2j+1}{2n}$. The lift uses the adjoint form $L_1 = -\\int x\\,p_1'\\,dx$, since $p_1$ leaves the class for $n \\ge 2$.".into(),
@@ -264,10 +261,7 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
         scene: "degenerate",
         title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),
         parameters: vec![("n", serde_json::json!("general"))],
-        model: vec![(
-            "h^3 p' = C - 6h,\\quad h = 1 + x^{2n} + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
-            "h³ p′ = C − 6h, h = 1 + x^(2n) + η p, p(±∞) = 0".into(),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::symbol(Name::N))),
         method: vec![format!(
             "Each coefficient is a rational function of $n$ (of degree below 12); it is recovered exactly from the per-$n$ results at {} consecutive $n \\ge 2$ by rational reconstruction and checked against all of them, which proves the identity. Valid for every integer $n \\ge 1$ (at $n = 1$ by evaluation: $\\csc(3\\pi/2) = -1$).",
             g.samples

@@ -2,8 +2,10 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
-use crate::notation::{Expr, Symbol as Name};
+use crate::export::{
+    model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table,
+};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use crate::value::{Check, Claim, Estimate};
@@ -75,15 +77,75 @@ fn coefficient(zeta: f64) -> Estimate {
 }
 
 fn model() -> Vec<(String, String)> {
+    use super::model::{self as m, sym};
+    let k = || Expr::abs(sym(Name::K));
+    let zeta = || sym(Name::ZETA);
+    let two_zeta_k = || Expr::product([Expr::int(2), zeta(), k()]);
+    let kernel = Name::fixed(
+        "K_ζ[p]",
+        "K_\\zeta[p]",
+        "K_zeta_p",
+        "the layer's response to the pressure",
+    );
+    let kernel_hat = Name::fixed(
+        "K̂_ζ[p](k)",
+        "\\widehat{K_\\zeta[p]}(k)",
+        "K_zeta_p_hat",
+        "its Fourier transform",
+    );
+    let p_hat = Name::fixed(
+        "p̂(k)",
+        "\\hat p(k)",
+        "p_hat",
+        "the pressure's Fourier transform",
+    );
+    let symbol = Expr::product([
+        Expr::int(2),
+        Expr::Pi,
+        Expr::powi(k(), -1),
+        Expr::call(Function::Sinh, two_zeta_k()) - two_zeta_k(),
+        Expr::powi(
+            Expr::one()
+                + Expr::product([
+                    Expr::int(2),
+                    Expr::powi(zeta(), 2),
+                    Expr::powi(sym(Name::K), 2),
+                ])
+                + Expr::call(Function::Cosh, two_zeta_k()),
+            -1,
+        ),
+        sym(p_hat),
+    ]);
+    let s = |n: Name| sym(n);
     vec![
-        (
-            "h = 1 + x^2 + \\eta\\,K_\\zeta[p],\\qquad \\widehat{K_\\zeta[p]}(k) = \\frac{2\\pi}{|k|}\\,\\frac{\\sinh 2\\zeta|k| - 2\\zeta|k|}{1 + 2\\zeta^2k^2 + \\cosh 2\\zeta|k|}\\,\\hat p(k)".into(),
-            "h = 1 + x² + η K_ζ[p], K̂_ζ(k) = (2π/|k|)(sinh 2ζ|k| − 2ζ|k|)/(1 + 2ζ²k² + cosh 2ζ|k|)".into(),
-        ),
-        (
-            "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad \\zeta = \\frac{H_l}{\\sqrt{2h_0R}},\\quad \\eta = \\frac{\\mu V R}{2\\pi G h_0^2}".into(),
-            "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; ζ = H_l/√(2h₀R), η = μVR/(2πG h₀²)".into(),
-        ),
+        model_line(&[
+            m::gap(m::rigid_gap(Expr::one()), sym(kernel)),
+            Statement::new(sym(kernel_hat), symbol),
+        ]),
+        model_line(&[
+            m::reynolds(),
+            m::far_field(),
+            Statement::new(
+                zeta(),
+                s(Name::LAYER_THICKNESS)
+                    * Expr::powi(
+                        Expr::sqrt(Expr::product([Expr::int(2), s(Name::GAP), s(Name::RADIUS)])),
+                        -1,
+                    ),
+            ),
+            Statement::new(
+                sym(Name::ETA),
+                Expr::product([
+                    s(Name::VISCOSITY),
+                    s(Name::SPEED),
+                    s(Name::RADIUS),
+                    Expr::ratio(1, 2),
+                    Expr::powi(Expr::Pi, -1),
+                    Expr::powi(s(Name::SHEAR_MODULUS), -1),
+                    Expr::powi(s(Name::GAP), -2),
+                ]),
+            ),
+        ]),
     ]
 }
 

@@ -11,6 +11,7 @@ pub mod degenerate;
 pub mod incompressible;
 pub mod journal;
 pub mod material;
+pub mod model;
 pub mod poroelastic;
 pub mod soft_slider;
 pub mod thin_layer;

@@ -2,7 +2,9 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
+use crate::export::{
+    model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table,
+};
 use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::poroelastic::{fast_limit, slow_limit};
 use crate::response::PoroelasticLayer;
@@ -93,15 +95,44 @@ fn large(g: f64) -> f64 {
 }
 
 fn model() -> Vec<(String, String)> {
+    use super::model::{self as m, sym};
+    let x = || sym(Name::X);
+    let alpha = || sym(Name::ALPHA);
+    let p_prime = Name::fixed("p′", "p'", "p_prime", "pressure gradient");
+    let memory = Expr::call(
+        Function::Exp,
+        -Expr::product([
+            Expr::ratio(1, 4),
+            sym(Name::GAMMA),
+            Expr::powi(Expr::Pi, 2),
+            sym(m::X_PRIME) - x(),
+        ]),
+    ) * Expr::named(p_prime, [sym(m::X_PRIME)]);
+    let deformation = (Expr::one() - alpha())
+        * (sym(m::P)
+            + Expr::product([
+                Expr::int(8),
+                Expr::powi(Expr::Pi, -2),
+                Expr::integral(memory, m::X_PRIME, x(), Expr::Infinity),
+            ]));
+    let cp = Name::fixed(
+        "C_p(γ)",
+        "C_p(\\gamma)",
+        "C_p",
+        "first-order lift coefficient",
+    );
+    let eta = || sym(Name::ETA);
     vec![
-        (
-            "h = 1 + x^2 + \\eta(1-\\alpha)\\Big[p + \\frac{8}{\\pi^2}\\int_x^\\infty e^{-\\gamma\\pi^2(x'-x)/4}\\,p'(x')\\,dx'\\Big]".into(),
-            "h = 1 + x² + η(1 − α)[p + (8/π²)∫ₓ^∞ exp(−γπ²(x′ − x)/4) p′(x′) dx′]".into(),
-        ),
-        (
-            "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad L = (1-\\alpha)\\,C_p(\\gamma)\\,\\eta + O(\\eta^2)".into(),
-            "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; L = (1 − α) C_p(γ) η + O(η²)".into(),
-        ),
+        model_line(&[m::gap(m::rigid_gap(Expr::one()), deformation)]),
+        model_line(&[
+            m::reynolds(),
+            m::far_field(),
+            Statement::new(
+                Name::lhs("L", "L"),
+                Expr::product([Expr::one() - alpha(), sym(cp), eta()])
+                    + Expr::order(Expr::powi(eta(), 2)),
+            ),
+        ]),
     ]
 }
 

@@ -2,7 +2,7 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement};
+use crate::export::{model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement};
 use crate::notation::{Expr, Function, Symbol as Name};
 use crate::value::{Check, Claim};
 
@@ -55,16 +55,47 @@ pub fn report(s: &SoftSlider) -> Report {
         "Soft slider on an elastic half-space: h = 1 + x² + η ∫ p(x′) log[Y/(x − x′)²] dx′",
     );
     r.parameters = vec![("Y", serde_json::json!(s.y))];
-    r.model = vec![
-        (
-            "h = 1 + x^2 + \\eta\\int_{-\\infty}^{\\infty} p(x')\\log\\frac{Y}{(x-x')^2}\\,dx',\\qquad \\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0".into(),
-            "h = 1 + x² + η ∫ p(x′) log[Y/(x − x′)²] dx′, (6h + h³p′)′ = 0, p(±∞) = 0".into(),
-        ),
-        (
-            "\\eta = \\frac{\\mu V(\\lambda+2G)R}{2\\pi G(\\lambda+G)h_0^2},\\qquad Y = \\frac{2l^2}{Rh_0}(1-y^2)".into(),
-            "η = μV(λ + 2G)R/(2πG(λ + G)h₀²), Y = 2l²(1 − y²)/(R h₀)".into(),
-        ),
-    ];
+    r.model = {
+        use super::model::{self as m, sym};
+        let x = || sym(Name::X);
+        let xp = || sym(m::X_PRIME);
+        let s = |n: Name| sym(n);
+        let kernel = Expr::named(m::P, [xp()])
+            * Expr::call(Function::Log, s(Name::Y) * Expr::powi(x() - xp(), -2));
+        let response = Expr::integral(kernel, m::X_PRIME, -Expr::Infinity, Expr::Infinity);
+        let (g, lame) = (|| s(Name::SHEAR_MODULUS), || s(Name::LAME));
+        let softness = Expr::product([
+            s(Name::VISCOSITY),
+            s(Name::SPEED),
+            lame() + Expr::int(2) * g(),
+            s(Name::RADIUS),
+            Expr::ratio(1, 2),
+            Expr::powi(Expr::Pi, -1),
+            Expr::powi(g(), -1),
+            Expr::powi(lame() + g(), -1),
+            Expr::powi(s(Name::GAP), -2),
+        ]);
+        let ell = Name::fixed("l", "l", "l", "contact length");
+        let y_edge = Name::fixed("y", "y", "y", "slider edge position");
+        let modulus_ratio = Expr::product([
+            Expr::int(2),
+            Expr::powi(s(ell), 2),
+            Expr::one() - Expr::powi(s(y_edge), 2),
+            Expr::powi(s(Name::RADIUS), -1),
+            Expr::powi(s(Name::GAP), -1),
+        ]);
+        vec![
+            model_line(&[
+                m::gap(m::rigid_gap(Expr::one()), response),
+                m::reynolds(),
+                m::far_field(),
+            ]),
+            model_line(&[
+                Statement::new(s(Name::ETA), softness),
+                Statement::new(s(Name::Y), modulus_ratio),
+            ]),
+        ]
+    };
     r.method = vec![
         format!(
             "On zero-mean pressures the kernel has symbol $2\\pi/|k|$: $K[F'] = -2\\pi\\,\\mathcal H[F]$. With $p_0 = -\\frac{{d}}{{dx}}\\frac{{1}}{{1+x^2}}$ and $\\mathcal H[\\frac{{1}}{{1+x^2}}] = \\frac{{x}}{{1+x^2}}$, $h_1 = K[p_0] = \\pi\\left({}\\right)$; $\\log Y$ multiplies $\\int p_0 = 0$ and does not enter.",

@@ -3,7 +3,7 @@
 use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::export::{model_line, Fact, Quantity, Report, Series, Statement};
 use crate::notation::{Expr, Symbol as Name};
 use crate::perturb::modular_lift::CHECK_PRIMES;
 use crate::perturb::{ThinLayerLift, ThinLayerSeries};
@@ -60,17 +60,22 @@ fn numbers(v: &[Rational], pi_power: u32) -> Vec<Quantity> {
         .collect()
 }
 
-/// The model equations, LaTeX with a plain-text twin.
+/// The model equations, from the one notation.
 fn model() -> Vec<(String, String)> {
+    use super::model::{self as m, sym};
+    let p_k = Name::fixed("p_k", "p_k", "p_k", "order k of the pressure");
+    let c_k = Name::fixed("C_k", "C_k", "C_k", "order k of the flux constant");
     vec![
-        (
-            "\\frac{d}{dx}\\left(6h + h^3 \\frac{dp}{dx}\\right) = 0,\\quad h = 1 + x^2 + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
-            "Reynolds: (6h + h³ p′)′ = 0, h = 1 + x² + η p, p(±∞) = 0".into(),
-        ),
-        (
-            "h^3 p' = C - 6h,\\qquad p = \\sum_k \\eta^k p_k,\\quad C = \\sum_k \\eta^k C_k".into(),
-            "integrated once: h³ p′ = C − 6h, expanded p = Σ η^k p_k, C = Σ η^k C_k".into(),
-        ),
+        model_line(&[
+            m::reynolds(),
+            m::gap(m::rigid_gap(Expr::one()), sym(m::P)),
+            m::far_field(),
+        ]),
+        model_line(&[
+            m::integrated(),
+            m::expansion(m::P, p_k),
+            m::expansion(m::C, c_k),
+        ]),
     ]
 }
 
@@ -207,7 +212,6 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     // Zero of the pressure near the origin: p₀(x) + η p₁(x) = 0 at x₀ = −η p₁(0)/p₀′(0).
     let slope = s.pressure[0].derivative().value_at_origin();
     let x0 = -(&s.pressure[1].value_at_origin() / &slope);
-    let x0_text = PiMultiple::rational(x0.clone());
     facts.push(Fact::new(
         "pressure_zero",
         "Zero of the pressure near the contact, p(x₀) = 0",

@@ -15,14 +15,10 @@ fn estimate(r: &Refined) -> Cell {
 
 /// The model equations of the thin layer with rigid gap $1 + x^{2n}$.
 pub(crate) fn model(gap: RigidGap) -> Vec<(String, String)> {
-    let (h0, h0_text) = match gap.exponent() {
-        1 => ("1 + x^2".to_string(), "1 + x²".to_string()),
-        n => (format!("1 + x^{{{}}}", 2 * n), format!("1 + x^{}", 2 * n)),
-    };
-    vec![(
-        format!("h^3 \\frac{{dp}}{{dx}} = C - 6h, \\quad h = {h0} + \\eta\\, p, \\quad p(\\pm\\infty) = 0"),
-        format!("h³ p′ = C − 6h, h = {h0_text} + η p, p(±∞) = 0"),
-    )]
+    use crate::scene::model::{rigid_gap, winkler};
+    winkler(rigid_gap(crate::notation::Expr::int(i64::from(
+        gap.exponent(),
+    ))))
 }
 
 /// The method, shared by `solve` and `sweep`.

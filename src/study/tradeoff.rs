@@ -123,10 +123,34 @@ pub fn resum_report(r: &Resummation) -> Report {
     );
     rep.command = "resum";
     rep.parameters.push(("orders", serde_json::json!(r.orders)));
-    rep.model = vec![(
-        "L(\\eta) = \\pi\\eta\\,F(\\eta^2), \\quad F(w) = \\sum_{j\\ge0} f_j w^j, \\quad f_j = L_{2j+1}/\\pi \\in \\mathbb{Q}".into(),
-        "L(η) = π η F(η²), F(w) = Σ f_j w^j, f_j = L_(2j+1)/π rational".into(),
-    )];
+    rep.model = {
+        use crate::export::{model_line, Statement};
+        use crate::notation::{Expr, Symbol};
+        let s = Expr::symbol;
+        let (eta, w, j) = (
+            Symbol::ETA,
+            Symbol::fixed("w", "w", "w", "w = eta^2"),
+            Symbol::fixed("j", "j", "j", "index"),
+        );
+        let f = Symbol::fixed("F", "F", "F", "the lift over pi eta, a series in w");
+        let f_j = Symbol::fixed("f_j", "f_j", "f_j", "its coefficients, L_(2j+1)/pi");
+        let rationals = Symbol::fixed("ℚ", "\\mathbb{Q}", "QQ", "the rational numbers");
+        vec![model_line(&[
+            Statement::new(
+                Symbol::lhs("L(η)", "L(\\eta)"),
+                Expr::product([
+                    Expr::Pi,
+                    s(eta.clone()),
+                    Expr::named(f.clone(), [Expr::powi(s(eta), 2)]),
+                ]),
+            ),
+            Statement::new(
+                Expr::named(f, [s(w.clone())]),
+                Expr::series(s(f_j.clone()) * Expr::powi_symbol(s(w), j.clone()), j),
+            ),
+            Statement::element_of(s(f_j), s(rationals)),
+        ])]
+    };
     rep.method = vec![
         "The lift is odd in $\\eta$, so the series is resummed in $w = \\eta^2$. Padé $[l/m]$: \
          $P/Q$ with $Q F - P = O(w^{l+m+1})$, coefficients solved exactly over $\\mathbb{Q}$ \
