@@ -7,6 +7,7 @@
 use super::pi_multiple::latex_fraction;
 use super::rational::Rational;
 use super::Integer;
+use crate::perturb::journal::ball::Ball;
 
 /// $q\,\pi\csc(r\pi)$ in canonical form: $0 < r \le \tfrac12$ (using $\csc(\pi - \theta) =
 /// \csc\theta$ and $\csc(\theta + \pi) = -\csc\theta$), and the known radical values of
@@ -120,27 +121,69 @@ impl PiCsc {
     pub fn is_zero(&self) -> bool {
         self.coeff.is_zero()
     }
-    /// The nearest `f64`, from a double-double evaluation (about 31 digits) rounded once: the
-    /// value of an exact result whose error is stated as zero must be its correctly rounded
-    /// `f64`, which an `f64` product of three rounded factors misses by an ulp or two. (Only a
-    /// value within about $10^{-30}$ relative of a rounding midpoint could round otherwise.)
+    /// The correctly rounded `f64`: the value of an exact result whose error is stated as zero
+    /// must be exactly that, so it is rounded once from a rigorous enclosure (ball arithmetic
+    /// at rising precision until both ends round alike, Ziv's strategy), never from a product
+    /// of rounded factors (off by an ulp or two) nor from a fixed-precision evaluation (which
+    /// cannot decide a value close to a rounding midpoint).
     pub fn to_f64(&self) -> f64 {
-        use crate::numeric::dd::Dd;
-        let two = Dd::new(2.0);
+        PiCsc::sum_to_f64(std::slice::from_ref(self))
+    }
+    /// The correctly rounded `f64` of $\sum_i q_i\,\pi\csc(r_i\pi)$, rounded once (a sum of
+    /// rounded terms is not the rounded sum).
+    pub fn sum_to_f64(terms: &[PiCsc]) -> f64 {
+        use crate::perturb::journal::ball::{self, BallError};
+        if terms.iter().all(PiCsc::is_zero) {
+            return 0.0;
+        }
+        let enclose = |prec: u64| -> Result<Ball, BallError> {
+            terms.iter().try_fold(Ball::integer(0, prec), |acc, t| {
+                Ok(acc.add(&t.enclosure(prec)?))
+            })
+        };
+        match ball::correctly_rounded(&enclose) {
+            Ok(v) => v,
+            // A nonzero sum is π times a nonzero algebraic number, transcendental, so it is no
+            // rounding midpoint and Ziv's loop ends (an exact zero rounds to 0 at once: both
+            // ends of a ball about 0 far below 2^-1075 round to ±0); only the f64 range stops it.
+            Err(BallError::Overflow) => {
+                let sign = enclose(ball::START_PRECISION).map_or(1.0, |b| b.midpoint_f64());
+                f64::INFINITY.copysign(sign)
+            }
+            // Unreachable for the reason above; the midpoint at the highest precision is then
+            // within 2^-8000 of the value.
+            Err(_) => enclose(ball::MAX_PRECISION).map_or(f64::NAN, |b| b.midpoint_f64()),
+        }
+    }
+    /// An enclosure of the value at `prec` bits: $\pi$ by Machin, radicals by integer square
+    /// roots, and a general $\csc(r\pi)$ as $1/\sin(r\pi)$ by the alternating Taylor series.
+    fn enclosure(&self, prec: u64) -> Result<Ball, crate::perturb::journal::ball::BallError> {
+        let pi = Ball::pi(prec);
+        let one = Ball::integer(1, prec);
+        let root = |k: i64| Ball::sqrt_of(&Rational::from(k), prec);
         let surd = match &self.surd {
-            Surd::One => Dd::ONE,
-            Surd::Root(k) => Dd::new(f64::from(*k)).sqrt(),
+            Surd::One => one,
+            Surd::Root(k) => root(i64::from(*k)),
+            // √(4 ± 2√2) = csc(π/8), csc(3π/8).
             Surd::Nested { plus } => {
-                let r = two * two.sqrt();
-                (Dd::new(4.0) + if *plus { r } else { -r }).sqrt()
+                let r = if *plus {
+                    Rational::ratio(1, 8)
+                } else {
+                    Rational::ratio(3, 8)
+                };
+                one.div(&pi.scale(&r).sin())?
             }
             Surd::SumOfRoots { plus } => {
-                Dd::new(6.0).sqrt() + if *plus { two.sqrt() } else { -two.sqrt() }
+                if *plus {
+                    root(6).add(&root(2))
+                } else {
+                    root(6).sub(&root(2))
+                }
             }
-            // Canonical r lies in (0, 1/2], where the Taylor series of sin converges fast.
-            Surd::Csc(r) => Dd::ONE / (Dd::from_rational(r) * Dd::PI).sin_small(),
+            // Canonical r lies in (0, 1/2]: rπ ≤ π/2, where the series converges fast.
+            Surd::Csc(r) => one.div(&pi.scale(r).sin())?,
         };
-        (Dd::from_rational(&self.coeff) * Dd::PI * surd).to_f64()
+        Ok(Ball::rational(&self.coeff, prec).mul(&pi).mul(&surd))
     }
     fn surd_forms(&self) -> (String, String, String) {
         match &self.surd {
@@ -254,6 +297,77 @@ impl PiCsc {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The rational $q$ with $q\,X$ a relative $2^{-150}$ above (`side` = 1) or below (−1) the
+    /// midpoint between the `f64` `a > 0` and its successor, for the constant $X$ enclosed at
+    /// 1024 bits (its error, $2^{-1000}$, cannot move $qX$ across the midpoint).
+    fn next_to_midpoint(a: f64, side: i64, x: &Ball) -> Rational {
+        let b = f64::from_bits(a.to_bits() + 1);
+        let m = &(&Rational::from_f64_exact(a) + &Rational::from_f64_exact(b)) * &Rational::ratio(1, 2);
+        let nudge = Rational::new(Integer::from(side), Integer::one().shl(150));
+        let target = &m * &(&Rational::one() + &nudge);
+        Ball::rational(&target, 1024).div(x).unwrap().midpoint()
+    }
+
+    #[test]
+    fn values_next_to_a_rounding_midpoint_round_to_their_side() {
+        // A relative 2^-150 from a midpoint is beyond a double-double evaluation (≈ 2^-106),
+        // which rounds both sides alike, so one of each pair fails there. The constants X are
+        // enclosed from closed forms independent of the sine series that `to_f64` uses for
+        // csc(π/10) = 1 + √5 and csc(3π/10) = √5 − 1 (csc(π/4) = √2 and csc(π/12) = √6 + √2
+        // take the radical paths, csc(π/2) = 1 the plain one).
+        let prec = 1024;
+        let pi = Ball::pi(prec);
+        let root = |k: i64| Ball::sqrt_of(&Rational::from(k), prec);
+        let one = Ball::integer(1, prec);
+        let cases = [
+            (Rational::ratio(1, 2), one.clone()),
+            (Rational::ratio(1, 4), root(2)),
+            (Rational::ratio(1, 12), root(6).add(&root(2))),
+            (Rational::ratio(1, 10), root(5).add(&one)),
+            (Rational::ratio(3, 10), root(5).sub(&one)),
+        ];
+        for (r, csc) in &cases {
+            let x = pi.mul(csc);
+            for a in [0.9945484128147873f64, 3.7, 1.0e-3, 12345.678] {
+                let b = f64::from_bits(a.to_bits() + 1);
+                for (side, want) in [(-1, a), (1, b)] {
+                    let q = next_to_midpoint(a, side, &x);
+                    let got = PiCsc::new(q, r).to_f64();
+                    assert_eq!(got, want, "r = {r}, a = {a:e}, side {side}");
+                    // The negated constant rounds to the negated value (round to nearest is
+                    // symmetric).
+                    let q = next_to_midpoint(a, side, &x);
+                    assert_eq!(PiCsc::new(-q, r).to_f64(), -want);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn sums_of_constants_are_rounded_once() {
+        // q π csc(π/10) − q π csc(3π/10) = 2qπ: the sum of the two rounded terms misses the
+        // rounded sum next to a midpoint (one of each pair), the enclosure of the sum does not.
+        let pi = Ball::pi(1024);
+        let two_pi = pi.scale(&Rational::from(2));
+        for a in [0.4760231719455392f64, 2.5, 777.0] {
+            let b = f64::from_bits(a.to_bits() + 1);
+            for (side, want) in [(-1, a), (1, b)] {
+                let q = next_to_midpoint(a, side, &two_pi);
+                let terms = [
+                    PiCsc::new(q.clone(), &Rational::ratio(1, 10)),
+                    PiCsc::new(-q.clone(), &Rational::ratio(3, 10)),
+                ];
+                assert!(!terms[0].same_constant(&terms[1]));
+                assert_eq!(PiCsc::sum_to_f64(&terms), want, "a = {a:e}, side {side}");
+            }
+        }
+        assert_eq!(PiCsc::sum_to_f64(&[]), 0.0);
+        let q = Rational::ratio(3, 7);
+        let r = Rational::ratio(3, 14);
+        let pair = [PiCsc::new(q.clone(), &r), PiCsc::new(-q, &r)];
+        assert_eq!(PiCsc::sum_to_f64(&pair), 0.0);
+    }
 
     #[test]
     fn canonical_forms_make_equal_numbers_equal() {

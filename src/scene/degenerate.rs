@@ -48,9 +48,10 @@ fn numeric(e: &Estimate) -> Quantity {
     Quantity::Estimate(e.clone())
 }
 
-/// The value of a sum of $q\pi\csc(r\pi)$ terms.
+/// The value of a sum of $q\pi\csc(r\pi)$ terms, correctly rounded (rounded once, not
+/// term by term).
 fn csc_sum(v: &[PiCsc]) -> f64 {
-    v.iter().map(PiCsc::to_f64).sum()
+    PiCsc::sum_to_f64(v)
 }
 
 /// The report for `asym derive degenerate --n N`.

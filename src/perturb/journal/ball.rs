@@ -304,6 +304,39 @@ impl Ball {
             prec,
         )
     }
+    /// $\sin x$ by its Taylor series $\sum_k (-1)^k x^{2k+1}/(2k+1)!$, summed until a term is
+    /// below $2^{-\text{prec}}$ relative to $|x|$ (fast for $|x| \le 2$, where the terms shrink
+    /// from the first; canonical cosecant arguments are in $(0, \pi/2]$).
+    ///
+    /// Rigorous: each term is enclosed by ball arithmetic over the whole input ball, and the
+    /// Lagrange remainder of the series stopped before the term $x^{2k+1}/(2k+1)!$ is at most
+    /// that term's magnitude (every derivative of $\sin$ is bounded by 1), so the term's upper
+    /// bound is added to the radius instead of the term.
+    pub fn sin(&self) -> Ball {
+        let prec = self.prec;
+        if self.mid.is_zero() && self.rad.is_zero() {
+            return Ball::integer(0, prec);
+        }
+        // Terms below 2^floor are negligible: relative to |x| when |x| < 1 (sin x ≈ x), absolute
+        // otherwise.
+        let floor = self.mid.top().min(0) - prec as i64 - 4;
+        let x2 = self.mul(self);
+        let mut term = self.clone();
+        let mut sum = Ball::integer(0, prec);
+        let mut k: i64 = 0;
+        loop {
+            let bound = term.mid.abs().add(&term.rad).up();
+            if bound.is_zero() || bound.top() < floor {
+                return Ball::tidy(sum.mid, sum.rad.add(&bound), prec);
+            }
+            sum = sum.add(&term);
+            k += 1;
+            // x^{2k+1}/(2k+1)! = −x^{2k−1}/(2k−1)! · x²/((2k)(2k+1)), with the sign alternating.
+            term = term
+                .mul(&x2)
+                .scale(&Rational::ratio(-1, (2 * k) * (2 * k + 1)));
+        }
+    }
     /// $\pi$ (from one enclosure at the highest working precision, computed once).
     pub fn pi(prec: u64) -> Ball {
         let p = PI.get_or_init(|| pi_fixed(MAX_PRECISION + 64));
@@ -323,6 +356,14 @@ impl Ball {
         } else {
             Err(BallError::NotRounded(self.prec))
         }
+    }
+    /// The midpoint, exactly.
+    pub fn midpoint(&self) -> Rational {
+        self.mid.to_rational()
+    }
+    /// The `f64` nearest the midpoint (a fallback where [`Ball::to_f64`] cannot decide).
+    pub fn midpoint_f64(&self) -> f64 {
+        self.midpoint().to_f64()
     }
     /// Upper bound of $|x - m|$ relative to $|m|$, as an `f64` (for tests and diagnostics).
     pub fn relative_radius(&self) -> f64 {
@@ -602,6 +643,36 @@ mod tests {
         // 1e-320 is subnormal as an f64; its square root is not.
         let tiny = Rational::new(Integer::one(), Integer::from(10i64).pow(320));
         assert_eq!(Ball::sqrt_of(&tiny, 128).to_f64(), Ok(1e-160));
+    }
+
+    #[test]
+    fn sine_encloses_closed_forms() {
+        // sin(π/6) = 1/2, sin(π/10) = (√5 − 1)/4, sin(3π/10) = (√5 + 1)/4, sin(π/2) = 1: each
+        // enclosure must contain the closed form (its ball, at the same precision).
+        let pi = Ball::pi(256);
+        let root5 = Ball::sqrt_of(&Rational::from(5), 256);
+        let one = Ball::integer(1, 256);
+        let quarter = Rational::ratio(1, 4);
+        for (r, want) in [
+            (Rational::ratio(1, 6), Ball::rational(&Rational::ratio(1, 2), 256)),
+            (Rational::ratio(1, 10), root5.sub(&one).scale(&quarter)),
+            (Rational::ratio(3, 10), root5.add(&one).scale(&quarter)),
+            (Rational::ratio(1, 2), one.clone()),
+        ] {
+            let s = pi.scale(&r).sin();
+            let gap = s.sub(&want);
+            // |s − want| ≤ rad(s) + rad(want) is what "both enclose the same number" allows.
+            assert!(
+                !gap.mid.abs().gt(&s.rad.add(&want.rad).up()),
+                "sin({r}π) misses its closed form"
+            );
+            assert!(s.relative_radius() < 1e-70, "sin({r}π) is too wide");
+            assert_eq!(s.to_f64(), want.to_f64());
+        }
+        // Tiny and zero arguments: sin x = x − x³/6 + …, relative accuracy kept.
+        let tiny = Ball::rational(&Rational::new(Integer::one(), Integer::from(10i64).pow(200)), 128);
+        assert_eq!(tiny.sin().to_f64(), Ok(1e-200));
+        assert_eq!(Ball::integer(0, 128).sin().to_f64(), Ok(0.0));
     }
 
     #[test]
