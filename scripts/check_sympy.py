@@ -5,6 +5,7 @@ Usage:
     asym derive degenerate --n 2 --format json | python3 scripts/check_sympy.py -
     python3 scripts/check_sympy.py doc1.json doc2.json ...
     python3 scripts/check_sympy.py --bundle tour.json   # [{"command": ..., "document": ...}, ...]
+    python3 scripts/check_sympy.py --only value,rounding --bundle tour.json
 
 For EVERY key named `exact`, anywhere in a document (inside lists too), it asserts:
 
@@ -25,6 +26,9 @@ For EVERY key named `exact`, anywhere in a document (inside lists too), it asser
     `value` must be the correctly rounded f64 of the exact value, decided from a rigorous
     decimal interval (SymPy's evalf at rising precision, rounded through exact fractions,
     until both ends of the interval round to the same f64).
+
+`--only CHECK,...` reports only the failures of the named checks (the names in the table's
+`check` column), e.g. `value,rounding` for the numbers alone.
 
 Prints a summary table of the failures (document, JSON path, check, detail) and exits 1 if
 there is any, 0 otherwise; exit 3 if SymPy is missing (the Rust test reports it loudly).
@@ -114,12 +118,22 @@ def correctly_rounded(expr):
     return None
 
 
+CHECKS = {
+    "document", "symbols table", "list", "type", "empty", "comment", "keyword", "sympy name",
+    "parse", "undefined function", "free symbol", "value", "rounding",
+}
+
+
 class Checker:
-    def __init__(self):
+    def __init__(self, only=None):
+        self.only = only
         self.failures = []  # (document, path, check, detail)
         self.counts = {"exact": 0, "null": 0, "parsed": 0, "evaluated": 0, "rounded": 0}
 
     def fail(self, doc, path, check, detail):
+        assert check in CHECKS, check
+        if self.only is not None and check not in self.only:
+            return
         self.failures.append((doc, path, check, detail))
 
     def document(self, label, doc):
@@ -235,10 +249,21 @@ class Checker:
 def main(argv):
     docs = []
     args = list(argv)
-    bundle = False
-    if args and args[0] == "--bundle":
-        bundle = True
-        args = args[1:]
+    bundle, only = False, None
+    while args and args[0].startswith("--"):
+        if args[0] == "--bundle":
+            bundle = True
+            args = args[1:]
+        elif args[0] == "--only" and len(args) > 1:
+            only = set(args[1].split(","))
+            unknown = only - CHECKS
+            if unknown:
+                print(f"check_sympy: unknown check(s) {sorted(unknown)}; known: {sorted(CHECKS)}", file=sys.stderr)
+                return 2
+            args = args[2:]
+        else:
+            print(__doc__, file=sys.stderr)
+            return 2
     for a in args or ["-"]:
         text = sys.stdin.read() if a == "-" else open(a, encoding="utf-8").read()
         data = json.loads(text)
@@ -246,7 +271,7 @@ def main(argv):
             docs.extend((d["command"], d["document"]) for d in data)
         else:
             docs.append((a, data))
-    c = Checker()
+    c = Checker(only)
     for label, doc in docs:
         c.document(label, doc)
     n = c.counts

@@ -303,7 +303,8 @@ mod tests {
     /// 1024 bits (its error, $2^{-1000}$, cannot move $qX$ across the midpoint).
     fn next_to_midpoint(a: f64, side: i64, x: &Ball) -> Rational {
         let b = f64::from_bits(a.to_bits() + 1);
-        let m = &(&Rational::from_f64_exact(a) + &Rational::from_f64_exact(b)) * &Rational::ratio(1, 2);
+        let m =
+            &(&Rational::from_f64_exact(a) + &Rational::from_f64_exact(b)) * &Rational::ratio(1, 2);
         let nudge = Rational::new(Integer::from(side), Integer::one().shl(150));
         let target = &m * &(&Rational::one() + &nudge);
         Ball::rational(&target, 1024).div(x).unwrap().midpoint()

@@ -19,6 +19,7 @@ mod output_files;
 mod recursion;
 mod results_json;
 mod snapshots;
+mod sympy_json;
 mod thin_layer;
 mod tour;
 mod viscoelastic;

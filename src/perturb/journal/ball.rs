@@ -654,7 +654,10 @@ mod tests {
         let one = Ball::integer(1, 256);
         let quarter = Rational::ratio(1, 4);
         for (r, want) in [
-            (Rational::ratio(1, 6), Ball::rational(&Rational::ratio(1, 2), 256)),
+            (
+                Rational::ratio(1, 6),
+                Ball::rational(&Rational::ratio(1, 2), 256),
+            ),
             (Rational::ratio(1, 10), root5.sub(&one).scale(&quarter)),
             (Rational::ratio(3, 10), root5.add(&one).scale(&quarter)),
             (Rational::ratio(1, 2), one.clone()),
@@ -670,7 +673,10 @@ mod tests {
             assert_eq!(s.to_f64(), want.to_f64());
         }
         // Tiny and zero arguments: sin x = x − x³/6 + …, relative accuracy kept.
-        let tiny = Ball::rational(&Rational::new(Integer::one(), Integer::from(10i64).pow(200)), 128);
+        let tiny = Ball::rational(
+            &Rational::new(Integer::one(), Integer::from(10i64).pow(200)),
+            128,
+        );
         assert_eq!(tiny.sin().to_f64(), Ok(1e-200));
         assert_eq!(Ball::integer(0, 128).sin().to_f64(), Ok(0.0));
     }
