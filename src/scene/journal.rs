@@ -488,7 +488,7 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
     let root = fits.root;
     let root_digits = format!("{:.17}", root.hi);
     let at_paper = fits.sommerfeld_at_0053;
-    let slope_f = slope.to_f64() * PI;
+    let slope_f = pi_multiple_f64(&slope, 1, false);
     let cubic = fits.cubic_over_pi.clone();
     let tangent = fits.tangent;
     let exps: Vec<String> = fits
@@ -631,18 +631,27 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
 fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
     let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
         .expect("the rigid series has no singular step");
-    let r2 = std::f64::consts::SQRT_2;
+    let four = Rational::from(4);
     let thin = [
-        ("4√2 Γ₂", 4.0 * r2 * s.torque_over_pi[2].to_f64() * PI),
-        ("2 C₂", 2.0 * s.flux_constant[2].to_f64()),
-        ("4√2 L₃", 4.0 * r2 * s.lift_over_pi[3].to_f64() * PI),
+        (
+            "4√2 Γ₂",
+            pi_multiple_f64(&(&four * &s.torque_over_pi[2]), 1, true),
+        ),
+        (
+            "2 C₂",
+            (&Rational::from(2) * &s.flux_constant[2]).to_f64(),
+        ),
+        (
+            "4√2 L₃",
+            pi_multiple_f64(&(&four * &s.lift_over_pi[3]), 1, true),
+        ),
     ];
     named
         .iter()
         .zip(thin)
         .map(|((name, _, f), (scaled, value))| {
             let (q, r2, x) = f.contact_asymptote();
-            let k = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
+            let k = pi_multiple_f64(&q, f.pi_power, r2);
             Check::against(
                 Claim::exact(
                     "thin-layer engine",
@@ -653,6 +662,28 @@ fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
             )
         })
         .collect()
+}
+
+/// The correctly rounded `f64` of $q\,\pi^k$ (times $\sqrt2$ if `sqrt2`): the value of a
+/// check whose error is stated as zero, rounded once from an enclosure, not from a product of
+/// rounded factors (which missed 4√2 Γ₂ = −273√2π/160 and 4√2 L₃ by an ulp).
+fn pi_multiple_f64(q: &Rational, pi_power: u32, sqrt2: bool) -> f64 {
+    if q.is_zero() {
+        return 0.0;
+    }
+    let enclose = |prec: u64| -> Result<Ball, BallError> {
+        let v = Ball::rational(q, prec).mul(&Ball::pi(prec).powi(pi_power));
+        Ok(if sqrt2 {
+            v.mul(&Ball::sqrt_of(&Rational::from(2), prec))
+        } else {
+            v
+        })
+    };
+    // A nonzero rational times π^k (k ≥ 1) or √2 is irrational, never a rounding midpoint, so
+    // Ziv's loop ends; with neither factor the value is the rational, rounded exactly.
+    ball::correctly_rounded(&enclose).unwrap_or_else(|_| {
+        enclose(ball::MAX_PRECISION).map_or(f64::NAN, |b| b.midpoint_f64())
+    })
 }
 
 fn model() -> Vec<(String, String)> {
@@ -1218,4 +1249,49 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         ],
     };
     Ok((report, plot))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// $q\pi\sqrt2$ between rational brackets of π and √2 that are independent of the ball
+    /// arithmetic (40 digits), when both ends round to one `f64`.
+    fn bracketed(q: &Rational) -> Option<f64> {
+        let ten40 = Integer::from(10i64).pow(40);
+        let pi_lo = Rational::new(
+            "31415926535897932384626433832795028841971".parse().unwrap(),
+            ten40.clone(),
+        );
+        let root = "14142135623730950488016887242096980785696".parse::<Integer>().unwrap();
+        // ⌊√2·10⁴⁰⌋, checked here rather than trusted.
+        let two = &Integer::from(2i64) * &(&ten40 * &ten40);
+        let next = &root + &Integer::one();
+        assert!(&root * &root <= two && &next * &next > two);
+        let ulp = Rational::new(Integer::one(), ten40.clone());
+        let (s_lo, s_hi) = (Rational::new(root, ten40.clone()), Rational::new(next, ten40));
+        let pi_hi = &pi_lo + &ulp;
+        let a = &(q * &pi_lo) * &s_lo;
+        let b = &(q * &pi_hi) * &s_hi;
+        (a.to_f64() == b.to_f64()).then(|| a.to_f64())
+    }
+
+    #[test]
+    fn check_values_are_rounded_once() {
+        // The thin-layer identity's constants 4√2 Γ₂ and 4√2 L₃ (as multiples of π√2): the f64
+        // product 4·√2·(q as f64)·π printed −7.580669013232713 for −7.580669013232712.
+        let s = crate::perturb::ThinLayerSeries::derive(3, |_| {}).unwrap();
+        let four = Rational::from(4);
+        for q in [
+            &four * &s.torque_over_pi[2],
+            &four * &s.lift_over_pi[3],
+            Rational::ratio(3, 4),
+            Rational::ratio(-1, 3),
+        ] {
+            let want = bracketed(&q).expect("40 digits decide these");
+            assert_eq!(pi_multiple_f64(&q, 1, true), want, "q = {q}");
+        }
+        assert_eq!(pi_multiple_f64(&Rational::zero(), 1, true), 0.0);
+        assert_eq!(pi_multiple_f64(&Rational::ratio(1, 3), 0, false), 1.0 / 3.0);
+    }
 }
