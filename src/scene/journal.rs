@@ -637,10 +637,7 @@ fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
             "4√2 Γ₂",
             pi_multiple_f64(&(&four * &s.torque_over_pi[2]), 1, true),
         ),
-        (
-            "2 C₂",
-            (&Rational::from(2) * &s.flux_constant[2]).to_f64(),
-        ),
+        ("2 C₂", (&Rational::from(2) * &s.flux_constant[2]).to_f64()),
         (
             "4√2 L₃",
             pi_multiple_f64(&(&four * &s.lift_over_pi[3]), 1, true),
@@ -681,9 +678,8 @@ fn pi_multiple_f64(q: &Rational, pi_power: u32, sqrt2: bool) -> f64 {
     };
     // A nonzero rational times π^k (k ≥ 1) or √2 is irrational, never a rounding midpoint, so
     // Ziv's loop ends; with neither factor the value is the rational, rounded exactly.
-    ball::correctly_rounded(&enclose).unwrap_or_else(|_| {
-        enclose(ball::MAX_PRECISION).map_or(f64::NAN, |b| b.midpoint_f64())
-    })
+    ball::correctly_rounded(&enclose)
+        .unwrap_or_else(|_| enclose(ball::MAX_PRECISION).map_or(f64::NAN, |b| b.midpoint_f64()))
 }
 
 fn model() -> Vec<(String, String)> {
@@ -1263,13 +1259,18 @@ mod tests {
             "31415926535897932384626433832795028841971".parse().unwrap(),
             ten40.clone(),
         );
-        let root = "14142135623730950488016887242096980785696".parse::<Integer>().unwrap();
+        let root = "14142135623730950488016887242096980785696"
+            .parse::<Integer>()
+            .unwrap();
         // ⌊√2·10⁴⁰⌋, checked here rather than trusted.
         let two = &Integer::from(2i64) * &(&ten40 * &ten40);
         let next = &root + &Integer::one();
         assert!(&root * &root <= two && &next * &next > two);
         let ulp = Rational::new(Integer::one(), ten40.clone());
-        let (s_lo, s_hi) = (Rational::new(root, ten40.clone()), Rational::new(next, ten40));
+        let (s_lo, s_hi) = (
+            Rational::new(root, ten40.clone()),
+            Rational::new(next, ten40),
+        );
         let pi_hi = &pi_lo + &ulp;
         let a = &(q * &pi_lo) * &s_lo;
         let b = &(q * &pi_hi) * &s_hi;
