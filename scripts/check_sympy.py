@@ -14,10 +14,12 @@ For EVERY key named `exact`, anywhere in a document (inside lists too), it asser
   * the string holds no Python comment and parses with plain `sympy.sympify(s)` (no locals)
     to one SymPy expression (not a list or tuple);
   * no name in it is a Python keyword or resolves to a SymPy object the author did not mean:
-    a name listed in the document's `symbols` table, a parameter name, or a Greek letter
-    (other than `pi`) must parse as a plain Symbol; other SymPy names must be among the
-    functions and constants the notation uses (`INTENDED`); no undefined function is applied
-    (`C_i(zeta)` would be an `AppliedUndef`);
+    a name listed in the document's `symbols` table or a parameter name must parse as a plain
+    Symbol; a Greek letter SymPy takes for a function (zeta, gamma, beta) is accepted only
+    applied, as the intended function (`gamma(n)`), never standing alone for a parameter;
+    other SymPy names must be among the functions and constants the notation uses
+    (`INTENDED`: no `E`, `I`, `N`, `S`, `Q` standing for a modulus or a force); no undefined
+    function is applied (`C_i(zeta)` would be an `AppliedUndef`);
   * every free symbol is listed in the document's top-level `symbols` table;
   * where the entry has a numeric `value` and the expression has no free symbols once the
     document's numeric `parameters` are substituted (a parameter binds the symbol of the same
@@ -78,16 +80,20 @@ def resolves_to_symbol(name):
 
 
 def names_in(s):
-    """The identifiers of `s` and whether it holds a comment, by Python's tokenizer."""
+    """The identifiers of `s` (each with whether it is called, i.e. followed by `(`) and
+    whether `s` holds a comment, by Python's tokenizer."""
     names, comment = [], False
+    toks = []
     try:
-        for tok in tokenize.generate_tokens(StringIO(s).readline):
-            if tok.type == tokenize.NAME:
-                names.append(tok.string)
-            elif tok.type == tokenize.COMMENT:
-                comment = True
+        toks = [t for t in tokenize.generate_tokens(StringIO(s).readline)]
     except (tokenize.TokenError, IndentationError, SyntaxError):
         pass
+    for i, tok in enumerate(toks):
+        if tok.type == tokenize.NAME:
+            called = i + 1 < len(toks) and toks[i + 1].string == "("
+            names.append((tok.string, called))
+        elif tok.type == tokenize.COMMENT:
+            comment = True
     return names, comment
 
 
@@ -177,14 +183,18 @@ class Checker:
         names, comment = names_in(s)
         if comment or "#" in s:
             self.fail(label, path, "comment", f"holds a Python comment: {s[s.find('#'):][:60]!r}")
-        for name in sorted(set(names)):
+        for name, called in sorted(set(names)):
             if keyword.iskeyword(name):
                 self.fail(label, path, "keyword", f"`{name}` is a Python keyword")
-            elif name in symbols or name in params or (name in GREEK and name != "pi"):
-                if not resolves_to_symbol(name):
-                    what = sympy.sympify(name) if not keyword.iskeyword(name) else name
-                    self.fail(label, path, "sympy name", f"`{name}` is a symbol's name but SymPy reads {what!r}")
-            elif not resolves_to_symbol(name) and name not in INTENDED:
+            elif resolves_to_symbol(name):
+                continue
+            elif name in symbols or name in params:
+                self.fail(label, path, "sympy name", f"`{name}` is a symbol's name but SymPy reads {sympy.sympify(name)!r}")
+            elif name in GREEK and name != "pi" and not (called and name in INTENDED):
+                # A Greek letter that SymPy takes for a function (zeta, gamma, beta) stands for
+                # a parameter unless it is applied as the intended function, e.g. gamma(n).
+                self.fail(label, path, "sympy name", f"`{name}` reads as SymPy's {sympy.sympify(name)!r}, not a symbol")
+            elif name not in INTENDED:
                 self.fail(label, path, "sympy name", f"`{name}` resolves to SymPy's {sympy.sympify(name)!r}, not an intended function")
         try:
             e = sympy.sympify(s)
