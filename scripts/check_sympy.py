@@ -134,7 +134,7 @@ class Checker:
     def __init__(self, only=None):
         self.only = only
         self.failures = []  # (document, path, check, detail)
-        self.counts = {"exact": 0, "null": 0, "parsed": 0, "evaluated": 0, "rounded": 0}
+        self.counts = {"exact": 0, "null": 0, "parsed": 0, "evaluated": 0, "rounded": 0, "unbound": 0}
 
     def fail(self, doc, path, check, detail):
         assert check in CHECKS, check
@@ -233,6 +233,8 @@ class Checker:
         if subs:
             e = e.subs(subs)
         if e.free_symbols or e.has(sympy.Integral):
+            # A value at a point whose symbols the document does not bind: not comparable.
+            self.counts["unbound"] += 1
             return
         n40 = sympy.N(e, 40)
         if not n40.is_real:
@@ -288,7 +290,9 @@ def main(argv):
     print(
         f"check_sympy: {len(docs)} documents, {n['exact']} `exact` entries ({n['null']} null), "
         f"{n['parsed']} parsed, {n['evaluated']} evaluated against `value`, "
-        f"{n['rounded']} error-0 values checked for correct rounding; {len(c.failures)} failures"
+        f"{n['rounded']} error-0 values checked for correct rounding "
+        f"({n['unbound']} values not compared: free symbols no parameter binds); "
+        f"{len(c.failures)} failures"
     )
     if c.failures:
         by_check = {}
