@@ -415,6 +415,12 @@ fn factors_width(f: &[Expr]) -> f64 {
     }
 }
 
+/// The number of decimal digits of `n`, from its bit length (exact to one digit, and free of
+/// the decimal conversion that a thousand-digit coefficient would cost at every level).
+fn digits(n: &crate::exact::Integer) -> f64 {
+    (n.bits() as f64 * std::f64::consts::LOG10_2).floor() + 1.0
+}
+
 /// The typeset width of `e` in digit widths, estimated from its form (display style: a
 /// fraction is as wide as the wider of its parts).
 pub fn width(e: &Expr) -> f64 {
