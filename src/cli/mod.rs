@@ -5,6 +5,7 @@ mod kernels;
 mod material;
 mod output;
 mod range;
+mod reproduce;
 mod solve;
 
 use asym::export::Format;
@@ -57,6 +58,8 @@ pub enum Command {
         #[command(subcommand)]
         scene: solve::TradeoffScene,
     },
+    /// Every number the paper states beside ours: the verdict and the command that reproduces it.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -189,6 +192,7 @@ impl Command {
             Command::Tradeoff {
                 scene: solve::TradeoffScene::ThinLayer(a),
             } => (&a.output, a.plot.as_deref()),
+            Command::Reproduce(a) => (&a.output, None),
         };
         let mut d: Vec<_> = output
             .output
@@ -208,6 +212,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Sweep { scene } => solve::run_sweep(scene),
         Command::Resum { scene } => solve::run_resum(scene),
         Command::Tradeoff { scene } => solve::run_tradeoff(scene),
+        Command::Reproduce(a) => reproduce::run(a),
         Command::Derive { scene } => match scene {
             Scene::ThinLayer(a) if a.lift_only => {
                 let bar = output::progress(0, "thin-layer", "primes");

@@ -98,20 +98,42 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                 Claim::exact("§4", "L₁ = 351π/(784√2) (n = 2)", paper.to_f64()),
                 super::exact_value(l1.to_f64()),
             ));
+            // The paper states the n = 2 torque in its own form as well as by the formula in m.
+            checks.push(Check::against(
+                Claim::exact(
+                    "§4",
+                    "Γ = 3π/(14√2) (n = 2)",
+                    3.0 * std::f64::consts::PI / (14.0 * std::f64::consts::SQRT_2),
+                ),
+                super::exact_value(csc_sum(&d.torque[0])),
+            ));
         }
         3 => {
-            checks.push(
-                Check::against(
-                    Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
-                    super::exact_value(l1.to_f64()),
-                )
-                .with_evidence(format!(
-                    "ours is the exact {} = {:.8}, which rounds to {:.4}",
-                    l1.to_text(),
-                    l1.to_f64(),
-                    l1.to_f64()
-                )),
+            let check = Check::against(
+                Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
+                super::exact_value(l1.to_f64()),
             );
+            // A slip in the last printed digit: ours, rounded to the paper's four decimals,
+            // is one unit above it.
+            let last_digit_off = ((l1.to_f64() * 1e4).round() - 8859.0).abs() == 1.0;
+            let evidence = format!(
+                "ours is the exact {} = {:.8}, which rounds to {:.4}",
+                l1.to_text(),
+                l1.to_f64(),
+                l1.to_f64()
+            );
+            checks.push(if last_digit_off {
+                check.explained_as_slip(format!(
+                    "{evidence}: the paper's last digit is one unit low (its 0.8859 lies {:.2e} below the exact value, outside its own rounding ±5e-5)",
+                    l1.to_f64() - 0.8859
+                ))
+            } else {
+                check.with_evidence(evidence)
+            });
+            checks.push(Check::against(
+                Claim::exact("§4", "Γ = π/11 (n = 3)", std::f64::consts::PI / 11.0),
+                super::exact_value(csc_sum(&d.torque[0])),
+            ));
         }
         _ => {}
     }

@@ -182,7 +182,53 @@ fn paper_checks(l: &Limits) -> Vec<Check> {
     } else {
         dimensional
     };
-    vec![thick, dimensional]
+    vec![thick, dimensional, thick_layer_limit(l), thin_layer_power()]
+}
+
+/// §6: "C(ζ) → 3π²/8, the result for an infinitely thick layer", from $C_i(10^3)$ and its
+/// thick-layer correction $\frac{3\pi^2}{8} c/\zeta^4$ (an asymptotic estimate).
+fn thick_layer_limit(l: &Limits) -> Check {
+    let z = 1e3;
+    let c = coefficient(z);
+    let shift = half_space() * l.thick.value() / z.powi(4);
+    let ours = Estimate::estimate(
+        c.value() + shift,
+        c.error() + shift,
+        format!("{}; C_i(∞) from C_i(10³) + (3π²/8)c/ζ⁴", c.method()),
+    );
+    Check::against(
+        Claim::exact(
+            "§6",
+            "C_i → 3π²/8, the infinitely thick layer",
+            3.0 * PI * PI / 8.0,
+        ),
+        ours,
+    )
+    .with_evidence(
+        "the paper writes the limit as ζ → 0; with its ζ = H_l/√(2h₀R) the thick layer is ζ → ∞",
+    )
+}
+
+/// §6: "$\lim C_i(\zeta) \sim \zeta^3$" for the thin layer, as the local exponent
+/// $d\ln C_i/d\ln\zeta$ between $\zeta = 10^{-3}$ and $2\cdot10^{-3}$; the error is its
+/// change to the next pair plus the coefficients' relative errors.
+fn thin_layer_power() -> Check {
+    let exponent = |z: f64| {
+        let (a, b) = (coefficient(z), coefficient(2.0 * z));
+        let value = (b.value() / a.value()).ln() / 2f64.ln();
+        (value, (a.relative_error() + b.relative_error()) / 2f64.ln())
+    };
+    let (e1, r1) = exponent(1e-3);
+    let (e2, _) = exponent(2e-3);
+    Check::against(
+        Claim::exact("§6", "C_i ~ ζ³ for a thin layer: the exponent 3", 3.0),
+        Estimate::estimate(
+            e1,
+            (e1 - e2).abs() + r1,
+            "local exponent ln(C_i(2ζ)/C_i(ζ))/ln 2 at ζ = 10⁻³ (error: change to ζ = 2·10⁻³ plus the quadrature's relative errors)",
+        ),
+    )
+    .with_evidence("the paper writes lim_(ζ→∞) C_i ~ ζ³; the ζ³ law is the thin layer's, ζ → 0")
 }
 
 fn dimensional_fact() -> Fact {

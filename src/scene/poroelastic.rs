@@ -80,7 +80,51 @@ fn paper_checks() -> Vec<Check> {
             slow,
         ),
         dimensional,
+        trend_check(),
     ]
+}
+
+/// §7: "increasing γ increases the gap thickness and lowers the pressure without increasing
+/// the asymmetry, thus decreasing the lift", as the sign of the change of $C_p$ over a decade
+/// ladder of γ: +1 when every step rises beyond both errors, −1 when every step falls, else 0.
+fn trend_check() -> Check {
+    let gammas = [1e-2, 1e-1, 1.0, 1e1, 1e2];
+    let values: Vec<Estimate> = gammas.iter().map(|&g| coefficient(g)).collect();
+    let step = |w: &[Estimate]| {
+        let d = w[1].value() - w[0].value();
+        if d.abs() <= w[0].error() + w[1].error() {
+            0.0
+        } else {
+            d.signum()
+        }
+    };
+    let steps: Vec<f64> = values.windows(2).map(step).collect();
+    let sign = if steps.iter().all(|&s| s == steps[0]) {
+        steps[0]
+    } else {
+        0.0
+    };
+    let listed: Vec<String> = gammas
+        .iter()
+        .zip(&values)
+        .map(|(g, c)| format!("C_p({}) = {:.6}", crate::export::number(*g), c.value()))
+        .collect();
+    Check::against(
+        Claim::exact(
+            "§7",
+            "increasing γ … thus decreasing the lift: the sign of dC_p/dγ, −1",
+            -1.0,
+        ),
+        Estimate::estimate(
+            sign,
+            0.0,
+            "the sign of the steps of C_p over γ = 10⁻², 10⁻¹, 1, 10, 10² (a step counts when it exceeds both values' errors)",
+        ),
+    )
+    .with_evidence(format!(
+        "{}: C_p rises with γ, from (3π/8)(1 − 8/π²) at γ → 0 (as C_p(0) + π³γ²/16) to 3π/8 at γ → ∞; the γ-term 2γ/(1 + x²) of the paper's gap is even in x and adds nothing to the lift at O(γ)",
+        listed.join(", ")
+    ))
 }
 
 /// Small-γ law $C_p(0) + \pi^3\gamma^2/16$ and large-γ law $3\pi/8 - 360/(\pi^5\gamma^2)$.

@@ -12,6 +12,7 @@
 
 pub mod dimensional;
 pub mod journal;
+pub mod reproduce;
 pub mod slider_maximum;
 pub mod soft_slider;
 pub mod solve;

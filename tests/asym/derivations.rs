@@ -57,6 +57,7 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         ],
         "derivations/journal.md",
     ),
+    (&["reproduce", "--format", "markdown"], "derivations/reproduction.md"),
 ];
 
 #[test]

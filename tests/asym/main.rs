@@ -17,6 +17,7 @@ mod modular_lift;
 mod nonlinear;
 mod output_files;
 mod recursion;
+mod reproduce;
 mod results_json;
 mod snapshots;
 mod thin_layer;

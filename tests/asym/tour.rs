@@ -30,6 +30,7 @@ pub const TOUR: &[&[&str]] = &[
     &["sweep", "thin-layer", "--eta", "1..3", "--points", "5"],
     &["resum", "thin-layer", "--orders", "21"],
     &["tradeoff", "thin-layer", "--points", "3"],
+    &["reproduce"],
 ];
 
 /// `tour` entry `args` with `--format format`, as one argument list.
