@@ -124,7 +124,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             );
             checks.push(if last_digit_off {
                 check.explained_as_slip(format!(
-                    "{evidence}: the paper's last digit is one unit low (its 0.8859 lies {:.2e} below the exact value, outside its own rounding ±5e-5)",
+                    "{evidence}: the paper's last digit is one unit low (its 0.8859 lies {:.2e} below the exact value, more than the half unit, 5e-5, its four decimals allow)",
                     l1.to_f64() - 0.8859
                 ))
             } else {

@@ -50,12 +50,28 @@ pub const CITATIONS: &[Citation] = &[
     cite(SWEEP, "η_max = 2.06", "342, 1648"),
     cite(DEGENERATE_2, "L₁ = 351π/(784√2)", "395, 403, 1914"),
     cite(DEGENERATE_3, "L₁ ≈ 0.8859", "395, 405, 1917"),
-    cite(DEGENERATE_2, "Table 1, degenerate contact n = 2", "403, 1914"),
-    cite(DEGENERATE_3, "Table 1, degenerate contact n = 3", "405, 1917"),
+    cite(
+        DEGENERATE_2,
+        "Table 1, degenerate contact n = 2",
+        "403, 1914",
+    ),
+    cite(
+        DEGENERATE_3,
+        "Table 1, degenerate contact n = 3",
+        "405, 1917",
+    ),
     cite(DEGENERATE_2, "Γ = 3π/(14√2)", "422"),
     cite(DEGENERATE_3, "Γ = π/11", "423"),
-    cite(DEGENERATE_2, "Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = 2", "424"),
-    cite(DEGENERATE_3, "Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = 3", "424"),
+    cite(
+        DEGENERATE_2,
+        "Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = 2",
+        "424",
+    ),
+    cite(
+        DEGENERATE_3,
+        "Γ = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)) at n = 3",
+        "424",
+    ),
     cite(DEGENERATE_N, "Γ(n) = 3π(2n − 3) csc(3π/2n)", "424"),
     cite(SLIDER, "p₁ = 2π(2x² − 1)/(1 + x²)⁴", "486, 491"),
     cite(SLIDER, "L₁ = 3π²/8", "495, 1724"),
@@ -230,15 +246,15 @@ fn scene_checks(command: &'static str) -> Result<Vec<Check>, ReproduceError> {
             let n = if command == DEGENERATE_2 { 2 } else { 3 };
             scene::degenerate::report(&DegenerateFirstOrder::derive(n).map_err(|e| failed(&e))?)
         }
-        DEGENERATE_N => scene::degenerate::general_report(
-            &DegenerateGeneral::derive().map_err(|e| failed(&e))?,
-        ),
+        DEGENERATE_N => {
+            scene::degenerate::general_report(&DegenerateGeneral::derive().map_err(|e| failed(&e))?)
+        }
         SLIDER => {
             let y = 1000.0;
             let s = scene::soft_slider::SoftSlider::derive(y).map_err(|e| failed(&e))?;
             let mut r = scene::soft_slider::report(&s);
-            let m = super::slider_maximum::slider_maximum(y, &mut |_, _| {})
-                .map_err(|e| failed(&e))?;
+            let m =
+                super::slider_maximum::slider_maximum(y, &mut |_, _| {}).map_err(|e| failed(&e))?;
             scene::soft_slider::add_maximum(&mut r, y, &m);
             r
         }
@@ -249,8 +265,7 @@ fn scene_checks(command: &'static str) -> Result<Vec<Check>, ReproduceError> {
             // The sweep's samples bracket the maximum in [1.5, 2.5]; the optimiser's root
             // is the sweep's η_max (to its error).
             use crate::numeric::nonlinear::{maximize_lift, MaximumParams};
-            let m =
-                maximize_lift(1.5, 2.5, &MaximumParams::default()).map_err(|e| failed(&e))?;
+            let m = maximize_lift(1.5, 2.5, &MaximumParams::default()).map_err(|e| failed(&e))?;
             return Ok(vec![super::sweep::eta_max_check(&m.eta)]);
         }
         _ => unreachable!("every cited command is built here: {command}"),
@@ -288,10 +303,7 @@ pub fn reproduce() -> Result<Reproduction, ReproduceError> {
         let checks: Vec<Check> = checks?.into_iter().filter(is_paper).collect();
         let cited: Vec<&Citation> = CITATIONS.iter().filter(|c| c.command == command).collect();
         for c in &cited {
-            let found = checks
-                .iter()
-                .filter(|k| identifies(c.statement, k))
-                .count();
+            let found = checks.iter().filter(|k| identifies(c.statement, k)).count();
             if found != 1 {
                 return Err(ReproduceError::Unmatched {
                     command,

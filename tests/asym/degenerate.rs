@@ -151,7 +151,8 @@ fn n3_text_says_where_the_paper_differs() {
     // The check's row (claim, ours, verdict) and its evidence: the exact value and its rounding.
     let row: Vec<&str> = text.lines().filter(|l| l.contains("L₁ ≈ 0.8859")).collect();
     assert_eq!(row.len(), 1, "{text}");
-    assert!(row[0].trim_end().ends_with("differs"), "{}", row[0]);
+    // A slip in the paper's last digit, as the evidence says.
+    assert!(row[0].trim_end().ends_with("paper slip"), "{}", row[0]);
     assert!(
         text.lines()
             .any(|l| l.contains("273π/968") && l.contains("rounds to 0.8860")),

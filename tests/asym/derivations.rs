@@ -57,7 +57,10 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         ],
         "derivations/journal.md",
     ),
-    (&["reproduce", "--format", "markdown"], "derivations/reproduction.md"),
+    (
+        &["reproduce", "--format", "markdown"],
+        "derivations/reproduction.md",
+    ),
 ];
 
 #[test]

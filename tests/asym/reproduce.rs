@@ -12,7 +12,9 @@ fn reproduction() -> &'static Value {
 }
 
 fn checks() -> &'static [Value] {
-    reproduction()["checks"].as_array().expect("checks is a list")
+    reproduction()["checks"]
+        .as_array()
+        .expect("checks is a list")
 }
 
 /// The one check whose statement contains `fragment`.
@@ -208,7 +210,11 @@ fn each_listed_command_shows_its_number() {
             .unwrap_or_else(|| panic!("{} has no check {}", row["command"], c["statement"]));
         let (a, b) = (number(&theirs["ours"]), number(&c["ours"]));
         let tolerance = number(&c["error"]) + number(&theirs["error"]);
-        assert!((a - b).abs() <= tolerance, "{}: {a} against {b}", c["statement"]);
+        assert!(
+            (a - b).abs() <= tolerance,
+            "{}: {a} against {b}",
+            c["statement"]
+        );
         assert_eq!(theirs["verdict"], c["verdict"]);
         compared += 1;
     }

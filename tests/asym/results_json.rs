@@ -150,7 +150,7 @@ fn paper_comparisons_are_checks_with_computed_verdicts() {
     assert_eq!(verdict(&thin, "−9η/10"), "agrees");
     assert_eq!(verdict(&thin, "R^(3/2)"), "agrees");
     let n3 = json(&["derive", "degenerate", "--n", "3"]);
-    assert!(["agrees", "differs"].contains(&verdict(&n3, "0.8859").as_str()));
+    assert_eq!(verdict(&n3, "0.8859"), "paper_slip");
     let n2 = json(&["derive", "degenerate", "--n", "2"]);
     assert_eq!(verdict(&n2, "351π/(784√2)"), "agrees");
     let slider = json(&["derive", "soft-slider"]);
