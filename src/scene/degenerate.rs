@@ -53,6 +53,29 @@ fn csc_sum(v: &[PiCsc]) -> f64 {
     v.iter().map(PiCsc::to_f64).sum()
 }
 
+/// §4: $p_0 = \frac{6x}{(4n-1)(1+x^{2n})^2}$ (stated for $n = 2$, $3$ and general $m$): ours,
+/// exactly of the form $c\,x\,t^2$ with $t = 1/(1+x^{2n})$, compared by its prefactor $c$.
+fn leading_pressure_check(p0: &DegenerateFn, n: u32) -> Check {
+    let paper = Rational::ratio(6, 4 * n as i64 - 1);
+    let statement = match n {
+        2 => "p₀ = 6x/(7(1 + x⁴)²) (n = 2): the prefactor 6/7".to_string(),
+        3 => "p₀ = 6x/(11(1 + x⁶)²) (n = 3): the prefactor 6/11".to_string(),
+        _ => format!("p₀ = 6x/((4n − 1)(1 + x^(2n))²) at n = {n}: the prefactor {paper}"),
+    };
+    let parts: Vec<(u32, &crate::exact::Poly)> = p0.parts().collect();
+    let ours = match parts.as_slice() {
+        [(1, a)] if a.degree() == Some(2) && a.valuation() == Some(2) => {
+            super::exact_value(a.coeff(2).to_f64())
+        }
+        _ => Estimate::estimate(
+            f64::NAN,
+            f64::INFINITY,
+            "our p₀ is not of the paper's form c·x/(1 + x^(2n))²",
+        ),
+    };
+    Check::against(Claim::exact("§4", statement, paper.to_f64()), ours)
+}
+
 /// The report for `asym derive degenerate --n N`.
 pub fn report(d: &DegenerateFirstOrder) -> Report {
     let n = d.n;
@@ -90,6 +113,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         ),
         super::exact_value(csc_sum(&d.torque[0])),
     )];
+    checks.push(leading_pressure_check(&d.pressure, n));
     match n {
         2 => {
             let paper = PiCsc::new(Rational::ratio(351, 784), &Rational::ratio(1, 4))
@@ -281,14 +305,31 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
             (&ours - &paper).to_f64().abs()
         })
         .fold(0.0, f64::max);
-    let checks = vec![Check::against(
-        Claim::exact(
-            "§4",
-            format!("Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)): our Γ₀(n)/(π csc(3π/2n)) minus the paper's, largest over n = 2..{last}"),
-            0.0,
+    // The same for p₀(n) = 6x/((4n − 1)(1 + x^(2n))²): the prefactors, over the same range.
+    let largest_p0 = (2..=last)
+        .map(|n| {
+            let ours = g.pressure0.eval(&Rational::from(n));
+            (&ours - &Rational::ratio(6, 4 * n - 1)).to_f64().abs()
+        })
+        .fold(0.0, f64::max);
+    let checks = vec![
+        Check::against(
+            Claim::exact(
+                "§4",
+                format!("Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)): our Γ₀(n)/(π csc(3π/2n)) minus the paper's, largest over n = 2..{last}"),
+                0.0,
+            ),
+            super::exact_value(largest),
         ),
-        super::exact_value(largest),
-    )];
+        Check::against(
+            Claim::exact(
+                "§4",
+                format!("p₀(n) = 6x/((4n − 1)(1 + x^(2n))²): our prefactor minus the paper's 6/(4n − 1), largest over n = 2..{last}"),
+                0.0,
+            ),
+            super::exact_value(largest_p0),
+        ),
+    ];
     Report {
         scene: "degenerate",
         title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),

@@ -129,6 +129,40 @@ pub fn scalar_checks(lift: &[Rational]) -> Vec<Check> {
     ]
 }
 
+/// The paper's eq. (3.19), $p = \frac{2x}{(1+x^2)^2} + \eta\,\frac{3(3-5x^2)}{5(1+x^2)^5}$,
+/// term by term against ours: in $t = 1/(1+x^2)$ the paper's terms are $2x\,t^2$ and
+/// $\frac{24}{5}t^5 - 3t^4$, compared exactly in the class (a difference that is not zero
+/// is shown as its largest value on a grid of $x$).
+fn pressure_checks(pressure: &[crate::exact::GapFunction]) -> Vec<Check> {
+    use crate::exact::{GapFunction, Poly};
+    let p0 = GapFunction::odd_part(Poly::monomial(Rational::from(2), 2)).expect("2x t² decays");
+    let p1 = GapFunction::t_power(Rational::ratio(24, 5), 5)
+        .add(&GapFunction::t_power(Rational::from(-3), 4));
+    [
+        ("p₀ = 2x/(1 + x²)²: ours minus the paper's", p0),
+        ("p₁ = 3(3 − 5x²)/(5(1 + x²)⁵): ours minus the paper's", p1),
+    ]
+    .into_iter()
+    .zip(pressure)
+    .map(|((statement, paper), ours)| {
+        let difference = ours.sub(&paper);
+        let ours = if difference.is_zero() {
+            super::exact_value(0.0)
+        } else {
+            let largest = (-64..=64)
+                .map(|i| difference.eval_f64(f64::from(i) / 16.0).abs())
+                .fold(0.0, f64::max);
+            crate::value::Estimate::estimate(
+                largest,
+                0.0,
+                "largest |ours − paper's| on x = −4..4 (step 1/16)",
+            )
+        };
+        Check::against(Claim::exact("§3, eq. (3.19)", statement, 0.0), ours)
+    })
+    .collect()
+}
+
 /// The facts that follow from the scalar coefficients alone (both engines), and the
 /// coefficients that break the symmetry (none, when the engine is right).
 fn scalar_facts(
@@ -255,6 +289,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         Claim::exact("§3", "p(−9η/10) = 0: the zero at x₀/η = −9/10", -0.9),
         super::exact_value(x0.to_f64()),
     )];
+    checks.extend(pressure_checks(&s.pressure));
     checks.extend(scalar_checks(&s.lift_over_pi));
 
     let (scalar, violations) = scalar_facts(&s.lift_over_pi, &s.flux_constant, &s.torque_over_pi);

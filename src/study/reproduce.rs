@@ -44,6 +44,8 @@ const SWEEP: &str = "asym sweep thin-layer --eta 1..3 --points 5";
 /// whose source is the paper but which is missing here is an error ([`reproduce`] says so),
 /// and so is an entry here that matches no check: the list and the scenes cannot drift apart.
 pub const CITATIONS: &[Citation] = &[
+    cite(THIN_LAYER, "p₀ = 2x/(1 + x²)²", "318"),
+    cite(THIN_LAYER, "p₁ = 3(3 − 5x²)/(5(1 + x²)⁵)", "318"),
     cite(THIN_LAYER, "L = (3π/8) η", "322, 1651"),
     cite(THIN_LAYER, "Table 1, thin layer", "327, 1908"),
     cite(THIN_LAYER, "p(−9η/10) = 0", "335"),
@@ -60,6 +62,9 @@ pub const CITATIONS: &[Citation] = &[
         "Table 1, degenerate contact n = 3",
         "405, 1917",
     ),
+    cite(DEGENERATE_2, "p₀ = 6x/(7(1 + x⁴)²)", "422"),
+    cite(DEGENERATE_3, "p₀ = 6x/(11(1 + x⁶)²)", "423"),
+    cite(DEGENERATE_N, "p₀(n) = 6x/((4n − 1)", "424"),
     cite(DEGENERATE_2, "Γ = 3π/(14√2)", "422"),
     cite(DEGENERATE_3, "Γ = π/11", "423"),
     cite(

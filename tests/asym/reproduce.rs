@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 /// `asym reproduce --format json`, run once for the module (it builds every scene).
 fn reproduction() -> &'static Value {
     static JSON: OnceLock<Value> = OnceLock::new();
-    JSON.get_or_init(|| crate::asym_json(&["reproduce", "--format", "json"]))
+    JSON.get_or_init(|| crate::asym_json(&crate::tour::with_format(&["reproduce"], "json")))
 }
 
 fn checks() -> &'static [Value] {
@@ -33,10 +33,15 @@ fn number(v: &Value) -> f64 {
 
 /// The claims the issue lists by name, each of which must be checked with a verdict.
 const LISTED: &[&str] = &[
+    "p₀ = 2x/(1 + x²)²",
+    "p₁ = 3(3 − 5x²)/(5(1 + x²)⁵)",
     "p(−9η/10) = 0",
     "L = (3π/8) η",
     "351π/(784√2)",
     "0.8859",
+    "p₀ = 6x/(7(1 + x⁴)²)",
+    "p₀ = 6x/(11(1 + x⁶)²)",
+    "p₀(n) = 6x/((4n − 1)",
     "Γ = 3π/(14√2)",
     "Γ = π/11",
     "Γ(n) = 3π(2n − 3) csc(3π/2n)",
@@ -55,6 +60,11 @@ const LISTED: &[&str] = &[
     "12.3 (1 − εx)^−3",
     "L_z = 1 at εx = 0.053",
 ];
+
+#[test]
+fn the_tour_runs_it() {
+    assert!(crate::tour::TOUR.contains(&&["reproduce"][..]));
+}
 
 #[test]
 fn every_listed_claim_appears_with_a_verdict_and_a_command() {
