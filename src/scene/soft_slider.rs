@@ -35,6 +35,39 @@ fn pressure1_against_paper(f: &crate::response::ExactFirstOrder) -> Check {
     }
 }
 
+/// The paper's first-order gap $h = 1 + x^2 + \eta\,\frac{2\pi x}{1+x^2}$ (§5) against ours,
+/// $h_1 = \pi^a \times$ (a function of the class), compared exactly: $2\pi x\,t$ with
+/// $t = 1/(1+x^2)$.
+fn gap1_against_paper(f: &crate::response::ExactFirstOrder) -> Check {
+    use crate::exact::{GapFunction, Poly};
+    let paper = GapFunction::odd_part(Poly::monomial(Rational::from(2), 1)).expect("2x t decays");
+    let same = f.pi_power == 1 && f.gap1 == paper;
+    let ours = if same {
+        super::exact_value(0.0)
+    } else {
+        let scale = std::f64::consts::PI.powi(f.pi_power as i32);
+        let largest = (-64..=64)
+            .map(|i| {
+                let x = f64::from(i) / 16.0;
+                (scale * f.gap1.eval_f64(x) - std::f64::consts::PI * paper.eval_f64(x)).abs()
+            })
+            .fold(0.0, f64::max);
+        crate::value::Estimate::estimate(
+            largest,
+            0.0,
+            "largest |ours − paper's| on x = −4..4 (step 1/16)",
+        )
+    };
+    Check::against(
+        Claim::exact(
+            "§5",
+            "h = 1 + x² + η 2πx/(1 + x²): the order-η gap, ours minus the paper's",
+            0.0,
+        ),
+        ours,
+    )
+}
+
 fn pi_times(f: &crate::exact::GapFunction) -> Quantity {
     Quantity::Expression {
         text: format!("π·({})", formula::text(f)),
@@ -183,6 +216,7 @@ pub fn report(s: &SoftSlider) -> Report {
         table
     };
     r.checks = vec![
+        gap1_against_paper(f),
         pressure1_against_paper(f),
         Check::against(
             Claim::exact("§5", "L₁ = 3π²/8", 3.0 * std::f64::consts::PI.powi(2) / 8.0),

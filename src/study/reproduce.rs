@@ -78,6 +78,7 @@ pub const CITATIONS: &[Citation] = &[
         "424",
     ),
     cite(DEGENERATE_N, "Γ(n) = 3π(2n − 3) csc(3π/2n)", "424"),
+    cite(SLIDER, "h = 1 + x² + η 2πx/(1 + x²)", "482"),
     cite(SLIDER, "p₁ = 2π(2x² − 1)/(1 + x²)⁴", "486, 491"),
     cite(SLIDER, "L₁ = 3π²/8", "495, 1724"),
     cite(SLIDER, "the prefactor 3π/8", "499"),

@@ -45,6 +45,7 @@ const LISTED: &[&str] = &[
     "Γ = 3π/(14√2)",
     "Γ = π/11",
     "Γ(n) = 3π(2n − 3) csc(3π/2n)",
+    "h = 1 + x² + η 2πx/(1 + x²)",
     "L₁ = 3π²/8",
     "the prefactor 3π/8",
     "the prefactor 3π²/8",
