@@ -199,7 +199,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                     format!("L ∝ {}", table.symbols_text()),
                     table.at_primes(),
                 ),
-                super::exact_value(sym.at_primes()),
+                sym.at_primes_estimate(),
             )
             .with_evidence(super::AT_PRIMES),
         );

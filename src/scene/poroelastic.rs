@@ -57,7 +57,7 @@ fn paper_checks() -> Vec<Check> {
             format!("L = C_p(γ)(1 − α) {}", paper_row.symbols_text()),
             paper_row.at_primes(),
         ),
-        super::exact_value(m.at_primes()),
+        m.at_primes_estimate(),
     );
     let ratio = m.at_primes() / paper_row.at_primes();
     let dimensional = if (ratio - 2.0 * std::f64::consts::SQRT_2).abs() < 1e-12 {

@@ -128,7 +128,7 @@ pub fn scalar_checks(lift: &[Rational]) -> Vec<Check> {
                 format!("L = {}", table.to_text()),
                 table.at_primes(),
             ),
-            super::exact_value(dim.at_primes()),
+            dim.at_primes_estimate(),
         )
         .with_evidence(super::AT_PRIMES),
     ]

@@ -145,6 +145,18 @@ impl Monomial {
         }
         v
     }
+    /// [`Monomial::at_primes`] as our side of a check: a floating-point evaluation, so not the
+    /// correctly rounded value of the exact product; its error is estimated from the
+    /// operations (a power and a product per factor, each within a few ulp).
+    pub fn at_primes_estimate(&self) -> crate::value::Estimate {
+        let v = self.at_primes();
+        let operations = 2.0 * self.factors.len() as f64 + 4.0;
+        crate::value::Estimate::estimate(
+            v,
+            4.0 * operations * f64::EPSILON * v.abs(),
+            "the monomial evaluated in floating point at distinct primes",
+        )
+    }
     /// The monomial times a dimensionless constant $q\pi^k$.
     pub fn times(&self, c: &PiMultiple) -> Monomial {
         self.mul(&Monomial::new(c.coeff().clone(), c.pi_power(), 0, &[]))
