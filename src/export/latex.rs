@@ -3,7 +3,8 @@
 //!
 //! It compiles with pdflatex and lualatex using only packages of Debian's texlive-latex-base
 //! (geometry, amsmath, array, longtable) and texlive-base (amssymb). Long formulas are set
-//! over several rows of an `align*` (see [`display_rows`]), wide tables are split into column
+//! over several rows of an `align*` (the notation tree's rows for series entries and facts,
+//! [`break_rows`] for the model and definitions), wide tables are split into column
 //! groups that fit the page, and prose is set as text, never as math.
 
 use super::table::latex_number;
@@ -67,13 +68,13 @@ pub(super) fn render(r: &Report) -> String {
             } else {
                 format!("{}_{{{k}}}", s.latex_symbol)
             };
-            rows.extend(aligned(&lhs, "=", display_rows(&lhs, q)));
+            rows.extend(display_rows(&lhs, q));
         }
         o.push_str(&align(&rows));
     }
     for f in &r.facts {
         let _ = writeln!(o, "\\subsection*{{{}}}", text(&f.title));
-        o.push_str(&display(&f.latex));
+        o.push_str(&align(&fact_rows(f)));
         if let Some(c) = &f.remark {
             let _ = writeln!(o, "{}\n", prose(c));
         }
@@ -106,22 +107,41 @@ pub(super) fn render(r: &Report) -> String {
     unicode(&o)
 }
 
-/// The rows of the right-hand side of `lhs = q`, each within the row budget.
-///
-/// Every series entry goes through here, so that the notation tree's own line breaking can
-/// replace the stopgap [`break_rows`] in one place.
+/// `lhs = q` as the rows of an `align*`, each within the page: the notation tree breaks the
+/// formula ([`Quantity::latex_rows`]); an exact number reads with its decimal value when its
+/// one row has room for it.
 fn display_rows(lhs: &str, q: &Quantity) -> Vec<String> {
-    let budget = ROW_BUDGET - width(lhs);
-    let mut rows = break_rows(&q.latex(), budget.max(ROW_BUDGET / 2.0));
-    // An exact number reads with its decimal value when the row has room for it.
+    let mut rows = q.latex_rows(lhs);
     if let (Some(v), None, [only]) = (q.value(), q.estimate(), rows.as_mut_slice()) {
         let decimal = latex_number(&super::number(v));
-        if !only.contains("\\approx")
-            && *only != decimal
-            && width(only) + width(&decimal) + 6.0 <= budget
+        let rhs = only.split_once("&=").map_or("", |(_, r)| r.trim());
+        if !rhs.contains("\\approx")
+            && rhs != decimal
+            && width(only) + width(&decimal) + 6.0 <= ROW_BUDGET
         {
             only.push_str(&format!("\\approx {decimal}"));
         }
+    }
+    rows
+}
+
+/// A fact's statements as the rows of one `align*`, each statement broken by the notation
+/// tree, separated by commas.
+fn fact_rows(f: &super::Fact) -> Vec<String> {
+    let last = f.statements.len().saturating_sub(1);
+    let mut rows = Vec::new();
+    for (i, statement) in f.statements.iter().enumerate() {
+        let mut statement_rows: Vec<String> = statement
+            .latex_rows()
+            .iter()
+            .map(|r| exponents(r))
+            .collect();
+        if i < last {
+            if let Some(row) = statement_rows.last_mut() {
+                row.push(',');
+            }
+        }
+        rows.append(&mut statement_rows);
     }
     rows
 }

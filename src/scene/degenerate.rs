@@ -4,8 +4,9 @@ use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
-use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
-use crate::export::{Fact, Quantity, Report, Series};
+use crate::export::formula::{parts_expr, Parts};
+use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::numeric::degenerate::higher_orders_adaptive;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 use crate::study::dimensional::{Monomial, Symbol};
@@ -48,9 +49,33 @@ fn numeric(e: &Estimate) -> Quantity {
     Quantity::Estimate(e.clone())
 }
 
-/// The value of a sum of $q\pi\csc(r\pi)$ terms.
+/// The value of a sum of $q\pi\csc(r\pi)$ terms, correctly rounded (rounded once, not
+/// term by term).
 fn csc_sum(v: &[PiCsc]) -> f64 {
-    v.iter().map(PiCsc::to_f64).sum()
+    PiCsc::sum_to_f64(v)
+}
+
+/// §4: $p_0 = \frac{6x}{(4n-1)(1+x^{2n})^2}$ (stated for $n = 2$, $3$ and general $m$): ours,
+/// exactly of the form $c\,x\,t^2$ with $t = 1/(1+x^{2n})$, compared by its prefactor $c$.
+fn leading_pressure_check(p0: &DegenerateFn, n: u32) -> Check {
+    let paper = Rational::ratio(6, 4 * n as i64 - 1);
+    let statement = match n {
+        2 => "p₀ = 6x/(7(1 + x⁴)²) (n = 2): the prefactor 6/7".to_string(),
+        3 => "p₀ = 6x/(11(1 + x⁶)²) (n = 3): the prefactor 6/11".to_string(),
+        _ => format!("p₀ = 6x/((4n − 1)(1 + x^(2n))²) at n = {n}: the prefactor {paper}"),
+    };
+    let parts: Vec<(u32, &crate::exact::Poly)> = p0.parts().collect();
+    let ours = match parts.as_slice() {
+        [(1, a)] if a.degree() == Some(2) && a.valuation() == Some(2) => {
+            super::exact_value(a.coeff(2).to_f64())
+        }
+        _ => Estimate::estimate(
+            f64::NAN,
+            f64::INFINITY,
+            "our p₀ is not of the paper's form c·x/(1 + x^(2n))²",
+        ),
+    };
+    Check::against(Claim::exact("§4", statement, paper.to_f64()), ours)
 }
 
 /// The report for `asym derive degenerate --n N`.
@@ -60,14 +85,13 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     let higher = higher_orders_adaptive(d.contact);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
-    let p1 = Quantity::Expression {
-        text: format!("∫_{{−∞}}^x [{}] dx", parts_text(&dp1)),
-        latex: format!("\\int_{{-\\infty}}^{{x}} {}\\,dx", parts_latex(&dp1)),
-        sympy: format!(
-            "Integral({}, (s, -oo, x))",
-            parts_sympy(&dp1).replace('x', "s")
-        ),
-    };
+    // p₁ leaves the class: it is the integral of its slope, in its own variable s.
+    let p1 = Quantity::Expression(Expr::integral(
+        parts_expr(&dp1, &Name::S),
+        Name::S,
+        -Expr::Infinity,
+        Expr::symbol(Name::X),
+    ));
     let l1 = d.lift[1].first().cloned().unwrap_or_else(PiCsc::zero);
     let mut facts = Vec::new();
 
@@ -90,6 +114,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         ),
         super::exact_value(csc_sum(&d.torque[0])),
     )];
+    checks.push(leading_pressure_check(&d.pressure, n));
     match n {
         2 => {
             let paper = PiCsc::new(Rational::ratio(351, 784), &Rational::ratio(1, 4))
@@ -98,33 +123,55 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                 Claim::exact("§4", "L₁ = 351π/(784√2) (n = 2)", paper.to_f64()),
                 super::exact_value(l1.to_f64()),
             ));
+            // The paper states the n = 2 torque in its own form as well as by the formula in m.
+            checks.push(Check::against(
+                Claim::exact(
+                    "§4",
+                    "Γ = 3π/(14√2) (n = 2)",
+                    3.0 * std::f64::consts::PI / (14.0 * std::f64::consts::SQRT_2),
+                ),
+                super::exact_value(csc_sum(&d.torque[0])),
+            ));
         }
         3 => {
-            checks.push(
-                Check::against(
-                    Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
-                    super::exact_value(l1.to_f64()),
-                )
-                .with_evidence(format!(
-                    "ours is the exact {} = {:.8}, which rounds to {:.4}",
-                    l1.to_text(),
-                    l1.to_f64(),
-                    l1.to_f64()
-                )),
+            let check = Check::against(
+                Claim::rounded("§4", "L₁ ≈ 0.8859 (n = 3)", 0.8859, 4),
+                super::exact_value(l1.to_f64()),
             );
+            // A slip in the last printed digit: ours, rounded to the paper's four decimals,
+            // is one unit above it.
+            let last_digit_off = ((l1.to_f64() * 1e4).round() - 8859.0).abs() == 1.0;
+            let evidence = format!(
+                "ours is the exact {} = {:.8}, which rounds to {:.4}",
+                l1.to_text(),
+                l1.to_f64(),
+                l1.to_f64()
+            );
+            checks.push(if last_digit_off {
+                check.explained_as_slip(format!(
+                    "{evidence}: the paper's last digit is one unit low (its 0.8859 lies {:.2e} below the exact value, more than the half unit, 5e-5, its four decimals allow)",
+                    l1.to_f64() - 0.8859
+                ))
+            } else {
+                check.with_evidence(evidence)
+            });
+            checks.push(Check::against(
+                Claim::exact("§4", "Γ = π/11 (n = 3)", std::f64::consts::PI / 11.0),
+                super::exact_value(csc_sum(&d.torque[0])),
+            ));
         }
         _ => {}
     }
 
     let sym = lift_symbols(n);
-    facts.push(Fact {
-        key: "dimensional_lift",
-        title: format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
-        text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
-        latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
-        sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
-        remark: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
-    });
+    facts.push(
+        Fact::new(
+            "dimensional_lift",
+            format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
+            Statement::new(Name::lhs("L", "L"), Expr::product([l1.to_expr(), sym.symbols_expr()])),
+        )
+        .with_remark("V is the sliding speed (pure sliding, ω = 0, §4)"),
+    );
     // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
     if n == 2 || n == 3 {
         let (r, h) = if n == 2 {
@@ -152,7 +199,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
                     format!("L ∝ {}", table.symbols_text()),
                     table.at_primes(),
                 ),
-                super::exact_value(sym.at_primes()),
+                sym.at_primes_estimate(),
             )
             .with_evidence(super::AT_PRIMES),
         );
@@ -165,10 +212,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             superscript(2 * n)
         ),
         parameters: vec![("n", serde_json::json!(n))],
-        model: vec![(
-            format!("h^3 p' = C - 6h,\\quad h = 1 + x^{{{}}} + \\eta\\, p,\\quad p(\\pm\\infty) = 0", 2 * n),
-            format!("h³ p′ = C − 6h, h = 1 + x{} + η p, p(±∞) = 0", superscript(2 * n)),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::int(i64::from(n)))),
         method: vec![
             format!("With $t = 1/(1+x^{{{}}})$: $p_0' = C_0 t^3 - 6t^2$ and $p_1' = C_1 t^3 - 6t^3 p_0 - 3t\\,p_0 p_0'$, in the class $\\sum_s x^s A_s(t)$ with $x^{{{}}} = (1-t)/t$.", 2 * n, 2 * n),
             "Integrals are Beta functions: $\\int x^{2j} t^m dx = \\frac1n B(a, m-a) = \\frac1n\\frac{\\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\\,\\pi\\csc\\pi a$, $a = \\frac{2j+1}{2n}$. The lift uses the adjoint form $L_1 = -\\int x\\,p_1'\\,dx$, since $p_1$ leaves the class for $n \\ge 2$.".into(),
@@ -186,11 +230,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             Series::pressure(
                 "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)",
                 vec![
-                    Quantity::Expression {
-                        text: parts_text(&p0),
-                        latex: parts_latex(&p0),
-                        sympy: parts_sympy(&p0),
-                    },
+                    Quantity::Expression(parts_expr(&p0, &Name::X)),
                     p1,
                 ],
             ),
@@ -222,33 +262,30 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
 
 /// `f(n)·π csc(3π/2n)` as an exact expression in n.
 fn csc_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: format!("{} · π csc(3π/(2n))", f.to_text("n")),
-        latex: format!("{}\\,\\pi\\csc\\frac{{3\\pi}}{{2n}}", f.to_latex("n")),
-        sympy: format!("({})*pi*csc(3*pi/(2*n))", f.to_sympy("n")),
-    }
+    let n = || Expr::symbol(Name::N);
+    let angle = Expr::quotient(Expr::int(3) * Expr::Pi, Expr::int(2) * n());
+    Quantity::Expression(Expr::product([
+        f.to_expr(&Name::N),
+        Expr::Pi,
+        Expr::call(Function::Csc, angle),
+    ]))
 }
 
 fn rational_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: f.to_text("n"),
-        latex: f.to_latex("n"),
-        sympy: f.to_sympy("n"),
-    }
+    Quantity::Expression(f.to_expr(&Name::N))
 }
 
 /// The report for `asym derive degenerate --n general`: $C_0$, $p_0$, $L_1$ and $\Gamma_0$ as
 /// formulas in $n$.
 pub fn general_report(g: &DegenerateGeneral) -> Report {
     let zero = || Quantity::Number(crate::exact::PiMultiple::rational(Rational::zero()));
-    let p0 = Quantity::Expression {
-        text: format!("{} · x/(1 + x^(2n))²", g.pressure0.to_text("n")),
-        latex: format!(
-            "{}\\,\\frac{{x}}{{\\left(1 + x^{{2n}}\\right)^{{2}}}}",
-            g.pressure0.to_latex("n")
-        ),
-        sympy: format!("({})*x/(1 + x**(2*n))**2", g.pressure0.to_sympy("n")),
-    };
+    let x = || Expr::symbol(Name::X);
+    let gap = Expr::one() + Expr::pow(x(), Expr::int(2) * Expr::symbol(Name::N));
+    let p0 = Quantity::Expression(Expr::product([
+        g.pressure0.to_expr(&Name::N),
+        x(),
+        Expr::powi(gap, -2),
+    ]));
     // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range:
     // the largest difference of the rational prefactors, which the claim makes zero.
     let last = g.samples as i64 + 1;
@@ -259,22 +296,36 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
             (&ours - &paper).to_f64().abs()
         })
         .fold(0.0, f64::max);
-    let checks = vec![Check::against(
-        Claim::exact(
-            "§4",
-            format!("Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)): our Γ₀(n)/(π csc(3π/2n)) minus the paper's, largest over n = 2..{last}"),
-            0.0,
+    // The same for p₀(n) = 6x/((4n − 1)(1 + x^(2n))²): the prefactors, over the same range.
+    let largest_p0 = (2..=last)
+        .map(|n| {
+            let ours = g.pressure0.eval(&Rational::from(n));
+            (&ours - &Rational::ratio(6, 4 * n - 1)).to_f64().abs()
+        })
+        .fold(0.0, f64::max);
+    let checks = vec![
+        Check::against(
+            Claim::exact(
+                "§4",
+                format!("Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)): our Γ₀(n)/(π csc(3π/2n)) minus the paper's, largest over n = 2..{last}"),
+                0.0,
+            ),
+            super::exact_value(largest),
         ),
-        super::exact_value(largest),
-    )];
+        Check::against(
+            Claim::exact(
+                "§4",
+                format!("p₀(n) = 6x/((4n − 1)(1 + x^(2n))²): our prefactor minus the paper's 6/(4n − 1), largest over n = 2..{last}"),
+                0.0,
+            ),
+            super::exact_value(largest_p0),
+        ),
+    ];
     Report {
         scene: "degenerate",
         title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),
         parameters: vec![("n", serde_json::json!("general"))],
-        model: vec![(
-            "h^3 p' = C - 6h,\\quad h = 1 + x^{2n} + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
-            "h³ p′ = C − 6h, h = 1 + x^(2n) + η p, p(±∞) = 0".into(),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::symbol(Name::N))),
         method: vec![format!(
             "Each coefficient is a rational function of $n$ (of degree below 12); it is recovered exactly from the per-$n$ results at {} consecutive $n \\ge 2$ by rational reconstruction and checked against all of them, which proves the identity. Valid for every integer $n \\ge 1$ (at $n = 1$ by evaluation: $\\csc(3\\pi/2) = -1$).",
             g.samples

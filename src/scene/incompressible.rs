@@ -2,7 +2,10 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Table};
+use crate::export::{
+    model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table,
+};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use crate::value::{Check, Claim, Estimate};
@@ -74,15 +77,75 @@ fn coefficient(zeta: f64) -> Estimate {
 }
 
 fn model() -> Vec<(String, String)> {
+    use super::model::{self as m, sym};
+    let k = || Expr::abs(sym(Name::K));
+    let zeta = || sym(Name::ZETA);
+    let two_zeta_k = || Expr::product([Expr::int(2), zeta(), k()]);
+    let kernel = Name::fixed(
+        "K_ζ[p]",
+        "K_\\zeta[p]",
+        "K_zeta_p",
+        "the layer's response to the pressure",
+    );
+    let kernel_hat = Name::fixed(
+        "K̂_ζ[p](k)",
+        "\\widehat{K_\\zeta[p]}(k)",
+        "K_zeta_p_hat",
+        "its Fourier transform",
+    );
+    let p_hat = Name::fixed(
+        "p̂(k)",
+        "\\hat p(k)",
+        "p_hat",
+        "the pressure's Fourier transform",
+    );
+    let symbol = Expr::product([
+        Expr::int(2),
+        Expr::Pi,
+        Expr::powi(k(), -1),
+        Expr::call(Function::Sinh, two_zeta_k()) - two_zeta_k(),
+        Expr::powi(
+            Expr::one()
+                + Expr::product([
+                    Expr::int(2),
+                    Expr::powi(zeta(), 2),
+                    Expr::powi(sym(Name::K), 2),
+                ])
+                + Expr::call(Function::Cosh, two_zeta_k()),
+            -1,
+        ),
+        sym(p_hat),
+    ]);
+    let s = |n: Name| sym(n);
     vec![
-        (
-            "h = 1 + x^2 + \\eta\\,K_\\zeta[p],\\qquad \\widehat{K_\\zeta[p]}(k) = \\frac{2\\pi}{|k|}\\,\\frac{\\sinh 2\\zeta|k| - 2\\zeta|k|}{1 + 2\\zeta^2k^2 + \\cosh 2\\zeta|k|}\\,\\hat p(k)".into(),
-            "h = 1 + x² + η K_ζ[p], K̂_ζ(k) = (2π/|k|)(sinh 2ζ|k| − 2ζ|k|)/(1 + 2ζ²k² + cosh 2ζ|k|)".into(),
-        ),
-        (
-            "\\frac{d}{dx}\\left(6h + h^3\\frac{dp}{dx}\\right) = 0,\\quad p(\\pm\\infty) = 0,\\qquad \\zeta = \\frac{H_l}{\\sqrt{2h_0R}},\\quad \\eta = \\frac{\\mu V R}{2\\pi G h_0^2}".into(),
-            "Reynolds (6h + h³p′)′ = 0, p(±∞) = 0; ζ = H_l/√(2h₀R), η = μVR/(2πG h₀²)".into(),
-        ),
+        model_line(&[
+            m::gap(m::rigid_gap(Expr::one()), sym(kernel)),
+            Statement::new(sym(kernel_hat), symbol),
+        ]),
+        model_line(&[
+            m::reynolds(),
+            m::far_field(),
+            Statement::new(
+                zeta(),
+                s(Name::LAYER_THICKNESS)
+                    * Expr::powi(
+                        Expr::sqrt(Expr::product([Expr::int(2), s(Name::GAP), s(Name::RADIUS)])),
+                        -1,
+                    ),
+            ),
+            Statement::new(
+                sym(Name::ETA),
+                Expr::product([
+                    s(Name::VISCOSITY),
+                    s(Name::SPEED),
+                    s(Name::RADIUS),
+                    Expr::ratio(1, 2),
+                    Expr::powi(Expr::Pi, -1),
+                    Expr::powi(s(Name::SHEAR_MODULUS), -1),
+                    Expr::powi(s(Name::GAP), -2),
+                ]),
+            ),
+        ]),
     ]
 }
 
@@ -104,49 +167,71 @@ fn limit_facts(l: &Limits) -> Vec<Fact> {
     let z_mid = 100.0;
     let mid = coefficient(z_mid);
     let measured = (1.0 - mid.value() / half_space()) * z_mid.powi(4);
+    let zeta = || Expr::symbol(Name::ZETA);
+    let c = Name::new(
+        "c",
+        "c",
+        "c_4",
+        format!(
+            "c = m_3/6 = {:.12} ± {:.1e} ({}), numeric",
+            l.thick.value(),
+            l.thick.error(),
+            l.thick.kind().word()
+        ),
+    );
+    let m4 = Name::new(
+        "m₄",
+        "m_4",
+        "m_4",
+        format!(
+            "m_4 = {:.10} ± {:.1e} ({}), numeric",
+            l.m4.value(),
+            l.m4.error(),
+            l.m4.kind().word()
+        ),
+    );
     vec![
-        Fact {
-            key: "thin_limit",
-            title: "Thin layer, ζ → 0 (geometric stiffening)".into(),
-            text: format!(
-                "C_i(ζ) = ({}) ζ³ − ({}) ζ⁵ + O(ζ⁷)",
-                a0.to_text(),
-                a1.to_text()
+        Fact::new(
+            "thin_limit",
+            "Thin layer, ζ → 0 (geometric stiffening)",
+            Statement::new(
+                ci(),
+                a0.to_expr() * Expr::powi(zeta(), 3) - a1.to_expr() * Expr::powi(zeta(), 5)
+                    + Expr::order(Expr::powi(zeta(), 7)),
             ),
-            latex: format!(
-                "C_i(\\zeta) = {}\\,\\zeta^3 - {}\\,\\zeta^5 + O(\\zeta^7)",
-                a0.to_latex(),
-                a1.to_latex()
+        )
+        .with_remark(format!(
+            "C_i(10⁻³)/(({a0})·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient {a0}; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″",
+            a0 = a0.to_text()
+        )),
+        Fact::new(
+            "thick_limit",
+            "Thick layer, ζ → ∞ (half-space)",
+            Statement::new(
+                ci(),
+                Expr::product([
+                    Expr::ratio(3, 8),
+                    Expr::powi(Expr::Pi, 2),
+                    Expr::one() - Expr::symbol(c.clone()) * Expr::powi(zeta(), -4),
+                ]) + Expr::product([
+                    Expr::ratio(1, 16),
+                    Expr::powi(Expr::Pi, 2),
+                    Expr::symbol(m4.clone()),
+                    Expr::powi(zeta(), -5),
+                ]) + Expr::order(Expr::powi(zeta(), -6)),
             ),
-            sympy: format!("({})*zeta**3 - ({})*zeta**5", a0.to_sympy(), a1.to_sympy()),
-            remark: Some(format!(
-                "C_i(10⁻³)/(({a0})·10⁻⁹) = {ratio:.8}. The paper (§6) writes lim_(ζ→∞) C_i ~ ζ³: the ζ³ law holds as ζ → 0 (thin layer), with coefficient {a0}; it is the thin incompressible limit h = 1 + x² − (4π/3)ζ³η p″",
-                a0 = a0.to_text()
-            )),
-        },
-        Fact {
-            key: "thick_limit",
-            title: "Thick layer, ζ → ∞ (half-space)".into(),
-            text: format!(
-                "C_i(ζ) = (3π²/8)(1 − c/ζ⁴) + (π²/16) m₄/ζ⁵ + O(ζ⁻⁶), c = m₃/6 = {} ± {:.1e}, m₄ = {} ± {:.1e}",
-                format_args!("{:.12}", l.thick.value()),
-                l.thick.error(),
-                format_args!("{:.10}", l.m4.value()),
-                l.m4.error()
-            ),
-            latex: format!(
-                "C_i(\\zeta) = \\frac{{3\\pi^2}}{{8}}\\left(1 - \\frac{{c}}{{\\zeta^4}}\\right) + \\frac{{\\pi^2}}{{16}}\\frac{{m_4}}{{\\zeta^5}} + O(\\zeta^{{-6}}),\\quad c = \\frac{{m_3}}{{6}} = {:.12} \\pm {}",
-                l.thick.value(),
-                latex_sci(l.thick.error())
-            ),
-            sympy: format!("3*pi**2/8*(1 - {}/zeta**4)", l.thick.value()),
-            remark: Some(format!(
-                "C_i(10³) = {:.12} against the half-space L₁ = {} = {:.12}; at ζ = 100, (1 − C_i/L₁)·ζ⁴ = {measured:.4}",
-                big.value(),
-                super::half_space_lift1().to_text(),
-                half_space(),
-            )),
-        },
+        )
+        .with_remark(format!(
+            "c = m₃/6 = {:.12} ± {:.1e}, m₄ = {:.10} ± {:.1e} ({}); C_i(10³) = {:.12} against the half-space L₁ = {} = {:.12}; at ζ = 100, (1 − C_i/L₁)·ζ⁴ = {measured:.4}",
+            l.thick.value(),
+            l.thick.error(),
+            l.m4.value(),
+            l.m4.error(),
+            l.thick.kind().word(),
+            big.value(),
+            super::half_space_lift1().to_text(),
+            half_space(),
+        )),
     ]
 }
 
@@ -182,18 +267,84 @@ fn paper_checks(l: &Limits) -> Vec<Check> {
     } else {
         dimensional
     };
-    vec![thick, dimensional]
+    vec![thick, dimensional, thick_layer_limit(l), thin_layer_power()]
+}
+
+/// §6: "C(ζ) → 3π²/8, the result for an infinitely thick layer", from $C_i(10^3)$ and its
+/// thick-layer correction $\frac{3\pi^2}{8} c/\zeta^4$ (an asymptotic estimate).
+fn thick_layer_limit(l: &Limits) -> Check {
+    let z = 1e3;
+    let c = coefficient(z);
+    let shift = half_space() * l.thick.value() / z.powi(4);
+    let ours = Estimate::estimate(
+        c.value() + shift,
+        c.error() + shift,
+        format!("{}; C_i(∞) from C_i(10³) + (3π²/8)c/ζ⁴", c.method()),
+    );
+    Check::against(
+        Claim::exact(
+            "§6",
+            "C_i → 3π²/8, the infinitely thick layer",
+            3.0 * PI * PI / 8.0,
+        ),
+        ours,
+    )
+    .with_evidence(
+        "the paper writes the limit as ζ → 0; with its ζ = H_l/√(2h₀R) the thick layer is ζ → ∞",
+    )
+}
+
+/// §6: "$\lim C_i(\zeta) \sim \zeta^3$" for the thin layer, as the local exponent
+/// $d\ln C_i/d\ln\zeta$ between $\zeta = 10^{-3}$ and $2\cdot10^{-3}$; the error is its
+/// change to the next pair plus the coefficients' relative errors.
+fn thin_layer_power() -> Check {
+    let exponent = |z: f64| {
+        let (a, b) = (coefficient(z), coefficient(2.0 * z));
+        let value = (b.value() / a.value()).ln() / 2f64.ln();
+        (value, (a.relative_error() + b.relative_error()) / 2f64.ln())
+    };
+    let (e1, r1) = exponent(1e-3);
+    let (e2, _) = exponent(2e-3);
+    Check::against(
+        Claim::exact("§6", "C_i ~ ζ³ for a thin layer: the exponent 3", 3.0),
+        Estimate::estimate(
+            e1,
+            (e1 - e2).abs() + r1,
+            "local exponent ln(C_i(2ζ)/C_i(ζ))/ln 2 at ζ = 10⁻³ (error: change to ζ = 2·10⁻³ plus the quadrature's relative errors)",
+        ),
+    )
+    .with_evidence("the paper writes lim_(ζ→∞) C_i ~ ζ³; the ζ³ law is the thin layer's, ζ → 0")
+}
+
+/// $C_i(\zeta)$: the incompressible layer's first-order lift, numeric (the report's `lift`).
+fn ci() -> Expr {
+    Expr::symbol(Name::new(
+        "C_i(ζ)",
+        "C_i(\\zeta)",
+        "C_i",
+        "first-order lift coefficient C_i(zeta) of the incompressible layer, numeric (see lift)",
+    ))
 }
 
 fn dimensional_fact() -> Fact {
-    Fact {
-        key: "dimensional_lift",
-        title: "Dimensional lift per unit length, leading order".into(),
-        text: "L = (C_i(ζ)/π) μ²V²R²/(G h₀³)".into(),
-        latex: "L = \\frac{C_i(\\zeta)}{\\pi}\\,\\frac{\\mu^2V^2R^2}{G\\,h_0^3}".into(),
-        sympy: "C_i(zeta)/pi*mu**2*V**2*R**2/(G*h_0**3)".into(),
-        remark: Some("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR".into()),
-    }
+    let s = |n: Name| Expr::symbol(n);
+    Fact::new(
+        "dimensional_lift",
+        "Dimensional lift per unit length, leading order",
+        Statement::new(
+            Name::lhs("L", "L"),
+            Expr::product([
+                ci(),
+                Expr::powi(Expr::Pi, -1),
+                Expr::powi(s(Name::VISCOSITY), 2),
+                Expr::powi(s(Name::SPEED), 2),
+                Expr::powi(s(Name::RADIUS), 2),
+                Expr::powi(s(Name::SHEAR_MODULUS), -1),
+                Expr::powi(s(Name::GAP), -3),
+            ]),
+        ),
+    )
+    .with_remark("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR")
 }
 
 fn paper_notes() -> Vec<String> {

@@ -57,6 +57,10 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         ],
         "derivations/journal.md",
     ),
+    (
+        &["reproduce", "--format", "markdown"],
+        "derivations/reproduction.md",
+    ),
 ];
 
 #[test]
