@@ -1,20 +1,21 @@
-//! The journal bearing (paper §9) as a report: exact rigid and first-order forces at a given
-//! eccentricity, higher orders numerically, asymptotes, the paper's claims, and sweeps.
+//! The journal bearing (paper §9) as a report: exact forces of every order reported at a given
+//! eccentricity, the closed forms, series and asymptotes, the paper's claims, and sweeps.
+//! Every formula is a formula of the one notation ([`crate::notation`]).
 
-use crate::exact::pi_multiple::latex_fraction;
-use crate::exact::{Integer, PiMultiple, Rational};
+use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
 use crate::export::{Cell, Column, Record, Table};
-use crate::export::{Fact, Quantity, Report, Series};
+use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::notation::{Expr, Function, Symbol};
 use crate::numeric::journal::{solve, JournalNumeric, JournalNumericError, JournalParams};
 use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
     ClassError, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
-    TFunction,
+    SurdSum, TFunction, SOMMERFELD_T,
 };
-use crate::study::dimensional::{Monomial, Symbol};
+use crate::study::dimensional::{Monomial, Symbol as Physical};
 use crate::study::journal::{
     asymptotes, contact_coefficient, decimal_rational, paper_fits, Asymptotes,
 };
@@ -111,119 +112,127 @@ fn class_value(f: &EccentricityFunction, u: &Rational) -> Result<f64, BallError>
 /// evaluated in ball arithmetic.
 const INTERPOLATED: &str = "exact rational function of t (Newton interpolation through exact values, as many as a proved degree bound requires), evaluated at the exact input in ball arithmetic and correctly rounded";
 
-/// A closed form in $t$ at the input, times a rotation factor, with its correctly rounded
-/// value. `factor` is (SymPy, text, LaTeX) of the rotation factor.
-fn closed_t(
-    f: &TFunction,
-    factor: (&str, &str, &str),
-    value: f64,
-    e_sympy: &str,
-    name: (&str, &str),
-) -> Quantity {
-    let e = e_sympy;
-    let sympy = f
-        .to_sympy()
-        .replace('t', &format!("(({e})/(1 + sqrt(1 - ({e})**2)))"));
-    let (pre_t, pre_l, pre_s) = if factor.0 == "1" {
-        (String::new(), String::new(), String::new())
-    } else {
-        (
-            format!("{} ", factor.1),
-            format!("{}\\,", factor.2),
-            format!("({})*", factor.0),
-        )
-    };
-    Quantity::Closed {
-        text: format!("{pre_t}{}(ε)", name.0),
-        latex: format!("{pre_l}{}(\\varepsilon)", name.1),
-        sympy: format!("{pre_s}({sympy})"),
-        value,
-        method: INTERPOLATED,
-    }
+/// The eccentricity, the variable of every closed form.
+const EPS: Symbol = Symbol::EPSILON;
+
+/// A coefficient's name, for the left-hand side of a statement.
+fn name(
+    text: &'static str,
+    latex: &'static str,
+    sympy: &'static str,
+    meaning: &'static str,
+) -> Expr {
+    Expr::symbol(Symbol::fixed(text, latex, sympy, meaning))
+}
+fn flux_constant_name() -> Expr {
+    name(
+        "C₀(ε)",
+        "C_0(\\varepsilon)",
+        "C_0",
+        "flux constant of the rigid film, h^3 p' = C_0 - 6h",
+    )
+}
+fn sommerfeld_name() -> Expr {
+    name(
+        "F_t,0(ε)",
+        "F_{t,0}(\\varepsilon)",
+        "F_t0",
+        "rigid (Sommerfeld) force, across the line of centres",
+    )
+}
+fn lift_name() -> Expr {
+    name(
+        "C_j(ε)",
+        "C_j(\\varepsilon)",
+        "C_j",
+        "first-order elastic lift F_r,1, along the line of centres",
+    )
+}
+fn force_t2_name() -> Expr {
+    name(
+        "F_t,2",
+        "F_{t,2}",
+        "F_t2",
+        "second-order force across the line of centres",
+    )
+}
+fn load2_name() -> Expr {
+    name("C₂", "C_2", "C_2", "second-order flux constant")
+}
+fn force_r3_name() -> Expr {
+    name(
+        "F_r,3",
+        "F_{r,3}",
+        "F_r3",
+        "third-order force along the line of centres",
+    )
 }
 
-/// $q\,\pi^a\sqrt r$: an exact value at a rational eccentricity.
-#[derive(Clone, Debug, PartialEq)]
-struct Surd {
-    q: Rational,
-    pi: u32,
-    radicand: Integer,
+/// $t = \varepsilon/(1 + \sqrt{1-\varepsilon^2})$.
+fn sommerfeld_t() -> Expr {
+    let e = Expr::symbol(EPS);
+    Expr::quotient(
+        e.clone(),
+        Expr::one() + Expr::sqrt(Expr::one() - Expr::powi(e, 2)),
+    )
 }
 
-/// Longest exact value printed digit by digit for people; a longer one (ε = 1e-160 gives
-/// rationals of hundreds of digits) is named by its closed form, and given in full in SymPy.
-const LONGEST_EXACT_TEXT: usize = 80;
+/// The correctly rounded `f64` of $\pi^a\sum_i q_i\sqrt{r_i}$ (a radicand may exceed the `f64` range).
+fn rounded(v: &SurdSum) -> Result<f64, BallError> {
+    ball::correctly_rounded(&|prec| {
+        let pi = Ball::pi(prec).powi(v.pi_power);
+        let mut sum = Ball::integer(0, prec);
+        for (q, r) in &v.terms {
+            let term = Ball::rational(q, prec)
+                .mul(&pi)
+                .mul(&Ball::sqrt_of(&Rational::from_integer(r.clone()), prec));
+            sum = sum.add(&term);
+        }
+        Ok(sum)
+    })
+}
 
-impl Surd {
-    /// The correctly rounded `f64` of $q\,\pi^a\sqrt r$ (the radicand may exceed the `f64` range).
-    fn to_f64(&self) -> Result<f64, BallError> {
-        let r = Rational::from_integer(self.radicand.clone());
-        ball::correctly_rounded(&|prec| {
-            Ok(Ball::rational(&self.q, prec)
-                .mul(&Ball::pi(prec).powi(self.pi))
-                .mul(&Ball::sqrt_of(&r, prec)))
-        })
+/// An exact value at the input with its correctly rounded `f64`.
+fn exact(v: &SurdSum) -> Result<Quantity, JournalError> {
+    if v.is_zero() {
+        return Ok(exact_zero());
     }
-    /// The exact value; `name` (text, LaTeX) stands in for digits too long to read.
-    fn quantity(&self, value: f64, name: (&str, &str)) -> Quantity {
-        if self.q.is_zero() || self.radicand.is_zero() {
-            return exact_zero();
-        }
-        let pm = PiMultiple::new(self.q.clone(), self.pi);
-        let long =
-            pm.to_text().chars().count() + self.radicand.to_string().len() > LONGEST_EXACT_TEXT;
-        let root = |s: String| {
-            if self.radicand.is_one() {
-                s
-            } else {
-                format!("{s}*sqrt({})", self.radicand)
-            }
-        };
-        if long {
-            return Quantity::Closed {
-                text: name.0.to_string(),
-                latex: name.1.to_string(),
-                sympy: root(pm.to_sympy()),
-                value,
-                method: "exact",
-            };
-        }
-        if self.radicand.is_one() {
-            return Quantity::Closed {
-                text: pm.to_text(),
-                latex: pm.to_latex(),
-                sympy: pm.to_sympy(),
-                value,
-                method: "exact",
-            };
-        }
-        let r = &self.radicand;
-        let pi_sym = match self.pi {
-            0 => String::new(),
-            1 => "\\pi".into(),
-            k => format!("\\pi^{{{k}}}"),
-        };
-        Quantity::Closed {
-            text: format!("{} √{r}", pm.to_text()),
-            latex: latex_fraction(&self.q, &format!("{pi_sym}\\sqrt{{{r}}}")),
-            sympy: format!("{}*sqrt({r})", pm.to_sympy()),
-            value,
-            method: "exact",
-        }
-    }
+    Ok(Quantity::Closed {
+        expr: v.to_expr(),
+        value: rounded(v)?,
+        method: "exact",
+    })
 }
 
 /// An exact function of $\varepsilon$ with an odd power of $\varepsilon$, times the component
 /// $c$ over $\varepsilon$: $c\,F(\varepsilon)/\varepsilon$ at $\varepsilon^2 = u$.
-fn component(f: &EccentricityFunction, c: &Rational, u: &Rational) -> Surd {
+fn component(f: &EccentricityFunction, c: &Rational, u: &Rational) -> SurdSum {
     let (q, radicand) = f
         .div_eps(1)
         .at_square(u)
         .expect("forces are odd in ε: F/ε is a function of ε²");
-    Surd {
-        q: &q * c,
-        pi: f.pi_power(),
-        radicand,
+    SurdSum::new(f.pi_power(), [(&q * c, radicand)])
+}
+
+/// A closed form in $t$ at $\varepsilon^2 = u$, exactly: $c\,F/\varepsilon$ for a force (odd
+/// in $t$), $c\,F$ for a flux constant (even).
+fn t_exact(f: &TFunction, c: &Rational, u: &Rational) -> SurdSum {
+    let (_, v) = f
+        .reduced_at_square(u)
+        .expect("the closed forms pair 1 − t with 1 + t: each has one parity in t");
+    SurdSum::new(f.pi_power, v.terms()).scale(c)
+}
+
+/// A closed form of order 2 or 3 at the input: its exact value in $\pi\,\mathbb Q(\sqrt{1-\varepsilon^2})$
+/// and the value of the ball evaluation of its form in $t$, correctly rounded.
+fn closed_t(v: &SurdSum, value: f64) -> Quantity {
+    if v.is_zero() {
+        return exact_zero();
+    }
+    Quantity::Closed {
+        expr: v.to_expr(),
+        value,
+        method: INTERPOLATED,
     }
 }
 
@@ -241,102 +250,95 @@ fn eps_text(a: &Asymptotes) -> String {
     }
 }
 
-fn sqrt2_text(q: &Rational, sqrt2: bool, pi: bool) -> (String, String) {
-    let pm = PiMultiple::new(q.clone(), u32::from(pi));
-    let t = pm.to_text();
-    let sym = format!(
-        "{}{}",
-        if sqrt2 { "\\sqrt{2}" } else { "" },
-        if pi { "\\pi" } else { "" }
+/// $K(1-\varepsilon)^{x}$ with $K = q\,\sqrt2^{[\cdot]}\pi^a$: a contact law.
+fn contact_law(q: &Rational, sqrt2: bool, pi_power: u32, exponent: &Rational) -> Expr {
+    Expr::product([
+        Expr::rational(q),
+        if sqrt2 {
+            Expr::sqrt(Expr::int(2))
+        } else {
+            Expr::one()
+        },
+        Expr::powi(Expr::Pi, i64::from(pi_power)),
+        Expr::powq(Expr::one() - Expr::symbol(EPS), exponent),
+    ])
+}
+
+/// $q\,\pi\,\varepsilon$: a small-eccentricity slope times $\varepsilon$.
+fn slope_law(slope: &Rational) -> Expr {
+    Expr::product([Expr::rational(slope), Expr::Pi, Expr::symbol(EPS)])
+}
+
+/// $\pi^a\sum_n c_n\varepsilon^n + O(\varepsilon^K)$: a truncated Taylor series.
+fn series_expr(c: &[Rational], pi: bool) -> Expr {
+    let e = || Expr::symbol(EPS);
+    let sum = Expr::sum(
+        c.iter()
+            .enumerate()
+            .map(|(n, q)| Expr::rational(q) * Expr::powi(e(), n as i64)),
     );
-    if sqrt2 {
-        // 3π/4 → 3√2π/4.
-        let (sign, body) = t.strip_prefix('-').map_or(("", t.as_str()), |b| ("-", b));
-        let digits: String = body.chars().take_while(char::is_ascii_digit).collect();
-        let rest = &body[digits.len()..];
-        (format!("{sign}{digits}√2{rest}"), latex_fraction(q, &sym))
-    } else {
-        (t, latex_fraction(q, &sym))
-    }
+    let body = if pi { Expr::Pi * sum } else { sum };
+    body + Expr::order(Expr::powi(e(), c.len() as i64))
+}
+
+/// The first non-zero Taylor order of $F/\pi^a$ above `after`, for the $O(\cdot)$ of a law.
+fn next_order(f: &EccentricityFunction, after: usize) -> i64 {
+    let c = f.taylor(after + 12).expect("analytic at ε = 0");
+    c.iter()
+        .enumerate()
+        .skip(after + 1)
+        .find(|(_, q)| !q.is_zero())
+        .map_or(after as i64 + 13, |(n, _)| n as i64)
 }
 
 /// Dimensional force per unit length of journal: $F = \mathcal F\,p^*R$ with
 /// $p^* = \mu R^2\omega/h_0^2$, and $\eta = \mu\omega R^2H_l/((2G+\lambda)h_0^3)$ (paper eqs. jbndim, jbeta).
-fn pressure_scale_times_radius() -> Monomial {
-    Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[
-            (Symbol::Viscosity, Rational::one()),
-            (Symbol::AngularVelocity, Rational::one()),
-            (Symbol::Radius, Rational::from(3)),
-            (Symbol::Gap, Rational::from(-2)),
-        ],
-    )
+const SCALE_TIMES_RADIUS: &[(Physical, i64)] = &[
+    (Physical::Viscosity, 1),
+    (Physical::AngularVelocity, 1),
+    (Physical::Radius, 3),
+    (Physical::Gap, -2),
+];
+/// $p^* = \mu R^2\omega/h_0^2$.
+const PRESSURE_SCALE: &[(Physical, i64)] = &[
+    (Physical::Viscosity, 1),
+    (Physical::AngularVelocity, 1),
+    (Physical::Radius, 2),
+    (Physical::Gap, -2),
+];
+const SOFTNESS: &[(Physical, i64)] = &[
+    (Physical::Viscosity, 1),
+    (Physical::AngularVelocity, 1),
+    (Physical::Radius, 2),
+    (Physical::LayerThickness, 1),
+    (Physical::LayerModulus, -1),
+    (Physical::Gap, -3),
+];
+
+fn monomial(factors: &[(Physical, i64)]) -> Monomial {
+    let f: Vec<(Physical, Rational)> = factors
+        .iter()
+        .map(|(s, e)| (*s, Rational::from(*e)))
+        .collect();
+    Monomial::new(Rational::one(), 0, 0, &f)
 }
 
-fn softness() -> Monomial {
-    Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[
-            (Symbol::Viscosity, Rational::one()),
-            (Symbol::AngularVelocity, Rational::one()),
-            (Symbol::Radius, Rational::from(2)),
-            (Symbol::LayerThickness, Rational::one()),
-            (Symbol::LayerModulus, Rational::from(-1)),
-            (Symbol::Gap, Rational::from(-3)),
-        ],
-    )
-}
-
-const VAR_TEXT: &str = "ε";
-const VAR_LATEX: &str = "\\varepsilon";
-const VAR_SYMPY: &str = "epsilon";
-
-fn series_text(c: &[Rational], pi: bool) -> (String, String, String) {
-    let mut t = Vec::new();
-    let mut l = Vec::new();
-    let mut s = Vec::new();
-    for (n, q) in c.iter().enumerate() {
-        if q.is_zero() {
-            continue;
-        }
-        let pw = match n {
-            0 => (String::new(), String::new(), String::new()),
-            1 => ("ε".into(), "\\varepsilon".into(), "epsilon".into()),
-            n => (
-                format!("ε{}", crate::exact::pi_multiple::superscript(n as u32)),
-                format!("\\varepsilon^{{{n}}}"),
-                format!("epsilon**{n}"),
-            ),
+/// The same product as a formula.
+fn physical(factors: &[(Physical, i64)]) -> Expr {
+    Expr::product(factors.iter().map(|(s, e)| {
+        let base = match s {
+            Physical::Viscosity => Expr::symbol(Symbol::VISCOSITY),
+            Physical::Speed => Expr::symbol(Symbol::SPEED),
+            Physical::LayerThickness => Expr::symbol(Symbol::LAYER_THICKNESS),
+            Physical::Radius => Expr::symbol(Symbol::RADIUS),
+            Physical::Gap => Expr::symbol(Symbol::GAP),
+            Physical::LayerModulus => {
+                Expr::int(2) * Expr::symbol(Symbol::SHEAR_MODULUS) + Expr::symbol(Symbol::LAME)
+            }
+            Physical::AngularVelocity => Expr::symbol(Symbol::ANGULAR_VELOCITY),
         };
-        t.push(format!("{q} {}", pw.0).trim().to_string());
-        l.push(latex_fraction(q, &pw.1));
-        s.push(if pw.2.is_empty() {
-            format!("({q})")
-        } else {
-            format!("({q})*{}", pw.2)
-        });
-    }
-    let order = c.len();
-    let o_text = format!(
-        "O(ε{})",
-        crate::exact::pi_multiple::superscript(order as u32)
-    );
-    let o_latex = format!("O(\\varepsilon^{{{order}}})");
-    let (pt, pl, ps) = if pi {
-        ("π", "\\pi", "pi*")
-    } else {
-        ("", "", "")
-    };
-    (
-        format!("{pt}({} + …) + {o_text}", t.join(" + ")).replace("+ -", "− "),
-        format!("{pl}\\left({}\\right) + {o_latex}", l.join(" + ")).replace("+ -", "- "),
-        format!("{ps}({})", s.join(" + ")),
-    )
+        Expr::powi(base, *e)
+    }))
 }
 
 /// The facts, the checks against the paper and the notes every journal report carries.
@@ -349,139 +351,111 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
     let fs = j.sommerfeld_force();
     let c0 = &j.load_constant[0];
     let mut facts = Vec::new();
-    let line = |name: &str, f: &EccentricityFunction| {
-        (
-            format!("{name} = {}", f.to_text(VAR_TEXT)),
-            format!("{} = {}", name, f.to_latex(VAR_LATEX)),
-            f.to_sympy(VAR_SYMPY),
+    facts.push(
+        Fact::list(
+            "closed_forms",
+            "Closed forms in the eccentricity ε = √(εx² + εz²): flux constant, Sommerfeld force, elastic lift",
+            vec![
+                Statement::new(flux_constant_name(), c0.to_expr(&EPS)).labelled("C_0"),
+                Statement::new(sommerfeld_name(), fs.to_expr(&EPS)).labelled("F_t0"),
+                Statement::new(lift_name(), cj.to_expr(&EPS)).labelled("C_j"),
+            ],
         )
-    };
-    let forms = [line("C₀(ε)", c0), line("F_t,0(ε)", fs), line("C_j(ε)", cj)];
-    let latex_names = [
-        "C_0(\\varepsilon)",
-        "F_{t,0}(\\varepsilon)",
-        "C_j(\\varepsilon)",
-    ];
-    facts.push(Fact {
-        key: "closed_forms",
-        title: "Closed forms in the eccentricity ε = √(εx² + εz²): flux constant, Sommerfeld force, elastic lift".into(),
-        text: forms.iter().map(|f| f.0.clone()).collect::<Vec<_>>().join("\n  "),
-        latex: forms
-            .iter()
-            .zip(latex_names)
-            .map(|(f, n)| format!("{n} = {}", f.1.split_once(" = ").map_or("", |x| x.1)))
-            .collect::<Vec<_>>()
-            .join(",\\quad "),
-        sympy: format!(
-            "[{}]",
-            forms.iter().map(|f| f.2.clone()).collect::<Vec<_>>().join(", ")
-        ),
-        remark: Some(
-            "equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 for ε up to 0.999".into(),
-        ),
-    });
+        .with_remark("equal, coefficient by coefficient through ε²⁴, to the exact double series in η and ε derived with no closed-form integral (tests); confirmed by the Fourier-spectral numerics to ~1e-13 for ε up to 0.999"),
+    );
 
+    let t = SOMMERFELD_T;
     let named = [
-        ("F_t,2", "F_{t,2}", &higher.force_t2),
-        ("C₂", "C_2", &higher.load2),
-        ("F_r,3", "F_{r,3}", &higher.force_r3),
+        ("F_t,2", force_t2_name(), "F_t2", &higher.force_t2),
+        ("C₂", load2_name(), "C_2", &higher.load2),
+        ("F_r,3", force_r3_name(), "F_r3", &higher.force_r3),
     ];
-    facts.push(Fact {
-        key: "higher_order_closed_forms",
-        title: "Orders 2 and 3 in closed form, rational in t = ε/(1 + √(1 − ε²)) (Sommerfeld substitution)".into(),
-        text: named
+    let mut statements =
+        vec![Statement::new(Expr::symbol(t.clone()), sommerfeld_t()).labelled("t")];
+    statements.extend(
+        named
             .iter()
-            .map(|(n, _, f)| format!("{n} = {}", f.to_text()))
-            .collect::<Vec<_>>()
-            .join("\n  "),
-        latex: named
-            .iter()
-            .map(|(_, l, f)| format!("{l} = {}", f.to_latex()))
-            .collect::<Vec<_>>()
-            .join(",\\\\ "),
-        sympy: format!(
-            "[{}]",
-            named.iter().map(|(_, _, f)| f.to_sympy()).collect::<Vec<_>>().join(", ")
-        ),
-        remark: Some(format!(
+            .map(|(_, lhs, label, f)| Statement::new(lhs.clone(), f.to_expr(&t)).labelled(*label)),
+    );
+    facts.push(
+        Fact::list(
+            "higher_order_closed_forms",
+            "Orders 2 and 3 in closed form, rational in the Sommerfeld variable t",
+            statements,
+        )
+        .with_remark(format!(
             "exact: the same recursion run on shapes N(t)·Π fᵢ(t)^eᵢ (fᵢ = 1 − t, 1 + t, 1 + t², t⁴ + 4t² + 1) proves that each cleared numerator has degree at most {} (F_t,2), {} (C₂), {} (F_r,3), so Newton interpolation through that many exact values at rational t plus one determines it; {} further exact values are reproduced as a check; Taylor coefficients equal the exact ε-series below, and values agree with the spectral numerics to ~1e-13 up to ε = 0.999 (tests)",
             higher.degree_bounds[0],
             higher.degree_bounds[1],
             higher.degree_bounds[2],
             higher.confirmed_at
         )),
-    });
+    );
 
+    // The series in the order of the closed forms: flux constant, forces, by order in η.
     let s = small_eccentricity_series();
-    let entries = [
-        ("C_j = F_r,1", &s.force_x[1], "C_j"),
-        ("F_t,0", &s.force_z[0], "F_{t,0}"),
-        ("F_t,2", &s.force_z[2], "F_{t,2}"),
-        ("F_r,3", &s.force_x[3], "F_{r,3}"),
-        ("C₂", &s.load[2], "C_2"),
+    let series = [
+        (flux_constant_name(), "C_0", &s.load[0], false),
+        (sommerfeld_name(), "F_t0", &s.force_z[0], true),
+        (lift_name(), "C_j", &s.force_x[1], true),
+        (force_t2_name(), "F_t2", &s.force_z[2], true),
+        (load2_name(), "C_2", &s.load[2], false),
+        (force_r3_name(), "F_r3", &s.force_x[3], true),
     ];
-    let rendered: Vec<(String, String, String)> = entries
-        .iter()
-        .enumerate()
-        .map(|(i, (_, c, _))| series_text(c, i < 4))
-        .collect();
-    facts.push(Fact {
-        key: "eccentricity_series",
-        title: format!("Exact small-eccentricity series (rational coefficients, through ε{})", crate::exact::pi_multiple::superscript(SERIES_ORDER as u32)),
-        text: entries
-            .iter()
-            .zip(&rendered)
-            .map(|((n, _, _), r)| format!("{n} = {}", r.0))
-            .collect::<Vec<_>>()
-            .join("\n  "),
-        latex: entries
-            .iter()
-            .zip(&rendered)
-            .map(|((_, _, l), r)| format!("{l} = {}", r.1))
-            .collect::<Vec<_>>()
-            .join(",\\\\ "),
-        sympy: format!(
-            "[{}]",
-            rendered.iter().map(|r| r.2.clone()).collect::<Vec<_>>().join(", ")
-        ),
-        remark: Some("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)".into()),
-    });
+    facts.push(
+        Fact::list(
+            "eccentricity_series",
+            format!(
+                "Exact small-eccentricity series (rational coefficients, through ε{})",
+                crate::exact::pi_multiple::superscript(SERIES_ORDER as u32)
+            ),
+            series
+                .iter()
+                .map(|(lhs, label, c, pi)| {
+                    Statement::new(lhs.clone(), series_expr(c, *pi)).labelled(*label)
+                })
+                .collect(),
+        )
+        .with_remark("derived independently (trigonometric polynomials in θ over Q, forces read off the pressure); equal term by term to the Taylor series of the closed forms (tests)"),
+    );
 
-    // Asymptotes, exact.
+    // Asymptotes, exact: the small-ε laws with their order, the contact laws K(1 − ε)^x.
     let (kq, ks2, kexp, kval) = contact_coefficient(cj);
     let (sq, ss2, sexp, sval) = contact_coefficient(fs);
     let slope = cj.taylor(1).expect("analytic")[1].clone();
     let fs_slope = fs.taylor(1).expect("analytic")[1].clone();
-    let (kt, kl) = sqrt2_text(&kq, ks2, true);
-    let (st, sl) = sqrt2_text(&sq, ss2, true);
-    facts.push(Fact {
-        key: "asymptotes",
-        title: "Leading behaviour at both ends (exact)".into(),
-        text: format!(
-            "C_j = {slope}π ε + O(ε³) = {:.6} ε + …  (ε → 0)\n  C_j ~ {kt} (1 − ε)^({kexp}) = {kval:.6} (1 − ε)^({kexp})  (ε → 1)\n  F_t,0 = {fs_slope}π ε + O(ε⁵)  (ε → 0);  F_t,0 ~ {st} (1 − ε)^({sexp}) = {sval:.6} (1 − ε)^({sexp})  (ε → 1)\n  {}",
-            slope.to_f64() * PI,
-            named
-                .iter()
-                .map(|(n, _, f)| {
-                    let (q, r2, x) = f.contact_asymptote();
-                    let (t, _) = sqrt2_text(&q, r2, f.pi_power > 0);
-                    let v = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
-                    format!("{n} ~ {t} (1 − ε)^({x}) = {v:.6} (1 − ε)^({x})")
-                })
-                .collect::<Vec<_>>()
-                .join("\n  ")
+    let small = |f: &EccentricityFunction, slope: &Rational| {
+        slope_law(slope) + Expr::order(Expr::powi(Expr::symbol(EPS), next_order(f, 1)))
+    };
+    let mut laws = vec![
+        Statement::new(lift_name(), small(cj, &slope)).labelled("C_j (eps -> 0)"),
+        Statement::asymptotic(lift_name(), contact_law(&kq, ks2, cj.pi_power(), &kexp))
+            .labelled("C_j (eps -> 1)"),
+        Statement::new(sommerfeld_name(), small(fs, &fs_slope)).labelled("F_t0 (eps -> 0)"),
+        Statement::asymptotic(
+            sommerfeld_name(),
+            contact_law(&sq, ss2, fs.pi_power(), &sexp),
+        )
+        .labelled("F_t0 (eps -> 1)"),
+    ];
+    let mut contact_values = vec![format!("{kval:.6} (C_j)"), format!("{sval:.6} (F_t,0)")];
+    for (text, lhs, label, f) in &named {
+        let (q, r2, x) = f.contact_asymptote();
+        laws.push(
+            Statement::asymptotic(lhs.clone(), contact_law(&q, r2, f.pi_power, &x))
+                .labelled(format!("{label} (eps -> 1)")),
+        );
+        let v = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
+        contact_values.push(format!("{v:.6} ({text})"));
+    }
+    facts.push(
+        Fact::list("asymptotes", "Leading behaviour at both ends (exact)", laws).with_remark(
+            format!(
+                "the contact coefficients K of K(1 − ε)^x are {}",
+                contact_values.join(", ")
+            ),
         ),
-        latex: format!(
-            "C_j = {}\\,\\varepsilon + O(\\varepsilon^3),\\quad C_j \\sim {kl}\\,(1-\\varepsilon)^{{{kexp}}},\\quad F_{{t,0}} \\sim {sl}\\,(1-\\varepsilon)^{{{sexp}}}",
-            latex_fraction(&slope, "\\pi")
-        ),
-        sympy: format!(
-            "[{}*pi*epsilon, {}*(1 - epsilon)**({kexp})]",
-            slope,
-            if ks2 { format!("{kq}*sqrt(2)*pi") } else { format!("{kq}*pi") }
-        ),
-        remark: None,
-    });
+    );
 
     // The paper's claims, against the roots, slopes and fits computed in the study.
     let fits = paper_fits(j)?;
@@ -489,7 +463,19 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
     let root_digits = format!("{:.17}", root.hi);
     let at_paper = fits.sommerfeld_at_0053;
     let slope_f = slope.to_f64() * PI;
-    let cubic = fits.cubic_over_pi.clone();
+    let cubic = Expr::product([
+        Expr::rational(&fits.cubic_over_pi),
+        Expr::Pi,
+        Expr::powi(
+            Expr::symbol(Symbol::fixed(
+                "εx",
+                "\\varepsilon_x",
+                "epsilon_x",
+                "horizontal eccentricity",
+            )),
+            3,
+        ),
+    ]);
     let tangent = fits.tangent;
     let exps: Vec<String> = fits
         .local_exponents
@@ -497,6 +483,7 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
         .map(|(e, x)| format!("{x:.3} at εx = {e}"))
         .collect();
     let root_error = (root.lo.abs() + f64::EPSILON * root.hi).max(f64::from_bits(1));
+    let contact_text = contact_law(&kq, ks2, cj.pi_power(), &kexp).to_text();
     let mut checks = vec![
         Check::against(
             Claim::rounded("§9", "L_z = 1 at εx = 0.053", 0.053, 3),
@@ -508,23 +495,24 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
         )
         .with_evidence(format!(
             "the Sommerfeld force {} equals 1 at εx = {root_digits}…; at εx = 0.053 it is {at_paper:.6}",
-            fs.to_text(VAR_TEXT)
+            fs.to_expr(&EPS).to_text()
         )),
         Check::against(
             Claim::rounded("§9", "C_j = 115 εx + O(εx²): the slope 115", 115.0, 0),
             super::exact_value(slope_f),
         )
         .with_evidence(format!(
-            "the exact slope is {slope}π = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}π εx³), not O(εx²)",
+            "the exact slope is {} = {slope_f:.6}; 115 is {:.1} % high, and the correction is O(εx³) ({}), not O(εx²)",
+            (Expr::rational(&slope) * Expr::Pi).to_text(),
             100.0 * (115.0 / slope_f - 1.0),
-            cubic
+            cubic.to_text()
         )),
         Check::against(
             Claim::exact("§9", "C_j ≈ 12.3 (1 − εx)^−3 as εx → 1: the exponent −3", -3.0),
             super::exact_value(kexp.to_f64()),
         )
         .with_evidence(format!(
-            "exactly, C_j ~ {kt} (1 − εx)^({kexp}) = {kval:.4} (1 − εx)^({kexp}); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
+            "exactly, C_j ~ {contact_text} = {kval:.4}(1 − ε)^({kexp}) (ε = εx here); the true C_j over the paper's form is {} and grows as (1 − εx)^({}). The local exponent d ln C_j/d ln(1 − εx) is {}, and passes −3 at εx = {tangent:.4}, where the paper's form is off by {:.1} %: 12.3 (1 − εx)^−3 is a local fit around εx ≈ {tangent:.2}, not the limit",
             fits.ratios
                 .iter()
                 .map(|(e, r)| format!("{r:.3} at {e}"))
@@ -535,91 +523,104 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
             100.0 * (fits.ratio_at_tangent - 1.0)
         )),
     ];
-    checks.extend(thin_layer_identity(&named));
+    checks.extend(thin_layer_identity(&[
+        (named[0].0, named[0].3),
+        (named[1].0, named[1].3),
+        (named[2].0, named[2].3),
+    ]));
     let mut paper_notes = vec![
         "sign convention: the paper writes L = ∫ p (cos θ, sin θ) dθ and calls it the force on the inner cylinder; with its Reynolds equation and v_θ = −1 at r = R that integral is −F, the negative of the film's force on the inner cylinder F = −∮ p n. Its stated L_z = +1 and L_x > 0 are the signs of F, which this report gives".to_string(),
     ];
 
     // Dimensional force: F_dim = F p* R, with F_1 = C_j η.
-    let lift_dim = pressure_scale_times_radius().mul(&softness());
-    let load_dim = pressure_scale_times_radius();
-    let table = Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[
-            (Symbol::Viscosity, Rational::from(2)),
-            (Symbol::AngularVelocity, Rational::from(2)),
-            (Symbol::Radius, Rational::from(5)),
-            (Symbol::LayerThickness, Rational::one()),
-            (Symbol::LayerModulus, Rational::from(-1)),
-            (Symbol::Gap, Rational::from(-5)),
-        ],
+    let lift_units: Vec<(Physical, i64)> = {
+        let mut m: Vec<(Physical, i64)> = Vec::new();
+        for (s, e) in SCALE_TIMES_RADIUS.iter().chain(SOFTNESS) {
+            match m.iter_mut().find(|(t, _)| t == s) {
+                Some((_, k)) => *k += e,
+                None => m.push((*s, *e)),
+            }
+        }
+        m
+    };
+    let lift_dim = monomial(&lift_units);
+    let f_r = Expr::symbol(Symbol::fixed(
+        "F_r",
+        "F_r",
+        "F_r",
+        "dimensional elastic lift per unit length, along the line of centres (N/m)",
+    ));
+    let f_t = Expr::symbol(Symbol::fixed(
+        "F_t",
+        "F_t",
+        "F_t",
+        "dimensional Sommerfeld force per unit length, across the line of centres (N/m)",
+    ));
+    let p_star = Expr::symbol(Symbol::fixed(
+        "p*",
+        "p^*",
+        "p_star",
+        "pressure scale mu*omega*R^2/h_0^2 (Pa)",
+    ));
+    facts.push(
+        Fact::list(
+            "dimensional_force",
+            "Dimensional force per unit length (Table 1, journal row), leading order in each direction",
+            vec![
+                Statement::new(f_r, cj.to_expr(&EPS) * physical(&lift_units)).labelled("F_r"),
+                Statement::new(f_t, fs.to_expr(&EPS) * physical(SCALE_TIMES_RADIUS)).labelled("F_t"),
+                Statement::new(p_star, physical(PRESSURE_SCALE)).labelled("p_star"),
+                Statement::new(Expr::symbol(Symbol::ETA), physical(SOFTNESS)).labelled("eta"),
+            ],
+        )
+        .with_remark("F_r is C_j(ε)·η·p*R (the elastic lift, along the line of centres), F_t is F_t,0(ε)·p*R (the rigid Sommerfeld force, across it); the surface displacement is H_l p*/(2G + λ) = η h₀"),
     );
-    facts.push(Fact {
-        key: "dimensional_force",
-        title: "Dimensional force per unit length (Table 1, journal row), leading order in each direction".into(),
-        text: format!(
-            "F_r = C_j(ε) {}    (elastic lift, along the line of centres)\n  F_t = F_t,0(ε) {}    (rigid Sommerfeld force, across it)\n  p* = μR²ω/h₀², η = {}, surface displacement H_l p*/(2G + λ) = η h₀",
-            lift_dim.symbols_text(),
-            load_dim.symbols_text(),
-            softness().symbols_text()
-        ),
-        latex: format!(
-            "F_r = C_j(\\varepsilon)\\,{},\\qquad F_t = F_{{t,0}}(\\varepsilon)\\,{}",
-            lift_dim.symbols_latex(),
-            load_dim.symbols_latex()
-        ),
-        sympy: format!("C_j*{}", lift_dim.symbols_sympy()),
-        remark: None,
-    });
+    // §9's formula, μ²ω²R⁵H_l/((2G + λ)h₀⁵), and Table 1's, which prints μ to the first power.
+    let section9: &[(Physical, i64)] = &[
+        (Physical::Viscosity, 2),
+        (Physical::AngularVelocity, 2),
+        (Physical::Radius, 5),
+        (Physical::LayerThickness, 1),
+        (Physical::LayerModulus, -1),
+        (Physical::Gap, -5),
+    ];
     checks.push(
         Check::against(
             Claim::exact(
                 "§9",
-                format!("F_r = C_j {}", table.symbols_text()),
-                table.at_primes(),
+                format!("F_r = C_j {}", physical(section9).to_text()),
+                monomial(section9).at_primes(),
             ),
             super::exact_value(lift_dim.at_primes()),
         )
         .with_evidence(super::AT_PRIMES),
     );
-    // Table 1 (journal row) prints μ to the first power: C_j μω²R²H_lR³/((2G + λ)h₀⁵).
-    let table1 = Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[
-            (Symbol::Viscosity, Rational::one()),
-            (Symbol::AngularVelocity, Rational::from(2)),
-            (Symbol::Radius, Rational::from(5)),
-            (Symbol::LayerThickness, Rational::one()),
-            (Symbol::LayerModulus, Rational::from(-1)),
-            (Symbol::Gap, Rational::from(-5)),
-        ],
-    );
+    let table1: &[(Physical, i64)] = &[
+        (Physical::Viscosity, 1),
+        (Physical::AngularVelocity, 2),
+        (Physical::Radius, 5),
+        (Physical::LayerThickness, 1),
+        (Physical::LayerModulus, -1),
+        (Physical::Gap, -5),
+    ];
     let row = Check::against(
         Claim::exact(
             "Table 1, journal row",
             "C_j μω²R²H_lR³/((2G + λ)h₀⁵)",
-            table1.at_primes(),
+            monomial(table1).at_primes(),
         ),
         super::exact_value(lift_dim.at_primes()),
     );
-    let dropped_mu = Monomial::new(
-        Rational::one(),
-        0,
-        0,
-        &[(Symbol::Viscosity, Rational::one())],
+    checks.push(
+        if monomial(table1).mul(&monomial(&[(Physical::Viscosity, 1)])) == lift_dim {
+            row.explained_as_slip("a typo: μ¹ for μ² (dimensionally a speed, not a force per length); §9's own formula has μ²")
+        } else {
+            row.with_evidence(super::AT_PRIMES)
+        },
     );
-    checks.push(if table1.mul(&dropped_mu) == lift_dim {
-        row.explained_as_slip("a typo: μ¹ for μ² (dimensionally a speed, not a force per length); §9's own formula has μ²")
-    } else {
-        row.with_evidence(super::AT_PRIMES)
-    });
     paper_notes.extend([
         "F = −∮ p n dθ is the film's force on the inner cylinder; r is the direction of the outer cylinder's centre (εx, εz)/ε, t is r turned by +90°. At εz = 0, F_x = F_r (the lift) and F_z = F_t".into(),
-        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are exact rational functions of t = ε/(1 + √(1 − ε²)) (interpolated through exact values with a proved degree bound; also confirmed by the ε-series and the numerics), evaluated at the exact input in ball arithmetic and correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
+        "orders 0 and 1 are exact (algebraic in ε) and given exactly at the input (the decimals as given); orders 2 and 3 are exact rational functions of t = ε/(1 + √(1 − ε²)) (interpolated through exact values with a proved degree bound; also confirmed by the ε-series and the numerics), given exactly at the input as elements of π·Q(√(1 − ε²)) and evaluated in ball arithmetic, correctly rounded; the zeros F_r,0, F_t,1, C₁, F_r,2, F_t,3, C₃ follow from the symmetry (η, p(θ)) → (−η, −p(−θ)) (F_r odd, F_t and C even in η) and are confirmed by the numerics".into(),
     ]);
     Ok((facts, checks, paper_notes))
 }
@@ -628,7 +629,7 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
 /// parabolic gap, so the contact coefficients of F_t,2, C₂ and F_r,3 are the thin layer's Γ₂,
 /// C₂ and L₃ scaled by 4, 2 and 4 — times √2 for the half-integer powers of 1 − ε, which
 /// come from 1 − t ~ √(2(1 − ε)) (the claim computed by the thin-layer engine).
-fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
+fn thin_layer_identity(named: &[(&str, &TFunction); 3]) -> Vec<Check> {
     let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
         .expect("the rigid series has no singular step");
     let r2 = std::f64::consts::SQRT_2;
@@ -640,7 +641,7 @@ fn thin_layer_identity(named: &[(&str, &str, &TFunction); 3]) -> Vec<Check> {
     named
         .iter()
         .zip(thin)
-        .map(|((name, _, f), (scaled, value))| {
+        .map(|((name, f), (scaled, value))| {
             let (q, r2, x) = f.contact_asymptote();
             let k = q.to_f64() * PI.powi(f.pi_power as i32) * if r2 { 2f64.sqrt() } else { 1.0 };
             Check::against(
@@ -731,216 +732,133 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     let fs = j.sommerfeld_force();
 
     // Exact Cartesian components: F_x = F_r cos φ − F_t sin φ, F_z = F_r sin φ + F_t cos φ,
-    // with cos φ = εx/ε, sin φ = εz/ε.
+    // with cos φ = εx/ε, sin φ = εz/ε: each is a component times F/ε, a function of ε².
     let minus_ez = -&ez;
     let fx0 = component(fs, &minus_ez, &u);
     let fz0 = component(fs, &ex, &u);
     let fx1 = component(cj, &ex, &u);
     let fz1 = component(cj, &ez, &u);
-    // Lift along the line of centres: C_j(ε) = ε·(C_j/ε)(u) = √u (C_j/ε)(u).
-    let lift1 = {
-        let base = component(cj, &Rational::one(), &u);
-        // √u · q√r = (q/d)√(n d r) with u = n/d.
-        let (n, d) = (u.numer().clone(), u.denom().clone());
-        let inner = &(&n * &d) * &base.radicand;
-        let (out, inside) = crate::perturb::journal::eccentricity::square_part(&inner);
-        Surd {
-            q: &(&base.q * &Rational::from_integer(out)) / &Rational::from_integer(d),
-            pi: base.pi,
-            radicand: inside,
-        }
-    };
-    // Orders 2 and 3 from their closed forms in t, turned into the Cartesian frame and
-    // evaluated at the exact input in ball arithmetic; the parity zeros F_r,2 = F_t,3 = 0 are exact.
-    let e_sympy = if eps_z == 0.0 {
-        ex.to_string()
-    } else {
-        format!("sqrt({u})")
-    };
-    let (cos_s, sin_s): (String, String) = if eps_z == 0.0 {
-        ("1".to_string(), "0".to_string())
-    } else {
-        (format!("{ex}/sqrt({u})"), format!("{ez}/sqrt({u})"))
-    };
-    let es = e_sympy.as_str();
-    let t2 = ("F_t,2", "F_{t,2}");
-    let r3 = ("F_r,3", "F_{r,3}");
-    let fx2 = if eps_z == 0.0 {
-        exact_zero()
-    } else {
-        let v = t_value(&higher.force_t2, Some((&minus_ez, 0)), &u)?;
-        closed_t(
-            &higher.force_t2,
-            (&format!("-{sin_s}"), "−sin φ", "-\\sin\\varphi"),
-            v,
-            es,
-            t2,
-        )
-    };
-    let cos_f = (cos_s.as_str(), "cos φ", "\\cos\\varphi");
-    let fz2 = closed_t(
-        &higher.force_t2,
-        cos_f,
-        t_value(&higher.force_t2, Some((&ex, 1)), &u)?,
-        es,
-        t2,
+    // Along the line of centres: F_r = ε·(F_r/ε)(u), ε = √u.
+    let lift1 = component(cj, &Rational::one(), &u).times_sqrt(&u);
+    // Orders 2 and 3 from their closed forms in t, exactly, and evaluated at the exact input
+    // in ball arithmetic; the parity zeros F_r,2 = F_t,3 = 0 are exact.
+    let t2 = &higher.force_t2;
+    let r3 = &higher.force_r3;
+    let fx2 = closed_t(
+        &t_exact(t2, &minus_ez, &u),
+        t_value(t2, Some((&minus_ez, 0)), &u)?,
     );
-    let fx3 = closed_t(
-        &higher.force_r3,
-        cos_f,
-        t_value(&higher.force_r3, Some((&ex, 1)), &u)?,
-        es,
-        r3,
+    let fz2 = closed_t(&t_exact(t2, &ex, &u), t_value(t2, Some((&ex, 1)), &u)?);
+    let fx3 = closed_t(&t_exact(r3, &ex, &u), t_value(r3, Some((&ex, 1)), &u)?);
+    let fz3 = closed_t(&t_exact(r3, &ez, &u), t_value(r3, Some((&ez, 0)), &u)?);
+    let lift3 = closed_t(
+        &t_exact(r3, &Rational::one(), &u).times_sqrt(&u),
+        t_value(r3, None, &u)?,
     );
-    let fz3 = if eps_z == 0.0 {
-        exact_zero()
-    } else {
-        let v = t_value(&higher.force_r3, Some((&ez, 0)), &u)?;
-        closed_t(
-            &higher.force_r3,
-            (&sin_s, "sin φ", "\\sin\\varphi"),
-            v,
-            es,
-            r3,
-        )
-    };
-    let lift3_value = t_value(&higher.force_r3, None, &u)?;
-    let lift3 = closed_t(&higher.force_r3, ("1", "", ""), lift3_value, es, r3);
     let load2 = closed_t(
-        &higher.load2,
-        ("1", "", ""),
+        &t_exact(&higher.load2, &Rational::one(), &u),
         t_value(&higher.load2, None, &u)?,
-        es,
-        ("C₂", "C_2"),
     );
-    let exact = |s: &Surd, name: (&str, &str)| -> Result<Quantity, JournalError> {
-        Ok(s.quantity(s.to_f64()?, name))
-    };
-    let c0 = j.load_constant[0]
+    let (c0, c0_root) = j.load_constant[0]
         .at_square(&u)
         .expect("C₀ is a function of ε²");
-    let c0q = Surd {
-        q: c0.0,
-        pi: 0,
-        radicand: c0.1,
+    let c0q = SurdSum::new(0, [(c0.clone(), c0_root)]);
+
+    // The pressure at the input, in θ: with ε cos(θ − φ) = εx cos θ + εz sin θ and
+    // ε sin(θ − φ) = εx sin θ − εz cos θ, h₀ = 1 + ε cos(θ − φ) and
+    // p₀ = −6 ε sin(θ − φ)(2 + ε cos(θ − φ)) / ((2 + ε²) h₀²).
+    let theta = || Expr::symbol(Symbol::THETA);
+    let cos = || Expr::call(Function::Cos, theta());
+    let sin = || Expr::call(Function::Sin, theta());
+    let along = Expr::rational(&ex) * cos() + Expr::rational(&ez) * sin();
+    let across = Expr::rational(&ex) * sin() - Expr::rational(&ez) * cos();
+    let h0 = || Expr::one() + along.clone();
+    let two_plus_u = &Rational::from(2) + &u;
+    let p0 = Quantity::Expression(Expr::product([
+        Expr::int(-6),
+        Expr::rational(&two_plus_u.recip()),
+        across,
+        Expr::int(2) + along.clone(),
+        Expr::powi(h0(), -2),
+    ]));
+    // p₁ = a₃h₀⁻³ + a₄h₀⁻⁴ + a₅h₀⁻⁵ + K in closed form (perturb::journal::FirstOrderPressure).
+    let first = j.first_order_pressure()?;
+    let at = |f: &EccentricityFunction| -> SurdSum {
+        let (q, r) = f.at_square(&u).expect("a function of ε²");
+        SurdSum::new(f.pi_power(), [(q, r)])
     };
-    // p₀ = −6 ε sin(θ − φ)(2 + ε cos(θ − φ)) / ((2 + ε²)(1 + ε cos(θ − φ))²), with
-    // ε cos(θ − φ) = εx cos θ + εz sin θ and ε sin(θ − φ) = εx sin θ − εz cos θ.
-    let xs = crate::export::number(eps_x);
-    let (lin_t, lin_l, lin_s, sin_t, sin_l, sin_s) = if eps_z == 0.0 {
-        (
-            format!("{xs} cos θ"),
-            format!("{xs}\\cos\\theta"),
-            format!("{ex}*cos(theta)"),
-            format!("{xs} sin θ"),
-            format!("{xs}\\sin\\theta"),
-            format!("{ex}*sin(theta)"),
-        )
-    } else {
-        let (zs, za) = if eps_z < 0.0 {
-            ("−", crate::export::number(-eps_z))
-        } else {
-            ("+", crate::export::number(eps_z))
-        };
-        let (zm, zb) = if eps_z < 0.0 {
-            ("+", crate::export::number(-eps_z))
-        } else {
-            ("−", crate::export::number(eps_z))
-        };
-        let (ls, lm) = (zs.replace('−', "-"), zm.replace('−', "-"));
-        (
-            format!("{xs} cos θ {zs} {za} sin θ"),
-            format!("{xs}\\cos\\theta {ls} {za}\\sin\\theta"),
-            format!("{ex}*cos(theta) + ({ez})*sin(theta)"),
-            format!("{xs} sin θ {zm} {zb} cos θ"),
-            format!("{xs}\\sin\\theta {lm} {zb}\\cos\\theta"),
-            format!("{ex}*sin(theta) - ({ez})*cos(theta)"),
-        )
-    };
-    let p0 = Quantity::Expression {
-        text: format!(
-            "−6 ({sin_t})(2 + {lin_t}) / ({} (1 + {lin_t})²)",
-            crate::export::number((&Rational::from(2) + &u).to_f64())
-        ),
-        latex: format!(
-            "-\\frac{{6\\,({sin_l})\\,(2 + {lin_l})}}{{(2 + \\varepsilon^2)\\,(1 + {lin_l})^2}}"
-        ),
-        sympy: format!("-6*({sin_s})*(2 + {lin_s})/((2 + {u})*(1 + {lin_s})**2)"),
-    };
-    let p1 = Quantity::Expression {
-        text: "∫ p₀ (12/h₀³ − 3C₀/h₀⁴) dθ, the constant fixed by ∫p₁ dθ = 0 (C₁ = 0)".into(),
-        latex: "\\int p_0\\,(12h_0^{-3} - 3C_0h_0^{-4})\\,d\\theta,\\quad \\int_0^{2\\pi} p_1\\,d\\theta = 0".into(),
-        sympy: format!(
-            "Integral(p_0*(12/h_0**3 - 3*C_0/h_0**4), theta)  # h_0 = 1 + {ex}*cos(theta) + {ez}*sin(theta)"
-        ),
-    };
-    let (mut facts, checks, mut notes) = shared_facts(&j, higher)?;
-    // The exact C_j at this eccentricity, as a check of the spectral value.
-    let c_exact = lift1.to_f64()?;
+    let p1 = Quantity::Expression(Expr::sum(
+        first
+            .coefficients
+            .iter()
+            .zip(3..)
+            .map(|(c, m)| at(c).to_expr() * Expr::powi(h0(), -m))
+            .chain([at(&first.constant).to_expr()]),
+    ));
+
+    let (facts, checks, mut notes) = shared_facts(&j, higher)?;
+    let c_exact = rounded(&lift1)?;
+    let mut tables = Vec::new();
     match &num {
         Ok(num) => {
-        let spectral = &num.force_x[1];
-        // Every exact order against the spectral numerics (independent of the closed forms),
-        // both at the f64 eccentricity the numerics ran at.
-        let uc = {
-            let q = Rational::from_f64_exact(e);
-            &q * &q
-        };
-        let pairs = [
-            ("F_t,0", class_value(fs, &uc)?, &num.force_z[0]),
-            ("C_j", class_value(cj, &uc)?, spectral),
-            ("F_t,2", t_value(&higher.force_t2, None, &uc)?, &num.force_z[2]),
-            ("F_r,3", t_value(&higher.force_r3, None, &uc)?, &num.force_x[3]),
-            ("C₂", t_value(&higher.load2, None, &uc)?, &num.load[2]),
-        ];
-        let agree = pairs
-            .iter()
-            .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
-        facts.insert(
-            0,
-            Fact {
+            // Every exact order against the spectral numerics (independent of the closed
+            // forms), both at the f64 eccentricity the numerics ran at.
+            let uc = {
+                let q = Rational::from_f64_exact(e);
+                &q * &q
+            };
+            let pairs = [
+                ("F_t,0", class_value(fs, &uc)?, &num.force_z[0]),
+                ("C_j", class_value(cj, &uc)?, &num.force_x[1]),
+                ("F_t,2", t_value(t2, None, &uc)?, &num.force_z[2]),
+                ("F_r,3", t_value(r3, None, &uc)?, &num.force_x[3]),
+                ("C₂", t_value(&higher.load2, None, &uc)?, &num.load[2]),
+            ];
+            let agree = pairs
+                .iter()
+                .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
+            let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
+            tables.push(Table {
                 key: "spectral_check",
                 title: format!(
                     "Exact orders against the Fourier-spectral numerics ({} nodes; independent of the closed forms)",
                     num.nodes
                 ),
-                text: pairs
+                columns: vec![
+                    col("quantity", "quantity", "\\text{quantity}"),
+                    col("exact", "exact", "\\text{exact}"),
+                    col("spectral", "spectral", "\\text{spectral}"),
+                    col("difference", "exact − spectral", "\\text{exact} - \\text{spectral}"),
+                ],
+                rows: pairs
                     .iter()
                     .map(|(name, x, n)| {
-                        format!(
-                            "{name}: spectral {} ± {:.1e}, exact − spectral = {:.1e}",
-                            n.value(),
-                            n.error(),
-                            x - n.value()
-                        )
+                        vec![
+                            Cell::Text((*name).into()),
+                            Cell::Value(*x),
+                            Cell::Estimate((*n).clone()),
+                            Cell::Value(x - n.value()),
+                        ]
                     })
-                    .collect::<Vec<_>>()
-                    .join("\n  "),
-                latex: format!("C_j = {} \\pm {:.1e}", spectral.value(), spectral.error()),
-                sympy: String::new(),
-                remark: Some(if agree {
-                    "all agree within the spectral estimates".into()
+                    .collect(),
+            });
+            notes.insert(
+                0,
+                if agree {
+                    "spectral check: every exact order agrees with the Fourier-spectral numerics within their estimates".into()
                 } else {
-                    "DISAGREEMENT beyond the spectral estimates".into()
-                }),
-            },
-        );
+                    "spectral check: DISAGREEMENT beyond the spectral estimates".into()
+                },
+            );
         }
-        Err(why) => facts.insert(
+        Err(why) => notes.insert(
             0,
-            Fact {
-                key: "spectral_check",
-                title: "Exact orders against the Fourier-spectral numerics".into(),
-                text: format!("not available here: {why}"),
-                latex: "\\text{spectral check not available}".into(),
-                sympy: String::new(),
-                remark: Some("the exact results stand on their own; the numerics check them up to ε ≈ 0.999999".into()),
-            },
+            format!("spectral check not available here ({why}): the exact results stand on their own; the numerics check them up to ε ≈ 0.999999"),
         ),
     }
     if eps_z != 0.0 {
         notes.push(format!(
-            "εz ≠ 0: ε = √(εx² + εz²) = {}, φ = atan2(εz, εx) = {:.12} rad",
+            "εz ≠ 0: the forces are the εz = 0 forces at ε = √(εx² + εz²) = {} turned by φ = atan2(εz, εx) = {:.12} rad",
             eps_text(&a),
             eps_z.atan2(eps_x)
         ));
@@ -1004,12 +922,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
         series: vec![
             Series::lift(
                 "F_r = \\mathbf F\\cdot\\hat{\\mathbf r} = \\sum_k F_{r,k}\\,\\eta^k,\\quad F_{r,1} = C_j(\\varepsilon)",
-                vec![
-                    exact_zero(),
-                    exact(&lift1, ("C_j(ε)", "C_j(\\varepsilon)"))?,
-                    exact_zero(),
-                    lift3,
-                ],
+                vec![exact_zero(), exact(&lift1)?, exact_zero(), lift3],
             ),
             Series {
                 key: "force_x",
@@ -1017,12 +930,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fx",
                 latex_symbol: "{F_x}",
                 definition: "F_x = -\\int_0^{2\\pi} p\\cos\\theta\\,d\\theta = \\sum_k F_{x,k}\\eta^k".into(),
-                entries: vec![
-                    exact(&fx0, ("−sin φ F_t,0(ε)", "-\\sin\\varphi\\,F_{t,0}(\\varepsilon)"))?,
-                    exact(&fx1, ("cos φ C_j(ε)", "\\cos\\varphi\\,C_j(\\varepsilon)"))?,
-                    fx2,
-                    fx3,
-                ],
+                entries: vec![exact(&fx0)?, exact(&fx1)?, fx2, fx3],
             },
             Series {
                 key: "force_z",
@@ -1030,28 +938,18 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 symbol: "Fz",
                 latex_symbol: "{F_z}",
                 definition: "F_z = -\\int_0^{2\\pi} p\\sin\\theta\\,d\\theta = \\sum_k F_{z,k}\\eta^k".into(),
-                entries: vec![
-                    exact(&fz0, ("cos φ F_t,0(ε)", "\\cos\\varphi\\,F_{t,0}(\\varepsilon)"))?,
-                    exact(&fz1, ("sin φ C_j(ε)", "\\sin\\varphi\\,C_j(\\varepsilon)"))?,
-                    fz2,
-                    fz3,
-                ],
+                entries: vec![exact(&fz0)?, exact(&fz1)?, fz2, fz3],
             },
             Series::flux_constant(
                 "h^3 p' = C - 6h,\\quad C = \\sum_k C_k\\eta^k",
                 // C is even in η: C₁ = C₃ = 0.
-                vec![
-                    exact(&c0q, ("C₀(ε)", "C_0(\\varepsilon)"))?,
-                    exact_zero(),
-                    load2,
-                    exact_zero(),
-                ],
+                vec![exact(&c0q)?, exact_zero(), load2, exact_zero()],
             ),
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
         ],
         facts,
         checks,
-        tables: Vec::new(),
+        tables,
         records,
         notes,
         command: "derive",
@@ -1174,7 +1072,7 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
     let x_log = near_contact || (from > 0.0 && to / from >= 100.0);
     let slope = cj.taylor(1).expect("analytic")[1].clone();
     let (kq, ks2, kexp, _) = contact_coefficient(cj);
-    let (kt, _) = sqrt2_text(&kq, ks2, true);
+    let contact_label = contact_law(&kq, ks2, cj.pi_power(), &kexp).to_text();
     let plot = Plot {
         title: format!(
             "Journal bearing: first-order elastic lift C_j (εz = {})",
@@ -1196,12 +1094,12 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
                 style: CurveStyle::Markers,
             },
             Curve {
-                label: format!("{slope}π ε (ε → 0)"),
+                label: format!("{} (ε → 0)", slope_law(&slope).to_text()),
                 points: small,
                 style: CurveStyle::Dashed,
             },
             Curve {
-                label: format!("{kt} (1 − ε)^({kexp}) (ε → 1)"),
+                label: format!("{contact_label} (ε → 1)"),
                 points: contact,
                 style: CurveStyle::Dashed,
             },

@@ -9,7 +9,7 @@
 //! of terms whose powers of $\sqrt{1-\varepsilon^2}$ have one parity.
 
 use crate::exact::{Integer, Poly, Rational};
-use std::fmt::Write;
+use crate::notation::{Expr, Symbol};
 
 /// $\pi^{a}\,\varepsilon^{b}\,N(\varepsilon^2)\,/\prod_i D_i(\varepsilon^2)^{m_i}\,(1-\varepsilon^2)^{-j/2}$, canonical.
 ///
@@ -462,144 +462,39 @@ impl EccentricityFunction {
         ))
     }
 
-    /// Plain text in the variable `var` (e.g. `εₓ`).
-    pub fn to_text(&self, var: &str) -> String {
-        self.render(var, Style::Text)
-    }
-    /// LaTeX in the variable `var` (e.g. `\epsilon_x`).
-    pub fn to_latex(&self, var: &str) -> String {
-        self.render(var, Style::Latex)
-    }
-    /// SymPy syntax in the variable `var` (e.g. `epsilon_x`).
-    pub fn to_sympy(&self, var: &str) -> String {
-        self.render(var, Style::Sympy)
-    }
-
-    fn render(&self, var: &str, style: Style) -> String {
+    /// The function as a formula of the one notation in the variable `var`, in the form the
+    /// paper writes: $c\,\pi^a\varepsilon^b N(\varepsilon^2) / (\prod_i D_i^{m_i}
+    /// (1-\varepsilon^2)^{j/2})$ with $N$, $D_i$ primitive integer polynomials and a square
+    /// root written as one, e.g. $12\pi\varepsilon/((2+\varepsilon^2)\sqrt{1-\varepsilon^2})$.
+    pub fn to_expr(&self, var: &Symbol) -> Expr {
         if self.is_zero() {
-            return "0".into();
+            return Expr::zero();
         }
-        let (c, numer) = split_content(&self.numer);
-        let pi = match (style, self.pi_power) {
-            (_, 0) => String::new(),
-            (Style::Text, 1) => "π".into(),
-            (Style::Text, k) => format!("π^{k}"),
-            (Style::Latex, 1) => "\\pi".into(),
-            (Style::Latex, k) => format!("\\pi^{{{k}}}"),
-            (Style::Sympy, 1) => "pi".into(),
-            (Style::Sympy, k) => format!("pi**{k}"),
-        };
-        let mut top: Vec<String> = Vec::new();
-        let cn = c.numer().abs();
-        let cd = c.denom().clone();
-        if !cn.is_one() || (pi.is_empty() && self.eps_power <= 0 && numer.len() <= 1) {
-            top.push(cn.to_string());
-        }
-        if !pi.is_empty() {
-            top.push(pi);
-        }
-        if self.eps_power > 0 {
-            top.push(power(var, self.eps_power as u32, style));
-        }
-        if numer.len() > 1 {
-            top.push(format!("({})", poly_in_eps(&numer, var, style)));
-        }
-        let mut bottom: Vec<String> = Vec::new();
-        if !cd.is_one() {
-            bottom.push(cd.to_string());
-        }
-        if self.eps_power < 0 {
-            bottom.push(power(var, (-self.eps_power) as u32, style));
-        }
+        let e = || Expr::symbol(var.clone());
+        let (mut c, numer) = split_content(&self.numer);
+        let mut factors = vec![
+            Expr::powi(Expr::Pi, i64::from(self.pi_power)),
+            Expr::powi(e(), i64::from(self.eps_power)),
+            poly_in_square(&numer, var),
+        ];
         for (d, m) in &self.denom {
-            let (_, dp) = split_content(d);
-            let base = format!("({})", poly_in_eps(&dp, var, style));
-            bottom.push(match (style, *m) {
-                (_, 1) => base,
-                (Style::Text, m) => format!("{base}{}", crate::exact::pi_multiple::superscript(m)),
-                (Style::Latex, m) => format!("{base}^{{{m}}}"),
-                (Style::Sympy, m) => format!("{base}**{m}"),
-            });
+            // Each D_i as written, lowest coefficient positive: its content goes to c.
+            let (dc, dp) = split_content(d);
+            c = &c / &dc.pow(*m);
+            factors.push(Expr::powi(poly_in_square(&dp, var), -i64::from(*m)));
         }
-        let root = |j: i32| -> String {
-            let base = match style {
-                Style::Text => format!("(1 − {var}²)"),
-                Style::Latex => format!("(1-{var}^{{2}})"),
-                Style::Sympy => format!("(1 - {var}**2)"),
-            };
-            match (style, j) {
-                (Style::Latex, 1) => format!("\\sqrt{{1-{var}^{{2}}}}"),
-                (Style::Text, 1) => format!("√(1 − {var}²)"),
-                (Style::Sympy, 1) => format!("sqrt(1 - {var}**2)"),
-                (_, j) if j % 2 == 0 => match style {
-                    Style::Text => format!(
-                        "{base}{}",
-                        crate::exact::pi_multiple::superscript(j as u32 / 2)
-                    ),
-                    Style::Latex => format!("{base}^{{{}}}", j / 2),
-                    Style::Sympy => format!("{base}**{}", j / 2),
-                },
-                (Style::Text, j) => format!("{base}^({j}/2)"),
-                (Style::Latex, j) => format!("{base}^{{{j}/2}}"),
-                (Style::Sympy, j) => format!("{base}**({j}/2)"),
-            }
-        };
-        match self.half_power {
-            j if j > 0 => bottom.push(root(j)),
-            -1 => top.push(root(1)),
-            _ => {}
-        }
-        if top.is_empty() {
-            top.push("1".into());
-        }
-        let sign = if c.is_negative() { "-" } else { "" };
-        let sign_text = if c.is_negative() { "−" } else { "" };
-        match style {
-            Style::Text => {
-                let t = top.join(" ");
-                match bottom.len() {
-                    0 => format!("{sign_text}{t}"),
-                    1 if bottom[0].starts_with('(') && bottom[0].ends_with(')') => {
-                        format!("{sign_text}{t} / {}", bottom[0])
-                    }
-                    _ => format!("{sign_text}{t} / ({})", bottom.join(" ")),
-                }
-            }
-            Style::Latex => {
-                let t = top.join("\\,");
-                if bottom.is_empty() {
-                    format!("{sign}{t}")
-                } else {
-                    format!("{sign}\\frac{{{t}}}{{{}}}", bottom.join("\\,"))
-                }
-            }
-            Style::Sympy => {
-                let t = top.join("*");
-                match bottom.len() {
-                    0 => format!("{sign}{t}"),
-                    1 if bottom[0].starts_with('(') && bottom[0].ends_with(')') => {
-                        format!("{sign}{t}/{}", bottom[0])
-                    }
-                    _ => format!("{sign}{t}/({})", bottom.join("*")),
-                }
-            }
-        }
-    }
-}
-
-#[derive(Clone, Copy)]
-enum Style {
-    Text,
-    Latex,
-    Sympy,
-}
-
-fn power(var: &str, k: u32, style: Style) -> String {
-    match (style, k) {
-        (_, 1) => var.to_string(),
-        (Style::Text, k) => format!("{var}{}", crate::exact::pi_multiple::superscript(k)),
-        (Style::Latex, k) => format!("{var}^{{{k}}}"),
-        (Style::Sympy, k) => format!("{var}**{k}"),
+        factors.insert(0, Expr::rational(&c));
+        // (1 − ε²)^(−j/2): an odd j as a power of the square root, so that j = 1 reads √(1 − ε²).
+        let w = Expr::one() - Expr::powi(e(), 2);
+        let j = i64::from(self.half_power);
+        factors.push(if j % 2 == 0 {
+            Expr::powi(w, -j / 2)
+        } else if j.abs() == 1 {
+            Expr::powi(Expr::sqrt(w), -j)
+        } else {
+            Expr::powq(w, &Rational::ratio(-j, 2))
+        });
+        Expr::product(factors)
     }
 }
 
@@ -617,54 +512,13 @@ fn split_content(p: &Poly) -> (Rational, Vec<Integer>) {
     (c, a)
 }
 
-/// $\sum a_i \varepsilon^{2i}$ in ascending powers.
-fn poly_in_eps(a: &[Integer], var: &str, style: Style) -> String {
-    let mut s = String::new();
-    for (i, ai) in a.iter().enumerate() {
-        if ai.is_zero() {
-            continue;
-        }
-        let neg = ai.is_negative();
-        let mag = ai.abs();
-        if s.is_empty() {
-            if neg {
-                s.push(if matches!(style, Style::Text) {
-                    '−'
-                } else {
-                    '-'
-                });
-            }
-        } else {
-            s.push_str(match (style, neg) {
-                (Style::Text, true) => " − ",
-                (Style::Text, false) => " + ",
-                (Style::Latex, true) => "-",
-                (Style::Latex, false) => "+",
-                (Style::Sympy, true) => " - ",
-                (Style::Sympy, false) => " + ",
-            });
-        }
-        let mono = if i == 0 {
-            String::new()
-        } else {
-            power(var, 2 * i as u32, style)
-        };
-        match (mag.is_one(), i) {
-            (_, 0) => {
-                let _ = write!(s, "{mag}");
-            }
-            (true, _) => s.push_str(&mono),
-            (false, _) => {
-                let sep = match style {
-                    Style::Sympy => "*",
-                    Style::Latex => "",
-                    Style::Text => "",
-                };
-                let _ = write!(s, "{mag}{sep}{mono}");
-            }
-        }
-    }
-    s
+/// $\sum_i a_i\,v^{2i}$ in ascending powers.
+fn poly_in_square(a: &[Integer], var: &Symbol) -> Expr {
+    Expr::sum(
+        a.iter()
+            .enumerate()
+            .map(|(i, ai)| Expr::integer(ai) * Expr::powi(Expr::symbol(var.clone()), 2 * i as i64)),
+    )
 }
 
 /// $n = a^2 b$ with $b$ free of squares of primes below $10^5$ (trial division).

@@ -35,11 +35,13 @@ pub mod eccentricity;
 pub mod series;
 pub mod shape;
 pub mod sommerfeld;
+pub mod surd;
 pub mod trig;
 
 pub use eccentricity::{ClassError, EccentricityFunction};
 pub use series::SmallEccentricitySeries;
-pub use sommerfeld::{HigherOrders, RationalPoint, TFunction};
+pub use sommerfeld::{HigherOrders, RationalPoint, TFunction, SOMMERFELD_T};
+pub use surd::{Quadratic, SurdSum};
 pub use trig::TrigPoly;
 
 use crate::exact::{Poly, Rational};
@@ -130,6 +132,62 @@ impl JournalBearing {
     /// The Sommerfeld force $F_{z,0}(\varepsilon)$.
     pub fn sommerfeld_force(&self) -> &EccentricityFunction {
         &self.force_z[0]
+    }
+}
+
+/// The first-order pressure in closed form,
+/// $p_1 = a_3h_0^{-3} + a_4h_0^{-4} + a_5h_0^{-5} + K$ with $h_0 = 1 + \varepsilon\cos\theta$.
+///
+/// From $p_1' = p_0\,(12h_0 - 3C_0)/h_0^4$ ($C_1 = 0$), $p_0 = -6\varepsilon\sin\theta\,(1+h_0)/((2+\varepsilon^2)h_0^2)$
+/// and $dh_0 = -\varepsilon\sin\theta\,d\theta$: $p_1 = \frac{6}{2+\varepsilon^2}\int(1+h)(12h - 3C_0)h^{-6}\,dh$,
+/// so $a_3 = -24/(2+\varepsilon^2)$, $a_4 = -\frac92(4 - C_0)/(2+\varepsilon^2)$,
+/// $a_5 = \frac{18}{5}C_0/(2+\varepsilon^2)$, and $\int_0^{2\pi}p_1\,d\theta = 0$ gives
+/// $K = -(a_3I_3 + a_4I_4 + a_5I_5)/(2\pi)$.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FirstOrderPressure {
+    /// $a_3, a_4, a_5$: the coefficients of $h_0^{-3}, h_0^{-4}, h_0^{-5}$.
+    pub coefficients: [EccentricityFunction; 3],
+    /// $K$, the constant that makes the mean zero.
+    pub constant: EccentricityFunction,
+}
+
+impl FirstOrderPressure {
+    /// The value at $(\varepsilon, \theta)$ in floating point.
+    pub fn eval(&self, eps: f64, theta: f64) -> f64 {
+        let h = 1.0 + eps * theta.cos();
+        self.coefficients
+            .iter()
+            .zip(3..)
+            .map(|(a, m)| a.eval(eps) * h.powi(-m))
+            .sum::<f64>()
+            + self.constant.eval(eps)
+    }
+}
+
+impl JournalBearing {
+    /// $p_1(\theta; \varepsilon)$ in closed form (see [`FirstOrderPressure`]).
+    pub fn first_order_pressure(&self) -> Result<FirstOrderPressure, ClassError> {
+        let c0 = &self.load_constant[0];
+        let two_plus_u = Poly::from_i64(&[2, 1]);
+        let over = |q: Rational| {
+            EccentricityFunction::new(0, 0, Poly::constant(q), vec![(two_plus_u.clone(), 1)], 0)
+        };
+        let a3 = over(Rational::from(-24));
+        let a4 = EccentricityFunction::constant(Rational::from(4), 0)
+            .sub(c0)?
+            .mul(&over(Rational::ratio(-9, 2)));
+        let a5 = c0.mul(&over(Rational::ratio(18, 5)));
+        let mean = a3
+            .mul(&gap_integral(3))
+            .add(&a4.mul(&gap_integral(4)))?
+            .add(&a5.mul(&gap_integral(5)))?;
+        let constant = mean
+            .div(&EccentricityFunction::constant(Rational::from(2), 1))?
+            .scale(&Rational::from(-1));
+        Ok(FirstOrderPressure {
+            coefficients: [a3, a4, a5],
+            constant,
+        })
     }
 }
 

@@ -14,8 +14,10 @@
 //! a rational $t$ makes every quantity of every order an exact rational (times $\pi$ for the forces).
 
 use super::shape::Shape;
+use super::surd::Quadratic;
 use super::trig::{Coefficient, TrigPoly};
 use crate::exact::{Poly, Rational};
+use crate::notation::{Expr, Symbol};
 
 /// Exact orders $0..=K$ at $\varepsilon = 2t/(1+t^2)$, $t \in \mathbb{Q} \cap (0, 1)$.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -451,114 +453,79 @@ impl TFunction {
             Rational::ratio(-(m as i64), 2),
         )
     }
-    /// Plain text in $t$.
-    pub fn to_text(&self) -> String {
-        self.render(false, false)
-    }
-    pub fn to_latex(&self) -> String {
-        self.render(true, false)
-    }
-    pub fn to_sympy(&self) -> String {
-        self.render(false, true)
-    }
-    fn render(&self, latex: bool, sympy: bool) -> String {
-        let c = self.numer.content().clone();
-        let prim = self.numer.primitive();
-        let mut terms = String::new();
-        for (i, a) in prim.iter().enumerate() {
-            if a.is_zero() {
-                continue;
-            }
-            let neg = a.is_negative();
-            let mag = a.abs();
-            let sign = match (terms.is_empty(), neg, sympy || latex) {
-                (true, true, true) => "-",
-                (true, true, false) => "−",
-                (true, false, _) => "",
-                (false, true, true) => " - ",
-                (false, true, false) => " − ",
-                (false, false, _) => " + ",
-            };
-            let mono = match (i, latex, sympy) {
-                (0, _, _) => String::new(),
-                (1, _, _) => "t".into(),
-                (k, true, _) => format!("t^{{{k}}}"),
-                (k, _, true) => format!("t**{k}"),
-                (k, _, _) => format!("t{}", crate::exact::pi_multiple::superscript(k as u32)),
-            };
-            let body = match (mag.is_one() && i > 0, sympy) {
-                (true, _) => mono,
-                (false, true) if i > 0 => format!("{mag}*{mono}"),
-                (false, _) => format!("{mag}{mono}"),
-            };
-            terms.push_str(sign);
-            terms.push_str(&body);
+    /// The closed form as a formula in `var` (the Sommerfeld variable [`SOMMERFELD_T`]), in the
+    /// form the paper would write: $c\,\pi^a N(t)/\prod_i D_i(t)^{m_i}$, $N$ primitive.
+    pub fn to_expr(&self, var: &Symbol) -> Expr {
+        if self.numer.is_zero() {
+            return Expr::zero();
         }
-        let factor = |d: &Poly| -> String {
-            let s = match d.coeffs_f64().as_slice() {
-                [_, b] if *b < 0.0 => "1 - t",
-                [_, _] => "1 + t",
-                [_, _, _] => "1 + t^2",
-                _ => "1 + 4t^2 + t^4",
+        let poly =
+            |p: &Poly| {
+                Expr::sum(p.primitive().iter().enumerate().map(|(k, a)| {
+                    Expr::integer(a) * Expr::powi(Expr::symbol(var.clone()), k as i64)
+                }))
             };
-            match (latex, sympy) {
-                (true, _) => s.replace("t^2", "t^{2}").replace("t^4", "t^{4}"),
-                (_, true) => s.replace('^', "**").replace("4t", "4*t"),
-                _ => s
-                    .replace("t^2", "t²")
-                    .replace("t^4", "t⁴")
-                    .replace('-', "−"),
-            }
-        };
-        let den: Vec<String> = self
-            .denom
-            .iter()
-            .map(|(d, m)| match (latex, sympy) {
-                (true, _) => format!("({})^{{{m}}}", factor(d)),
-                (_, true) => format!("({})**{m}", factor(d)),
-                _ => format!(
-                    "({}){}",
-                    factor(d),
-                    crate::exact::pi_multiple::superscript(*m)
-                ),
-            })
-            .collect();
-        let pi = match (self.pi_power, latex, sympy) {
-            (0, _, _) => "",
-            (_, true, _) => "\\pi",
-            (_, _, true) => "pi*",
-            _ => "π",
-        };
-        let (cn, cd) = (c.numer().clone(), c.denom().clone());
-        if latex {
-            let mut top = format!("{pi}\\,({terms})");
-            if !cn.is_one() {
-                top = format!("{cn}{top}");
-            }
-            let mut bottom = den.join("");
-            if !cd.is_one() {
-                bottom = format!("{cd}{bottom}");
-            }
-            format!("\\frac{{{top}}}{{{bottom}}}")
-        } else if sympy {
-            format!("{pi}({cn})*({terms})/({cd}*{})", den.join("*"))
-        } else {
-            let coef = if cn.is_one() && cd.is_one() {
-                String::new()
-            } else if cd.is_one() {
-                format!("{cn} ")
-            } else {
-                format!("({cn}/{cd}) ")
-            };
-            let pi = if pi.is_empty() {
-                String::new()
-            } else {
-                format!("{pi} ")
-            };
-            format!("{coef}{pi}({terms}) / ({})", den.join(" "))
+        let mut factors = vec![
+            Expr::rational(self.numer.content()),
+            Expr::powi(Expr::Pi, i64::from(self.pi_power)),
+            poly(&self.numer),
+        ];
+        // The candidate factors are primitive with constant term 1: each is written as it is.
+        for (d, m) in &self.denom {
+            factors.push(Expr::powi(poly(d), -i64::from(*m)));
         }
+        Expr::product(factors)
+    }
+
+    /// The exact value at $\varepsilon^2 = u \in [0, 1)$, divided by $\varepsilon$ where the
+    /// form is odd in $t$: $(k, F/(\pi^a\varepsilon^k))$ with $k \in \{0, 1\}$, an element of
+    /// $\mathbb Q(s)$, $s = \sqrt{1-u}$ (since $t^2 = u/(1+s)^2$, $t/\varepsilon = 1/(1+s)$).
+    /// `None` if numerator or denominator mixes even and odd powers of $t$ (never for
+    /// $F_{t,2}$, $C_2$, $F_{r,3}$, whose denominators pair $1 - t$ with $1 + t$).
+    pub fn reduced_at_square(&self, u: &Rational) -> Option<(u32, Quadratic)> {
+        let parity = |p: &Poly| -> Option<(usize, Poly)> {
+            let c = p.coeffs();
+            let k = c.iter().position(|x| !x.is_zero())? % 2;
+            if c.iter()
+                .enumerate()
+                .any(|(i, x)| i % 2 != k && !x.is_zero())
+            {
+                return None;
+            }
+            // P(t) = t^k A(t²).
+            Some((
+                k,
+                Poly::from_coeffs(&c.iter().skip(k).step_by(2).cloned().collect::<Vec<_>>()),
+            ))
+        };
+        let mut d = Poly::constant(Rational::one());
+        for (f, m) in &self.denom {
+            for _ in 0..*m {
+                d = d.mul(f);
+            }
+        }
+        let (kn, a) = parity(&self.numer)?;
+        let (kd, b) = parity(&d)?;
+        let k = kn.checked_sub(kd)?;
+        let s = Quadratic::sqrt_of(&(&Rational::one() - u));
+        let one = Quadratic::rational(Rational::one(), &s.r);
+        let tau = one.add(&s).recip()?;
+        let t2 = tau.mul(&tau).scale(u);
+        let mut v = Quadratic::eval(&a, &t2).mul(&Quadratic::eval(&b, &t2).recip()?);
+        if k == 1 {
+            v = v.mul(&tau);
+        }
+        Some((k as u32, v))
     }
 }
+
+/// The Sommerfeld variable of the closed forms of orders 2 and 3.
+pub const SOMMERFELD_T: Symbol = Symbol::fixed(
+    "t",
+    "t",
+    "t",
+    "Sommerfeld variable t = epsilon/(1 + sqrt(1 - epsilon^2))",
+);
 
 /// The orders beyond the first in closed form: $F_{t,2}$, $C_2$, $F_{r,3}$ as functions of
 /// $t$, each derived from exact values at rational $t$ and a proved degree bound.
