@@ -115,57 +115,24 @@ const INTERPOLATED: &str = "exact rational function of t (Newton interpolation t
 /// The eccentricity, the variable of every closed form.
 const EPS: Symbol = Symbol::EPSILON;
 
-/// A coefficient's name, for the left-hand side of a statement.
-fn name(
-    text: &'static str,
-    latex: &'static str,
-    sympy: &'static str,
-    meaning: &'static str,
-) -> Expr {
-    Expr::symbol(Symbol::fixed(text, latex, sympy, meaning))
-}
+/// The names of the coefficients, for the left-hand sides of statements.
 fn flux_constant_name() -> Expr {
-    name(
-        "C₀(ε)",
-        "C_0(\\varepsilon)",
-        "C_0",
-        "flux constant of the rigid film, h^3 p' = C_0 - 6h",
-    )
+    Symbol::lhs("C₀(ε)", "C_0(\\varepsilon)")
 }
 fn sommerfeld_name() -> Expr {
-    name(
-        "F_t,0(ε)",
-        "F_{t,0}(\\varepsilon)",
-        "F_t0",
-        "rigid (Sommerfeld) force, across the line of centres",
-    )
+    Symbol::lhs("F_t,0(ε)", "F_{t,0}(\\varepsilon)")
 }
 fn lift_name() -> Expr {
-    name(
-        "C_j(ε)",
-        "C_j(\\varepsilon)",
-        "C_j",
-        "first-order elastic lift F_r,1, along the line of centres",
-    )
+    Symbol::lhs("C_j(ε)", "C_j(\\varepsilon)")
 }
 fn force_t2_name() -> Expr {
-    name(
-        "F_t,2",
-        "F_{t,2}",
-        "F_t2",
-        "second-order force across the line of centres",
-    )
+    Symbol::lhs("F_t,2", "F_{t,2}")
 }
 fn load2_name() -> Expr {
-    name("C₂", "C_2", "C_2", "second-order flux constant")
+    Symbol::lhs("C₂", "C_2")
 }
 fn force_r3_name() -> Expr {
-    name(
-        "F_r,3",
-        "F_{r,3}",
-        "F_r3",
-        "third-order force along the line of centres",
-    )
+    Symbol::lhs("F_r,3", "F_{r,3}")
 }
 
 /// $t = \varepsilon/(1 + \sqrt{1-\varepsilon^2})$.
@@ -325,20 +292,7 @@ fn monomial(factors: &[(Physical, i64)]) -> Monomial {
 
 /// The same product as a formula.
 fn physical(factors: &[(Physical, i64)]) -> Expr {
-    Expr::product(factors.iter().map(|(s, e)| {
-        let base = match s {
-            Physical::Viscosity => Expr::symbol(Symbol::VISCOSITY),
-            Physical::Speed => Expr::symbol(Symbol::SPEED),
-            Physical::LayerThickness => Expr::symbol(Symbol::LAYER_THICKNESS),
-            Physical::Radius => Expr::symbol(Symbol::RADIUS),
-            Physical::Gap => Expr::symbol(Symbol::GAP),
-            Physical::LayerModulus => {
-                Expr::int(2) * Expr::symbol(Symbol::SHEAR_MODULUS) + Expr::symbol(Symbol::LAME)
-            }
-            Physical::AngularVelocity => Expr::symbol(Symbol::ANGULAR_VELOCITY),
-        };
-        Expr::powi(base, *e)
-    }))
+    Expr::product(factors.iter().map(|(s, e)| Expr::powi(s.expr(), *e)))
 }
 
 /// The facts, the checks against the paper and the notes every journal report carries.

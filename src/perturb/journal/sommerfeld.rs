@@ -460,19 +460,25 @@ impl TFunction {
             return Expr::zero();
         }
         let poly =
-            |p: &Poly| {
-                Expr::sum(p.primitive().iter().enumerate().map(|(k, a)| {
-                    Expr::integer(a) * Expr::powi(Expr::symbol(var.clone()), k as i64)
+            |c: &[Rational]| {
+                Expr::sum(c.iter().enumerate().map(|(k, a)| {
+                    Expr::rational(a) * Expr::powi(Expr::symbol(var.clone()), k as i64)
                 }))
             };
+        let primitive: Vec<Rational> = self
+            .numer
+            .primitive()
+            .iter()
+            .map(|a| Rational::from_integer(a.clone()))
+            .collect();
         let mut factors = vec![
             Expr::rational(self.numer.content()),
             Expr::powi(Expr::Pi, i64::from(self.pi_power)),
-            poly(&self.numer),
+            poly(&primitive),
         ];
-        // The candidate factors are primitive with constant term 1: each is written as it is.
+        // The candidate factors (1 − t, 1 + t, 1 + t², 1 + 4t² + t⁴) are written as they are.
         for (d, m) in &self.denom {
-            factors.push(Expr::powi(poly(d), -i64::from(*m)));
+            factors.push(Expr::powi(poly(&d.coeffs()), -i64::from(*m)));
         }
         Expr::product(factors)
     }
