@@ -53,17 +53,23 @@ fn gap_integrals_match_quadrature() {
 #[test]
 fn closed_forms_are_the_sommerfeld_load_and_the_elastic_lift() {
     let j = bearing();
-    let v = "epsilon_x";
+    let v = &asym::notation::Symbol::new(
+        "εx",
+        "\\varepsilon_x",
+        "epsilon_x",
+        "horizontal eccentricity",
+    );
+    let sympy = |f: &EccentricityFunction| f.to_expr(v).to_sympy();
     assert_eq!(
-        j.load_constant[0].to_sympy(v),
+        sympy(&j.load_constant[0]),
         "12*(1 - epsilon_x**2)/(2 + epsilon_x**2)"
     );
     assert_eq!(
-        j.sommerfeld_force().to_sympy(v),
+        sympy(j.sommerfeld_force()),
         "12*pi*epsilon_x/((2 + epsilon_x**2)*sqrt(1 - epsilon_x**2))"
     );
     assert_eq!(
-        j.lift_coefficient().to_sympy(v),
+        sympy(j.lift_coefficient()),
         "36*pi*epsilon_x*(4 - epsilon_x**2)/((2 + epsilon_x**2)**2*(1 - epsilon_x**2)**(7/2))"
     );
     assert!(j.force_x[0].is_zero() && j.force_z[1].is_zero() && j.load_constant[1].is_zero());
@@ -387,8 +393,10 @@ fn journal_json_contract() {
         assert!(lift[1]["exact"].as_str().unwrap().contains("pi"));
         let c = lift[1]["value"].as_f64().unwrap();
         assert!((c - j.lift_coefficient().eval(e)).abs() <= 1e-14 * c);
-        // Order 3: the closed form in t at this ε, against the spectral numerics.
-        assert!(lift[3]["exact"].as_str().unwrap().contains("sqrt(1 - ("));
+        // Order 3: the exact value of the closed form in t at this ε (π times an element of
+        // Q(√(1 − ε²))), against the spectral numerics.
+        let l3_exact = lift[3]["exact"].as_str().unwrap();
+        assert_eq!(identifiers(l3_exact), ["pi", "sqrt"], "{l3_exact}");
         let l3 = lift[3]["value"].as_f64().unwrap();
         let n = solve(e, 0.0, &JournalParams::default()).unwrap();
         assert!((l3 - n.force_x[3].value()).abs() <= n.force_x[3].error() + 1e-12 * l3.abs());
@@ -399,8 +407,24 @@ fn journal_json_contract() {
         let fz = v["force_z"][0]["value"].as_f64().unwrap();
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
         assert_eq!(v["force_z"][1]["value"], 0.0);
-        for key in ["closed_forms", "asymptotes", "dimensional_force"] {
-            assert!(v[key]["text"].is_string(), "{key}");
+        // The lists are labelled, each entry a formula in every notation.
+        for key in [
+            "closed_forms",
+            "higher_order_closed_forms",
+            "eccentricity_series",
+            "asymptotes",
+            "dimensional_force",
+        ] {
+            let entries = v[key]["entries"]
+                .as_array()
+                .unwrap_or_else(|| panic!("{key}"));
+            assert!(entries.len() >= 3, "{key}");
+            for e in entries {
+                assert!(e["label"].is_string(), "{key}: {e}");
+                for field in ["exact", "latex", "text"] {
+                    assert!(!e[field].as_str().unwrap().is_empty(), "{key}: {e}");
+                }
+            }
         }
         // The paper's L_z = 1 at εx = 0.053, as data: our root, and a verdict from it.
         let lz = v["checks"]
@@ -618,12 +642,211 @@ fn journal_concentric_and_vertical_eccentricity() {
 #[test]
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
-    assert!(v["spectral_check"]["text"]
-        .as_str()
+    // Said in a note, not as a fact with an empty formula.
+    assert!(v.get("spectral_check").is_none(), "{}", v["spectral_check"]);
+    assert!(v["notes"]
+        .as_array()
         .unwrap()
-        .contains("not available"));
+        .iter()
+        .any(|n| n.as_str().unwrap().contains("spectral check not available")));
     let c = v["lift"][1]["value"].as_f64().unwrap();
     // The report evaluates at the decimal 0.9999999 exactly; the f64 nearest to it differs by
     // up to 1.1e-16, i.e. up to 1.1e-9 relative in 1 − ε, amplified 7/2-fold by (1 − ε²)^(−7/2).
     assert!((c - bearing().lift_coefficient().eval(0.9999999)).abs() <= 5e-9 * c);
+}
+
+/// The names a SymPy string uses (functions and symbols), each once, sorted.
+fn identifiers(s: &str) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut word = String::new();
+    for c in s.chars().chain([' ']) {
+        if c.is_ascii_alphanumeric() || c == '_' {
+            word.push(c);
+        } else {
+            if word.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+                && !out.contains(&word)
+            {
+                out.push(word.clone());
+            }
+            word.clear();
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Issue 11: the asymptotes read "F_t,2 ~ √2−273π/160 (1 − ε)^(-11/2)" for −273√2π/160 (the
+/// √2 pasted before the sign), C_j read "4222800000000π/2995422871441 √91" (what does √91
+/// multiply?), and orders 2 and 3 were placeholders `F_r,3(ε)`, `C₂(ε)` instead of values.
+#[test]
+fn journal_text_reads_as_formulas_without_ambiguity() {
+    let out = crate::asym_ok(&["derive", "journal", "--eps-x", "0.3"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(!text.contains("√2−"), "{text}");
+    assert!(text.contains("F_t,2 ~ −273√2·π/"), "{text}");
+    assert!(text.contains("F_r,3 ~ −2283√2·π/"), "{text}");
+    assert!(text.contains("C_j(ε) ~ 3√2·π/"), "{text}");
+    let line = |name: &str| {
+        text.lines()
+            .find(|l| l.trim_start().starts_with(&format!("{name} ")))
+            .unwrap_or_else(|| panic!("{name} not printed"))
+    };
+    // The radical before π, joined by a dot: √91·π, never π/q √91.
+    assert!(
+        line("L_1").contains("4222800000000√91·π/2995422871441"),
+        "{}",
+        line("L_1")
+    );
+    for name in ["L_3", "Fx_3", "Fz_2", "C_2"] {
+        let l = line(name);
+        assert!(!l.contains("(ε)") && l.contains("√91"), "{l}");
+    }
+}
+
+/// Issue 11: `pressure[1].exact` ended in a Python comment and left p_0, h_0 and C_0 free;
+/// `spectral_check` had `exact: ""`. Every entry now names θ only (p₁ in closed form), and no
+/// `exact` anywhere is empty.
+#[test]
+fn journal_exact_strings_name_no_free_intermediates() {
+    for args in [
+        vec!["--eps-x", "0.3"],
+        vec!["--eps-x", "0.3", "--eps-z", "0.2"],
+    ] {
+        let v = json(&args);
+        for p in v["pressure"].as_array().unwrap() {
+            let s = p["exact"].as_str().unwrap();
+            assert!(!s.contains('#'), "{s}");
+            assert_eq!(
+                identifiers(s),
+                ["cos", "sin", "sqrt", "theta"][..if s.contains("sqrt") { 4 } else { 3 }]
+                    .iter()
+                    .filter(|n| s.contains(*n))
+                    .map(|n| n.to_string())
+                    .collect::<Vec<_>>(),
+                "{s}"
+            );
+            for free in ["p_0", "h_0", "C_0", "Integral"] {
+                assert!(!s.contains(free), "{s}");
+            }
+        }
+        let symbols = v["symbols"].as_object().unwrap();
+        let mut exacts = Vec::new();
+        collect_exact(&v, &mut exacts);
+        assert!(exacts.len() > 40, "{}", exacts.len());
+        for s in exacts {
+            assert!(!s.is_empty());
+            for name in identifiers(&s) {
+                let function = ["pi", "sqrt", "sin", "cos", "O"].contains(&name.as_str());
+                assert!(
+                    function || symbols.contains_key(&name),
+                    "{name} undefined in {s}"
+                );
+            }
+        }
+    }
+}
+
+fn collect_exact(v: &serde_json::Value, out: &mut Vec<String>) {
+    match v {
+        serde_json::Value::Object(m) => {
+            if let Some(serde_json::Value::String(s)) = m.get("exact") {
+                out.push(s.clone());
+            }
+            m.values().for_each(|w| collect_exact(w, out));
+        }
+        serde_json::Value::Array(a) => a.iter().for_each(|w| collect_exact(w, out)),
+        _ => {}
+    }
+}
+
+/// The four lists carry one label per entry and name the shared quantities alike, in one order.
+#[test]
+fn journal_lists_are_labelled_in_one_order() {
+    let v = json(&["--eps-x", "0.3"]);
+    let labels = |key: &str| -> Vec<String> {
+        v[key]["entries"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["label"].as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(labels("closed_forms"), ["C_0", "F_t0", "C_j"]);
+    assert_eq!(
+        labels("higher_order_closed_forms"),
+        ["t", "F_t2", "C_2", "F_r3"]
+    );
+    assert_eq!(
+        labels("eccentricity_series"),
+        ["C_0", "F_t0", "C_j", "F_t2", "C_2", "F_r3"]
+    );
+    let asymptotes = labels("asymptotes");
+    assert_eq!(asymptotes.len(), 7);
+    assert!(asymptotes
+        .iter()
+        .all(|l| l.ends_with("(eps -> 0)") || l.ends_with("(eps -> 1)")));
+    assert_eq!(labels("dimensional_force"), ["F_r", "F_t", "p_star", "eta"]);
+}
+
+/// p₁ in closed form, three ways: its derivative is p₀(12h₀⁻³ − 3C₀h₀⁻⁴) (the first-order
+/// Reynolds equation, C₁ = 0), its mean is zero, and the force it exerts, −∫p₁(cos θ, sin θ) dθ,
+/// is (C_j, 0) — the lift derived through the adjoint identity, not from p₁.
+#[test]
+fn first_order_pressure_in_closed_form() {
+    let j = bearing();
+    let p1 = j.first_order_pressure().unwrap();
+    for &e in &[0.053, 0.3, 0.7, 0.9] {
+        let c0 = j.load_constant[0].eval(e);
+        let n = 1 << 14;
+        let scale = p1.eval(e, PI).abs();
+        let mean = periodic_integral(|t| p1.eval(e, t), n);
+        assert!(mean.abs() < 1e-11 * scale, "ε = {e}: mean {mean}");
+        let fx = -periodic_integral(|t| p1.eval(e, t) * t.cos(), n);
+        let fz = -periodic_integral(|t| p1.eval(e, t) * t.sin(), n);
+        let cj = j.lift_coefficient().eval(e);
+        assert!((fx - cj).abs() < 1e-11 * cj, "ε = {e}: {fx} vs {cj}");
+        assert!(fz.abs() < 1e-11 * cj, "ε = {e}: F_z,1 = {fz}");
+        for k in 0..40 {
+            let t = 2.0 * PI * k as f64 / 40.0 + 0.01;
+            let dt = 1e-5;
+            let fd = (p1.eval(e, t + dt) - p1.eval(e, t - dt)) / (2.0 * dt);
+            let h = 1.0 + e * t.cos();
+            let want = rigid_pressure(e, t) * (12.0 / h.powi(3) - 3.0 * c0 / h.powi(4));
+            assert!(
+                (fd - want).abs() < 1e-6 * (1.0 + want.abs()),
+                "p₁'({t}) at ε = {e}"
+            );
+        }
+    }
+}
+
+/// Orders 2 and 3 exactly at a rational ε: F/ε (or C₂) is π^a(a + b√r) in Q(√(1 − ε²)), equal
+/// to the closed form in t evaluated in floating point.
+#[test]
+fn higher_orders_are_exact_in_the_quadratic_field() {
+    let h = HigherOrders::derive().unwrap();
+    for (n, d) in [
+        (3i64, 10i64),
+        (53, 1000),
+        (3, 5),
+        (7, 10),
+        (99, 100),
+        (0, 1),
+    ] {
+        let eps = Rational::ratio(n, d);
+        let e = eps.to_f64();
+        let u = &eps * &eps;
+        for (f, odd) in [(&h.force_t2, true), (&h.load2, false), (&h.force_r3, true)] {
+            let (k, v) = f.reduced_at_square(&u).unwrap();
+            assert_eq!(k == 1, odd);
+            let x = (v.a.to_f64() + v.b.to_f64() * v.r.to_f64().sqrt())
+                * PI.powi(f.pi_power as i32)
+                * if odd { e } else { 1.0 };
+            let want = f.eval_eps(e);
+            assert!(
+                (x - want).abs() <= 1e-13 * want.abs().max(1e-300),
+                "ε = {e}: {x} vs {want}"
+            );
+        }
+    }
 }
