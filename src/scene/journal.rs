@@ -4,8 +4,8 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
+use crate::export::{model_line, Fact, Quantity, Report, Series, Statement};
 use crate::export::{Cell, Column, Record, Table};
-use crate::export::{Fact, Quantity, Report, Series, Statement};
 use crate::notation::{Expr, Function, Symbol};
 use crate::numeric::journal::{solve, JournalNumeric, JournalNumericError, JournalParams};
 use crate::perturb::journal::ball::{
@@ -610,11 +610,59 @@ fn thin_layer_identity(named: &[(&str, &TFunction); 3]) -> Vec<Check> {
         .collect()
 }
 
+/// The horizontal and vertical eccentricities, as the model names them.
+const EPS_X: Symbol = Symbol::fixed(
+    "εx",
+    "\\varepsilon_x",
+    "epsilon_x",
+    "horizontal offset of the outer centre, in units of the clearance",
+);
+const EPS_Z: Symbol = Symbol::fixed(
+    "εz",
+    "\\varepsilon_z",
+    "epsilon_z",
+    "vertical offset of the outer centre, in units of the clearance",
+);
+
+/// The model equations, from the one notation: Reynolds in θ, the gap, periodicity, zero
+/// mean pressure, and the force.
 fn model() -> Vec<(String, String)> {
-    vec![(
-        "\\partial_\\theta(6h + h^3\\partial_\\theta p) = 0,\\quad h = 1 + \\varepsilon_x\\cos\\theta + \\varepsilon_z\\sin\\theta + \\eta\\,p,\\quad p(\\theta+2\\pi) = p(\\theta),\\quad \\int_0^{2\\pi} p\\,d\\theta = 0,\\quad \\mathbf F = -\\int_0^{2\\pi} p\\,(\\cos\\theta, \\sin\\theta)\\,d\\theta".into(),
-        "∂θ(6h + h³ ∂θ p) = 0, h = 1 + εx cos θ + εz sin θ + η p, p 2π-periodic, ∫p dθ = 0, F = −∫ p (cos θ, sin θ) dθ".into(),
-    )]
+    use super::model::{self as m, sym};
+    let theta = || sym(Symbol::THETA);
+    let two_pi = || Expr::int(2) * Expr::Pi;
+    let flux = Expr::int(6) * sym(m::H)
+        + Expr::powi(sym(m::H), 3) * Expr::derivative(sym(m::P), Symbol::THETA);
+    let reynolds = Statement::new(Expr::derivative(flux, Symbol::THETA), Expr::zero());
+    let rigid = Expr::one()
+        + sym(EPS_X) * Expr::call(Function::Cos, theta())
+        + sym(EPS_Z) * Expr::call(Function::Sin, theta());
+    let periodic = Statement::new(
+        Expr::named(m::P, [theta() + two_pi()]),
+        Expr::named(m::P, [theta()]),
+    );
+    let mean = Statement::new(
+        Expr::integral(sym(m::P), Symbol::THETA, Expr::zero(), two_pi()),
+        Expr::zero(),
+    );
+    let force = |name: &'static str, latex: &'static str, f: Function| {
+        Statement::new(
+            Symbol::lhs(name, latex),
+            -Expr::integral(
+                sym(m::P) * Expr::call(f, theta()),
+                Symbol::THETA,
+                Expr::zero(),
+                two_pi(),
+            ),
+        )
+    };
+    vec![
+        model_line(&[reynolds, m::gap(rigid, sym(m::P))]),
+        model_line(&[periodic, mean]),
+        model_line(&[
+            force("F_x", "F_x", Function::Cos),
+            force("F_z", "F_z", Function::Sin),
+        ]),
+    ]
 }
 
 fn method() -> Vec<String> {

@@ -21,10 +21,14 @@ fn n_equal_1_is_the_thin_layer() {
     assert_eq!(lift1(1).to_text(), "3π/8");
     assert_eq!(d.torque[0][0].to_f64(), s.torque_over_pi[0].to_f64() * PI);
     assert_eq!(
-        asym::export::formula::parts_text(&asym::export::formula::Parts {
-            two_n: 2,
-            parts: d.pressure.parts().collect()
-        }),
+        asym::export::formula::parts_expr(
+            &asym::export::formula::Parts {
+                two_n: 2,
+                parts: d.pressure.parts().collect()
+            },
+            &asym::notation::Symbol::X
+        )
+        .to_text(),
         asym::export::formula::text(&s.pressure[0])
     );
 }
@@ -162,10 +166,19 @@ fn n3_text_says_where_the_paper_differs() {
 #[test]
 fn general_closed_forms_are_derived_and_print_factored() {
     let g = asym::perturb::degenerate::DegenerateGeneral::derive().unwrap();
-    assert_eq!(g.load0.to_text("n"), "24n/(4n − 1)");
-    assert_eq!(g.pressure0.to_text("n"), "6/(4n − 1)");
-    assert_eq!(g.torque0.to_text("n"), "3(2n − 3)/(n²(4n − 1))");
-    println!("{}", g.lift1.to_text("n"));
+    assert_eq!(
+        g.load0.to_expr(&asym::notation::Symbol::N).to_text(),
+        "24n/(4n − 1)"
+    );
+    assert_eq!(
+        g.pressure0.to_expr(&asym::notation::Symbol::N).to_text(),
+        "6/(4n − 1)"
+    );
+    assert_eq!(
+        g.torque0.to_expr(&asym::notation::Symbol::N).to_text(),
+        "3(2n − 3)/(n²(4n − 1))"
+    );
+    println!("{}", g.lift1.to_expr(&asym::notation::Symbol::N).to_text());
     // At each tested n, the formulas reproduce the per-n results (beyond the fitted range too).
     for n in [1i64, 2, 3, 4, 7, 12, 25, 50, 75, 200] {
         let d = DegenerateFirstOrder::derive(n).unwrap();

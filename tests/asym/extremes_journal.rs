@@ -515,10 +515,17 @@ fn tiny_eccentricity_prints_finite_correctly_rounded_values() {
         "{text}"
     );
     assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
-    assert!(
-        text.lines().all(|l| l.len() < 1000),
-        "a line of a thousand characters"
-    );
+    // Only an order's exact value may run long (the exact digits at ε = 10⁻¹⁶⁰, issue 11:
+    // formulas, not placeholders); every other line reads at a glance.
+    for l in text.lines().filter(|l| l.len() >= 1000) {
+        let l = l.trim_start();
+        let number = ["L_", "Fx_", "Fz_", "C_"].iter().any(|p| l.starts_with(p));
+        assert!(
+            (number && l.contains(" ≈ ")) || l.starts_with("p_1 "),
+            "a line of a thousand characters: {}",
+            l.chars().take(200).collect::<String>()
+        );
+    }
     let values = parse_values(&text);
     let eps = Rational::new(Integer::one(), Integer::from(10i64).pow(160));
     let s = &forms().series;

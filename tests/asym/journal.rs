@@ -716,15 +716,14 @@ fn journal_exact_strings_name_no_free_intermediates() {
         for p in v["pressure"].as_array().unwrap() {
             let s = p["exact"].as_str().unwrap();
             assert!(!s.contains('#'), "{s}");
-            assert_eq!(
-                identifiers(s),
-                ["cos", "sin", "sqrt", "theta"][..if s.contains("sqrt") { 4 } else { 3 }]
-                    .iter()
-                    .filter(|n| s.contains(*n))
-                    .map(|n| n.to_string())
-                    .collect::<Vec<_>>(),
-                "{s}"
-            );
+            let names = identifiers(s);
+            assert!(names.contains(&"theta".to_string()), "{s}");
+            for n in &names {
+                assert!(
+                    ["cos", "sin", "sqrt", "theta"].contains(&n.as_str()),
+                    "{n} in {s}"
+                );
+            }
             for free in ["p_0", "h_0", "C_0", "Integral"] {
                 assert!(!s.contains(free), "{s}");
             }
@@ -848,5 +847,90 @@ fn higher_orders_are_exact_in_the_quadratic_field() {
                 "ε = {e}: {x} vs {want}"
             );
         }
+    }
+}
+
+/// What SymPy makes of the journal's JSON: every `exact` parses with plain `sympify`, names
+/// only symbols of the document's table, and equals its error-0 `value` as the correctly
+/// rounded f64; p₀ and p₁ solve the Reynolds equation of their order in θ, with zero mean.
+const SYMPY_CHECK: &str = r#"
+import json, sys
+from sympy import sympify, N, Symbol, diff, cos, sin, Rational, Function
+import mpmath
+doc = json.load(sys.stdin)
+names = set(doc["symbols"])
+def walk(v):
+    if isinstance(v, dict):
+        if "exact" in v:
+            yield v
+        for w in v.values():
+            yield from walk(w)
+    elif isinstance(v, list):
+        for w in v:
+            yield from walk(w)
+count = 0
+for e in walk(doc):
+    if e["exact"] is None:
+        continue
+    x = sympify(e["exact"])
+    free = {str(s) for s in x.free_symbols}
+    assert free <= names, (free - names, e["exact"][:80])
+    if e.get("error") == 0 and "value" in e and not free:
+        v = float(N(x, 50))
+        assert v == e["value"], (v, e["value"], e["exact"][:80])
+    count += 1
+th = Symbol("theta")
+ex, ez = (Rational(str(doc["parameters"][k])) for k in ("eps_x", "eps_z"))
+h = 1 + ex * cos(th) + ez * sin(th)
+c0 = sympify(doc["flux_constant"][0]["exact"])
+p0, p1 = (sympify(p["exact"]) for p in doc["pressure"])
+for r in (diff(p0, th) - (c0 / h**3 - 6 / h**2), diff(p1, th) - p0 * (12 / h**3 - 3 * c0 / h**4)):
+    assert max(abs(N(r.subs(th, 0.37 * k))) for k in range(17)) < 1e-10, r
+f1 = lambda t: N(p1.subs(th, t))
+assert abs(mpmath.quad(lambda t: float(f1(t)), [0, 2 * mpmath.pi])) < 1e-9
+print(count)
+"#;
+
+#[test]
+fn journal_json_means_what_it_says_in_sympy() {
+    let python = std::process::Command::new("python3")
+        .args(["-c", "import sympy, mpmath"])
+        .output();
+    if !python.is_ok_and(|o| o.status.success()) {
+        assert!(
+            std::env::var("ASYM_REQUIRE_TOOLS").as_deref() != Ok("1"),
+            "python3 with sympy is required (ASYM_REQUIRE_TOOLS=1)"
+        );
+        eprintln!(
+            "SKIPPED journal_json_means_what_it_says_in_sympy: python3 with sympy is missing"
+        );
+        return;
+    }
+    for args in [
+        vec!["--eps-x", "0.3"],
+        vec!["--eps-x", "0.3", "--eps-z", "0.2"],
+    ] {
+        let out =
+            crate::asym_ok(&[&["derive", "journal"], &args[..], &["--format", "json"]].concat());
+        let mut child = std::process::Command::new("python3")
+            .args(["-c", SYMPY_CHECK])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        use std::io::Write;
+        child.stdin.take().unwrap().write_all(&out.stdout).unwrap();
+        let done = child.wait_with_output().unwrap();
+        assert!(
+            done.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&done.stderr)
+        );
+        let checked: usize = String::from_utf8_lossy(&done.stdout)
+            .trim()
+            .parse()
+            .unwrap();
+        assert!(checked > 40, "{args:?}: only {checked} exact strings");
     }
 }
