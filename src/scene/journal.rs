@@ -809,12 +809,13 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 let q = Rational::from_f64_exact(e);
                 &q * &q
             };
+            // Named in words: a table cell is prose, not a formula.
             let pairs = [
-                ("F_t,0", class_value(fs, &uc)?, &num.force_z[0]),
-                ("C_j", class_value(cj, &uc)?, &num.force_x[1]),
-                ("F_t,2", t_value(t2, None, &uc)?, &num.force_z[2]),
-                ("F_r,3", t_value(r3, None, &uc)?, &num.force_x[3]),
-                ("C₂", t_value(&higher.load2, None, &uc)?, &num.load[2]),
+                ("Sommerfeld force, order 0", class_value(fs, &uc)?, &num.force_z[0]),
+                ("elastic lift, order 1", class_value(cj, &uc)?, &num.force_x[1]),
+                ("force across, order 2", t_value(t2, None, &uc)?, &num.force_z[2]),
+                ("force along, order 3", t_value(r3, None, &uc)?, &num.force_x[3]),
+                ("flux constant, order 2", t_value(&higher.load2, None, &uc)?, &num.load[2]),
             ];
             let agree = pairs
                 .iter()
