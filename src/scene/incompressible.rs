@@ -510,12 +510,3 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     };
     Ok((r, plot))
 }
-
-/// `5.2e-14` as `5.2\times10^{-14}`.
-pub(crate) fn latex_sci(v: f64) -> String {
-    let s = format!("{v:.1e}");
-    match s.split_once('e') {
-        Some((m, e)) => format!("{m}\\times10^{{{e}}}"),
-        None => s,
-    }
-}

@@ -74,11 +74,11 @@ pub enum MaterialError {
 
 /// A factor multiplying a term of a law that is not a power of the parameter (a logarithm),
 /// as a formula in the parameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Factor(pub fn(parameter: Expr) -> Expr);
 
 /// One exact term $q\pi^k\,P^{\,n}\,[\text{factor}]$ of a law in the parameter $P$.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Term {
     pub coeff: PiMultiple,
     /// The power $n$ of the parameter (negative for a large-parameter law).
@@ -123,15 +123,6 @@ impl Law {
             Statement::new(Name::lhs("L₁", "L_1"), self.expr(p)).continued(),
         )
         .with_remark(format!("the series is {kind}. {}. {check}", self.note))
-    }
-}
-
-fn signed_superscript(n: i32) -> String {
-    let s = crate::exact::pi_multiple::superscript(n.unsigned_abs());
-    if n < 0 {
-        format!("⁻{s}")
-    } else {
-        s
     }
 }
 
