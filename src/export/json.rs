@@ -1,14 +1,40 @@
-//! The machine contract (DESIGN.md §4): `exact` in SymPy syntax or `null`, `value` as the
-//! shortest round-trip `f64` (omitted for functions of $x$), `error` the absolute error,
-//! `error_kind` how it is known (`bound`: proved; `estimate`: numerical evidence) and
-//! `method` what produced it (`exact` for a closed form), the same keys on every entry;
-//! `checks` the comparisons with published claims, each with its computed `verdict`.
+//! The machine contract (DESIGN.md §4), written down as `schema/report.schema.json` (JSON
+//! Schema draft 2020-12) and validated for every command's output in the tests.
+//!
+//! One object per report, with a fixed set of top-level keys and one shape per kind of thing:
+//! - `schema` the contract's version ([`SCHEMA`]), `command`, `scene`, `title`;
+//! - `parameters`: numbers as numbers, a range as `{from, to, points, spacing}` ([`range`]);
+//! - `symbols`: what each name in an `exact` string means, `{name: {meaning, latex}}`;
+//! - `series`: `{key: {title, symbol, definition, entries}}`, every entry with `order`,
+//!   `exact` (SymPy syntax, or `null`: never `""`), `latex`, `value` (`null` for a function),
+//!   `error`, `error_kind` (`bound`: proved; `estimate`: numerical evidence) and `method`;
+//! - `facts`: `{key: {title, exact, latex, text, remark}}`;
+//! - `checks`: the comparisons with published claims as data (source, statement, claimed
+//!   value and precision, ours with its error, kind and method, the computed verdict, the
+//!   evidence);
+//! - `tables` `{key: {title, columns, rows}}` and `records` `{key: {title, columns, values}}`,
+//!   each cell a number, `null`, a count, a string (text columns only) or an object whose
+//!   `value` is the number ([`Cell::json`](super::table::Cell));
+//! - `notes`.
+//!
+//! [`range`]: super::range
 
 use super::Report;
 use serde_json::{json, Map, Value};
 
+/// The contract's version, the `schema` key of every report: bumped when a key changes
+/// meaning or shape, so that a consumer can refuse what it does not know.
+pub const SCHEMA: &str = "asym-report/1";
+
 pub(super) fn render(r: &Report) -> String {
+    serde_json::to_string_pretty(&value(r)).expect("JSON of plain values") + "\n"
+}
+
+/// The report as a JSON value, in the contract's shape.
+pub(super) fn value(r: &Report) -> Value {
     let mut root = Map::new();
+    root.insert("schema".into(), json!(SCHEMA));
+    root.insert("command".into(), json!(r.command));
     root.insert("scene".into(), json!(r.scene));
     root.insert("title".into(), json!(r.title));
     let params: Map<String, Value> = r
@@ -17,33 +43,53 @@ pub(super) fn render(r: &Report) -> String {
         .map(|(k, v)| (k.to_string(), v.clone()))
         .collect();
     root.insert("parameters".into(), Value::Object(params));
-    for s in &r.series {
-        let entries: Vec<Value> = s
-            .entries
-            .iter()
-            .enumerate()
-            .map(|(k, q)| {
-                let mut e = Map::new();
-                e.insert("order".into(), json!(k));
-                e.insert("exact".into(), json!(q.sympy()));
-                e.insert("latex".into(), json!(q.latex()));
-                if let Some(v) = q.value() {
-                    e.insert("value".into(), json!(v));
-                }
-                e.insert("error".into(), json!(q.error()));
-                e.insert("error_kind".into(), json!(q.error_kind().word()));
-                e.insert("method".into(), json!(q.method()));
-                Value::Object(e)
-            })
-            .collect();
-        root.insert(s.key.into(), Value::Array(entries));
-    }
-    for f in &r.facts {
-        root.insert(
-            f.key.into(),
-            json!({"exact": f.sympy, "latex": f.latex, "text": f.text, "remark": f.remark}),
-        );
-    }
+    // The notation tree's symbols table fills this: name → {meaning, latex}.
+    root.insert("symbols".into(), Value::Object(Map::new()));
+    let series: Map<String, Value> = r
+        .series
+        .iter()
+        .map(|s| {
+            let entries: Vec<Value> = s
+                .entries
+                .iter()
+                .enumerate()
+                .map(|(k, q)| {
+                    json!({
+                        "order": k,
+                        "exact": exact(q.sympy()),
+                        "latex": q.latex(),
+                        "value": q.value().map_or(Value::Null, number),
+                        "error": number(q.error()),
+                        "error_kind": q.error_kind().word(),
+                        "method": q.method(),
+                    })
+                })
+                .collect();
+            let body = json!({
+                "title": s.title,
+                "symbol": s.latex_symbol,
+                "definition": s.definition,
+                "entries": entries,
+            });
+            (s.key.to_string(), body)
+        })
+        .collect();
+    root.insert("series".into(), Value::Object(series));
+    let facts: Map<String, Value> = r
+        .facts
+        .iter()
+        .map(|f| {
+            let body = json!({
+                "title": f.title,
+                "exact": exact(Some(f.sympy.clone())),
+                "latex": f.latex,
+                "text": f.text,
+                "remark": f.remark,
+            });
+            (f.key.to_string(), body)
+        })
+        .collect();
+    root.insert("facts".into(), Value::Object(facts));
     let checks: Vec<Value> = r
         .checks
         .iter()
@@ -63,19 +109,29 @@ pub(super) fn render(r: &Report) -> String {
         })
         .collect();
     root.insert("checks".into(), Value::Array(checks));
-    for t in &r.tables {
-        root.insert(t.key.into(), t.json());
-    }
-    for rec in &r.records {
-        match rec.key {
-            Some(key) => {
-                root.insert(key.into(), Value::Object(rec.json_fields()));
-            }
-            None => root.extend(rec.json_fields()),
-        }
-    }
+    let tables: Map<String, Value> = r
+        .tables
+        .iter()
+        .map(|t| (t.key.to_string(), t.json()))
+        .collect();
+    root.insert("tables".into(), Value::Object(tables));
+    let records: Map<String, Value> = r
+        .records
+        .iter()
+        .map(|rec| (rec.key.to_string(), rec.json()))
+        .collect();
+    root.insert("records".into(), Value::Object(records));
     root.insert("notes".into(), json!(r.notes));
-    serde_json::to_string_pretty(&Value::Object(root)).expect("JSON of plain values") + "\n"
+    Value::Object(root)
+}
+
+/// An `exact` string, or `null` when there is none: an empty string never stands for "no
+/// exact value" (it did in the checks' facts of two scenes).
+fn exact(s: Option<String>) -> Value {
+    match s {
+        Some(s) if !s.trim().is_empty() => Value::String(s),
+        _ => Value::Null,
+    }
 }
 
 /// JSON has no NaN or infinity: such a number is `null`.
@@ -83,4 +139,33 @@ fn number(v: f64) -> Value {
     serde_json::Number::from_f64(v)
         .map(Value::Number)
         .unwrap_or(Value::Null)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::{Quantity, Series};
+
+    #[test]
+    fn no_exact_value_is_null_never_an_empty_string() {
+        assert_eq!(exact(Some(String::new())), Value::Null);
+        assert_eq!(exact(None), Value::Null);
+        assert_eq!(exact(Some("3*pi/8".into())), json!("3*pi/8"));
+    }
+
+    #[test]
+    fn a_function_entry_has_a_null_value_not_a_missing_key() {
+        let mut r = Report::new("thin-layer", "t");
+        let f = Quantity::Expression {
+            text: "x".into(),
+            latex: "x".into(),
+            sympy: "x".into(),
+        };
+        r.series.push(Series::pressure("p", vec![f]));
+        let v = value(&r);
+        let entry = &v["series"]["pressure"]["entries"][0];
+        assert!(entry.as_object().unwrap().contains_key("value"), "{entry}");
+        assert!(entry["value"].is_null());
+        assert_eq!(v["schema"], SCHEMA);
+    }
 }

@@ -8,6 +8,7 @@ pub mod plot;
 mod table;
 mod text;
 
+pub use json::SCHEMA;
 pub use table::{Cell, Column, Record, Table};
 
 use crate::exact::csc::PiCsc;
@@ -170,6 +171,36 @@ fn digits_within(value: f64, error: f64) -> String {
 /// every parameter shown in a title or a message.
 pub fn number(v: f64) -> String {
     text::decimal(v)
+}
+
+/// A swept parameter as the JSON contract writes every range: `{"from": a, "to": b,
+/// "points": n, "spacing": "log" | "linear"}` (once `"0.01..0.9"` strings in one scene,
+/// `zeta_from`/`zeta_to` in another, `from`/`to` in a third).
+///
+/// The spacing is read off the points themselves (equal ratios: `log`; equal steps:
+/// `linear`), so that it states what was evaluated; two points are both, and read `linear`.
+pub fn range(points: &[f64]) -> serde_json::Value {
+    let (from, to) = (points[0], points[points.len() - 1]);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
+    let steps_equal = points
+        .windows(2)
+        .all(|w| close(w[1] - w[0], points[1] - points[0]));
+    let ratios_equal = points.iter().all(|&p| p > 0.0)
+        && points
+            .windows(2)
+            .all(|w| close(w[1] / w[0], points[1] / points[0]));
+    debug_assert!(steps_equal || ratios_equal, "neither spacing: {points:?}");
+    let spacing = if steps_equal || !ratios_equal {
+        "linear"
+    } else {
+        "log"
+    };
+    serde_json::json!({
+        "from": from,
+        "to": to,
+        "points": points.len(),
+        "spacing": spacing,
+    })
 }
 
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
@@ -412,6 +443,17 @@ mod tests {
         assert_eq!(digits_within(1.0 / 3.0, 1e-30), "0.33333333333333331");
         assert_eq!(digits_within(2e-20, 1e-10), "2e-20");
         assert_eq!(digits_within(0.0, 1e-10), "0");
+    }
+
+    #[test]
+    fn a_range_says_its_ends_its_points_and_its_spacing() {
+        let r = range(&[1e-3, 1e-1, 10.0]);
+        assert_eq!(
+            r,
+            serde_json::json!({"from": 1e-3, "to": 10.0, "points": 3, "spacing": "log"})
+        );
+        assert_eq!(range(&[1.0, 2.0, 3.0])["spacing"], "linear");
+        assert_eq!(range(&[-1.0, 0.0, 1.0])["spacing"], "linear");
     }
 
     #[test]

@@ -36,6 +36,12 @@ pub enum Cell {
     Count(u64),
     /// No value here (e.g. an asymptote outside its range): `null` in JSON, a dash for people.
     Absent,
+    /// A magnitude known only to be at most this (e.g. an error below the reference's own
+    /// accuracy): `{"value": null, "at_most": b}` in JSON, `≤b` for people.
+    AtMost(f64),
+    /// No number, for the reason given (`diverges`, `ε rounds to 1`): `{"value": null,
+    /// "reason": …}` in JSON, so that a numeric column never holds a string.
+    Unavailable(String),
 }
 
 impl Cell {
@@ -57,9 +63,10 @@ impl Cell {
                     e.error()
                 )
             }
-            Cell::Text(t) => t.clone(),
+            Cell::Text(t) | Cell::Unavailable(t) => t.clone(),
             Cell::Count(n) => n.to_string(),
             Cell::Absent => "—".into(),
+            Cell::AtMost(b) => format!("≤{b:e}"),
         }
     }
     pub fn latex(&self) -> String {
@@ -76,27 +83,31 @@ impl Cell {
                 latex_number(&super::digits_within(e.value(), e.error())),
                 latex_number(&format!("{:.1e}", e.error()))
             ),
-            Cell::Text(t) => format!("\\text{{{t}}}"),
+            Cell::Text(t) | Cell::Unavailable(t) => format!("\\text{{{t}}}"),
             Cell::Count(n) => n.to_string(),
             Cell::Absent => "\\text{—}".into(),
+            Cell::AtMost(b) => format!("\\le {}", latex_number(&format!("{b:e}"))),
         }
     }
-    /// The `(key, value)` pairs this cell contributes to a JSON object: an estimate adds
-    /// `"<key>_error"`, `"<key>_error_kind"` (`bound` or `estimate`) and `"<key>_method"`
-    /// beside its value.
-    pub(super) fn json(&self, key: &str) -> Vec<(String, serde_json::Value)> {
+    /// The cell in JSON: a number (or `null`), an integer count, a string in a text column,
+    /// or an object whose `value` is the number: an estimate as `{value, error, error_kind,
+    /// method}` (the same keys as a series entry), a bound as `{value: null, at_most}`, a
+    /// missing number as `{value: null, reason}`.
+    pub(super) fn json(&self) -> serde_json::Value {
         use serde_json::json;
         match self {
-            Cell::Value(v) => vec![(key.into(), json_number(*v))],
-            Cell::Estimate(e) => vec![
-                (key.into(), json_number(e.value())),
-                (format!("{key}_error"), json_number(e.error())),
-                (format!("{key}_error_kind"), json!(e.kind().word())),
-                (format!("{key}_method"), json!(e.method())),
-            ],
-            Cell::Text(t) => vec![(key.into(), json!(t))],
-            Cell::Count(n) => vec![(key.into(), json!(n))],
-            Cell::Absent => vec![(key.into(), serde_json::Value::Null)],
+            Cell::Value(v) => json_number(*v),
+            Cell::Estimate(e) => json!({
+                "value": json_number(e.value()),
+                "error": json_number(e.error()),
+                "error_kind": e.kind().word(),
+                "method": e.method(),
+            }),
+            Cell::Text(t) => json!(t),
+            Cell::Count(n) => json!(n),
+            Cell::Absent => serde_json::Value::Null,
+            Cell::AtMost(b) => json!({"value": null, "at_most": json_number(*b)}),
+            Cell::Unavailable(reason) => json!({"value": null, "reason": reason}),
         }
     }
 }
@@ -126,18 +137,27 @@ pub struct Table {
     pub rows: Vec<Vec<Cell>>,
 }
 
-/// One set of named values, e.g. the maximum of a sweep. With `key: None` the fields go to
-/// the top level of the JSON object (for results that are the whole point of a command).
+/// One set of named values, e.g. the maximum of a sweep (in JSON under `records.<key>`,
+/// like every other record: no command puts results at the top level).
 #[derive(Clone, Debug)]
 pub struct Record {
-    pub key: Option<&'static str>,
+    pub key: &'static str,
     pub title: String,
     pub fields: Vec<(Column, Cell)>,
 }
 
+/// The columns' metadata in JSON: key, heading for people, LaTeX heading.
+fn columns_json<'a>(columns: impl Iterator<Item = &'a Column>) -> serde_json::Value {
+    columns
+        .map(|c| serde_json::json!({"key": c.key, "heading": c.heading, "latex": c.latex}))
+        .collect()
+}
+
 impl Table {
+    /// `{title, columns, rows}`: every table and sweep has this one shape, each row an
+    /// object keyed by the columns' keys.
     pub(super) fn json(&self) -> serde_json::Value {
-        let rows = self
+        let rows: Vec<serde_json::Value> = self
             .rows
             .iter()
             .map(|row| {
@@ -145,12 +165,16 @@ impl Table {
                     .columns
                     .iter()
                     .zip(row)
-                    .flat_map(|(c, cell)| cell.json(c.key))
+                    .map(|(c, cell)| (c.key.to_string(), cell.json()))
                     .collect();
                 serde_json::Value::Object(object)
             })
             .collect();
-        serde_json::Value::Array(rows)
+        serde_json::json!({
+            "title": self.title,
+            "columns": columns_json(self.columns.iter()),
+            "rows": rows,
+        })
     }
     /// Columns padded to their widest cell, for a terminal.
     pub(super) fn text(&self) -> String {
@@ -265,11 +289,18 @@ impl Table {
 }
 
 impl Record {
-    pub(super) fn json_fields(&self) -> serde_json::Map<String, serde_json::Value> {
-        self.fields
+    /// `{title, columns, values}`: a table's shape with its one row as `values`.
+    pub(super) fn json(&self) -> serde_json::Value {
+        let values: serde_json::Map<String, serde_json::Value> = self
+            .fields
             .iter()
-            .flat_map(|(c, cell)| cell.json(c.key))
-            .collect()
+            .map(|(c, cell)| (c.key.to_string(), cell.json()))
+            .collect();
+        serde_json::json!({
+            "title": self.title,
+            "columns": columns_json(self.fields.iter().map(|(c, _)| c)),
+            "values": values,
+        })
     }
 }
 
@@ -278,35 +309,39 @@ mod tests {
     use super::*;
 
     #[test]
-    fn an_estimate_carries_its_error_kind_and_method_into_json() {
-        let pairs = Cell::Estimate(Estimate::estimate(0.5, 1e-9, "two grids")).json("lift");
-        assert_eq!(pairs[0].0, "lift");
-        assert_eq!(pairs[1].0, "lift_error");
-        assert_eq!(pairs[1].1, serde_json::json!(1e-9));
-        // The kind and the method travel with every estimate (they were dropped before).
+    fn an_estimate_is_one_object_with_the_keys_of_a_series_entry() {
+        let cell = Cell::Estimate(Estimate::estimate(0.5, 1e-9, "two grids")).json();
+        // Once flattened into `lift_error`, `lift_error_kind`, … beside `lift`.
         assert_eq!(
-            pairs[2],
-            ("lift_error_kind".into(), serde_json::json!("estimate"))
-        );
-        assert_eq!(
-            pairs[3],
-            ("lift_method".into(), serde_json::json!("two grids"))
+            cell,
+            serde_json::json!({"value": 0.5, "error": 1e-9, "error_kind": "estimate", "method": "two grids"})
         );
     }
 
     #[test]
     fn counts_are_integers_and_absent_values_null_in_json() {
-        assert_eq!(Cell::Count(33).json("nodes")[0].1, serde_json::json!(33));
-        assert_eq!(Cell::Absent.json("x")[0].1, serde_json::Value::Null);
+        assert_eq!(Cell::Count(33).json(), serde_json::json!(33));
+        assert_eq!(Cell::Absent.json(), serde_json::Value::Null);
         assert_eq!(Cell::Absent.text(), "—");
     }
 
     #[test]
-    fn a_non_finite_value_is_null_in_json() {
+    fn a_bound_or_a_missing_number_is_never_a_string_in_json() {
+        // Once `"≤1e-13"` and `"none"` in numeric columns.
         assert_eq!(
-            Cell::Value(f64::NAN).json("x")[0].1,
-            serde_json::Value::Null
+            Cell::AtMost(1e-13).json(),
+            serde_json::json!({"value": null, "at_most": 1e-13})
         );
+        assert_eq!(Cell::AtMost(1e-13).text(), "≤1e-13");
+        assert_eq!(
+            Cell::Unavailable("diverges".into()).json(),
+            serde_json::json!({"value": null, "reason": "diverges"})
+        );
+    }
+
+    #[test]
+    fn a_non_finite_value_is_null_in_json() {
+        assert_eq!(Cell::Value(f64::NAN).json(), serde_json::Value::Null);
     }
 
     #[test]

@@ -348,7 +348,6 @@ impl Material for ViscoelasticLayer {
         sympy: "De",
         domain: ViscoelasticLayer::DE,
         sweep_example: "1e-3..1e3",
-        range_keys: ("de_from", "de_to"),
     };
 
     fn at(de: f64) -> Result<Self, MaterialError> {

@@ -227,7 +227,7 @@ pub fn report(zeta: f64) -> Result<Report, BelowDoubleRange> {
     r.facts.push(dimensional_fact());
     r.checks = paper_checks(&l);
     r.records = vec![Record {
-        key: Some("asymptotes"),
+        key: "asymptotes",
         title: format!("The two limits at ζ = {}", crate::export::number(zeta)),
         fields: vec![
             (
@@ -280,11 +280,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
         "incompressible",
         "Bonded incompressible layer: C_i(ζ) over a range of ζ",
     );
-    r.parameters = vec![
-        ("zeta_from", serde_json::json!(points[0])),
-        ("zeta_to", serde_json::json!(points[points.len() - 1])),
-        ("points", serde_json::json!(points.len())),
-    ];
+    r.parameters = vec![("zeta", crate::export::range(points))];
     r.model = model();
     r.method = method();
     r.facts = limit_facts(&l);

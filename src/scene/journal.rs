@@ -947,7 +947,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
     }
     let col = |k: &'static str, h: &str, l: &str| Column::new(k, h, l);
     let records = vec![Record {
-        key: Some("asymptotes_here"),
+        key: "asymptotes",
         title: format!(
             "C_j at ε = {}: the exact value against the asymptotes and the paper's forms",
             eps_text(&a)
@@ -1081,10 +1081,10 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let c = class_value(cj, &u)?;
         let spectral_cell = match &num {
             Ok(n) => Cell::Estimate(n.force_x[1].clone()),
-            Err(JournalNumericError::Unresolved(_)) => Cell::Text("ε < 1e-3".into()),
-            Err(JournalNumericError::RoundsToContact(_)) => Cell::Text("ε rounds to 1".into()),
-            Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Text("1 − ε < 5e-7".into()),
-            Err(_) => Cell::Text("not settled".into()),
+            Err(JournalNumericError::Unresolved(_)) => Cell::Unavailable("ε < 1e-3".into()),
+            Err(JournalNumericError::RoundsToContact(_)) => Cell::Unavailable("ε rounds to 1".into()),
+            Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Unavailable("1 − ε < 5e-7".into()),
+            Err(_) => Cell::Unavailable("not settled".into()),
         };
         rows.push(vec![
             Cell::Value(ex),
@@ -1150,16 +1150,8 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             crate::export::number(eps_z)
         ),
         parameters: vec![
-            (
-                "eps_x",
-                serde_json::json!(format!(
-                    "{}..{}",
-                    crate::export::number(from),
-                    crate::export::number(to)
-                )),
-            ),
+            ("eps_x", crate::export::range(points)),
             ("eps_z", serde_json::json!(eps_z)),
-            ("points", serde_json::json!(points.len())),
         ],
         model: model(),
         method: method(),

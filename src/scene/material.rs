@@ -28,8 +28,6 @@ pub struct Parameter {
     pub domain: Domain,
     /// A typical range, for messages (`1e-3..1e3`).
     pub sweep_example: &'static str,
-    /// The JSON keys of a sweep's ends (`de_from`, `de_to`).
-    pub range_keys: (&'static str, &'static str),
 }
 
 impl Parameter {
@@ -321,12 +319,7 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
         M::SCENE,
         format!("{} — L₁ over a range of {}", M::TITLE, p.symbol()),
     );
-    let (from, to) = (points[0], points[points.len() - 1]);
-    r.parameters = vec![
-        (p.range_keys.0, serde_json::json!(from)),
-        (p.range_keys.1, serde_json::json!(to)),
-        ("points", serde_json::json!(points.len())),
-    ];
+    r.parameters = vec![(p.key, crate::export::range(points))];
     r.model = M::model();
     r.method = M::method();
     let first = materials.first().expect("a sweep has points");
@@ -382,7 +375,7 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
         title: format!("{}: first-order lift L₁({})", M::TITLE, p.symbol()),
         x_label: p.what().into(),
         y_label: "L₁".into(),
-        x_log: from > 0.0,
+        x_log: points[0] > 0.0,
         y_log: true,
         curves: vec![
             Curve {

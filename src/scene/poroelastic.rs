@@ -234,7 +234,7 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
     r.facts = facts(alpha, solid);
     r.checks = paper_checks();
     r.records = vec![Record {
-        key: Some("lift_coefficient"),
+        key: "lift_coefficient",
         title: format!(
             "C_p(γ) at γ = {}, and its limits",
             crate::export::number(gamma)
@@ -279,11 +279,7 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
         "poroelastic",
         "Thin poroelastic layer: C_p(γ) over a range of γ",
     );
-    r.parameters = vec![
-        ("gamma_from", serde_json::json!(points[0])),
-        ("gamma_to", serde_json::json!(points[points.len() - 1])),
-        ("points", serde_json::json!(points.len())),
-    ];
+    r.parameters = vec![("gamma", crate::export::range(points))];
     r.parameters.extend(alpha_parameters(alpha, solid));
     r.model = model();
     r.method = method();

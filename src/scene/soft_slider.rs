@@ -209,7 +209,7 @@ pub fn report(s: &SoftSlider) -> Report {
         table,
     ];
     r.records = vec![Record {
-        key: Some("third_order"),
+        key: "third_order",
         title: format!("Third order at Y = {}", crate::export::number(s.y)),
         fields: vec![
             (
@@ -250,7 +250,7 @@ pub fn report(s: &SoftSlider) -> Report {
 pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::SliderMaximum) {
     let [coarse, fine] = crate::study::slider_maximum::GRIDS;
     r.records.push(Record {
-        key: Some("maximum"),
+        key: "maximum",
         title: "Maximum of the lift (full nonlinear solve, no expansion in η)".into(),
         fields: vec![
             (

@@ -125,7 +125,7 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
     r.method = method(params);
     let m = s.mapping();
     r.records.push(Record {
-        key: None,
+        key: "solution",
         title: "Result (value ± estimated error, from the refinement study)".into(),
         fields: vec![
             (Column::new("eta", "η", "\\eta"), Cell::Value(s.softness)),

@@ -92,10 +92,8 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
         ),
     );
     r.command = "sweep";
-    r.parameters.push(("from", serde_json::json!(from)));
-    r.parameters.push(("to", serde_json::json!(to)));
-    r.parameters
-        .push(("points", serde_json::json!(points.len())));
+    let etas: Vec<f64> = points.iter().map(|p| p.softness).collect();
+    r.parameters.push(("eta", crate::export::range(&etas)));
     r.parameters
         .push(("tolerance", serde_json::json!(params.relative_tolerance)));
     r.model = super::solve::model(params.rigid_gap);
@@ -109,7 +107,7 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
             .into(),
     );
     r.tables.push(Table {
-        key: "points",
+        key: "sweep",
         title: "L(η) by the full solver".into(),
         columns: vec![
             Column::new("eta", "η", "\\eta"),
@@ -135,7 +133,7 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
         Some(st) => {
             let m = &st.maximum;
             r.records.push(Record {
-                key: Some("maximum"),
+                key: "maximum",
                 title: "Maximum of the lift".into(),
                 fields: vec![
                     (

@@ -139,7 +139,7 @@ pub fn resum_report(r: &Resummation) -> Report {
     ];
     let ds = &r.domb_sykes;
     rep.records.push(Record {
-        key: Some("singularity"),
+        key: "singularity",
         title: "Nearest singularity (Domb–Sykes)".into(),
         fields: vec![
             (
@@ -166,7 +166,7 @@ pub fn resum_report(r: &Resummation) -> Report {
     });
     let (e1, l1) = r.solver_lift[0];
     let (e2, l2) = r.solver_lift[1];
-    let none = || Cell::Text("none".into());
+    let none = || Cell::Absent;
     let rows = r
         .pade
         .iter()
@@ -241,7 +241,7 @@ pub fn resum_report(r: &Resummation) -> Report {
     });
     let sm = &r.solver_maximum;
     rep.records.push(Record {
-        key: Some("solver_maximum"),
+        key: "solver_maximum",
         title: "Maximum by the full solver (for comparison)".into(),
         fields: vec![
             (
@@ -535,9 +535,9 @@ const FLOOR: f64 = 1e-13;
 
 fn error_cell(e: Option<f64>) -> Cell {
     match e {
-        None => Cell::Text("failed".into()),
-        Some(e) if !e.is_finite() => Cell::Text("diverges".into()),
-        Some(e) if e < FLOOR => Cell::Text("≤1e-13".into()),
+        None => Cell::Unavailable("failed".into()),
+        Some(e) if !e.is_finite() => Cell::Unavailable("diverges".into()),
+        Some(e) if e < FLOOR => Cell::AtMost(FLOOR),
         Some(e) => Cell::Value(round_sig(e, 2)),
     }
 }
@@ -549,8 +549,7 @@ pub fn tradeoff_report(t: &Tradeoff) -> Report {
         "Thin compressible layer: accuracy against cost of every way to get L(η)",
     );
     r.command = "tradeoff";
-    r.parameters
-        .push(("points", serde_json::json!(t.etas.len())));
+    r.parameters.push(("eta", crate::export::range(&t.etas)));
     r.parameters
         .push(("series_orders", serde_json::json!(t.series_orders)));
     r.model = super::solve::model(RigidGap::PARABOLIC);
@@ -611,7 +610,7 @@ pub fn tradeoff_report(t: &Tradeoff) -> Report {
                     Cell::Estimate(crate::value::Estimate::estimate(c.median_us, c.spread_us.max(1e-3 * c.median_us), "median of five timed batches (error: half the interquartile range, at least 0.1 %)")),
                     match s {
                         Some(s) => Cell::Estimate(crate::value::Estimate::estimate(s.median_us, s.spread_us.max(1e-3 * s.median_us), "median of five timed batches (error: half the interquartile range, at least 0.1 %)")),
-                        None => Cell::Text("none".into()),
+                        None => Cell::Absent,
                     },
                 ]
             })
