@@ -76,7 +76,7 @@ def check_peer(k=41):
         return Fraction(s.replace("*pi", "").replace("pi", "1"))
 
     for key, peer_key in [("lift", "lift_over_pi"), ("flux_constant", "flux_constant"), ("torque", "torque_over_pi")]:
-        if [rational(e["exact"]) for e in ours[key]] != [Fraction(v) for v in peer[peer_key]]:
+        if [rational(e["exact"]) for e in ours["series"][key]["entries"]] != [Fraction(v) for v in peer[peer_key]]:
             raise SystemExit(f"the peer and asym disagree on {key}")
 
 

@@ -181,20 +181,20 @@ pub fn number(v: f64) -> String {
 /// `linear`), so that it states what was evaluated; two points are both, and read `linear`.
 pub fn range(points: &[f64]) -> serde_json::Value {
     let (from, to) = (points[0], points[points.len() - 1]);
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
-    let steps_equal = points
-        .windows(2)
-        .all(|w| close(w[1] - w[0], points[1] - points[0]));
-    let ratios_equal = points.iter().all(|&p| p > 0.0)
-        && points
-            .windows(2)
-            .all(|w| close(w[1] / w[0], points[1] / points[0]));
-    debug_assert!(steps_equal || ratios_equal, "neither spacing: {points:?}");
-    let spacing = if steps_equal || !ratios_equal {
-        "linear"
-    } else {
-        "log"
+    // Steps compared with the whole span, so that rounding (even of a subnormal end such as
+    // 1e-320, with a few bits of precision) never hides the spacing.
+    let even = |xs: &[f64]| {
+        let span = (xs[xs.len() - 1] - xs[0]).abs();
+        let step = (xs[xs.len() - 1] - xs[0]) / (xs.len() - 1) as f64;
+        xs.windows(2)
+            .all(|w| (w[1] - w[0] - step).abs() <= 1e-6 * span)
     };
+    let logs: Vec<f64> = points.iter().map(|p| p.ln()).collect();
+    let log = points.len() > 2
+        && points.iter().all(|&p| p > 0.0)
+        && !even(points)
+        && even(&logs);
+    let spacing = if log { "log" } else { "linear" };
     serde_json::json!({
         "from": from,
         "to": to,
@@ -275,6 +275,7 @@ pub struct Report {
     /// Scene name as on the command line (`thin-layer`).
     pub scene: &'static str,
     pub title: String,
+    /// The inputs, each a JSON number, flag or word, or a swept range made by [`range`].
     pub parameters: Vec<(&'static str, serde_json::Value)>,
     /// The model, as display equations (LaTeX) with a plain-text twin.
     pub model: Vec<(String, String)>,
@@ -454,6 +455,13 @@ mod tests {
         );
         assert_eq!(range(&[1.0, 2.0, 3.0])["spacing"], "linear");
         assert_eq!(range(&[-1.0, 0.0, 1.0])["spacing"], "linear");
+        // A subnormal end holds a few bits: its ratio to the next point is far from the
+        // others', its logarithm is not.
+        let (a, b) = (1e-320f64.ln(), 0.0);
+        let tiny: Vec<f64> = (0..5)
+            .map(|i| if i == 0 { 1e-320 } else { (a + (b - a) * i as f64 / 4.0).exp() })
+            .collect();
+        assert_eq!(range(&tiny)["spacing"], "log");
     }
 
     #[test]

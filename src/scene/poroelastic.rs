@@ -243,7 +243,7 @@ pub fn report(gamma: f64, alpha: f64, solid: f64) -> Report {
             (
                 // Proved for the small-β expansion, estimated for the quadrature: the kind
                 // travels with the estimate.
-                Column::new("value", "C_p(γ)", "C_p(\\gamma)"),
+                Column::new("C_p", "C_p(γ)", "C_p(\\gamma)"),
                 Cell::Estimate(c),
             ),
             (

@@ -78,7 +78,7 @@ fn output_file_is_written_whole() {
     );
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    assert_eq!(v["lift"][1]["exact"], "3*pi/8");
+    assert_eq!(v["series"]["lift"]["entries"][1]["exact"], "3*pi/8");
     // No temporary file is left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     // A directory that does not exist: bad input, exit 2, no panic.
@@ -105,7 +105,7 @@ fn json_contract() {
     assert_eq!(v["scene"], "thin-layer");
     assert_eq!(v["parameters"]["orders"], 4);
     for key in ["lift", "pressure", "flux_constant", "torque"] {
-        let a = v[key].as_array().unwrap();
+        let a = v["series"][key]["entries"].as_array().unwrap();
         assert_eq!(
             a.len(),
             5,
@@ -115,11 +115,16 @@ fn json_contract() {
             assert_eq!(e["order"], k);
             assert!(e["exact"].is_string() && e["latex"].is_string());
             assert_eq!(e["error"], 0.0);
-            assert_eq!(e.get("value").is_some(), key != "pressure", "{key}");
+            // A function of x has a null value, never a missing key.
+            assert_eq!(e["value"].is_number(), key != "pressure", "{key}");
+            assert!(e["value"].is_number() || e["value"].is_null(), "{key}");
         }
     }
-    assert_eq!(v["lift"][2]["exact"], "0");
-    assert_eq!(v["lift"][3]["value"], -3.502078138742919);
+    assert_eq!(v["series"]["lift"]["entries"][2]["exact"], "0");
+    assert_eq!(
+        v["series"]["lift"]["entries"][3]["value"],
+        -3.502078138742919
+    );
 }
 
 /// `--lift-only` (the multimodular engine) prints the same lift, load and torque entries as
@@ -135,12 +140,16 @@ fn lift_only_agrees_with_the_full_series_in_json() {
     };
     let (full, lift) = (json(&[]), json(&["--lift-only"]));
     for key in ["lift", "flux_constant", "torque"] {
-        assert_eq!(full[key], lift[key], "{key}");
-        assert_eq!(lift[key].as_array().unwrap().len(), 14, "{key}");
+        let entries = |v: &serde_json::Value| v["series"][key]["entries"].clone();
+        assert_eq!(entries(&full), entries(&lift), "{key}");
+        assert_eq!(entries(&lift).as_array().unwrap().len(), 14, "{key}");
     }
-    assert!(lift.get("pressure").is_none());
+    assert!(lift["series"].get("pressure").is_none());
     assert_eq!(lift["parameters"]["lift_only"], serde_json::json!(true));
-    assert_eq!(full["dimensional_lift"], lift["dimensional_lift"]);
+    assert_eq!(
+        full["facts"]["dimensional_lift"],
+        lift["facts"]["dimensional_lift"]
+    );
     let bad = asym(&["derive", "thin-layer", "--lift-only", "--orders", "151"]);
     assert_eq!(bad.status.code(), Some(2));
 }

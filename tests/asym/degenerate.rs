@@ -330,7 +330,7 @@ fn json_contract_for_n_and_general() {
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(v["scene"], "degenerate");
         for key in ["lift", "pressure", "flux_constant", "torque"] {
-            let a = v[key]
+            let a = v["series"][key]["entries"]
                 .as_array()
                 .unwrap_or_else(|| panic!("{key} for --n {arg}"));
             for (k, e) in a.iter().enumerate() {
@@ -339,14 +339,14 @@ fn json_contract_for_n_and_general() {
             }
         }
         // L₁ is exact in both; numeric entries have "exact": null and a method.
-        assert!(v["lift"][1]["exact"].as_str().unwrap().contains("pi"));
+        assert!(v["series"]["lift"]["entries"][1]["exact"].as_str().unwrap().contains("pi"));
         if arg == "4" {
-            assert!(v["lift"][3]["exact"].is_null());
-            assert!(v["lift"][3]["method"]
+            assert!(v["series"]["lift"]["entries"][3]["exact"].is_null());
+            assert!(v["series"]["lift"]["entries"][3]["method"]
                 .as_str()
                 .unwrap()
                 .contains("spectral"));
-            assert!(v["lift"][3]["error"].as_f64().unwrap() > 0.0);
+            assert!(v["series"]["lift"]["entries"][3]["error"].as_f64().unwrap() > 0.0);
         }
     }
 }

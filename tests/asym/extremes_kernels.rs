@@ -335,7 +335,7 @@ fn poroelastic_gamma_near_zero_is_finite_and_right() {
         let out = asym(&["derive", "poroelastic", "--gamma", g, "--format", "json"]);
         assert_eq!(out.status.code(), Some(0), "γ = {g}");
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        let l1 = &v["lift"][1];
+        let l1 = &v["series"]["lift"]["entries"][1];
         let (value, error) = (l1["value"].as_f64(), l1["error"].as_f64());
         let (value, error) = (value.expect("a number"), error.expect("a number"));
         let (r, re) = poroelastic_reference(g.parse().unwrap());
@@ -385,8 +385,8 @@ fn poroelastic_alpha_near_one_scales_by_the_exact_solid_fraction() {
         ]);
         assert_eq!(out.status.code(), Some(0), "α = {alpha}");
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        let l1 = v["lift"][1]["value"].as_f64().unwrap();
-        let err = v["lift"][1]["error"].as_f64().unwrap();
+        let l1 = v["series"]["lift"]["entries"][1]["value"].as_f64().unwrap();
+        let err = v["series"]["lift"]["entries"][1]["error"].as_f64().unwrap();
         assert!(
             (l1 - solid * c).abs() <= err,
             "α = {alpha}: {l1:e} ± {err:e}"

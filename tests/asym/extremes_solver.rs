@@ -322,10 +322,21 @@ fn json(args: &[&str]) -> serde_json::Value {
     crate::asym_json(args)
 }
 
+/// The number `key` of a record's values or a table's row: a plain number, or an estimate's
+/// value; `<key>_error` is the estimate's error.
 fn f(v: &serde_json::Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
+    let x = match key.strip_suffix("_error") {
+        Some(base) => &v[base]["error"],
+        None if v[key].is_object() => &v[key]["value"],
+        None => &v[key],
+    };
+    x.as_f64()
         .unwrap_or_else(|| panic!("{key} is not a number in {v}"))
+}
+
+/// The result of `asym solve`, a record like every other.
+fn solution(v: &serde_json::Value) -> &serde_json::Value {
+    &v["records"]["solution"]["values"]
 }
 
 /// Item 1: the lift at tiny η was −1.99e-59 ± 1.2e-73 (η = 1e-60), and wrong by 5e-11 …
@@ -336,7 +347,7 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
         let v = json(&["solve", "thin-layer", "--eta", eta, "--format", "json"]);
         let e: f64 = eta.parse().unwrap();
         let (truth, err) = series_reference(e);
-        let (value, stated) = (f(&v, "lift"), f(&v, "lift_error"));
+        let (value, stated) = (f(solution(&v), "lift"), f(solution(&v), "lift_error"));
         assert!(
             (value - truth).abs() <= stated + err,
             "η = {eta}: L = {value:e} ± {stated:e}, truth {truth:e}"
@@ -356,7 +367,7 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
         "--format",
         "json",
     ]);
-    let rows = v["points"].as_array().expect("points table");
+    let rows = v["tables"]["sweep"]["rows"].as_array().expect("sweep table");
     assert_eq!(rows.len(), 5);
     for row in rows {
         let eta = f(row, "eta");
@@ -390,7 +401,7 @@ fn item1_degenerate_tiny_softness_gives_the_first_order_lift() {
         ]);
         let e: f64 = eta.parse().unwrap();
         let (l1, ..) = degenerate_coefficients(3);
-        let (value, stated) = (f(&v, "lift"), f(&v, "lift_error"));
+        let (value, stated) = (f(solution(&v), "lift"), f(solution(&v), "lift_error"));
         let truth = l1 * e;
         assert!(
             (value - truth).abs() <= stated + 4.0 * f64::EPSILON * truth + f64::from_bits(1),
@@ -450,10 +461,10 @@ fn item9_sweep_around_the_maximum_keeps_the_table_and_finds_it() {
             "json",
         ]);
         assert_eq!(
-            v["points"].as_array().unwrap().len(),
+            v["tables"]["sweep"]["rows"].as_array().unwrap().len(),
             points.parse::<usize>().unwrap()
         );
-        let m = &v["maximum"];
+        let m = &v["records"]["maximum"]["values"];
         let (lo, hi) = range.split_once("..").unwrap();
         let eta_max = f(m, "eta");
         assert!(

@@ -380,7 +380,7 @@ fn journal_json_contract() {
         let v = json(&["--eps-x", &e.to_string()]);
         assert_eq!(v["scene"], "journal");
         assert_eq!(v["parameters"]["eps_x"], e);
-        let lift = v["lift"].as_array().unwrap();
+        let lift = v["series"]["lift"]["entries"].as_array().unwrap();
         assert_eq!(lift.len(), 4);
         // Order 1: exact, with an exact SymPy expression and its value.
         assert_eq!(lift[1]["error"], 0.0);
@@ -393,14 +393,15 @@ fn journal_json_contract() {
         let n = solve(e, 0.0, &JournalParams::default()).unwrap();
         assert!((l3 - n.force_x[3].value()).abs() <= n.force_x[3].error() + 1e-12 * l3.abs());
         for key in ["force_x", "force_z", "flux_constant"] {
-            assert_eq!(v[key].as_array().unwrap().len(), 4, "{key}");
+            let entries = v["series"][key]["entries"].as_array().unwrap();
+            assert_eq!(entries.len(), 4, "{key}");
         }
-        assert_eq!(v["force_x"][1]["value"], lift[1]["value"]);
-        let fz = v["force_z"][0]["value"].as_f64().unwrap();
+        assert_eq!(v["series"]["force_x"]["entries"][1]["value"], lift[1]["value"]);
+        let fz = v["series"]["force_z"]["entries"][0]["value"].as_f64().unwrap();
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
-        assert_eq!(v["force_z"][1]["value"], 0.0);
+        assert_eq!(v["series"]["force_z"]["entries"][1]["value"], 0.0);
         for key in ["closed_forms", "asymptotes", "dimensional_force"] {
-            assert!(v[key]["text"].is_string(), "{key}");
+            assert!(v["facts"][key]["text"].is_string(), "{key}");
         }
         // The paper's L_z = 1 at εx = 0.053, as data: our root, and a verdict from it.
         let lz = v["checks"]
@@ -411,7 +412,7 @@ fn journal_json_contract() {
             .expect("the L_z = 1 check");
         assert!((lz["ours"].as_f64().unwrap() - 0.05305148996218705).abs() < 1e-16);
         assert_eq!(lz["verdict"], "agrees");
-        assert!(v["asymptotes_here"]["paper_contact"].is_number());
+        assert!(v["records"]["asymptotes"]["values"]["paper_contact"].is_number());
     }
 }
 
@@ -427,8 +428,9 @@ fn journal_sweep_json_and_plot() {
         "--plot",
         svg.to_str().unwrap(),
     ]);
-    let rows = v["sweep"].as_array().unwrap();
+    let rows = v["tables"]["sweep"]["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 7);
+    assert_eq!(v["parameters"]["eps_x"]["spacing"], "log");
     let j = bearing();
     // Log spacing over three decades, both ends included.
     assert_eq!(rows[0]["eps_x"], 0.001);
@@ -436,8 +438,8 @@ fn journal_sweep_json_and_plot() {
     for r in rows {
         let e = r["eps"].as_f64().unwrap();
         let exact = r["lift"].as_f64().unwrap();
-        let spec = r["lift_spectral"].as_f64().unwrap();
-        let bound = r["lift_spectral_error"].as_f64().unwrap();
+        let spec = r["lift_spectral"]["value"].as_f64().unwrap();
+        let bound = r["lift_spectral"]["error"].as_f64().unwrap();
         assert!((exact - j.lift_coefficient().eval(e)).abs() <= 1e-14 * exact);
         assert!((spec - exact).abs() <= bound + 1e-13 * exact, "ε = {e}");
     }
@@ -596,21 +598,21 @@ fn higher_order_closed_forms_against_series_and_numerics() {
 fn journal_concentric_and_vertical_eccentricity() {
     let v = json(&["--eps-x", "0"]);
     for key in ["lift", "force_x", "force_z"] {
-        for e in v[key].as_array().unwrap() {
+        for e in v["series"][key]["entries"].as_array().unwrap() {
             assert_eq!(e["value"], 0.0, "{key} order {}", e["order"]);
         }
     }
-    assert_eq!(v["flux_constant"][0]["value"], 6.0);
+    assert_eq!(v["series"]["flux_constant"]["entries"][0]["value"], 6.0);
     let j = bearing();
     let v = json(&["--eps-x", "0", "--eps-z", "-0.3"]);
     let fs = j.sommerfeld_force().eval(0.3);
     let cj = j.lift_coefficient().eval(0.3);
     // φ = −90°: F_x = −F_t sin φ = F_t, F_z = F_r sin φ = −F_r.
     let close = |a: &serde_json::Value, b: f64| (a.as_f64().unwrap() - b).abs() <= 1e-13 * b.abs();
-    assert!(close(&v["force_x"][0]["value"], fs));
-    assert!(close(&v["force_z"][1]["value"], -cj));
-    assert_eq!(v["force_x"][1]["value"], 0.0);
-    assert_eq!(v["force_z"][0]["value"], 0.0);
+    assert!(close(&v["series"]["force_x"]["entries"][0]["value"], fs));
+    assert!(close(&v["series"]["force_z"]["entries"][1]["value"], -cj));
+    assert_eq!(v["series"]["force_x"]["entries"][1]["value"], 0.0);
+    assert_eq!(v["series"]["force_z"]["entries"][0]["value"], 0.0);
 }
 
 /// Within ~1e-7 of contact the spectral check cannot settle; the exact results are still
@@ -618,11 +620,11 @@ fn journal_concentric_and_vertical_eccentricity() {
 #[test]
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
-    assert!(v["spectral_check"]["text"]
+    assert!(v["facts"]["spectral_check"]["text"]
         .as_str()
         .unwrap()
         .contains("not available"));
-    let c = v["lift"][1]["value"].as_f64().unwrap();
+    let c = v["series"]["lift"]["entries"][1]["value"].as_f64().unwrap();
     // The report evaluates at the decimal 0.9999999 exactly; the f64 nearest to it differs by
     // up to 1.1e-16, i.e. up to 1.1e-9 relative in 1 − ε, amplified 7/2-fold by (1 − ε²)^(−7/2).
     assert!((c - bearing().lift_coefficient().eval(0.9999999)).abs() <= 5e-9 * c);

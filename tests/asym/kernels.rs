@@ -724,12 +724,12 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
     ]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let l1 = &v["lift"][1];
+    let l1 = &v["series"]["lift"]["entries"][1];
     assert!(l1["exact"].is_null());
     let direct = IncompressibleLayer::new(1.0).unwrap().lift_coefficient();
     assert_eq!(l1["value"].as_f64().unwrap(), direct.value());
     assert!(l1["error"].as_f64().unwrap() > 0.0 && l1["error"].as_f64().unwrap() < 1e-12);
-    assert_eq!(v["lift"][0]["error"].as_f64(), Some(0.0));
+    assert_eq!(v["series"]["lift"]["entries"][0]["error"].as_f64(), Some(0.0));
 
     let out = asym(&[
         "derive",
@@ -745,15 +745,15 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
     ]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let rows = v["sweep"].as_array().unwrap();
+    let rows = v["tables"]["sweep"]["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
     assert_eq!(rows[0]["gamma"].as_f64(), Some(1e-4));
     assert_eq!(rows[4]["gamma"].as_f64(), Some(1e4));
     for r in rows {
         let (c, e, l) = (
-            r["C_p"].as_f64().unwrap(),
-            r["C_p_error"].as_f64().unwrap(),
-            r["lift"].as_f64().unwrap(),
+            r["C_p"]["value"].as_f64().unwrap(),
+            r["C_p"]["error"].as_f64().unwrap(),
+            r["lift"]["value"].as_f64().unwrap(),
         );
         assert!(e > 0.0 && e < 1e-12 * c.max(1.0));
         assert!((l - 0.5 * c).abs() < 1e-15);
@@ -761,10 +761,10 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
 
     let out = asym(&["derive", "soft-slider", "--format", "json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["lift"][1]["exact"].as_str(), Some("3*pi**2/8"));
-    let l3 = &v["lift"][3];
+    assert_eq!(v["series"]["lift"]["entries"][1]["exact"].as_str(), Some("3*pi**2/8"));
+    let l3 = &v["series"]["lift"]["entries"][3];
     assert!(l3["exact"].is_null() && l3["error"].as_f64().unwrap() > 0.0);
-    let slope = v["third_order"]["log_y_slope"].as_f64().unwrap();
+    let slope = v["records"]["third_order"]["values"]["log_y_slope"].as_f64().unwrap();
     assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-13);
 }
 
@@ -965,12 +965,18 @@ fn soft_slider_maximum_by_full_solves() {
     let out = asym(&["derive", "soft-slider", "--maximum", "--format", "json"]);
     assert_eq!(out.status.code(), Some(0));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let m = &v["maximum"];
-    let (eta, err) = (m["eta"].as_f64().unwrap(), m["eta_error"].as_f64().unwrap());
+    let m = &v["records"]["maximum"]["values"];
+    let (eta, err) = (
+        m["eta"]["value"].as_f64().unwrap(),
+        m["eta"]["error"].as_f64().unwrap(),
+    );
     assert!((0.2527..0.2529).contains(&eta), "{m}");
     assert!(err > 0.0 && err < 1e-4, "{m}");
-    assert!(m["curvature"].as_f64().unwrap() < 0.0, "a maximum: {m}");
-    let lift = m["lift"].as_f64().unwrap();
+    assert!(
+        m["curvature"]["value"].as_f64().unwrap() < 0.0,
+        "a maximum: {m}"
+    );
+    let lift = m["lift"]["value"].as_f64().unwrap();
     assert!((0.2585..0.2586).contains(&lift), "{m}");
     // The paper's η_max = 0.25 as data, the verdict computed from our estimate.
     let check = v["checks"]

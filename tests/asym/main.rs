@@ -11,6 +11,7 @@ mod gap_function;
 mod grid_series;
 mod independent;
 mod journal;
+mod json_contract;
 mod kernels;
 mod latex_documents;
 mod modular_lift;

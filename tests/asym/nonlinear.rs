@@ -548,14 +548,17 @@ fn json(args: &[&str]) -> serde_json::Value {
 #[test]
 fn solve_json_contract() {
     let v = json(&["solve", "thin-layer", "--eta", "2", "--format", "json"]);
-    assert_eq!(v["eta"], 2.0);
-    let lift = v["lift"].as_f64().unwrap();
+    // The result is a record like every other, not keys at the top level.
+    let r = &v["records"]["solution"]["values"];
+    assert_eq!(r["eta"], 2.0);
+    let lift = r["lift"]["value"].as_f64().unwrap();
     assert!((lift - 0.518826613112).abs() < 1e-11);
-    assert!(v["error"].as_f64().unwrap() < 1e-10 * lift);
-    assert!(v["flux_constant"].as_f64().unwrap() > 8.0);
-    assert!(v["minimum_gap"].as_f64().unwrap() > 1.0);
-    assert!(v["minimum_gap_position"].as_f64().unwrap() < 0.0);
-    assert!(v["levels"].as_array().unwrap().len() >= 3);
+    assert!(r["error"].as_f64().unwrap() < 1e-10 * lift);
+    assert!(r["flux_constant"]["value"].as_f64().unwrap() > 8.0);
+    assert!(r["minimum_gap"]["value"].as_f64().unwrap() > 1.0);
+    assert!(r["minimum_gap_position"]["value"].as_f64().unwrap() < 0.0);
+    assert!(v["tables"]["levels"]["rows"].as_array().unwrap().len() >= 3);
+    assert!(v.get("lift").is_none());
     let d = json(&[
         "solve",
         "degenerate",
@@ -567,7 +570,8 @@ fn solve_json_contract() {
         "json",
     ]);
     assert_eq!(d["parameters"]["n"], 2);
-    assert!((d["lift"].as_f64().unwrap() - 0.3058314621748).abs() < 1e-11);
+    let lift = &d["records"]["solution"]["values"]["lift"]["value"];
+    assert!((lift.as_f64().unwrap() - 0.3058314621748).abs() < 1e-11);
 }
 
 #[test]
@@ -586,13 +590,20 @@ fn sweep_json_contract_and_plot() {
         "--format",
         "json",
     ]);
-    let points = v["points"].as_array().unwrap();
+    // The sweep is `tables.sweep`, as in every scene (it was `points` here, `sweep` there).
+    let points = v["tables"]["sweep"]["rows"].as_array().unwrap();
     assert_eq!(points.len(), 9);
     assert_eq!(points[0]["eta"], 0.01);
-    assert!(points.iter().all(|p| p["lift"].as_f64().unwrap() > 0.0));
-    let m = &v["maximum"];
-    assert!((m["eta"].as_f64().unwrap() - 2.0537378259).abs() < 1e-9);
-    assert!((m["lift"].as_f64().unwrap() - 0.518866379).abs() < 1e-9);
+    assert!(points
+        .iter()
+        .all(|p| p["lift"]["value"].as_f64().unwrap() > 0.0));
+    assert_eq!(
+        v["parameters"]["eta"],
+        serde_json::json!({"from": 0.01, "to": 10.0, "points": 9, "spacing": "log"})
+    );
+    let m = &v["records"]["maximum"]["values"];
+    assert!((m["eta"]["value"].as_f64().unwrap() - 2.0537378259).abs() < 1e-9);
+    assert!((m["lift"]["value"].as_f64().unwrap() - 0.518866379).abs() < 1e-9);
     assert!(m["error"].as_f64().unwrap() < 1e-9);
     // The paper's 2.06 is a check whose verdict follows from our η_max (2.0537…): it differs
     // at the paper's two decimals; nothing is typed as "the correct rounding".
@@ -617,7 +628,7 @@ fn sweep_json_contract_and_plot() {
         "--format",
         "json",
     ]);
-    assert!(v.get("maximum").is_none());
+    assert!(v["records"].get("maximum").is_none());
     assert!(v["notes"].to_string().contains("no maximum in"));
 }
 

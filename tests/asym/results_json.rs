@@ -48,40 +48,31 @@ fn is_kind(v: &Value) -> bool {
     v == "bound" || v == "estimate"
 }
 
-/// Every entry of a coefficient series (an object with `order`) and every estimate cell
-/// (`<key>` with `<key>_error`) of `v`, recursively, carries the same keys.
+/// Every entry of a coefficient series (an object with `order`) and every estimate (an
+/// object with `error_kind`: a table cell or a check) of `v`, recursively, carries the same
+/// keys.
 fn numeric_entries_are_complete(v: &Value, path: &str, entries: &mut usize) {
     match v {
         Value::Object(o) => {
             if o.contains_key("order") {
                 *entries += 1;
-                for key in ["error", "error_kind", "method", "exact", "latex"] {
+                for key in ["value", "error", "error_kind", "method", "exact", "latex"] {
                     assert!(o.contains_key(key), "{path}: no `{key}` in {v}");
                 }
-                assert!(is_kind(&o["error_kind"]), "{path}: {v}");
-                assert!(o["method"].is_string(), "{path}: {v}");
-                // A number has a value; a function of x has none, and is exact.
-                match o.get("value") {
-                    Some(x) => assert!(x.is_number(), "{path}: {v}"),
-                    None => assert!(o["exact"].is_string(), "{path}: {v}"),
+                // A number has a value; a function (of x, or of n) has `null`, and is exact.
+                let value = &o["value"];
+                assert!(value.is_number() || value.is_null(), "{path}: {v}");
+                if value.is_null() {
+                    assert!(o["exact"].is_string(), "{path}: {v}");
                 }
             }
+            if o.contains_key("error_kind") {
+                *entries += 1;
+                assert!(is_kind(&o["error_kind"]), "{path}: {v}");
+                assert!(o.get("method").is_some_and(Value::is_string), "{path}: no method in {v}");
+                assert!(o.get("error").is_some_and(Value::is_number), "{path}: no error in {v}");
+            }
             for (k, x) in o {
-                if let Some(base) = k.strip_suffix("_error") {
-                    if o.contains_key(base) {
-                        *entries += 1;
-                        let kind = o.get(&format!("{base}_error_kind"));
-                        assert!(
-                            kind.is_some_and(is_kind),
-                            "{path}.{base}: no error kind in {v}"
-                        );
-                        let method = o.get(&format!("{base}_method"));
-                        assert!(
-                            method.is_some_and(Value::is_string),
-                            "{path}.{base}: no method in {v}"
-                        );
-                    }
-                }
                 numeric_entries_are_complete(x, &format!("{path}.{k}"), entries);
             }
         }
@@ -161,15 +152,15 @@ fn paper_comparisons_are_checks_with_computed_verdicts() {
     let journal = json(&["derive", "journal", "--eps-x", "0.5"]);
     // Orders 2–3 are exact closed forms derived by interpolation with a proved degree bound,
     // and say how; orders 0–1 are exact.
-    assert_eq!(journal["lift"][1]["method"], "exact");
+    assert_eq!(journal["series"]["lift"]["entries"][1]["method"], "exact");
     for (key, k) in [("lift", 3), ("force_z", 2), ("flux_constant", 2)] {
-        let method = journal[key][k]["method"].as_str().unwrap();
+        let method = journal["series"][key]["entries"][k]["method"].as_str().unwrap();
         assert!(
             method.contains("interpolation") && method.contains("proved degree bound"),
             "{method}"
         );
     }
-    let forms = &journal["higher_order_closed_forms"]["remark"];
+    let forms = &journal["facts"]["higher_order_closed_forms"]["remark"];
     let bounds = asym::perturb::journal::HigherOrders::derive()
         .unwrap()
         .degree_bounds;

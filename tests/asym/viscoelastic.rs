@@ -80,8 +80,8 @@ fn lift_at_de_zero_is_three_pi_over_eight_exactly() {
     assert!(l.error() <= f64::EPSILON * l.value());
     // The report carries it exactly.
     let j = crate::asym_json(&["derive", "viscoelastic", "--de", "0", "--format", "json"]);
-    assert_eq!(j["lift"][1]["exact"], "3*pi/8");
-    assert_eq!(j["lift"][1]["error"], 0.0);
+    assert_eq!(j["series"]["lift"]["entries"][1]["exact"], "3*pi/8");
+    assert_eq!(j["series"]["lift"]["entries"][1]["error"], 0.0);
     // And De → 0 approaches it continuously, within the stated errors.
     for de in [5e-324, 1e-300, 1e-100, 1e-20] {
         let l = layer(de).lift();
@@ -382,23 +382,23 @@ fn json_lift_entry_of_order_one_holds_l1() {
     let j = crate::asym_json(&["derive", "viscoelastic", "--de", "0.5", "--format", "json"]);
     assert_eq!(j["scene"], "viscoelastic");
     assert_eq!(j["parameters"]["de"], 0.5);
-    let l1 = &j["lift"][1];
+    let l1 = &j["series"]["lift"]["entries"][1];
     assert_eq!(l1["order"], 1);
     let truth = 0.524_900_719_847_450_2; // mpmath, 0.524900719847450229766381265199
     let (v, e) = (l1["value"].as_f64().unwrap(), l1["error"].as_f64().unwrap());
     assert!((v - truth).abs() <= e && e < 1e-12, "{l1}");
-    assert_eq!(j["lift"][0]["exact"], "0");
+    assert_eq!(j["series"]["lift"]["entries"][0]["exact"], "0");
     // The laws are exact expressions in SymPy syntax.
-    assert!(j["small_de"]["exact"]
+    assert!(j["facts"]["small_de"]["exact"]
         .as_str()
         .unwrap()
         .starts_with("3*pi/8 - 45*pi/16*De**(2)"));
-    assert!(j["large_de"]["exact"]
+    assert!(j["facts"]["large_de"]["exact"]
         .as_str()
         .unwrap()
         .contains("(EulerGamma + log(2/De))"));
     // Every route agrees.
-    for row in j["routes"].as_array().unwrap() {
+    for row in j["tables"]["routes"]["rows"].as_array().unwrap() {
         assert_eq!(row["agrees"], "yes", "{row}");
     }
 }
@@ -420,21 +420,24 @@ fn sweep_table_and_plot() {
         "--format",
         "json",
     ]);
-    let rows = j["sweep"].as_array().unwrap();
+    let rows = j["tables"]["sweep"]["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 7);
     for row in rows {
         let de = row["de"].as_f64().unwrap();
         let (v, e) = (
-            row["lift"].as_f64().unwrap(),
-            row["lift_error"].as_f64().unwrap(),
+            row["lift"]["value"].as_f64().unwrap(),
+            row["lift"]["error"].as_f64().unwrap(),
         );
         let (truth, terr) = reference(de);
         assert!((v - truth).abs() <= e + terr, "{row}");
     }
     // The small-De series is shown at the small end, the law at the large end.
-    assert!(rows[0]["small"].is_number() && rows[0]["large"].is_null());
-    assert!(rows[6]["large"].is_number() && rows[6]["small"].is_null());
-    assert_eq!(j["parameters"]["de_from"], 1e-3);
+    assert!(rows[0]["small"]["value"].is_number() && rows[0]["large"].is_null());
+    assert!(rows[6]["large"]["value"].is_number() && rows[6]["small"].is_null());
+    assert_eq!(
+        j["parameters"]["de"],
+        serde_json::json!({"from": 1e-3, "to": 1e3, "points": 7, "spacing": "log"})
+    );
     let plot = std::fs::read_to_string(&svg).unwrap();
     assert!(plot.starts_with("<svg") && plot.contains("large-De law"));
     std::fs::remove_dir_all(&dir).ok();
