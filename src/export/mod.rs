@@ -360,6 +360,23 @@ impl Report {
             Format::Json => json::render(self),
         }
     }
+    /// The parameters for people, as the headers of the text and markdown name them:
+    /// `eta = 2.0`, a range as `zeta = 0.001..1000 (5 points, log spacing)`.
+    pub fn parameters_text(&self) -> String {
+        self.parameters
+            .iter()
+            .map(|(k, v)| match (v.get("from"), v.get("to"), v.get("points")) {
+                (Some(from), Some(to), Some(points)) => format!(
+                    "{k} = {}..{} ({points} points, {} spacing)",
+                    number(from.as_f64().unwrap_or(f64::NAN)),
+                    number(to.as_f64().unwrap_or(f64::NAN)),
+                    v["spacing"].as_str().unwrap_or("unknown")
+                ),
+                _ => format!("{k} = {v}"),
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
     pub fn series(&self, key: &str) -> Option<&Series> {
         self.series.iter().find(|s| s.key == key)
     }
@@ -462,6 +479,16 @@ mod tests {
             .map(|i| if i == 0 { 1e-320 } else { (a + (b - a) * i as f64 / 4.0).exp() })
             .collect();
         assert_eq!(range(&tiny)["spacing"], "log");
+    }
+
+    #[test]
+    fn a_range_reads_as_its_ends_for_people() {
+        let mut r = Report::new("incompressible", "t");
+        r.parameters = vec![("zeta", range(&[1e-3, 1.0, 1e3])), ("n", 3.into())];
+        assert_eq!(
+            r.parameters_text(),
+            "zeta = 0.001..1000 (3 points, log spacing), n = 3"
+        );
     }
 
     #[test]

@@ -9,12 +9,7 @@ pub(super) fn render(r: &Report) -> String {
     for (_, text) in &r.model {
         let _ = writeln!(o, "  {text}");
     }
-    let params: Vec<String> = r
-        .parameters
-        .iter()
-        .map(|(k, v)| format!("{k} = {v}"))
-        .collect();
-    let _ = writeln!(o, "  ({})", params.join(", "));
+    let _ = writeln!(o, "  ({})", r.parameters_text());
     for s in &r.series {
         let _ = writeln!(o, "\n{}", s.title);
         let width = s

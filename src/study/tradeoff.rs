@@ -166,7 +166,10 @@ pub fn resum_report(r: &Resummation) -> Report {
     });
     let (e1, l1) = r.solver_lift[0];
     let (e2, l2) = r.solver_lift[1];
-    let none = || Cell::Absent;
+    // No maximum of the approximant in 0.5 ≤ η ≤ 20: a number that does not exist, said so
+    // in words for people and as `{"value": null, "reason": …}` in JSON (once "none" as a
+    // number's string).
+    let none = || Cell::Unavailable("no maximum".into());
     let rows = r
         .pade
         .iter()

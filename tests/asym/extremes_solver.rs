@@ -502,7 +502,7 @@ fn item10_degenerate_contacts_reach_the_documented_softness() {
             "--format",
             "json",
         ]);
-        let (value, stated) = (f(&v, "lift"), f(&v, "lift_error"));
+        let (value, stated) = (f(solution(&v), "lift"), f(solution(&v), "lift_error"));
         assert!(
             value > 0.0 && stated <= 1e-10 * value,
             "n = {n}, η = {eta}: {value} ± {stated}"
