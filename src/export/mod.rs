@@ -190,10 +190,7 @@ pub fn range(points: &[f64]) -> serde_json::Value {
             .all(|w| (w[1] - w[0] - step).abs() <= 1e-6 * span)
     };
     let logs: Vec<f64> = points.iter().map(|p| p.ln()).collect();
-    let log = points.len() > 2
-        && points.iter().all(|&p| p > 0.0)
-        && !even(points)
-        && even(&logs);
+    let log = points.len() > 2 && points.iter().all(|&p| p > 0.0) && !even(points) && even(&logs);
     let spacing = if log { "log" } else { "linear" };
     serde_json::json!({
         "from": from,
@@ -365,15 +362,17 @@ impl Report {
     pub fn parameters_text(&self) -> String {
         self.parameters
             .iter()
-            .map(|(k, v)| match (v.get("from"), v.get("to"), v.get("points")) {
-                (Some(from), Some(to), Some(points)) => format!(
-                    "{k} = {}..{} ({points} points, {} spacing)",
-                    number(from.as_f64().unwrap_or(f64::NAN)),
-                    number(to.as_f64().unwrap_or(f64::NAN)),
-                    v["spacing"].as_str().unwrap_or("unknown")
-                ),
-                _ => format!("{k} = {v}"),
-            })
+            .map(
+                |(k, v)| match (v.get("from"), v.get("to"), v.get("points")) {
+                    (Some(from), Some(to), Some(points)) => format!(
+                        "{k} = {}..{} ({points} points, {} spacing)",
+                        number(from.as_f64().unwrap_or(f64::NAN)),
+                        number(to.as_f64().unwrap_or(f64::NAN)),
+                        v["spacing"].as_str().unwrap_or("unknown")
+                    ),
+                    _ => format!("{k} = {v}"),
+                },
+            )
             .collect::<Vec<_>>()
             .join(", ")
     }
@@ -476,7 +475,13 @@ mod tests {
         // others', its logarithm is not.
         let (a, b) = (1e-320f64.ln(), 0.0);
         let tiny: Vec<f64> = (0..5)
-            .map(|i| if i == 0 { 1e-320 } else { (a + (b - a) * i as f64 / 4.0).exp() })
+            .map(|i| {
+                if i == 0 {
+                    1e-320
+                } else {
+                    (a + (b - a) * i as f64 / 4.0).exp()
+                }
+            })
             .collect();
         assert_eq!(range(&tiny)["spacing"], "log");
     }

@@ -1082,8 +1082,12 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
         let spectral_cell = match &num {
             Ok(n) => Cell::Estimate(n.force_x[1].clone()),
             Err(JournalNumericError::Unresolved(_)) => Cell::Unavailable("ε < 1e-3".into()),
-            Err(JournalNumericError::RoundsToContact(_)) => Cell::Unavailable("ε rounds to 1".into()),
-            Err(JournalNumericError::TooCloseToContact { .. }) => Cell::Unavailable("1 − ε < 5e-7".into()),
+            Err(JournalNumericError::RoundsToContact(_)) => {
+                Cell::Unavailable("ε rounds to 1".into())
+            }
+            Err(JournalNumericError::TooCloseToContact { .. }) => {
+                Cell::Unavailable("1 − ε < 5e-7".into())
+            }
             Err(_) => Cell::Unavailable("not settled".into()),
         };
         rows.push(vec![

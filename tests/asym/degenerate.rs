@@ -339,7 +339,10 @@ fn json_contract_for_n_and_general() {
             }
         }
         // L₁ is exact in both; numeric entries have "exact": null and a method.
-        assert!(v["series"]["lift"]["entries"][1]["exact"].as_str().unwrap().contains("pi"));
+        assert!(v["series"]["lift"]["entries"][1]["exact"]
+            .as_str()
+            .unwrap()
+            .contains("pi"));
         if arg == "4" {
             assert!(v["series"]["lift"]["entries"][3]["exact"].is_null());
             assert!(v["series"]["lift"]["entries"][3]["method"]

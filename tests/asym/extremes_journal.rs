@@ -664,7 +664,12 @@ fn sweep_columns_are_right_at_both_ends() {
         let ends = ["1e-320", "0.9999999999999999"];
         let v = json(&["--eps-x", &ends.join(".."), "--points", "2"]);
         // Two points: the ends (their JSON may parse an ulp off, so they are not read back).
-        for (row, end) in v["tables"]["sweep"]["rows"].as_array().unwrap().iter().zip(ends) {
+        for (row, end) in v["tables"]["sweep"]["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(ends)
+        {
             let x: f64 = end.parse().unwrap();
             let u = &decimal_rational(x) * &decimal_rational(x);
             let small = x < 1e-3;

@@ -367,7 +367,9 @@ fn item1_tiny_softness_lift_is_three_pi_over_eight_eta() {
         "--format",
         "json",
     ]);
-    let rows = v["tables"]["sweep"]["rows"].as_array().expect("sweep table");
+    let rows = v["tables"]["sweep"]["rows"]
+        .as_array()
+        .expect("sweep table");
     assert_eq!(rows.len(), 5);
     for row in rows {
         let eta = f(row, "eta");

@@ -396,8 +396,13 @@ fn journal_json_contract() {
             let entries = v["series"][key]["entries"].as_array().unwrap();
             assert_eq!(entries.len(), 4, "{key}");
         }
-        assert_eq!(v["series"]["force_x"]["entries"][1]["value"], lift[1]["value"]);
-        let fz = v["series"]["force_z"]["entries"][0]["value"].as_f64().unwrap();
+        assert_eq!(
+            v["series"]["force_x"]["entries"][1]["value"],
+            lift[1]["value"]
+        );
+        let fz = v["series"]["force_z"]["entries"][0]["value"]
+            .as_f64()
+            .unwrap();
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
         assert_eq!(v["series"]["force_z"]["entries"][1]["value"], 0.0);
         for key in ["closed_forms", "asymptotes", "dimensional_force"] {

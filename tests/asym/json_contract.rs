@@ -159,11 +159,13 @@ fn violations(v: &Value) -> Vec<String> {
     walk(v, "", &mut found);
     // A parameter is a number, a flag, a word (`n = general`) or a range object.
     for (key, p) in v["parameters"].as_object().into_iter().flatten() {
-        let word = p
-            .as_str()
-            .is_some_and(|s| !s.is_empty() && s.chars().all(|c| c.is_ascii_lowercase() || c == '_'));
+        let word = p.as_str().is_some_and(|s| {
+            !s.is_empty() && s.chars().all(|c| c.is_ascii_lowercase() || c == '_')
+        });
         let range = p.as_object().is_some_and(|o| {
-            o.keys().map(String::as_str).eq(["from", "to", "points", "spacing"])
+            o.keys()
+                .map(String::as_str)
+                .eq(["from", "to", "points", "spacing"])
                 && ["log", "linear"].contains(&o["spacing"].as_str().unwrap_or(""))
         });
         if !(p.is_number() || p.is_boolean() || word || range) {
@@ -171,7 +173,12 @@ fn violations(v: &Value) -> Vec<String> {
         }
     }
     for (key, series) in v["series"].as_object().into_iter().flatten() {
-        for (k, e) in series["entries"].as_array().into_iter().flatten().enumerate() {
+        for (k, e) in series["entries"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .enumerate()
+        {
             let keys: Vec<&str> = e.as_object().unwrap().keys().map(String::as_str).collect();
             let expected = [
                 "order",
@@ -208,7 +215,9 @@ fn violations(v: &Value) -> Vec<String> {
                     .map(|o| o.keys().map(String::as_str).collect())
                     .unwrap_or_default();
                 if keys != columns {
-                    found.push(format!("{group}.{key}[{i}]: keys {keys:?}, columns {columns:?}"));
+                    found.push(format!(
+                        "{group}.{key}[{i}]: keys {keys:?}, columns {columns:?}"
+                    ));
                 }
             }
             // A column holding numbers holds no text: "≤1e-13" or "none" in a numeric
@@ -236,7 +245,8 @@ fn walk(v: &Value, path: &str, found: &mut Vec<String>) {
                 if NUMERIC_KEYS.contains(&k.as_str()) && !(x.is_number() || x.is_null()) {
                     found.push(format!("{here}: {x} is not a number"));
                 }
-                if k == "exact" && !(x.is_null() || x.as_str().is_some_and(|s| !s.trim().is_empty()))
+                if k == "exact"
+                    && !(x.is_null() || x.as_str().is_some_and(|s| !s.trim().is_empty()))
                 {
                     found.push(format!("{here}: {x} is neither null nor a formula"));
                 }
@@ -260,8 +270,8 @@ fn every_command_keeps_the_contract_without_python() {
     let broken: Vec<String> = outputs()
         .iter()
         .flat_map(|(command, json)| {
-            let v: Value = serde_json::from_str(json)
-                .unwrap_or_else(|e| panic!("{command}: not JSON: {e}"));
+            let v: Value =
+                serde_json::from_str(json).unwrap_or_else(|e| panic!("{command}: not JSON: {e}"));
             violations(&v)
                 .into_iter()
                 .map(move |why| format!("{command}: {why}"))
@@ -318,7 +328,10 @@ fn the_schema_file_names_the_version_and_keys_the_renderer_writes() {
         schema["$schema"],
         "https://json-schema.org/draft/2020-12/schema"
     );
-    assert_eq!(schema["properties"]["schema"]["const"], asym::export::SCHEMA);
+    assert_eq!(
+        schema["properties"]["schema"]["const"],
+        asym::export::SCHEMA
+    );
     assert_eq!(schema["required"], serde_json::json!(TOP_LEVEL));
     assert_eq!(schema["additionalProperties"], false);
     // The symbols table the notation tree fills is required, with its shape.

@@ -729,7 +729,10 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
     let direct = IncompressibleLayer::new(1.0).unwrap().lift_coefficient();
     assert_eq!(l1["value"].as_f64().unwrap(), direct.value());
     assert!(l1["error"].as_f64().unwrap() > 0.0 && l1["error"].as_f64().unwrap() < 1e-12);
-    assert_eq!(v["series"]["lift"]["entries"][0]["error"].as_f64(), Some(0.0));
+    assert_eq!(
+        v["series"]["lift"]["entries"][0]["error"].as_f64(),
+        Some(0.0)
+    );
 
     let out = asym(&[
         "derive",
@@ -761,10 +764,15 @@ fn json_carries_value_and_error_for_every_numeric_coefficient() {
 
     let out = asym(&["derive", "soft-slider", "--format", "json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["series"]["lift"]["entries"][1]["exact"].as_str(), Some("3*pi**2/8"));
+    assert_eq!(
+        v["series"]["lift"]["entries"][1]["exact"].as_str(),
+        Some("3*pi**2/8")
+    );
     let l3 = &v["series"]["lift"]["entries"][3];
     assert!(l3["exact"].is_null() && l3["error"].as_f64().unwrap() > 0.0);
-    let slope = v["records"]["third_order"]["values"]["log_y_slope"].as_f64().unwrap();
+    let slope = v["records"]["third_order"]["values"]["log_y_slope"]
+        .as_f64()
+        .unwrap();
     assert!((slope + 27.0 * PI.powi(4) / 64.0).abs() < 1e-13);
 }
 

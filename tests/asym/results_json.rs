@@ -69,8 +69,14 @@ fn numeric_entries_are_complete(v: &Value, path: &str, entries: &mut usize) {
             if o.contains_key("error_kind") {
                 *entries += 1;
                 assert!(is_kind(&o["error_kind"]), "{path}: {v}");
-                assert!(o.get("method").is_some_and(Value::is_string), "{path}: no method in {v}");
-                assert!(o.get("error").is_some_and(Value::is_number), "{path}: no error in {v}");
+                assert!(
+                    o.get("method").is_some_and(Value::is_string),
+                    "{path}: no method in {v}"
+                );
+                assert!(
+                    o.get("error").is_some_and(Value::is_number),
+                    "{path}: no error in {v}"
+                );
             }
             for (k, x) in o {
                 numeric_entries_are_complete(x, &format!("{path}.{k}"), entries);
@@ -154,7 +160,9 @@ fn paper_comparisons_are_checks_with_computed_verdicts() {
     // and say how; orders 0–1 are exact.
     assert_eq!(journal["series"]["lift"]["entries"][1]["method"], "exact");
     for (key, k) in [("lift", 3), ("force_z", 2), ("flux_constant", 2)] {
-        let method = journal["series"][key]["entries"][k]["method"].as_str().unwrap();
+        let method = journal["series"][key]["entries"][k]["method"]
+            .as_str()
+            .unwrap();
         assert!(
             method.contains("interpolation") && method.contains("proved degree bound"),
             "{method}"
