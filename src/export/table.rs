@@ -39,6 +39,9 @@ pub enum Cell {
     /// A magnitude known only to be at most this (e.g. an error below the reference's own
     /// accuracy): `{"value": null, "at_most": b}` in JSON, `≤b` for people.
     AtMost(f64),
+    /// A yes-or-no answer (e.g. whether a route agrees): `true`/`false` in JSON, never the
+    /// strings `"yes"`/`"NO"`; for people `yes`, or `NO` in capitals so that it stands out.
+    Flag(bool),
     /// No number, for the reason given (`diverges`, `ε rounds to 1`): `{"value": null,
     /// "reason": …}` in JSON, so that a numeric column never holds a string.
     Unavailable(String),
@@ -67,6 +70,7 @@ impl Cell {
             Cell::Count(n) => n.to_string(),
             Cell::Absent => "—".into(),
             Cell::AtMost(b) => format!("≤{b:e}"),
+            Cell::Flag(f) => flag_word(*f).into(),
         }
     }
     pub fn latex(&self) -> String {
@@ -87,6 +91,7 @@ impl Cell {
             Cell::Count(n) => n.to_string(),
             Cell::Absent => "\\text{—}".into(),
             Cell::AtMost(b) => format!("\\le {}", latex_number(&format!("{b:e}"))),
+            Cell::Flag(f) => format!("\\text{{{}}}", flag_word(*f)),
         }
     }
     /// The cell in JSON: a number (or `null`), an integer count, a string in a text column,
@@ -108,7 +113,16 @@ impl Cell {
             Cell::Absent => serde_json::Value::Null,
             Cell::AtMost(b) => json!({"value": null, "at_most": json_number(*b)}),
             Cell::Unavailable(reason) => json!({"value": null, "reason": reason}),
+            Cell::Flag(f) => json!(f),
         }
+    }
+}
+
+fn flag_word(f: bool) -> &'static str {
+    if f {
+        "yes"
+    } else {
+        "NO"
     }
 }
 

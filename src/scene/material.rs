@@ -296,7 +296,7 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
                     Cell::Text(name.to_string()),
                     estimate_cell(e),
                     Cell::Text(e.kind().word().into()),
-                    Cell::Text(if agree(e, &lift) { "yes" } else { "NO" }.into()),
+                    Cell::Flag(agree(e, &lift)),
                 ]
             })
             .collect(),

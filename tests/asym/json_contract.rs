@@ -141,6 +141,37 @@ fn every_command_conforms_to_the_schema() {
         "outputs that break schema/report.schema.json:\n{report}{}",
         String::from_utf8_lossy(&o.stderr)
     );
+    // The schema can fail: each old defect, put back into a valid report, is caught.
+    let good: Value = serde_json::from_str(&outputs()[0].1).unwrap();
+    let defects = old_defects();
+    let bad: Vec<std::path::PathBuf> = defects
+        .iter()
+        .enumerate()
+        .map(|(i, (_, defect))| {
+            let mut v = good.clone();
+            defect(&mut v);
+            let path = dir.path().join(format!("defect{i}.json"));
+            std::fs::write(&path, v.to_string()).unwrap();
+            path
+        })
+        .collect();
+    let o = std::process::Command::new("python3")
+        .arg(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scripts/validate_json.py"
+        ))
+        .arg(SCHEMA_PATH)
+        .args(&bad)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let flagged = String::from_utf8_lossy(&o.stdout);
+    for ((what, _), path) in defects.iter().zip(&bad) {
+        assert!(
+            flagged.contains(&format!("{}:", path.display())),
+            "the schema lets {what} through:\n{flagged}"
+        );
+    }
 }
 
 /// What breaks the contract in one report, found without Python: each item a path and why.
@@ -225,6 +256,11 @@ fn violations(v: &Value) -> Vec<String> {
             for c in &columns {
                 let cells: Vec<&Value> = rows.iter().map(|r| &r[*c]).collect();
                 let numeric = cells.iter().any(|x| x.is_number() || x.is_object());
+                // Nor does a yes-or-no column ("yes" and "NO" were strings once).
+                let flags = cells.iter().any(|x| x.is_boolean());
+                if flags && !cells.iter().all(|x| x.is_boolean()) {
+                    found.push(format!("{group}.{key}.{c}: a flag column with non-flags"));
+                }
                 if numeric {
                     if let Some(s) = cells.iter().find(|x| x.is_string()) {
                         found.push(format!("{group}.{key}.{c}: text {s} in a numeric column"));
@@ -280,43 +316,72 @@ fn every_command_keeps_the_contract_without_python() {
     assert!(broken.is_empty(), "contract broken:\n{}", broken.join("\n"));
 }
 
-/// The walks catch what the old output did: each defect of the issue, in a minimal report.
+/// A defect of the old output, put back into a valid report (the tour's first).
+type Defect = (&'static str, fn(&mut Value));
+
+/// The old output's defects (issue 11), each as an edit of a valid report: both checks, the
+/// schema and the Rust walks, must catch every one.
+fn old_defects() -> Vec<Defect> {
+    vec![
+        ("a range as a string", |v| {
+            v["parameters"]["eps_x"] = "0.01..0.9".into()
+        }),
+        ("a range without its points and spacing", |v| {
+            v["parameters"]["zeta"] = serde_json::json!({"from": 1e-3, "to": 1e3})
+        }),
+        ("no exact value as \"\"", |v| {
+            v["facts"]["dimensional_lift"]["exact"] = "".into()
+        }),
+        ("results at the top level", |v| v["lift"] = 1.0.into()),
+        ("a function's value left out", |v| {
+            v["series"]["pressure"]["entries"][0]
+                .as_object_mut()
+                .unwrap()
+                .remove("value");
+        }),
+        ("a precision as a string", |v| {
+            v["checks"][0]["precision"] = "none".into()
+        }),
+        ("an estimate's error as a string", |v| {
+            v["series"]["lift"]["entries"][1]["error"] = "≤1e-13".into()
+        }),
+    ]
+}
+
+/// The walks catch what the old output did: each defect of the issue, and those the schema,
+/// knowing no column types, cannot see (text in a numeric column, a flag as a word, an
+/// estimate flattened into `<key>_error` beside its column).
 #[test]
-fn the_checks_catch_the_old_defects() {
+fn the_rust_checks_catch_the_old_defects() {
     let good = serde_json::from_str::<Value>(&outputs()[0].1).unwrap();
     assert!(violations(&good).is_empty());
-    let broken = |edit: &dyn Fn(&mut Value)| {
-        let mut v = good.clone();
-        edit(&mut v);
-        violations(&v)
-    };
-    // A range as a string, as the journal's sweep once wrote it.
-    assert!(!broken(&|v| v["parameters"]["eps_x"] = "0.01..0.9".into()).is_empty());
-    // A range object without its points and spacing.
-    assert!(!broken(&|v| v["parameters"]["zeta"] = serde_json::json!({"from": 1e-3})).is_empty());
-    // "No exact value" as an empty string.
-    assert!(!broken(&|v| v["facts"]["dimensional_lift"]["exact"] = "".into()).is_empty());
-    // Results at the top level, as `solve` once put them.
-    assert!(!broken(&|v| v["lift"] = 1.0.into()).is_empty());
-    // A bound written as text in a numeric column.
-    assert!(!broken(&|v| {
+    let mut defects = old_defects();
+    defects.push(("text in a numeric column", |v| {
         v["tables"]["errors"] = serde_json::json!({
             "title": "t",
             "columns": [{"key": "eta", "heading": "η", "latex": "\\eta"}],
             "rows": [{"eta": 1.0}, {"eta": "≤1e-13"}],
         })
-    })
-    .is_empty());
-    // A function's value left out rather than null.
-    assert!(!broken(&|v| {
-        v["series"]["pressure"]["entries"][0]
-            .as_object_mut()
-            .unwrap()
-            .remove("value");
-    })
-    .is_empty());
-    // A precision as a string.
-    assert!(!broken(&|v| v["checks"][0]["precision"] = "none".into()).is_empty());
+    }));
+    defects.push(("a flag as a word", |v| {
+        v["tables"]["routes"] = serde_json::json!({
+            "title": "t",
+            "columns": [{"key": "agrees", "heading": "agrees", "latex": "a"}],
+            "rows": [{"agrees": true}, {"agrees": "NO"}],
+        })
+    }));
+    defects.push(("an estimate flattened into <key>_error", |v| {
+        v["records"]["solution"] = serde_json::json!({
+            "title": "t",
+            "columns": [{"key": "lift", "heading": "L", "latex": "L"}],
+            "values": {"lift": 0.5, "lift_error": 1e-9},
+        })
+    }));
+    for (what, defect) in defects {
+        let mut v = good.clone();
+        defect(&mut v);
+        assert!(!violations(&v).is_empty(), "the walks let {what} through");
+    }
 }
 
 /// The schema file and the renderer agree on the version and on the top-level keys.

@@ -399,7 +399,7 @@ fn json_lift_entry_of_order_one_holds_l1() {
         .contains("(EulerGamma + log(2/De))"));
     // Every route agrees.
     for row in j["tables"]["routes"]["rows"].as_array().unwrap() {
-        assert_eq!(row["agrees"], "yes", "{row}");
+        assert_eq!(row["agrees"], true, "{row}");
     }
 }
 
