@@ -4,11 +4,12 @@
 //! One object per report, with a fixed set of top-level keys and one shape per kind of thing:
 //! - `schema` the contract's version ([`SCHEMA`]), `command`, `scene`, `title`;
 //! - `parameters`: numbers as numbers, a range as `{from, to, points, spacing}` ([`range`]);
-//! - `symbols`: what each name in an `exact` string means, `{name: {meaning, latex}}`;
+//! - `symbols`: what each name in an `exact` string means, `{name: {meaning, latex, text}}`;
 //! - `series`: `{key: {title, symbol, definition, entries}}`, every entry with `order`,
 //!   `exact` (SymPy syntax, or `null`: never `""`), `latex`, `value` (`null` for a function),
 //!   `error`, `error_kind` (`bound`: proved; `estimate`: numerical evidence) and `method`;
-//! - `facts`: `{key: {title, exact, latex, text, remark}}`;
+//! - `facts`: `{key: {title, statements, remark}}`, each statement `{label, exact, latex,
+//!   text}` (`label` `null` for a fact of one statement);
 //! - `checks`: the comparisons with published claims as data (source, statement, claimed
 //!   value and precision, ours with its error, kind and method, the computed verdict, the
 //!   evidence);
@@ -79,11 +80,17 @@ pub(super) fn value(r: &Report) -> Value {
         .facts
         .iter()
         .map(|f| {
-            let body = json!({
-                "title": f.title,
+            // One shape for a fact of one statement or of several (the notation tree's
+            // `Fact::statements`, each labelled where there are several): a list.
+            let statements = vec![json!({
+                "label": Value::Null,
                 "exact": exact(Some(f.sympy.clone())),
                 "latex": f.latex,
                 "text": f.text,
+            })];
+            let body = json!({
+                "title": f.title,
+                "statements": statements,
                 "remark": f.remark,
             });
             (f.key.to_string(), body)

@@ -406,7 +406,10 @@ fn journal_json_contract() {
         assert!((fz - j.sommerfeld_force().eval(e)).abs() <= 1e-14 * fz);
         assert_eq!(v["series"]["force_z"]["entries"][1]["value"], 0.0);
         for key in ["closed_forms", "asymptotes", "dimensional_force"] {
-            assert!(v["facts"][key]["text"].is_string(), "{key}");
+            assert!(
+                v["facts"][key]["statements"][0]["text"].is_string(),
+                "{key}"
+            );
         }
         // The paper's L_z = 1 at εx = 0.053, as data: our root, and a verdict from it.
         let lz = v["checks"]
@@ -625,7 +628,7 @@ fn journal_concentric_and_vertical_eccentricity() {
 #[test]
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
-    assert!(v["facts"]["spectral_check"]["text"]
+    assert!(v["facts"]["spectral_check"]["statements"][0]["text"]
         .as_str()
         .unwrap()
         .contains("not available"));

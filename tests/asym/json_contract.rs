@@ -228,6 +228,21 @@ fn violations(v: &Value) -> Vec<String> {
             }
         }
     }
+    // A fact of several statements labels each one, each label once (the journal's closed
+    // forms were an unlabelled list inside one string).
+    for (key, fact) in v["facts"].as_object().into_iter().flatten() {
+        let statements = fact["statements"].as_array().map_or(&[][..], Vec::as_slice);
+        if statements.len() > 1 {
+            let labels: Vec<&str> = statements
+                .iter()
+                .filter_map(|s| s["label"].as_str())
+                .collect();
+            let distinct: std::collections::BTreeSet<&str> = labels.iter().copied().collect();
+            if labels.len() != statements.len() || distinct.len() != labels.len() {
+                found.push(format!("facts.{key}: statements labelled {labels:?}"));
+            }
+        }
+    }
     for group in ["tables", "records"] {
         for (key, t) in v[group].as_object().into_iter().flatten() {
             let columns: Vec<&str> = t["columns"]
@@ -330,7 +345,7 @@ fn old_defects() -> Vec<Defect> {
             v["parameters"]["zeta"] = serde_json::json!({"from": 1e-3, "to": 1e3})
         }),
         ("no exact value as \"\"", |v| {
-            v["facts"]["dimensional_lift"]["exact"] = "".into()
+            v["facts"]["dimensional_lift"]["statements"][0]["exact"] = "".into()
         }),
         ("results at the top level", |v| v["lift"] = 1.0.into()),
         ("a function's value left out", |v| {
@@ -369,6 +384,10 @@ fn the_rust_checks_catch_the_old_defects() {
             "columns": [{"key": "agrees", "heading": "agrees", "latex": "a"}],
             "rows": [{"agrees": true}, {"agrees": "NO"}],
         })
+    }));
+    defects.push(("an unlabelled list of statements", |v| {
+        let one = v["facts"]["dimensional_lift"]["statements"][0].clone();
+        v["facts"]["dimensional_lift"]["statements"] = serde_json::json!([one.clone(), one]);
     }));
     defects.push(("an estimate flattened into <key>_error", |v| {
         v["records"]["solution"] = serde_json::json!({

@@ -389,11 +389,11 @@ fn json_lift_entry_of_order_one_holds_l1() {
     assert!((v - truth).abs() <= e && e < 1e-12, "{l1}");
     assert_eq!(j["series"]["lift"]["entries"][0]["exact"], "0");
     // The laws are exact expressions in SymPy syntax.
-    assert!(j["facts"]["small_de"]["exact"]
+    assert!(j["facts"]["small_de"]["statements"][0]["exact"]
         .as_str()
         .unwrap()
         .starts_with("3*pi/8 - 45*pi/16*De**(2)"));
-    assert!(j["facts"]["large_de"]["exact"]
+    assert!(j["facts"]["large_de"]["statements"][0]["exact"]
         .as_str()
         .unwrap()
         .contains("(EulerGamma + log(2/De))"));
