@@ -44,8 +44,18 @@ pub(super) fn value(r: &Report) -> Value {
         .map(|(k, v)| (k.to_string(), v.clone()))
         .collect();
     root.insert("parameters".into(), Value::Object(params));
-    // The notation tree's symbols table fills this: name → {meaning, latex}.
-    root.insert("symbols".into(), Value::Object(Map::new()));
+    // What each name in an `exact` string means, so that no symbol is left undefined.
+    let symbols: Map<String, Value> = r
+        .symbols()
+        .iter()
+        .map(|s| {
+            (
+                s.sympy().to_string(),
+                json!({"meaning": s.meaning(), "latex": s.latex(), "text": s.text()}),
+            )
+        })
+        .collect();
+    root.insert("symbols".into(), Value::Object(symbols));
     let series: Map<String, Value> = r
         .series
         .iter()
@@ -82,12 +92,18 @@ pub(super) fn value(r: &Report) -> Value {
         .map(|f| {
             // One shape for a fact of one statement or of several (the notation tree's
             // `Fact::statements`, each labelled where there are several): a list.
-            let statements = vec![json!({
-                "label": Value::Null,
-                "exact": exact(Some(f.sympy.clone())),
-                "latex": f.latex,
-                "text": f.text,
-            })];
+            let statements: Vec<Value> = f
+                .statements
+                .iter()
+                .map(|s| {
+                    json!({
+                        "label": s.label,
+                        "exact": exact(Some(s.sympy())),
+                        "latex": s.latex(),
+                        "text": s.text(),
+                    })
+                })
+                .collect();
             let body = json!({
                 "title": f.title,
                 "statements": statements,
@@ -163,11 +179,9 @@ mod tests {
     #[test]
     fn a_function_entry_has_a_null_value_not_a_missing_key() {
         let mut r = Report::new("thin-layer", "t");
-        let f = Quantity::Expression {
-            text: "x".into(),
-            latex: "x".into(),
-            sympy: "x".into(),
-        };
+        let f = Quantity::Expression(crate::notation::Expr::symbol(
+            crate::notation::Symbol::X,
+        ));
         r.series.push(Series::pressure("p", vec![f]));
         let v = value(&r);
         let entry = &v["series"]["pressure"]["entries"][0];

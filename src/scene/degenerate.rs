@@ -4,8 +4,9 @@ use crate::exact::csc::PiCsc;
 use crate::exact::pi_multiple::superscript;
 use crate::exact::ratfun::RationalFunction;
 use crate::exact::Rational;
-use crate::export::formula::{parts_latex, parts_sympy, parts_text, Parts};
-use crate::export::{Fact, Quantity, Report, Series};
+use crate::export::formula::{parts_expr, Parts};
+use crate::export::{Fact, Quantity, Report, Series, Statement};
+use crate::notation::{Expr, Function, Symbol as Name};
 use crate::numeric::degenerate::higher_orders_adaptive;
 use crate::perturb::degenerate::{DegenerateFirstOrder, DegenerateFn, DegenerateGeneral};
 use crate::study::dimensional::{Monomial, Symbol};
@@ -48,9 +49,10 @@ fn numeric(e: &Estimate) -> Quantity {
     Quantity::Estimate(e.clone())
 }
 
-/// The value of a sum of $q\pi\csc(r\pi)$ terms.
+/// The value of a sum of $q\pi\csc(r\pi)$ terms, correctly rounded (rounded once, not
+/// term by term).
 fn csc_sum(v: &[PiCsc]) -> f64 {
-    v.iter().map(PiCsc::to_f64).sum()
+    PiCsc::sum_to_f64(v)
 }
 
 /// The report for `asym derive degenerate --n N`.
@@ -60,14 +62,13 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     let higher = higher_orders_adaptive(d.contact);
     let p0 = parts(&d.pressure);
     let dp1 = parts(&d.pressure_slope_1);
-    let p1 = Quantity::Expression {
-        text: format!("∫_{{−∞}}^x [{}] dx", parts_text(&dp1)),
-        latex: format!("\\int_{{-\\infty}}^{{x}} {}\\,dx", parts_latex(&dp1)),
-        sympy: format!(
-            "Integral({}, (s, -oo, x))",
-            parts_sympy(&dp1).replace('x', "s")
-        ),
-    };
+    // p₁ leaves the class: it is the integral of its slope, in its own variable s.
+    let p1 = Quantity::Expression(Expr::integral(
+        parts_expr(&dp1, &Name::S),
+        Name::S,
+        -Expr::Infinity,
+        Expr::symbol(Name::X),
+    ));
     let l1 = d.lift[1].first().cloned().unwrap_or_else(PiCsc::zero);
     let mut facts = Vec::new();
 
@@ -117,14 +118,14 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
     }
 
     let sym = lift_symbols(n);
-    facts.push(Fact {
-        key: "dimensional_lift",
-        title: format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
-        text: format!("L = ({}) {}", l1.to_text(), sym.symbols_text()),
-        latex: format!("L = {}\\,{}", l1.to_latex(), sym.symbols_latex()),
-        sympy: format!("{}*{}", l1.to_sympy(), sym.symbols_sympy()),
-        remark: Some("V is the sliding speed (pure sliding, ω = 0, §4)".into()),
-    });
+    facts.push(
+        Fact::new(
+            "dimensional_lift",
+            format!("Dimensional lift per unit length, leading order (Table 1, degenerate contact, n = {n})"),
+            Statement::new(Name::lhs("L", "L"), Expr::product([l1.to_expr(), sym.symbols_expr()])),
+        )
+        .with_remark("V is the sliding speed (pure sliding, ω = 0, §4)"),
+    );
     // Table 1 prints R^{9/4}/h₀^{17/4} (n = 2) and R^{5/2}/h₀^{9/2} (n = 3).
     if n == 2 || n == 3 {
         let (r, h) = if n == 2 {
@@ -165,10 +166,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             superscript(2 * n)
         ),
         parameters: vec![("n", serde_json::json!(n))],
-        model: vec![(
-            format!("h^3 p' = C - 6h,\\quad h = 1 + x^{{{}}} + \\eta\\, p,\\quad p(\\pm\\infty) = 0", 2 * n),
-            format!("h³ p′ = C − 6h, h = 1 + x{} + η p, p(±∞) = 0", superscript(2 * n)),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::int(i64::from(n)))),
         method: vec![
             format!("With $t = 1/(1+x^{{{}}})$: $p_0' = C_0 t^3 - 6t^2$ and $p_1' = C_1 t^3 - 6t^3 p_0 - 3t\\,p_0 p_0'$, in the class $\\sum_s x^s A_s(t)$ with $x^{{{}}} = (1-t)/t$.", 2 * n, 2 * n),
             "Integrals are Beta functions: $\\int x^{2j} t^m dx = \\frac1n B(a, m-a) = \\frac1n\\frac{\\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\\,\\pi\\csc\\pi a$, $a = \\frac{2j+1}{2n}$. The lift uses the adjoint form $L_1 = -\\int x\\,p_1'\\,dx$, since $p_1$ leaves the class for $n \\ge 2$.".into(),
@@ -186,11 +184,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             Series::pressure(
                 "p(x) = p_0(x) + \\eta\\,p_1(x) + O(\\eta^2)",
                 vec![
-                    Quantity::Expression {
-                        text: parts_text(&p0),
-                        latex: parts_latex(&p0),
-                        sympy: parts_sympy(&p0),
-                    },
+                    Quantity::Expression(parts_expr(&p0, &Name::X)),
                     p1,
                 ],
             ),
@@ -222,33 +216,30 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
 
 /// `f(n)·π csc(3π/2n)` as an exact expression in n.
 fn csc_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: format!("{} · π csc(3π/(2n))", f.to_text("n")),
-        latex: format!("{}\\,\\pi\\csc\\frac{{3\\pi}}{{2n}}", f.to_latex("n")),
-        sympy: format!("({})*pi*csc(3*pi/(2*n))", f.to_sympy("n")),
-    }
+    let n = || Expr::symbol(Name::N);
+    let angle = Expr::quotient(Expr::int(3) * Expr::Pi, Expr::int(2) * n());
+    Quantity::Expression(Expr::product([
+        f.to_expr(&Name::N),
+        Expr::Pi,
+        Expr::call(Function::Csc, angle),
+    ]))
 }
 
 fn rational_formula(f: &RationalFunction) -> Quantity {
-    Quantity::Expression {
-        text: f.to_text("n"),
-        latex: f.to_latex("n"),
-        sympy: f.to_sympy("n"),
-    }
+    Quantity::Expression(f.to_expr(&Name::N))
 }
 
 /// The report for `asym derive degenerate --n general`: $C_0$, $p_0$, $L_1$ and $\Gamma_0$ as
 /// formulas in $n$.
 pub fn general_report(g: &DegenerateGeneral) -> Report {
     let zero = || Quantity::Number(crate::exact::PiMultiple::rational(Rational::zero()));
-    let p0 = Quantity::Expression {
-        text: format!("{} · x/(1 + x^(2n))²", g.pressure0.to_text("n")),
-        latex: format!(
-            "{}\\,\\frac{{x}}{{\\left(1 + x^{{2n}}\\right)^{{2}}}}",
-            g.pressure0.to_latex("n")
-        ),
-        sympy: format!("({})*x/(1 + x**(2*n))**2", g.pressure0.to_sympy("n")),
-    };
+    let x = || Expr::symbol(Name::X);
+    let gap = Expr::one() + Expr::pow(x(), Expr::int(2) * Expr::symbol(Name::N));
+    let p0 = Quantity::Expression(Expr::product([
+        g.pressure0.to_expr(&Name::N),
+        x(),
+        Expr::powi(gap, -2),
+    ]));
     // The paper's Γ(n) = 3π(2n − 3) csc(3π/2n)/(n²(4n − 1)), compared over the fitted range:
     // the largest difference of the rational prefactors, which the claim makes zero.
     let last = g.samples as i64 + 1;
@@ -271,10 +262,7 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
         scene: "degenerate",
         title: "Degenerate contact on a thin compressible layer: h = 1 + x^(2n) + η p, formulas in n".into(),
         parameters: vec![("n", serde_json::json!("general"))],
-        model: vec![(
-            "h^3 p' = C - 6h,\\quad h = 1 + x^{2n} + \\eta\\, p,\\quad p(\\pm\\infty) = 0".into(),
-            "h³ p′ = C − 6h, h = 1 + x^(2n) + η p, p(±∞) = 0".into(),
-        )],
+        model: super::model::winkler(super::model::rigid_gap(Expr::symbol(Name::N))),
         method: vec![format!(
             "Each coefficient is a rational function of $n$ (of degree below 12); it is recovered exactly from the per-$n$ results at {} consecutive $n \\ge 2$ by rational reconstruction and checked against all of them, which proves the identity. Valid for every integer $n \\ge 1$ (at $n = 1$ by evaluation: $\\csc(3\\pi/2) = -1$).",
             g.samples
