@@ -8,6 +8,7 @@ pub mod plot;
 mod table;
 mod text;
 
+pub use json::SCHEMA;
 pub use table::{Cell, Column, Record, Table};
 
 use crate::exact::csc::PiCsc;
@@ -176,6 +177,33 @@ fn digits_within(value: f64, error: f64) -> String {
 /// every parameter shown in a title or a message.
 pub fn number(v: f64) -> String {
     text::decimal(v)
+}
+
+/// A swept parameter as the JSON contract writes every range: `{"from": a, "to": b,
+/// "points": n, "spacing": "log" | "linear"}` (once `"0.01..0.9"` strings in one scene,
+/// `zeta_from`/`zeta_to` in another, `from`/`to` in a third).
+///
+/// The spacing is read off the points themselves (equal ratios: `log`; equal steps:
+/// `linear`), so that it states what was evaluated; two points are both, and read `linear`.
+pub fn range(points: &[f64]) -> serde_json::Value {
+    let (from, to) = (points[0], points[points.len() - 1]);
+    // Steps compared with the whole span, so that rounding (even of a subnormal end such as
+    // 1e-320, with a few bits of precision) never hides the spacing.
+    let even = |xs: &[f64]| {
+        let span = (xs[xs.len() - 1] - xs[0]).abs();
+        let step = (xs[xs.len() - 1] - xs[0]) / (xs.len() - 1) as f64;
+        xs.windows(2)
+            .all(|w| (w[1] - w[0] - step).abs() <= 1e-6 * span)
+    };
+    let logs: Vec<f64> = points.iter().map(|p| p.ln()).collect();
+    let log = points.len() > 2 && points.iter().all(|&p| p > 0.0) && !even(points) && even(&logs);
+    let spacing = if log { "log" } else { "linear" };
+    serde_json::json!({
+        "from": from,
+        "to": to,
+        "points": points.len(),
+        "spacing": spacing,
+    })
 }
 
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
@@ -411,6 +439,7 @@ pub struct Report {
     /// Scene name as on the command line (`thin-layer`).
     pub scene: &'static str,
     pub title: String,
+    /// The inputs, each a JSON number, flag or word, or a swept range made by [`range`].
     pub parameters: Vec<(&'static str, serde_json::Value)>,
     /// The model, as display equations (LaTeX) with a plain-text twin.
     pub model: Vec<(String, String)>,
@@ -494,6 +523,25 @@ impl Report {
             Format::Latex => latex::render(self),
             Format::Json => json::render(self),
         }
+    }
+    /// The parameters for people, as the headers of the text and markdown name them:
+    /// `eta = 2.0`, a range as `zeta = 0.001..1000 (5 points, log spacing)`.
+    pub fn parameters_text(&self) -> String {
+        self.parameters
+            .iter()
+            .map(
+                |(k, v)| match (v.get("from"), v.get("to"), v.get("points")) {
+                    (Some(from), Some(to), Some(points)) => format!(
+                        "{k} = {}..{} ({points} points, {} spacing)",
+                        number(from.as_f64().unwrap_or(f64::NAN)),
+                        number(to.as_f64().unwrap_or(f64::NAN)),
+                        v["spacing"].as_str().unwrap_or("unknown")
+                    ),
+                    _ => format!("{k} = {v}"),
+                },
+            )
+            .collect::<Vec<_>>()
+            .join(", ")
     }
     /// Every symbol the report's formulas use, each once, for the document's symbols table.
     pub fn symbols(&self) -> Vec<Symbol> {
@@ -594,6 +642,40 @@ mod tests {
         assert_eq!(digits_within(1.0 / 3.0, 1e-30), "0.33333333333333331");
         assert_eq!(digits_within(2e-20, 1e-10), "2e-20");
         assert_eq!(digits_within(0.0, 1e-10), "0");
+    }
+
+    #[test]
+    fn a_range_says_its_ends_its_points_and_its_spacing() {
+        let r = range(&[1e-3, 1e-1, 10.0]);
+        assert_eq!(
+            r,
+            serde_json::json!({"from": 1e-3, "to": 10.0, "points": 3, "spacing": "log"})
+        );
+        assert_eq!(range(&[1.0, 2.0, 3.0])["spacing"], "linear");
+        assert_eq!(range(&[-1.0, 0.0, 1.0])["spacing"], "linear");
+        // A subnormal end holds a few bits: its ratio to the next point is far from the
+        // others', its logarithm is not.
+        let (a, b) = (1e-320f64.ln(), 0.0);
+        let tiny: Vec<f64> = (0..5)
+            .map(|i| {
+                if i == 0 {
+                    1e-320
+                } else {
+                    (a + (b - a) * i as f64 / 4.0).exp()
+                }
+            })
+            .collect();
+        assert_eq!(range(&tiny)["spacing"], "log");
+    }
+
+    #[test]
+    fn a_range_reads_as_its_ends_for_people() {
+        let mut r = Report::new("incompressible", "t");
+        r.parameters = vec![("zeta", range(&[1e-3, 1.0, 1e3])), ("n", 3.into())];
+        assert_eq!(
+            r.parameters_text(),
+            "zeta = 0.001..1000 (3 points, log spacing), n = 3"
+        );
     }
 
     #[test]
