@@ -425,10 +425,8 @@ fn digits(n: &crate::exact::Integer) -> f64 {
 /// fraction is as wide as the wider of its parts).
 pub fn width(e: &Expr) -> f64 {
     match e {
-        Expr::Integer(n) => n.to_string().len() as f64,
-        Expr::Rational(q) => {
-            (q.numer().to_string().len().max(q.denom().to_string().len())) as f64 + 1.0
-        }
+        Expr::Integer(n) => digits(n),
+        Expr::Rational(q) => digits(q.numer()).max(digits(q.denom())) + 1.0,
         Expr::Decimal(v) => decimal(*v).len() as f64 * 0.7,
         Expr::Pi | Expr::Infinity => 1.2,
         Expr::EulerGamma => 1.8,

@@ -29,8 +29,6 @@ pub struct Parameter {
     pub domain: Domain,
     /// A typical range, for messages (`1e-3..1e3`).
     pub sweep_example: &'static str,
-    /// The JSON keys of a sweep's ends (`de_from`, `de_to`).
-    pub range_keys: (&'static str, &'static str),
 }
 
 impl Parameter {
@@ -74,11 +72,11 @@ pub enum MaterialError {
 
 /// A factor multiplying a term of a law that is not a power of the parameter (a logarithm),
 /// as a formula in the parameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct Factor(pub fn(parameter: Expr) -> Expr);
 
 /// One exact term $q\pi^k\,P^{\,n}\,[\text{factor}]$ of a law in the parameter $P$.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Term {
     pub coeff: PiMultiple,
     /// The power $n$ of the parameter (negative for a large-parameter law).
@@ -123,15 +121,6 @@ impl Law {
             Statement::new(Name::lhs("L₁", "L_1"), self.expr(p)).continued(),
         )
         .with_remark(format!("the series is {kind}. {}. {check}", self.note))
-    }
-}
-
-fn signed_superscript(n: i32) -> String {
-    let s = crate::exact::pi_multiple::superscript(n.unsigned_abs());
-    if n < 0 {
-        format!("⁻{s}")
-    } else {
-        s
     }
 }
 
@@ -265,7 +254,7 @@ pub fn report<M: Material>(value: f64) -> Result<Report, MaterialError> {
                     Cell::Text(name.to_string()),
                     estimate_cell(e),
                     Cell::Text(e.kind().word().into()),
-                    Cell::Text(if agree(e, &lift) { "yes" } else { "NO" }.into()),
+                    Cell::Flag(agree(e, &lift)),
                 ]
             })
             .collect(),
@@ -288,12 +277,7 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
         M::SCENE,
         format!("{} — L₁ over a range of {}", M::TITLE, p.symbol()),
     );
-    let (from, to) = (points[0], points[points.len() - 1]);
-    r.parameters = vec![
-        (p.range_keys.0, serde_json::json!(from)),
-        (p.range_keys.1, serde_json::json!(to)),
-        ("points", serde_json::json!(points.len())),
-    ];
+    r.parameters = vec![(p.key, crate::export::range(points))];
     r.model = M::model();
     r.method = M::method();
     let first = materials.first().expect("a sweep has points");
@@ -349,7 +333,7 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
         title: format!("{}: first-order lift L₁({})", M::TITLE, p.symbol()),
         x_label: p.what().into(),
         y_label: "L₁".into(),
-        x_log: from > 0.0,
+        x_log: points[0] > 0.0,
         y_log: true,
         curves: vec![
             Curve {

@@ -51,9 +51,6 @@ impl Symbol {
     }
 }
 
-/// Symbols with their exponents.
-type Factors = Vec<(Symbol, Rational)>;
-
 /// $q\,\pi^a\,\sqrt{2}^{\,b} \prod_i s_i^{e_i}$ with rational exponents $e_i$.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Monomial {
@@ -160,21 +157,6 @@ impl Monomial {
     /// The monomial times a dimensionless constant $q\pi^k$.
     pub fn times(&self, c: &PiMultiple) -> Monomial {
         self.mul(&Monomial::new(c.coeff().clone(), c.pi_power(), 0, &[]))
-    }
-
-    /// Factors with non-negative exponents, and the others with their exponents negated.
-    fn split(&self) -> (Factors, Factors) {
-        let up = self
-            .factors
-            .iter()
-            .filter(|(_, e)| !e.is_negative())
-            .cloned();
-        let down = self
-            .factors
-            .iter()
-            .filter(|(_, e)| e.is_negative())
-            .map(|(s, e)| (*s, -e));
-        (up.collect(), down.collect())
     }
 
     /// The monomial as a formula: $q\sqrt2^{\,b}\pi^a \prod_i s_i^{e_i}$.

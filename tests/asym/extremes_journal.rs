@@ -515,10 +515,17 @@ fn tiny_eccentricity_prints_finite_correctly_rounded_values() {
         "{text}"
     );
     assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
-    assert!(
-        text.lines().all(|l| l.len() < 1000),
-        "a line of a thousand characters"
-    );
+    // Only an order's exact value may run long (the exact digits at ε = 10⁻¹⁶⁰, issue 11:
+    // formulas, not placeholders); every other line reads at a glance.
+    for l in text.lines().filter(|l| l.len() >= 1000) {
+        let l = l.trim_start();
+        let number = ["L_", "Fx_", "Fz_", "C_"].iter().any(|p| l.starts_with(p));
+        assert!(
+            (number && l.contains(" ≈ ")) || l.starts_with("p_1 "),
+            "a line of a thousand characters: {}",
+            l.chars().take(200).collect::<String>()
+        );
+    }
     let values = parse_values(&text);
     let eps = Rational::new(Integer::one(), Integer::from(10i64).pow(160));
     let s = &forms().series;
@@ -664,7 +671,12 @@ fn sweep_columns_are_right_at_both_ends() {
         let ends = ["1e-320", "0.9999999999999999"];
         let v = json(&["--eps-x", &ends.join(".."), "--points", "2"]);
         // Two points: the ends (their JSON may parse an ulp off, so they are not read back).
-        for (row, end) in v["sweep"].as_array().unwrap().iter().zip(ends) {
+        for (row, end) in v["tables"]["sweep"]["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(ends)
+        {
             let x: f64 = end.parse().unwrap();
             let u = &decimal_rational(x) * &decimal_rational(x);
             let small = x < 1e-3;

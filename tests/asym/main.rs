@@ -12,6 +12,7 @@ mod grid_series;
 mod independent;
 mod journal;
 mod katex;
+mod json_contract;
 mod kernels;
 mod latex_documents;
 mod modular_lift;
