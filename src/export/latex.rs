@@ -38,7 +38,7 @@ pub(super) fn render(r: &Report) -> String {
     let parameters: Vec<String> = r
         .parameters
         .iter()
-        .map(|(k, v)| format!("{k} = {v}"))
+        .map(|(k, v)| format!("{k} = {}", parameter(v)))
         .collect();
     let _ = writeln!(
         o,
@@ -107,11 +107,27 @@ pub(super) fn render(r: &Report) -> String {
     unicode(&o)
 }
 
+/// A parameter as a reader writes it: a range `{"from":…,"to":…}` as `from 0.001, to 1000, …`
+/// (with spaces a line can break at), a string without its quotes.
+fn parameter(v: &serde_json::Value) -> String {
+    match v {
+        serde_json::Value::Object(m) => {
+            let parts: Vec<String> = m
+                .iter()
+                .map(|(k, v)| format!("{k} {}", parameter(v)))
+                .collect();
+            format!("({})", parts.join(", "))
+        }
+        serde_json::Value::String(s) => s.clone(),
+        v => v.to_string(),
+    }
+}
+
 /// `lhs = q` as the rows of an `align*`, each within the page: the notation tree breaks the
 /// formula ([`Quantity::latex_rows`]); an exact number reads with its decimal value when its
 /// one row has room for it.
 fn display_rows(lhs: &str, q: &Quantity) -> Vec<String> {
-    let mut rows = q.latex_rows(lhs);
+    let mut rows = within_page(q.latex_rows(lhs));
     if let (Some(v), None, [only]) = (q.value(), q.estimate(), rows.as_mut_slice()) {
         let decimal = latex_number(&super::number(v));
         let rhs = only.split_once("&=").map_or("", |(_, r)| r.trim());
@@ -125,14 +141,48 @@ fn display_rows(lhs: &str, q: &Quantity) -> Vec<String> {
     rows
 }
 
+/// The tree's rows with any row still wider than the page (a long integer the tree keeps
+/// whole) broken further by [`break_rows`], under the same left side.
+fn within_page(rows: Vec<String>) -> Vec<String> {
+    let mut out = Vec::new();
+    for row in rows {
+        if width(&row) <= ROW_BUDGET + 8.0 {
+            out.push(row);
+            continue;
+        }
+        // `lhs &= body` or `&\quad body`: the head stays, the body breaks.
+        let (head, body) = match row.split_once('&') {
+            Some((lhs, rest)) => {
+                let rel_end = rest.find(' ').map_or(0, |i| i + 1);
+                let (rel, body) = rest.split_at(rel_end);
+                (format!("{lhs}&{rel}"), body.to_string())
+            }
+            None => (String::new(), row.clone()),
+        };
+        let budget = (ROW_BUDGET - width(&head)).max(ROW_BUDGET / 2.0);
+        for (i, piece) in break_rows(&body, budget).into_iter().enumerate() {
+            if i == 0 {
+                out.push(format!("{head}{piece}"));
+            } else {
+                let glue = if piece.starts_with(['+', '-']) {
+                    "{}"
+                } else {
+                    ""
+                };
+                out.push(format!("&\\quad {glue}{piece}"));
+            }
+        }
+    }
+    out
+}
+
 /// A fact's statements as the rows of one `align*`, each statement broken by the notation
 /// tree, separated by commas.
 fn fact_rows(f: &super::Fact) -> Vec<String> {
     let last = f.statements.len().saturating_sub(1);
     let mut rows = Vec::new();
     for (i, statement) in f.statements.iter().enumerate() {
-        let mut statement_rows: Vec<String> = statement
-            .latex_rows()
+        let mut statement_rows: Vec<String> = within_page(statement.latex_rows())
             .iter()
             .map(|r| exponents(r))
             .collect();

@@ -650,7 +650,11 @@ fn journal_concentric_and_vertical_eccentricity() {
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
     // Said in a note, not as a fact with an empty formula.
-    assert!(v["facts"].get("spectral_check").is_none(), "{}", v["facts"]["spectral_check"]);
+    assert!(
+        v["facts"].get("spectral_check").is_none(),
+        "{}",
+        v["facts"]["spectral_check"]
+    );
     assert!(v["notes"]
         .as_array()
         .unwrap()
