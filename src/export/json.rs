@@ -179,9 +179,7 @@ mod tests {
     #[test]
     fn a_function_entry_has_a_null_value_not_a_missing_key() {
         let mut r = Report::new("thin-layer", "t");
-        let f = Quantity::Expression(crate::notation::Expr::symbol(
-            crate::notation::Symbol::X,
-        ));
+        let f = Quantity::Expression(crate::notation::Expr::symbol(crate::notation::Symbol::X));
         r.series.push(Series::pressure("p", vec![f]));
         let v = value(&r);
         let entry = &v["series"]["pressure"]["entries"][0];

@@ -372,9 +372,24 @@ impl Expr {
     pub fn to_latex(&self) -> String {
         latex::render(self)
     }
-    /// SymPy syntax that plain `sympy.sympify` parses, e.g. `3*pi/8`.
+    /// SymPy syntax that plain `sympy.sympify` parses, e.g. `3*pi/8`. The order term of a
+    /// truncated series is left out: SymPy's `O` is an order at 0, which would be wrong for
+    /// the large-parameter laws ($O(\zeta^{-6})$ as $\zeta \to \infty$), so the export holds
+    /// the terms given and the text says where the series stops.
     pub fn to_sympy(&self) -> String {
-        sympy::render(self)
+        sympy::render(&self.without_order())
+    }
+    /// The expression with the order terms of a sum dropped.
+    pub fn without_order(&self) -> Expr {
+        match self {
+            Expr::Sum(terms) => Expr::sum(
+                terms
+                    .iter()
+                    .filter(|t| !matches!(t, Expr::Order(_)))
+                    .cloned(),
+            ),
+            e => e.clone(),
+        }
     }
 }
 

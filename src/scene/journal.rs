@@ -856,7 +856,7 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 ),
                 columns: vec![
                     col("quantity", "quantity", "\\text{quantity}"),
-                    col("exact", "exact", "\\text{exact}"),
+                    col("exact_value", "exact", "\\text{exact}"),
                     col("spectral", "spectral", "\\text{spectral}"),
                     col("difference", "exact − spectral", "\\text{exact} - \\text{spectral}"),
                 ],

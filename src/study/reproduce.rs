@@ -368,13 +368,8 @@ fn method(c: &Check) -> String {
 pub fn report(r: &Reproduction) -> Report {
     let mut report = Report::new("reproduce", "Every number the paper states, beside ours");
     report.command = "reproduce";
-    report.parameters = vec![
-        (
-            "paper",
-            serde_json::json!("Skotheim & Mahadevan, Soft lubrication (2005)"),
-        ),
-        ("source", serde_json::json!(PAPER)),
-    ];
+    // The paper is what the command reads, not an input: it is named in the notes.
+    report.parameters = Vec::new();
     report.method = vec![
         "Each scene's report is built through the library exactly as its command builds it, and its checks against the paper are collected: the paper's claim as it prints it (with its section, equation or table and the line of the paper's source), our value (exact where a closed form exists, otherwise with its error and whether that error is a proved bound or an estimate), how ours was obtained, and the verdict computed from the two: *agrees* when they differ by no more than our error plus the claim's printed precision, *differs* otherwise, and *paper slip* where the disagreement is explained (a typo, a rounding, a dropped factor; the evidence says which).".into(),
         "The command in each row reproduces the number: run it and its checks show the same claim and the same value. Claims that no model here reaches are listed after, with the reason.".into(),
@@ -438,7 +433,7 @@ pub fn report(r: &Reproduction) -> Report {
         r.count(Verdict::Differs),
         r.count(Verdict::PaperSlip),
         r.unreached.len()
-    )];
+    ), format!("the paper: Skotheim & Mahadevan, Soft lubrication: the elastohydrodynamics of nonconforming and conforming contacts (2005), source {PAPER}")];
     report
 }
 

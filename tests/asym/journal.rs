@@ -650,7 +650,11 @@ fn journal_concentric_and_vertical_eccentricity() {
 fn journal_beyond_the_spectral_range_still_reports_exactly() {
     let v = json(&["--eps-x", "0.9999999"]);
     // Said in a note, not as a fact with an empty formula.
-    assert!(v["facts"].get("spectral_check").is_none(), "{}", v["facts"]["spectral_check"]);
+    assert!(
+        v["facts"].get("spectral_check").is_none(),
+        "{}",
+        v["facts"]["spectral_check"]
+    );
     assert!(v["notes"]
         .as_array()
         .unwrap()
@@ -720,7 +724,7 @@ fn journal_exact_strings_name_no_free_intermediates() {
         vec!["--eps-x", "0.3", "--eps-z", "0.2"],
     ] {
         let v = json(&args);
-        for p in v["pressure"].as_array().unwrap() {
+        for p in v["series"]["pressure"]["entries"].as_array().unwrap() {
             let s = p["exact"].as_str().unwrap();
             assert!(!s.contains('#'), "{s}");
             let names = identifiers(s);
@@ -770,7 +774,7 @@ fn collect_exact(v: &serde_json::Value, out: &mut Vec<String>) {
 fn journal_lists_are_labelled_in_one_order() {
     let v = json(&["--eps-x", "0.3"]);
     let labels = |key: &str| -> Vec<String> {
-        v[key]["entries"]
+        v["facts"][key]["statements"]
             .as_array()
             .unwrap()
             .iter()
@@ -889,8 +893,8 @@ for e in walk(doc):
 th = Symbol("theta")
 ex, ez = (Rational(str(doc["parameters"][k])) for k in ("eps_x", "eps_z"))
 h = 1 + ex * cos(th) + ez * sin(th)
-c0 = sympify(doc["flux_constant"][0]["exact"])
-p0, p1 = (sympify(p["exact"]) for p in doc["pressure"])
+c0 = sympify(doc["series"]["flux_constant"]["entries"][0]["exact"])
+p0, p1 = (sympify(p["exact"]) for p in doc["series"]["pressure"]["entries"])
 for r in (diff(p0, th) - (c0 / h**3 - 6 / h**2), diff(p1, th) - p0 * (12 / h**3 - 3 * c0 / h**4)):
     assert max(abs(N(r.subs(th, 0.37 * k))) for k in range(17)) < 1e-10, r
 f1 = lambda t: N(p1.subs(th, t))

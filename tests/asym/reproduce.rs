@@ -78,7 +78,9 @@ fn every_listed_claim_appears_with_a_verdict_and_a_command() {
         );
     }
     // Every row of the checks has its reproduction row: the paper's line and a command.
-    let rows = reproduction()["reproduction"].as_array().unwrap();
+    let rows = reproduction()["tables"]["reproduction"]["rows"]
+        .as_array()
+        .unwrap();
     assert_eq!(rows.len(), checks().len());
     for (row, c) in rows.iter().zip(checks()) {
         assert_eq!(row["source"], c["source"]);
@@ -108,7 +110,9 @@ fn every_listed_claim_appears_with_a_verdict_and_a_command() {
             "{row}"
         );
     }
-    let missing = reproduction()["not_reproduced"].as_array().unwrap();
+    let missing = reproduction()["tables"]["not_reproduced"]["rows"]
+        .as_array()
+        .unwrap();
     let table2: Vec<&Value> = missing
         .iter()
         .filter(|m| m["source"].as_str().unwrap().starts_with("Table 2"))
@@ -185,7 +189,9 @@ fn the_known_verdicts_hold() {
 /// sweep take seconds of nonlinear solves and are left to their own modules.
 #[test]
 fn each_listed_command_shows_its_number() {
-    let rows = reproduction()["reproduction"].as_array().unwrap();
+    let rows = reproduction()["tables"]["reproduction"]["rows"]
+        .as_array()
+        .unwrap();
     let mut commands: Vec<&str> = rows
         .iter()
         .map(|r| r["command"].as_str().unwrap())

@@ -392,7 +392,7 @@ fn json_lift_entry_of_order_one_holds_l1() {
     assert!(j["facts"]["small_de"]["statements"][0]["exact"]
         .as_str()
         .unwrap()
-        .starts_with("3*pi/8 - 45*pi/16*De**(2)"));
+        .starts_with("3*pi/8 - 45*pi*De**2/16"));
     assert!(j["facts"]["large_de"]["statements"][0]["exact"]
         .as_str()
         .unwrap()
