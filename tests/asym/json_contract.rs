@@ -6,7 +6,6 @@
 //! Locally the schema test says loudly when python3 or its `jsonschema` package is missing
 //! and passes; with `ASYM_REQUIRE_TOOLS=1` (set by `.ci/run`) it fails instead.
 
-use crate::tour::{with_format, TOUR};
 use serde_json::Value;
 use std::sync::OnceLock;
 
@@ -68,25 +67,9 @@ const SCHEMA_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/schema/report.sc
 fn outputs() -> &'static [(String, String)] {
     static OUTPUTS: OnceLock<Vec<(String, String)>> = OnceLock::new();
     OUTPUTS.get_or_init(|| {
-        std::thread::scope(|scope| {
-            let runs: Vec<_> = TOUR
-                .iter()
-                .chain(MORE)
-                .map(|args| {
-                    scope.spawn(move || {
-                        let full = with_format(args, "json");
-                        let out = crate::asym(&full);
-                        assert!(
-                            out.status.success(),
-                            "{args:?}: {}",
-                            String::from_utf8_lossy(&out.stderr)
-                        );
-                        (args.join(" "), String::from_utf8(out.stdout).unwrap())
-                    })
-                })
-                .collect();
-            runs.into_iter().map(|r| r.join().unwrap()).collect()
-        })
+        let mut all = crate::tour::outputs("json").to_vec();
+        all.extend(crate::tour::run_all(MORE, "json"));
+        all
     })
 }
 

@@ -5,7 +5,6 @@
 //! Locally the tests say loudly when python3 or SymPy is missing and pass; with
 //! `ASYM_REQUIRE_TOOLS=1` (set by `.ci/run`, which installs SymPy) they fail instead.
 
-use crate::tour::{with_format, TOUR};
 use serde_json::{json, Value};
 use std::sync::OnceLock;
 
@@ -48,29 +47,27 @@ fn sympy_available() -> bool {
 /// serde_json parses some decimals an ulp off, e.g. 0.9945484128147873 as …872, which would
 /// blame asym for the test's rounding.)
 fn bundle(commands: &[&[&str]]) -> String {
-    let docs: Vec<String> = std::thread::scope(|scope| {
-        let runs: Vec<_> = commands
-            .iter()
-            .map(|args| {
-                scope.spawn(move || {
-                    let stdout = crate::asym_ok(&with_format(args, "json")).stdout;
-                    let doc = String::from_utf8(stdout).unwrap();
-                    format!(
-                        "{{\"command\": {}, \"document\": {doc}}}",
-                        Value::String(args.join(" "))
-                    )
-                })
-            })
-            .collect();
-        runs.into_iter().map(|r| r.join().unwrap()).collect()
-    });
+    pack(&crate::tour::run_all(commands, "json"))
+}
+
+/// `(command, stdout)` pairs as the script's bundle.
+fn pack(docs: &[(String, String)]) -> String {
+    let docs: Vec<String> = docs
+        .iter()
+        .map(|(command, doc)| {
+            format!(
+                "{{\"command\": {}, \"document\": {doc}}}",
+                Value::String(command.clone())
+            )
+        })
+        .collect();
     format!("[{}]", docs.join(",\n"))
 }
 
 /// The tour's documents, run once for all the tests of this module.
 fn tour() -> &'static str {
     static TOUR_JSON: OnceLock<String> = OnceLock::new();
-    TOUR_JSON.get_or_init(|| bundle(TOUR))
+    TOUR_JSON.get_or_init(|| pack(crate::tour::outputs("json")))
 }
 
 /// Runs the script on the JSON text `bundle` with `extra` arguments: its exit code and its

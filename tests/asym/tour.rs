@@ -65,3 +65,43 @@ pub const TOUR: &[&[&str]] = &[
 pub fn with_format<'a>(args: &[&'a str], format: &'a str) -> Vec<&'a str> {
     [args, &["--format", format][..]].concat()
 }
+
+/// `(command line, standard output)` of every [`TOUR`] entry with `--format format`, run once
+/// per test binary (the entries in parallel threads) and shared by every test that reads that
+/// format: the tour is the slowest part of the suite, so it is never run twice for one format.
+pub fn outputs(format: &'static str) -> &'static [(String, String)] {
+    use std::sync::OnceLock;
+    static TEXT: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    static MARKDOWN: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    static LATEX: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    static JSON: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    let cell = match format {
+        "text" => &TEXT,
+        "markdown" => &MARKDOWN,
+        "latex" => &LATEX,
+        "json" => &JSON,
+        other => panic!("not a format: {other}"),
+    };
+    cell.get_or_init(|| run_all(TOUR, format))
+}
+
+/// `asym <args> --format format` for each entry, in parallel threads, each asserted to succeed.
+pub fn run_all(commands: &[&[&str]], format: &str) -> Vec<(String, String)> {
+    std::thread::scope(|scope| {
+        let runs: Vec<_> = commands
+            .iter()
+            .map(|args| {
+                scope.spawn(move || {
+                    let out = crate::asym(&with_format(args, format));
+                    assert!(
+                        out.status.success(),
+                        "{args:?} --format {format}: {}",
+                        String::from_utf8_lossy(&out.stderr)
+                    );
+                    (args.join(" "), String::from_utf8(out.stdout).unwrap())
+                })
+            })
+            .collect();
+        runs.into_iter().map(|r| r.join().unwrap()).collect()
+    })
+}
