@@ -8,9 +8,7 @@
 //! root (`package.json`). Locally the test says loudly when node or KaTeX is missing and passes;
 //! with `ASYM_REQUIRE_TOOLS=1` (set by `.ci/run`) it fails.
 
-use crate::asym;
 use crate::latex_documents::tools_required;
-use crate::tour::{with_format, TOUR};
 use std::path::{Path, PathBuf};
 
 fn root() -> &'static Path {
@@ -64,29 +62,19 @@ fn katex_check(files: &[PathBuf]) -> Option<(u64, Vec<String>)> {
 #[test]
 fn every_markdown_formula_renders_with_katex() {
     let dir = tempfile::tempdir().unwrap();
-    let mut files: Vec<PathBuf> = std::thread::scope(|scope| {
-        let runs: Vec<_> = TOUR
-            .iter()
-            .enumerate()
-            .map(|(i, args)| {
-                let dir = dir.path();
-                scope.spawn(move || {
-                    let args = with_format(args, "markdown");
-                    let out = asym(&args);
-                    assert!(
-                        out.status.success(),
-                        "{args:?}: {}",
-                        String::from_utf8_lossy(&out.stderr)
-                    );
-                    // The file is named by its command, so that a failure says which it is.
-                    let path = dir.join(format!("{i:02}-{}.md", args.join("_").replace('/', "-")));
-                    std::fs::write(&path, &out.stdout).unwrap();
-                    path
-                })
-            })
-            .collect();
-        runs.into_iter().map(|r| r.join().unwrap()).collect()
-    });
+    // The tour's markdown, run once for every document test; each file is named by its
+    // command, so that a failure says which it is.
+    let mut files: Vec<PathBuf> = crate::tour::outputs("markdown")
+        .iter()
+        .enumerate()
+        .map(|(i, (command, markdown))| {
+            let path = dir
+                .path()
+                .join(format!("{i:02}-{}.md", command.replace([' ', '/'], "_")));
+            std::fs::write(&path, markdown).unwrap();
+            path
+        })
+        .collect();
     let mut derivations: Vec<PathBuf> = std::fs::read_dir(root().join("derivations"))
         .unwrap()
         .map(|e| e.unwrap().path())

@@ -28,9 +28,11 @@ fn available(engine: &str) -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-/// Every document: the tour's commands and the derivations' commands, with `--format latex`.
-fn documents() -> Vec<Vec<&'static str>> {
-    let mut docs: Vec<Vec<&str>> = TOUR.iter().map(|a| with_format(a, "latex")).collect();
+/// The derivations' commands with `--format latex` (the tour's documents come from
+/// `tour::outputs`, run once for every document test).
+fn derivation_documents() -> Vec<Vec<&'static str>> {
+    let tour: Vec<Vec<&str>> = TOUR.iter().map(|a| with_format(a, "latex")).collect();
+    let mut docs: Vec<Vec<&str>> = Vec::new();
     let derivations = crate::derivations::DERIVATIONS
         .iter()
         .map(|(args, _)| *args)
@@ -40,7 +42,7 @@ fn documents() -> Vec<Vec<&'static str>> {
             .iter()
             .map(|&a| if a == "markdown" { "latex" } else { a })
             .collect();
-        if !docs.contains(&args) {
+        if !docs.contains(&args) && !tour.contains(&args) {
             docs.push(args);
         }
     }
@@ -98,28 +100,46 @@ fn every_latex_document_compiles_with_pdflatex_and_lualatex() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let docs = documents();
+    let derivations: Vec<(String, Vec<u8>)> = std::thread::scope(|scope| {
+        let runs: Vec<_> = derivation_documents()
+            .into_iter()
+            .map(|args| {
+                scope.spawn(move || {
+                    let out = asym(&args);
+                    assert!(
+                        out.status.success(),
+                        "{args:?}: {}",
+                        String::from_utf8_lossy(&out.stderr)
+                    );
+                    (args.join(" "), out.stdout)
+                })
+            })
+            .collect();
+        runs.into_iter().map(|r| r.join().unwrap()).collect()
+    });
+    let docs: Vec<(&str, &[u8])> = crate::tour::outputs("latex")
+        .iter()
+        .map(|(c, tex)| (c.as_str(), tex.as_bytes()))
+        .chain(
+            derivations
+                .iter()
+                .map(|(c, tex)| (c.as_str(), tex.as_slice())),
+        )
+        .collect();
     let failures: Vec<String> = std::thread::scope(|scope| {
         let runs: Vec<_> = docs
             .iter()
             .enumerate()
-            .map(|(i, args)| {
+            .map(|(i, &(command, tex))| {
                 let (dir, engines) = (dir.path(), &engines);
                 scope.spawn(move || {
-                    let out = asym(args);
-                    if !out.status.success() {
-                        return vec![format!(
-                            "{args:?}: {}",
-                            String::from_utf8_lossy(&out.stderr)
-                        )];
-                    }
                     engines
                         .iter()
                         .filter_map(|e| {
-                            compile(e, dir, &format!("doc{i}"), &out.stdout)
-                                .map(|why| format!("{e} {args:?}: {why}"))
+                            compile(e, dir, &format!("doc{i}"), tex)
+                                .map(|why| format!("{e} `asym {command}`: {why}"))
                         })
-                        .collect()
+                        .collect::<Vec<_>>()
                 })
             })
             .collect();
