@@ -194,7 +194,7 @@ impl Expr {
     }
 
     /// $-e$ (a double negation cancels, a number changes sign).
-    pub fn neg(self) -> Expr {
+    pub fn negate(self) -> Expr {
         match self {
             Expr::Neg(inner) => *inner,
             Expr::Integer(n) => Expr::Integer(-n),
@@ -425,7 +425,7 @@ impl std::ops::Add for Expr {
 impl std::ops::Sub for Expr {
     type Output = Expr;
     fn sub(self, rhs: Expr) -> Expr {
-        Expr::sum([self, rhs.neg()])
+        Expr::sum([self, rhs.negate()])
     }
 }
 // a · b = Π(a, b)
@@ -446,7 +446,7 @@ impl std::ops::Div for Expr {
 impl std::ops::Neg for Expr {
     type Output = Expr;
     fn neg(self) -> Expr {
-        Expr::neg(self)
+        self.negate()
     }
 }
 

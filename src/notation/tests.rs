@@ -124,7 +124,7 @@ fn long_formulas_break_into_rows_that_fit() {
         digits.parse::<Integer>().unwrap()
     };
     let q = Rational::new(big(1), big(2));
-    let e = Expr::product([Expr::rational(&q), Expr::Pi]).neg();
+    let e = Expr::product([Expr::rational(&q), Expr::Pi]).negate();
     let rows = latex::rows("L_{81}", &e);
     assert!(rows.len() > 100, "{} rows", rows.len());
     for r in &rows {
