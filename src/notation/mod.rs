@@ -530,9 +530,15 @@ impl Expr {
                     }
                     _ => up.push(f.clone()),
                 },
+                // A quotient's parts join the bar's sides factor by factor: 3π/(2n), not
+                // (3π)/(2n).
                 Expr::Quotient(a, b) => {
-                    up.push((**a).clone());
-                    down.push((**b).clone());
+                    for (part, side) in [(&**a, &mut up), (&**b, &mut down)] {
+                        match part {
+                            Expr::Product(f) => side.extend(f.iter().cloned()),
+                            e => side.push(e.clone()),
+                        }
+                    }
                 }
                 _ => up.push(f.clone()),
             }

@@ -352,7 +352,7 @@ mod tests {
                 &Rational::ratio(1, 4)
             )]
         );
-        assert_eq!(d2.lift[1][0].to_text(), "351√2π/1568");
+        assert_eq!(d2.lift[1][0].to_text(), "351√2·π/1568");
         // Γ = 3π/(14√2) = 3√2π/28.
         assert_eq!(
             d2.torque[0],
