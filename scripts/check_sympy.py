@@ -97,6 +97,12 @@ def names_in(s):
     return names, comment
 
 
+# evalf's working precision is capped by `maxn` (100 digits by default): an exact value that
+# cancels more than that (the journal's C_2 = a + b*sqrt(r) at eps = 1e-160 loses 160 digits)
+# would read as zero. The cap is raised so that evalf reaches the digits it is asked for.
+MAXN = 20000
+
+
 def ulp(x):
     return math.ulp(x) if x != 0 else math.ulp(0.0)
 
@@ -108,7 +114,7 @@ def correctly_rounded(expr):
     1000 such units either side is safe, and its ends are rounded exactly (Fraction -> float
     is correctly rounded)."""
     for dps in (60, 120, 400):
-        v = sympy.N(expr, dps)
+        v = sympy.N(expr, dps, maxn=MAXN)
         if not v.is_real or not v.is_Number:
             return None
         f = Fraction(sympy.Rational(v).p, sympy.Rational(v).q)
@@ -236,7 +242,7 @@ class Checker:
             # A value at a point whose symbols the document does not bind: not comparable.
             self.counts["unbound"] += 1
             return
-        n40 = sympy.N(e, 40)
+        n40 = sympy.N(e, 40, maxn=MAXN)
         if not n40.is_real:
             self.fail(label, path, "value", f"the exact value {n40} is not real")
             return

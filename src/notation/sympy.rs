@@ -14,8 +14,12 @@ pub fn render(e: &Expr) -> String {
 
 fn write(e: &Expr, o: &mut String) {
     match e {
-        Expr::Integer(n) => o.push_str(&n.to_string()),
-        Expr::Rational(q) => o.push_str(&format!("{}/{}", q.numer(), q.denom())),
+        Expr::Integer(n) => o.push_str(&integer(&n.to_string())),
+        Expr::Rational(q) => o.push_str(&format!(
+            "{}/{}",
+            integer(&q.numer().to_string()),
+            integer(&q.denom().to_string())
+        )),
         Expr::Decimal(v) => o.push_str(&format!("{v:?}")),
         Expr::Infinity => o.push_str("oo"),
         Expr::EulerGamma => o.push_str("EulerGamma"),
@@ -132,6 +136,40 @@ fn write(e: &Expr, o: &mut String) {
             o.push_str(&format!(", ({}, 0, oo))", k.sympy()));
         }
     }
+}
+
+/// Python refuses to read an integer literal of more than 4300 digits
+/// (`sys.int_max_str_digits`), so a longer integer is written as an exact sum of shorter
+/// literals times powers of ten, $a\cdot10^{4000k} + \dots$, which `sympify` evaluates exactly.
+pub const MAX_LITERAL_DIGITS: usize = 4000;
+
+fn integer(digits: &str) -> String {
+    let (sign, magnitude) = match digits.strip_prefix('-') {
+        Some(m) => ("-", m),
+        None => ("", digits),
+    };
+    if magnitude.len() <= MAX_LITERAL_DIGITS {
+        return digits.to_string();
+    }
+    let mut terms = Vec::new();
+    let mut end = magnitude.len();
+    let mut power = 0;
+    while end > 0 {
+        let start = end.saturating_sub(MAX_LITERAL_DIGITS);
+        // A literal may not start with 0 in Python: the chunk's value without its zeros.
+        let chunk = magnitude[start..end].trim_start_matches('0');
+        if !chunk.is_empty() {
+            terms.push(if power == 0 {
+                chunk.to_string()
+            } else {
+                format!("{chunk}*10**{power}")
+            });
+        }
+        power += end - start;
+        end = start;
+    }
+    terms.reverse();
+    format!("{sign}({})", terms.join(" + "))
 }
 
 fn factors(f: &[Expr], o: &mut String) {

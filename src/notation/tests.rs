@@ -157,3 +157,31 @@ fn long_formulas_break_into_rows_that_fit() {
         ["L_{1} &= \\frac{3\\pi}{8}"]
     );
 }
+
+#[test]
+fn integers_beyond_pythons_literal_limit_are_written_in_parts() {
+    // 9001 digits: 1 followed by 9000 zeros, plus 7.
+    let digits = format!("1{}7", "0".repeat(8999));
+    let n: Integer = digits.parse().unwrap();
+    let s = Expr::integer(&n).to_sympy();
+    // Chunks of 4000 digits from the right: the top 1001 digits, a chunk of zeros (left
+    // out), and 0…07 read as 7.
+    let expected = format!("(1{}*10**8000 + 7)", "0".repeat(1000));
+    assert_eq!(s, expected);
+    let q = Rational::new(-n.clone(), Integer::from(3));
+    assert_eq!(Expr::rational(&q).to_sympy(), format!("-{expected}/3"));
+    // A 4500-digit integer with no zeros: two literals, each within the limit.
+    let digits: String = (0..4500)
+        .map(|i| char::from(b'1' + (i % 9) as u8))
+        .collect();
+    let s = Expr::integer(&digits.parse::<Integer>().unwrap()).to_sympy();
+    let literals: Vec<&str> = s
+        .split(|c: char| !c.is_ascii_digit())
+        .filter(|t| t.len() > 4)
+        .collect();
+    assert_eq!(literals.len(), 2, "{s:.60}");
+    assert!(literals
+        .iter()
+        .all(|l| l.len() <= sympy::MAX_LITERAL_DIGITS));
+    assert_eq!(literals.concat(), digits);
+}

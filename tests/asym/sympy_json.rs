@@ -164,6 +164,18 @@ fn every_error_zero_value_is_the_correctly_rounded_f64() {
     );
 }
 
+/// Exact values longer than Python's 4300-digit limit on integer literals (the journal's
+/// third order at εx = 1e-160 has 4479-digit integers) still parse with plain sympify, to the
+/// value they state.
+#[test]
+fn integers_of_thousands_of_digits_parse_with_plain_sympify() {
+    if !sympy_available() {
+        return;
+    }
+    let (code, report) = check(&bundle(&[&["derive", "journal", "--eps-x", "1e-160"]]), &[]);
+    assert_eq!(code, Some(0), "{report}");
+}
+
 /// The checker itself: each defect the issue found is reported under its check, and a clean
 /// document passes (so the tests above can fail).
 #[test]
