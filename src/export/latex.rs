@@ -61,16 +61,22 @@ pub(super) fn render(r: &Report) -> String {
     for s in &r.series {
         let _ = writeln!(o, "\\subsection*{{{}}}", text(&s.title));
         o.push_str(&display(&s.definition));
-        let mut rows = Vec::new();
-        for (k, q) in s.entries.iter().enumerate() {
-            let lhs = if q.value().is_none() {
-                format!("{}_{{{k}}}(x)", s.latex_symbol)
-            } else {
-                format!("{}_{{{k}}}", s.latex_symbol)
-            };
-            rows.extend(display_rows(&lhs, q));
+        let entries: Vec<Vec<String>> = s
+            .entries
+            .iter()
+            .enumerate()
+            .map(|(k, q)| {
+                let lhs = if q.value().is_none() {
+                    format!("{}_{{{k}}}(x)", s.latex_symbol)
+                } else {
+                    format!("{}_{{{k}}}", s.latex_symbol)
+                };
+                display_rows(&lhs, q)
+            })
+            .collect();
+        for group in align_groups(entries) {
+            o.push_str(&align(&group));
         }
-        o.push_str(&align(&rows));
     }
     for f in &r.facts {
         let _ = writeln!(o, "\\subsection*{{{}}}", text(&f.title));
@@ -214,6 +220,32 @@ fn aligned(lhs: &str, rel: &str, rows: Vec<String>) -> Vec<String> {
             }
         })
         .collect()
+}
+
+/// The most rows one `align*` holds. TeX reads a whole environment into memory before it
+/// sets it: the 33,000 rows of every p_k through order 41 in one `align*` exceeded pdflatex's
+/// main memory, so a series is set as consecutive environments of at most this many rows,
+/// split between entries where one fits and inside an entry (between its rows) where not.
+const ROWS_PER_ALIGN: usize = 40;
+
+fn align_groups(entries: Vec<Vec<String>>) -> Vec<Vec<String>> {
+    let mut groups: Vec<Vec<String>> = Vec::new();
+    let mut current: Vec<String> = Vec::new();
+    for entry in entries {
+        if !current.is_empty() && current.len() + entry.len() > ROWS_PER_ALIGN {
+            groups.push(std::mem::take(&mut current));
+        }
+        for row in entry {
+            if current.len() == ROWS_PER_ALIGN {
+                groups.push(std::mem::take(&mut current));
+            }
+            current.push(row);
+        }
+    }
+    if !current.is_empty() {
+        groups.push(current);
+    }
+    groups
 }
 
 fn align(rows: &[String]) -> String {
@@ -1057,6 +1089,28 @@ mod tests {
         // A numerator too long over a short denominator: 1/b times the numerator's rows.
         let rows = break_rows(&format!("\\frac{{{num}}}{{7}}"), ROW_BUDGET);
         assert!(rows[0].starts_with("\\frac{1}{7}\\bigl("), "{}", rows[0]);
+    }
+
+    #[test]
+    fn a_long_series_is_set_in_environments_tex_can_hold() {
+        let row = |k: usize| vec![format!("L_{{{k}}} &= {k}")];
+        let long: Vec<String> = (0..100).map(|i| format!("&\\quad {i}")).collect();
+        let entries: Vec<Vec<String>> = (0..30)
+            .map(row)
+            .chain([long])
+            .chain((30..35).map(row))
+            .collect();
+        let groups = align_groups(entries.clone());
+        assert!(groups
+            .iter()
+            .all(|g| !g.is_empty() && g.len() <= ROWS_PER_ALIGN));
+        // Every row once, in order; short entries are never split.
+        assert_eq!(groups.concat(), entries.concat());
+        assert_eq!(
+            groups[0].len(),
+            30,
+            "the 30 short entries, then the long one apart"
+        );
     }
 
     #[test]
