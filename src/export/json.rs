@@ -65,10 +65,13 @@ pub(super) fn value(r: &Report) -> Value {
                 .iter()
                 .enumerate()
                 .map(|(k, q)| {
+                    // The formula is built once and rendered twice: building a class
+                    // function's formula (its parts over their denominators) is the costly part.
+                    let formula = q.expr();
                     json!({
                         "order": k,
-                        "exact": exact(q.sympy()),
-                        "latex": q.latex(),
+                        "exact": exact(formula.as_ref().map(|e| e.to_sympy())),
+                        "latex": formula.as_ref().map_or_else(|| q.latex(), |e| e.to_latex()),
                         "value": q.value().map_or(Value::Null, number),
                         "error": number(q.error()),
                         "error_kind": q.error_kind().word(),

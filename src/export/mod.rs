@@ -77,9 +77,15 @@ impl Quantity {
     pub fn sympy(&self) -> Option<String> {
         self.expr().map(|e| e.to_sympy())
     }
-    /// The symbols the exact formula uses.
+    /// The symbols the exact formula uses (without building the formula where the kind of
+    /// quantity says: a number has none, a class function has $x$).
     pub fn symbols(&self) -> Vec<Symbol> {
-        self.expr().map(|e| e.symbols()).unwrap_or_default()
+        match self {
+            Quantity::Number(_) | Quantity::Csc(_) | Quantity::Estimate(_) => Vec::new(),
+            Quantity::Function(f) if f.is_zero() => Vec::new(),
+            Quantity::Function(_) => vec![Symbol::X],
+            Quantity::Expression(e) | Quantity::Closed { expr: e, .. } => e.symbols(),
+        }
     }
     /// The `f64` value of a number (`None` for a function of $x$).
     pub fn value(&self) -> Option<f64> {
