@@ -348,11 +348,7 @@ impl Statement {
     }
     /// The statement as rows of an `align*` environment that fit the page.
     pub fn latex_rows(&self) -> Vec<String> {
-        let mut rows = notation::latex::rows(&self.lhs.to_latex(), &self.rhs);
-        if self.relation == Relation::Asymptotic {
-            rows[0] = rows[0].replacen("&=", "&\\sim", 1);
-        }
-        rows
+        notation::latex::related_rows(&self.lhs.to_latex(), self.relation(false), &self.rhs)
     }
     /// The right-hand side in SymPy syntax: what the statement gives.
     pub fn sympy(&self) -> String {

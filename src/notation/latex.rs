@@ -8,7 +8,7 @@
 //! integer, and writes a fraction with a long numerator as $\frac{c}{D}\bigl(\dots\bigr)$ — or,
 //! when even the denominator is too wide, as $\bigl(\dots\bigr)\big/\bigl(\dots\bigr)$.
 
-use super::{Expr, Function, Precedence};
+use super::{term_sign, write_list, Expr, Function, Precedence};
 
 pub fn render(e: &Expr) -> String {
     let mut s = String::new();
@@ -71,12 +71,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Apply(f, args) => {
             o.push_str(name(*f));
             o.push_str("\\left(");
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push_str("\\right)");
         }
         Expr::Integral {
@@ -102,12 +97,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Call(f, args) => {
             o.push_str(f.latex());
             o.push('(');
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push(')');
         }
         Expr::Derivative(inner, v) => match &**inner {
@@ -132,12 +122,7 @@ fn write(e: &Expr, o: &mut String) {
 
 /// The sign in front of term `i` of a sum.
 fn sign(i: usize, t: &Expr) -> &'static str {
-    match (i, t.split_sign().0) {
-        (0, true) => "-",
-        (0, false) => "",
-        (_, true) => " - ",
-        (_, false) => " + ",
-    }
+    term_sign(i, t.split_sign().0, false)
 }
 
 /// A numerator or denominator: a lone sum needs no parentheses under or over the bar.
@@ -223,6 +208,11 @@ pub const ROW_BUDGET: f64 = 52.0;
 /// `lhs = e` as the rows of an `align*` environment (each row holds its own `&`), broken so
 /// that no row is wider than [`ROW_BUDGET`]: join them with `\\`.
 pub fn rows(lhs: &str, e: &Expr) -> Vec<String> {
+    related_rows(lhs, "=", e)
+}
+
+/// `lhs relation e` as [`rows`] does it, for any relation (`=`, `\sim`, `\in`).
+pub fn related_rows(lhs: &str, relation: &str, e: &Expr) -> Vec<String> {
     let mut pieces = Vec::new();
     flatten(e, &mut pieces);
     let mut rows: Vec<String> = Vec::new();
@@ -241,7 +231,7 @@ pub fn rows(lhs: &str, e: &Expr) -> Vec<String> {
         .enumerate()
         .map(|(i, r)| {
             if i == 0 {
-                format!("{lhs} &= {r}")
+                format!("{lhs} &{relation} {r}")
             } else {
                 format!("&\\quad {r}")
             }

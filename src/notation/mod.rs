@@ -450,6 +450,30 @@ impl std::ops::Neg for Expr {
     }
 }
 
+/// The sign in front of term `i` of a sum (`unicode`: the true minus `−` people read, else
+/// the ASCII `-` of LaTeX and SymPy): nothing or a minus before the first term, a spaced
+/// plus or minus before the others.
+pub(crate) fn term_sign(i: usize, negative: bool, unicode: bool) -> &'static str {
+    match (i, negative, unicode) {
+        (0, false, _) => "",
+        (0, true, false) => "-",
+        (0, true, true) => "−",
+        (_, false, _) => " + ",
+        (_, true, false) => " - ",
+        (_, true, true) => " − ",
+    }
+}
+
+/// `a, b, c`: a function's arguments, each written by the format's `write`.
+pub(crate) fn write_list(items: &[Expr], o: &mut String, write: fn(&Expr, &mut String)) {
+    for (i, a) in items.iter().enumerate() {
+        if i > 0 {
+            o.push_str(", ");
+        }
+        write(a, o);
+    }
+}
+
 /// How tightly a form binds, for parenthesisation: a sum binds loosest, an atom tightest.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub(crate) enum Precedence {

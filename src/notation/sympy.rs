@@ -4,7 +4,7 @@
 //! written as they read; exponents are always parenthesised unless they are non-negative
 //! integers, since `x**-7/2` would parse as $x^{-7}/2$.
 
-use super::{Expr, Function, Precedence};
+use super::{term_sign, write_list, Expr, Function, Precedence};
 
 pub fn render(e: &Expr) -> String {
     let mut s = String::new();
@@ -28,12 +28,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Sum(terms) => {
             for (i, t) in terms.iter().enumerate() {
                 let (negative, magnitude) = t.split_sign();
-                match (i, negative) {
-                    (0, true) => o.push('-'),
-                    (0, false) => {}
-                    (_, true) => o.push_str(" - "),
-                    (_, false) => o.push_str(" + "),
-                }
+                o.push_str(term_sign(i, negative, false));
                 wrap(&magnitude, Precedence::Product, o);
             }
         }
@@ -82,12 +77,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Apply(f, args) => {
             o.push_str(name(*f));
             o.push('(');
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push(')');
         }
         Expr::Integral {
@@ -112,12 +102,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Call(f, args) => {
             o.push_str(f.sympy());
             o.push('(');
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push(')');
         }
         Expr::Derivative(inner, v) => {

@@ -4,7 +4,7 @@
 //! a parenthesis-free function application is joined by `·` (`351√2·π/1568`, never
 //! `351√2π/1568`, which reads as $\sqrt{2\pi}$), and a number after anything by `·`.
 
-use super::{Expr, Function, Precedence};
+use super::{term_sign, write_list, Expr, Function, Precedence};
 
 pub fn render(e: &Expr) -> String {
     let mut s = String::new();
@@ -34,12 +34,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Sum(terms) => {
             for (i, t) in terms.iter().enumerate() {
                 let (negative, magnitude) = t.split_sign();
-                match (i, negative) {
-                    (0, true) => o.push('−'),
-                    (0, false) => {}
-                    (_, true) => o.push_str(" − "),
-                    (_, false) => o.push_str(" + "),
-                }
+                o.push_str(term_sign(i, negative, true));
                 wrap(&magnitude, Precedence::Product, o);
             }
         }
@@ -111,12 +106,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Apply(f, args) => {
             o.push_str(name(*f));
             o.push('(');
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push(')');
         }
         Expr::Integral {
@@ -142,12 +132,7 @@ fn write(e: &Expr, o: &mut String) {
         Expr::Call(f, args) => {
             o.push_str(f.text());
             o.push('(');
-            for (i, a) in args.iter().enumerate() {
-                if i > 0 {
-                    o.push_str(", ");
-                }
-                write(a, o);
-            }
+            write_list(args, o, write);
             o.push(')');
         }
         // The prime of the paper: p′, (6h + h³p′)′.
