@@ -331,16 +331,18 @@ impl Statement {
         }
     }
     pub fn text(&self) -> String {
+        let more = if self.continues { " + …" } else { "" };
         format!(
-            "{} {} {}",
+            "{} {} {}{more}",
             self.lhs.to_text(),
             self.relation(true),
             self.rhs.to_text()
         )
     }
     pub fn latex(&self) -> String {
+        let more = if self.continues { " + \\dots" } else { "" };
         format!(
-            "{} {} {}",
+            "{} {} {}{more}",
             self.lhs.to_latex(),
             self.relation(false),
             self.rhs.to_latex()
@@ -348,7 +350,14 @@ impl Statement {
     }
     /// The statement as rows of an `align*` environment that fit the page.
     pub fn latex_rows(&self) -> Vec<String> {
-        notation::latex::related_rows(&self.lhs.to_latex(), self.relation(false), &self.rhs)
+        let mut rows =
+            notation::latex::related_rows(&self.lhs.to_latex(), self.relation(false), &self.rhs);
+        if self.continues {
+            if let Some(last) = rows.last_mut() {
+                last.push_str(" + \\dots");
+            }
+        }
+        rows
     }
     /// The right-hand side in SymPy syntax: what the statement gives.
     pub fn sympy(&self) -> String {
@@ -678,6 +687,19 @@ mod tests {
             r.parameters_text(),
             "zeta = 0.001..1000 (3 points, log spacing), n = 3"
         );
+    }
+
+    #[test]
+    fn a_truncated_law_says_so_in_every_notation() {
+        let law = Statement::new(
+            Expr::symbol(Symbol::fixed("L", "L", "L", "lift")),
+            Expr::ratio(3, 8) * Expr::Pi,
+        )
+        .continued();
+        assert!(law.text().ends_with(" + …"));
+        assert!(law.latex().ends_with(" + \\dots"));
+        assert!(law.latex_rows().last().unwrap().ends_with(" + \\dots"));
+        assert_eq!(law.sympy(), "3*pi/8");
     }
 
     #[test]
