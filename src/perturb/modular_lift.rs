@@ -11,6 +11,12 @@
 //! and $\Gamma_k/\pi$ from enough primes determine them by Chinese remaindering and rational
 //! reconstruction ([`rational_reconstruction`]).
 //!
+//! **Forces** ([`ThinLayerLift::derive_with`] with `forces`): the drag and the axial torque
+//! need one more moment, $I = \int dx/h$. With $h = g/t$ it is $\int t\,u\,dx$ for $u = 1/g$,
+//! whose terms follow from $g\,u = 1$: $u_0 = 1$, $u_k = -\sum_{j=1}^{k} g_j\,u_{k-j}$, one more
+//! pointwise convolution and one inverse transform per order (about a third more work, paid
+//! only when asked). $u_k$ has $t$-degree at most $3k$ (as $g_k$), within the points of order $k$.
+//!
 //! **Certificate.** No a-priori bound on the size of $L_k$ is used. A value is reconstructed
 //! from all primes but the last [`CHECK_PRIMES`], and accepted only if it agrees with each of
 //! those: a wrong fraction $a/b$ would have to satisfy $a \equiv b\,L_k$ modulo
@@ -36,24 +42,38 @@ pub struct ThinLayerLift {
     pub flux_constant: Vec<Rational>,
     /// $\Gamma_k/\pi$.
     pub torque_over_pi: Vec<Rational>,
+    /// $I_k/\pi$ where $I = \int dx/h = \sum_k I_k\eta^k$, when the forces were asked for
+    /// ([`ThinLayerLift::derive_with`]).
+    pub inverse_gap_over_pi: Option<Vec<Rational>>,
     /// How many primes the reconstruction needed, checks included.
     pub moduli: usize,
 }
 
-/// The residues of one prime, Montgomery form: `[lift, load, torque][k]`.
-type Residues = [Vec<u64>; 3];
+/// The residues of one prime, Montgomery form: `[lift, load, torque(, inverse gap)][k]`.
+type Residues = Vec<Vec<u64>>;
 
 impl ThinLayerLift {
     /// Computes $L_k$, $C_k$, $\Gamma_k$ for $k \le K$ = `orders`; `progress(done, expected)`
     /// reports primes processed against the current estimate of primes needed.
     pub fn derive(
         orders: usize,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<ThinLayerLift, ThinLayerError> {
+        Self::derive_with(orders, false, progress)
+    }
+
+    /// As [`ThinLayerLift::derive`], and with `forces` also $I_k = [\eta^k]\int dx/h$ (the
+    /// drag's and the torque's moment besides $F_k = 2\Gamma_k$).
+    pub fn derive_with(
+        orders: usize,
+        forces: bool,
         mut progress: impl FnMut(usize, usize),
     ) -> Result<ThinLayerLift, ThinLayerError> {
         Self::ORDERS
             .check(orders)
             .map_err(ThinLayerError::OrderOutOfRange)?;
-        let scalars = 3 * (orders + 1);
+        let series = if forces { 4 } else { 3 };
+        let scalars = series * (orders + 1);
         let mut accepted: Vec<Option<Rational>> = vec![None; scalars];
         let mut residues: Vec<Residues> = Vec::new();
         let mut primes: Vec<Prime> = Vec::new();
@@ -65,11 +85,12 @@ impl ThinLayerLift {
             progress(residues.len(), wanted);
             let start = primes.len();
             primes = lazy_primes(wanted);
-            let fresh =
-                expand_in_parallel(&primes[start..], orders, |n| progress(start + n, wanted))?;
+            let fresh = expand_in_parallel(&primes[start..], orders, forces, |n| {
+                progress(start + n, wanted)
+            })?;
             residues.extend(fresh);
             garner.extend(&primes);
-            let pending = reconstruct_pending(&garner, &residues, &mut accepted);
+            let pending = reconstruct_pending(&garner, &residues, series, &mut accepted);
             if pending == 0 {
                 break;
             }
@@ -86,6 +107,7 @@ impl ThinLayerLift {
             lift_over_pi: take(),
             flux_constant: take(),
             torque_over_pi: take(),
+            inverse_gap_over_pi: forces.then(take),
             moduli: primes.len(),
         })
     }
@@ -110,11 +132,12 @@ fn expected_bits(k: usize) -> f64 {
 fn reconstruct_pending(
     garner: &Garner,
     residues: &[Residues],
+    series_count: usize,
     accepted: &mut [Option<Rational>],
 ) -> usize {
     let available = residues.len() - CHECK_PRIMES;
-    let per_series = accepted.len() / 3;
-    for series in 0..3 {
+    let per_series = accepted.len() / series_count;
+    for series in 0..series_count {
         let mut last_size: Option<(usize, u64)> = None; // (order, bits) of the last nonzero value
         for k in 0..per_series {
             let slot = series * per_series + k;
@@ -213,6 +236,7 @@ impl Garner {
 fn expand_in_parallel(
     primes: &[Prime],
     orders: usize,
+    forces: bool,
     mut progress: impl FnMut(usize),
 ) -> Result<Vec<Residues>, ThinLayerError> {
     let threads = std::thread::available_parallelism()
@@ -223,7 +247,7 @@ fn expand_in_parallel(
             .iter()
             .enumerate()
             .map(|(i, q)| {
-                let r = expand_modulo(q, orders);
+                let r = expand_modulo(q, orders, forces);
                 progress(i + 1);
                 r
             })
@@ -239,7 +263,7 @@ fn expand_in_parallel(
                 s.spawn(move || {
                     qs.iter()
                         .map(|q| {
-                            let r = expand_modulo(q, orders);
+                            let r = expand_modulo(q, orders, forces);
                             let _ = tick.send(());
                             r
                         })
@@ -342,7 +366,7 @@ impl<'q> Points<'q> {
 /// The number of points grows with the order (a power of two above $3k + 3$), so that
 /// early orders are not paid at the size the last one needs; on growing, every stored term
 /// is carried to the new points.
-fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
+fn expand_modulo(q: &Prime, orders: usize, forces: bool) -> Result<Residues, ThinLayerError> {
     let top = 3 * orders + 3; // highest t-degree of any product
     let mut points = Points::for_order(q, 0);
     let inconsistent = |order: usize, stage: &'static str| ThinLayerError::Inconsistent {
@@ -393,17 +417,23 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
     let mut g: Vec<Term> = vec![constant(false, points.n)]; // g_0 = 1
     let mut cube: Vec<Term> = vec![constant(false, points.n)]; // G_0 = 1
     let mut dp: Vec<Term> = Vec::with_capacity(orders + 1);
+    // u = 1/g, only with the forces (u_0 = 1).
+    let mut inverse: Vec<Term> = Vec::new();
+    if forces {
+        inverse.push(constant(false, points.n));
+    }
     let mut pressure: Vec<u64> = Vec::new(); // coefficients of p_{k−1}
-    let mut out: Residues = [
-        vec![0; orders + 1],
-        vec![0; orders + 1],
-        vec![0; orders + 1],
-    ];
+    let mut out: Residues = vec![vec![0; orders + 1]; if forces { 4 } else { 3 }];
 
     for k in 0..=orders {
         if 3 * k + 4 > points.n {
             let wider = Points::for_order(q, k);
-            for t in g.iter_mut().chain(cube.iter_mut()).chain(dp.iter_mut()) {
+            for t in g
+                .iter_mut()
+                .chain(cube.iter_mut())
+                .chain(dp.iter_mut())
+                .chain(inverse.iter_mut())
+            {
                 points.widen(&mut t.values, &wider);
             }
             for (j, t) in g.iter_mut().enumerate() {
@@ -519,6 +549,41 @@ fn expand_modulo(q: &Prime, orders: usize) -> Result<Residues, ThinLayerError> {
         out[0][k] = lift;
         out[1][k] = load;
         out[2][k] = torque;
+        if forces {
+            // I_0 = ∫t dx = π (weight[1] = 1); then u_k = −Σ_{j≥1} g_j u_{k−j}, of parity k,
+            // and I_k = ∫ t u_k: zero for odd k, the odd integrand decaying like x t².
+            out[3][k] = if k == 0 {
+                weight[1]
+            } else {
+                let pair = |a: &Term, b: &Term| a.odd && b.odd;
+                let sum = points.dot(&mut (1..=k).map(|j| {
+                    (
+                        pair(&g[j], &inverse[k - j]),
+                        g[j].values.as_slice(),
+                        inverse[k - j].values.as_slice(),
+                    )
+                }));
+                let values: Vec<u64> = sum.iter().map(|&v| q.sub(zero, v)).collect();
+                let moment = if k % 2 == 1 {
+                    zero
+                } else {
+                    let c = points.back(values.clone());
+                    if c[0] != 0 || c[3 * k + 1..].iter().any(|&x| x != 0) {
+                        return Err(inconsistent(k, "1/g outside its degrees"));
+                    }
+                    // ∫ t·u_k dx: t^m of u_k weighs as t^(m+1).
+                    c.iter()
+                        .zip(&weight[1..])
+                        .fold(zero, |s, (&a, &w)| q.add(s, q.mul(a, w)))
+                };
+                inverse.push(Term {
+                    odd: k % 2 == 1,
+                    values,
+                    scaled: Vec::new(),
+                });
+                moment
+            };
+        }
         dp.push(Term {
             odd: dp_odd,
             values: points.transform(&known),
