@@ -190,6 +190,17 @@ impl DegenerateFn {
         Ok(Some(out))
     }
 
+    /// $h_0 f = f/t$ (every part must carry a factor $t$).
+    pub fn over_t(&self) -> Result<Self, DegenerateError> {
+        let parts = self
+            .parts
+            .iter()
+            .map(|a| a.shift_down(1))
+            .collect::<Option<Vec<_>>>()
+            .ok_or(DegenerateError::Class("h₀ f: a part has no factor t"))?;
+        Ok(DegenerateFn { n: self.n, parts })
+    }
+
     /// $x f$.
     pub fn times_x(&self) -> Result<Self, DegenerateError> {
         self.mul(&DegenerateFn::monomial(self.n, Rational::one(), 1, 0))
@@ -298,6 +309,57 @@ pub struct DegenerateFirstOrder {
     /// canonical reduction: the input of the closed forms in $n$.
     pub lift1_raw: Vec<(Rational, Rational)>,
     pub torque0_raw: Vec<(Rational, Rational)>,
+    /// The drag $D_0$, $D_1$ on the body (sliding, $\omega = 0$), from the tractions directly:
+    /// [`DegenerateForces`].
+    pub forces: DegenerateForces,
+}
+
+/// The tangential force and the shear torque on a sliding degenerate body, orders 0 and 1,
+/// each as $\sum q\,\pi\csc(a\pi)$.
+///
+/// With the shear stress on the body $\tau = 1/h + h\,p'/2$ (pure sliding: the wall at $-V$,
+/// the body at rest) the drag is $D = -\int (p\,h_0' + \tau)\,dx$ and the shear torque
+/// $T = \int\tau\,dx$, each integrand built order by order from $p_0$ and $p_1'$ and integrated
+/// once; $p_1$ itself is out of the class for $n \ge 2$, so $\int h_0'p_1 = -\int h_0\,p_1'$:
+/// $$ D_0 = -\!\int\! \big(h_0'p_0 + t + \tfrac{p_0'}{2t}\big),\quad
+///    D_1 = -\!\int\! \big(-\tfrac12 h_0p_1' - t^2p_0 + \tfrac12 p_0p_0'\big), $$
+/// $T_0 = \int (t + p_0'/(2t))$, $T_1 = \int(-t^2p_0 + \frac12 h_0p_1' + \frac12p_0p_0')$.
+/// No identity of the moments ($\int h\,p' = -\int h'p$, …) is used: these are a check of the
+/// moment formulas of [`crate::forces`] as much as a result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DegenerateForces {
+    pub drag: [Vec<PiCsc>; 2],
+    pub shear_torque: [Vec<PiCsc>; 2],
+}
+
+impl DegenerateForces {
+    fn derive(
+        p0: &DegenerateFn,
+        dp0: &DegenerateFn,
+        dp1: &DegenerateFn,
+    ) -> Result<Self, DegenerateError> {
+        let n = p0.n();
+        let half = Rational::ratio(1, 2);
+        let t = |m: usize| DegenerateFn::monomial(n, Rational::one(), 0, m);
+        let slope = DegenerateFn::monomial(n, Rational::from(2 * n as i64), 2 * n as usize - 1, 0);
+        // τ₀ = t + h₀p₀′/2, τ₁ = −t²p₀ + (h₀p₁′ + p₀p₀′)/2 (p₀ is h₁: the Winkler layer).
+        let tau0 = t(1).add(&dp0.over_t()?.scale(&half));
+        let tau1 = t(2)
+            .mul(p0)?
+            .scale(&Rational::from(-1))
+            .add(&dp1.over_t()?.add(&p0.mul(dp0)?).scale(&half));
+        let drag0 = slope.mul(p0)?.add(&tau0).scale(&Rational::from(-1));
+        // ∫h₀′p₁ = −∫h₀p₁′.
+        let drag1 = dp1
+            .over_t()?
+            .scale(&Rational::from(-1))
+            .add(&tau1)
+            .scale(&Rational::from(-1));
+        Ok(DegenerateForces {
+            drag: [drag0.integral()?, drag1.integral()?],
+            shear_torque: [tau0.integral()?, tau1.integral()?],
+        })
+    }
 }
 
 impl DegenerateFirstOrder {
@@ -322,7 +384,9 @@ impl DegenerateFirstOrder {
             .map(|(a, q)| (a, -q))
             .collect();
         let torque0_raw = s.torque[0].clone();
+        let forces = DegenerateForces::derive(&p0, &s.pressure_slope[0], &dp1)?;
         Ok(DegenerateFirstOrder {
+            forces,
             n,
             contact,
             flux_constant: [s.flux_constant[0].clone(), s.flux_constant[1].clone()],

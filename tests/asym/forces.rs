@@ -78,3 +78,81 @@ fn modular_inverse_gap_against_pointwise_quadrature() {
         );
     }
 }
+
+/// $\int_{\mathbb{R}} (1+x^{2n})^{-m}\,dx$ by composite Gauss–Legendre: $[0, 1]$ and, with
+/// $x = 1/s$, $[1, \infty)$ as $\int_0^1 s^{2nm-2}(1+s^{2n})^{-m}ds$, on panels fine enough
+/// for the wall of width $\sim 1/n$ at $x = 1$. No Beta function, no class.
+fn gap_power_integral(n: u32, m: i32) -> f64 {
+    let rule = asym::numeric::wavenumber::gauss_legendre_f64(20);
+    let panels = 16 * n as usize + 16;
+    let f = |x: f64| {
+        let x2n = x.powi(2 * n as i32);
+        (1.0 + x2n).powi(-m) * (1.0 + x.powi(2 * n as i32 * m - 2))
+    };
+    let h = 1.0 / panels as f64;
+    let half: f64 = (0..panels)
+        .map(|i| {
+            let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+            rule.iter()
+                .map(|(u, w)| w * f(0.5 * (a + b) + 0.5 * (b - a) * u))
+                .sum::<f64>()
+                * 0.5
+                * (b - a)
+        })
+        .sum();
+    2.0 * half
+}
+
+/// The sliding degenerate body's rigid drag and shear torque against quadrature that shares
+/// nothing with the class: with $J_m = \int t^m dx$, $C_0 = 6J_2/J_3$ (solvability) and
+/// $p_0' = C_0t^3 - 6t^2$, the tractions give $D_0 = \frac{C_0}{2}J_2 - 4J_1$ and
+/// $T_0 = \frac{C_0}{2}J_2 - 2J_1$ (by parts once, $\int h_0'p_0 = -\int h_0p_0'$). $D_1$ and
+/// $T_1$ vanish by the symmetry $x \to -x$, $\eta \to -\eta$: computed, and found zero. $n = 1$ is
+/// the cylinder: $D_0 = -2\pi$, $T_0 = 0$.
+#[test]
+fn degenerate_drag_and_shear_torque_against_quadrature_for_every_n() {
+    use asym::exact::csc::PiCsc;
+    use asym::perturb::degenerate::DegenerateFirstOrder;
+    for n in 1..=200u32 {
+        let d = DegenerateFirstOrder::derive(n as i64).unwrap();
+        let f = &d.forces;
+        assert!(
+            f.drag[1].iter().all(PiCsc::is_zero) && f.shear_torque[1].iter().all(PiCsc::is_zero),
+            "n = {n}: D₁ = {:?}, T₁ = {:?}",
+            f.drag[1],
+            f.shear_torque[1]
+        );
+        // Every coefficient is one multiple of π csc(π/2n).
+        assert_eq!(f.drag[0].len(), 1, "n = {n}: {:?}", f.drag[0]);
+        // Quadrature for the first dozen and across the range, steep walls included.
+        if !(n <= 12 || n % 25 == 0) {
+            continue;
+        }
+        let j: Vec<f64> = (1..=3).map(|m| gap_power_integral(n, m)).collect();
+        let c0 = 6.0 * j[1] / j[2];
+        let (drag, torque) = (0.5 * c0 * j[1] - 4.0 * j[0], 0.5 * c0 * j[1] - 2.0 * j[0]);
+        let exact_drag = PiCsc::sum_to_f64(&f.drag[0]);
+        let exact_torque = PiCsc::sum_to_f64(&f.shear_torque[0]);
+        assert!(
+            (drag - exact_drag).abs() < 1e-12 * exact_drag.abs(),
+            "n = {n}: D₀ exact {exact_drag}, quadrature {drag}"
+        );
+        assert!(
+            (torque - exact_torque).abs() < 1e-12 * exact_drag.abs(),
+            "n = {n}: T₀ exact {exact_torque}, quadrature {torque}"
+        );
+        if n == 1 {
+            let pi = std::f64::consts::PI;
+            assert_eq!(
+                f.drag[0],
+                vec![PiCsc::new(Rational::from(-2), &Rational::ratio(1, 2))]
+            );
+            assert!(
+                f.shear_torque[0].iter().all(PiCsc::is_zero),
+                "{:?}",
+                f.shear_torque[0]
+            );
+            assert!((exact_drag + 2.0 * pi).abs() < 1e-15);
+        }
+    }
+}
