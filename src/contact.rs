@@ -16,7 +16,7 @@
 //! elastic shell join as further variants, each with its own type and, where its pressure terms
 //! stay in a closed class, its own [`ExactContact`] implementation.
 
-use crate::exact::{ClassFunction, GapFunction, Poly, Rational};
+use crate::exact::{ClassError, ClassFunction, GapFunction, Poly, Rational};
 use crate::perturb::degenerate::DegenerateFn;
 
 /// The undeformed gap of a scene.
@@ -101,6 +101,18 @@ pub trait ExactContact {
     type Class: ClassFunction;
     /// $c\,t^m$ in the class.
     fn t_power(&self, c: Rational, m: usize) -> Self::Class;
+    /// $\int h_0'\,f\,dx$: for $f = p$, the pressure's push on the tilted surface of the body
+    /// ([`crate::forces`]).
+    fn form_integral(
+        &self,
+        f: &Self::Class,
+    ) -> Result<<Self::Class as ClassFunction>::Integral, ClassError>;
+    /// The same from $f'$ alone, for an $f$ that left the class: $-\int h_0 f'\,dx$ (by parts;
+    /// $f$ decays, and $\int f' = 0$ lets $h_0 - 1$ stand for $h_0$).
+    fn form_by_parts(
+        &self,
+        df: &Self::Class,
+    ) -> Result<<Self::Class as ClassFunction>::Integral, ClassError>;
 }
 
 /// The cylinder in the thin layer's class $E(t) + x\,O(t)$ (with its fast paths).
@@ -112,12 +124,39 @@ impl ExactContact for Cylinder {
     fn t_power(&self, c: Rational, m: usize) -> GapFunction {
         GapFunction::t_power(c, m)
     }
+    // h₀′ = 2x.
+    fn form_integral(&self, f: &GapFunction) -> Result<Rational, ClassError> {
+        let xf = ClassFunction::times_x(f)?;
+        Ok(&ClassFunction::integral(&xf)? * &Rational::from(2))
+    }
+    // −∫(1 + x²) f′ = −∫x² f′.
+    fn form_by_parts(&self, df: &GapFunction) -> Result<Rational, ClassError> {
+        let xxdf = ClassFunction::times_x(&ClassFunction::times_x(df)?)?;
+        Ok(-ClassFunction::integral(&xxdf)?)
+    }
 }
 
 impl ExactContact for DegenerateContact {
     type Class = DegenerateFn;
     fn t_power(&self, c: Rational, m: usize) -> DegenerateFn {
         DegenerateFn::from_parts(self.n, vec![Poly::monomial(c, m)])
+    }
+    // h₀′ = 2n x^(2n−1).
+    fn form_integral(&self, f: &DegenerateFn) -> Result<Vec<(Rational, Rational)>, ClassError> {
+        let slope = DegenerateFn::monomial(
+            self.n,
+            Rational::from(2 * self.n as i64),
+            2 * self.n as usize - 1,
+            0,
+        );
+        ClassFunction::integral(&ClassFunction::mul(&slope, f)?)
+    }
+    // −∫x^(2n) f′, with x^(2n) = x · x^(2n−1) (the class reduces x^(2n) = (1 − t)/t, which
+    // needs the factor t that every p_k′ has).
+    fn form_by_parts(&self, df: &DegenerateFn) -> Result<Vec<(Rational, Rational)>, ClassError> {
+        let x_top = DegenerateFn::monomial(self.n, Rational::from(-1), 2 * self.n as usize - 1, 0);
+        let product = ClassFunction::mul(&x_top, df)?;
+        ClassFunction::integral(&ClassFunction::times_x(&product)?)
     }
 }
 

@@ -24,8 +24,10 @@
 //! | [`Resummation::ORDERS`] | orders of the resummed series | $11..=81$ |
 //! | [`ViscoelasticLayer::DE`] | Deborah number $\mathrm{De}$ | $[0, 10^{150}]$ |
 //! | [`JournalBearing::EPS_X`], [`JournalBearing::EPS_Z`] | eccentricities | $[0, 1)$, $(-1, 1)$ |
+//! | [`Rotation::OMEGA`] | spin over sliding $\omega = \Omega R/V$ | $[-10, 10]$ |
 
 use crate::contact::{DegenerateContact, JournalContact};
+use crate::forces::Rotation;
 use crate::numeric::nonlinear::{smallest_max_nodes, RefinedParams, MAX_NODES};
 use crate::numeric::RigidGap;
 use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
@@ -87,6 +89,18 @@ impl ViscoelasticLayer {
         "Deborah number De = τV/ℓ (relaxation time × speed / horizontal scale √(2Rh₀))",
         Bound::Closed(0.0),
         Bound::Closed(1e150),
+    );
+}
+
+impl Rotation {
+    /// Beyond $|\omega| = 10$ the sliding speed is no longer the natural scale: a spin-driven
+    /// contact wants $\Omega R$ for its unit. (At order 150 the factor $(1+\omega)^{k+1}$ then
+    /// stays below $10^{157}$, so the coefficients' values remain finite `f64`s.)
+    pub const OMEGA: Domain = Domain::new(
+        "ω",
+        "spin over sliding ω = ΩR/V, positive in the rolling sense (ω = 1: rolling without slip)",
+        Bound::Closed(-10.0),
+        Bound::Closed(10.0),
     );
 }
 

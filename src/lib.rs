@@ -20,6 +20,8 @@
 //! - [`export`]: text, markdown, LaTeX and JSON, all rendered from one report.
 //! - [`domain`]: each parameter's admissible range, declared once on its type, read by the
 //!   library's checks and by the command line's parsing and `--help`.
+//! - [`forces`]: the drag, the torque about the body's axis and the torque-free spin, from three
+//!   moments of the solution, at any spin $\omega = \Omega R/V$.
 //! - [`value`]: the one result type: an [`value::Estimate`] (value, error, proved bound or
 //!   estimate, method) and a [`value::Check`] against a published claim.
 //!
@@ -38,6 +40,7 @@ pub mod contact;
 pub mod domain;
 pub mod exact;
 pub mod export;
+pub mod forces;
 pub mod notation;
 pub mod numeric;
 pub mod perturb;

@@ -215,7 +215,8 @@ pub fn range(points: &[f64]) -> serde_json::Value {
 /// A coefficient series $\sum_k X_k \eta^k$, one entry per order, zeros included.
 #[derive(Clone, Debug)]
 pub struct Series {
-    /// JSON key: `lift`, `pressure`, `flux_constant`, `torque`.
+    /// JSON key: `lift`, `pressure`, `flux_constant`, `torque`, `drag`, `axial_torque`,
+    /// `rotation_rate`.
     pub key: &'static str,
     /// Heading for people.
     pub title: String,
@@ -236,6 +237,9 @@ impl Series {
             // C in h³p′ = C − 6h is the flux constant, not a load.
             "flux_constant" => ("Flux constants C_k", "C", "C"),
             "torque" => ("Pressure-torque coefficients", "Γ", "\\Gamma"),
+            "drag" => ("Drag coefficients", "D", "D"),
+            "axial_torque" => ("Axial-torque coefficients", "T", "T"),
+            "rotation_rate" => ("Torque-free rotation rate", "ω*", "\\omega^*"),
             _ => unreachable!("not a standard series: {key}"),
         };
         Series {
@@ -262,6 +266,18 @@ impl Series {
     /// $\Gamma_k$, the pressure-torque coefficients.
     pub fn torque(definition: &str, entries: Vec<Quantity>) -> Series {
         Series::standard("torque", definition, entries)
+    }
+    /// $D_k$, the force along the wall ([`crate::forces`]).
+    pub fn drag(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("drag", definition, entries)
+    }
+    /// $T_k$, the torque about the body's axis ([`crate::forces`]).
+    pub fn axial_torque(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("axial_torque", definition, entries)
+    }
+    /// $\omega^*_k$, the spin of a torque-free body ([`crate::forces`]).
+    pub fn rotation_rate(definition: &str, entries: Vec<Quantity>) -> Series {
+        Series::standard("rotation_rate", definition, entries)
     }
 }
 

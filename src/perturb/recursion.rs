@@ -22,6 +22,14 @@
 //! stops there, and the lift and torque of that last order come from $p_k'$ by parts:
 //! $L_k = -\int x\,p_k'\,dx$, $\Gamma_k = -\frac12\int x^2p_k'\,dx$.
 //!
+//! **Loads** ([`Questions::loads`], for [`crate::forces`]): with $1/h = t/g$ and
+//! $u = 1/g = \sum_k\eta^ku_k$, $u_0 = 1$, $u_k = -\sum_{j=1}^k g_ju_{k-j}$ (from $ug = 1$), the
+//! inverse gap is $I_k = \int t\,u_k\,dx$; the form moment is $F_k = \int h_0'p_k\,dx$ (or
+//! $-\int h_0p_k'$ when $p_k$ left the class); the asymmetry is
+//! $A_k = \sum_{a+b=k-1}\int K[p_a]'p_b = -\int\sum_{a+b=k-1}K[p_a]\,p_b'$, zero by identity for
+//! a symmetric response ([`ClassResponse::is_symmetric`]). They cost $k$ more products per
+//! order, so only a caller that asks pays for them.
+//!
 //! The same recursion runs modulo word-size primes in [`super::modular_lift`] (for the cylinder's
 //! scalars at high order): an independent implementation, kept as a check and a fast path.
 
@@ -47,6 +55,27 @@ pub struct ClassSeries<F: ClassFunction> {
     pub lift: Vec<F::Integral>,
     /// $\Gamma_k = \int x\,p_k\,dx$.
     pub torque: Vec<F::Integral>,
+    /// The load moments, when asked for ([`Questions::loads`]).
+    pub loads: Option<ClassLoads<F>>,
+}
+
+/// What a caller wants of the recursion beyond the pressure, the lift and the torque.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Questions {
+    /// The three moments behind the drag and the axial torque ([`crate::forces::LoadMoments`]).
+    pub loads: bool,
+}
+
+/// The exact load moments of [`crate::forces::LoadMoments`], order by order, in the class's
+/// integrals (divided by $\pi^{ka}$ like every field of [`ClassSeries`]).
+#[derive(Clone, Debug)]
+pub struct ClassLoads<F: ClassFunction> {
+    /// $F_k = \int h_0'\,p_k\,dx$.
+    pub form: Vec<F::Integral>,
+    /// $I_k = [\eta^k]\int dx/h$.
+    pub inverse_gap: Vec<F::Integral>,
+    /// $A_k = [\eta^k]\;\eta\int K[p]'p\,dx$.
+    pub asymmetry: Vec<F::Integral>,
 }
 
 /// Where the recursion failed: a class operation refused (which for a closed class is a bug), or
@@ -76,6 +105,21 @@ pub fn derive<C, R>(
     contact: &C,
     response: &R,
     orders: usize,
+    progress: impl FnMut(usize),
+) -> Result<ClassSeries<C::Class>, RecursionError>
+where
+    C: ExactContact,
+    R: ClassResponse + ?Sized,
+{
+    derive_with(contact, response, orders, Questions::default(), progress)
+}
+
+/// [`derive`], answering `questions` as well.
+pub fn derive_with<C, R>(
+    contact: &C,
+    response: &R,
+    orders: usize,
+    questions: Questions,
     mut progress: impl FnMut(usize),
 ) -> Result<ClassSeries<C::Class>, RecursionError>
 where
@@ -107,7 +151,18 @@ where
         flux_constant: Vec::with_capacity(orders + 1),
         lift: Vec::with_capacity(orders + 1),
         torque: Vec::with_capacity(orders + 1),
+        loads: None,
     };
+    let mut loads = questions.loads.then(|| ClassLoads::<C::Class> {
+        form: Vec::with_capacity(orders + 1),
+        inverse_gap: Vec::with_capacity(orders + 1),
+        asymmetry: Vec::with_capacity(orders + 1),
+    });
+    // u_k of 1/g, and K[p_j] (for the asymmetry of a response that is not symmetric).
+    let mut inverse: Vec<(C::Class, <C::Class as ClassFunction>::Spectra)> =
+        vec![(t(1, 0), Default::default())];
+    let mut acted: Vec<C::Class> = Vec::new();
+    let zero_integral = C::Class::scale_integral(&t3_weight, &Rational::zero());
     for k in 0..=orders {
         let convolution = if k == 0 {
             t(0, 0)
@@ -119,6 +174,9 @@ where
             let h_k = response
                 .act(p_prev)
                 .map_err(class(k, "the response K[p]"))?;
+            if loads.is_some() && !response.is_symmetric() {
+                acted.push(h_k.clone());
+            }
             g.push((h_k.times_t_power(1), Default::default()));
             let (cube_k, older) =
                 miller_and_older_terms(&g, &cube, &dp, k).map_err(class(k, "convolution"))?;
@@ -166,10 +224,60 @@ where
                     .push(C::Class::scale_integral(&torque, &Rational::ratio(-1, 2)));
             }
         }
+        if let Some(loads) = loads.as_mut() {
+            let form = match series.pressure.get(k) {
+                Some(p_k) => contact.form_integral(p_k),
+                None => contact.form_by_parts(&dp_k),
+            };
+            loads.form.push(form.map_err(class(k, "form moment"))?);
+            if k > 0 {
+                let terms: Vec<_> = (1..=k)
+                    .map(|j| {
+                        (
+                            &g[j].0,
+                            &g[j].1,
+                            &inverse[k - j].0,
+                            &inverse[k - j].1,
+                            Rational::from(-1),
+                        )
+                    })
+                    .collect();
+                let u_k = C::Class::dot(&terms, k).map_err(class(k, "inverse gap"))?;
+                inverse.push((u_k, Default::default()));
+            }
+            let i_k = inverse[k]
+                .0
+                .times_t_power(1)
+                .integral()
+                .map_err(class(k, "inverse gap"))?;
+            loads.inverse_gap.push(i_k);
+            let a_k = if k == 0 || response.is_symmetric() {
+                zero_integral.clone()
+            } else {
+                // −∫ Σ_{a+b=k−1} K[p_a] p_b′.
+                let mut sum: Option<C::Class> = None;
+                for a in 0..k {
+                    let term = acted[a]
+                        .mul(&dp[k - 1 - a].0)
+                        .map_err(class(k, "asymmetry"))?;
+                    sum = Some(match sum {
+                        Some(s) => s.add(&term),
+                        None => term,
+                    });
+                }
+                let sum = sum.expect("k ≥ 1 terms");
+                C::Class::scale_integral(
+                    &sum.integral().map_err(class(k, "asymmetry"))?,
+                    &Rational::from(-1),
+                )
+            };
+            loads.asymmetry.push(a_k);
+        }
         series.flux_constant.push(c_k);
         dp.push((dp_k, Default::default()));
         progress(k);
     }
+    series.loads = loads;
     series.pressure_slope = dp.into_iter().map(|(f, _)| f).collect();
     series.gap_ratio = g.into_iter().map(|(f, _)| f).collect();
     Ok(series)

@@ -20,6 +20,12 @@ pub trait ClassResponse {
     fn pi_power(&self) -> u32;
     /// $A[f] = K[f]/\pi^a$ for a class function $f$, or why it leaves the class.
     fn act<F: ClassFunction>(&self, f: &F) -> Result<F, ClassError>;
+    /// Whether $K$ is self-adjoint and commutes with $d/dx$ (an even, real symbol), so that
+    /// $\int K[f]'\,f\,dx = 0$ for every $f$ and the load moment $A$ of [`crate::forces`]
+    /// vanishes identically. A response that is not (a causal kernel) has it computed.
+    fn is_symmetric(&self) -> bool {
+        false
+    }
     /// $K[p] = \pi^a f$ on the cylinder's class: the class function $f$ and the power $a$.
     fn first_order_gap(&self, p: &GapFunction) -> Result<(GapFunction, u32), ClassError>
     where

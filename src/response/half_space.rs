@@ -51,6 +51,10 @@ impl GridResponse for HalfSpace {
 }
 
 impl ClassResponse for HalfSpace {
+    // K̂ = 2π/|k|: real and even.
+    fn is_symmetric(&self) -> bool {
+        true
+    }
     fn pi_power(&self) -> u32 {
         1
     }

@@ -29,6 +29,10 @@ impl Response for ThinIncompressible {
 }
 
 impl ClassResponse for ThinIncompressible {
+    // K = −d²/dx²: self-adjoint and commuting with d/dx.
+    fn is_symmetric(&self) -> bool {
+        true
+    }
     fn pi_power(&self) -> u32 {
         0
     }

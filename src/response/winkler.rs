@@ -21,6 +21,10 @@ impl Response for Winkler {
 }
 
 impl ClassResponse for Winkler {
+    // K = 1: ∫p′p = ½∫(p²)′ = 0.
+    fn is_symmetric(&self) -> bool {
+        true
+    }
     fn pi_power(&self) -> u32 {
         0
     }

@@ -290,3 +290,92 @@ fn first_order_lift_error_kinds() {
     let fast = PoroelasticLayer::new(1e-6, 0.0).unwrap().lift_coefficient();
     assert_eq!(fast.kind(), ErrorKind::Bound, "{fast:?}");
 }
+
+/// Winkler, but not declaring its symmetry: the recursion must then compute the asymmetry
+/// moment $A_k$ itself, and find zero.
+struct UndeclaredWinkler;
+
+impl asym::response::ClassResponse for UndeclaredWinkler {
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, f: &F) -> Result<F, asym::exact::ClassError> {
+        Ok(f.clone())
+    }
+}
+
+/// The load moments of [`asym::forces`] from the recursion: the cylinder's fast class and the
+/// general class at n = 1 agree; F₀ = 2π, I₀ = π; A_k computed (not assumed) vanishes; and
+/// Σ I_k η^k matches a quadrature of ∫dx/h with h = 1 + x² + η Σ η^j p_j(x) in f64 (a route
+/// that shares the p_j, not the inverse-gap series u_k), like Σ F_k η^k against ∫2x p.
+#[test]
+fn load_moments_agree_across_classes_and_with_quadrature() {
+    use recursion::{derive_with, Questions};
+    const K: usize = 8;
+    let ask = Questions { loads: true };
+    let fast = derive_with(&Cylinder, &Winkler, K, ask, |_| {}).unwrap();
+    let general = derive_with(&DegenerateContact::cylinder(), &Winkler, K, ask, |_| {}).unwrap();
+    let undeclared = derive_with(&Cylinder, &UndeclaredWinkler, K, ask, |_| {}).unwrap();
+    let (l, g, u) = (
+        fast.loads.as_ref().unwrap(),
+        general.loads.as_ref().unwrap(),
+        undeclared.loads.as_ref().unwrap(),
+    );
+    assert_eq!(l.form[0], Rational::from(2));
+    assert_eq!(l.inverse_gap[0], Rational::one());
+    for k in 0..=K {
+        assert_eq!(over_pi(&g.form[k]), l.form[k], "F_{k}");
+        assert_eq!(over_pi(&g.inverse_gap[k]), l.inverse_gap[k], "I_{k}");
+        assert!(u.asymmetry[k].is_zero(), "A_{k} computed");
+        assert_eq!(u.inverse_gap[k], l.inverse_gap[k]);
+        // The form moment is twice the pressure torque on the cylinder.
+        assert_eq!(
+            l.form[k],
+            &fast.torque[k] * &Rational::from(2),
+            "F_{k} = 2Γ_{k}"
+        );
+        if k % 2 == 1 {
+            assert!(
+                l.inverse_gap[k].is_zero() && l.form[k].is_zero(),
+                "parity at {k}"
+            );
+        }
+    }
+    let eta: f64 = 0.05;
+    let sum = |v: &[Rational]| -> f64 {
+        v.iter()
+            .enumerate()
+            .map(|(k, c)| c.to_f64() * PI * eta.powi(k as i32))
+            .sum()
+    };
+    // x = tan θ: ∫dx/h = ∫dθ/(1 + η cos²θ p), smooth and periodic, so the trapezoid rule
+    // converges geometrically.
+    let m = 4000;
+    let (mut inverse_gap, mut form) = (0.0, 0.0);
+    for i in 0..m {
+        let theta = -PI / 2.0 + PI * (i as f64 + 0.5) / m as f64;
+        let x = theta.tan();
+        let p: f64 = fast
+            .pressure
+            .iter()
+            .enumerate()
+            .map(|(k, pk)| pk.eval_f64(x) * eta.powi(k as i32))
+            .sum();
+        let c2 = theta.cos().powi(2);
+        inverse_gap += 1.0 / (1.0 + eta * c2 * p);
+        form += 2.0 * x * p / c2;
+    }
+    inverse_gap *= PI / m as f64;
+    form *= PI / m as f64;
+    // The series is truncated at η⁹ ≈ 2e-12 (times growing coefficients).
+    assert!(
+        (sum(&l.inverse_gap) - inverse_gap).abs() < 1e-9,
+        "{} vs {inverse_gap}",
+        sum(&l.inverse_gap)
+    );
+    assert!(
+        (sum(&l.form) - form).abs() < 1e-9,
+        "{} vs {form}",
+        sum(&l.form)
+    );
+}
