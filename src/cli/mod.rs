@@ -85,6 +85,12 @@ pub struct DegenerateArgs {
     #[arg(long = "n", value_name = "N", value_parser = parse_n, allow_hyphen_values = true,
         help = EXPONENT.help("The exponent n of the rigid gap 1 + x^(2n) (n = 1 is the parabolic thin layer; `general` gives the formulas in n)"))]
     pub n: Exponent,
+    /// Also the drag and the shear torque on the sliding body (orders 0 and 1, exact).
+    #[arg(long)]
+    pub forces: bool,
+    #[arg(long, value_name = "W", value_parser = parse_omega, allow_hyphen_values = true,
+        help = "Spin over sliding ω = ΩR/V; only 0 here: the paper's §4 and this model treat a sliding body (a spinning non-circular body makes the gap unsteady)")]
+    pub omega: Option<asym::exact::Rational>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -118,8 +124,110 @@ pub struct ThinLayerArgs {
     /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
     #[arg(long)]
     pub lift_only: bool,
+    /// Also the drag D_k and the torque about the body's axis T_k, exact (rationals × π), at
+    /// the spin of --omega.
+    #[arg(long)]
+    pub forces: bool,
+    #[arg(long, value_name = "W", value_parser = parse_omega, allow_hyphen_values = true,
+        help = OMEGA.help(false) + " Read exactly: a decimal (0.3 is 3/10) or a fraction (1/3). Every coefficient is reported at this spin (default 0).")]
+    pub omega: Option<asym::exact::Rational>,
+    /// Also the torque-free rotation rate ω*_k (exact rationals), the spin of a body free to
+    /// turn; implies --forces.
+    #[arg(long)]
+    pub free_rotation: bool,
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+impl ThinLayerArgs {
+    /// The spin and the forces asked for; `--free-rotation` implies `--forces` (the rate is
+    /// where the torque vanishes, so the torque is computed anyway).
+    fn motion(&self) -> Result<asym::scene::thin_layer::Motion, CliError> {
+        let rotation = match &self.omega {
+            Some(w) => asym::forces::Rotation::new(w.clone())
+                .map_err(|e| CliError::BadInput(format!("--omega {w}: {e}")))?,
+            None => asym::forces::Rotation::none(),
+        };
+        Ok(asym::scene::thin_layer::Motion {
+            rotation,
+            forces: self.forces || self.free_rotation,
+            free_rotation: self.free_rotation,
+        })
+    }
+}
+
+/// `--omega`: the spin's declared domain.
+const OMEGA: range::Flag = range::Flag::new("--omega", asym::forces::Rotation::OMEGA);
+
+/// `--omega W`: a decimal (`0.3`, `-1.25e-1`) or a fraction (`1/3`), read exactly, inside
+/// [`asym::forces::Rotation::OMEGA`] (checked exactly, not after rounding).
+pub(crate) fn parse_omega(s: &str) -> Result<asym::exact::Rational, String> {
+    use asym::exact::Rational;
+    let t = s.trim();
+    let refuse = |why: &str| {
+        format!(
+            "{t:?} {why}: --omega ({}) accepts {}",
+            OMEGA.domain.what,
+            OMEGA.accepted()
+        )
+    };
+    let q = exact_decimal(t).ok_or_else(|| {
+        refuse("is not a number read exactly (a decimal such as 0.3 or -1.5e-1, or a fraction such as 1/3)")
+    })?;
+    // The declared ends, compared exactly: a value a hair beyond an end must not round onto it.
+    use asym::domain::Bound;
+    let outside = |b: Bound, below: bool| match b {
+        Bound::None => false,
+        Bound::Open(v) | Bound::Closed(v) => {
+            let end = Rational::from_f64_exact(v);
+            let open = matches!(b, Bound::Open(_));
+            match (below, open) {
+                (true, false) => q < end,
+                (true, true) => q <= end,
+                (false, false) => q > end,
+                (false, true) => q >= end,
+            }
+        }
+    };
+    if outside(OMEGA.domain.lower, true) || outside(OMEGA.domain.upper, false) {
+        return Err(refuse("is out of range"));
+    }
+    asym::forces::Rotation::new(q.clone()).map_err(|e| refuse(&format!("is refused ({e})")))?;
+    Ok(q)
+}
+
+/// `[±]digits[.digits][e[±]digits]` or `n/d` as an exact rational; exponents beyond ±400
+/// are refused (no spin in range needs them).
+fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
+    use asym::exact::{Integer, Rational};
+    if t.contains('/') {
+        return t.parse().ok();
+    }
+    let (mantissa, exponent) = match t.find(['e', 'E']) {
+        Some(i) => (&t[..i], t[i + 1..].parse::<i32>().ok()?),
+        None => (t, 0),
+    };
+    if exponent.unsigned_abs() > 400 {
+        return None;
+    }
+    let (negative, body) = match mantissa.strip_prefix('-') {
+        Some(b) => (true, b),
+        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (whole, fraction) = body.split_once('.').unwrap_or((body, ""));
+    let digits = format!("{whole}{fraction}");
+    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
+        return None;
+    }
+    let n: Integer = digits.parse().ok()?;
+    let scale = exponent - fraction.len() as i32;
+    let ten = Rational::from(10).pow(scale.unsigned_abs());
+    let q = if scale >= 0 {
+        &Rational::from_integer(n) * &ten
+    } else {
+        &Rational::from_integer(n) / &ten
+    };
+    Some(if negative { -q } else { q })
 }
 
 #[derive(Args, Debug)]
@@ -215,14 +323,19 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Reproduce(a) => reproduce::run(a),
         Command::Derive { scene } => match scene {
             Scene::ThinLayer(a) if a.lift_only => {
+                let motion = a.motion()?;
                 let bar = output::progress(0, "thin-layer", "primes");
-                let lift = asym::perturb::ThinLayerLift::derive(a.orders, |done, expected| {
-                    output::set_total(&bar, expected as u64);
-                    bar.set_position(done as u64);
-                })
+                let lift = asym::perturb::ThinLayerLift::derive_with(
+                    a.orders,
+                    motion.needs_loads(),
+                    |done, expected| {
+                        output::set_total(&bar, expected as u64);
+                        bar.set_position(done as u64);
+                    },
+                )
                 .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
-                let report = asym::scene::thin_layer::lift_report(&lift);
+                let report = asym::scene::thin_layer::lift_report_with(&lift, &motion);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::ThinLayer(a) if ThinLayerSeries::ORDERS.check(a.orders).is_err() => Err(CliError::BadInput(format!(
@@ -232,11 +345,13 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 a.orders, ThinLayerSeries::ORDERS.upper, a.orders
             ))),
             Scene::ThinLayer(a) => {
+                let motion = a.motion()?;
                 let bar = output::progress(a.orders as u64 + 1, "thin-layer", "order");
-                let series = ThinLayerSeries::derive(a.orders, |_| bar.inc(1))
-                    .map_err(|e| CliError::Failed(e.into()))?;
+                let series =
+                    ThinLayerSeries::derive_with(a.orders, motion.needs_loads(), |_| bar.inc(1))
+                        .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
-                let report = asym::scene::thin_layer::report(&series);
+                let report = asym::scene::thin_layer::report_with(&series, &motion);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::SoftSlider(a) => kernels::run_soft_slider(a),
@@ -246,11 +361,22 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::Material(a) => material::run(a),
             Scene::Degenerate(a) => {
                 use asym::perturb::degenerate::{DegenerateFirstOrder, DegenerateGeneral};
+                if let Some(w) = a.omega.as_ref().filter(|w| !w.is_zero()) {
+                    return Err(CliError::BadInput(format!(
+                        "--omega {w} with `derive degenerate`: only ω = 0 is modelled here. The paper's §4 and this model treat a sliding body; a spinning body whose surface is not a circle (1 + x^(2n), n ≥ 2) changes the gap in time, which the steady Reynolds equation does not describe. For a spinning cylinder use `derive thin-layer --forces --omega {w}`"
+                    )));
+                }
+                if a.forces && a.n == Exponent::General {
+                    return Err(CliError::BadInput(
+                        "--forces with --n general: the drag and the shear torque are derived for one exponent at a time; give --n N (N from 1 to 200)".into(),
+                    ));
+                }
                 let failed =
                     |e: asym::perturb::degenerate::DegenerateError| CliError::Failed(e.into());
                 let report = match a.n {
-                    Exponent::Value(n) => asym::scene::degenerate::report(
+                    Exponent::Value(n) => asym::scene::degenerate::report_with(
                         &DegenerateFirstOrder::derive(n).map_err(failed)?,
+                        a.forces,
                     ),
                     Exponent::General => asym::scene::degenerate::general_report(
                         &DegenerateGeneral::derive().map_err(failed)?,

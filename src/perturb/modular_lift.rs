@@ -113,6 +113,19 @@ impl ThinLayerLift {
     }
 }
 
+impl ThinLayerLift {
+    /// The load moments over π, when derived with the forces: $F_k = 2\Gamma_k$ (the
+    /// cylinder's $h_b' = 2x$), $I_k$, and $A_k = 0$ by the identity $\int p'p\,dx = 0$ of the
+    /// Winkler layer (the symmetric response: [`crate::response::ClassResponse::is_symmetric`]).
+    pub fn load_moments(&self) -> Option<crate::forces::LoadMoments<Rational>> {
+        let inverse_gap = self.inverse_gap_over_pi.clone()?;
+        let two = Rational::from(2);
+        let form = self.torque_over_pi.iter().map(|g| g * &two).collect();
+        let asymmetry = vec![Rational::zero(); inverse_gap.len()];
+        crate::forces::LoadMoments::new(form, inverse_gap, asymmetry).ok()
+    }
+}
+
 /// Primes for the largest values at order $K$, with the checks.
 fn expected_primes(orders: usize) -> usize {
     (expected_bits(orders) / (LAZY_PRIME_BITS as f64 - 0.5)).ceil() as usize + CHECK_PRIMES

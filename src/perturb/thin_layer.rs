@@ -16,7 +16,8 @@
 //! When only the scalars $L_k$, $C_k$, $\Gamma_k$ are wanted, [`super::modular_lift`] runs
 //! the same recursion modulo word-size primes and is far faster at high order.
 
-use super::recursion::{self, RecursionError};
+use super::recursion::{self, Questions, RecursionError};
+use crate::forces::LoadMoments;
 use crate::contact::Cylinder;
 use crate::exact::{ClassError, GapFunction, Rational};
 use crate::response::Winkler;
@@ -44,6 +45,9 @@ pub struct ThinLayerSeries {
     pub lift_over_pi: Vec<Rational>,
     /// $\Gamma_k/\pi$ where $\Gamma = \int x p\,dx = \sum_k \Gamma_k \eta^k$.
     pub torque_over_pi: Vec<Rational>,
+    /// The load moments over π ($F_k = 2\Gamma_k$, $I_k$, $A_k$), when derived with the forces
+    /// ([`ThinLayerSeries::derive_with`]).
+    pub loads: Option<LoadMoments<Rational>>,
 }
 
 /// Where the expansion failed (a bug in the engine if it ever happens: the class is closed).
@@ -70,6 +74,9 @@ pub enum ThinLayerError {
     },
     #[error(transparent)]
     Recursion(RecursionError),
+    /// The load moments could not be assembled (a bug: the engines give equal lengths).
+    #[error("the load moments: {0}")]
+    Forces(String),
 }
 
 impl From<RecursionError> for ThinLayerError {
@@ -95,14 +102,34 @@ impl ThinLayerSeries {
         orders: usize,
         progress: impl FnMut(usize),
     ) -> Result<ThinLayerSeries, ThinLayerError> {
+        Self::derive_with(orders, false, progress)
+    }
+
+    /// As [`ThinLayerSeries::derive`], and with `forces` the load moments as well, from the
+    /// recursion itself ($I_k$ through $u = 1/g$ in the class; $A_k = 0$ by the identity
+    /// $\int p'p\,dx = 0$ of the Winkler layer, which the recursion does not recompute).
+    pub fn derive_with(
+        orders: usize,
+        forces: bool,
+        progress: impl FnMut(usize),
+    ) -> Result<ThinLayerSeries, ThinLayerError> {
         crate::perturb::ThinLayerLift::ORDERS
             .check(orders)
             .map_err(ThinLayerError::OrderOutOfRange)?;
         Self::ORDERS
             .check(orders)
             .map_err(ThinLayerError::SeriesOrderOutOfRange)?;
-        let s = recursion::derive(&Cylinder, &Winkler, orders, progress)?;
+        let questions = Questions { loads: forces };
+        let s = recursion::derive_with(&Cylinder, &Winkler, orders, questions, progress)?;
+        let loads = match s.loads {
+            Some(l) => Some(
+                LoadMoments::new(l.form, l.inverse_gap, l.asymmetry)
+                    .map_err(|e| ThinLayerError::Forces(e.to_string()))?,
+            ),
+            None => None,
+        };
         Ok(ThinLayerSeries {
+            loads,
             pressure: s.pressure,
             flux_constant: s.flux_constant,
             lift_over_pi: s.lift,

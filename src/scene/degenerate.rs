@@ -80,6 +80,66 @@ fn leading_pressure_check(p0: &DegenerateFn, n: u32) -> Check {
 
 /// The report for `asym derive degenerate --n N`.
 pub fn report(d: &DegenerateFirstOrder) -> Report {
+    report_with(d, false)
+}
+
+/// The units of the §4 scalings ($x$ by $l^* = h_0^{1/2n}R^{1-1/2n}$, $p$ by
+/// $p^* = \mu V R^{1-1/2n}/h_0^{2-1/2n}$): the drag per unit length in units of
+/// $p^*h_0 = \mu V l^*/h_0 = \mu V (R/h_0)^{1-1/2n}$, and the shear torque $R\int\tau$ in units of
+/// $R$ times that.
+fn drag_unit(n: u32) -> Monomial {
+    let a = &Rational::one() - &Rational::ratio(1, 2 * n as i64);
+    Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::Speed, Rational::one()),
+            (Symbol::Radius, a.clone()),
+            (Symbol::Gap, -a),
+        ],
+    )
+}
+
+/// The drag and shear torque of `--forces` (orders 0 and 1, sliding), with their units.
+fn forces_series(d: &DegenerateFirstOrder) -> (Vec<Series>, Vec<Fact>, Vec<String>) {
+    let n = d.n;
+    let f = &d.forces;
+    let series = vec![
+        Series::drag(
+            "D = -\\int \\bigl(p\\,h_0' + \\tau\\bigr)\\,dx = D_0 + D_1\\eta + O(\\eta^2),\\quad \\tau = \\frac1h + \\frac{h\\,p'}{2}\\quad\\text{(sliding; per unit length, in units of } \\mu V (R/h_0)^{1-1/2n}\\text{)}",
+            vec![constant(&f.drag[0]), constant(&f.drag[1])],
+        ),
+        Series::axial_torque(
+            "T = \\int \\tau\\,dx = T_0 + T_1\\eta + O(\\eta^2)\\quad\\text{(the shear torque } R\\!\\int\\!\\tau \\text{ about the centre of curvature, in units of } \\mu V R\\,(R/h_0)^{1-1/2n}\\text{)}",
+            vec![constant(&f.shear_torque[0]), constant(&f.shear_torque[1])],
+        ),
+    ];
+    let mut facts = Vec::new();
+    let unit = drag_unit(n);
+    let arm = Monomial::new(Rational::one(), 0, 0, &[(Symbol::Radius, Rational::one())]);
+    for (key, title, lhs, v, unit) in [
+        ("dimensional_drag", "Dimensional drag per unit length, rigid order (sliding)", Name::lhs("D", "D"), &f.drag[0], unit.clone()),
+        ("dimensional_axial_torque", "Dimensional shear torque per unit length, rigid order (sliding)", Name::lhs("T", "T"), &f.shear_torque[0], unit.mul(&arm)),
+    ] {
+        if let Some(c) = v.first() {
+            facts.push(Fact::new(
+                key,
+                title,
+                Statement::new(lhs, c.to_expr() * unit.to_expr()),
+            ));
+        }
+    }
+    let notes = vec![
+        String::from("--forces: the body is not a circle for n ≥ 2, so the torque shown is the shear torque R∫τ dx about the centre of curvature (arm R, to leading order in h₀/R); the pressure torque Γ (units μV R^(3−3/2n) h₀^(3/2n−2)) exceeds it by (R/h₀)^(1−1/n) (§4), = 1 at n = 1 where the pressure acts through the axis"),
+        "D₁ and T₁ are computed (odd integrands) and vanish by the symmetry x → −x, η → −η; D₂ needs p₂, outside the exact class".into(),
+    ];
+    (series, facts, notes)
+}
+
+/// [`report`], with the drag and the shear torque when `forces`.
+pub fn report_with(d: &DegenerateFirstOrder, forces: bool) -> Report {
     let n = d.n;
     // Beyond first order the terms leave the exact class: L₂, L₃, C₂ numerically, estimated.
     let higher = higher_orders_adaptive(d.contact);
@@ -205,7 +265,7 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
         );
     }
 
-    Report {
+    let mut r = Report {
         scene: "degenerate",
         title: format!(
             "Degenerate contact on a thin compressible layer: h = 1 + x{} + η p (n = {n})",
@@ -257,7 +317,15 @@ pub fn report(d: &DegenerateFirstOrder) -> Report {
             "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an estimated absolute error (the change between two grids) and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
         ],
+    };
+    if forces {
+        let (series, facts, notes) = forces_series(d);
+        r.parameters.push(("forces", serde_json::json!(true)));
+        r.series.extend(series);
+        r.facts.extend(facts);
+        r.notes.extend(notes);
     }
+    r
 }
 
 /// `f(n)·π csc(3π/2n)` as an exact expression in n.

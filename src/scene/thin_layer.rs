@@ -3,6 +3,7 @@
 use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
+use crate::forces::{lift_at, LoadMoments, Rotation};
 use crate::export::{model_line, Fact, Quantity, Report, Series, Statement};
 use crate::notation::{Expr, Symbol as Name};
 use crate::perturb::modular_lift::CHECK_PRIMES;
@@ -31,9 +32,15 @@ fn lift_scale() -> Monomial {
         Rational::one(),
         0,
         1,
-        &[(Symbol::Gap, half.clone()), (Symbol::Radius, half.clone())],
+        &[(Symbol::Gap, half.clone()), (Symbol::Radius, half)],
     );
-    let softness = Monomial::new(
+    pressure.mul(&length).mul(&softness())
+}
+
+/// $\eta = \sqrt2\,\mu V H_l R^{1/2}/((2G+\lambda)h_0^{5/2})$ (eq. 3.3).
+fn softness() -> Monomial {
+    let r = |n: i64, d: i64| Rational::ratio(n, d);
+    Monomial::new(
         Rational::one(),
         0,
         1,
@@ -41,12 +48,39 @@ fn lift_scale() -> Monomial {
             (Symbol::Viscosity, Rational::one()),
             (Symbol::Speed, Rational::one()),
             (Symbol::LayerThickness, Rational::one()),
-            (Symbol::Radius, half),
+            (Symbol::Radius, r(1, 2)),
             (Symbol::Gap, r(-5, 2)),
             (Symbol::LayerModulus, Rational::from(-1)),
         ],
-    );
-    pressure.mul(&length).mul(&softness)
+    )
+}
+
+/// The unit of the drag per unit length, $\mu V\sqrt{2R/h_0}$ ($P\ell$ with $P = \mu V\ell/h_0^2$,
+/// $\ell = \sqrt{2Rh_0}$, equally the shear scale $\mu V/h_0$ times $\ell$).
+fn drag_unit() -> Monomial {
+    let r = |n: i64, d: i64| Rational::ratio(n, d);
+    Monomial::new(
+        Rational::one(),
+        0,
+        1,
+        &[
+            (Symbol::Viscosity, Rational::one()),
+            (Symbol::Speed, Rational::one()),
+            (Symbol::Radius, r(1, 2)),
+            (Symbol::Gap, r(-1, 2)),
+        ],
+    )
+}
+
+/// The unit of the axial torque per unit length, $\mu V R\sqrt{2R/h_0}$ (the drag's, times the
+/// arm $R$).
+fn torque_unit() -> Monomial {
+    drag_unit().mul(&Monomial::new(
+        Rational::one(),
+        0,
+        0,
+        &[(Symbol::Radius, Rational::one())],
+    ))
 }
 
 /// Table 1, row "thin layer, compressible", as printed in the paper.
@@ -240,6 +274,28 @@ fn symmetry_note(violations: &[String], found: &str) -> String {
 
 /// The report for `asym derive thin-layer --orders K`.
 pub fn report(s: &ThinLayerSeries) -> Report {
+    report_with(s, &Motion::default())
+}
+
+/// The report for `asym derive thin-layer --orders K [--forces] [--omega W] [--free-rotation]`:
+/// every coefficient at the spin asked for; the checks against the paper on the $\omega = 0$
+/// ones (the paper's problem).
+pub fn report_with(unspun: &ThinLayerSeries, motion: &Motion) -> Report {
+    let rotation = &motion.rotation;
+    let e = rotation.entrainment();
+    let spun = ThinLayerSeries {
+        pressure: unspun
+            .pressure
+            .iter()
+            .enumerate()
+            .map(|(k, p)| p.scale(&e.pow(k as u32 + 1)))
+            .collect(),
+        flux_constant: lift_at(&unspun.flux_constant, rotation),
+        lift_over_pi: lift_at(&unspun.lift_over_pi, rotation),
+        torque_over_pi: lift_at(&unspun.torque_over_pi, rotation),
+        loads: None,
+    };
+    let s = &spun;
     let k_max = s.orders();
     let mut facts = Vec::new();
 
@@ -255,12 +311,14 @@ pub fn report(s: &ThinLayerSeries) -> Report {
                 + Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2)),
         ),
     ));
+    let x0_unspun = -(&unspun.pressure[1].value_at_origin()
+        / &unspun.pressure[0].derivative().value_at_origin());
     let mut checks = vec![Check::against(
         Claim::exact("§3", "p(−9η/10) = 0: the zero at x₀/η = −9/10", -0.9),
-        super::exact_value(x0.to_f64()),
+        super::exact_value(x0_unspun.to_f64()),
     )];
-    checks.extend(pressure_checks(&s.pressure));
-    checks.extend(scalar_checks(&s.lift_over_pi));
+    checks.extend(pressure_checks(&unspun.pressure));
+    checks.extend(scalar_checks(&unspun.lift_over_pi));
 
     let (scalar, violations) = scalar_facts(&s.lift_over_pi, &s.flux_constant, &s.torque_over_pi);
     facts.extend(scalar);
@@ -270,7 +328,7 @@ pub fn report(s: &ThinLayerSeries) -> Report {
     )];
     notes.push("all coefficients are exact; `value` is the correctly rounded f64".into());
 
-    Report {
+    let mut r = Report {
         scene: "thin-layer",
         title: "Thin compressible layer (Winkler): h = 1 + x² + η p".into(),
         parameters: vec![("orders", serde_json::json!(k_max))],
@@ -302,12 +360,85 @@ pub fn report(s: &ThinLayerSeries) -> Report {
         records: Vec::new(),
         command: "derive",
         notes,
+    };
+    with_motion(
+        &mut r,
+        unspun.loads.as_ref(),
+        motion,
+        "were computed in the class, not assumed",
+    );
+    r
+}
+
+/// Adds what `motion` asks for to a thin-layer report: the spin as a parameter, and the forces'
+/// series, facts, checks and notes from the load moments.
+fn with_motion(
+    r: &mut Report,
+    moments: Option<&LoadMoments<Rational>>,
+    motion: &Motion,
+    zeros_found: &str,
+) {
+    let omega = motion.rotation.omega();
+    if !omega.is_zero() || motion.needs_loads() {
+        r.parameters.push((
+            "omega",
+            serde_json::json!({ "exact": omega.to_string(), "value": omega.to_f64() }),
+        ));
     }
+    if !omega.is_zero() {
+        r.notes.push(format!(
+            "every coefficient is at ω = {omega}: (1 + ω)^(k+1) = ({})^(k+1) times the one at ω = 0 (the entrainment is V + ωR; the paper's V − ωR is a slip); the checks against the paper compare the ω = 0 coefficients",
+            motion.rotation.entrainment()
+        ));
+    }
+    if motion.forces {
+        r.parameters.push(("forces", serde_json::json!(true)));
+    }
+    if motion.free_rotation {
+        r.parameters.push(("free_rotation", serde_json::json!(true)));
+    }
+    if !motion.needs_loads() {
+        return;
+    }
+    let Some(moments) = moments else {
+        r.notes
+            .push("the load moments were not computed, so no drag or torque is shown".into());
+        return;
+    };
+    r.method.push(
+        "Loads: with $u = 1/g$, $u_0 = 1$, $u_k = -\\sum_{j=1}^{k} g_j\\,u_{k-j}$, the inverse gap is $I_k = \\int t\\,u_k\\,dx$; the form moment is $F_k = \\int h_b' p_k\\,dx = 2\\Gamma_k$; then $T_k(\\omega) = (1+\\omega)^k\\bigl[(1-\\omega)I_k - (1+\\omega)F_k/2\\bigr]$, $D_k(\\omega) = -(1+\\omega)^{k+1}F_k - T_k(\\omega)$, and the torque-free spin solves $T(\\eta, \\omega^*) = 0$ order by order.".into(),
+    );
+    let part = forces_part(moments, motion);
+    r.series.extend(part.series);
+    r.facts.extend(part.facts);
+    r.checks.extend(part.checks);
+    r.notes.push(if part.violations.is_empty() {
+        format!("the zeros of the forces required by the symmetry x → −x, η → −η (D_k, T_k, ω*_k for odd k) {zeros_found}")
+    } else {
+        format!(
+            "SYMMETRY VIOLATED: {} should vanish but do not",
+            part.violations.join(", ")
+        )
+    });
+    r.notes.extend(part.notes);
 }
 
 /// The report for `asym derive thin-layer --orders K --lift-only`: the scalar coefficients
 /// from the multimodular engine, without the pressure terms.
 pub fn lift_report(l: &ThinLayerLift) -> Report {
+    lift_report_with(l, &Motion::default())
+}
+
+/// [`lift_report`] at the spin asked for, with the forces when asked.
+pub fn lift_report_with(unspun: &ThinLayerLift, motion: &Motion) -> Report {
+    let rotation = &motion.rotation;
+    let l = &ThinLayerLift {
+        lift_over_pi: lift_at(&unspun.lift_over_pi, rotation),
+        flux_constant: lift_at(&unspun.flux_constant, rotation),
+        torque_over_pi: lift_at(&unspun.torque_over_pi, rotation),
+        inverse_gap_over_pi: None,
+        moduli: unspun.moduli,
+    };
     let k_max = l.lift_over_pi.len() - 1;
     let (facts, violations) = scalar_facts(&l.lift_over_pi, &l.flux_constant, &l.torque_over_pi);
     // This engine keeps each term with one parity, so these zeros are its structure, not a
@@ -332,7 +463,234 @@ pub fn lift_report(l: &ThinLayerLift) -> Report {
     ];
     r.series = scalar_series(&l.lift_over_pi, &l.flux_constant, &l.torque_over_pi, None);
     r.facts = facts;
-    r.checks = scalar_checks(&l.lift_over_pi);
+    r.checks = scalar_checks(&unspun.lift_over_pi);
     r.notes = notes;
+    if motion.needs_loads() {
+        r.method.push("With the forces, the series $u = 1/g$ ($u_k = -\\sum_{j \\ge 1} g_j u_{k-j}$) runs modulo the same primes and $I_k/\\pi$ is rebuilt and certified like the others.".into());
+    }
+    with_motion(
+        &mut r,
+        unspun.load_moments().as_ref(),
+        motion,
+        "are built into this engine (each term has one parity); without --lift-only they are computed",
+    );
     r
+}
+
+/// What `--forces`, `--omega W` and `--free-rotation` ask of a thin-layer report.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// $\omega = \Omega R/V$; every coefficient is reported at it.
+    pub rotation: Rotation,
+    /// The drag and the axial torque (needs the load moments).
+    pub forces: bool,
+    /// The torque-free rotation rate $\omega^*_k$ (needs the load moments).
+    pub free_rotation: bool,
+}
+
+impl Default for Motion {
+    fn default() -> Self {
+        Motion {
+            rotation: Rotation::none(),
+            forces: false,
+            free_rotation: false,
+        }
+    }
+}
+
+impl Motion {
+    /// Whether the engine must compute the load moments.
+    pub fn needs_loads(&self) -> bool {
+        self.forces || self.free_rotation
+    }
+}
+
+
+/// The forces' part of a thin-layer report: its series, facts, checks, and the coefficients
+/// that break the symmetry (none, when the engine is right).
+struct ForcesPart {
+    series: Vec<Series>,
+    facts: Vec<Fact>,
+    checks: Vec<Check>,
+    violations: Vec<String>,
+    notes: Vec<String>,
+}
+
+/// The first order $k$ at which `v` is not zero.
+fn first_nonzero(v: &[Rational]) -> Option<usize> {
+    v.iter().position(|q| !q.is_zero())
+}
+
+/// $X = \text{unit}\cdot X_k\,\eta^k + O(\eta^{k+2})$ with $\eta$ written out (eq. 3.3): the
+/// leading dimensional form of a coefficient series.
+fn leading_dimensional(
+    key: &'static str,
+    title: String,
+    lhs: Expr,
+    v: &[Rational],
+    pi_power: u32,
+    unit: Monomial,
+) -> Option<Fact> {
+    let k = first_nonzero(v)?;
+    let mut m = unit.times(&PiMultiple::new(v[k].clone(), pi_power));
+    for _ in 0..k {
+        m = m.mul(&softness());
+    }
+    // The next order has the other parity, which the symmetry makes vanish: O(η^{k+2}).
+    let relative = Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2));
+    Some(Fact::new(
+        key,
+        title,
+        Statement::new(lhs, m.to_expr() * (Expr::one() + relative)),
+    ))
+}
+
+fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
+    let rotation = &motion.rotation;
+    let omega = rotation.omega().clone();
+    let k_max = moments.orders();
+    let mut part = ForcesPart {
+        series: Vec::new(),
+        facts: Vec::new(),
+        checks: Vec::new(),
+        violations: Vec::new(),
+        notes: Vec::new(),
+    };
+    let drag = moments.drag(rotation);
+    let torque = moments.axial_torque(rotation);
+    let pi = std::f64::consts::PI;
+    if motion.forces {
+        part.series.push(Series::drag(
+            "D = -\\int_{-\\infty}^{\\infty} \\bigl(p\\,h_b' + \\tau\\bigr)\\,dx = \\sum_k D_k\\,\\eta^k,\\quad \\tau = \\frac{1-\\omega}{h} + \\frac{h\\,p'}{2}\\quad\\text{(per unit length, in units of } \\mu V\\sqrt{2R/h_0}\\text{; positive along the sliding)}",
+            numbers(&drag, 1),
+        ));
+        part.series.push(Series::axial_torque(
+            "T = \\int_{-\\infty}^{\\infty} \\tau\\,dx = \\sum_k T_k\\,\\eta^k\\quad\\text{(per unit length, in units of } \\mu V R\\sqrt{2R/h_0}\\text{; positive in the rolling sense)}",
+            numbers(&torque, 1),
+        ));
+        let o = omega.to_f64();
+        part.checks.push(Check::against(
+            Claim::exact(
+                "rigid cylinder (classical lubrication)",
+                "D₀ = −2π: the rigid drag, magnitude 2π, whatever the spin",
+                -2.0 * pi,
+            ),
+            super::exact_value(PiMultiple::new(drag[0].clone(), 1).to_f64()),
+        ));
+        part.checks.push(Check::against(
+            Claim::exact(
+                "rigid cylinder (classical lubrication)",
+                format!("T₀ = −2πω at ω = {omega}: zero for a body that does not spin"),
+                -2.0 * pi * o,
+            ),
+            super::exact_value(PiMultiple::new(torque[0].clone(), 1).to_f64()),
+        ));
+        // Reciprocity of the rigid resistance matrix (V, ΩR) ↦ (D, T/R): in units of the
+        // sliding, D = V·D₀(ω) and T/R = V·T₀(ω) with ω = ΩR/V, so ∂D/∂(ΩR) = D₀′(ω) and
+        // ∂(T/R)/∂V at fixed Ω is T₀(0) (T₀ is linear in ω). Both are computed here from the
+        // moments: D₀ at ω = 1 and 0, T₀ at 0.
+        let rigid_drag = |w: i64| {
+            moments
+                .drag(&Rotation::new(Rational::from(w)).expect("0, 1 are in range"))
+                .swap_remove(0)
+        };
+        let coupling_dv = &rigid_drag(1) - &rigid_drag(0);
+        let coupling_tv = moments.axial_torque(&Rotation::none()).swap_remove(0);
+        part.checks.push(
+            Check::against(
+                Claim::exact(
+                    "Lorentz reciprocity (rigid order)",
+                    "∂D₀/∂ω − ∂T₀/∂(sliding): the resistance matrix of (V, ΩR) is symmetric",
+                    0.0,
+                ),
+                super::exact_value(PiMultiple::new(&coupling_dv - &coupling_tv, 1).to_f64()),
+            )
+            .with_evidence(format!(
+                "∂D₀/∂ω = {} and ∂T₀/∂(sliding) = {}: both off-diagonal entries vanish; the diagonal is 2π, 2π",
+                PiMultiple::new(coupling_dv, 1).to_text(),
+                PiMultiple::new(coupling_tv, 1).to_text()
+            )),
+        );
+        let (vd, vt) = (drag_unit(), torque_unit());
+        part.facts.extend(leading_dimensional(
+            "dimensional_drag",
+            format!("Dimensional drag per unit length, first nonzero order (ω = {omega})"),
+            Name::lhs("D", "D"),
+            &drag,
+            1,
+            vd,
+        ));
+        part.facts.extend(leading_dimensional(
+            "dimensional_axial_torque",
+            format!("Dimensional axial torque per unit length, first nonzero order (ω = {omega})"),
+            Name::lhs("T", "T"),
+            &torque,
+            1,
+            vt,
+        ));
+        for k in (1..=k_max).step_by(2) {
+            if !drag[k].is_zero() {
+                part.violations.push(format!("D_{k}"));
+            }
+            if !torque[k].is_zero() {
+                part.violations.push(format!("T_{k}"));
+            }
+        }
+        part.notes.push(format!(
+            "drag and axial torque from the load moments F_k = 2Γ_k, I_k = [η^k]∫dx/h and A_k = 0 (the Winkler layer is symmetric: ∫p′p dx = 0), at ω = {omega} by the rescaling p(x; η, ω) = (1 + ω) P(x; (1 + ω)η)"
+        ));
+    }
+    if motion.free_rotation {
+        match moments.rotation_rate() {
+            Ok(rates) => {
+                part.series.push(Series::rotation_rate(
+                    "T(\\eta, \\omega^*) = 0,\\qquad \\omega^* = \\frac{\\Omega^* R}{V} = \\sum_k \\omega^*_k\\,\\eta^k\\quad\\text{(the spin of a body free to turn)}",
+                    numbers(&rates, 0),
+                ));
+                for k in (1..=k_max).step_by(2) {
+                    if !rates[k].is_zero() {
+                        part.violations.push(format!("ω*_{k}"));
+                    }
+                }
+                if let Some(k) = first_nonzero(&rates) {
+                    let eta = || Expr::symbol(Name::ETA);
+                    part.facts.push(Fact::new(
+                        "rotation_rate_leading",
+                        format!("Torque-free rotation rate, first nonzero order (k = {k})"),
+                        Statement::new(
+                            Name::lhs("ω*", "\\omega^*"),
+                            Expr::rational(&rates[k]) * Expr::powi(eta(), k as i64)
+                                + Expr::order(Expr::powi(eta(), k as i64 + 2)),
+                        ),
+                    ));
+                    let per_time = Monomial::new(
+                        Rational::one(),
+                        0,
+                        0,
+                        &[
+                            (Symbol::Speed, Rational::one()),
+                            (Symbol::Radius, Rational::from(-1)),
+                        ],
+                    );
+                    part.facts.extend(
+                        leading_dimensional(
+                            "dimensional_rotation_rate",
+                            "Dimensional torque-free spin Ω* = ω* V/R, first nonzero order".into(),
+                            Name::lhs("Ω*", "\\Omega^*"),
+                            &rates,
+                            0,
+                            per_time,
+                        )
+                        .map(|f| f.with_remark("a softness effect: zero for the rigid cylinder")),
+                    );
+                } else {
+                    part.notes.push(format!(
+                        "the torque-free rotation rate vanishes through order {k_max}"
+                    ));
+                }
+            }
+            Err(e) => part.notes.push(format!("no torque-free rotation rate: {e}")),
+        }
+    }
+    part
 }
