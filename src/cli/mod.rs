@@ -171,9 +171,7 @@ pub(crate) fn parse_omega(s: &str) -> Result<asym::exact::Rational, String> {
             OMEGA.accepted()
         )
     };
-    let q = exact_decimal(t).ok_or_else(|| {
-        refuse("is not a number read exactly (a decimal such as 0.3 or -1.5e-1, or a fraction such as 1/3)")
-    })?;
+    let q = exact_decimal(t).map_err(refuse)?;
     // The declared ends, compared exactly: a value a hair beyond an end must not round onto it.
     use asym::domain::Bound;
     let outside = |b: Bound, below: bool| match b {
@@ -198,17 +196,23 @@ pub(crate) fn parse_omega(s: &str) -> Result<asym::exact::Rational, String> {
 
 /// `[±]digits[.digits][e[±]digits]` or `n/d` as an exact rational; exponents beyond ±400
 /// are refused (no spin in range needs them).
-fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
+fn exact_decimal(t: &str) -> Result<asym::exact::Rational, &'static str> {
+    const NOT_A_NUMBER: &str = "is not a number read exactly (a decimal such as 0.3 or -1.5e-1, or a fraction such as 1/3)";
+    exact_decimal_digits(t).ok_or(NOT_A_NUMBER)?
+}
+
+/// [`exact_decimal`]'s parsing: `None` when `t` is not a number at all.
+fn exact_decimal_digits(t: &str) -> Option<Result<asym::exact::Rational, &'static str>> {
     use asym::exact::{Integer, Rational};
     if t.contains('/') {
-        return t.parse().ok();
+        return t.parse().ok().map(Ok);
     }
     let (mantissa, exponent) = match t.find(['e', 'E']) {
         Some(i) => (&t[..i], t[i + 1..].parse::<i32>().ok()?),
         None => (t, 0),
     };
     if exponent.unsigned_abs() > 400 {
-        return None;
+        return Some(Err("has an exponent beyond ±400"));
     }
     let (negative, body) = match mantissa.strip_prefix('-') {
         Some(b) => (true, b),
@@ -227,7 +231,7 @@ fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
     } else {
         &Rational::from_integer(n) / &ten
     };
-    Some(if negative { -q } else { q })
+    Some(Ok(if negative { -q } else { q }))
 }
 
 #[derive(Args, Debug)]

@@ -17,9 +17,9 @@
 //! the same recursion modulo word-size primes and is far faster at high order.
 
 use super::recursion::{self, Questions, RecursionError};
-use crate::forces::LoadMoments;
 use crate::contact::Cylinder;
 use crate::exact::{ClassError, GapFunction, Rational};
+use crate::forces::LoadMoments;
 use crate::response::Winkler;
 
 pub use crate::exact::class::SPECTRAL_FROM;

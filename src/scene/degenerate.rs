@@ -120,8 +120,20 @@ fn forces_series(d: &DegenerateFirstOrder) -> (Vec<Series>, Vec<Fact>, Vec<Strin
     let unit = drag_unit(n);
     let arm = Monomial::new(Rational::one(), 0, 0, &[(Symbol::Radius, Rational::one())]);
     for (key, title, lhs, v, unit) in [
-        ("dimensional_drag", "Dimensional drag per unit length, rigid order (sliding)", Name::lhs("D", "D"), &f.drag[0], unit.clone()),
-        ("dimensional_axial_torque", "Dimensional shear torque per unit length, rigid order (sliding)", Name::lhs("T", "T"), &f.shear_torque[0], unit.mul(&arm)),
+        (
+            "dimensional_drag",
+            "Dimensional drag per unit length, rigid order (sliding)",
+            Name::lhs("D", "D"),
+            &f.drag[0],
+            unit.clone(),
+        ),
+        (
+            "dimensional_axial_torque",
+            "Dimensional shear torque per unit length, rigid order (sliding)",
+            Name::lhs("T", "T"),
+            &f.shear_torque[0],
+            unit.mul(&arm),
+        ),
     ] {
         if let Some(c) = v.first() {
             facts.push(Fact::new(

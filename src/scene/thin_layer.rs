@@ -3,8 +3,8 @@
 use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::exact::{PiMultiple, Rational};
 use crate::export::formula;
-use crate::forces::{lift_at, LoadMoments, Rotation};
 use crate::export::{model_line, Fact, Quantity, Report, Series, Statement};
+use crate::forces::{lift_at, LoadMoments, Rotation};
 use crate::notation::{Expr, Symbol as Name};
 use crate::perturb::modular_lift::CHECK_PRIMES;
 use crate::perturb::{ThinLayerLift, ThinLayerSeries};
@@ -300,17 +300,26 @@ pub fn report_with(unspun: &ThinLayerSeries, motion: &Motion) -> Report {
     let mut facts = Vec::new();
 
     // Zero of the pressure near the origin: p₀(x) + η p₁(x) = 0 at x₀ = −η p₁(0)/p₀′(0).
+    // At ω = −1 nothing is entrained and the pressure vanishes everywhere: no zero to show.
     let slope = s.pressure[0].derivative().value_at_origin();
-    let x0 = -(&s.pressure[1].value_at_origin() / &slope);
-    facts.push(Fact::new(
-        "pressure_zero",
-        "Zero of the pressure near the contact, p(x₀) = 0",
-        Statement::new(
-            Name::lhs("x₀", "x_0"),
-            Expr::rational(&x0) * Expr::symbol(Name::ETA)
-                + Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2)),
-        ),
-    ));
+    if slope.is_zero() {
+        facts.push(Fact::new(
+            "pressure_zero",
+            "No pressure: at ω = −1 the surfaces move in opposite directions at equal speeds and entrain nothing",
+            Statement::new(Name::lhs("p", "p"), Expr::int(0)),
+        ));
+    } else {
+        let x0 = -(&s.pressure[1].value_at_origin() / &slope);
+        facts.push(Fact::new(
+            "pressure_zero",
+            "Zero of the pressure near the contact, p(x₀) = 0",
+            Statement::new(
+                Name::lhs("x₀", "x_0"),
+                Expr::rational(&x0) * Expr::symbol(Name::ETA)
+                    + Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2)),
+            ),
+        ));
+    }
     let x0_unspun = -(&unspun.pressure[1].value_at_origin()
         / &unspun.pressure[0].derivative().value_at_origin());
     let mut checks = vec![Check::against(
@@ -395,7 +404,8 @@ fn with_motion(
         r.parameters.push(("forces", serde_json::json!(true)));
     }
     if motion.free_rotation {
-        r.parameters.push(("free_rotation", serde_json::json!(true)));
+        r.parameters
+            .push(("free_rotation", serde_json::json!(true)));
     }
     if !motion.needs_loads() {
         return;
@@ -505,7 +515,6 @@ impl Motion {
     }
 }
 
-
 /// The forces' part of a thin-layer report: its series, facts, checks, and the coefficients
 /// that break the symmetry (none, when the engine is right).
 struct ForcesPart {
@@ -536,12 +545,11 @@ fn leading_dimensional(
     for _ in 0..k {
         m = m.mul(&softness());
     }
-    // The next order has the other parity, which the symmetry makes vanish: O(η^{k+2}).
-    let relative = Expr::order(Expr::powi(Expr::symbol(Name::ETA), 2));
+    // Relative corrections O(η²): the next order has the other parity, which vanishes.
     Some(Fact::new(
         key,
         title,
-        Statement::new(lhs, m.to_expr() * (Expr::one() + relative)),
+        Statement::asymptotic(lhs, m.to_expr()),
     ))
 }
 
@@ -581,7 +589,8 @@ fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
             Claim::exact(
                 "rigid cylinder (classical lubrication)",
                 format!("T₀ = −2πω at ω = {omega}: zero for a body that does not spin"),
-                -2.0 * pi * o,
+                // + 0.0: no "−0" at ω = 0.
+                -2.0 * pi * o + 0.0,
             ),
             super::exact_value(PiMultiple::new(torque[0].clone(), 1).to_f64()),
         ));
@@ -614,7 +623,7 @@ fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
         let (vd, vt) = (drag_unit(), torque_unit());
         part.facts.extend(leading_dimensional(
             "dimensional_drag",
-            format!("Dimensional drag per unit length, first nonzero order (ω = {omega})"),
+            format!("Dimensional drag per unit length, first nonzero order in η (ω = {omega}; relative corrections O(η²))"),
             Name::lhs("D", "D"),
             &drag,
             1,
@@ -622,7 +631,7 @@ fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
         ));
         part.facts.extend(leading_dimensional(
             "dimensional_axial_torque",
-            format!("Dimensional axial torque per unit length, first nonzero order (ω = {omega})"),
+            format!("Dimensional axial torque per unit length, first nonzero order in η (ω = {omega}; relative corrections O(η²))"),
             Name::lhs("T", "T"),
             &torque,
             1,
@@ -675,7 +684,7 @@ fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
                     part.facts.extend(
                         leading_dimensional(
                             "dimensional_rotation_rate",
-                            "Dimensional torque-free spin Ω* = ω* V/R, first nonzero order".into(),
+                            "Dimensional torque-free spin Ω* = ω* V/R, first nonzero order in η (relative corrections O(η²))".into(),
                             Name::lhs("Ω*", "\\Omega^*"),
                             &rates,
                             0,
@@ -689,7 +698,9 @@ fn forces_part(moments: &LoadMoments<Rational>, motion: &Motion) -> ForcesPart {
                     ));
                 }
             }
-            Err(e) => part.notes.push(format!("no torque-free rotation rate: {e}")),
+            Err(e) => part
+                .notes
+                .push(format!("no torque-free rotation rate: {e}")),
         }
     }
     part

@@ -156,3 +156,197 @@ fn degenerate_drag_and_shear_torque_against_quadrature_for_every_n() {
         }
     }
 }
+
+fn spin(n: i64, d: i64) -> asym::forces::Rotation {
+    asym::forces::Rotation::new(Rational::ratio(n, d)).unwrap()
+}
+
+/// Spins across the whole range: both ends, rolling, counter-rolling, none, a generic one.
+fn spins() -> Vec<asym::forces::Rotation> {
+    [(-10, 1), (-1, 1), (0, 1), (3, 10), (1, 1), (10, 1)]
+        .into_iter()
+        .map(|(n, d)| spin(n, d))
+        .collect()
+}
+
+/// The exact engine (the recursion's loads: $I_k$ through $1/g$ in the class, $F_k$ by
+/// [`asym::contact::ExactContact::form_integral`]) against the multimodular engine ($I_k$
+/// modulo primes, $F_k = 2\Gamma_k$): $I_k$, $F_k$, and from them $D_k$, $T_k$ at every spin and
+/// $\omega^*_k$, term by term through order 41. The exact engine's odd $I_k$ are computed in
+/// the class (the multimodular engine builds them in), and found zero.
+#[test]
+fn exact_and_modular_engines_agree_on_every_load_through_order_41() {
+    const K: usize = 41;
+    let exact = ThinLayerSeries::derive_with(K, true, |_| {}).unwrap();
+    let modular = ThinLayerLift::derive_with(K, true, |_, _| {}).unwrap();
+    let (e, m) = (exact.loads.unwrap(), modular.load_moments().unwrap());
+    assert_eq!(e.inverse_gap, m.inverse_gap);
+    assert_eq!(e.form, m.form);
+    assert!(e.asymmetry.iter().all(Rational::is_zero));
+    for k in (1..=K).step_by(2) {
+        assert!(
+            e.inverse_gap[k].is_zero() && e.form[k].is_zero(),
+            "order {k}"
+        );
+    }
+    for r in spins() {
+        let (d, t) = (e.drag(&r), e.axial_torque(&r));
+        assert_eq!(d, m.drag(&r), "drag at ω = {}", r.omega());
+        assert_eq!(t, m.axial_torque(&r), "torque at ω = {}", r.omega());
+        // Parity: drag and torque even in η at every spin, computed.
+        for k in (1..=K).step_by(2) {
+            assert!(
+                d[k].is_zero() && t[k].is_zero(),
+                "order {k}, ω = {}",
+                r.omega()
+            );
+        }
+        // Finite values at the ends of the range, (1 + ω)^{k+1} included.
+        assert!(d.iter().chain(&t).all(|q| q.to_f64().is_finite()));
+    }
+    let (we, wm) = (e.rotation_rate().unwrap(), m.rotation_rate().unwrap());
+    assert_eq!(we, wm);
+    assert!(we.iter().skip(1).step_by(2).all(Rational::is_zero));
+    // First nonzero order 2, (I₂ − Γ₂)/(2π) in the moments over π.
+    assert!(we[0].is_zero() && !we[2].is_zero());
+    let two = Rational::from(2);
+    assert_eq!(we[2], &(&e.inverse_gap[2] - &(&e.form[2] / &two)) / &two);
+}
+
+/// The drag and the torque straight from the tractions, in the class, with no moment identity:
+/// $\tau = (1-\omega)/h + hp'/2$ with $p = (1+\omega)P(\zeta)$, so
+/// $T_k(\omega) = (1+\omega)^k[(1-\omega)I_k + (1+\omega)S_k]$ with $S_k = \frac12[\eta^k]\int hP'$ summed
+/// term by term ($h_0 = 1/t$, $h_j = p_{j-1}$), $I_k = \int t\,u_k$ with $u = 1/g$ from
+/// [`asym::exact::GapFunction::mul`] (not the recursion's dot products), and
+/// $D_k = -(1+\omega)^{k+1}\int 2x\,p_k - T_k$. Against [`asym::forces::LoadMoments`], which uses
+/// $\frac12\int hp' = -\frac12(F + A)$.
+#[test]
+fn drag_and_torque_from_the_tractions_in_the_class() {
+    use asym::exact::GapFunction;
+    const K: usize = 11;
+    let s = ThinLayerSeries::derive_with(K, true, |_| {}).unwrap();
+    let loads = s.loads.as_ref().unwrap();
+    let t = |m: usize| GapFunction::t_power(Rational::one(), m);
+    let g: Vec<GapFunction> = std::iter::once(t(0))
+        .chain(s.pressure[..K].iter().map(|p| p.times_t_power(1)))
+        .collect();
+    let mut u = vec![t(0)];
+    for k in 1..=K {
+        let mut sum = GapFunction::zero();
+        for j in 1..=k {
+            sum = sum.sub(&g[j].mul(&u[k - j]));
+        }
+        u.push(sum);
+    }
+    let half = Rational::ratio(1, 2);
+    for k in 0..=K {
+        let i_k = u[k].times_t_power(1).integral_over_pi().unwrap();
+        assert_eq!(i_k, loads.inverse_gap[k], "I_{k}");
+        // ½[η^k]∫hP′: h₀P′_k = P′_k/t (every P′_k carries t²), then p_{j−1}P′_{k−j}.
+        let dp = |j: usize| s.pressure[j].derivative();
+        let mut hdp = {
+            let d = dp(k);
+            let even = d.even().shift_down(1).unwrap();
+            let odd = d.odd().shift_down(1).unwrap();
+            GapFunction::new(even, odd).unwrap()
+        };
+        for j in 1..=k {
+            hdp = hdp.add(&s.pressure[j - 1].mul(&dp(k - j)));
+        }
+        let s_k = &hdp.integral_over_pi().unwrap() * &half;
+        let form_k = &s.pressure[k].moment_over_pi().unwrap() * &Rational::from(2);
+        assert_eq!(form_k, loads.form[k], "F_{k}");
+        for r in spins() {
+            let (e, sl) = (r.entrainment(), r.slip());
+            let t_k = &e.pow(k as u32) * &(&(&sl * &i_k) + &(&e * &s_k));
+            let d_k = -(&(&e.pow(k as u32 + 1) * &form_k) + &t_k);
+            assert_eq!(t_k, loads.axial_torque(&r)[k], "T_{k} at ω = {}", r.omega());
+            assert_eq!(d_k, loads.drag(&r)[k], "D_{k} at ω = {}", r.omega());
+        }
+    }
+}
+
+/// Pure rolling, $\omega = 1$: the surfaces move together, no Couette shear, $\tau = hp'/2$,
+/// so the inverse gap drops out: $T_k = D_k = -2^kF_k$ (with $A = 0$), whatever $I_k$ is. And
+/// $\omega = -1$: no entrainment, no pressure, pure Couette shear $\tau = 2/h_b$: $T = 2\pi$,
+/// $D = -2\pi$, every higher order zero.
+#[test]
+fn pure_rolling_has_no_couette_shear_and_counter_rolling_no_pressure() {
+    const K: usize = 21;
+    let m = ThinLayerLift::derive_with(K, true, |_, _| {})
+        .unwrap()
+        .load_moments()
+        .unwrap();
+    let rolling = spin(1, 1);
+    let mut scrambled = m.clone();
+    scrambled.inverse_gap = (0..=K).map(|k| Rational::from(k as i64 + 7)).collect();
+    assert_eq!(m.axial_torque(&rolling), scrambled.axial_torque(&rolling));
+    assert_eq!(m.drag(&rolling), scrambled.drag(&rolling));
+    for k in 0..=K {
+        let expected = -(&Rational::from(2).pow(k as u32) * &m.form[k]);
+        assert_eq!(m.axial_torque(&rolling)[k], expected, "T_{k}(1)");
+        assert_eq!(m.drag(&rolling)[k], expected, "D_{k}(1)");
+    }
+    let counter = spin(-1, 1);
+    let (t, d) = (m.axial_torque(&counter), m.drag(&counter));
+    assert_eq!((&t[0], &d[0]), (&Rational::from(2), &Rational::from(-2)));
+    assert!(t[1..].iter().chain(&d[1..]).all(Rational::is_zero));
+}
+
+/// The rigid resistance matrix: $D_0 = -2\pi$ at every spin (so $\partial D_0/\partial\omega = 0$)
+/// and $T_0 = -2\pi\omega$, linear, vanishing without spin (so $\partial T_0/\partial V|_\Omega =
+/// T_0(0) = 0$): the off-diagonal entries are equal (Lorentz reciprocity), both zero, and the
+/// diagonal is $(2\pi, 2\pi)$, positive (the dissipation $-(DV + T\Omega)$ is positive).
+#[test]
+fn rigid_resistance_matrix_is_symmetric_and_positive() {
+    let m = ThinLayerLift::derive_with(1, true, |_, _| {})
+        .unwrap()
+        .load_moments()
+        .unwrap();
+    let d0 = |r: &asym::forces::Rotation| m.drag(r)[0].clone();
+    let t0 = |r: &asym::forces::Rotation| m.axial_torque(r)[0].clone();
+    let none = asym::forces::Rotation::none();
+    for r in spins() {
+        assert_eq!(d0(&r), Rational::from(-2), "D₀ over π at ω = {}", r.omega());
+        assert_eq!(t0(&r), &Rational::from(-2) * r.omega(), "T₀ over π");
+        // Dissipation per V², over π: −(D₀ + T₀ω) = 2 + 2ω² > 0.
+        let dissipation = -(&d0(&r) + &(&t0(&r) * r.omega()));
+        assert!(dissipation > Rational::zero());
+    }
+    let d_slope = &d0(&spin(1, 1)) - &d0(&none);
+    assert_eq!(d_slope, t0(&none));
+    assert!(d_slope.is_zero());
+}
+
+/// The report's checks agree (rigid drag, rigid torque, reciprocity) at both ends of the spin
+/// range, for both engines, and every format renders (regression: at ω = −1 the zero of the
+/// pressure divided by p₀′(0) = 0 and panicked).
+#[test]
+fn report_checks_agree_at_the_ends_of_the_spin_range() {
+    use asym::scene::thin_layer::{lift_report_with, report_with, Motion};
+    let series = ThinLayerSeries::derive_with(5, true, |_| {}).unwrap();
+    let lift = ThinLayerLift::derive_with(5, true, |_, _| {}).unwrap();
+    for r in spins() {
+        let motion = Motion {
+            rotation: r.clone(),
+            forces: true,
+            free_rotation: true,
+        };
+        for report in [
+            report_with(&series, &motion),
+            lift_report_with(&lift, &motion),
+        ] {
+            assert!(
+                report.checks.iter().all(|c| c.agrees()),
+                "ω = {}",
+                r.omega()
+            );
+            assert!(report.series("drag").is_some() && report.series("rotation_rate").is_some());
+            assert!(!report.notes.iter().any(|n| n.contains("VIOLATED")));
+            // Every format renders at every spin (ω = −1: no pressure at all).
+            for f in asym::export::Format::ALL {
+                assert!(!report.render(f).is_empty());
+            }
+        }
+    }
+}
