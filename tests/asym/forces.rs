@@ -350,3 +350,199 @@ fn report_checks_agree_at_the_ends_of_the_spin_range() {
         }
     }
 }
+
+/// The closed forms in $n$ of the sliding degenerate body, by hand from the tractions with
+/// $J_m = \int t^m = \frac1n\frac{\Gamma(m - 1/2n)}{\Gamma(m)\Gamma(1-1/2n)}\pi\csc\frac{\pi}{2n}$
+/// and $C_0 = 24n/(4n-1)$: $D_0 = \frac{C_0}{2}J_2 - 4J_1 = -\frac{2(2n+1)}{n(4n-1)}\pi\csc\frac{\pi}{2n}$
+/// and $T_0 = \frac{C_0}{2}J_2 - 2J_1 = \frac{4(n-1)}{n(4n-1)}\pi\csc\frac{\pi}{2n}$, for every $n$;
+/// and the same $D_0$, $T_0$ from the recursion's load moments ($-F_0/2 - I_0$, $I_0 - F_0/2$,
+/// [`asym::contact::ExactContact::form_integral`]), with $D_1 = -F_1/2 - I_1 = 0$ from
+/// `form_by_parts`.
+#[test]
+fn degenerate_closed_forms_and_the_recursion_loads_for_every_n() {
+    use asym::contact::DegenerateContact;
+    use asym::exact::csc::PiCsc;
+    use asym::perturb::degenerate::DegenerateFirstOrder;
+    use asym::perturb::recursion::{derive_with, Questions};
+    let sum = |v: &[(Rational, Rational)], scale: Rational| -> Vec<PiCsc> {
+        let mut out: Vec<PiCsc> = Vec::new();
+        for (a, q) in v {
+            let term = PiCsc::new(q * &scale, a);
+            match out.iter_mut().find(|p| p.same_constant(&term)) {
+                Some(p) => *p = p.plus(&term).unwrap(),
+                None => out.push(term),
+            }
+        }
+        out.retain(|p| !p.is_zero());
+        out
+    };
+    let combine = |a: &[PiCsc], b: &[PiCsc]| -> Vec<PiCsc> {
+        let mut out: Vec<PiCsc> = a.to_vec();
+        for term in b {
+            match out.iter_mut().find(|p| p.same_constant(term)) {
+                Some(p) => *p = p.plus(term).unwrap(),
+                None => out.push(term.clone()),
+            }
+        }
+        out.retain(|p| !p.is_zero());
+        out
+    };
+    for n in 1..=200i64 {
+        let d = DegenerateFirstOrder::derive(n).unwrap();
+        let arg = Rational::ratio(1, 2 * n);
+        let drag = PiCsc::new(Rational::ratio(-2 * (2 * n + 1), n * (4 * n - 1)), &arg);
+        let torque = PiCsc::new(Rational::ratio(4 * (n - 1), n * (4 * n - 1)), &arg);
+        assert_eq!(d.forces.drag[0], vec![drag], "D₀, n = {n}");
+        let torque_terms: Vec<PiCsc> = [torque].into_iter().filter(|p| !p.is_zero()).collect();
+        assert_eq!(d.forces.shear_torque[0], torque_terms, "T₀, n = {n}");
+
+        let contact = DegenerateContact::new(n).unwrap();
+        let s = derive_with(
+            &contact,
+            &asym::response::Winkler,
+            1,
+            Questions { loads: true },
+            |_| {},
+        )
+        .unwrap();
+        let loads = s.loads.unwrap();
+        let half = Rational::ratio(-1, 2);
+        for k in 0..=1 {
+            let by_moments_drag = combine(
+                &sum(&loads.form[k], half.clone()),
+                &sum(&loads.inverse_gap[k], Rational::from(-1)),
+            );
+            let by_moments_torque = combine(
+                &sum(&loads.form[k], half.clone()),
+                &sum(&loads.inverse_gap[k], Rational::one()),
+            );
+            assert_eq!(by_moments_drag, d.forces.drag[k], "D_{k}, n = {n}");
+            assert_eq!(
+                by_moments_torque, d.forces.shear_torque[k],
+                "T_{k}, n = {n}"
+            );
+        }
+    }
+}
+
+/// The CLI: JSON lists `drag`, `axial_torque`, `rotation_rate` with one entry per order (order,
+/// exact, latex, value, error), only when asked; `--free-rotation` implies `--forces`; both
+/// engines; the degenerate scene's two orders.
+#[test]
+fn cli_forces_json_lists() {
+    let entries = |v: &serde_json::Value, key: &str| -> Option<usize> {
+        v["series"][key]["entries"]
+            .as_array()
+            .or_else(|| v["series"][key].as_array())
+            .map(Vec::len)
+    };
+    let plain = crate::asym_json(&["derive", "thin-layer", "--orders", "5", "--format", "json"]);
+    assert!(plain["series"].get("drag").is_none(), "opt-in");
+    for lift_only in [false, true] {
+        let mut args = vec!["derive", "thin-layer", "--orders", "7", "--free-rotation"];
+        args.extend(["--omega", "0.3", "--format", "json"]);
+        if lift_only {
+            args.push("--lift-only");
+        }
+        let v = crate::asym_json(&args);
+        for key in ["drag", "axial_torque", "rotation_rate"] {
+            assert_eq!(
+                entries(&v, key),
+                Some(8),
+                "{key} in {args:?}: {}",
+                v["series"]
+            );
+        }
+        let text = v.to_string();
+        assert!(text.contains("\"3/10\""), "ω exact in the parameters");
+    }
+    let d = crate::asym_json(&[
+        "derive",
+        "degenerate",
+        "--n",
+        "2",
+        "--forces",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(entries(&d, "drag"), Some(2));
+    assert_eq!(entries(&d, "axial_torque"), Some(2));
+}
+
+/// Bad input exits 2, naming the value and the accepted range, never panicking.
+#[test]
+fn cli_bad_spin_exits_2_naming_value_and_range() {
+    for w in [
+        "11",
+        "-10.0000001",
+        "abc",
+        "1/0",
+        "1e999",
+        "1e-999",
+        "nan",
+        "",
+    ] {
+        let out = crate::asym(&["derive", "thin-layer", "--forces", "--omega", w]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--omega {w:?}: {err}");
+        assert!(
+            err.contains("[-10, 10]") && err.contains("--omega"),
+            "{w:?}: {err}"
+        );
+    }
+    // The ends themselves are accepted, exactly.
+    for w in ["-10", "10", "1e1", "-1", "2/3"] {
+        crate::asym_ok(&[
+            "derive",
+            "thin-layer",
+            "--orders",
+            "3",
+            "--forces",
+            "--omega",
+            w,
+        ]);
+    }
+    let out = crate::asym(&[
+        "derive",
+        "degenerate",
+        "--n",
+        "2",
+        "--forces",
+        "--omega",
+        "0.5",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("§4") && err.contains("1/2"), "{err}");
+    crate::asym_ok(&[
+        "derive",
+        "degenerate",
+        "--n",
+        "2",
+        "--forces",
+        "--omega",
+        "0",
+    ]);
+    let out = crate::asym(&["derive", "degenerate", "--n", "general", "--forces"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--n N"));
+}
+
+#[test]
+fn thin_layer_forces_text_and_latex_snapshots() {
+    for format in ["text", "latex"] {
+        let mut c = std::process::Command::new(insta_cmd::get_cargo_bin("asym"));
+        c.args([
+            "derive",
+            "thin-layer",
+            "--orders",
+            "5",
+            "--forces",
+            "--free-rotation",
+        ]);
+        c.args(["--format", format]);
+        crate::in_snapshots!({
+            insta_cmd::assert_cmd_snapshot!(format!("thin_layer_forces_{format}"), c)
+        });
+    }
+}
