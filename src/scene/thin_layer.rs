@@ -389,10 +389,17 @@ fn with_motion(
 ) {
     let omega = motion.rotation.omega();
     if !omega.is_zero() || motion.needs_loads() {
-        r.parameters.push((
-            "omega",
-            serde_json::json!({ "exact": omega.to_string(), "value": omega.to_f64() }),
-        ));
+        // The parameter is the value (the schema's numbers); the exact spin is a fact.
+        r.parameters
+            .push(("omega", serde_json::json!(omega.to_f64())));
+        r.facts.insert(
+            0,
+            Fact::new(
+                "spin",
+                "Spin over sliding, as given (exact)",
+                Statement::new(Name::lhs("ω", "\\omega"), Expr::rational(omega)),
+            ),
+        );
     }
     if !omega.is_zero() {
         r.notes.push(format!(
