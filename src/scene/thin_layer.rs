@@ -402,6 +402,14 @@ fn with_motion(
         );
     }
     if !omega.is_zero() {
+        // The paper's "V stands for V − ωR" is its slip; here V is the sliding speed and the
+        // spin is in the coefficient, (1 + ω)² at leading order.
+        for f in r.facts.iter_mut().filter(|f| f.key == "dimensional_lift") {
+            f.remark = Some(format!(
+                "V is the sliding speed; at ω = {omega} the entrainment V + ωR brings the factor (1 + ω)² = {} into the coefficient (the paper's V − ωR is a slip)",
+                motion.rotation.entrainment().pow(2)
+            ));
+        }
         r.notes.push(format!(
             "every coefficient is at ω = {omega}: (1 + ω)^(k+1) = ({})^(k+1) times the one at ω = 0 (the entrainment is V + ωR; the paper's V − ωR is a slip); the checks against the paper compare the ω = 0 coefficients",
             motion.rotation.entrainment()

@@ -239,8 +239,8 @@ fn drag_and_torque_from_the_tractions_in_the_class() {
         u.push(sum);
     }
     let half = Rational::ratio(1, 2);
-    for k in 0..=K {
-        let i_k = u[k].times_t_power(1).integral_over_pi().unwrap();
+    for (k, u_k) in u.iter().enumerate() {
+        let i_k = u_k.times_t_power(1).integral_over_pi().unwrap();
         assert_eq!(i_k, loads.inverse_gap[k], "I_{k}");
         // ½[η^k]∫hP′: h₀P′_k = P′_k/t (every P′_k carries t²), then p_{j−1}P′_{k−j}.
         let dp = |j: usize| s.pressure[j].derivative();
@@ -545,4 +545,37 @@ fn thin_layer_forces_text_and_latex_snapshots() {
             insta_cmd::assert_cmd_snapshot!(format!("thin_layer_forces_{format}"), c)
         });
     }
+}
+
+/// At a spin the dimensional lift says what V is: the sliding speed, with the entrainment's
+/// $(1+\omega)^2$ in the coefficient, which is $(1+\omega)^2 \cdot 3\pi/8$ (not the paper's
+/// "V stands for V − ωR", its slip).
+#[test]
+fn spun_lift_says_what_v_is() {
+    use asym::scene::thin_layer::{report_with, Motion};
+    let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let motion = Motion {
+        rotation: spin(3, 10),
+        ..Motion::default()
+    };
+    let r = report_with(&s, &motion);
+    let lift = r
+        .facts
+        .iter()
+        .find(|f| f.key == "dimensional_lift")
+        .unwrap();
+    assert!(
+        lift.remark.as_deref().unwrap().contains("169/100"),
+        "{:?}",
+        lift.remark
+    );
+    let l1 = match &r.series("lift").unwrap().entries[1] {
+        asym::export::Quantity::Number(q) => q.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(
+        l1.coeff(),
+        &(&Rational::ratio(169, 100) * &s.lift_over_pi[1])
+    );
+    assert!(r.series("drag").is_none());
 }
