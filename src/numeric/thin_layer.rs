@@ -118,6 +118,23 @@ impl RigidGap {
         self.rigid_pressure_amplitude() / n * (1.0 - a) * std::f64::consts::PI
             / (a * std::f64::consts::PI).sin()
     }
+    /// $I_0 = \int dx/h_0 = \frac{1}{n}\,\pi/\sin\frac{\pi}{2n}$ ($\pi$ for $n = 1$), from
+    /// $\int_{\mathbb R} dx/(1 + x^{2n}) = \frac1n B(\tfrac{1}{2n}, 1 - \tfrac{1}{2n})$.
+    pub fn rigid_inverse_gap(&self) -> f64 {
+        if self.exponent == 1 {
+            return std::f64::consts::PI;
+        }
+        let n = self.exponent as f64;
+        std::f64::consts::PI / (n * (std::f64::consts::PI / (2.0 * n)).sin())
+    }
+    /// $F_0 = \int h_0' p_0\,dx = 2n\alpha\int x^{2n} h_0^{-2}\,dx = \alpha I_0$ ($2\pi$ for
+    /// $n = 1$), from $\int x^{2n}(1+x^{2n})^{-2}dx = \frac{1}{2n^2}\,\pi/\sin\frac{\pi}{2n}$.
+    pub fn rigid_form(&self) -> f64 {
+        if self.exponent == 1 {
+            return 2.0 * std::f64::consts::PI;
+        }
+        self.rigid_pressure_amplitude() * self.rigid_inverse_gap()
+    }
     /// $h_0(x)$.
     pub fn at(&self, x: f64) -> f64 {
         1.0 + x.powi(2 * self.exponent as i32)
@@ -212,6 +229,10 @@ pub struct SolverParams {
     pub mapping: Mapping,
     /// The rigid gap $h_0$.
     pub rigid_gap: RigidGap,
+    /// $\omega = \Omega R/V$, the body's rotation (positive in the rolling sense): the
+    /// entrainment is $1 + \omega$, so $h^3 p' = C - 6(1+\omega)h$. Solved as given, not by
+    /// the rescaling $p(\eta, \omega) = (1+\omega)P((1+\omega)\eta)$ (which is a test).
+    pub rotation: f64,
 }
 
 impl SolverParams {
@@ -244,6 +265,7 @@ impl Default for SolverParams {
             max_spectral_tail: 1e-8,
             mapping: Mapping::default(),
             rigid_gap: RigidGap::PARABOLIC,
+            rotation: 0.0,
         }
     }
 }
@@ -338,6 +360,38 @@ pub struct ThinLayerSolution<T> {
     pub mapping: Mapping,
     /// The rigid gap.
     pub rigid_gap: RigidGap,
+    /// $\omega$ of the solve ([`SolverParams::rotation`]).
+    pub rotation: f64,
+    /// The loads on the body at this $\omega$, by quadrature on the solution's grid.
+    pub loads: Loads<T>,
+}
+
+/// The loads on the body of one solution at rotation $\omega$, each a quadrature of the
+/// solution on its own grid (module docs, "Loads"): the moments $I = \int dx/h$,
+/// $F = \int h_0' p\,dx$, $A = \eta\int (K[p])' p\,dx$ ($K[p] = p$ here), the shear
+/// $\tau = (1-\omega)/h + h p'/2$ integrated to the axial torque $T = \int\tau\,dx$ and the
+/// drag $D = -\int (p h_0' + \tau)\,dx$. Every shift from the rigid value is computed
+/// directly (no cancellation against the rigid value; its rounding is relative to $|\eta|$).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Loads<T> {
+    /// $I = \int dx/h$.
+    pub inverse_gap: T,
+    /// $I - I_0$.
+    pub inverse_gap_shift: T,
+    /// $F = \int h_0' p\,dx$ (at this $\omega$: it carries the entrainment).
+    pub form: T,
+    /// $F - (1+\omega) F_0$.
+    pub form_shift: T,
+    /// $A = \eta\int p' p\,dx$ (zero for the Winkler layer up to rounding: a check).
+    pub asymmetry: T,
+    /// $T = \int \tau\,dx$, directly from the shear (not from $I$, $F$, $A$).
+    pub axial_torque: T,
+    /// $T - T_0$, $T_0 = (1-\omega) I_0 - (1+\omega) F_0/2$.
+    pub axial_torque_shift: T,
+    /// $D = -F - T$.
+    pub drag: T,
+    /// $D - D_0$, $D_0 = -(1+\omega) F_0 - T_0$.
+    pub drag_shift: T,
 }
 
 impl<T: Softness> ThinLayerSolution<T> {
@@ -563,6 +617,7 @@ fn solve_impl<T: Softness>(
     }
     let grid = PeriodicGrid::new(params.nodes);
     let problem = Problem::new(&grid, params.mapping, params.rigid_gap)
+        .with_rotation(params.rotation)
         .with_max_tail(params.max_spectral_tail);
     let newton_params = params.newton();
     let initial = match start {
@@ -656,7 +711,8 @@ pub fn sensitivity<T: Softness>(
     solution: &ThinLayerSolution<T>,
 ) -> Result<Sensitivity<T>, SolveError> {
     let grid = PeriodicGrid::new(solution.nodes());
-    let problem = Problem::new(&grid, solution.mapping, solution.rigid_gap);
+    let problem =
+        Problem::new(&grid, solution.mapping, solution.rigid_gap).with_rotation(solution.rotation);
     let z = problem.unknowns(solution);
     let eta = solution.softness;
     let singular = || SolveError::Singular {
@@ -786,8 +842,14 @@ pub(crate) struct Problem<'a> {
     wg: Vec<f64>,
     /// $g_0 = c^{2n} + X^{2n}$.
     g0: Vec<f64>,
-    /// $p_0(\theta_j)$.
+    /// $p_0(\theta_j)$ (times the entrainment $1 + \omega$).
     p0: Vec<f64>,
+    /// $X_j = b c_j + a s_j$ ($x_j = X_j/c_j$).
+    xc: Vec<f64>,
+    /// $\omega$.
+    rotation: f64,
+    /// $1 + \omega$: the rigid solution is $(1+\omega)(p_0, C_0)$.
+    entrainment: f64,
     /// $a^2 s c^{6n-3} \cdot \pi/N$: lift weight of $K$.
     lift_w: Vec<f64>,
     /// $\tfrac a2 X^2 c^{6n-4} \cdot \pi/N$: torque weight of $K$.
@@ -812,6 +874,7 @@ impl<'a> Problem<'a> {
         let mut p0 = Vec::with_capacity(n);
         let mut lift_w = Vec::with_capacity(n);
         let mut torque_w = Vec::with_capacity(n);
+        let mut xs = Vec::with_capacity(n);
         for i in 0..n {
             let (s, c) = (grid.sin()[i], grid.cos()[i]);
             // b c vanishes exactly for b = 0, keeping the symmetric map mirror-exact.
@@ -823,6 +886,7 @@ impl<'a> Problem<'a> {
             wg.push(c.powi(4 * e - 2));
             g0.push(gg);
             p0.push(alpha * xc * c.powi(4 * e - 1) / (gg * gg));
+            xs.push(xc);
             lift_w.push(a * a * s * c.powi(6 * e - 3) * w);
             torque_w.push(0.5 * a * xc * xc * c.powi(6 * e - 4) * w);
         }
@@ -839,6 +903,9 @@ impl<'a> Problem<'a> {
             wg,
             g0,
             p0,
+            xc: xs,
+            rotation: 0.0,
+            entrainment: 1.0,
             lift_w,
             torque_w,
             twiddle,
@@ -846,6 +913,24 @@ impl<'a> Problem<'a> {
         }
     }
 
+    /// The problem with both surface speeds: the body rotates at $\omega$, the entrainment
+    /// $1 + \omega$ multiplies the Couette term ($h^3 p' = C - 6(1+\omega)h$) and so the rigid
+    /// solution the unknowns deviate from.
+    pub(crate) fn with_rotation(mut self, omega: f64) -> Self {
+        let e = 1.0 + omega;
+        let rescale = e / self.entrainment;
+        if rescale.is_finite() {
+            self.p0.iter_mut().for_each(|v| *v *= rescale);
+        } else {
+            // From e = 0 back: rebuild the rigid pressure at unit entrainment first.
+            let fresh = Problem::new(self.grid, self.mapping, self.gap);
+            self.p0 = fresh.p0.iter().map(|v| v * e).collect();
+        }
+        self.c0 = e * self.gap.rigid_load_constant();
+        self.rotation = omega;
+        self.entrainment = e;
+        self
+    }
     fn with_max_tail(mut self, max_tail: f64) -> Self {
         self.max_tail = max_tail;
         self
@@ -887,7 +972,7 @@ impl<'a> Problem<'a> {
         } else {
             // q at the source nodes (p_0 of the source map); q vanishes at x = ±∞.
             let src = PeriodicGrid::new(s.nodes());
-            let source = Problem::new(&src, s.mapping, s.rigid_gap);
+            let source = Problem::new(&src, s.mapping, s.rigid_gap).with_rotation(s.rotation);
             (0..s.nodes())
                 .map(|j| {
                     if j == 0 {
@@ -938,7 +1023,7 @@ impl<'a> Problem<'a> {
                     - eta
                         * p
                         * (sum3 * ig3 * (self.c0 * self.c2n[i] * ig02 * ig0)
-                            - (g + g0) * ig2 * (6.0 * ig02))
+                            - (g + g0) * ig2 * (6.0 * self.entrainment * ig02))
             })
             .collect()
     }
@@ -974,7 +1059,9 @@ impl<'a> Problem<'a> {
             let ig = T::from_real(1.0) / g;
             let ig3 = ig * ig * ig;
             // df/dg = a (12 c^{4n-2}/g^3 - 3 C c^{6n-2}/g^4); dg/dp = eta c^{2n}, dg/deta = c^{2n} p.
-            let dfdg = (ig3 * (12.0 * self.wg[i]) - load * ig3 * ig * (3.0 * self.wf[i])) * a;
+            let dfdg = (ig3 * (12.0 * self.entrainment * self.wg[i])
+                - load * ig3 * ig * (3.0 * self.wf[i]))
+                * a;
             dfdc.push(ig3 * (a * self.wf[i]));
             dfdp.push(dfdg * eta * self.c2n[i]);
             dfde.push(dfdg * p * self.c2n[i]);
@@ -1081,12 +1168,13 @@ impl<'a> Problem<'a> {
         let pressure = (0..self.n()).map(|i| self.pressure(z, i)).collect();
         // -0 + 0 = +0: a rigid solution's lift prints as 0, not -0.
         let lift = lift + T::from_real(0.0);
+        let loads = self.loads(eta, z, &k);
         ThinLayerSolution {
             softness: eta,
             lift,
             load_constant: z[0] + self.c0,
             load_constant_shift: z[0],
-            torque: torque_shift + self.gap.rigid_torque(),
+            torque: torque_shift + self.gap.rigid_torque() * self.entrainment,
             torque_shift,
             lift_magnitude,
             residual,
@@ -1097,6 +1185,77 @@ impl<'a> Problem<'a> {
             pressure,
             mapping: self.mapping,
             rigid_gap: self.gap,
+            rotation: self.rotation,
+            loads,
+        }
+    }
+
+    /// The loads of the solution `z` with kernel values `k` (see [`Loads`]). In
+    /// $\theta$ ($dx = a\,d\theta/c^2$, $h = g/c^{2n}$) every integrand is smooth and periodic:
+    /// - $I - I_0 = \int(1/h - 1/h_0)\,dx$ with $1/h - 1/h_0 = -\eta p/(h h_0)$ and
+    ///   $p = (1+\omega)p_0 + q$: the part $-(1+\omega)\eta p_0/h_0^2$ is odd in $x$ and
+    ///   integrates to zero exactly, so it is dropped; what is left,
+    ///   $-\eta q/(h h_0) + (1+\omega)\eta^2 p_0 p/(h_0^2 h)$, is $O(\eta^2)$ term by term (no
+    ///   cancellation: full relative accuracy as $\eta \to 0$);
+    /// - $F - (1+\omega)F_0 = \int h_0' q\,dx = -\int x^{2n} q'\,dx = -a\int X^{2n} c^{4n-2} K\,d\theta$;
+    /// - $T - T_0 = \int (\tau - \tau_0)\,dx$ from the shear itself, with
+    ///   $h p' = (C - 6(1+\omega)h)/h^2$:
+    ///   $\tau - \tau_0 = \delta C/(2h^2) + \eta p\,\varphi(h)$ … written with
+    ///   $g - g_0 = \eta c^{2n} p$ so that the odd $O(\eta)$ part (again zero) is dropped and the
+    ///   rest is $O(\eta^2)$ term by term;
+    /// - $A = \eta\int p\,(dp/d\theta)\,d\theta$ with $dp/d\theta = f_0 + a c^{6n-2}K$.
+    fn loads<T: Softness>(&self, eta: T, z: &[T], k: &[T]) -> Loads<T> {
+        let n2 = 2 * self.gap.exponent as i32;
+        let a = self.mapping.scale;
+        let w = self.grid.weight();
+        let e = self.entrainment;
+        let omega = self.rotation;
+        let delta_c = z[0];
+        let zero = T::from_real(0.0);
+        let (mut di, mut df, mut dt, mut asym) = (zero, zero, zero, zero);
+        for (i, &ki) in k.iter().enumerate() {
+            let (c2n, g0, wg, wf) = (self.c2n[i], self.g0[i], self.wg[i], self.wf[i]);
+            let p = self.pressure(z, i);
+            let q = if i == 0 { zero } else { z[i] };
+            let p0 = self.p0[i];
+            let g = self.gap_at(eta, p, i);
+            let ig = T::from_real(1.0) / g;
+            let ig0 = 1.0 / g0;
+            // I: -η q c^{4n-2}/(g g0) + η² p0 p c^{6n-2}/(g0² g).
+            di += (eta * q * (-wg * ig0) + eta * eta * p * (p0 * wf * ig0 * ig0)) * ig;
+            // F: -X^{2n} c^{4n-2} K.
+            df -= ki * (self.xc[i].powi(n2) * wg);
+            // τ - τ0 = c^{4n-2} [δC/(2g²) + η q φ(g0) - η² c^{2n} p² ψ(g)],
+            // φ(g0) = (2 + 4ω)/g0² - e C0 c^{2n}/g0³,
+            // ψ(g) = (2 + 4ω)/(g g0²) - ½ e C0 c^{2n} (2g + g0)/(g² g0³).
+            let couette = 2.0 + 4.0 * omega;
+            let phi0 = couette * ig0 * ig0 - self.c0 * c2n * ig0 * ig0 * ig0;
+            let psi = ig * (couette * ig0 * ig0)
+                - (g * 2.0 + g0) * ig * ig * (0.5 * self.c0 * c2n * ig0 * ig0 * ig0);
+            dt += (delta_c * ig * ig * 0.5 + eta * q * phi0 - eta * eta * p * p * psi * c2n) * wg;
+            // A: η p dp/dθ, dp/dθ = f0 + a c^{6n-2} K.
+            let f0 = a * (self.c0 * wf - 6.0 * e * wg * g0) * ig0 * ig0 * ig0;
+            asym += eta * p * (ki * (a * wf) + f0);
+        }
+        let inverse_gap_shift = di * (a * w);
+        let form_shift = df * (a * w);
+        let axial_torque_shift = dt * (a * w);
+        let asymmetry = asym * w;
+        let (i0, f0) = (self.gap.rigid_inverse_gap(), self.gap.rigid_form());
+        let t0 = (1.0 - omega) * i0 - e * f0 / 2.0;
+        let d0 = -e * f0 - t0;
+        let drag_shift = -form_shift - axial_torque_shift;
+        // -0 + 0 = +0 (a rigid solution's shifts print as 0).
+        Loads {
+            inverse_gap: inverse_gap_shift + i0,
+            inverse_gap_shift: inverse_gap_shift + 0.0,
+            form: form_shift + e * f0,
+            form_shift: form_shift + 0.0,
+            asymmetry: asymmetry + 0.0,
+            axial_torque: axial_torque_shift + t0,
+            axial_torque_shift: axial_torque_shift + 0.0,
+            drag: drag_shift + d0,
+            drag_shift: drag_shift + 0.0,
         }
     }
 }
