@@ -111,10 +111,26 @@ pub struct ThinLayerTaylor {
     pub load_constant: TaylorCoefficients,
     /// $\Gamma(\eta) = \sum_k \Gamma_k \eta^k$ (even, $\Gamma_0 = \pi$).
     pub torque: TaylorCoefficients,
+    /// The loads on the body at the solves' $\omega$ ([`SolverParams::rotation`]), from the
+    /// same solves.
+    pub loads: LoadTaylor,
     /// Nonlinear solves performed.
     pub solves: usize,
     /// Largest Newton residual over the solves.
     pub max_residual: f64,
+}
+
+/// Taylor coefficients in $\eta$ at fixed $\omega$ of the loads of
+/// [`crate::numeric::thin_layer::Loads`] (each transformed from its shift, so full relative
+/// accuracy, with the rigid value restored in $a_0$): an independent check of the exact
+/// $D_k$, $T_k$, $I_k$, $F_k$, $A_k$ that shares no code with the exact engine.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadTaylor {
+    pub drag: TaylorCoefficients,
+    pub axial_torque: TaylorCoefficients,
+    pub inverse_gap: TaylorCoefficients,
+    pub form: TaylorCoefficients,
+    pub asymmetry: TaylorCoefficients,
 }
 
 /// $a_k = \frac{1}{M r^k} \sum_j f_j e^{-2\pi i jk/M}$ for samples
@@ -179,6 +195,8 @@ pub fn taylor_coefficients(
     let mut lift = vec![zero; m];
     let mut load = vec![zero; m];
     let mut torque = vec![zero; m];
+    // drag, axial torque, inverse gap, form, asymmetry (their shifts).
+    let mut loads = vec![vec![zero; m]; 5];
     let mut solves = 0;
     let mut max_residual = 0.0f64;
     let last = if circle.conjugate_symmetry {
@@ -189,18 +207,47 @@ pub fn taylor_coefficients(
     for j in 0..=last {
         let eta = w[j] * r;
         // Real points are solved in real arithmetic: exact reality for free.
-        let (l, c, g, res) = if eta.im == 0.0 {
+        let shifts = |l: &crate::numeric::thin_layer::Loads<c64>| {
+            [
+                l.drag_shift,
+                l.axial_torque_shift,
+                l.inverse_gap_shift,
+                l.form_shift,
+                l.asymmetry,
+            ]
+        };
+        let (l, c, g, res, ls) = if eta.im == 0.0 {
             let s = solve(eta.re, params)?;
+            let real = s.loads;
+            let lc = crate::numeric::thin_layer::Loads {
+                inverse_gap: c64::new(real.inverse_gap, 0.0),
+                inverse_gap_shift: c64::new(real.inverse_gap_shift, 0.0),
+                form: c64::new(real.form, 0.0),
+                form_shift: c64::new(real.form_shift, 0.0),
+                asymmetry: c64::new(real.asymmetry, 0.0),
+                axial_torque: c64::new(real.axial_torque, 0.0),
+                axial_torque_shift: c64::new(real.axial_torque_shift, 0.0),
+                drag: c64::new(real.drag, 0.0),
+                drag_shift: c64::new(real.drag_shift, 0.0),
+            };
             (
                 c64::new(s.lift, 0.0),
                 c64::new(s.load_constant_shift, 0.0),
                 c64::new(s.torque_shift, 0.0),
                 s.residual,
+                shifts(&lc),
             )
         } else {
             let s = solve(eta, params)?;
-            (s.lift, s.load_constant_shift, s.torque_shift, s.residual)
+            let ls = shifts(&s.loads);
+            (s.lift, s.load_constant_shift, s.torque_shift, s.residual, ls)
         };
+        for (series, v) in loads.iter_mut().zip(ls) {
+            series[j] = v;
+            if circle.conjugate_symmetry && j != 0 && 2 * j != m {
+                series[m - j] = v.conj();
+            }
+        }
         solves += 1;
         max_residual = max_residual.max(res);
         lift[j] = l;
@@ -215,9 +262,25 @@ pub fn taylor_coefficients(
     let lift = taylor_from_circle(&lift, r);
     let mut load = taylor_from_circle(&load, r);
     let mut torque = taylor_from_circle(&torque, r);
-    load[0] += RIGID_LOAD_CONSTANT;
-    torque[0] += RIGID_TORQUE;
+    load[0] += RIGID_LOAD_CONSTANT * (1.0 + params.rotation);
+    torque[0] += RIGID_TORQUE * (1.0 + params.rotation);
+    let rigid = super::thin_layer::ThinLayerSolution::rigid_loads(params.rigid_gap, params.rotation);
+    let rigid = [rigid.drag, rigid.axial_torque, rigid.inverse_gap, rigid.form, 0.0];
+    let mut series = loads.iter().zip(rigid).map(|(v, r0)| {
+        let mut a = taylor_from_circle(v, r);
+        a[0] += r0;
+        TaylorCoefficients::from_complex(&a, r)
+    });
+    let mut next = || series.next().expect("five loads");
+    let loads = LoadTaylor {
+        drag: next(),
+        axial_torque: next(),
+        inverse_gap: next(),
+        form: next(),
+        asymmetry: next(),
+    };
     Ok(ThinLayerTaylor {
+        loads,
         lift: TaylorCoefficients::from_complex(&lift, r),
         load_constant: TaylorCoefficients::from_complex(&load, r),
         torque: TaylorCoefficients::from_complex(&torque, r),

@@ -394,6 +394,26 @@ pub struct Loads<T> {
     pub drag_shift: T,
 }
 
+impl ThinLayerSolution<f64> {
+    /// The loads of the rigid solution at rotation $\omega$: $I_0$, $(1+\omega)F_0$, $A = 0$,
+    /// $T_0 = (1-\omega)I_0 - (1+\omega)F_0/2$, $D_0 = -(1+\omega)F_0 - T_0$ (shifts zero).
+    pub fn rigid_loads(gap: RigidGap, omega: f64) -> Loads<f64> {
+        let (i0, f0, e) = (gap.rigid_inverse_gap(), gap.rigid_form(), 1.0 + omega);
+        let t0 = (1.0 - omega) * i0 - e * f0 / 2.0;
+        Loads {
+            inverse_gap: i0,
+            inverse_gap_shift: 0.0,
+            form: e * f0,
+            form_shift: 0.0,
+            asymmetry: 0.0,
+            axial_torque: t0,
+            axial_torque_shift: 0.0,
+            drag: -e * f0 - t0,
+            drag_shift: 0.0,
+        }
+    }
+}
+
 impl<T: Softness> ThinLayerSolution<T> {
     pub fn nodes(&self) -> usize {
         self.theta.len()
@@ -786,6 +806,12 @@ fn validate(params: &SolverParams) -> Result<(), SolveError> {
         });
     }
     RigidGap::degenerate(params.rigid_gap.exponent)?;
+    if !params.rotation.is_finite() {
+        return Err(SolveError::InvalidParameter {
+            name: "rotation",
+            reason: format!("ω must be finite, got {}", params.rotation),
+        });
+    }
     Ok(())
 }
 

@@ -103,6 +103,8 @@ pub struct RefinedParams {
     pub rigid_gap: RigidGap,
     /// Newton residual tolerance (absolute).
     pub newton_tolerance: f64,
+    /// $\omega = \Omega R/V$ ([`SolverParams::rotation`]): solved as given.
+    pub rotation: f64,
 }
 
 impl Default for RefinedParams {
@@ -115,6 +117,7 @@ impl Default for RefinedParams {
             mapping: None,
             rigid_gap: RigidGap::PARABOLIC,
             newton_tolerance: 1e-12,
+            rotation: 0.0,
         }
     }
 }
@@ -148,6 +151,10 @@ pub struct RefinedSolution {
     pub minimum_gap: Estimate,
     /// Where $h$ is smallest.
     pub minimum_gap_position: Estimate,
+    /// $\omega$ of the solve.
+    pub rotation: f64,
+    /// Drag, axial torque and the moments behind them, at this $\omega$.
+    pub loads: RefinedLoads,
     pub levels: Vec<Level>,
     /// `Some(η_s)`: $|\eta|$ was below [`LINEAR_BELOW`]; the ladder was solved at $\eta_s$ and the
     /// results scaled (module docs). `levels`, `finest` and `ladder` are at $\eta_s$.
@@ -158,6 +165,42 @@ pub struct RefinedSolution {
     /// All levels' solutions, coarsest first (warm starts for a neighbouring softness).
     #[serde(skip)]
     pub ladder: Vec<ThinLayerSolution<f64>>,
+}
+
+/// The loads of [`crate::numeric::thin_layer::Loads`] with the ladder's error estimates.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RefinedLoads {
+    /// $D = -\int (p h_0' + \tau)\,dx$ (units $\mu V\sqrt{2R/h_0}$ per unit length).
+    pub drag: Estimate,
+    /// $T = \int\tau\,dx$ (units $\mu V R\sqrt{2R/h_0}$ per unit length).
+    pub axial_torque: Estimate,
+    /// $I = \int dx/h$.
+    pub inverse_gap: Estimate,
+    /// $F = \int h_0' p\,dx$.
+    pub form: Estimate,
+    /// $A = \eta\int K[p]' p\,dx$.
+    pub asymmetry: Estimate,
+}
+
+impl RefinedLoads {
+    /// From the levels of a ladder (coarse to fine). The loads' rounding is relative to
+    /// $(1 + |\omega|)|\eta|$ at least: their shifts are $O(\eta^2)$ computed beneath $O(\eta)$ terms.
+    fn of_ladder(ladder: &[ThinLayerSolution<f64>], eta: f64) -> Option<RefinedLoads> {
+        let finest = ladder.last()?;
+        let (tail, n) = (finest.spectral_tail, finest.nodes());
+        let scale = (1.0 + finest.rotation.abs()) * eta.abs();
+        let refine = |f: &dyn Fn(&crate::numeric::thin_layer::Loads<f64>) -> f64| {
+            let values: Vec<f64> = ladder.iter().map(|s| f(&s.loads)).collect();
+            ladder_estimate(&values, tail, n, scale)
+        };
+        Some(RefinedLoads {
+            drag: refine(&|l| l.drag)?,
+            axial_torque: refine(&|l| l.axial_torque)?,
+            inverse_gap: refine(&|l| l.inverse_gap)?,
+            form: refine(&|l| l.form)?,
+            asymmetry: refine(&|l| l.asymmetry)?,
+        })
+    }
 }
 
 impl RefinedSolution {
@@ -260,6 +303,12 @@ fn validate(eta: f64, params: &RefinedParams) -> Result<(), NonlinearError> {
     if let Err(e) = params.max_nodes_domain().check(params.max_nodes) {
         return bad("max_nodes", e);
     }
+    if !params.rotation.is_finite() {
+        return Err(NonlinearError::InvalidParameter {
+            name: "omega",
+            reason: format!("must be finite, got {}", params.rotation),
+        });
+    }
     Ok(())
 }
 
@@ -278,6 +327,7 @@ fn level_params(params: &RefinedParams, mapping: Mapping, nodes: usize) -> Solve
         max_spectral_tail: f64::INFINITY,
         mapping,
         rigid_gap: params.rigid_gap,
+        rotation: params.rotation,
         ..SolverParams::default()
     }
 }
@@ -322,9 +372,10 @@ fn solve_refined_impl(
         let previous = previous.filter(|p| p.finest.softness == eta_s);
         return Ok(solve_refined_impl(eta_s, params, previous)?.scaled_to(eta));
     }
+    // The pressure at ω is (1+ω) times the one at softness (1+ω)η: map for that softness.
     let mapping = params
         .mapping
-        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, eta));
+        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, (1.0 + params.rotation) * eta));
     let mut ladder: Vec<ThinLayerSolution<f64>> = Vec::new();
     let mut nodes = params.coarsest_nodes;
     let mut last_failure: Option<SolveError> = None;
@@ -423,6 +474,8 @@ fn solve_refined_impl(
         torque: refine(ladder.iter().map(|s| s.torque).collect(), 0.0),
         minimum_gap: refine(of_levels(&|l| l.gap_minimum.gap), 0.0),
         minimum_gap_position: refine(of_levels(&|l| l.gap_minimum.position), shift_scale),
+        rotation: params.rotation,
+        loads: RefinedLoads::of_ladder(&ladder, eta).expect("a converged ladder has two levels"),
         levels,
         scaled_from: None,
         finest,
@@ -553,6 +606,14 @@ impl RefinedSolution {
         self.torque = even(&self.torque, gap.rigid_torque());
         self.minimum_gap = even(&self.minimum_gap, 1.0);
         self.load_constant_shift = shift;
+        // Every load is its rigid value plus an even shift (the rescaling keeps the parity).
+        let rigid = ThinLayerSolution::rigid_loads(gap, self.rotation);
+        let l = &mut self.loads;
+        l.drag = even(&l.drag, rigid.drag);
+        l.axial_torque = even(&l.axial_torque, rigid.axial_torque);
+        l.inverse_gap = even(&l.inverse_gap, rigid.inverse_gap);
+        l.form = even(&l.form, rigid.form);
+        l.asymmetry = even(&l.asymmetry, 0.0);
         self
     }
 }

@@ -6,6 +6,8 @@
 //! - [`newton`]: the one damped Newton iteration ([`NewtonParams`]);
 //! - [`continuation`]: the one continuation in $\eta$ ([`ContinuationParams`]);
 //! - [`maximum`]: the one maximiser of an output along $\eta$ ([`MaximizerParams`]);
+//! - [`rotation`]: the torque-free rotation $\omega^*(\eta)$ (a secant root of the axial torque
+//!   in $\omega$ on every grid of the ladder);
 //! - [`ladder`]: the refinement ladder of the Winkler layer (nested grids with error
 //!   estimates, sweeps, the maximum of the lift); its items are re-exported here.
 //!
@@ -19,6 +21,7 @@ pub mod ladder;
 pub mod maximum;
 pub mod newton;
 pub mod problem;
+pub mod rotation;
 
 pub use crate::numeric::thin_layer as winkler;
 
@@ -34,3 +37,4 @@ pub use ladder::*;
 pub use maximum::{ladder_maximum, maximize, MaximizerError, MaximizerParams, Stationary};
 pub use newton::{newton, Converged, NewtonFailure, NewtonParams, NewtonStop};
 pub use problem::{DiscreteProblem, Softness};
+pub use rotation::{free_rotation, free_rotation_from, FreeRotation, FreeRotationLevel};
