@@ -5,8 +5,8 @@ use super::output;
 use super::range::{Flag, IntegerFlag, Spacing, Sweep, POINTS_FLAG};
 use super::{CliError, OutputArgs};
 use asym::numeric::nonlinear::{
-    maximize_lift, solve_refined, solve_refined_from, MaximumParams, NonlinearError, RefinedParams,
-    RefinedSolution,
+    free_rotation_from, maximize_lift, solve_refined, solve_refined_from, MaximumParams,
+    NonlinearError, RefinedParams, RefinedSolution,
 };
 use asym::numeric::thin_layer::sensitivity;
 use asym::numeric::RigidGap;
@@ -20,6 +20,27 @@ use std::path::PathBuf;
 const DEFAULT_SWEEP_POINTS: usize = 25;
 
 const ETA: Flag = Flag::new("--eta", RefinedParams::SOFTNESS);
+const OMEGA: Flag = Flag::new("--omega", ROTATION);
+/// The rotation $\omega = \Omega R/V$ the solver accepts (until the shared declaration lands).
+const ROTATION: asym::domain::Domain = asym::domain::Domain::new(
+    "ω",
+    "rotation ω = ΩR/V, positive in the rolling sense (1: rolling without slip, −1: no entrainment)",
+    asym::domain::Bound::Closed(-1.0),
+    asym::domain::Bound::Closed(1.0),
+);
+
+/// `--forces`, `--omega`, `--free-rotation` of `solve` and `sweep`.
+#[derive(Args, Debug, Clone)]
+pub struct ForcesArgs {
+    /// Also report the drag D and the axial torque T on the body (and the moments I, F, A),
+    /// by quadrature of the solution at the given ω.
+    #[arg(long)]
+    pub forces: bool,
+    #[arg(long, value_name = "W", value_parser = OMEGA.value_parser(), allow_hyphen_values = true,
+        help = OMEGA.help(false))]
+    pub omega: Option<f64>,
+}
+
 const TOLERANCE: Flag = Flag::new("--tolerance", RefinedParams::TOLERANCE);
 /// `--max-nodes`: its least value depends on the default ladder.
 fn max_nodes() -> IntegerFlag {
@@ -66,6 +87,12 @@ pub struct SolveArgs {
         help = ETA.help(false))]
     pub eta: f64,
     #[command(flatten)]
+    pub forces: ForcesArgs,
+    /// Also find the torque-free rotation rate ω* (T(η, ω*) = 0) with the drag and lift there
+    /// (implies --forces; not with --omega, since ω is then the unknown).
+    #[arg(long)]
+    pub free_rotation: bool,
+    #[command(flatten)]
     pub accuracy: AccuracyArgs,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -107,6 +134,8 @@ pub struct SweepArgs {
     /// Also draw L(η) to this SVG file (written atomically, after the report).
     #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub forces: ForcesArgs,
     #[command(flatten)]
     pub accuracy: AccuracyArgs,
     #[command(flatten)]
@@ -170,9 +199,50 @@ pub fn run_solve(scene: SolveScene) -> Result<(), CliError> {
             RigidGap::degenerate(d.n).map_err(|e| CliError::BadInput(e.to_string()))?,
         ),
     };
-    let params = args.accuracy.params(gap);
+    let omega = args.forces.omega;
+    if let (Some(w), false) = (omega, gap == RigidGap::PARABOLIC) {
+        return Err(CliError::BadInput(format!(
+            "--omega {}: the degenerate contact is solved for a sliding body only (ω = 0; its \
+             rotation is not modelled); drop --omega",
+            asym::export::number(w)
+        )));
+    }
+    if args.free_rotation && gap != RigidGap::PARABOLIC {
+        return Err(CliError::BadInput(
+            "--free-rotation: the degenerate contact is solved for a sliding body only (ω = 0; \
+             its rotation is not modelled)"
+                .into(),
+        ));
+    }
+    if let (Some(w), true) = (omega, args.free_rotation) {
+        return Err(CliError::BadInput(format!(
+            "--omega {} with --free-rotation: the torque-free rotation finds ω itself; give one \
+             of the two",
+            asym::export::number(w)
+        )));
+    }
+    let params = RefinedParams {
+        rotation: omega.unwrap_or(0.0),
+        ..args.accuracy.params(gap)
+    };
     let s = solve_refined(args.eta, &params).map_err(failure)?;
-    let report = asym::study::solve::report(&s, &params);
+    let free_rotation = if args.free_rotation {
+        Some(free_rotation_from(&s, &params).map_err(failure)?)
+    } else {
+        None
+    };
+    let scaling_check = match omega {
+        Some(w) if w != 0.0 => {
+            Some(asym::study::solve::rotation_scaling_check(w, &params).map_err(failure)?)
+        }
+        _ => None,
+    };
+    let forces = asym::study::solve::Forces {
+        forces: args.forces.forces,
+        free_rotation,
+        scaling_check,
+    };
+    let report = asym::study::solve::report(&s, &params, &forces);
     output::emit(
         &report.render(args.output.format),
         args.output.output.as_deref(),
@@ -250,7 +320,11 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
     let etas = a
         .eta
         .points(a.points.unwrap_or(DEFAULT_SWEEP_POINTS), spacing);
-    let params = a.accuracy.params(RigidGap::PARABOLIC);
+    let params = RefinedParams {
+        rotation: a.forces.omega.unwrap_or(0.0),
+        ..a.accuracy.params(RigidGap::PARABOLIC)
+    };
+    let forces = a.forces.forces || a.forces.omega.is_some();
     let points = solve_points(&etas, &params)?;
     // The optimiser's coarse grids place their discrete maxima up to ~1e-3 away from the
     // true one, so a narrow sweep bracket is widened by 10 % each way for the search (the
@@ -268,11 +342,11 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
         }
         Err(absent) => (Maximum::Absent(absent), None),
     };
-    let report = asym::study::sweep::report(&points, &maximum, &params);
+    let report = asym::study::sweep::report(&points, &maximum, &params, forces);
     let plot = a
         .plot
         .as_ref()
-        .map(|_| asym::study::sweep::plot(&points, maximum.found()));
+        .map(|_| asym::study::sweep::plot(&points, maximum.found(), forces));
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),

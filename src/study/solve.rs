@@ -1,8 +1,92 @@
 //! `asym solve`: the full nonlinear solution at one softness, with its refinement study.
 
 use crate::export::{Cell, Column, Record, Report, Table};
-use crate::numeric::nonlinear::{Refined, RefinedParams, RefinedSolution};
+use crate::numeric::nonlinear::{
+    solve_refined, FreeRotation, NonlinearError, Refined, RefinedParams, RefinedSolution,
+};
 use crate::numeric::RigidGap;
+use crate::value::{Check, Claim, Estimate};
+
+/// Units of the drag per unit length (the issue's dimensional form).
+pub const DRAG_UNIT: &str = "μV√(2R/h₀) per unit length";
+/// Units of the axial torque per unit length.
+pub const TORQUE_UNIT: &str = "μVR√(2R/h₀) per unit length";
+/// Units of the rotation rate ω = ΩR/V.
+pub const ROTATION_UNIT: &str = "dimensionless (ΩR/V)";
+
+/// What `asym solve` reports besides the lift: the loads (`--forces`), the torque-free
+/// rotation (`--free-rotation`) and, for a rotating body, the paper's scaling as a check.
+#[derive(Default)]
+pub struct Forces {
+    pub forces: bool,
+    pub free_rotation: Option<FreeRotation>,
+    pub scaling_check: Option<Check>,
+}
+
+/// The softness at which [`rotation_scaling_check`] compares the lift: small enough that
+/// $L(\eta, \omega)/L(\eta, 0) = (1+\omega)^2 (1 + (L_3/L_1)((1+\omega)^2 - 1)\eta^2 + \dots)$ is
+/// $(1+\omega)^2$ to $10^{-11}$ ($|L_3/L_1| = 2283/768 < 3$).
+pub const SCALING_CHECK_SOFTNESS: f64 = 1e-6;
+
+/// The paper's scaling of the rotating cylinder (eqs. fscale and Ssystem: the pressure scaled
+/// by $\mu(V - \omega R)$, "ω′ is scaled away") against two full solves at $\eta = 10^{-6}$, one
+/// at $\omega$ and one at rest: the paper's scaling gives the lift ratio $(1-\omega)^2$ (pressure
+/// scale and softness both $\propto V - \omega R$), the equations with both surface speeds
+/// $(1+\omega)^2$ (the entrainment is $V + \omega R$). The verdict is computed: a paper slip
+/// when ours differs from the paper's and agrees with $(1+\omega)^2$.
+pub fn rotation_scaling_check(omega: f64, params: &RefinedParams) -> Result<Check, NonlinearError> {
+    let eta = SCALING_CHECK_SOFTNESS;
+    let at = |w: f64| {
+        solve_refined(
+            eta,
+            &RefinedParams {
+                rotation: w,
+                ..params.clone()
+            },
+        )
+    };
+    let (moving, resting) = (at(omega)?, at(0.0)?);
+    let ratio = moving.lift.value() / resting.lift.value();
+    let e2 = (1.0 + omega).powi(2);
+    let truncation = 3.0 * eta * eta * e2 * (e2 - 1.0).abs();
+    let error = ratio.abs() * (moving.lift.relative_error() + resting.lift.relative_error())
+        + truncation;
+    let ours = Estimate::estimate(
+        ratio,
+        error,
+        format!(
+            "L(η, ω)/L(η, 0) from two full solves at η = {eta:e} (error: their estimates and the O(η²) term)"
+        ),
+    );
+    let paper = (1.0 - omega).powi(2);
+    let claim = Claim::exact(
+        "eqs. (fscale) and (Ssystem), and 'Note that ω′ is scaled away'",
+        format!(
+            "p is scaled by μ(V − ωR)√(2R)/h₀^{{3/2}} and ω′ drops out of the Reynolds equation, so L(η, ω)/L(η, 0) = (1 − ω)² = {}",
+            crate::export::number(paper)
+        ),
+        paper,
+    );
+    let check = Check::against(claim, ours.clone());
+    let ours_law = (ratio - e2).abs() <= error + 4.0 * f64::EPSILON * e2;
+    let evidence = format!(
+        "with both surface speeds the entrainment is V + ωR, not V − ωR: the paper's own boundary \
+         conditions (Ssystem), wall −1/(1 − ω′) and body −ω′/(1 − ω′), sum to −(1 + ω′)/(1 − ω′), \
+         which multiplies 6h in the Reynolds equation, so ω′ is not scaled away. The solver at \
+         ω = {} (solved with both speeds, not rescaled) gives the ratio {} ± {:.1e}, and \
+         (1 + ω)² = {}{}",
+        crate::export::number(omega),
+        crate::export::number(ratio),
+        error,
+        crate::export::number(e2),
+        if ours_law { " (agrees)" } else { " (DOES NOT agree either)" }
+    );
+    Ok(if ours_law {
+        check.explained_as_slip(evidence)
+    } else {
+        check.with_evidence(evidence)
+    })
+}
 
 // Seam with the solver: its refined values are estimates (refinement ladders, not proofs).
 fn estimate(r: &Refined) -> Cell {
@@ -90,7 +174,7 @@ pub(crate) fn levels_table(s: &RefinedSolution) -> Table {
 }
 
 /// The report for `asym solve thin-layer --eta E` (or `degenerate --n N`).
-pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
+pub fn report(s: &RefinedSolution, params: &RefinedParams, forces: &Forces) -> Report {
     let gap = params.rigid_gap;
     let (scene, title) = match gap.exponent() {
         1 => (
@@ -156,6 +240,24 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
             ),
         ],
     });
+    if s.rotation != 0.0 || forces.forces || forces.free_rotation.is_some() {
+        r.parameters.push(("omega", serde_json::json!(s.rotation)));
+    }
+    if forces.forces || forces.free_rotation.is_some() {
+        r.method.push(loads_method());
+        r.records.push(loads_record(s));
+    }
+    if let Some(f) = &forces.free_rotation {
+        r.method.push(format!(
+            "Torque-free rotation: {}.",
+            crate::numeric::nonlinear::rotation::FREE_ROTATION_METHOD
+        ));
+        r.records.push(free_rotation_record(f));
+        r.tables.push(free_rotation_table(f));
+    }
+    if let Some(c) = &forces.scaling_check {
+        r.checks.push(c.clone());
+    }
     r.tables.push(levels_table(s));
     if let Some(eta_s) = s.scaled_from {
         r.notes.push(format!(
@@ -183,4 +285,110 @@ pub fn report(s: &RefinedSolution, params: &RefinedParams) -> Report {
         ));
     }
     r
+}
+
+/// How the loads are computed, for the report's method section.
+pub(crate) fn loads_method() -> String {
+    "Loads at the given $\\omega$, by quadrature of the solution at that $\\omega$ (both surface \
+     speeds: $h^3 p' = C - 6(1+\\omega)h$; not by the rescaling $p = (1+\\omega)P((1+\\omega)\\eta)$): \
+     the shear $\\tau = (1-\\omega)/h + h p'/2$ integrated to the axial torque $T = \\int\\tau\\,dx$, \
+     the drag $D = -\\int (p h_0' + \\tau)\\,dx$, and the moments $I = \\int dx/h$, \
+     $F = \\int h_0' p\\,dx$, $A = \\eta\\int K[p]' p\\,dx$ ($T = (1-\\omega)I - (F+A)/2$ holds between \
+     two independent quadratures). Every shift from the rigid value is integrated directly \
+     (its $O(\\eta)$ odd part, zero exactly, dropped), so $T$ keeps its relative accuracy as \
+     $\\eta \\to 0$. Errors: the refinement rule over the same grids as the lift."
+        .into()
+}
+
+fn with_unit(e: &Refined, method: &str) -> Cell {
+    Cell::Estimate(Estimate::estimate(e.value(), e.error(), method))
+}
+
+/// The loads of one solve as a record (`drag`, `axial_torque`, their units, the moments).
+pub(crate) fn loads_record(s: &RefinedSolution) -> Record {
+    let method = "full solver at the given ω on a ladder of grids (error: refinement estimate from the last grids)";
+    let l = &s.loads;
+    Record {
+        key: "forces",
+        title: format!(
+            "Loads on the body at ω = {} (value ± estimated error)",
+            crate::export::number(s.rotation)
+        ),
+        fields: vec![
+            (Column::new("omega", "rotation ω = ΩR/V", "\\omega"), Cell::Value(s.rotation)),
+            (Column::new("drag", "drag D", "D"), with_unit(&l.drag, method)),
+            (Column::new("drag_unit", "drag unit", "[D]"), Cell::Text(DRAG_UNIT.into())),
+            (
+                Column::new("axial_torque", "axial torque T", "T"),
+                with_unit(&l.axial_torque, method),
+            ),
+            (
+                Column::new("axial_torque_unit", "torque unit", "[T]"),
+                Cell::Text(TORQUE_UNIT.into()),
+            ),
+            (
+                Column::new("inverse_gap", "I = ∫dx/h", "I"),
+                with_unit(&l.inverse_gap, method),
+            ),
+            (Column::new("form", "F = ∫h₀′p dx", "F"), with_unit(&l.form, method)),
+            (
+                Column::new("asymmetry", "A = η∫K[p]′p dx", "A"),
+                with_unit(&l.asymmetry, method),
+            ),
+        ],
+    }
+}
+
+/// The torque-free rotation as a record.
+pub(crate) fn free_rotation_record(f: &FreeRotation) -> Record {
+    Record {
+        key: "free_rotation",
+        title: "Torque-free rotation (value ± estimated error)".into(),
+        fields: vec![
+            (
+                Column::new("rotation_rate", "rotation rate ω* (T = 0)", "\\omega^*"),
+                Cell::Estimate(f.rotation_rate.clone()),
+            ),
+            (
+                Column::new("rotation_rate_unit", "unit", "[\\omega]"),
+                Cell::Text(ROTATION_UNIT.into()),
+            ),
+            (
+                Column::new("drag", "drag D at ω*", "D(\\omega^*)"),
+                Cell::Estimate(f.drag.clone()),
+            ),
+            (
+                Column::new("lift", "lift L at ω*", "L(\\omega^*)"),
+                Cell::Estimate(f.lift.clone()),
+            ),
+        ],
+    }
+}
+
+/// The roots of the torque on each grid.
+pub(crate) fn free_rotation_table(f: &FreeRotation) -> Table {
+    Table {
+        key: "free_rotation_levels",
+        title: "Torque-free rotation on each grid (secant method on T(ω))".into(),
+        columns: vec![
+            Column::new("nodes", "N", "N"),
+            Column::new("rotation_rate", "ω*", "\\omega^*"),
+            Column::new("torque", "T(ω*)", "T(\\omega^*)"),
+            Column::new("last_step", "last step", "|\\Delta\\omega|"),
+            Column::new("solves", "solves", "\\text{solves}"),
+        ],
+        rows: f
+            .levels
+            .iter()
+            .map(|l| {
+                vec![
+                    Cell::Count(l.nodes as u64),
+                    Cell::Value(l.rotation_rate),
+                    Cell::Value(l.torque),
+                    Cell::Value(l.last_step),
+                    Cell::Count(l.solves as u64),
+                ]
+            })
+            .collect(),
+    }
 }

@@ -77,7 +77,12 @@ const MAXIMUM: &str =
     "root of dL/dη on a ladder of grids (error: refinement estimate of the roots)";
 
 /// The report for `asym sweep thin-layer --eta A..B --points N`.
-pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedParams) -> Report {
+pub fn report(
+    points: &[RefinedSolution],
+    maximum: &Maximum,
+    params: &RefinedParams,
+    forces: bool,
+) -> Report {
     let study = maximum.found();
     let (from, to) = (
         points.first().map_or(f64::NAN, |p| p.softness),
@@ -106,26 +111,44 @@ pub fn report(points: &[RefinedSolution], maximum: &Maximum, params: &RefinedPar
          the refinement rule applied to the ladder's roots, and a second, finer ladder checks it."
             .into(),
     );
+    let mut columns = vec![
+        Column::new("eta", "η", "\\eta"),
+        Column::new("lift", "L", "L"),
+        Column::new("flux_constant", "C", "C"),
+        Column::new("minimum_gap", "h_min", "h_{\\min}"),
+    ];
+    if forces {
+        r.parameters.push(("omega", serde_json::json!(params.rotation)));
+        r.method.push(super::solve::loads_method());
+        r.notes.push(format!(
+            "Drag D in units of {}, axial torque T in units of {}, at ω = {}.",
+            super::solve::DRAG_UNIT,
+            super::solve::TORQUE_UNIT,
+            crate::export::number(params.rotation)
+        ));
+        columns.push(Column::new("drag", "D", "D"));
+        columns.push(Column::new("axial_torque", "T", "T"));
+    }
+    columns.push(Column::new("nodes", "N", "N"));
     r.tables.push(Table {
         key: "sweep",
         title: "L(η) by the full solver".into(),
-        columns: vec![
-            Column::new("eta", "η", "\\eta"),
-            Column::new("lift", "L", "L"),
-            Column::new("flux_constant", "C", "C"),
-            Column::new("minimum_gap", "h_min", "h_{\\min}"),
-            Column::new("nodes", "N", "N"),
-        ],
+        columns,
         rows: points
             .iter()
             .map(|p| {
-                vec![
+                let mut row = vec![
                     Cell::Value(p.softness),
                     estimate(&p.lift, LADDER),
                     estimate(&p.load_constant, LADDER),
                     estimate(&p.minimum_gap, LADDER),
-                    Cell::Count(p.nodes() as u64),
-                ]
+                ];
+                if forces {
+                    row.push(estimate(&p.loads.drag, LADDER));
+                    row.push(estimate(&p.loads.axial_torque, LADDER));
+                }
+                row.push(Cell::Count(p.nodes() as u64));
+                row
             })
             .collect(),
     });
@@ -261,7 +284,7 @@ pub fn defensible_digits(value: f64, error: f64) -> usize {
 }
 
 /// L(η) with the maximum and the small-η asymptote.
-pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
+pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>, forces: bool) -> Plot {
     let mut curves = vec![Curve {
         label: "L(η), full solver".into(),
         points: points
@@ -284,6 +307,25 @@ pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
             style: CurveStyle::Dashed,
         });
     }
+    if forces {
+        // |D| and T on the lift's axis: all three are O(1) loads in the same scaled units.
+        curves.push(Curve {
+            label: "−D (drag), full solver".into(),
+            points: points
+                .iter()
+                .map(|p| (p.softness, -p.loads.drag.value()))
+                .collect(),
+            style: CurveStyle::Line,
+        });
+        curves.push(Curve {
+            label: "T (axial torque), full solver".into(),
+            points: points
+                .iter()
+                .map(|p| (p.softness, p.loads.axial_torque.value()))
+                .collect(),
+            style: CurveStyle::Line,
+        });
+    }
     if let Some(st) = study {
         curves.push(Curve {
             label: format!("maximum η = {:.6}", st.maximum.eta.value()),
@@ -296,9 +338,13 @@ pub fn plot(points: &[RefinedSolution], study: Option<&MaximumStudy>) -> Plot {
         b / a > 50.0
     };
     Plot {
-        title: "Thin compressible layer: lift against softness".into(),
+        title: if forces {
+            "Thin compressible layer: lift, drag and axial torque against softness".into()
+        } else {
+            "Thin compressible layer: lift against softness".into()
+        },
         x_label: "η".into(),
-        y_label: "L".into(),
+        y_label: if forces { "L, −D, T" } else { "L" }.into(),
         x_log,
         y_log: false,
         curves,
