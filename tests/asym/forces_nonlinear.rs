@@ -1,10 +1,11 @@
 //! Issue 15 (forces beyond lift) on the full nonlinear solver: drag, axial torque and the
 //! torque-free rotation at finite η, computed from the solution at the given ω (both surface
 //! speeds), checked against the rescaling p(η, ω) = (1+ω)P((1+ω)η), the identity
-//! T = (1−ω)I − (F+A)/2 between two independent quadratures, the rigid limits, the extremes, and
-//! (independently of the exact engine) by Cauchy integrals at complex η.
+//! T = (1−ω)I − (F+A)/2 between two independent quadratures, the rigid limits, the extremes,
+//! and (independently of the exact engine) by Cauchy integrals at complex η.
 
-use asym::numeric::{solve, RigidGap, SolverParams};
+use asym::numeric::nonlinear::{free_rotation, solve_refined, RefinedParams, RefinedSolution};
+use asym::numeric::{solve, taylor_coefficients, CauchyCircle, RigidGap, SolverParams};
 use std::f64::consts::PI;
 
 fn at(omega: f64) -> SolverParams {
@@ -14,39 +15,227 @@ fn at(omega: f64) -> SolverParams {
     }
 }
 
+fn refined(eta: f64, omega: f64) -> RefinedSolution {
+    solve_refined(
+        eta,
+        &RefinedParams {
+            rotation: omega,
+            ..RefinedParams::default()
+        },
+    )
+    .unwrap()
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
 #[test]
 fn rigid_loads_are_the_classical_values() {
     // D₀ = −2π for every ω (the magnitude 2π is the classical rigid drag), T₀ = −2πω: zero for
     // a body that does not rotate; I₀ = π, F₀ = 2π(1+ω).
     for omega in [-1.0, -0.5, 0.0, 0.5, 1.0] {
-        let s = solve(0.0, &at(omega)).unwrap();
-        let l = s.loads;
-        eprintln!("ω = {omega}: {l:?}");
-        assert!((l.drag + 2.0 * PI).abs() < 1e-14, "{l:?}");
+        let l = solve(0.0, &at(omega)).unwrap().loads;
+        assert!((l.drag + 2.0 * PI).abs() < 1e-14, "ω = {omega}: {l:?}");
         assert!((l.axial_torque + 2.0 * PI * omega).abs() < 1e-14, "{l:?}");
         assert!((l.inverse_gap - PI).abs() < 1e-14);
         assert!((l.form - 2.0 * PI * (1.0 + omega)).abs() < 1e-14);
     }
+    // The degenerate gaps' closed forms I₀ = π/(n sin(π/2n)), F₀ = αI₀ against a quadrature
+    // of ∫dx/h₀ and ∫h₀′p₀ dx that shares nothing with them.
+    for n in [2u32, 3, 5] {
+        let gap = RigidGap::degenerate(n).unwrap();
+        let m = 2 * n as i32;
+        let alpha = gap.rigid_pressure_amplitude();
+        let i0 = crate::quadrature(|x| 1.0 / (1.0 + x.powi(m)), 4000);
+        let f0 = crate::quadrature(
+            |x| {
+                let h = 1.0 + x.powi(m);
+                m as f64 * x.powi(m - 1) * alpha * x / (h * h)
+            },
+            4000,
+        );
+        assert!(rel(gap.rigid_inverse_gap(), i0) < 1e-13, "n = {n}");
+        assert!(rel(gap.rigid_form(), f0) < 1e-13, "n = {n}");
+        let p = SolverParams {
+            rigid_gap: gap,
+            ..SolverParams::default()
+        };
+        let l = solve(0.0, &p).unwrap().loads;
+        assert!((l.drag + f0 + l.axial_torque).abs() < 1e-13);
+        assert!(rel(l.axial_torque, i0 - f0 / 2.0) < 1e-13);
+    }
 }
 
 #[test]
-fn scratch() {
-    for omega in [0.0, 0.5, 1.0, -1.0] {
-        for eta in [1e-8, 1e-3, 0.1, 0.3] {
-            let s = solve(eta, &at(omega)).unwrap();
-            let l = s.loads;
-            let ident = (1.0 - omega) * l.inverse_gap - (l.form + l.asymmetry) / 2.0;
-            eprintln!(
-                "ω = {omega} η = {eta}: T {:e} (ident {:e}, diff {:e}) D {:e} I-I0 {:e} F {:e} A {:e} lift {:e}",
-                l.axial_torque,
-                ident,
-                l.axial_torque - ident,
-                l.drag,
-                l.inverse_gap_shift,
-                l.form_shift,
-                l.asymmetry,
-                s.lift
+fn rotation_is_a_rescaling_of_the_direct_solve() {
+    // Solved with both surface speeds at ω, the solution must be (1+ω) P at softness (1+ω)η,
+    // P the non-rotating solution: nothing in the solver assumes it.
+    for (eta, omega) in [(0.05, 0.5), (0.3, 1.0), (1.0, -0.5), (2.0, 0.25)] {
+        let e = 1.0 + omega;
+        let direct = refined(eta, omega);
+        let rest = refined(e * eta, 0.0);
+        let tol = |a: &asym::value::Estimate, b: &asym::value::Estimate, s: f64| {
+            a.error() + s * b.error() + 1e-12 * a.value().abs().max(1.0)
+        };
+        assert!(
+            (direct.lift.value() - e * rest.lift.value()).abs() <= tol(&direct.lift, &rest.lift, e),
+            "η = {eta}, ω = {omega}: {:?} vs {:?}",
+            direct.lift,
+            rest.lift
+        );
+        let (d, r) = (&direct.loads, &rest.loads);
+        assert!((d.inverse_gap.value() - r.inverse_gap.value()).abs() <= tol(&d.inverse_gap, &r.inverse_gap, 1.0));
+        assert!((d.form.value() - e * r.form.value()).abs() <= tol(&d.form, &r.form, e));
+        let torque = (1.0 - omega) * r.inverse_gap.value() - e * r.form.value() / 2.0;
+        assert!(
+            (d.axial_torque.value() - torque).abs() <= d.axial_torque.error() + 1e-11,
+            "η = {eta}, ω = {omega}: T {:?} against {torque}",
+            d.axial_torque
+        );
+        for x in [-2.0, -0.3, 0.0, 0.7, 3.0] {
+            let (pd, pr) = (direct.finest.pressure_at(x), rest.finest.pressure_at(x));
+            assert!((pd - e * pr).abs() < 1e-9, "p({x}): {pd} vs {}", e * pr);
+        }
+    }
+}
+
+#[test]
+fn torque_from_the_shear_equals_the_moment_identity() {
+    // T = ∫τ dx is one quadrature (of the shear), I, F, A three others: T = (1−ω)I − (F+A)/2
+    // must hold to rounding at every η and ω, and A (zero for the Winkler layer, whose K
+    // commutes with d/dx and is self-adjoint) is computed, not assumed.
+    for omega in [-0.9, 0.0, 0.5, 1.0] {
+        for eta in [1e-3, 0.2, 1.0, 10.0, 100.0] {
+            let s = refined(eta, omega);
+            let l = &s.finest.loads;
+            let identity = (1.0 - omega) * l.inverse_gap - (l.form + l.asymmetry) / 2.0;
+            let scale = l.inverse_gap.abs() + l.form.abs();
+            assert!(
+                (l.axial_torque - identity).abs() < 1e-13 * scale * (s.nodes() as f64).sqrt(),
+                "η = {eta}, ω = {omega}: T {} against {identity}",
+                l.axial_torque
             );
+            assert!(l.asymmetry.abs() < 1e-12 * scale, "A = {}", l.asymmetry);
+            // The drag is the pressure's and the shear's x-force: D = −F − T.
+            assert!((l.drag + l.form + l.axial_torque).abs() < 1e-13 * scale);
+        }
+    }
+}
+
+#[test]
+fn no_entrainment_is_pure_couette_shear() {
+    // ω = −1: the surfaces move in opposite directions at equal speed, nothing is entrained,
+    // p ≡ 0 at every softness, τ = 2/h₀: T = 2I₀ = 2π, D = −2π, L = 0 — exactly.
+    for eta in [1e-8, 1.0, 1e3, 1e4] {
+        let s = refined(eta, -1.0);
+        assert_eq!(s.lift.value(), 0.0, "η = {eta}");
+        assert!(s.finest.pressure.iter().all(|&p| p == 0.0));
+        assert!((s.loads.axial_torque.value() - 2.0 * PI).abs() < 1e-14);
+        assert!((s.loads.drag.value() + 2.0 * PI).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn tiny_softness_keeps_the_torques_relative_accuracy() {
+    // At ω = 0 the torque is O(η²) (T₀ = 0) beneath O(1) terms of the shear: a quadrature of
+    // τ itself would be rounding noise ~1e-16 at η = 1e-8. The shifts are integrated directly,
+    // so T/η² is the same number at η = 1e-4, 1e-8 and 1e-30 (to T₄η²/T₂ ~ 1e-8 at 1e-4).
+    let t = |eta: f64| refined(eta, 0.0).loads.axial_torque.value() / (eta * eta);
+    let (a, b, c) = (t(1e-4), t(1e-8), t(1e-30));
+    eprintln!("T/η² at 1e-4, 1e-8, 1e-30: {a:.16e} {b:.16e} {c:.16e}");
+    assert!(rel(b, c) < 1e-7, "{b} vs {c}");
+    assert!(rel(a, c) < 1e-6, "{a} vs {c}");
+    assert!(c > 0.5 && c < 0.53, "T₂ = {c}");
+    // Below the ladder's linear threshold (η p subnormal) the even shift is scaled by η².
+    let s = refined(1e-160, 0.5);
+    assert!((s.loads.axial_torque.value() + PI).abs() < 1e-14);
+    assert!((s.loads.drag.value() + 2.0 * PI).abs() < 1e-14);
+}
+
+#[test]
+fn large_softness_loads_are_finite_and_converged() {
+    // η = 1e3 and 1e4 (the domain's top) at rest and η = 5e3 rolling (effective softness 1e4):
+    // no overflow, the identity holds, and the ladder's estimates are small and honest.
+    for (eta, omega) in [(1e3, 0.0), (1e4, 0.0), (5e3, 1.0)] {
+        let s = refined(eta, omega);
+        let l = &s.loads;
+        eprintln!("η = {eta}, ω = {omega}: D {:?}, T {:?}", l.drag, l.axial_torque);
+        for v in [&l.drag, &l.axial_torque, &l.inverse_gap, &l.form] {
+            assert!(v.is_finite() && v.relative_error() < 1e-8, "{v:?}");
+        }
+        // The drag falls as the layer softens (the gap opens): |D| < 2π, D < 0.
+        assert!(l.drag.value() < 0.0 && l.drag.value() > -2.0 * PI);
+    }
+}
+
+#[test]
+fn free_rotation_converges_under_refinement_with_an_honest_error() {
+    // At η = O(1) the default ladder's ω* against a finer ladder's: the difference must lie
+    // inside the default's error estimate, and T(η, ω*) must be zero on the finest grid.
+    for eta in [0.5, 2.0] {
+        let coarse = free_rotation(eta, &RefinedParams::default()).unwrap();
+        let fine = free_rotation(
+            eta,
+            &RefinedParams {
+                coarsest_nodes: 129,
+                relative_tolerance: 1e-12,
+                ..RefinedParams::default()
+            },
+        )
+        .unwrap();
+        let (c, f) = (&coarse.rotation_rate, &fine.rotation_rate);
+        eprintln!("η = {eta}: ω* {c:?} (finer {f:?}), levels {:?}", coarse.levels);
+        assert!((c.value() - f.value()).abs() <= c.error(), "{c:?} vs {f:?}");
+        assert!(c.error() < 1e-9 && c.value() > 0.0);
+        let last = coarse.levels.last().unwrap();
+        assert!(last.torque.abs() < 1e-12, "T(ω*) = {}", last.torque);
+        // The freely rotating body: solved directly at ω*, its torque vanishes.
+        let at_root = refined(eta, c.value());
+        assert!(at_root.loads.axial_torque.value().abs() < 1e-9);
+    }
+}
+
+/// The coefficients of T(η, ω) = Σ T_k(ω) ηᵏ and D(η, ω) at fixed ω by Cauchy integrals of
+/// full solves at complex η on |η| = r (a method sharing no code with the exact engine).
+fn cauchy_loads(omega: f64) -> asym::numeric::cauchy::LoadTaylor {
+    let e = 1.0 + omega;
+    let circle = CauchyCircle {
+        radius: 0.15 / e.max(1.0),
+        points: 32,
+        conjugate_symmetry: true,
+    };
+    let params = SolverParams {
+        nodes: 65,
+        rotation: omega,
+        ..SolverParams::default()
+    };
+    taylor_coefficients(&circle, &params).unwrap().loads
+}
+
+#[test]
+fn cauchy_coefficients_obey_the_rotation_law_and_parity() {
+    // Independently at each ω: T_k(ω) = (1+ω)^k [(1−ω) I_k − (1+ω) F_k/2] and
+    // D_k(ω) = −(1+ω)^{k+1} F_k − T_k(ω) with the ω = 0 coefficients; odd orders vanish.
+    let rest = cauchy_loads(0.0);
+    assert!((rest.drag.coefficients[0] + 2.0 * PI).abs() < 1e-13);
+    assert!(rest.axial_torque.coefficients[0].abs() < 1e-13);
+    for omega in [0.5, 1.0] {
+        let moving = cauchy_loads(omega);
+        let e: f64 = 1.0 + omega;
+        for k in 0..8 {
+            let (ik, fk) = (rest.inverse_gap.coefficients[k], rest.form.coefficients[k]);
+            let tk = e.powi(k as i32) * ((1.0 - omega) * ik - e * fk / 2.0);
+            let dk = -e.powi(k as i32 + 1) * fk - tk;
+            let got_t = moving.axial_torque.coefficients[k];
+            let got_d = moving.drag.coefficients[k];
+            let tol = 1e-9 * (1.0 + tk.abs() + dk.abs()) * 4f64.powi(k as i32);
+            eprintln!("ω = {omega}, k = {k}: T_k {got_t:e} (law {tk:e}), D_k {got_d:e} (law {dk:e})");
+            assert!((got_t - tk).abs() < tol, "k = {k}");
+            assert!((got_d - dk).abs() < tol, "k = {k}");
+            if k % 2 == 1 {
+                assert!(got_t.abs() < tol && got_d.abs() < tol, "odd order {k}");
+            }
         }
     }
 }
