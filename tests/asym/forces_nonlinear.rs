@@ -59,6 +59,8 @@ fn rigid_loads_are_the_classical_values() {
         assert!(rel(gap.rigid_form(), f0) < 1e-13, "n = {n}");
         let p = SolverParams {
             rigid_gap: gap,
+            // p₀ of a high exponent is not resolved on 129 nodes; only its loads matter here.
+            max_spectral_tail: f64::INFINITY,
             ..SolverParams::default()
         };
         let l = solve(0.0, &p).unwrap().loads;
@@ -137,16 +139,24 @@ fn no_entrainment_is_pure_couette_shear() {
 }
 
 #[test]
-fn tiny_softness_keeps_the_torques_relative_accuracy() {
+fn tiny_softness_torque_is_accurate_or_says_it_is_not() {
     // At ω = 0 the torque is O(η²) (T₀ = 0) beneath O(1) terms of the shear: a quadrature of
-    // τ itself would be rounding noise ~1e-16 at η = 1e-8. The shifts are integrated directly,
-    // so T/η² is the same number at η = 1e-4, 1e-8 and 1e-30 (to T₄η²/T₂ ~ 1e-8 at 1e-4).
-    let t = |eta: f64| refined(eta, 0.0).loads.axial_torque.value() / (eta * eta);
-    let (a, b, c) = (t(1e-4), t(1e-8), t(1e-30));
-    eprintln!("T/η² at 1e-4, 1e-8, 1e-30: {a:.16e} {b:.16e} {c:.16e}");
-    assert!(rel(b, c) < 1e-7, "{b} vs {c}");
-    assert!(rel(a, c) < 1e-6, "{a} vs {c}");
-    assert!(c > 0.5 && c < 0.53, "T₂ = {c}");
+    // τ itself would be rounding noise ~1e-16 at η = 1e-8 (relative error 1). The shifts are
+    // integrated directly, so T/η² at η = 1e-8 matches η = 1e-4 (T₄η²/T₂ ~ 1e-8 there) to
+    // 1e-6; the unknowns' absolute rounding ~εη still caps the relative accuracy at ~30ε/η,
+    // and at η = 1e-30 the estimate must say so (contain T₂η²) rather than claim digits.
+    let (s4, s8, s30) = (refined(1e-4, 0.0), refined(1e-8, 0.0), refined(1e-30, 0.0));
+    let t2 = s4.loads.axial_torque.value() / 1e-8;
+    assert!(t2 > 0.51 && t2 < 0.52, "T₂ = {t2}");
+    let t8 = &s8.loads.axial_torque;
+    eprintln!("T₂ ≈ {t2:.16e}; η = 1e-8: {t8:?}; η = 1e-30: {:?}", s30.loads.axial_torque);
+    assert!(rel(t8.value() / 1e-16, t2) < 1e-6, "{t8:?}");
+    assert!((t8.value() - t2 * 1e-16).abs() <= t8.error() + 1e-8 * t2 * 1e-16);
+    assert!(t8.relative_error() < 1e-4, "{t8:?}");
+    let t30 = &s30.loads.axial_torque;
+    assert!((t30.value() - t2 * 1e-60).abs() <= t30.error(), "{t30:?}");
+    // The drag at rest is O(1): full accuracy at every η.
+    assert!((s30.loads.drag.value() + 2.0 * PI).abs() < 1e-14);
     // Below the ladder's linear threshold (η p subnormal) the even shift is scaled by η².
     let s = refined(1e-160, 0.5);
     assert!((s.loads.axial_torque.value() + PI).abs() < 1e-14);
@@ -197,11 +207,12 @@ fn free_rotation_converges_under_refinement_with_an_honest_error() {
 }
 
 /// The coefficients of T(η, ω) = Σ T_k(ω) ηᵏ and D(η, ω) at fixed ω by Cauchy integrals of
-/// full solves at complex η on |η| = r (a method sharing no code with the exact engine).
+/// full solves at complex η on |η| = r (a method sharing no code with the exact engine). The
+/// series in η at ω has radius 0.299/(1+ω): r = 0.1/(1+ω) keeps aliasing (r/R)^32 ~ 1e-15.
 fn cauchy_loads(omega: f64) -> asym::numeric::cauchy::LoadTaylor {
     let e = 1.0 + omega;
     let circle = CauchyCircle {
-        radius: 0.15 / e.max(1.0),
+        radius: 0.1 / e.max(1.0),
         points: 32,
         conjugate_symmetry: true,
     };
@@ -218,18 +229,21 @@ fn cauchy_coefficients_obey_the_rotation_law_and_parity() {
     // Independently at each ω: T_k(ω) = (1+ω)^k [(1−ω) I_k − (1+ω) F_k/2] and
     // D_k(ω) = −(1+ω)^{k+1} F_k − T_k(ω) with the ω = 0 coefficients; odd orders vanish.
     let rest = cauchy_loads(0.0);
+    let (ri, rf) = (rest.inverse_gap.estimates(), rest.form.estimates());
     assert!((rest.drag.coefficients[0] + 2.0 * PI).abs() < 1e-13);
     assert!(rest.axial_torque.coefficients[0].abs() < 1e-13);
     for omega in [0.5, 1.0] {
         let moving = cauchy_loads(omega);
+        let (mt, md) = (moving.axial_torque.estimates(), moving.drag.estimates());
         let e: f64 = 1.0 + omega;
         for k in 0..8 {
-            let (ik, fk) = (rest.inverse_gap.coefficients[k], rest.form.coefficients[k]);
+            let (ik, fk) = (ri[k].value(), rf[k].value());
             let tk = e.powi(k as i32) * ((1.0 - omega) * ik - e * fk / 2.0);
             let dk = -e.powi(k as i32 + 1) * fk - tk;
-            let got_t = moving.axial_torque.coefficients[k];
-            let got_d = moving.drag.coefficients[k];
-            let tol = 1e-9 * (1.0 + tk.abs() + dk.abs()) * 4f64.powi(k as i32);
+            let got_t = mt[k].value();
+            let got_d = md[k].value();
+            let law_error = e.powi(k as i32 + 1) * (ri[k].error() + rf[k].error());
+            let tol = 10.0 * (mt[k].error() + md[k].error() + law_error) + 1e-13;
             eprintln!("ω = {omega}, k = {k}: T_k {got_t:e} (law {tk:e}), D_k {got_d:e} (law {dk:e})");
             assert!((got_t - tk).abs() < tol, "k = {k}");
             assert!((got_d - dk).abs() < tol, "k = {k}");

@@ -46,6 +46,12 @@ pub const MAX_NODES: usize = 4097;
 /// Below this $|\eta|$ the solve runs at $\pm$`LINEAR_BELOW` and is scaled (module docs).
 pub const LINEAR_BELOW: f64 = 1e-150;
 
+/// What the rounding of the loads (and of $\omega^*$) is relative to, at least:
+/// $(1 + |\omega|)\min(|\eta|, 1)$ ([`RefinedLoads`]).
+pub fn rounding_scale(omega: f64, eta: f64) -> f64 {
+    (1.0 + omega.abs()) * eta.abs().min(1.0)
+}
+
 /// The rounding floor $N\varepsilon|v|$ of a value $v$ computed on an $N$-node grid.
 fn rounding_floor(nodes: usize, v: f64) -> f64 {
     nodes as f64 * f64::EPSILON * v.abs()
@@ -184,11 +190,16 @@ pub struct RefinedLoads {
 
 impl RefinedLoads {
     /// From the levels of a ladder (coarse to fine). The loads' rounding is relative to
-    /// $(1 + |\omega|)|\eta|$ at least: their shifts are $O(\eta^2)$ computed beneath $O(\eta)$ terms.
+    /// $(1 + |\omega|)\min(|\eta|, 1)$ at least: at small $\eta$ their shifts are $O(\eta^2)$ but
+    /// carry the absolute rounding $\sim\varepsilon\eta$ of the unknowns (the $O(\eta^2)$ odd part of
+    /// $q = p - p_0$ and $C - C_0$ sit beneath $O(\eta)$ terms that cancel only to rounding):
+    /// measured, $T(\eta = 10^{-30}) = 6\times10^{-45}$ where $T_2\eta^2 = 5\times10^{-61}$, i.e.
+    /// $30\,\varepsilon\eta$; the torque of a non-rotating body is $O(\eta^2)$, so its relative error
+    /// grows like $\varepsilon/\eta$ below $\eta \approx 10^{-4}$, and the estimate says so.
     fn of_ladder(ladder: &[ThinLayerSolution<f64>], eta: f64) -> Option<RefinedLoads> {
         let finest = ladder.last()?;
         let (tail, n) = (finest.spectral_tail, finest.nodes());
-        let scale = (1.0 + finest.rotation.abs()) * eta.abs();
+        let scale = rounding_scale(finest.rotation, eta);
         let refine = |f: &dyn Fn(&crate::numeric::thin_layer::Loads<f64>) -> f64| {
             let values: Vec<f64> = ladder.iter().map(|s| f(&s.loads)).collect();
             ladder_estimate(&values, tail, n, scale)

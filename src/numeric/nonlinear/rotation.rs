@@ -10,13 +10,14 @@
 //! nearly linear in $\omega$, so a handful of solves reach rounding. The root is then the
 //! discrete root of that grid to the secant's last step; over the grids the ladder's estimate
 //! ([`ladder_estimate`]: $d_k^2/d_{k-1}$, at least the finest grid's spectral tail and the
-//! rounding floor $N\varepsilon(1+|\omega^*|)|\eta|$, the torque's rounding being relative to
-//! $\eta$), never below the secant's last step. An estimate, not a bound.
+//! rounding floor $N\varepsilon(1+|\omega^*|)\min(|\eta|, 1)$, the torque's rounding being
+//! relative to $\eta$ at small $\eta$), never below the secant's last step. An estimate, not a
+//! bound.
 
 use serde::Serialize;
 
 use super::ladder::{
-    ladder_estimate, solve_refined, NonlinearError, RefinedParams, RefinedSolution, LINEAR_BELOW,
+    ladder_estimate, rounding_scale, solve_refined, NonlinearError, RefinedParams, RefinedSolution, LINEAR_BELOW,
 };
 use crate::numeric::thin_layer::{solve_from, SolveError, SolverParams, ThinLayerSolution};
 use crate::value::Estimate;
@@ -107,7 +108,7 @@ pub fn free_rotation_from(
     let (tail, n) = (finest.spectral_tail, finest.nodes());
     let last_step = levels.last().map_or(0.0, |l| l.last_step);
     let omegas: Vec<f64> = levels.iter().map(|l| l.rotation_rate).collect();
-    let scale = (1.0 + omegas.last().map_or(0.0, |w| w.abs())) * eta.abs();
+    let scale = rounding_scale(omegas.last().copied().unwrap_or(0.0), eta);
     let rate = ladder_estimate(&omegas, tail, n, scale).expect("two grids");
     let rotation_rate = Estimate::estimate(
         rate.value(),
