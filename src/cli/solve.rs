@@ -20,14 +20,7 @@ use std::path::PathBuf;
 const DEFAULT_SWEEP_POINTS: usize = 25;
 
 const ETA: Flag = Flag::new("--eta", RefinedParams::SOFTNESS);
-const OMEGA: Flag = Flag::new("--omega", ROTATION);
-/// The rotation $\omega = \Omega R/V$ the solver accepts (until the shared declaration lands).
-const ROTATION: asym::domain::Domain = asym::domain::Domain::new(
-    "ω",
-    "rotation ω = ΩR/V, positive in the rolling sense (1: rolling without slip, −1: no entrainment)",
-    asym::domain::Bound::Closed(-1.0),
-    asym::domain::Bound::Closed(1.0),
-);
+const OMEGA: Flag = Flag::new("--omega", asym::forces::Rotation::OMEGA);
 
 /// `--forces`, `--omega`, `--free-rotation` of `solve` and `sweep`.
 #[derive(Args, Debug, Clone)]

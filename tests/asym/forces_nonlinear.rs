@@ -253,3 +253,265 @@ fn cauchy_coefficients_obey_the_rotation_law_and_parity() {
         }
     }
 }
+
+/// The exact moments F_k, I_k, A_k (over π) of the thin layer from the recursion, through `k`.
+fn exact_moments(k: usize) -> asym::forces::LoadMoments<asym::exact::Rational> {
+    use asym::perturb::recursion::{derive_with, Questions};
+    let s = derive_with(
+        &asym::contact::Cylinder,
+        &asym::response::Winkler,
+        k,
+        Questions { loads: true },
+        |_| {},
+    )
+    .unwrap();
+    let l = s.loads.unwrap();
+    asym::forces::LoadMoments::new(l.form, l.inverse_gap, l.asymmetry).unwrap()
+}
+
+fn rotation(n: i64, d: i64) -> asym::forces::Rotation {
+    asym::forces::Rotation::new(asym::exact::Rational::ratio(n, d)).unwrap()
+}
+
+#[test]
+fn cauchy_integrals_confirm_the_exact_drag_and_torque() {
+    // The exact D_k(ω), T_k(ω) (rationals × π, from the recursion and the lead's load
+    // formulas) against Cauchy integrals of full solves at complex η, solved at that ω with
+    // both surface speeds: no code in common with the exact engine.
+    let exact = exact_moments(8);
+    for (n, d) in [(0, 1), (1, 2), (1, 1)] {
+        let w = rotation(n, d);
+        let omega = w.to_f64();
+        let numeric = cauchy_loads(omega);
+        let (drag, torque) = (exact.drag(&w), exact.axial_torque(&w));
+        let (nd, nt) = (numeric.drag.estimates(), numeric.axial_torque.estimates());
+        for k in 0..=8 {
+            for (name, ex, num) in [("D", &drag[k], &nd[k]), ("T", &torque[k], &nt[k])] {
+                let v = ex.to_f64() * PI;
+                let diff = (num.value() - v).abs();
+                eprintln!("ω = {omega}, {name}_{k}: exact {v:.15e}, Cauchy {:.15e} ± {:.1e}", num.value(), num.error());
+                assert!(diff <= 3.0 * num.error() + 1e-14 * v.abs(), "ω = {omega}, {name}_{k}: {v} vs {num:?}");
+                // Many digits where the coefficient is not zero by parity.
+                if k % 2 == 0 && v != 0.0 {
+                    assert!(diff <= 1e-8 * v.abs(), "ω = {omega}, {name}_{k}: only {:.1e} relative", diff / v.abs());
+                }
+            }
+        }
+    }
+    // The rigid classical values, exactly: D₀ = −2π at every ω, T₀ = 0 at rest.
+    assert_eq!(exact.drag(&rotation(0, 1))[0].to_f64(), -2.0);
+    assert!(exact.axial_torque(&rotation(0, 1))[0].is_zero());
+}
+
+/// ω*(η) as a power series from float moment series (I, F, A at ω = 0, true values) by the
+/// torque balance ω = (I − B)/(I + B) at ζ = (1+ω)η, B = (F + A)/2, iterated on truncated
+/// series (each pass fixes one more order): this test's own series arithmetic, not the
+/// library's Lagrange inversion.
+fn rotation_rate_series(i: &[f64], f: &[f64], a: &[f64]) -> Vec<f64> {
+    let k = i.len() - 1;
+    let mul = |x: &[f64], y: &[f64]| -> Vec<f64> {
+        (0..=k).map(|n| (0..=n).map(|j| x[j] * y[n - j]).sum()).collect()
+    };
+    let div = |x: &[f64], y: &[f64]| -> Vec<f64> {
+        let mut q = vec![0.0; k + 1];
+        for n in 0..=k {
+            let s: f64 = (1..=n).map(|j| y[j] * q[n - j]).sum();
+            q[n] = (x[n] - s) / y[0];
+        }
+        q
+    };
+    let mut w = vec![0.0; k + 1];
+    for _ in 0..=k {
+        // ζ = η(1 + w(η)).
+        let mut zeta = vec![0.0; k + 1];
+        zeta[1] = 1.0;
+        for n in 2..=k {
+            zeta[n] = w[n - 1];
+        }
+        let (mut iz, mut bz) = (vec![0.0; k + 1], vec![0.0; k + 1]);
+        let mut power = vec![0.0; k + 1];
+        power[0] = 1.0;
+        for j in 0..=k {
+            let b = (f[j] + a[j]) / 2.0;
+            for n in 0..=k {
+                iz[n] += i[j] * power[n];
+                bz[n] += b * power[n];
+            }
+            power = mul(&power, &zeta);
+        }
+        let num: Vec<f64> = iz.iter().zip(&bz).map(|(x, y)| x - y).collect();
+        let den: Vec<f64> = iz.iter().zip(&bz).map(|(x, y)| x + y).collect();
+        w = div(&num, &den);
+    }
+    w
+}
+
+#[test]
+fn free_rotation_series_is_confirmed_independently() {
+    // ω*_k exact (the lead's Lagrange inversion of the recursion's moments) against (a) the
+    // same balance solved on Cauchy moments by this test's own series arithmetic, and (b) the
+    // full solver's torque-free ω*(η) at small η, a root in ω of full solves.
+    let exact = exact_moments(10);
+    let rates = exact.rotation_rate().unwrap();
+    assert!(rates[0].is_zero() && rates[1].is_zero(), "ω* starts at η²");
+    // ω*₂ = (I₂ − Γ₂)/(2π) for the cylinder (over π: I₂ − F₂/2, divided by 2).
+    let w2 = rates[2].to_f64();
+    let (i2, f2) = (exact.inverse_gap[2].to_f64(), exact.form[2].to_f64());
+    assert!((w2 - (i2 - f2 / 2.0) / 2.0).abs() < 1e-15, "ω*₂ = {w2}");
+    let rest = cauchy_loads(0.0);
+    let take = |t: &asym::numeric::cauchy::TaylorCoefficients| t.coefficients[..=8].to_vec();
+    let numeric = rotation_rate_series(
+        &take(&rest.inverse_gap),
+        &take(&rest.form),
+        &take(&rest.asymmetry),
+    );
+    for k in 0..=8 {
+        let v = rates[k].to_f64();
+        eprintln!("ω*_{k}: exact {v:.15e}, from Cauchy moments {:.15e}", numeric[k]);
+        assert!((numeric[k] - v).abs() <= 1e-8 * v.abs().max(1e-6), "ω*_{k}");
+    }
+    let sum = |eta: f64| -> f64 {
+        rates
+            .iter()
+            .enumerate()
+            .map(|(k, r)| r.to_f64() * eta.powi(k as i32))
+            .sum()
+    };
+    for eta in [1e-3, 0.02, 0.05] {
+        let f = free_rotation(eta, &RefinedParams::default()).unwrap();
+        let series = sum(eta);
+        // Truncated after η¹⁰: the next term is ~(η/0.3)¹² relative.
+        let truncation = series.abs() * (eta / 0.29f64).powi(12);
+        eprintln!("η = {eta}: ω* {:?}, series {series:e}", f.rotation_rate);
+        assert!(
+            (f.rotation_rate.value() - series).abs() <= f.rotation_rate.error() + truncation,
+            "η = {eta}: {:?} vs {series}",
+            f.rotation_rate
+        );
+        assert!(f.rotation_rate.relative_error() < 1e-9);
+    }
+}
+
+#[test]
+fn rotation_extremes_of_the_domain() {
+    // ω = ±10 (the domain's ends): the entrainment 11 or −9 makes the effective softness
+    // (1+ω)η large or negative; the direct solve must still be the rescaled one.
+    for omega in [10.0, -10.0] {
+        let e = 1.0 + omega;
+        let direct = refined(0.5, omega);
+        let rest = refined((e * 0.5f64).abs(), 0.0);
+        // Negative effective softness: p(x; −ζ) = −p(−x; ζ), so L(−ζ) = −L(ζ), I and F even.
+        let s = e.signum();
+        assert!(
+            rel(direct.lift.value(), e * s * rest.lift.value()) < 1e-9,
+            "ω = {omega}: {:?} vs {:?}",
+            direct.lift,
+            rest.lift
+        );
+        assert!(rel(direct.loads.inverse_gap.value(), rest.loads.inverse_gap.value()) < 1e-9);
+        assert!(rel(direct.loads.form.value(), e * rest.loads.form.value()) < 1e-9);
+    }
+}
+
+#[test]
+fn solve_reports_forces_with_units_and_the_paper_slip() {
+    let v = crate::asym_json(&[
+        "solve", "thin-layer", "--eta", "0.5", "--forces", "--omega", "0.5", "--format", "json",
+    ]);
+    let f = &v["records"]["forces"]["values"];
+    let drag = f["drag"]["value"].as_f64().unwrap();
+    let torque = f["axial_torque"]["value"].as_f64().unwrap();
+    assert_eq!(f["drag"]["error_kind"], "estimate");
+    assert!(f["drag"]["error"].as_f64().unwrap() < 1e-9);
+    assert!(f["drag_unit"].as_str().unwrap().contains("μV√(2R/h₀)"));
+    assert!(f["axial_torque_unit"].as_str().unwrap().contains("μVR√(2R/h₀)"));
+    // Against the library at the same ω.
+    let s = refined(0.5, 0.5);
+    assert!((drag - s.loads.drag.value()).abs() < 1e-12);
+    assert!((torque - s.loads.axial_torque.value()).abs() < 1e-12);
+    let checks = v["checks"].as_array().unwrap();
+    let slip = checks
+        .iter()
+        .find(|c| c["source"].as_str().unwrap_or("").contains("fscale"))
+        .expect("the rotation-scaling check");
+    assert_eq!(slip["verdict"], "paper_slip", "{slip}");
+    let ours = slip["ours"].as_f64().unwrap();
+    assert_eq!(slip["claimed"].as_f64().unwrap(), 0.25, "the paper's (1 − ω)²");
+    assert!((ours - 2.25).abs() < 1e-9, "L(η,ω)/L(η,0) = {ours}, (1+ω)² = 2.25");
+}
+
+#[test]
+fn free_rotation_on_the_command_line() {
+    let v = crate::asym_json(&[
+        "solve", "thin-layer", "--eta", "1", "--free-rotation", "--format", "json",
+    ]);
+    let r = &v["records"]["free_rotation"]["values"]["rotation_rate"];
+    let lib = free_rotation(1.0, &RefinedParams::default()).unwrap();
+    assert!((r["value"].as_f64().unwrap() - lib.rotation_rate.value()).abs() < 1e-14);
+    assert_eq!(r["error_kind"], "estimate");
+}
+
+#[test]
+fn bad_rotation_input_exits_2_naming_value_and_range() {
+    for (args, needles) in [
+        (
+            &["solve", "thin-layer", "--eta", "1", "--omega", "11"][..],
+            &["11", "10"][..],
+        ),
+        (
+            &["solve", "degenerate", "--n", "2", "--eta", "1", "--omega", "0.5"][..],
+            &["--omega 0.5", "not modelled"][..],
+        ),
+        (
+            &["solve", "degenerate", "--n", "2", "--eta", "1", "--free-rotation"][..],
+            &["not modelled"][..],
+        ),
+        (
+            &["solve", "thin-layer", "--eta", "1", "--omega", "0.5", "--free-rotation"][..],
+            &["--omega 0.5", "--free-rotation"][..],
+        ),
+        (
+            &["sweep", "thin-layer", "--eta", "1..2", "--points", "2", "--omega", "nan"][..],
+            &["nan"][..],
+        ),
+    ] {
+        let out = crate::asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: {err}");
+        }
+    }
+}
+
+#[test]
+fn degenerate_and_sweep_forces_on_the_command_line() {
+    // The degenerate contact at rest: D = −F − T with the moments reported alongside.
+    let v = crate::asym_json(&[
+        "solve", "degenerate", "--n", "2", "--eta", "1", "--forces", "--format", "json",
+    ]);
+    let f = &v["records"]["forces"]["values"];
+    let val = |k: &str| f[k]["value"].as_f64().unwrap();
+    assert!((val("drag") + val("form") + val("axial_torque")).abs() < 1e-12);
+    assert!((val("axial_torque") - (val("inverse_gap") - val("form") / 2.0)).abs() < 1e-12);
+    // A sweep with --omega has the drag and torque columns, checked against the library row
+    // by row.
+    let v = crate::asym_json(&[
+        "sweep", "thin-layer", "--eta", "0.5..1", "--points", "2", "--omega", "1", "--format",
+        "json",
+    ]);
+    let rows = v["tables"]["sweep"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for (row, eta) in rows.iter().zip([0.5, 1.0]) {
+        let s = refined(eta, 1.0);
+        let (d, tq) = (
+            row["drag"]["value"].as_f64().unwrap(),
+            row["axial_torque"]["value"].as_f64().unwrap(),
+        );
+        assert!((d - s.loads.drag.value()).abs() < 1e-9, "{row}");
+        assert!((tq - s.loads.axial_torque.value()).abs() < 1e-9, "{row}");
+        // Rolling without slip: the Couette shear (1 − ω)/h is gone, so T = −F/2 (A = 0)
+        // and D = −F/2 = T.
+        assert!((d - tq).abs() < 1e-9, "rolling: D = T, got {d} and {tq}");
+    }
+}
