@@ -165,6 +165,11 @@ pub struct TradeoffArgs {
     /// the report).
     #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
+    /// Also measure the drag D and the axial torque T (ω = 0) by the exact series and the
+    /// one-grid solver against refined solves: a table, and with --plot their error curves
+    /// (D solid, T dashed) on the same axes as the lift's.
+    #[arg(long)]
+    pub forces: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -386,11 +391,27 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     let t = asym::study::tradeoff::measure(&etas, |done, _| bar.set_position(done as u64))
         .map_err(failure)?;
     bar.finish_and_clear();
-    let report = asym::study::tradeoff::tradeoff_report(&t);
-    let plot = a
-        .plot
-        .as_ref()
-        .map(|_| asym::study::tradeoff::tradeoff_plot(&t));
+    let forces = if a.forces {
+        let bar = output::progress(etas.len() as u64, "tradeoff", "force solves");
+        let f = asym::study::tradeoff::measure_forces(&etas, |done, _| bar.set_position(done as u64))
+            .map_err(failure)?;
+        bar.finish_and_clear();
+        Some(f)
+    } else {
+        None
+    };
+    let mut report = asym::study::tradeoff::tradeoff_report(&t);
+    if let Some(f) = &forces {
+        asym::study::tradeoff::add_forces(&mut report, f);
+    }
+    let plot = a.plot.as_ref().map(|_| {
+        let mut p = asym::study::tradeoff::tradeoff_plot(&t);
+        if let Some(f) = &forces {
+            p.curves.extend(asym::study::tradeoff::forces_curves(f));
+            p.title = "Relative error of the lift, drag (D) and axial torque (T) by method".into();
+        }
+        p
+    });
     output::emit_with_plot(
         &report.render(a.output.format),
         a.output.output.as_deref(),

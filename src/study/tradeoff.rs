@@ -718,3 +718,181 @@ pub fn tradeoff_plot(t: &Tradeoff) -> Plot {
         curves,
     }
 }
+
+/// The ways to get the drag and the axial torque compared by `asym tradeoff thin-layer
+/// --forces`: the exact series truncated at $\eta^K$ and the full solver on one grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoadMethod {
+    Series(usize),
+    Solve(usize),
+}
+
+impl LoadMethod {
+    pub fn label(&self) -> String {
+        match self {
+            LoadMethod::Series(k) => format!("series K={k}"),
+            LoadMethod::Solve(n) => format!("solve N={n}"),
+        }
+    }
+}
+
+/// The methods of [`measure_forces`], cheapest first.
+pub const LOAD_METHODS: [LoadMethod; 5] = [
+    LoadMethod::Series(2),
+    LoadMethod::Series(6),
+    LoadMethod::Series(20),
+    LoadMethod::Solve(33),
+    LoadMethod::Solve(65),
+];
+
+/// The JSON keys of the drag and torque columns of each [`LOAD_METHODS`] entry.
+const LOAD_KEYS: [(&str, &str); 5] = [
+    ("drag_series_2", "torque_series_2"),
+    ("drag_series_6", "torque_series_6"),
+    ("drag_series_20", "torque_series_20"),
+    ("drag_solve_33", "torque_solve_33"),
+    ("drag_solve_65", "torque_solve_65"),
+];
+
+/// Relative errors of the drag and the axial torque (at rest, ω = 0) by method.
+pub struct ForcesTradeoff {
+    pub etas: Vec<f64>,
+    /// The refined solve's drag and torque (relative lift tolerance $10^{-13}$).
+    pub reference: Vec<(crate::value::Estimate, crate::value::Estimate)>,
+    /// `errors[i][j]`: (drag, torque) relative errors of method j at η_i (`None`: failed).
+    pub errors: Vec<Vec<Option<(f64, f64)>>>,
+}
+
+/// The drag and torque by every [`LOAD_METHODS`] entry at `etas`, against refined solves; the
+/// series from the exact moments of the recursion (`perturb::recursion`, `forces`).
+pub fn measure_forces(
+    etas: &[f64],
+    mut progress: impl FnMut(usize, usize),
+) -> Result<ForcesTradeoff, NonlinearError> {
+    use crate::forces::{LoadMoments, Rotation};
+    use crate::perturb::recursion::{derive_with, Questions};
+    let k_max = 20;
+    let bad = |e: String| NonlinearError::InvalidParameter {
+        name: "orders",
+        reason: e,
+    };
+    let s = derive_with(
+        &crate::contact::Cylinder,
+        &crate::response::Winkler,
+        k_max,
+        Questions { loads: true },
+        |_| {},
+    )
+    .map_err(|e| bad(e.to_string()))?;
+    let loads = s.loads.ok_or_else(|| bad("the recursion returned no loads".into()))?;
+    let moments = LoadMoments::new(loads.form, loads.inverse_gap, loads.asymmetry)
+        .map_err(|e| bad(e.to_string()))?;
+    let rest = Rotation::none();
+    let pi = std::f64::consts::PI;
+    let to_f64 = |v: Vec<Rational>| -> Vec<f64> { v.iter().map(|q| q.to_f64() * pi).collect() };
+    let (drag, torque) = (to_f64(moments.drag(&rest)), to_f64(moments.axial_torque(&rest)));
+    let sum = |c: &[f64], k: usize, eta: f64| -> f64 {
+        c[..=k].iter().rev().fold(0.0, |acc, &v| acc * eta + v)
+    };
+    let mut reference = Vec::with_capacity(etas.len());
+    let mut errors = Vec::with_capacity(etas.len());
+    for (i, &eta) in etas.iter().enumerate() {
+        progress(i, etas.len());
+        let r = solve_refined(
+            eta,
+            &RefinedParams {
+                relative_tolerance: 1e-13,
+                ..RefinedParams::default()
+            },
+        )?;
+        let (dref, tref) = (r.loads.drag.value(), r.loads.axial_torque.value());
+        let rel = |d: f64, t: f64| ((d / dref - 1.0).abs(), (t / tref - 1.0).abs());
+        let row = LOAD_METHODS
+            .iter()
+            .map(|m| match *m {
+                LoadMethod::Series(k) => Some(rel(sum(&drag, k, eta), sum(&torque, k, eta))),
+                LoadMethod::Solve(n) => {
+                    let p = SolverParams {
+                        nodes: n,
+                        max_spectral_tail: f64::INFINITY,
+                        mapping: Mapping::for_softness(RigidGap::PARABOLIC, eta),
+                        ..SolverParams::default()
+                    };
+                    solve(eta, &p)
+                        .ok()
+                        .map(|s| rel(s.loads.drag, s.loads.axial_torque))
+                }
+            })
+            .collect();
+        errors.push(row);
+        reference.push((r.loads.drag, r.loads.axial_torque));
+    }
+    Ok(ForcesTradeoff {
+        etas: etas.to_vec(),
+        reference,
+        errors,
+    })
+}
+
+/// The forces part of the trade-off report: one table of relative errors of D and T by method.
+pub fn add_forces(r: &mut Report, f: &ForcesTradeoff) {
+    r.method.push(
+        "Forces (`--forces`): the drag $D$ and the axial torque $T$ of the non-rotating body \
+         (units of $\\mu V\\sqrt{2R/h_0}$ and $\\mu V R\\sqrt{2R/h_0}$ per unit length) by the exact \
+         series truncated at $\\eta^K$ (coefficients from the recursion's load moments) and by \
+         the full solver on one grid, against the refined solve."
+            .into(),
+    );
+    let mut columns = vec![Column::new("eta", "η", "\\eta")];
+    for (m, (drag, torque)) in LOAD_METHODS.iter().zip(LOAD_KEYS) {
+        columns.push(Column::new(drag, format!("D, {}", m.label()), format!("D\\ {}", m.label())));
+        columns.push(Column::new(torque, format!("T, {}", m.label()), format!("T\\ {}", m.label())));
+    }
+    let rows = f
+        .etas
+        .iter()
+        .zip(&f.errors)
+        .map(|(&eta, errs)| {
+            let mut row = vec![Cell::Value(round_sig(eta, 6))];
+            for e in errs {
+                row.push(error_cell(e.map(|p| p.0)));
+                row.push(error_cell(e.map(|p| p.1)));
+            }
+            row
+        })
+        .collect();
+    r.tables.push(Table {
+        key: "force_errors",
+        title: "Relative error of the drag D and the axial torque T by method (ω = 0)".into(),
+        columns,
+        rows,
+    });
+}
+
+/// The forces' curves for the trade-off plot: relative error of D (lines) and T (dashed).
+pub fn forces_curves(f: &ForcesTradeoff) -> Vec<Curve> {
+    let mut curves = Vec::new();
+    for (j, m) in LOAD_METHODS.iter().enumerate() {
+        for (what, style, pick) in [
+            ("D", CurveStyle::Line, 0usize),
+            ("T", CurveStyle::Dashed, 1usize),
+        ] {
+            curves.push(Curve {
+                label: format!("{what}: {}", m.label()),
+                points: f
+                    .etas
+                    .iter()
+                    .zip(&f.errors)
+                    .filter_map(|(&eta, errs)| {
+                        errs[j]
+                            .map(|e| if pick == 0 { e.0 } else { e.1 })
+                            .filter(|e| *e <= 10.0)
+                            .map(|e| (eta, e.max(1e-16)))
+                    })
+                    .collect(),
+                style,
+            });
+        }
+    }
+    curves
+}
