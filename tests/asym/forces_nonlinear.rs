@@ -368,7 +368,10 @@ fn free_rotation_series_is_confirmed_independently() {
     for k in 0..=8 {
         let v = rates[k].to_f64();
         eprintln!("ω*_{k}: exact {v:.15e}, from Cauchy moments {:.15e}", numeric[k]);
-        assert!((numeric[k] - v).abs() <= 1e-8 * v.abs().max(1e-6), "ω*_{k}");
+        // Nonzero orders to 1e-9 relative; the odd ones (zero by parity) to the circle's
+        // noise, which grows like r^{-k}.
+        let tol = if v == 0.0 { 1e-10 * 4f64.powi(k as i32) } else { 1e-9 * v.abs() };
+        assert!((numeric[k] - v).abs() <= tol, "ω*_{k}: {} vs {v}", numeric[k]);
     }
     let sum = |eta: f64| -> f64 {
         rates
@@ -514,4 +517,18 @@ fn degenerate_and_sweep_forces_on_the_command_line() {
         // and D = −F/2 = T.
         assert!((d - tq).abs() < 1e-9, "rolling: D = T, got {d} and {tq}");
     }
+}
+
+#[test]
+fn forces_snapshots() {
+    // What a user reads: text and LaTeX of a rotating solve with its loads and the paper-slip
+    // check, and the text of a torque-free solve (digits beyond the sixth masked).
+    let forces = ["solve", "thin-layer", "--eta", "0.5", "--forces", "--omega", "0.5"];
+    crate::masked_snapshot("solve_thin_layer_forces_text", &forces);
+    let latex = [&forces[..], &["--format", "latex"]].concat();
+    crate::masked_snapshot("solve_thin_layer_forces_latex", &latex);
+    crate::masked_snapshot(
+        "solve_thin_layer_free_rotation_text",
+        &["solve", "thin-layer", "--eta", "1", "--free-rotation"],
+    );
 }
