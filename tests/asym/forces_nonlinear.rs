@@ -351,7 +351,7 @@ fn free_rotation_series_is_confirmed_independently() {
     // ω*_k exact (the lead's Lagrange inversion of the recursion's moments) against (a) the
     // same balance solved on Cauchy moments by this test's own series arithmetic, and (b) the
     // full solver's torque-free ω*(η) at small η, a root in ω of full solves.
-    let exact = exact_moments(10);
+    let exact = exact_moments(16);
     let rates = exact.rotation_rate().unwrap();
     assert!(rates[0].is_zero() && rates[1].is_zero(), "ω* starts at η²");
     // ω*₂ = (I₂ − Γ₂)/(2π) for the cylinder (over π: I₂ − F₂/2, divided by 2).
@@ -383,8 +383,9 @@ fn free_rotation_series_is_confirmed_independently() {
     for eta in [1e-3, 0.02, 0.05] {
         let f = free_rotation(eta, &RefinedParams::default()).unwrap();
         let series = sum(eta);
-        // Truncated after η¹⁰: the next term is ~(η/0.3)¹² relative.
-        let truncation = series.abs() * (eta / 0.29f64).powi(12);
+        // Truncated after η¹⁶: the orders alternate and grow by about 6 per two, so twice the
+        // last term bounds the rest (1e-17 at η = 0.05).
+        let truncation = 2.0 * (rates[16].to_f64() * eta.powi(16)).abs();
         eprintln!("η = {eta}: ω* {:?}, series {series:e}", f.rotation_rate);
         assert!(
             (f.rotation_rate.value() - series).abs() <= f.rotation_rate.error() + truncation,
