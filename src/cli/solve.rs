@@ -393,8 +393,9 @@ pub fn run_tradeoff(scene: TradeoffScene) -> Result<(), CliError> {
     bar.finish_and_clear();
     let forces = if a.forces {
         let bar = output::progress(etas.len() as u64, "tradeoff", "force solves");
-        let f = asym::study::tradeoff::measure_forces(&etas, |done, _| bar.set_position(done as u64))
-            .map_err(failure)?;
+        let f =
+            asym::study::tradeoff::measure_forces(&etas, |done, _| bar.set_position(done as u64))
+                .map_err(failure)?;
         bar.finish_and_clear();
         Some(f)
     } else {

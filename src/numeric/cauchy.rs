@@ -240,7 +240,13 @@ pub fn taylor_coefficients(
         } else {
             let s = solve(eta, params)?;
             let ls = shifts(&s.loads);
-            (s.lift, s.load_constant_shift, s.torque_shift, s.residual, ls)
+            (
+                s.lift,
+                s.load_constant_shift,
+                s.torque_shift,
+                s.residual,
+                ls,
+            )
         };
         for (series, v) in loads.iter_mut().zip(ls) {
             series[j] = v;
@@ -264,8 +270,15 @@ pub fn taylor_coefficients(
     let mut torque = taylor_from_circle(&torque, r);
     load[0] += RIGID_LOAD_CONSTANT * (1.0 + params.rotation);
     torque[0] += RIGID_TORQUE * (1.0 + params.rotation);
-    let rigid = super::thin_layer::ThinLayerSolution::rigid_loads(params.rigid_gap, params.rotation);
-    let rigid = [rigid.drag, rigid.axial_torque, rigid.inverse_gap, rigid.form, 0.0];
+    let rigid =
+        super::thin_layer::ThinLayerSolution::rigid_loads(params.rigid_gap, params.rotation);
+    let rigid = [
+        rigid.drag,
+        rigid.axial_torque,
+        rigid.inverse_gap,
+        rigid.form,
+        0.0,
+    ];
     let mut series = loads.iter().zip(rigid).map(|(v, r0)| {
         let mut a = taylor_from_circle(v, r);
         a[0] += r0;

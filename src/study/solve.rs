@@ -49,8 +49,8 @@ pub fn rotation_scaling_check(omega: f64, params: &RefinedParams) -> Result<Chec
     let ratio = moving.lift.value() / resting.lift.value();
     let e2 = (1.0 + omega).powi(2);
     let truncation = 3.0 * eta * eta * e2 * (e2 - 1.0).abs();
-    let error = ratio.abs() * (moving.lift.relative_error() + resting.lift.relative_error())
-        + truncation;
+    let error =
+        ratio.abs() * (moving.lift.relative_error() + resting.lift.relative_error()) + truncation;
     let ours = Estimate::estimate(
         ratio,
         error,
@@ -62,14 +62,15 @@ pub fn rotation_scaling_check(omega: f64, params: &RefinedParams) -> Result<Chec
     let claim = Claim::exact(
         "eqs. (fscale) and (Ssystem), and 'Note that ω′ is scaled away'",
         format!(
-            "p is scaled by μ(V − ωR)√(2R)/h₀^{{3/2}} and ω′ drops out of the Reynolds equation, so L(η, ω)/L(η, 0) = (1 − ω)² = {}",
+            "the pressure is scaled by μ(V − ωR) and ω′ is scaled away, so L(η, ω)/L(η, 0) = (1 − ω)² = {}",
             crate::export::number(paper)
         ),
         paper,
     );
     let check = Check::against(claim, ours.clone());
     let ours_law = (ratio - e2).abs() <= error + 4.0 * f64::EPSILON * e2;
-    let evidence = format!(
+    let evidence =
+        format!(
         "with both surface speeds the entrainment is V + ωR, not V − ωR: the paper's own boundary \
          conditions (Ssystem), wall −1/(1 − ω′) and body −ω′/(1 − ω′), sum to −(1 + ω′)/(1 − ω′), \
          which multiplies 6h in the Reynolds equation, so ω′ is not scaled away. The solver at \
@@ -315,9 +316,18 @@ pub(crate) fn loads_record(s: &RefinedSolution) -> Record {
             crate::export::number(s.rotation)
         ),
         fields: vec![
-            (Column::new("omega", "rotation ω = ΩR/V", "\\omega"), Cell::Value(s.rotation)),
-            (Column::new("drag", "drag D", "D"), with_unit(&l.drag, method)),
-            (Column::new("drag_unit", "drag unit", "[D]"), Cell::Text(DRAG_UNIT.into())),
+            (
+                Column::new("omega", "rotation ω = ΩR/V", "\\omega"),
+                Cell::Value(s.rotation),
+            ),
+            (
+                Column::new("drag", "drag D", "D"),
+                with_unit(&l.drag, method),
+            ),
+            (
+                Column::new("drag_unit", "drag unit", "[D]"),
+                Cell::Text(DRAG_UNIT.into()),
+            ),
             (
                 Column::new("axial_torque", "axial torque T", "T"),
                 with_unit(&l.axial_torque, method),
@@ -330,7 +340,10 @@ pub(crate) fn loads_record(s: &RefinedSolution) -> Record {
                 Column::new("inverse_gap", "I = ∫dx/h", "I"),
                 with_unit(&l.inverse_gap, method),
             ),
-            (Column::new("form", "F = ∫h₀′p dx", "F"), with_unit(&l.form, method)),
+            (
+                Column::new("form", "F = ∫h₀′p dx", "F"),
+                with_unit(&l.form, method),
+            ),
             (
                 Column::new("asymmetry", "A = η∫K[p]′p dx", "A"),
                 with_unit(&l.asymmetry, method),

@@ -118,7 +118,8 @@ pub fn report(
         Column::new("minimum_gap", "h_min", "h_{\\min}"),
     ];
     if forces {
-        r.parameters.push(("omega", serde_json::json!(params.rotation)));
+        r.parameters
+            .push(("omega", serde_json::json!(params.rotation)));
         r.method.push(super::solve::loads_method());
         r.notes.push(format!(
             "Drag D in units of {}, axial torque T in units of {}, at ω = {}.",

@@ -784,13 +784,18 @@ pub fn measure_forces(
         |_| {},
     )
     .map_err(|e| bad(e.to_string()))?;
-    let loads = s.loads.ok_or_else(|| bad("the recursion returned no loads".into()))?;
+    let loads = s
+        .loads
+        .ok_or_else(|| bad("the recursion returned no loads".into()))?;
     let moments = LoadMoments::new(loads.form, loads.inverse_gap, loads.asymmetry)
         .map_err(|e| bad(e.to_string()))?;
     let rest = Rotation::none();
     let pi = std::f64::consts::PI;
     let to_f64 = |v: Vec<Rational>| -> Vec<f64> { v.iter().map(|q| q.to_f64() * pi).collect() };
-    let (drag, torque) = (to_f64(moments.drag(&rest)), to_f64(moments.axial_torque(&rest)));
+    let (drag, torque) = (
+        to_f64(moments.drag(&rest)),
+        to_f64(moments.axial_torque(&rest)),
+    );
     let sum = |c: &[f64], k: usize, eta: f64| -> f64 {
         c[..=k].iter().rev().fold(0.0, |acc, &v| acc * eta + v)
     };
@@ -845,8 +850,16 @@ pub fn add_forces(r: &mut Report, f: &ForcesTradeoff) {
     );
     let mut columns = vec![Column::new("eta", "η", "\\eta")];
     for (m, (drag, torque)) in LOAD_METHODS.iter().zip(LOAD_KEYS) {
-        columns.push(Column::new(drag, format!("D, {}", m.label()), format!("D\\ {}", m.label())));
-        columns.push(Column::new(torque, format!("T, {}", m.label()), format!("T\\ {}", m.label())));
+        columns.push(Column::new(
+            drag,
+            format!("D, {}", m.label()),
+            format!("D\\ {}", m.label()),
+        ));
+        columns.push(Column::new(
+            torque,
+            format!("T, {}", m.label()),
+            format!("T\\ {}", m.label()),
+        ));
     }
     let rows = f
         .etas

@@ -87,7 +87,10 @@ fn rotation_is_a_rescaling_of_the_direct_solve() {
             rest.lift
         );
         let (d, r) = (&direct.loads, &rest.loads);
-        assert!((d.inverse_gap.value() - r.inverse_gap.value()).abs() <= tol(&d.inverse_gap, &r.inverse_gap, 1.0));
+        assert!(
+            (d.inverse_gap.value() - r.inverse_gap.value()).abs()
+                <= tol(&d.inverse_gap, &r.inverse_gap, 1.0)
+        );
         assert!((d.form.value() - e * r.form.value()).abs() <= tol(&d.form, &r.form, e));
         let torque = (1.0 - omega) * r.inverse_gap.value() - e * r.form.value() / 2.0;
         assert!(
@@ -149,7 +152,10 @@ fn tiny_softness_torque_is_accurate_or_says_it_is_not() {
     let t2 = s4.loads.axial_torque.value() / 1e-8;
     assert!(t2 > 0.51 && t2 < 0.52, "T₂ = {t2}");
     let t8 = &s8.loads.axial_torque;
-    eprintln!("T₂ ≈ {t2:.16e}; η = 1e-8: {t8:?}; η = 1e-30: {:?}", s30.loads.axial_torque);
+    eprintln!(
+        "T₂ ≈ {t2:.16e}; η = 1e-8: {t8:?}; η = 1e-30: {:?}",
+        s30.loads.axial_torque
+    );
     assert!(rel(t8.value() / 1e-16, t2) < 1e-6, "{t8:?}");
     assert!((t8.value() - t2 * 1e-16).abs() <= t8.error() + 1e-8 * t2 * 1e-16);
     assert!(t8.relative_error() < 1e-4, "{t8:?}");
@@ -170,7 +176,10 @@ fn large_softness_loads_are_finite_and_converged() {
     for (eta, omega) in [(1e3, 0.0), (1e4, 0.0), (5e3, 1.0)] {
         let s = refined(eta, omega);
         let l = &s.loads;
-        eprintln!("η = {eta}, ω = {omega}: D {:?}, T {:?}", l.drag, l.axial_torque);
+        eprintln!(
+            "η = {eta}, ω = {omega}: D {:?}, T {:?}",
+            l.drag, l.axial_torque
+        );
         for v in [&l.drag, &l.axial_torque, &l.inverse_gap, &l.form] {
             assert!(v.is_finite() && v.relative_error() < 1e-8, "{v:?}");
         }
@@ -195,7 +204,10 @@ fn free_rotation_converges_under_refinement_with_an_honest_error() {
         )
         .unwrap();
         let (c, f) = (&coarse.rotation_rate, &fine.rotation_rate);
-        eprintln!("η = {eta}: ω* {c:?} (finer {f:?}), levels {:?}", coarse.levels);
+        eprintln!(
+            "η = {eta}: ω* {c:?} (finer {f:?}), levels {:?}",
+            coarse.levels
+        );
         assert!((c.value() - f.value()).abs() <= c.error(), "{c:?} vs {f:?}");
         assert!(c.error() < 1e-9 && c.value() > 0.0);
         let last = coarse.levels.last().unwrap();
@@ -244,7 +256,9 @@ fn cauchy_coefficients_obey_the_rotation_law_and_parity() {
             let got_d = md[k].value();
             let law_error = e.powi(k as i32 + 1) * (ri[k].error() + rf[k].error());
             let tol = 10.0 * (mt[k].error() + md[k].error() + law_error) + 1e-13;
-            eprintln!("ω = {omega}, k = {k}: T_k {got_t:e} (law {tk:e}), D_k {got_d:e} (law {dk:e})");
+            eprintln!(
+                "ω = {omega}, k = {k}: T_k {got_t:e} (law {tk:e}), D_k {got_d:e} (law {dk:e})"
+            );
             assert!((got_t - tk).abs() < tol, "k = {k}");
             assert!((got_d - dk).abs() < tol, "k = {k}");
             if k % 2 == 1 {
@@ -289,11 +303,22 @@ fn cauchy_integrals_confirm_the_exact_drag_and_torque() {
             for (name, ex, num) in [("D", &drag[k], &nd[k]), ("T", &torque[k], &nt[k])] {
                 let v = ex.to_f64() * PI;
                 let diff = (num.value() - v).abs();
-                eprintln!("ω = {omega}, {name}_{k}: exact {v:.15e}, Cauchy {:.15e} ± {:.1e}", num.value(), num.error());
-                assert!(diff <= 3.0 * num.error() + 1e-14 * v.abs(), "ω = {omega}, {name}_{k}: {v} vs {num:?}");
+                eprintln!(
+                    "ω = {omega}, {name}_{k}: exact {v:.15e}, Cauchy {:.15e} ± {:.1e}",
+                    num.value(),
+                    num.error()
+                );
+                assert!(
+                    diff <= 3.0 * num.error() + 1e-14 * v.abs(),
+                    "ω = {omega}, {name}_{k}: {v} vs {num:?}"
+                );
                 // Many digits where the coefficient is not zero by parity.
                 if k % 2 == 0 && v != 0.0 {
-                    assert!(diff <= 1e-8 * v.abs(), "ω = {omega}, {name}_{k}: only {:.1e} relative", diff / v.abs());
+                    assert!(
+                        diff <= 1e-8 * v.abs(),
+                        "ω = {omega}, {name}_{k}: only {:.1e} relative",
+                        diff / v.abs()
+                    );
                 }
             }
         }
@@ -310,7 +335,9 @@ fn cauchy_integrals_confirm_the_exact_drag_and_torque() {
 fn rotation_rate_series(i: &[f64], f: &[f64], a: &[f64]) -> Vec<f64> {
     let k = i.len() - 1;
     let mul = |x: &[f64], y: &[f64]| -> Vec<f64> {
-        (0..=k).map(|n| (0..=n).map(|j| x[j] * y[n - j]).sum()).collect()
+        (0..=k)
+            .map(|n| (0..=n).map(|j| x[j] * y[n - j]).sum())
+            .collect()
     };
     let div = |x: &[f64], y: &[f64]| -> Vec<f64> {
         let mut q = vec![0.0; k + 1];
@@ -325,9 +352,7 @@ fn rotation_rate_series(i: &[f64], f: &[f64], a: &[f64]) -> Vec<f64> {
         // ζ = η(1 + w(η)).
         let mut zeta = vec![0.0; k + 1];
         zeta[1] = 1.0;
-        for n in 2..=k {
-            zeta[n] = w[n - 1];
-        }
+        zeta[2..=k].copy_from_slice(&w[1..k]);
         let (mut iz, mut bz) = (vec![0.0; k + 1], vec![0.0; k + 1]);
         let mut power = vec![0.0; k + 1];
         power[0] = 1.0;
@@ -367,11 +392,22 @@ fn free_rotation_series_is_confirmed_independently() {
     );
     for k in 0..=8 {
         let v = rates[k].to_f64();
-        eprintln!("ω*_{k}: exact {v:.15e}, from Cauchy moments {:.15e}", numeric[k]);
+        eprintln!(
+            "ω*_{k}: exact {v:.15e}, from Cauchy moments {:.15e}",
+            numeric[k]
+        );
         // Nonzero orders to 1e-9 relative; the odd ones (zero by parity) to the circle's
         // noise, which grows like r^{-k}.
-        let tol = if v == 0.0 { 1e-10 * 4f64.powi(k as i32) } else { 1e-9 * v.abs() };
-        assert!((numeric[k] - v).abs() <= tol, "ω*_{k}: {} vs {v}", numeric[k]);
+        let tol = if v == 0.0 {
+            1e-10 * 4f64.powi(k as i32)
+        } else {
+            1e-9 * v.abs()
+        };
+        assert!(
+            (numeric[k] - v).abs() <= tol,
+            "ω*_{k}: {} vs {v}",
+            numeric[k]
+        );
     }
     let sum = |eta: f64| -> f64 {
         rates
@@ -412,7 +448,12 @@ fn rotation_extremes_of_the_domain() {
             direct.lift,
             rest.lift
         );
-        assert!(rel(direct.loads.inverse_gap.value(), rest.loads.inverse_gap.value()) < 1e-9);
+        assert!(
+            rel(
+                direct.loads.inverse_gap.value(),
+                rest.loads.inverse_gap.value()
+            ) < 1e-9
+        );
         assert!(rel(direct.loads.form.value(), e * rest.loads.form.value()) < 1e-9);
     }
 }
@@ -420,7 +461,15 @@ fn rotation_extremes_of_the_domain() {
 #[test]
 fn solve_reports_forces_with_units_and_the_paper_slip() {
     let v = crate::asym_json(&[
-        "solve", "thin-layer", "--eta", "0.5", "--forces", "--omega", "0.5", "--format", "json",
+        "solve",
+        "thin-layer",
+        "--eta",
+        "0.5",
+        "--forces",
+        "--omega",
+        "0.5",
+        "--format",
+        "json",
     ]);
     let f = &v["records"]["forces"]["values"];
     let drag = f["drag"]["value"].as_f64().unwrap();
@@ -428,7 +477,10 @@ fn solve_reports_forces_with_units_and_the_paper_slip() {
     assert_eq!(f["drag"]["error_kind"], "estimate");
     assert!(f["drag"]["error"].as_f64().unwrap() < 1e-9);
     assert!(f["drag_unit"].as_str().unwrap().contains("μV√(2R/h₀)"));
-    assert!(f["axial_torque_unit"].as_str().unwrap().contains("μVR√(2R/h₀)"));
+    assert!(f["axial_torque_unit"]
+        .as_str()
+        .unwrap()
+        .contains("μVR√(2R/h₀)"));
     // Against the library at the same ω.
     let s = refined(0.5, 0.5);
     assert!((drag - s.loads.drag.value()).abs() < 1e-12);
@@ -440,14 +492,27 @@ fn solve_reports_forces_with_units_and_the_paper_slip() {
         .expect("the rotation-scaling check");
     assert_eq!(slip["verdict"], "paper_slip", "{slip}");
     let ours = slip["ours"].as_f64().unwrap();
-    assert_eq!(slip["claimed"].as_f64().unwrap(), 0.25, "the paper's (1 − ω)²");
-    assert!((ours - 2.25).abs() < 1e-9, "L(η,ω)/L(η,0) = {ours}, (1+ω)² = 2.25");
+    assert_eq!(
+        slip["claimed"].as_f64().unwrap(),
+        0.25,
+        "the paper's (1 − ω)²"
+    );
+    assert!(
+        (ours - 2.25).abs() < 1e-9,
+        "L(η,ω)/L(η,0) = {ours}, (1+ω)² = 2.25"
+    );
 }
 
 #[test]
 fn free_rotation_on_the_command_line() {
     let v = crate::asym_json(&[
-        "solve", "thin-layer", "--eta", "1", "--free-rotation", "--format", "json",
+        "solve",
+        "thin-layer",
+        "--eta",
+        "1",
+        "--free-rotation",
+        "--format",
+        "json",
     ]);
     let r = &v["records"]["free_rotation"]["values"]["rotation_rate"];
     let lib = free_rotation(1.0, &RefinedParams::default()).unwrap();
@@ -463,19 +528,53 @@ fn bad_rotation_input_exits_2_naming_value_and_range() {
             &["11", "10"][..],
         ),
         (
-            &["solve", "degenerate", "--n", "2", "--eta", "1", "--omega", "0.5"][..],
+            &[
+                "solve",
+                "degenerate",
+                "--n",
+                "2",
+                "--eta",
+                "1",
+                "--omega",
+                "0.5",
+            ][..],
             &["--omega 0.5", "not modelled"][..],
         ),
         (
-            &["solve", "degenerate", "--n", "2", "--eta", "1", "--free-rotation"][..],
+            &[
+                "solve",
+                "degenerate",
+                "--n",
+                "2",
+                "--eta",
+                "1",
+                "--free-rotation",
+            ][..],
             &["not modelled"][..],
         ),
         (
-            &["solve", "thin-layer", "--eta", "1", "--omega", "0.5", "--free-rotation"][..],
+            &[
+                "solve",
+                "thin-layer",
+                "--eta",
+                "1",
+                "--omega",
+                "0.5",
+                "--free-rotation",
+            ][..],
             &["--omega 0.5", "--free-rotation"][..],
         ),
         (
-            &["sweep", "thin-layer", "--eta", "1..2", "--points", "2", "--omega", "nan"][..],
+            &[
+                "sweep",
+                "thin-layer",
+                "--eta",
+                "1..2",
+                "--points",
+                "2",
+                "--omega",
+                "nan",
+            ][..],
             &["nan"][..],
         ),
     ] {
@@ -492,7 +591,15 @@ fn bad_rotation_input_exits_2_naming_value_and_range() {
 fn degenerate_and_sweep_forces_on_the_command_line() {
     // The degenerate contact at rest: D = −F − T with the moments reported alongside.
     let v = crate::asym_json(&[
-        "solve", "degenerate", "--n", "2", "--eta", "1", "--forces", "--format", "json",
+        "solve",
+        "degenerate",
+        "--n",
+        "2",
+        "--eta",
+        "1",
+        "--forces",
+        "--format",
+        "json",
     ]);
     let f = &v["records"]["forces"]["values"];
     let val = |k: &str| f[k]["value"].as_f64().unwrap();
@@ -501,7 +608,15 @@ fn degenerate_and_sweep_forces_on_the_command_line() {
     // A sweep with --omega has the drag and torque columns, checked against the library row
     // by row.
     let v = crate::asym_json(&[
-        "sweep", "thin-layer", "--eta", "0.5..1", "--points", "2", "--omega", "1", "--format",
+        "sweep",
+        "thin-layer",
+        "--eta",
+        "0.5..1",
+        "--points",
+        "2",
+        "--omega",
+        "1",
+        "--format",
         "json",
     ]);
     let rows = v["tables"]["sweep"]["rows"].as_array().unwrap();
@@ -524,7 +639,15 @@ fn degenerate_and_sweep_forces_on_the_command_line() {
 fn forces_snapshots() {
     // What a user reads: text and LaTeX of a rotating solve with its loads and the paper-slip
     // check, and the text of a torque-free solve (digits beyond the sixth masked).
-    let forces = ["solve", "thin-layer", "--eta", "0.5", "--forces", "--omega", "0.5"];
+    let forces = [
+        "solve",
+        "thin-layer",
+        "--eta",
+        "0.5",
+        "--forces",
+        "--omega",
+        "0.5",
+    ];
     crate::masked_snapshot("solve_thin_layer_forces_text", &forces);
     let latex = [&forces[..], &["--format", "latex"]].concat();
     crate::masked_snapshot("solve_thin_layer_forces_latex", &latex);
@@ -532,4 +655,58 @@ fn forces_snapshots() {
         "solve_thin_layer_free_rotation_text",
         &["solve", "thin-layer", "--eta", "1", "--free-rotation"],
     );
+}
+
+#[test]
+fn tradeoff_and_sweep_plot_the_forces() {
+    let dir = std::env::temp_dir().join(format!("asym-forces-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("tradeoff.svg");
+    let v = crate::asym_json(&[
+        "tradeoff",
+        "thin-layer",
+        "--points",
+        "2",
+        "--forces",
+        "--plot",
+        svg.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let rows = v["tables"]["force_errors"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    // At η = 1e-3 the series through η²⁰ is exact to the reference's accuracy, the two-term
+    // one is wrong by D₄η⁴/D₀ ~ 1e-12; at η = 10 (beyond the radius 0.3) the series diverges
+    // and only the solver is accurate.
+    let err = |row: &serde_json::Value, key: &str| -> Option<f64> { row[key].as_f64() };
+    let small = &rows[0];
+    assert!(
+        small["drag_series_20"].get("at_most").is_some()
+            || err(small, "drag_series_20").unwrap() < 1e-12,
+        "{small}"
+    );
+    let d2 = err(small, "drag_series_2").unwrap();
+    assert!(d2 > 1e-14 && d2 < 1e-10, "{small}");
+    let large = &rows[1];
+    assert!(err(large, "drag_solve_65").unwrap_or(0.0) < 1e-6, "{large}");
+    let plot = std::fs::read_to_string(&svg).unwrap();
+    assert!(plot.contains("D: series K=2") && plot.contains("T: solve N=65"));
+    let svg = dir.join("sweep.svg");
+    crate::asym_ok(&[
+        "sweep",
+        "thin-layer",
+        "--eta",
+        "1..2",
+        "--points",
+        "2",
+        "--forces",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    let plot = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        plot.contains("axial torque") && plot.contains("drag"),
+        "{plot}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

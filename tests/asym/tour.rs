@@ -55,7 +55,15 @@ pub const TOUR: &[&[&str]] = &[
     ],
     &["solve", "thin-layer", "--eta", "2"],
     &["solve", "degenerate", "--n", "3", "--eta", "1"],
-    &["solve", "thin-layer", "--eta", "0.5", "--forces", "--omega", "0.5"],
+    &[
+        "solve",
+        "thin-layer",
+        "--eta",
+        "0.5",
+        "--forces",
+        "--omega",
+        "0.5",
+    ],
     &["solve", "thin-layer", "--eta", "1", "--free-rotation"],
     &["solve", "degenerate", "--n", "2", "--eta", "1", "--forces"],
     &[

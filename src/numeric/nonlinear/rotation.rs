@@ -17,7 +17,8 @@
 use serde::Serialize;
 
 use super::ladder::{
-    ladder_estimate, rounding_scale, solve_refined, NonlinearError, RefinedParams, RefinedSolution, LINEAR_BELOW,
+    ladder_estimate, rounding_scale, solve_refined, NonlinearError, RefinedParams, RefinedSolution,
+    LINEAR_BELOW,
 };
 use crate::numeric::thin_layer::{solve_from, SolveError, SolverParams, ThinLayerSolution};
 use crate::value::Estimate;
@@ -154,12 +155,11 @@ fn root_on_grid(
     };
     let eta = s.softness;
     let mut solves = 0;
-    let mut torque_at = |omega: f64,
-                         from: &ThinLayerSolution<f64>|
-     -> Result<ThinLayerSolution<f64>, SolveError> {
-        solves += 1;
-        solve_from(eta, &at(omega), from)
-    };
+    let mut torque_at =
+        |omega: f64, from: &ThinLayerSolution<f64>| -> Result<ThinLayerSolution<f64>, SolveError> {
+            solves += 1;
+            solve_from(eta, &at(omega), from)
+        };
     let (mut w0, mut t0) = (0.0, s.loads.axial_torque);
     let mut state = s.clone();
     if t0 == 0.0 {
