@@ -248,14 +248,18 @@ pub fn run_solve(scene: SolveScene) -> Result<(), CliError> {
 }
 
 /// The maximum on the default ladder and a finer check ladder, inside `[from, to]`.
-fn maximum_study(from: f64, to: f64) -> Result<MaximumStudy, NonlinearError> {
-    let maximum = maximize_lift(from, to, &MaximumParams::default())?;
+fn maximum_study(from: f64, to: f64, rotation: f64) -> Result<MaximumStudy, NonlinearError> {
+    let at = MaximumParams {
+        rotation,
+        ..MaximumParams::default()
+    };
+    let maximum = maximize_lift(from, to, &at)?;
     let check = maximize_lift(
         from,
         to,
         &MaximumParams {
             nodes: vec![65, 129, 257],
-            ..MaximumParams::default()
+            ..at
         },
     )?;
     Ok(MaximumStudy { maximum, check })
@@ -330,7 +334,7 @@ pub fn run_sweep(scene: SweepScene) -> Result<(), CliError> {
     let (maximum, search_failure) = match maximum_bracket(&points) {
         Ok((lo, hi)) => {
             let mid = 0.5 * (lo + hi);
-            match maximum_study(lo.min(0.9 * mid), hi.max(1.1 * mid)) {
+            match maximum_study(lo.min(0.9 * mid), hi.max(1.1 * mid), params.rotation) {
                 Ok(st) => (Maximum::Found(st), None),
                 Err(e) => {
                     let reason = e.to_string();

@@ -710,3 +710,32 @@ fn tradeoff_and_sweep_plot_the_forces() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn sweep_maximum_at_a_rotation_is_the_rotating_bodys() {
+    // With --omega the maximum of L(η, ω) is searched at that ω (solved as given): it must sit
+    // at η_max(0)/(1+ω) with L_max(ω) = (1+ω) L_max(0), by the rescaling.
+    let max = |w: &str| {
+        let v = crate::asym_json(&[
+            "sweep",
+            "thin-layer",
+            "--eta",
+            "0.5..3",
+            "--points",
+            "5",
+            "--omega",
+            w,
+            "--format",
+            "json",
+        ]);
+        let m = &v["records"]["maximum"]["values"];
+        (
+            m["eta"]["value"].as_f64().unwrap(),
+            m["lift"]["value"].as_f64().unwrap(),
+        )
+    };
+    let (eta0, l0) = max("0");
+    let (eta1, l1) = max("1");
+    assert!(rel(eta1, eta0 / 2.0) < 1e-8, "{eta1} vs {}", eta0 / 2.0);
+    assert!(rel(l1, 2.0 * l0) < 1e-10, "{l1} vs {}", 2.0 * l0);
+}

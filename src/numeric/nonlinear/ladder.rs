@@ -674,9 +674,12 @@ pub struct MaximumParams {
     pub nodes: Vec<usize>,
     /// Absolute tolerance on $\eta$ of the root-finder on each grid.
     pub eta_tolerance: f64,
-    /// Map for every solve (`None`: [`Mapping::for_softness`] at the bracket's midpoint).
+    /// Map for every solve (`None`: [`Mapping::for_softness`] at the bracket's midpoint, times
+    /// the entrainment $1 + \omega$).
     pub mapping: Option<Mapping>,
     pub rigid_gap: RigidGap,
+    /// $\omega$: the maximum of $L(\eta, \omega)$ over $\eta$ at this rotation, solved as given.
+    pub rotation: f64,
 }
 
 impl Default for MaximumParams {
@@ -686,6 +689,7 @@ impl Default for MaximumParams {
             eta_tolerance: 1e-13,
             mapping: None,
             rigid_gap: RigidGap::PARABOLIC,
+            rotation: 0.0,
         }
     }
 }
@@ -735,7 +739,7 @@ pub fn maximize_lift(
     let mid = 0.5 * (from + to);
     let mapping = params
         .mapping
-        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, mid));
+        .unwrap_or_else(|| Mapping::for_softness(params.rigid_gap, (1.0 + params.rotation) * mid));
     let maximizer = MaximizerParams {
         tolerance: params.eta_tolerance,
         ..MaximizerParams::default()
@@ -751,6 +755,7 @@ pub fn maximize_lift(
             max_spectral_tail: f64::INFINITY,
             mapping,
             rigid_gap: params.rigid_gap,
+            rotation: params.rotation,
             ..SolverParams::default()
         };
         let start = match &seed {
