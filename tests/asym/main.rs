@@ -8,6 +8,7 @@ mod extremes_journal;
 mod extremes_kernels;
 mod extremes_solver;
 mod forces;
+mod forces_nonlinear;
 mod gap_function;
 mod grid_series;
 mod independent;
