@@ -110,6 +110,38 @@ impl PoroelasticLayer {
     }
 }
 
+impl PoroelasticLayer {
+    /// The odd (causal) part of the symbol, $\kappa(k) = (1-\alpha)\frac{8}{\pi^2}\frac{\beta k}{\beta^2+k^2}$
+    /// with the layer's factor $1 - \alpha$, as $1/(\beta/k + k/\beta)$: no overflow of $\beta^2$,
+    /// and exactly 0 at $\beta = 0$.
+    pub fn odd_symbol(&self, k: f64) -> f64 {
+        let b = self.beta();
+        self.solid * 8.0 / (PI * PI) / (b / k + k / b)
+    }
+
+    /// $F_1$, $I_1$, $A_1$ (drag and torque at first order, [`crate::forces`]) from the odd part
+    /// of the symbol ([`crate::numeric::wavenumber`]), with the factor $1 - \alpha$. Exactly 0 at
+    /// $\gamma = 0$, where the layer is a Winkler layer of stiffness $1/(1 - 8/\pi^2)$.
+    pub fn first_order_loads(&self) -> crate::numeric::wavenumber::FirstOrderLoads {
+        use crate::numeric::wavenumber::{first_order_loads, OddBounds};
+        let (b, c) = (self.beta(), self.solid * 8.0 / (PI * PI));
+        first_order_loads(
+            &|k| self.odd_symbol(k),
+            &self.scales(),
+            OddBounds {
+                peak: 0.5 * c,
+                slope: c / b,
+                decay: c * b,
+            },
+            &format!(
+                "poroelastic layer γ = {}, 1 − α = {}, Im K̂ = (1 − α)(8/π²) βk/(β² + k²)",
+                crate::export::number(self.gamma),
+                crate::export::number(self.solid)
+            ),
+        )
+    }
+}
+
 impl Response for PoroelasticLayer {
     fn name(&self) -> String {
         format!(

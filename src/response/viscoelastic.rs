@@ -160,6 +160,36 @@ impl ViscoelasticLayer {
     }
 }
 
+impl ViscoelasticLayer {
+    /// The odd part of the symbol, $\kappa(k) = k\,\mathrm{De}/(1 + k^2\mathrm{De}^2)$, as
+    /// $1/(u + 1/u)$, $u = k\,\mathrm{De}$: no overflow of $u^2$ at $\mathrm{De} = 10^{150}$.
+    pub fn odd_symbol(&self, k: f64) -> f64 {
+        let u = k * self.de;
+        1.0 / (u + 1.0 / u)
+    }
+
+    /// $F_1$, $I_1$, $A_1$ (drag and torque at first order, [`crate::forces`]) from the odd part
+    /// of the symbol, the layer's delay behind the pressure ([`crate::numeric::wavenumber`]).
+    /// $\kappa \le 1/2$, $\le k\,\mathrm{De}$, $\le 1/(k\,\mathrm{De})$ keep the tail bound
+    /// relative at both ends of the range. Exactly 0 at $\mathrm{De} = 0$ (Winkler, symmetric).
+    pub fn first_order_loads(&self) -> crate::numeric::wavenumber::FirstOrderLoads {
+        use crate::numeric::wavenumber::{first_order_loads, OddBounds};
+        first_order_loads(
+            &|k| self.odd_symbol(k),
+            &crate::response::Response::scales(self),
+            OddBounds {
+                peak: 0.5,
+                slope: self.de,
+                decay: 1.0 / self.de,
+            },
+            &format!(
+                "Kelvin–Voigt layer De = {}, Im K̂ = k De/(1 + k²De²)",
+                crate::export::number(self.de)
+            ),
+        )
+    }
+}
+
 fn three_pi_over_eight() -> f64 {
     PiMultiple::new(Rational::ratio(3, 8), 1).to_f64()
 }

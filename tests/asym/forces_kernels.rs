@@ -1,0 +1,221 @@
+//! Drag, axial torque and free rotation of the kernel responses at their first nonvanishing
+//! order: the load moments F₁, I₁, A₁ of the causal (asymmetric) kernels — the Kelvin–Voigt
+//! and poroelastic layers — by the wavenumber integrals of `asym::numeric::wavenumber` against
+//! an x-space computation that shares no code with them (the memory integrals for h₁ = K[p₀],
+//! the first-order Reynolds equation solved directly, plain Gauss–Legendre), their exact limits
+//! at both ends of each parameter, and the extremes of the parameters.
+
+use crate::kernels::{gauss, panels};
+use asym::response::{PoroelasticLayer, ViscoelasticLayer};
+use asym::scene::material::Material;
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+fn rule() -> &'static [(f64, f64)] {
+    static R: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    R.get_or_init(|| gauss(24))
+}
+
+fn t(x: f64) -> f64 {
+    1.0 / (1.0 + x * x)
+}
+fn p0(x: f64) -> f64 {
+    2.0 * x * t(x).powi(2)
+}
+/// d/dx of 2x/(1+x²)², differentiated by hand: 2t² − 8x²t³.
+fn dp0(x: f64) -> f64 {
+    2.0 * t(x).powi(2) - 8.0 * x * x * t(x).powi(3)
+}
+
+/// (F₁, I₁, A₁) for the response h₁ = `h1`(x), straight from the definitions: I₁ = −∫h₁/h₀²,
+/// A₁ = ∫h₁′p₀ = −∫h₁p₀′, and F₁ = 2∫x p₁ = −∫x²p₁′ with p₁′ = C₁t³ − 6t³h₁ − 3t h₁p₀′ from the
+/// first-order Reynolds equation, C₁ by solvability ∫p₁′ = 0. In θ = arctan x, 48 panels.
+fn x_space_moments(h1: &dyn Fn(f64) -> f64) -> [f64; 3] {
+    let edges: Vec<f64> = (0..=48)
+        .map(|i| -PI / 2.0 + PI * i as f64 / 48.0)
+        .collect();
+    // The nodes once, with h₁ there: the memory integral is the costly part.
+    let mut nodes = Vec::new();
+    for w in edges.windows(2) {
+        let (m, h) = (0.5 * (w[0] + w[1]), 0.5 * (w[1] - w[0]));
+        for &(u, wt) in rule() {
+            let th: f64 = m + h * u;
+            let x = th.tan();
+            let jac = wt * h / th.cos().powi(2);
+            nodes.push((x, jac, h1(x)));
+        }
+    }
+    let int = |f: &dyn Fn(f64, f64) -> f64| nodes.iter().map(|&(x, j, h)| j * f(x, h)).sum::<f64>();
+    let inverse_gap = -int(&|x, h| t(x).powi(2) * h);
+    let asymmetry = -int(&|x, h| h * dp0(x));
+    let t3 = int(&|x, _| t(x).powi(3));
+    let c1 = int(&|x, h| (6.0 * t(x).powi(3) + 3.0 * t(x) * dp0(x)) * h) / t3;
+    let dp1 = |x: f64, h: f64| {
+        c1 * t(x).powi(3) - 6.0 * t(x).powi(3) * h - 3.0 * t(x) * h * dp0(x)
+    };
+    let form = -int(&|x, h| x * x * dp1(x, h));
+    [form, inverse_gap, asymmetry]
+}
+
+/// The Kelvin–Voigt layer's h₁ = (1/De)∫ₓ^∞ e^{(x−x′)/De} p₀(x′)dx′ = ∫₀^∞ e^{−s} p₀(x + De s) ds.
+fn viscoelastic_h1(de: f64) -> impl Fn(f64) -> f64 {
+    let width = 0.5 / de.max(1.0);
+    let edges: Vec<f64> = (0..=(45.0 / width) as usize)
+        .map(|i| i as f64 * width)
+        .collect();
+    move |x| panels(&|s| (-s).exp() * p0(x + de * s), &edges, rule())
+}
+
+/// The poroelastic layer's h₁ = (1−α)[p₀ + (8/π²)∫₀^∞ e^{−βs} p₀′(x + s) ds], β = γπ²/4.
+fn poroelastic_h1(gamma: f64, solid: f64) -> impl Fn(f64) -> f64 {
+    let beta = gamma * PI * PI / 4.0;
+    let reach = (45.0 / beta).min(400.0);
+    let width = 0.25f64.min(0.5 / beta);
+    let edges: Vec<f64> = (0..=(reach / width).ceil() as usize)
+        .map(|i| i as f64 * width)
+        .collect();
+    move |x| {
+        solid
+            * (p0(x)
+                + 8.0 / (PI * PI) * panels(&|s| (-beta * s).exp() * dp0(x + s), &edges, rule()))
+    }
+}
+
+/// `e` against `reference`, itself known to a relative `tolerance` (a limit's neglected order,
+/// or the x-space quadrature): agreement, a stated error below 1e-12, and a stated error that
+/// contains the difference up to the reference's own (at least its rounding, 1e-14).
+fn close(what: &str, e: &asym::value::Estimate, reference: f64, tolerance: f64) {
+    assert!(
+        (e.value() - reference).abs() <= tolerance.max(1e-12) * reference.abs(),
+        "{what}: {} against the reference {reference} (relative {:e}), stated error {:e}",
+        e.value(),
+        (e.value() - reference).abs() / reference.abs(),
+        e.error()
+    );
+    assert!(
+        e.error() <= 1e-12 * e.value().abs(),
+        "{what}: stated error {:e} of {}",
+        e.error(),
+        e.value()
+    );
+    assert!(
+        (e.value() - reference).abs() <= e.error() + tolerance.max(1e-14) * reference.abs(),
+        "{what}: the stated error {:e} does not contain the difference {:e}",
+        e.error(),
+        (e.value() - reference).abs()
+    );
+}
+
+fn loads(l: &asym::numeric::wavenumber::FirstOrderLoads) -> [&asym::value::Estimate; 3] {
+    [&l.form, &l.inverse_gap, &l.asymmetry]
+}
+const NAMES: [&str; 3] = ["F₁", "I₁", "A₁"];
+
+#[test]
+fn viscoelastic_load_moments_agree_with_the_x_space_memory_integral() {
+    for de in [0.1, 0.5, 1.0, 3.0] {
+        let wave = ViscoelasticLayer::at(de).unwrap().first_order_loads();
+        let x = x_space_moments(&viscoelastic_h1(de));
+        for ((e, r), name) in loads(&wave).into_iter().zip(x).zip(NAMES) {
+            close(&format!("{name} at De = {de}"), e, r, 1e-13);
+        }
+    }
+}
+
+#[test]
+fn poroelastic_load_moments_agree_with_the_x_space_memory_integral() {
+    for (gamma, solid) in [(0.3, 1.0), (1.0, 0.5), (4.0, 1.0)] {
+        let layer = PoroelasticLayer::new(gamma, 1.0 - solid).unwrap();
+        let wave = layer.first_order_loads();
+        let x = x_space_moments(&poroelastic_h1(gamma, solid));
+        for ((e, r), name) in loads(&wave).into_iter().zip(x).zip(NAMES) {
+            close(&format!("{name} at γ = {gamma}, 1 − α = {solid}"), e, r, 1e-13);
+        }
+    }
+}
+
+/// The limits, from the x-space formulas above with h₁ = p₀′ (K → 1 + De d/dx) and h₁ = t
+/// (K[p₀] → −∫p₀ = t): the same moments as the wavenumber route's, but computed here from x.
+fn derivative_limit() -> [f64; 3] {
+    x_space_moments(&dp0)
+}
+fn antiderivative_limit() -> [f64; 3] {
+    x_space_moments(&t)
+}
+
+#[test]
+fn the_limits_are_the_derivative_and_antiderivative_kernels() {
+    // The hand values from ∫tⁿdx = π(2n−3)!!/(2n−2)!!, confirmed by the x-space quadrature.
+    for (got, want) in derivative_limit()
+        .into_iter()
+        .zip([-9.0 / 8.0, -5.0 / 16.0, -3.0 / 4.0])
+    {
+        assert!((got - want * PI).abs() < 1e-13, "{got} against {want}π");
+    }
+    for (got, want) in antiderivative_limit()
+        .into_iter()
+        .zip([-3.0 / 4.0, -3.0 / 8.0, -1.0 / 4.0])
+    {
+        assert!((got - want * PI).abs() < 1e-13, "{got} against {want}π");
+    }
+}
+
+#[test]
+fn viscoelastic_moments_at_the_ends_of_de() {
+    // De → 0: K̂ = 1 + ik De + O(De²), so M₁/De → the derivative kernel's (relative O(De²)).
+    let d = derivative_limit();
+    for de in [1e-7, 1e-100, 1e-300] {
+        let l = ViscoelasticLayer::at(de).unwrap().first_order_loads();
+        for ((e, r), name) in loads(&l).into_iter().zip(d).zip(NAMES) {
+            // The neglected order: Im K̂ − k De = −k³De³/(1 + k²De²).
+            close(&format!("{name} at De = {de:e}"), e, r * de, 10.0 * de * de);
+        }
+    }
+    // De → ∞: Im K̂ → 1/(k De), so De·M₁ → the antiderivative kernel's (relative O(1/De)).
+    let a = antiderivative_limit();
+    for de in [1e13, 1e100, 1e150] {
+        let l = ViscoelasticLayer::at(de).unwrap().first_order_loads();
+        for ((e, r), name) in loads(&l).into_iter().zip(a).zip(NAMES) {
+            // The neglected order: Im K̂ − 1/(k De) = −1/(k De(1 + k²De²)), relative (2π/3)/De
+            // for F₁ (from q ≈ −k near k = 0).
+            close(&format!("{name} at De = {de:e}"), e, r / de, 3.0 / de);
+        }
+    }
+    // De = 0 is the Winkler layer, symmetric: every moment vanishes exactly.
+    let w = ViscoelasticLayer::at(0.0).unwrap().first_order_loads();
+    for e in loads(&w) {
+        assert_eq!((e.value(), e.error()), (0.0, 0.0), "{e:?}");
+    }
+}
+
+#[test]
+fn poroelastic_moments_at_the_ends_of_gamma() {
+    let c = 8.0 / (PI * PI);
+    // γ → 0: Im K̂ = c βk/(β² + k²) → c β/k, M₁ → c β × the antiderivative kernel's (relative O(β)).
+    let a = antiderivative_limit();
+    for (gamma, solid) in [(1e-14, 1.0), (1e-200, 0.25)] {
+        let beta = gamma * PI * PI / 4.0;
+        let l = PoroelasticLayer::new(gamma, 1.0 - solid)
+            .unwrap()
+            .first_order_loads();
+        for ((e, r), name) in loads(&l).into_iter().zip(a).zip(NAMES) {
+            // The neglected order: c β³/(k(β² + k²)), relative O(β).
+            close(&format!("{name} at γ = {gamma:e}"), e, solid * c * beta * r, 4.0 * beta);
+        }
+    }
+    // γ → ∞: Im K̂ → c k/β, M₁ → (c/β) × the derivative kernel's (relative O(1/β²)).
+    let d = derivative_limit();
+    for gamma in [1e8, 1e200] {
+        let beta = gamma * PI * PI / 4.0;
+        let l = PoroelasticLayer::new(gamma, 0.0).unwrap().first_order_loads();
+        for ((e, r), name) in loads(&l).into_iter().zip(d).zip(NAMES) {
+            // The neglected order: c k³/(β(β² + k²)), relative O(1/β²).
+            close(&format!("{name} at γ = {gamma:e}"), e, c / beta * r, 20.0 / (beta * beta));
+        }
+    }
+    // γ = 0: a Winkler layer of stiffness 1/(1 − 8/π²), symmetric: exactly zero.
+    let w = PoroelasticLayer::new(0.0, 0.0).unwrap().first_order_loads();
+    for e in loads(&w) {
+        assert_eq!((e.value(), e.error()), (0.0, 0.0), "{e:?}");
+    }
+}
