@@ -430,3 +430,100 @@ pub fn series_on(
     }
     out
 }
+
+/// The load moments of a grid series at $\omega = 0$, per order $k = 0..=K$ (the inputs of
+/// [`crate::forces`]): $F_k = \int h_b'p_k\,dx$, $I_k = [\eta^k]\int dx/h$,
+/// $A_k = [\eta^k]\,\eta\int K[P]'P\,dx$.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GridLoads {
+    pub form: Vec<f64>,
+    pub inverse_gap: Vec<f64>,
+    pub asymmetry: Vec<f64>,
+}
+
+/// The load moments of `series` (computed on `grid` for `contact` and `response`).
+///
+/// - $F_k = \int h_b'p_k = -\int (h_b - 1)\,p_k'$ (by parts; $\int p_k' = 0$), with
+///   $h_b - 1 = (1 - t)/t$ and the pointwise $p_k'$, so no derivative of the samples is taken;
+/// - $1/h = t/g$ with $g = 1 + \sum_j\eta^j g_j$, $g_j = t\,h_j$, $h_j = K[p_{j-1}]$ (the action once
+///   more): $r = 1/g$ by $r_0 = 1$, $r_k = -\sum_{j=1}^k g_jr_{k-j}$, and $I_k = \int t\,r_k$;
+/// - $A_k = \sum_{j=0}^{k-1}\int h_{j+1}'p_{k-1-j} = -\sum_j\int h_{j+1}\,p_{k-1-j}'$ (by parts: $h$
+///   grows at most like $\log x$, $p$ decays like $x^{-3}$ or faster).
+pub fn loads_on(
+    grid: &SpectralGrid,
+    contact: &(impl GridContact + ?Sized),
+    response: &(impl GridResponse + ?Sized),
+    series: &GridSeries,
+) -> GridLoads {
+    let t = contact.inverse_gap(grid);
+    let order = series.order();
+    let raised: Vec<f64> = t.iter().map(|v| (1.0 - v) / v).collect();
+    let form = series
+        .slope
+        .iter()
+        .map(|s| {
+            let f: Vec<f64> = s.iter().zip(&raised).map(|(a, b)| -a * b).collect();
+            grid.integral(&f)
+        })
+        .collect();
+    // h_j (index j ≥ 1), g_j = t h_j.
+    let h: Vec<Vec<f64>> = std::iter::once(Vec::new())
+        .chain((1..=order).map(|j| {
+            response.act_on_grid(grid, &series.pressure[j - 1], &series.slope[j - 1])
+        }))
+        .collect();
+    let g: Vec<Vec<f64>> = h
+        .iter()
+        .map(|hj| hj.iter().zip(&t).map(|(a, b)| a * b).collect())
+        .collect();
+    let m = grid.len();
+    let mut r: Vec<Vec<f64>> = vec![vec![1.0; m]];
+    for k in 1..=order {
+        let mut rk = vec![0.0; m];
+        for j in 1..=k {
+            for ((v, a), b) in rk.iter_mut().zip(&g[j]).zip(&r[k - j]) {
+                *v -= a * b;
+            }
+        }
+        r.push(rk);
+    }
+    let inverse_gap = r
+        .iter()
+        .map(|rk| {
+            let f: Vec<f64> = rk.iter().zip(&t).map(|(a, b)| a * b).collect();
+            grid.integral(&f)
+        })
+        .collect();
+    let asymmetry = (0..=order)
+        .map(|k| {
+            (0..k)
+                .map(|j| {
+                    let f: Vec<f64> = h[j + 1]
+                        .iter()
+                        .zip(&series.slope[k - 1 - j])
+                        .map(|(a, b)| -a * b)
+                        .collect();
+                    grid.integral(&f)
+                })
+                .sum()
+        })
+        .collect();
+    GridLoads {
+        form,
+        inverse_gap,
+        asymmetry,
+    }
+}
+
+/// The load moments through order `order` on `nodes` nodes: [`grid_series`] and [`loads_on`].
+pub fn grid_loads(
+    contact: &(impl GridContact + ?Sized),
+    response: &(impl GridResponse + ?Sized),
+    order: usize,
+    nodes: usize,
+) -> (GridSeries, GridLoads) {
+    let grid = SpectralGrid::new(nodes);
+    let s = series_on(&grid, contact, response, order);
+    let l = loads_on(&grid, contact, response, &s);
+    (s, l)
+}

@@ -69,6 +69,38 @@ pub fn slider_lift3(log_y: f64) -> Estimate {
     )
 }
 
+/// The slider's second-order load moments $F_2$, $I_2$ (drag and torque start at $\eta^2$: the
+/// half-space is symmetric, $F_1 = I_1 = 0$, and $A_k = 0$ by the identity for symmetric kernels)
+/// at $\log Y$ = `log_y`, each with an error estimate.
+///
+/// The grid engine's moments ([`super::grid_series::loads_on`]) converge like $N^{-3}$ (the
+/// $\log(1+x^2)$ terms of $h_2$; measured: the change halves by 8.00 per doubling from $N = 256$
+/// to $8192$, in $F_2$, $I_2$ and in $A_2$, whose exact value is 0), so they are extrapolated:
+/// $R(N) = v(2N) + [v(2N) - v(N)]/7$ from $N = 8192$ and from $N = 4096$; the value is the first,
+/// the error their difference plus a rounding floor $10^{-13}(1 + |v|)$ (an estimate: the rate is
+/// measured, not proved). Both are linear in $\log Y$: the $\log Y$ part of $h_2 = K_Y[p_1]$ is the
+/// constant $L_1\log Y$, whose moments are $-\pi$ and $-\pi/2$, so
+/// $F_2(Y) = F_2(1) - \frac{3\pi^3}{8}\log Y$, $I_2(Y) = I_2(1) - \frac{3\pi^3}{16}\log Y$.
+pub fn slider_loads2(log_y: f64) -> [Estimate; 2] {
+    use super::grid_series::grid_loads;
+    let kernel = GridKernel::HalfSpace { log_y };
+    let at = |n: usize| {
+        let l = grid_loads(&DegenerateContact::cylinder(), &kernel, 2, n).1;
+        [l.form[2], l.inverse_gap[2]]
+    };
+    let (a, b, c) = (at(4096), at(8192), at(16384));
+    let one = |i: usize, name: &str| {
+        let fine = c[i] + (c[i] - b[i]) / 7.0;
+        let coarse = b[i] + (b[i] - a[i]) / 7.0;
+        Estimate::estimate(
+            fine,
+            (fine - coarse).abs() + 1e-13 * (1.0 + fine.abs()),
+            format!("{name} from the grid engine's second order, Fourier spectral in θ = arctan x, extrapolated from N = 8192 and 16384 at the measured rate N⁻³ (error: change from the extrapolation from N = 4096 and 8192, plus a rounding floor)"),
+        )
+    };
+    [one(0, "F₂"), one(1, "I₂")]
+}
+
 // The solver half: the slider as a problem of the one nonlinear solver
 // (`numeric::nonlinear`): its Newton, continuation and maximiser.
 use super::nonlinear::continuation::{continuation, ContinuationError, ContinuationParams};

@@ -219,3 +219,50 @@ fn poroelastic_moments_at_the_ends_of_gamma() {
         assert_eq!((e.value(), e.error()), (0.0, 0.0), "{e:?}");
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The symmetric kernels: drag and torque start at η², from the grid engine.
+
+use asym::contact::DegenerateContact;
+use asym::numeric::grid_series::{grid_loads, GridKernel};
+use asym::numeric::slider::slider_loads2;
+
+#[test]
+fn grid_moments_of_the_rigid_and_symmetric_first_orders() {
+    // Order 0 is the rigid cylinder's F₀ = 2π, I₀ = π; order 1 vanishes for a symmetric kernel
+    // (computed, not assumed), and A_k for every k.
+    for kernel in [GridKernel::Winkler, GridKernel::HalfSpace { log_y: 1000f64.ln() }] {
+        let (_, l) = grid_loads(&DegenerateContact::cylinder(), &kernel, 3, 1024);
+        assert!((l.form[0] - 2.0 * PI).abs() < 1e-13, "{kernel:?}: {l:?}");
+        assert!((l.inverse_gap[0] - PI).abs() < 1e-13, "{kernel:?}: {l:?}");
+        for k in [1, 3] {
+            assert!(l.form[k].abs() < 1e-11 && l.inverse_gap[k].abs() < 1e-11, "{kernel:?}: {l:?}");
+        }
+        // The half-space's A₂ converges like N⁻³ (6e-8 at N = 1024; 9e-10 at 4096).
+        for a in &l.asymmetry {
+            assert!(a.abs() < 1e-7 * (1.0 + l.form[2].abs()), "{kernel:?}: {l:?}");
+        }
+        assert!(l.form[2].abs() > 0.1 && l.inverse_gap[2].abs() > 0.1, "{l:?}");
+    }
+}
+
+#[test]
+fn slider_second_order_moments_follow_their_exact_log_y_law() {
+    // F₂(Y) − F₂(1) = −(3π³/8) log Y, I₂(Y) − I₂(1) = −(3π³/16) log Y: the log Y part of h₂ is the
+    // constant L₁ log Y = (3π²/8) log Y, whose weights integrate to −π and −π/2.
+    let base = slider_loads2(0.0);
+    for e in &base {
+        assert!(e.error() < 1e-12 * e.value().abs(), "{e:?}");
+    }
+    for log_y in [-30.0, 1000f64.ln(), 300.0] {
+        let at = slider_loads2(log_y);
+        let slopes = [-3.0 * PI.powi(3) / 8.0, -3.0 * PI.powi(3) / 16.0];
+        for ((e, b), s) in at.iter().zip(&base).zip(slopes) {
+            let want = b.value() + s * log_y;
+            assert!(
+                (e.value() - want).abs() <= e.error() + b.error() + 1e-13 * want.abs(),
+                "log Y = {log_y}: {e:?} against {want}"
+            );
+        }
+    }
+}
