@@ -266,3 +266,92 @@ fn slider_second_order_moments_follow_their_exact_log_y_law() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The exact engine on model kernels: the limits' values and the grid engine's moments.
+
+use asym::contact::Cylinder;
+use asym::exact::{ClassError, ClassFunction, Rational};
+use asym::perturb::recursion::{derive_with, Questions};
+use asym::response::{ClassResponse, ThinIncompressible, Winkler};
+
+/// K = d/dx, the Kelvin–Voigt layer's De → 0 slope and the poroelastic γ → ∞ one.
+struct Derivative;
+impl ClassResponse for Derivative {
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, f: &F) -> Result<F, ClassError> {
+        Ok(f.derivative())
+    }
+}
+
+/// K[f] = −∫_{−∞}^x f (symbol i/k), the De → ∞ and γ → 0 ends; K[p₀] = t.
+struct Antiderivative;
+impl ClassResponse for Antiderivative {
+    fn pi_power(&self) -> u32 {
+        0
+    }
+    fn act<F: ClassFunction>(&self, f: &F) -> Result<F, ClassError> {
+        let a = f
+            .decaying_antiderivative()?
+            .ok_or(ClassError::LeavesClass("no decaying antiderivative"))?;
+        Ok(a.scale(&Rational::from(-1)))
+    }
+}
+
+fn exact_first_order_moments<R: ClassResponse>(r: &R) -> [f64; 3] {
+    let s = derive_with(&Cylinder, r, 1, Questions { loads: true }, |_| {}).unwrap();
+    let l = s.loads.unwrap();
+    // Over π, like every coefficient of the class (a = 0 here).
+    [&l.form[1], &l.inverse_gap[1], &l.asymmetry[1]].map(|q| q.to_f64() * PI)
+}
+
+#[test]
+fn the_exact_engine_confirms_the_limit_kernels() {
+    for (exact, x) in [
+        (exact_first_order_moments(&Derivative), derivative_limit()),
+        (exact_first_order_moments(&Antiderivative), antiderivative_limit()),
+    ] {
+        for ((e, v), name) in exact.into_iter().zip(x).zip(NAMES) {
+            assert!((e - v).abs() < 1e-13 * e.abs(), "{name}: exact {e} against x-space {v}");
+        }
+    }
+    // And so the wavenumber weights, through the viscoelastic layer's ends.
+    let small = ViscoelasticLayer::at(1e-9).unwrap().first_order_loads();
+    for (e, x) in loads(&small).into_iter().zip(exact_first_order_moments(&Derivative)) {
+        assert!((e.value() / 1e-9 - x).abs() < 1e-12 * x.abs(), "{e:?} against {x}");
+    }
+}
+
+#[test]
+fn grid_moments_match_the_exact_engine_for_winkler_and_the_thin_incompressible_layer() {
+    const K: usize = 4;
+    let ask = Questions { loads: true };
+    let winkler = derive_with(&Cylinder, &Winkler, K, ask, |_| {}).unwrap();
+    let thin = derive_with(&Cylinder, &ThinIncompressible, K, ask, |_| {}).unwrap();
+    let (_, gw) = grid_loads(&DegenerateContact::cylinder(), &Winkler, K, 256);
+    let (_, gt) = grid_loads(&DegenerateContact::cylinder(), &ThinIncompressible, K, 512);
+    for (exact, grid, name) in [(winkler, gw, "Winkler"), (thin, gt, "thin incompressible")] {
+        let l = exact.loads.unwrap();
+        // The series' size: A_k and the odd orders are 0 exactly, their grid rounding is that
+        // of the largest moments (the thin layer's grow fast: −p″ of −p″ of …).
+        let size = 1.0
+            + (0..=K)
+                .map(|k| (l.form[k].to_f64() * PI).abs() + (l.inverse_gap[k].to_f64() * PI).abs())
+                .fold(0.0, f64::max);
+        for k in 0..=K {
+            for (e, g, what) in [
+                (&l.form[k], grid.form[k], "F"),
+                (&l.inverse_gap[k], grid.inverse_gap[k], "I"),
+                (&l.asymmetry[k], grid.asymmetry[k], "A"),
+            ] {
+                let e = e.to_f64() * PI;
+                assert!(
+                    (e - g).abs() < 1e-12 * size,
+                    "{name} {what}_{k}: exact {e} against the grid's {g}"
+                );
+            }
+        }
+    }
+}
