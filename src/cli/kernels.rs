@@ -75,6 +75,59 @@ fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
     })
 }
 
+/// `--forces [--omega W] [--free-rotation]` on the kernel scenes.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ForcesArgs {
+    /// Also the drag D_k and the axial torque T_k at their first nonvanishing order (per unit
+    /// length, in units μV√(2R/h₀) and μVR√(2R/h₀), the scene's own softness as η).
+    #[arg(long)]
+    pub forces: bool,
+    /// The spin ω = ΩR/V, positive in the rolling sense (ω = 1: rolling without slip), read as
+    /// an exact decimal (0.3 = 3/10); accepted in [−10, 10]. Needs --forces.
+    #[arg(long, value_name = "W", allow_hyphen_values = true, requires = "forces")]
+    pub omega: Option<String>,
+    /// Also the torque-free spin ω*_k of a body free to rotate. Needs --forces.
+    #[arg(long, requires = "forces")]
+    pub free_rotation: bool,
+}
+
+impl ForcesArgs {
+    /// The request, or why ω is refused (exit 2): not a decimal, or outside its domain.
+    pub fn request(&self) -> Result<Option<asym::scene::material::ForcesRequest>, CliError> {
+        use asym::forces::Rotation;
+        if !self.forces {
+            return Ok(None);
+        }
+        let rotation = match &self.omega {
+            None => Rotation::none(),
+            Some(w) => {
+                let q = exact_decimal(w.trim()).ok_or_else(|| {
+                    CliError::BadInput(format!(
+                        "--omega {w}: not a decimal number; ω ({}) accepts {}",
+                        Rotation::OMEGA.what,
+                        Rotation::OMEGA.accepted()
+                    ))
+                })?;
+                Rotation::new(q).map_err(|e| CliError::BadInput(format!("--omega {w}: {e}")))?
+            }
+        };
+        Ok(Some(asym::scene::material::ForcesRequest {
+            rotation,
+            free_rotation: self.free_rotation,
+        }))
+    }
+}
+
+/// `--forces` with a range: refused (exit 2) until the sweeps carry the load columns.
+pub(super) fn single_only(what: &str, forces: &ForcesArgs, s: Sweep) -> Result<(), CliError> {
+    if forces.forces && matches!(s, Sweep::Range { .. }) {
+        return Err(CliError::BadInput(format!(
+            "--forces takes a single value of {what}, not a range: give {what} V"
+        )));
+    }
+    Ok(())
+}
+
 #[derive(Args, Debug)]
 pub struct SoftSliderArgs {
     #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = Y.value_parser(), allow_hyphen_values = true,
@@ -84,6 +137,8 @@ pub struct SoftSliderArgs {
     /// when L(η) has no interior maximum before the solutions end, as for Y ≲ 2).
     #[arg(long)]
     pub maximum: bool,
+    #[command(flatten)]
+    pub forces: ForcesArgs,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -105,6 +160,8 @@ pub struct IncompressibleArgs {
         help = format!("{} Below 1e-100, C_i ≈ (15π²/4)ζ³ is too small for double precision: exit 1.", ZETA.help(true)))]
     pub zeta: Sweep,
     #[command(flatten)]
+    pub forces: ForcesArgs,
+    #[command(flatten)]
     pub sweep: SweepArgs,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -118,6 +175,8 @@ pub struct PoroelasticArgs {
     #[arg(long, value_name = "A", default_value = "0", value_parser = parse_alpha, allow_hyphen_values = true,
         help = format!("{} Read as an exact decimal so that 1 − α keeps its digits (α = 0.99999999999999999 scales the lift by 1e-17).", ALPHA.help(false)))]
     pub alpha: FluidFraction,
+    #[command(flatten)]
+    pub forces: ForcesArgs,
     #[command(flatten)]
     pub sweep: SweepArgs,
     #[command(flatten)]
@@ -149,7 +208,12 @@ pub(super) fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f
 pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
     let s = asym::scene::soft_slider::SoftSlider::derive(a.y)
         .map_err(|e| CliError::Failed(e.into()))?;
+    let forces = a.forces.request()?;
     let mut report = asym::scene::soft_slider::report(&s);
+    if let Some(f) = &forces {
+        asym::scene::soft_slider::add_forces(&mut report, &s, f)
+            .map_err(|e| CliError::Failed(e.into()))?;
+    }
     if a.maximum {
         let bar = output::progress(0, "soft-slider maximum", "solves");
         let found = asym::study::slider_maximum::slider_maximum(a.y, &mut |done, expected| {
@@ -165,6 +229,13 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
 
 pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
     use asym::scene::incompressible::{report, sweep};
+    if a.forces.forces {
+        // Symmetric kernel: F₁ = I₁ = A₁ = 0, and the order-2 moments need the layer's action on
+        // the grid engine, which it does not have.
+        return Err(CliError::BadInput(
+            "--forces is not available for the incompressible layer: its kernel is symmetric, so drag and torque start at η², and their second-order moments need the layer's action on the grid engine, which is not implemented (the thin limit is the thin incompressible layer, the thick limit the soft slider: asym derive soft-slider --forces)".into(),
+        ));
+    }
     let (report, plot) = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p).map_err(|e| CliError::Failed(e.into()))?;
@@ -178,12 +249,21 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
 
 pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
     use asym::scene::poroelastic::{report, sweep};
+    single_only("--gamma", &a.forces, a.gamma)?;
+    let forces = a.forces.request()?;
     let (report, plot) = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
             (r, Some(plot))
         }
-        (Sweep::Single(g), None) => (report(g, a.alpha.alpha, a.alpha.solid), None),
+        (Sweep::Single(g), None) => {
+            let mut r = report(g, a.alpha.alpha, a.alpha.solid);
+            if let Some(f) = &forces {
+                asym::scene::poroelastic::add_forces(&mut r, g, a.alpha.alpha, a.alpha.solid, f)
+                    .map_err(|e| CliError::Failed(e.into()))?;
+            }
+            (r, None)
+        }
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())

@@ -2,7 +2,7 @@
 //! registered kernel material, built from its [`Material`] declaration (name, parameter,
 //! domain), so that a new material needs one line in [`MATERIALS`].
 
-use super::kernels::{emit_sweep, points, SweepArgs};
+use super::kernels::{emit_sweep, points, single_only, ForcesArgs, SweepArgs};
 use super::range::{Flag, Sweep};
 use super::{CliError, OutputArgs};
 use asym::export::plot::Plot;
@@ -20,7 +20,11 @@ trait Registered: Sync {
     fn scene(&self) -> &'static str;
     fn about(&self) -> &'static str;
     fn parameter(&self) -> Parameter;
-    fn report(&self, value: f64) -> Result<Report, MaterialError>;
+    fn report(
+        &self,
+        value: f64,
+        forces: Option<&asym::scene::material::ForcesRequest>,
+    ) -> Result<Report, MaterialError>;
     fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError>;
 }
 
@@ -36,8 +40,16 @@ impl<M: Material> Registered for Entry<M> {
     fn parameter(&self) -> Parameter {
         M::PARAMETER
     }
-    fn report(&self, value: f64) -> Result<Report, MaterialError> {
-        asym::scene::material::report::<M>(value)
+    fn report(
+        &self,
+        value: f64,
+        forces: Option<&asym::scene::material::ForcesRequest>,
+    ) -> Result<Report, MaterialError> {
+        let mut r = asym::scene::material::report::<M>(value)?;
+        if let Some(f) = forces {
+            asym::scene::material::add_forces::<M>(&mut r, value, f)?;
+        }
+        Ok(r)
     }
     fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError> {
         asym::scene::material::sweep::<M>(points)
@@ -53,6 +65,7 @@ fn flag(p: &Parameter) -> Flag {
 pub struct MaterialArgs {
     material: &'static dyn Registered,
     value: Sweep,
+    pub forces: ForcesArgs,
     pub sweep: SweepArgs,
     pub output: OutputArgs,
 }
@@ -84,6 +97,7 @@ impl FromArgMatches for MaterialArgs {
         Ok(MaterialArgs {
             material,
             value,
+            forces: ForcesArgs::from_arg_matches(sub)?,
             sweep: SweepArgs::from_arg_matches(sub)?,
             output: OutputArgs::from_arg_matches(sub)?,
         })
@@ -107,9 +121,9 @@ impl Subcommand for MaterialArgs {
                 .value_parser(move |s: &str| d.parse_sweep(s))
                 .help(d.help(true));
             // The flattened argument groups bring their own `about`; the material's comes last.
-            let sub = OutputArgs::augment_args(SweepArgs::augment_args(
+            let sub = OutputArgs::augment_args(SweepArgs::augment_args(ForcesArgs::augment_args(
                 Command::new(e.scene()).arg(value),
-            ));
+            )));
             cmd = cmd.subcommand(sub.about(e.about()));
         }
         cmd
@@ -126,12 +140,17 @@ impl Subcommand for MaterialArgs {
 pub fn run(a: MaterialArgs) -> Result<(), CliError> {
     let flag = a.material.parameter().flag;
     let refused = |e: MaterialError| CliError::BadInput(e.to_string());
+    single_only(flag, &a.forces, a.value)?;
+    let forces = a.forces.request()?;
     let (report, plot) = match (a.value, points(flag, a.value, &a.sweep)?) {
         (_, Some(p)) => {
             let (r, plot) = a.material.sweep(&p).map_err(refused)?;
             (r, Some(plot))
         }
-        (Sweep::Single(v), None) => (a.material.report(v).map_err(refused)?, None),
+        (Sweep::Single(v), None) => (
+            a.material.report(v, forces.as_ref()).map_err(refused)?,
+            None,
+        ),
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())

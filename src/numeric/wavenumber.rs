@@ -235,6 +235,17 @@ pub struct FirstOrderLoads {
     pub asymmetry: Estimate,
 }
 
+impl FirstOrderLoads {
+    /// The moments as (F₁, I₁, A₁), for [`crate::scene::material::with_rigid`].
+    pub fn order(&self) -> (Estimate, Estimate, Estimate) {
+        (
+            self.form.clone(),
+            self.inverse_gap.clone(),
+            self.asymmetry.clone(),
+        )
+    }
+}
+
 /// The weight polynomials $q(k)$ (coefficients of $k^0, k^1, \dots$, over π) of
 /// $M = \pi\int_0^\infty q(k)\,e^{-2k}\kappa(k)\,dk$ for $F_1$, $I_1$, $A_1$.
 pub const FORM_WEIGHT: [f64; 5] = [0.0, -1.0, -1.0, 1.0, -2.0 / 3.0];

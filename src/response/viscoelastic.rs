@@ -516,6 +516,12 @@ impl Material for ViscoelasticLayer {
         }
     }
 
+    fn load_moments(&self) -> Option<crate::forces::LoadMoments<Estimate>> {
+        Some(crate::scene::material::with_rigid(&[self
+            .first_order_loads()
+            .order()]))
+    }
+
     fn notes(&self) -> Vec<String> {
         vec![
             "beyond the paper: Skotheim & Mahadevan (2005) treat elastic and poroelastic layers; the Kelvin–Voigt layer (Pandey et al. 2016 study viscoelastic coatings) is added here as a new material".into(),

@@ -68,6 +68,10 @@ impl Parameter {
 pub enum MaterialError {
     #[error(transparent)]
     OutOfRange(#[from] DomainError),
+    #[error(transparent)]
+    Forces(#[from] ForcesError),
+    #[error("--forces is not available for the {0} scene: it has no load moments")]
+    NoForces(&'static str),
 }
 
 /// A factor multiplying a term of a law that is not a power of the parameter (a logarithm),
@@ -161,6 +165,12 @@ pub trait Material: Sized {
     /// The exact large-parameter law.
     fn large_law() -> Law;
     fn notes(&self) -> Vec<String>;
+    /// The load moments $F_k$, $I_k$, $A_k$ at $\omega = 0$ through the first order at which drag
+    /// and torque leave their rigid values, with errors (order 0 the rigid cylinder's), where
+    /// the material has them.
+    fn load_moments(&self) -> Option<LoadMoments<Estimate>> {
+        None
+    }
 }
 
 /// Two values agree when they differ by no more than their combined error.
@@ -350,4 +360,196 @@ pub fn sweep<M: Material>(points: &[f64]) -> Result<(Report, Plot), MaterialErro
         ],
     };
     Ok((r, plot))
+}
+
+// ---------------------------------------------------------------------------------------
+// Drag, axial torque and free rotation (`--forces [--omega W] [--free-rotation]`), shared by
+// the kernel scenes: each gives its load moments at ω = 0 through its first nonvanishing order,
+// with errors; the rigid order 0 is exact (F₀ = 2π, I₀ = π, A₀ = 0).
+
+use crate::forces::{ForcesError, LoadMoments, Rotation};
+
+/// What `--forces` asks of a kernel scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForcesRequest {
+    pub rotation: Rotation,
+    /// `--free-rotation`: also the torque-free spin $\omega^*_k$.
+    pub free_rotation: bool,
+}
+
+/// The rigid cylinder's moments over π: $F_0 = 2$, $I_0 = 1$, $A_0 = 0$.
+fn rigid_over_pi() -> LoadMoments<crate::exact::Rational> {
+    use crate::exact::Rational;
+    LoadMoments {
+        form: vec![Rational::from(2)],
+        inverse_gap: vec![Rational::one()],
+        asymmetry: vec![Rational::zero()],
+    }
+}
+
+/// The moments through order $K$ with the rigid order 0 in front: `higher[j]` is order $j + 1$
+/// as (F, I, A).
+pub fn with_rigid(higher: &[(Estimate, Estimate, Estimate)]) -> LoadMoments<Estimate> {
+    let pi = std::f64::consts::PI;
+    let exact = |v: f64| Estimate::bound(v, 0.5 * f64::EPSILON * v.abs(), "exact (rigid cylinder)");
+    let mut m = LoadMoments {
+        form: vec![exact(2.0 * pi)],
+        inverse_gap: vec![exact(pi)],
+        asymmetry: vec![Estimate::bound(0.0, 0.0, "exact (rigid cylinder)")],
+    };
+    for (f, i, a) in higher {
+        m.form.push(f.clone());
+        m.inverse_gap.push(i.clone());
+        m.asymmetry.push(a.clone());
+    }
+    m
+}
+
+/// $\omega^*_k$ with errors: the values by [`LoadMoments::rotation_rate`] in `f64`, each error
+/// the sum over the moments of the change a step of that moment's error makes (the map is a
+/// polynomial in the moments over $I_0 + B_0 = 2\pi$, linear at the first nonvanishing order),
+/// plus rounding. An estimate.
+pub fn rotation_rate_estimate(m: &LoadMoments<Estimate>) -> Result<Vec<Estimate>, ForcesError> {
+    let values = |m: &LoadMoments<Estimate>, bump: Option<(usize, usize)>| {
+        let pick = |which: usize, v: &[Estimate]| -> Vec<f64> {
+            v.iter()
+                .enumerate()
+                .map(|(k, e)| match bump {
+                    Some((w, j)) if w == which && j == k => e.value() + e.error(),
+                    _ => e.value(),
+                })
+                .collect()
+        };
+        LoadMoments {
+            form: pick(0, &m.form),
+            inverse_gap: pick(1, &m.inverse_gap),
+            asymmetry: pick(2, &m.asymmetry),
+        }
+        .rotation_rate()
+    };
+    let base = values(m, None)?;
+    let mut error: Vec<f64> = base.iter().map(|v| 4.0 * f64::EPSILON * v.abs()).collect();
+    for (which, series) in [&m.form, &m.inverse_gap, &m.asymmetry].into_iter().enumerate() {
+        for (j, e) in series.iter().enumerate() {
+            if e.error() > 0.0 {
+                let bumped = values(m, Some((which, j)))?;
+                for (err, (b, v)) in error.iter_mut().zip(bumped.iter().zip(&base)) {
+                    *err += (b - v).abs();
+                }
+            }
+        }
+    }
+    Ok(base
+        .into_iter()
+        .zip(error)
+        .map(|(v, e)| {
+            Estimate::estimate(
+                v,
+                e,
+                "ω*_k from the load moments (torque-free balance, one division per order); error: the change from each moment's error, plus rounding",
+            )
+        })
+        .collect())
+}
+
+/// The series `drag`, `axial_torque` and (with `--free-rotation`) `rotation_rate` of a kernel
+/// scene from its moments `m` ($\omega = 0$, orders $0..=K$): order 0 exact (the rigid cylinder,
+/// $D_0 = -2\pi$, $T_0 = -2\pi\omega$, $\omega^*_0 = 0$), the orders beyond with their errors.
+/// `softness` names the scene's expansion variable in the definitions (LaTeX).
+pub fn force_series(
+    m: &LoadMoments<Estimate>,
+    request: &ForcesRequest,
+    softness: &str,
+) -> Result<Vec<Series>, ForcesError> {
+    let rigid = rigid_over_pi();
+    let rot = &request.rotation;
+    // Which orders are exactly zero, decided from the inputs (the estimates' arithmetic adds
+    // rounding floors): an order whose three moments are exact zeros (a symmetric kernel's odd
+    // orders), every order ≥ 1 without entrainment (ω = −1: no pressure at all), and ω*_k while
+    // every moment of orders 1..=k vanishes.
+    let zero_moments = |k: usize| {
+        [&m.form[k], &m.inverse_gap[k], &m.asymmetry[k]]
+            .iter()
+            .all(|e| e.value() == 0.0 && e.error() == 0.0)
+    };
+    let no_entrainment = rot.entrainment().is_zero();
+    let load_zero = |k: usize| no_entrainment || zero_moments(k);
+    let rate_zero = |k: usize| (1..=k).all(zero_moments);
+    let first = |exact: PiMultiple, rest: Vec<Estimate>, zero: &dyn Fn(usize) -> bool| -> Vec<Quantity> {
+        std::iter::once(Quantity::Number(exact))
+            .chain(rest.into_iter().enumerate().skip(1).map(|(k, e)| {
+                if zero(k) {
+                    Quantity::Number(PiMultiple::rational(crate::exact::Rational::zero()))
+                } else {
+                    Quantity::Estimate(e)
+                }
+            }))
+            .collect()
+    };
+    // D_k and T_k combine the three moments: say so, with where the moments come from.
+    let from_moments = |v: Vec<Estimate>, what: &str| -> Vec<Estimate> {
+        v.into_iter()
+            .enumerate()
+            .map(|(k, e)| {
+                let source = m.form[k].method().to_string();
+                e.with_method(format!(
+                    "{what}_{k}(ω) from the moments F_{k}, I_{k}, A_{k} at ω = 0; F_{k} by {source}"
+                ))
+            })
+            .collect()
+    };
+    let omega = crate::export::number(rot.to_f64());
+    let upto = format!("\\sum_k D_k {softness}^k");
+    let mut out = vec![
+        Series::drag(
+            &format!("D = -\\int (p\\,h_b' + \\tau)\\,dx = {upto},\\ \\omega = {omega}\\ (\\text{{units }}\\mu V\\sqrt{{2R/h_0}}\\text{{ per length}})"),
+            first(
+                PiMultiple::new(rigid.drag(rot)[0].clone(), 1),
+                from_moments(m.drag(rot), "D"),
+                &load_zero,
+            ),
+        ),
+        Series::axial_torque(
+            &format!("T = \\int \\tau\\,dx = \\sum_k T_k {softness}^k,\\ \\omega = {omega}\\ (\\text{{units }}\\mu V R\\sqrt{{2R/h_0}}\\text{{ per length}})"),
+            first(
+                PiMultiple::new(rigid.axial_torque(rot)[0].clone(), 1),
+                from_moments(m.axial_torque(rot), "T"),
+                &load_zero,
+            ),
+        ),
+    ];
+    if request.free_rotation {
+        let rates = rotation_rate_estimate(m)?;
+        out.push(Series::rotation_rate(
+            &format!("\\omega^* = \\Omega R/V \\text{{ at }} T = 0 = \\sum_k \\omega^*_k {softness}^k"),
+            first(
+                PiMultiple::rational(crate::exact::Rational::zero()),
+                rates,
+                &rate_zero,
+            ),
+        ));
+    }
+    Ok(out)
+}
+
+/// Adds the `--forces` series to a material's report at `value` (see [`force_series`]).
+pub fn add_forces<M: Material>(
+    r: &mut Report,
+    value: f64,
+    request: &ForcesRequest,
+) -> Result<(), MaterialError> {
+    let m = M::at(value)?;
+    let moments = m.load_moments().ok_or(MaterialError::NoForces(M::SCENE))?;
+    r.series.extend(force_series(&moments, request, "\\eta")?);
+    r.notes.push(forces_note(&moments));
+    Ok(())
+}
+
+/// What the force series are and where their first order comes from.
+pub fn forces_note(m: &LoadMoments<Estimate>) -> String {
+    let k = m.orders();
+    format!(
+        "drag D and axial torque T (rolling sense positive) per unit length, in units μV√(2R/h₀) and μVR√(2R/h₀), from the moments F = ∫h_b′p dx, I = ∫dx/h, A = η∫K[p]′p dx of the non-spinning solution: T_k(ω) = (1+ω)^k[(1−ω)I_k − (1+ω)(F_k + A_k)/2], D_k(ω) = −(1+ω)^(k+1)F_k − T_k(ω); order 0 is the rigid cylinder's (D₀ = −2π, T₀ = −2πω), exact; order {k} by {}",
+        m.form.last().map_or("", |e| e.method())
+    )
 }

@@ -480,3 +480,21 @@ pub fn sweep(points: &[f64], alpha: f64, solid: f64) -> (Report, Plot) {
     };
     (r, plot)
 }
+
+/// Adds the `--forces` series to [`report`]: the moments at first order from the odd (causal)
+/// part of the symbol ([`PoroelasticLayer::first_order_loads`]), with the factor $1 - \alpha$.
+pub fn add_forces(
+    r: &mut Report,
+    gamma: f64,
+    alpha: f64,
+    solid: f64,
+    request: &crate::scene::material::ForcesRequest,
+) -> Result<(), crate::forces::ForcesError> {
+    use crate::scene::material::{force_series, forces_note, with_rigid};
+    let layer =
+        PoroelasticLayer::from_fractions(gamma, alpha, solid).expect("validated at the edge");
+    let m = with_rigid(&[layer.first_order_loads().order()]);
+    r.series.extend(force_series(&m, request, "\\eta")?);
+    r.notes.push(forces_note(&m));
+    Ok(())
+}

@@ -361,3 +361,21 @@ pub fn add_maximum(r: &mut Report, y: f64, m: &crate::study::slider_maximum::Sli
         ));
     }
 }
+
+/// Adds the `--forces` series to [`report`]: the half-space is symmetric, so $F_1 = I_1 = 0$
+/// and $A_k = 0$ (the identity), and drag and torque leave their rigid values at $\eta^2$, from
+/// the grid engine's $F_2$, $I_2$ ([`crate::numeric::slider::slider_loads2`]).
+pub fn add_forces(
+    r: &mut Report,
+    s: &SoftSlider,
+    request: &crate::scene::material::ForcesRequest,
+) -> Result<(), crate::forces::ForcesError> {
+    use crate::scene::material::{force_series, forces_note, with_rigid};
+    use crate::value::Estimate;
+    let zero = || Estimate::bound(0.0, 0.0, "exact: zero for a symmetric kernel");
+    let [f2, i2] = crate::numeric::slider::slider_loads2(s.y.ln());
+    let m = with_rigid(&[(zero(), zero(), zero()), (f2, i2, zero())]);
+    r.series.extend(force_series(&m, request, "\\eta")?);
+    r.notes.push(forces_note(&m));
+    Ok(())
+}

@@ -355,3 +355,103 @@ fn grid_moments_match_the_exact_engine_for_winkler_and_the_thin_incompressible_l
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The command line: `--forces [--omega W] [--free-rotation]`.
+
+/// D_k(ω), T_k(ω) and ω*_k at the first order from (F₁, I₁, A₁), by the formulas of the issue
+/// written out here (not through asym::forces).
+fn first_order_loads_at(moments: [f64; 3], omega: f64) -> (f64, f64, f64) {
+    let [f, i, a] = moments;
+    let b = 0.5 * (f + a);
+    let torque = (1.0 + omega) * ((1.0 - omega) * i - (1.0 + omega) * b);
+    let drag = -(1.0 + omega).powi(2) * f - torque;
+    (drag, torque, (i - b) / (2.0 * PI))
+}
+
+fn entry(json: &serde_json::Value, key: &str, order: usize) -> (f64, f64) {
+    let e = &json["series"][key]["entries"][order];
+    assert_eq!(e["order"], order, "{key}: {e}");
+    (e["value"].as_f64().unwrap(), e["error"].as_f64().unwrap())
+}
+
+fn agrees(what: &str, (value, error): (f64, f64), reference: f64) {
+    assert!(
+        (value - reference).abs() <= error + 1e-13 * reference.abs() && error <= 1e-12 * reference.abs().max(1e-300),
+        "{what}: {value} ± {error:e} against {reference}"
+    );
+}
+
+#[test]
+fn viscoelastic_and_poroelastic_forces_on_the_command_line() {
+    let cases: [(&[&str], [f64; 3]); 2] = [
+        (
+            &["derive", "viscoelastic", "--de", "0.5"],
+            x_space_moments(&viscoelastic_h1(0.5)),
+        ),
+        (
+            &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.5"],
+            x_space_moments(&poroelastic_h1(1.0, 0.5)),
+        ),
+    ];
+    for (scene, moments) in cases {
+        for omega in ["0", "0.3", "1", "-10", "10"] {
+            let args = [scene, &["--forces", "--omega", omega, "--free-rotation", "--format", "json"]].concat();
+            let j = crate::asym_json(&args);
+            let w: f64 = omega.parse().unwrap();
+            // Order 0: the rigid cylinder, exactly.
+            assert_eq!(j["series"]["drag"]["entries"][0]["exact"], "-2*pi", "{args:?}");
+            assert_eq!(entry(&j, "axial_torque", 0).0, -2.0 * PI * w, "{args:?}");
+            let (drag, torque, rate) = first_order_loads_at(moments, w);
+            agrees(&format!("D₁ {args:?}"), entry(&j, "drag", 1), drag);
+            agrees(&format!("T₁ {args:?}"), entry(&j, "axial_torque", 1), torque);
+            agrees(&format!("ω*₁ {args:?}"), entry(&j, "rotation_rate", 1), rate);
+            for key in ["drag", "axial_torque", "rotation_rate"] {
+                assert_eq!(j["series"][key]["entries"].as_array().unwrap().len(), 2, "{key}");
+            }
+        }
+        // No entrainment (ω = −1): no pressure, so every order beyond the rigid one is 0 exactly.
+        let j = crate::asym_json(&[scene, &["--forces", "--omega", "-1", "--format", "json"]].concat());
+        for key in ["drag", "axial_torque"] {
+            assert_eq!(j["series"][key]["entries"][1]["exact"], "0", "{key}");
+        }
+        assert_eq!(entry(&j, "axial_torque", 0).0, 2.0 * PI);
+        // Without --free-rotation there is no rotation_rate.
+        assert!(j["series"]["rotation_rate"].is_null());
+    }
+}
+
+#[test]
+fn soft_slider_forces_start_at_second_order() {
+    let j = crate::asym_json(&["derive", "soft-slider", "--y", "1000", "--forces", "--free-rotation", "--format", "json"]);
+    let [f2, i2] = slider_loads2(1000f64.ln());
+    for key in ["drag", "axial_torque", "rotation_rate"] {
+        let e = &j["series"][key]["entries"][1];
+        assert_eq!(e["exact"], "0", "{key}: order 1 vanishes for a symmetric kernel: {e}");
+    }
+    // At ω = 0: T₂ = I₂ − F₂/2, D₂ = −F₂ − T₂, ω*₂ = (I₂ − F₂/2)/(2π) (A₂ = 0).
+    let t2 = i2.value() - 0.5 * f2.value();
+    let err = i2.error() + 0.5 * f2.error();
+    for (key, want) in [("axial_torque", t2), ("drag", -f2.value() - t2), ("rotation_rate", t2 / (2.0 * PI))] {
+        let (v, e) = entry(&j, key, 2);
+        assert!((v - want).abs() <= 1e-13 * want.abs() && e <= 2.0 * err + 1e-13 * want.abs(), "{key}: {v} ± {e:e} against {want}");
+        assert!(e < 1e-11 * want.abs(), "{key}: {v} ± {e:e}");
+    }
+}
+
+#[test]
+fn forces_refuse_what_they_cannot_do_with_exit_2() {
+    for (args, says) in [
+        (&["derive", "viscoelastic", "--de", "1", "--forces", "--omega", "11"][..], "ω"),
+        (&["derive", "viscoelastic", "--de", "1", "--forces", "--omega", "fast"][..], "not a decimal"),
+        (&["derive", "poroelastic", "--gamma", "1", "--omega", "0.5"][..], "--forces"),
+        (&["derive", "viscoelastic", "--de", "1e-3..1e3", "--forces"][..], "single value"),
+        (&["derive", "incompressible", "--zeta", "1", "--forces"][..], "symmetric"),
+    ] {
+        let out = crate::asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}

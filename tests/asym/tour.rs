@@ -35,6 +35,9 @@ pub const TOUR: &[&[&str]] = &[
         "5",
     ],
     &["derive", "viscoelastic", "--de", "1"],
+    &["derive", "viscoelastic", "--de", "0.5", "--forces", "--omega", "0.3", "--free-rotation"],
+    &["derive", "poroelastic", "--gamma", "1", "--forces", "--free-rotation"],
+    &["derive", "soft-slider", "--forces", "--omega", "1"],
     &[
         "derive",
         "viscoelastic",
