@@ -84,7 +84,12 @@ pub struct ForcesArgs {
     pub forces: bool,
     /// The spin ω = ΩR/V, positive in the rolling sense (ω = 1: rolling without slip), read as
     /// an exact decimal (0.3 = 3/10); accepted in [−10, 10]. Needs --forces.
-    #[arg(long, value_name = "W", allow_hyphen_values = true, requires = "forces")]
+    #[arg(
+        long,
+        value_name = "W",
+        allow_hyphen_values = true,
+        requires = "forces"
+    )]
     pub omega: Option<String>,
     /// Also the torque-free spin ω*_k of a body free to rotate. Needs --forces.
     #[arg(long, requires = "forces")]

@@ -468,9 +468,10 @@ pub fn loads_on(
         .collect();
     // h_j (index j ≥ 1), g_j = t h_j.
     let h: Vec<Vec<f64>> = std::iter::once(Vec::new())
-        .chain((1..=order).map(|j| {
-            response.act_on_grid(grid, &series.pressure[j - 1], &series.slope[j - 1])
-        }))
+        .chain(
+            (1..=order)
+                .map(|j| response.act_on_grid(grid, &series.pressure[j - 1], &series.slope[j - 1])),
+        )
         .collect();
     let g: Vec<Vec<f64>> = h
         .iter()

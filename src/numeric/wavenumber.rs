@@ -213,8 +213,8 @@ impl OddBounds {
             .filter(|(_, c)| **c != 0.0)
             .map(|(j, c)| {
                 let j = j as u32;
-                let mut b = (self.peak * moment_tail(j, K_MAX))
-                    .min(self.slope * moment_tail(j + 1, K_MAX));
+                let mut b =
+                    (self.peak * moment_tail(j, K_MAX)).min(self.slope * moment_tail(j + 1, K_MAX));
                 if j >= 1 {
                     b = b.min(self.decay * moment_tail(j - 1, K_MAX));
                 }
@@ -304,15 +304,24 @@ mod tests {
         // κ = k (K = d/dx) and κ = 1/k (K[p₀] = t): the values from ∫tⁿ dx by hand.
         let pi = std::f64::consts::PI;
         let inf = f64::INFINITY;
-        let cases: [(&dyn Fn(f64) -> f64, OddBounds, [f64; 3]); 2] = [
+        type Case<'a> = (&'a dyn Fn(f64) -> f64, OddBounds, [f64; 3]);
+        let cases: [Case; 2] = [
             (
                 &|k| k,
-                OddBounds { peak: inf, slope: 1.0, decay: inf },
+                OddBounds {
+                    peak: inf,
+                    slope: 1.0,
+                    decay: inf,
+                },
                 [-9.0 / 8.0, -5.0 / 16.0, -3.0 / 4.0],
             ),
             (
                 &|k| 1.0 / k,
-                OddBounds { peak: inf, slope: inf, decay: 1.0 },
+                OddBounds {
+                    peak: inf,
+                    slope: inf,
+                    decay: 1.0,
+                },
                 [-3.0 / 4.0, -3.0 / 8.0, -1.0 / 4.0],
             ),
         ];

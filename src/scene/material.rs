@@ -429,7 +429,10 @@ pub fn rotation_rate_estimate(m: &LoadMoments<Estimate>) -> Result<Vec<Estimate>
     };
     let base = values(m, None)?;
     let mut error: Vec<f64> = base.iter().map(|v| 4.0 * f64::EPSILON * v.abs()).collect();
-    for (which, series) in [&m.form, &m.inverse_gap, &m.asymmetry].into_iter().enumerate() {
+    for (which, series) in [&m.form, &m.inverse_gap, &m.asymmetry]
+        .into_iter()
+        .enumerate()
+    {
         for (j, e) in series.iter().enumerate() {
             if e.error() > 0.0 {
                 let bumped = values(m, Some((which, j)))?;
@@ -475,17 +478,18 @@ pub fn force_series(
     let no_entrainment = rot.entrainment().is_zero();
     let load_zero = |k: usize| no_entrainment || zero_moments(k);
     let rate_zero = |k: usize| (1..=k).all(zero_moments);
-    let first = |exact: PiMultiple, rest: Vec<Estimate>, zero: &dyn Fn(usize) -> bool| -> Vec<Quantity> {
-        std::iter::once(Quantity::Number(exact))
-            .chain(rest.into_iter().enumerate().skip(1).map(|(k, e)| {
-                if zero(k) {
-                    Quantity::Number(PiMultiple::rational(crate::exact::Rational::zero()))
-                } else {
-                    Quantity::Estimate(e)
-                }
-            }))
-            .collect()
-    };
+    let first =
+        |exact: PiMultiple, rest: Vec<Estimate>, zero: &dyn Fn(usize) -> bool| -> Vec<Quantity> {
+            std::iter::once(Quantity::Number(exact))
+                .chain(rest.into_iter().enumerate().skip(1).map(|(k, e)| {
+                    if zero(k) {
+                        Quantity::Number(PiMultiple::rational(crate::exact::Rational::zero()))
+                    } else {
+                        Quantity::Estimate(e)
+                    }
+                }))
+                .collect()
+        };
     // D_k and T_k combine the three moments: say so, with where the moments come from.
     let from_moments = |v: Vec<Estimate>, what: &str| -> Vec<Estimate> {
         v.into_iter()
@@ -521,7 +525,9 @@ pub fn force_series(
     if request.free_rotation {
         let rates = rotation_rate_estimate(m)?;
         out.push(Series::rotation_rate(
-            &format!("\\omega^* = \\Omega R/V \\text{{ at }} T = 0 = \\sum_k \\omega^*_k {softness}^k"),
+            &format!(
+                "\\omega^* = \\Omega R/V \\text{{ at }} T = 0 = \\sum_k \\omega^*_k {softness}^k"
+            ),
             first(
                 PiMultiple::rational(crate::exact::Rational::zero()),
                 rates,

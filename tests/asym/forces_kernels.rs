@@ -31,9 +31,7 @@ fn dp0(x: f64) -> f64 {
 /// A₁ = ∫h₁′p₀ = −∫h₁p₀′, and F₁ = 2∫x p₁ = −∫x²p₁′ with p₁′ = C₁t³ − 6t³h₁ − 3t h₁p₀′ from the
 /// first-order Reynolds equation, C₁ by solvability ∫p₁′ = 0. In θ = arctan x, 48 panels.
 fn x_space_moments(h1: &dyn Fn(f64) -> f64) -> [f64; 3] {
-    let edges: Vec<f64> = (0..=48)
-        .map(|i| -PI / 2.0 + PI * i as f64 / 48.0)
-        .collect();
+    let edges: Vec<f64> = (0..=48).map(|i| -PI / 2.0 + PI * i as f64 / 48.0).collect();
     // The nodes once, with h₁ there: the memory integral is the costly part.
     let mut nodes = Vec::new();
     for w in edges.windows(2) {
@@ -50,9 +48,7 @@ fn x_space_moments(h1: &dyn Fn(f64) -> f64) -> [f64; 3] {
     let asymmetry = -int(&|x, h| h * dp0(x));
     let t3 = int(&|x, _| t(x).powi(3));
     let c1 = int(&|x, h| (6.0 * t(x).powi(3) + 3.0 * t(x) * dp0(x)) * h) / t3;
-    let dp1 = |x: f64, h: f64| {
-        c1 * t(x).powi(3) - 6.0 * t(x).powi(3) * h - 3.0 * t(x) * h * dp0(x)
-    };
+    let dp1 = |x: f64, h: f64| c1 * t(x).powi(3) - 6.0 * t(x).powi(3) * h - 3.0 * t(x) * h * dp0(x);
     let form = -int(&|x, h| x * x * dp1(x, h));
     [form, inverse_gap, asymmetry]
 }
@@ -129,7 +125,12 @@ fn poroelastic_load_moments_agree_with_the_x_space_memory_integral() {
         let wave = layer.first_order_loads();
         let x = x_space_moments(&poroelastic_h1(gamma, solid));
         for ((e, r), name) in loads(&wave).into_iter().zip(x).zip(NAMES) {
-            close(&format!("{name} at γ = {gamma}, 1 − α = {solid}"), e, r, 1e-13);
+            close(
+                &format!("{name} at γ = {gamma}, 1 − α = {solid}"),
+                e,
+                r,
+                1e-13,
+            );
         }
     }
 }
@@ -200,17 +201,29 @@ fn poroelastic_moments_at_the_ends_of_gamma() {
             .first_order_loads();
         for ((e, r), name) in loads(&l).into_iter().zip(a).zip(NAMES) {
             // The neglected order: c β³/(k(β² + k²)), relative O(β).
-            close(&format!("{name} at γ = {gamma:e}"), e, solid * c * beta * r, 4.0 * beta);
+            close(
+                &format!("{name} at γ = {gamma:e}"),
+                e,
+                solid * c * beta * r,
+                4.0 * beta,
+            );
         }
     }
     // γ → ∞: Im K̂ → c k/β, M₁ → (c/β) × the derivative kernel's (relative O(1/β²)).
     let d = derivative_limit();
     for gamma in [1e8, 1e200] {
         let beta = gamma * PI * PI / 4.0;
-        let l = PoroelasticLayer::new(gamma, 0.0).unwrap().first_order_loads();
+        let l = PoroelasticLayer::new(gamma, 0.0)
+            .unwrap()
+            .first_order_loads();
         for ((e, r), name) in loads(&l).into_iter().zip(d).zip(NAMES) {
             // The neglected order: c k³/(β(β² + k²)), relative O(1/β²).
-            close(&format!("{name} at γ = {gamma:e}"), e, c / beta * r, 20.0 / (beta * beta));
+            close(
+                &format!("{name} at γ = {gamma:e}"),
+                e,
+                c / beta * r,
+                20.0 / (beta * beta),
+            );
         }
     }
     // γ = 0: a Winkler layer of stiffness 1/(1 − 8/π²), symmetric: exactly zero.
@@ -231,18 +244,32 @@ use asym::numeric::slider::slider_loads2;
 fn grid_moments_of_the_rigid_and_symmetric_first_orders() {
     // Order 0 is the rigid cylinder's F₀ = 2π, I₀ = π; order 1 vanishes for a symmetric kernel
     // (computed, not assumed), and A_k for every k.
-    for kernel in [GridKernel::Winkler, GridKernel::HalfSpace { log_y: 1000f64.ln() }] {
+    for kernel in [
+        GridKernel::Winkler,
+        GridKernel::HalfSpace {
+            log_y: 1000f64.ln(),
+        },
+    ] {
         let (_, l) = grid_loads(&DegenerateContact::cylinder(), &kernel, 3, 1024);
         assert!((l.form[0] - 2.0 * PI).abs() < 1e-13, "{kernel:?}: {l:?}");
         assert!((l.inverse_gap[0] - PI).abs() < 1e-13, "{kernel:?}: {l:?}");
         for k in [1, 3] {
-            assert!(l.form[k].abs() < 1e-11 && l.inverse_gap[k].abs() < 1e-11, "{kernel:?}: {l:?}");
+            assert!(
+                l.form[k].abs() < 1e-11 && l.inverse_gap[k].abs() < 1e-11,
+                "{kernel:?}: {l:?}"
+            );
         }
         // The half-space's A₂ converges like N⁻³ (6e-8 at N = 1024; 9e-10 at 4096).
         for a in &l.asymmetry {
-            assert!(a.abs() < 1e-7 * (1.0 + l.form[2].abs()), "{kernel:?}: {l:?}");
+            assert!(
+                a.abs() < 1e-7 * (1.0 + l.form[2].abs()),
+                "{kernel:?}: {l:?}"
+            );
         }
-        assert!(l.form[2].abs() > 0.1 && l.inverse_gap[2].abs() > 0.1, "{l:?}");
+        assert!(
+            l.form[2].abs() > 0.1 && l.inverse_gap[2].abs() > 0.1,
+            "{l:?}"
+        );
     }
 }
 
@@ -311,16 +338,28 @@ fn exact_first_order_moments<R: ClassResponse>(r: &R) -> [f64; 3] {
 fn the_exact_engine_confirms_the_limit_kernels() {
     for (exact, x) in [
         (exact_first_order_moments(&Derivative), derivative_limit()),
-        (exact_first_order_moments(&Antiderivative), antiderivative_limit()),
+        (
+            exact_first_order_moments(&Antiderivative),
+            antiderivative_limit(),
+        ),
     ] {
         for ((e, v), name) in exact.into_iter().zip(x).zip(NAMES) {
-            assert!((e - v).abs() < 1e-13 * e.abs(), "{name}: exact {e} against x-space {v}");
+            assert!(
+                (e - v).abs() < 1e-13 * e.abs(),
+                "{name}: exact {e} against x-space {v}"
+            );
         }
     }
     // And so the wavenumber weights, through the viscoelastic layer's ends.
     let small = ViscoelasticLayer::at(1e-9).unwrap().first_order_loads();
-    for (e, x) in loads(&small).into_iter().zip(exact_first_order_moments(&Derivative)) {
-        assert!((e.value() / 1e-9 - x).abs() < 1e-12 * x.abs(), "{e:?} against {x}");
+    for (e, x) in loads(&small)
+        .into_iter()
+        .zip(exact_first_order_moments(&Derivative))
+    {
+        assert!(
+            (e.value() / 1e-9 - x).abs() < 1e-12 * x.abs(),
+            "{e:?} against {x}"
+        );
     }
 }
 
@@ -377,7 +416,8 @@ fn entry(json: &serde_json::Value, key: &str, order: usize) -> (f64, f64) {
 
 fn agrees(what: &str, (value, error): (f64, f64), reference: f64) {
     assert!(
-        (value - reference).abs() <= error + 1e-13 * reference.abs() && error <= 1e-12 * reference.abs().max(1e-300),
+        (value - reference).abs() <= error + 1e-13 * reference.abs()
+            && error <= 1e-12 * reference.abs().max(1e-300),
         "{what}: {value} ± {error:e} against {reference}"
     );
 }
@@ -396,22 +436,49 @@ fn viscoelastic_and_poroelastic_forces_on_the_command_line() {
     ];
     for (scene, moments) in cases {
         for omega in ["0", "0.3", "1", "-10", "10"] {
-            let args = [scene, &["--forces", "--omega", omega, "--free-rotation", "--format", "json"]].concat();
+            let args = [
+                scene,
+                &[
+                    "--forces",
+                    "--omega",
+                    omega,
+                    "--free-rotation",
+                    "--format",
+                    "json",
+                ],
+            ]
+            .concat();
             let j = crate::asym_json(&args);
             let w: f64 = omega.parse().unwrap();
             // Order 0: the rigid cylinder, exactly.
-            assert_eq!(j["series"]["drag"]["entries"][0]["exact"], "-2*pi", "{args:?}");
+            assert_eq!(
+                j["series"]["drag"]["entries"][0]["exact"], "-2*pi",
+                "{args:?}"
+            );
             assert_eq!(entry(&j, "axial_torque", 0).0, -2.0 * PI * w, "{args:?}");
             let (drag, torque, rate) = first_order_loads_at(moments, w);
             agrees(&format!("D₁ {args:?}"), entry(&j, "drag", 1), drag);
-            agrees(&format!("T₁ {args:?}"), entry(&j, "axial_torque", 1), torque);
-            agrees(&format!("ω*₁ {args:?}"), entry(&j, "rotation_rate", 1), rate);
+            agrees(
+                &format!("T₁ {args:?}"),
+                entry(&j, "axial_torque", 1),
+                torque,
+            );
+            agrees(
+                &format!("ω*₁ {args:?}"),
+                entry(&j, "rotation_rate", 1),
+                rate,
+            );
             for key in ["drag", "axial_torque", "rotation_rate"] {
-                assert_eq!(j["series"][key]["entries"].as_array().unwrap().len(), 2, "{key}");
+                assert_eq!(
+                    j["series"][key]["entries"].as_array().unwrap().len(),
+                    2,
+                    "{key}"
+                );
             }
         }
         // No entrainment (ω = −1): no pressure, so every order beyond the rigid one is 0 exactly.
-        let j = crate::asym_json(&[scene, &["--forces", "--omega", "-1", "--format", "json"]].concat());
+        let j =
+            crate::asym_json(&[scene, &["--forces", "--omega", "-1", "--format", "json"]].concat());
         for key in ["drag", "axial_torque"] {
             assert_eq!(j["series"][key]["entries"][1]["exact"], "0", "{key}");
         }
@@ -423,18 +490,37 @@ fn viscoelastic_and_poroelastic_forces_on_the_command_line() {
 
 #[test]
 fn soft_slider_forces_start_at_second_order() {
-    let j = crate::asym_json(&["derive", "soft-slider", "--y", "1000", "--forces", "--free-rotation", "--format", "json"]);
+    let j = crate::asym_json(&[
+        "derive",
+        "soft-slider",
+        "--y",
+        "1000",
+        "--forces",
+        "--free-rotation",
+        "--format",
+        "json",
+    ]);
     let [f2, i2] = slider_loads2(1000f64.ln());
     for key in ["drag", "axial_torque", "rotation_rate"] {
         let e = &j["series"][key]["entries"][1];
-        assert_eq!(e["exact"], "0", "{key}: order 1 vanishes for a symmetric kernel: {e}");
+        assert_eq!(
+            e["exact"], "0",
+            "{key}: order 1 vanishes for a symmetric kernel: {e}"
+        );
     }
     // At ω = 0: T₂ = I₂ − F₂/2, D₂ = −F₂ − T₂, ω*₂ = (I₂ − F₂/2)/(2π) (A₂ = 0).
     let t2 = i2.value() - 0.5 * f2.value();
     let err = i2.error() + 0.5 * f2.error();
-    for (key, want) in [("axial_torque", t2), ("drag", -f2.value() - t2), ("rotation_rate", t2 / (2.0 * PI))] {
+    for (key, want) in [
+        ("axial_torque", t2),
+        ("drag", -f2.value() - t2),
+        ("rotation_rate", t2 / (2.0 * PI)),
+    ] {
         let (v, e) = entry(&j, key, 2);
-        assert!((v - want).abs() <= 1e-13 * want.abs() && e <= 2.0 * err + 1e-13 * want.abs(), "{key}: {v} ± {e:e} against {want}");
+        assert!(
+            (v - want).abs() <= 1e-13 * want.abs() && e <= 2.0 * err + 1e-13 * want.abs(),
+            "{key}: {v} ± {e:e} against {want}"
+        );
         assert!(e < 1e-11 * want.abs(), "{key}: {v} ± {e:e}");
     }
 }
@@ -442,11 +528,42 @@ fn soft_slider_forces_start_at_second_order() {
 #[test]
 fn forces_refuse_what_they_cannot_do_with_exit_2() {
     for (args, says) in [
-        (&["derive", "viscoelastic", "--de", "1", "--forces", "--omega", "11"][..], "ω"),
-        (&["derive", "viscoelastic", "--de", "1", "--forces", "--omega", "fast"][..], "not a decimal"),
-        (&["derive", "poroelastic", "--gamma", "1", "--omega", "0.5"][..], "--forces"),
-        (&["derive", "viscoelastic", "--de", "1e-3..1e3", "--forces"][..], "single value"),
-        (&["derive", "incompressible", "--zeta", "1", "--forces"][..], "symmetric"),
+        (
+            &[
+                "derive",
+                "viscoelastic",
+                "--de",
+                "1",
+                "--forces",
+                "--omega",
+                "11",
+            ][..],
+            "ω",
+        ),
+        (
+            &[
+                "derive",
+                "viscoelastic",
+                "--de",
+                "1",
+                "--forces",
+                "--omega",
+                "fast",
+            ][..],
+            "not a decimal",
+        ),
+        (
+            &["derive", "poroelastic", "--gamma", "1", "--omega", "0.5"][..],
+            "--forces",
+        ),
+        (
+            &["derive", "viscoelastic", "--de", "1e-3..1e3", "--forces"][..],
+            "single value",
+        ),
+        (
+            &["derive", "incompressible", "--zeta", "1", "--forces"][..],
+            "symmetric",
+        ),
     ] {
         let out = crate::asym(args);
         let err = String::from_utf8_lossy(&out.stderr);
