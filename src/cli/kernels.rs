@@ -123,16 +123,6 @@ impl ForcesArgs {
     }
 }
 
-/// `--forces` with a range: refused (exit 2) until the sweeps carry the load columns.
-pub(super) fn single_only(what: &str, forces: &ForcesArgs, s: Sweep) -> Result<(), CliError> {
-    if forces.forces && matches!(s, Sweep::Range { .. }) {
-        return Err(CliError::BadInput(format!(
-            "--forces takes a single value of {what}, not a range: give {what} V"
-        )));
-    }
-    Ok(())
-}
-
 #[derive(Args, Debug)]
 pub struct SoftSliderArgs {
     #[arg(long = "y", value_name = "Y", default_value = "1000", value_parser = Y.value_parser(), allow_hyphen_values = true,
@@ -254,11 +244,20 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
 
 pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {
     use asym::scene::poroelastic::{report, sweep};
-    single_only("--gamma", &a.forces, a.gamma)?;
     let forces = a.forces.request()?;
     let (report, plot) = match (a.gamma, points("--gamma", a.gamma, &a.sweep)?) {
         (_, Some(p)) => {
-            let (r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
+            let (mut r, plot) = sweep(&p, a.alpha.alpha, a.alpha.solid);
+            if let Some(f) = &forces {
+                asym::scene::poroelastic::add_sweep_forces(
+                    &mut r,
+                    &p,
+                    a.alpha.alpha,
+                    a.alpha.solid,
+                    f,
+                )
+                .map_err(|e| CliError::Failed(e.into()))?;
+            }
             (r, Some(plot))
         }
         (Sweep::Single(g), None) => {

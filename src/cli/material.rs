@@ -2,7 +2,7 @@
 //! registered kernel material, built from its [`Material`] declaration (name, parameter,
 //! domain), so that a new material needs one line in [`MATERIALS`].
 
-use super::kernels::{emit_sweep, points, single_only, ForcesArgs, SweepArgs};
+use super::kernels::{emit_sweep, points, ForcesArgs, SweepArgs};
 use super::range::{Flag, Sweep};
 use super::{CliError, OutputArgs};
 use asym::export::plot::Plot;
@@ -25,7 +25,11 @@ trait Registered: Sync {
         value: f64,
         forces: Option<&asym::scene::material::ForcesRequest>,
     ) -> Result<Report, MaterialError>;
-    fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError>;
+    fn sweep(
+        &self,
+        points: &[f64],
+        forces: Option<&asym::scene::material::ForcesRequest>,
+    ) -> Result<(Report, Plot), MaterialError>;
 }
 
 struct Entry<M>(PhantomData<fn() -> M>);
@@ -51,8 +55,16 @@ impl<M: Material> Registered for Entry<M> {
         }
         Ok(r)
     }
-    fn sweep(&self, points: &[f64]) -> Result<(Report, Plot), MaterialError> {
-        asym::scene::material::sweep::<M>(points)
+    fn sweep(
+        &self,
+        points: &[f64],
+        forces: Option<&asym::scene::material::ForcesRequest>,
+    ) -> Result<(Report, Plot), MaterialError> {
+        let (mut r, plot) = asym::scene::material::sweep::<M>(points)?;
+        if let Some(f) = forces {
+            asym::scene::material::add_sweep_forces::<M>(&mut r, points, f)?;
+        }
+        Ok((r, plot))
     }
 }
 
@@ -140,11 +152,10 @@ impl Subcommand for MaterialArgs {
 pub fn run(a: MaterialArgs) -> Result<(), CliError> {
     let flag = a.material.parameter().flag;
     let refused = |e: MaterialError| CliError::BadInput(e.to_string());
-    single_only(flag, &a.forces, a.value)?;
     let forces = a.forces.request()?;
     let (report, plot) = match (a.value, points(flag, a.value, &a.sweep)?) {
         (_, Some(p)) => {
-            let (r, plot) = a.material.sweep(&p).map_err(refused)?;
+            let (r, plot) = a.material.sweep(&p, forces.as_ref()).map_err(refused)?;
             (r, Some(plot))
         }
         (Sweep::Single(v), None) => (

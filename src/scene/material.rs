@@ -559,3 +559,82 @@ pub fn forces_note(m: &LoadMoments<Estimate>) -> String {
         m.form.last().map_or("", |e| e.method())
     )
 }
+
+/// The `--forces` table of a sweep: at each point the first nonvanishing order $K$ of the drag,
+/// the axial torque and (with `--free-rotation`) $\omega^*$, with errors. `parameter` is the
+/// swept parameter's column, `moments` the moments at each point (orders $0..=K$).
+pub fn force_table(
+    parameter: Column,
+    points: &[f64],
+    moments: &[LoadMoments<Estimate>],
+    request: &ForcesRequest,
+) -> Result<Table, ForcesError> {
+    let k = moments.first().map_or(0, |m| m.orders());
+    let rot = &request.rotation;
+    let mut columns = vec![
+        parameter,
+        Column::new("drag", format!("D_{k}"), format!("D_{k}")),
+        Column::new("axial_torque", format!("T_{k}"), format!("T_{k}")),
+    ];
+    if request.free_rotation {
+        columns.push(Column::new(
+            "rotation_rate",
+            format!("ω*_{k}"),
+            format!("\\omega^*_{k}"),
+        ));
+    }
+    let mut rows = Vec::with_capacity(points.len());
+    for (&v, m) in points.iter().zip(moments) {
+        let from = |e: &Estimate, what: &str| {
+            Cell::Estimate(e.clone().with_method(format!(
+                "{what}_{k}(ω) from the moments F_{k}, I_{k}, A_{k} at ω = 0; F_{k} by {}",
+                m.form[k].method()
+            )))
+        };
+        let mut row = vec![
+            Cell::Value(v),
+            from(&m.drag(rot)[k], "D"),
+            from(&m.axial_torque(rot)[k], "T"),
+        ];
+        if request.free_rotation {
+            row.push(Cell::Estimate(rotation_rate_estimate(m)?[k].clone()));
+        }
+        rows.push(row);
+    }
+    Ok(Table {
+        key: "forces",
+        title: format!(
+            "Drag and axial torque at order η^{k}, ω = {} (per unit length, units μV√(2R/h₀) and μVR√(2R/h₀))",
+            crate::export::number(rot.to_f64())
+        ),
+        columns,
+        rows,
+    })
+}
+
+/// Adds the `--forces` table to a material's sweep over `points` (see [`force_table`]).
+pub fn add_sweep_forces<M: Material>(
+    r: &mut Report,
+    points: &[f64],
+    request: &ForcesRequest,
+) -> Result<(), MaterialError> {
+    let p = M::PARAMETER;
+    let moments = points
+        .iter()
+        .map(|&v| {
+            M::at(v)?
+                .load_moments()
+                .ok_or(MaterialError::NoForces(M::SCENE))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    r.tables.push(force_table(
+        Column::new(p.key, p.symbol(), p.latex),
+        points,
+        &moments,
+        request,
+    )?);
+    if let Some(m) = moments.first() {
+        r.notes.push(forces_note(m));
+    }
+    Ok(())
+}

@@ -498,3 +498,32 @@ pub fn add_forces(
     r.notes.push(forces_note(&m));
     Ok(())
 }
+
+/// Adds the `--forces` table to [`sweep`] over `points` of γ.
+pub fn add_sweep_forces(
+    r: &mut Report,
+    points: &[f64],
+    alpha: f64,
+    solid: f64,
+    request: &crate::scene::material::ForcesRequest,
+) -> Result<(), crate::forces::ForcesError> {
+    use crate::scene::material::{force_table, forces_note, with_rigid};
+    let moments: Vec<_> = points
+        .iter()
+        .map(|&g| {
+            let layer =
+                PoroelasticLayer::from_fractions(g, alpha, solid).expect("validated at the edge");
+            with_rigid(&[layer.first_order_loads().order()])
+        })
+        .collect();
+    r.tables.push(force_table(
+        Column::new("gamma", "γ", "\\gamma"),
+        points,
+        &moments,
+        request,
+    )?);
+    if let Some(m) = moments.first() {
+        r.notes.push(forces_note(m));
+    }
+    Ok(())
+}

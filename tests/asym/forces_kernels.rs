@@ -557,10 +557,6 @@ fn forces_refuse_what_they_cannot_do_with_exit_2() {
             "--forces",
         ),
         (
-            &["derive", "viscoelastic", "--de", "1e-3..1e3", "--forces"][..],
-            "single value",
-        ),
-        (
             &["derive", "incompressible", "--zeta", "1", "--forces"][..],
             "symmetric",
         ),
@@ -570,5 +566,53 @@ fn forces_refuse_what_they_cannot_do_with_exit_2() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_sweep_carries_the_force_columns_of_its_points() {
+    // Each row equals the single-value run at that point, and the ends reach the extremes of De.
+    let j = crate::asym_json(&[
+        "derive",
+        "viscoelastic",
+        "--de",
+        "1e-100..1e100",
+        "--points",
+        "3",
+        "--forces",
+        "--omega",
+        "0.5",
+        "--free-rotation",
+        "--format",
+        "json",
+    ]);
+    let rows = j["tables"]["forces"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for row in rows {
+        let de = row["de"].as_f64().unwrap();
+        let one = crate::asym_json(&[
+            "derive",
+            "viscoelastic",
+            "--de",
+            &format!("{de:e}"),
+            "--forces",
+            "--omega",
+            "0.5",
+            "--free-rotation",
+            "--format",
+            "json",
+        ]);
+        for key in ["drag", "axial_torque", "rotation_rate"] {
+            let (v, e) = entry(&one, key, 1);
+            assert_eq!(
+                row[key]["value"].as_f64().unwrap(),
+                v,
+                "{key} at De = {de:e}"
+            );
+            assert!(
+                v != 0.0 && v.is_finite() && e <= 1e-12 * v.abs(),
+                "{key} at De = {de:e}: {v} ± {e:e}"
+            );
+        }
     }
 }
