@@ -160,6 +160,36 @@ impl ViscoelasticLayer {
     }
 }
 
+impl ViscoelasticLayer {
+    /// The odd part of the symbol, $\kappa(k) = k\,\mathrm{De}/(1 + k^2\mathrm{De}^2)$, as
+    /// $1/(u + 1/u)$, $u = k\,\mathrm{De}$: no overflow of $u^2$ at $\mathrm{De} = 10^{150}$.
+    pub fn odd_symbol(&self, k: f64) -> f64 {
+        let u = k * self.de;
+        1.0 / (u + 1.0 / u)
+    }
+
+    /// $F_1$, $I_1$, $A_1$ (drag and torque at first order, [`crate::forces`]) from the odd part
+    /// of the symbol, the layer's delay behind the pressure ([`crate::numeric::wavenumber`]).
+    /// $\kappa \le 1/2$, $\le k\,\mathrm{De}$, $\le 1/(k\,\mathrm{De})$ keep the tail bound
+    /// relative at both ends of the range. Exactly 0 at $\mathrm{De} = 0$ (Winkler, symmetric).
+    pub fn first_order_loads(&self) -> crate::numeric::wavenumber::FirstOrderLoads {
+        use crate::numeric::wavenumber::{first_order_loads, OddBounds};
+        first_order_loads(
+            &|k| self.odd_symbol(k),
+            &crate::response::Response::scales(self),
+            OddBounds {
+                peak: 0.5,
+                slope: self.de,
+                decay: 1.0 / self.de,
+            },
+            &format!(
+                "Kelvin–Voigt layer De = {}, Im K̂ = k De/(1 + k²De²)",
+                crate::export::number(self.de)
+            ),
+        )
+    }
+}
+
 fn three_pi_over_eight() -> f64 {
     PiMultiple::new(Rational::ratio(3, 8), 1).to_f64()
 }
@@ -484,6 +514,12 @@ impl Material for ViscoelasticLayer {
             convergent: true,
             note: "from the closed form L₁ = (π/2)[a²/4 − a⁴/2 + a⁵ f(2a)], a = 1/De, f(z) = Ci(z) sin z − (Si(z) − π/2) cos z; converges for every De > 0. The odd powers De⁻⁵, De⁻⁷, … and the logarithm γ + ln(2/De) (from De⁻⁶ on) are the non-analytic part, from the pole of the symbol at k = i/De; the general bracket is π²A_m De^(−5−2m) + π(B_m λ + C_m) De^(−6−2m), A_m = (−4)^m/(4(2m)!), B_m = (−4)^m/(2m+1)!, C_m = −4^m g_m, g = Cin·sin + Si·cos = Σ g_m z^(2m+1)".into(),
         }
+    }
+
+    fn load_moments(&self) -> Option<crate::forces::LoadMoments<Estimate>> {
+        Some(crate::scene::material::with_rigid(&[self
+            .first_order_loads()
+            .order()]))
     }
 
     fn notes(&self) -> Vec<String> {

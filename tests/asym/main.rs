@@ -9,6 +9,7 @@ mod extremes_kernels;
 mod extremes_solver;
 mod forces;
 mod forces_nonlinear;
+mod forces_kernels;
 mod gap_function;
 mod grid_series;
 mod independent;
