@@ -7,6 +7,7 @@ mod exact;
 mod extremes_journal;
 mod extremes_kernels;
 mod extremes_solver;
+mod forces_journal;
 mod gap_function;
 mod grid_series;
 mod independent;

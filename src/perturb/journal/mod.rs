@@ -40,7 +40,7 @@ pub mod trig;
 
 pub use eccentricity::{ClassError, EccentricityFunction};
 pub use series::SmallEccentricitySeries;
-pub use sommerfeld::{HigherOrders, RationalPoint, TFunction, SOMMERFELD_T};
+pub use sommerfeld::{HigherOrders, RationalPoint, TFunction, TorqueOrders, SOMMERFELD_T};
 pub use surd::{Quadratic, SurdSum};
 pub use trig::TrigPoly;
 
@@ -132,6 +132,33 @@ impl JournalBearing {
     /// The Sommerfeld force $F_{z,0}(\varepsilon)$.
     pub fn sommerfeld_force(&self) -> &EccentricityFunction {
         &self.force_z[0]
+    }
+}
+
+/// The rigid friction torques, exactly: on the journal
+/// $M_0 = \int_0^{2\pi}(1/h_0 - h_0p_0'/2)\,d\theta = 4I_1 - \tfrac12C_0I_2$ and on the outer
+/// cylinder $M_{o,0} = \int_0^{2\pi}(1/h_0 + h_0p_0'/2)\,d\theta = \tfrac12C_0I_2 - 2I_1$
+/// (with $h_0p_0' = C_0/h_0^2 - 6/h_0$), in units of $\mu\omega R^3/h_0$ per unit length.
+/// Their difference is the pressure couple $-\int h_0p_0'\,d\theta = \varepsilon F_{t,0}$.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RigidTorque {
+    /// $M_0(\varepsilon)$ (Petrov at $\varepsilon = 0$: $2\pi$).
+    pub journal: EccentricityFunction,
+    /// $M_{o,0}(\varepsilon)$.
+    pub outer: EccentricityFunction,
+}
+
+impl JournalBearing {
+    /// The rigid torques of [`RigidTorque`] from the closed forms of $C_0$ and $I_m$.
+    pub fn rigid_torque(&self) -> Result<RigidTorque, ClassError> {
+        let half_c0_i2 = self.load_constant[0]
+            .mul(&gap_integral(2))
+            .scale(&Rational::ratio(1, 2));
+        let i1 = gap_integral(1);
+        Ok(RigidTorque {
+            journal: i1.scale(&Rational::from(4)).sub(&half_c0_i2)?,
+            outer: half_c0_i2.sub(&i1.scale(&Rational::from(2)))?,
+        })
     }
 }
 

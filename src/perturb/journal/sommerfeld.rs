@@ -30,6 +30,12 @@ pub struct RationalPoint {
     pub force_x: Vec<Rational>,
     /// $F_{z,k}/\pi$ (across it).
     pub force_z: Vec<Rational>,
+    /// $M_k/\pi$: the friction torque on the journal, $M = \int_0^{2\pi}(1/h - hp'/2)\,d\theta$
+    /// (against its rotation; units $\mu\omega R^3/h_0$ per unit length).
+    pub torque: Vec<Rational>,
+    /// $M_{o,k}/\pi$: the torque on the outer cylinder about its own axis, in the journal's
+    /// sense of rotation, $M_o = \int_0^{2\pi}(1/h + hp'/2)\,d\theta$.
+    pub outer_torque: Vec<Rational>,
 }
 
 /// The numbers the recursion runs on: rationals at one $t$, or [`Shape`]s of functions of $t$.
@@ -104,6 +110,9 @@ struct Orders<C> {
     load: Vec<C>,
     force_x: Vec<C>,
     force_z: Vec<C>,
+    /// $M_k/\pi$ and $M_{o,k}/\pi$ (see [`RationalPoint`]).
+    torque: Vec<C>,
+    outer_torque: Vec<C>,
     /// $\frac1{2\pi}\int w_3\,d\psi$ as computed and by its closed form
     /// $(t^4+4t^2+1)/((1+t^2)^2s^5)$ (the recursion divides by the latter).
     mean_w3: (C, C),
@@ -159,6 +168,9 @@ fn recursion<C: Arithmetic>(sub: &Substitution<C>, orders: usize) -> Option<Orde
     let mut gamma3: Vec<TrigPoly<C>> = Vec::new();
     let mut p: Vec<TrigPoly<C>> = Vec::new();
     let (mut load, mut fx, mut fz) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut torque, mut outer_torque) = (Vec::new(), Vec::new());
+    // (1/2π)∫ D γ²_k dψ, for ∫ dθ/h² = (1/s³)∫ D γ² dψ.
+    let mut mean_d_gamma2: Vec<C> = Vec::new();
     let two_over_s = s.recip()?.times(&Rational::from(2));
     for k in 0..=orders {
         if k > 0 {
@@ -188,11 +200,34 @@ fn recursion<C: Arithmetic>(sub: &Substitution<C>, orders: usize) -> Option<Orde
         );
         load.push(c);
         p.push(pk);
+        // With hp' = C/h² − 6/h: 1/h − hp'/2 = 4/h − C/(2h²) and 1/h + hp'/2 = C/(2h²) − 2/h,
+        // where ∫dθ/h = (1/s)∫γ dψ and ∫dθ/h² = (1/s³)∫Dγ² dψ: over π,
+        // (2/s)·(4γ̄_k − Σᵢ Cᵢ·mean(Dγ²)_{k−i}/(2s²)) and (2/s)·(Σᵢ Cᵢ·mean(Dγ²)_{k−i}/(2s²) − 2γ̄_k).
+        mean_d_gamma2.push(d.mul(&gamma2[k]).mean());
+        let mut second = C::zero();
+        for (i, c) in load.iter().enumerate() {
+            second.add_assign(&c.mul(&mean_d_gamma2[k - i]));
+        }
+        let second = second.mul(&s2.recip()?).times(&Rational::ratio(1, 2));
+        let first = gamma[k].mean();
+        torque.push(
+            first
+                .times(&Rational::from(4))
+                .add(&second.times(&minus_one))
+                .mul(&two_over_s),
+        );
+        outer_torque.push(
+            second
+                .add(&first.times(&Rational::from(-2)))
+                .mul(&two_over_s),
+        );
     }
     Some(Orders {
         load,
         force_x: fx,
         force_z: fz,
+        torque,
+        outer_torque,
         mean_w3: (w3.mean(), closed_mean_w3),
     })
 }
@@ -219,6 +254,8 @@ impl RationalPoint {
                 load: o.load,
                 force_x: o.force_x,
                 force_z: o.force_z,
+                torque: o.torque,
+                outer_torque: o.outer_torque,
             },
             identity,
         )
@@ -604,6 +641,71 @@ impl HigherOrders {
             load2,
             force_r3,
             degree_bounds: [d_t2, d_c2, d_r3],
+            confirmed_at: CONFIRM,
+        })
+    }
+}
+
+/// The friction torques beyond the rigid order in closed form: $M_2$ on the journal and
+/// $M_{o,2}$ on the outer cylinder, rational functions of $t$ derived as [`HigherOrders`] are
+/// (exact values at rational $t$, a proved degree bound). $M_1 = M_3 = 0$ by the symmetry
+/// $(\eta, p(\theta)) \mapsto (-\eta, -p(-\theta))$, which leaves every $\int f(h)\,d\theta$
+/// unchanged; the recursion confirms both zeros at every node (checked in the tests).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TorqueOrders {
+    /// $M_2$, the second-order friction torque on the journal.
+    pub torque2: TFunction,
+    /// $M_{o,2}$, on the outer cylinder (about its own axis, in the journal's sense of rotation).
+    pub outer_torque2: TFunction,
+    /// The proved bounds on the degrees of the cleared numerators of $M_2$, $M_{o,2}$.
+    pub degree_bounds: [usize; 2],
+    /// Further exact values each closed form reproduces.
+    pub confirmed_at: usize,
+}
+
+impl TorqueOrders {
+    /// Order 2 is the first soft correction; the recursion is run to that order only (at
+    /// about half the cost of the three-order solves of [`HigherOrders`]). `None` as for
+    /// [`HigherOrders::derive`].
+    pub fn derive() -> Option<Self> {
+        const ORDER: usize = 2;
+        let shapes = recursion(&Substitution::<Shape>::shapes(), ORDER)?;
+        let identity_bound = shapes
+            .mean_w3
+            .0
+            .add(&shapes.mean_w3.1.times(&Rational::from(-1)))
+            .cleared()
+            .map_or(0, |(_, d)| d);
+        let identity_ok = std::cell::Cell::new(true);
+        let cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>> =
+            Default::default();
+        let at = |t: &Rational| -> RationalPoint {
+            cache
+                .borrow_mut()
+                .entry(t.clone())
+                .or_insert_with(|| {
+                    let (p, ok) = RationalPoint::derive_checked(t, ORDER);
+                    identity_ok.set(identity_ok.get() && ok);
+                    p
+                })
+                .clone()
+        };
+        let (torque2, d_m) =
+            TFunction::reconstruct(&|t| at(t).torque[2].clone(), 1, &shapes.torque[2], CONFIRM)?;
+        let (outer_torque2, d_o) = TFunction::reconstruct(
+            &|t| at(t).outer_torque[2].clone(),
+            1,
+            &shapes.outer_torque[2],
+            CONFIRM,
+        )?;
+        let solved = cache.borrow().len();
+        if !identity_ok.get() || solved <= identity_bound {
+            return None;
+        }
+        Some(TorqueOrders {
+            torque2,
+            outer_torque2,
+            degree_bounds: [d_m, d_o],
             confirmed_at: CONFIRM,
         })
     }
