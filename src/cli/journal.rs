@@ -3,7 +3,7 @@
 use super::range::{Flag, Spacing, Sweep, POINTS_FLAG};
 use super::{output, CliError, OutputArgs};
 use asym::perturb::journal::JournalBearing;
-use asym::scene::journal::{open_gap, report, sweep_report, JournalError};
+use asym::scene::journal::{open_gap, report_with, sweep_report_with, JournalError};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -28,6 +28,17 @@ pub struct JournalArgs {
     /// starting at εx ≥ 0.5 is drawn against 1 − εx on logarithmic axes.
     #[arg(long, value_name = "FILE.svg", value_parser = output::parse_plot_path)]
     pub plot: Option<PathBuf>,
+    /// Also the friction torque on the journal (series `axial_torque`, against its rotation)
+    /// and on the outer cylinder (`outer_torque`), exact in ε; in a sweep, as columns (and
+    /// the plot draws them).
+    #[arg(long)]
+    pub forces: bool,
+    /// Not for the journal: its rotation is the driving speed (refused, with the reason).
+    #[arg(long, value_name = "W", allow_hyphen_values = true)]
+    pub omega: Option<String>,
+    /// Not for the journal: it is driven at ω, not free to turn (refused, with the reason).
+    #[arg(long = "free-rotation")]
+    pub free_rotation: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -41,6 +52,17 @@ fn failed(e: JournalError) -> CliError {
 
 /// Runs `asym derive journal`.
 pub fn run(a: JournalArgs) -> Result<(), CliError> {
+    // Refused before any work: the journal's ω is not a parameter of the scaled problem.
+    if let Some(w) = &a.omega {
+        return Err(CliError::BadInput(format!(
+            "--omega {w}: not meaningful for the journal bearing: its rotation ω is the driving speed, already the scale of every result (pressure μωR²/h₀², torque μωR³/h₀ per unit length, η ∝ ω), so there is no separate rotation to set; drop --omega (use --forces for the friction torque)"
+        )));
+    }
+    if a.free_rotation {
+        return Err(CliError::BadInput(
+            "--free-rotation: not meaningful for the journal bearing: the journal is driven at ω against the friction torque M₀ > 0 (there is no torque-free rotation to find); drop --free-rotation (use --forces for the torque)".into(),
+        ));
+    }
     let top = match a.eps_x {
         Sweep::Single(v) => v,
         Sweep::Range { to, .. } => to,
@@ -65,7 +87,7 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
                     asym::export::number(v)
                 )));
             }
-            let r = report(v, a.eps_z).map_err(failed)?;
+            let r = report_with(v, a.eps_z, a.forces).map_err(failed)?;
             output::emit(&r.render(a.output.format), a.output.output.as_deref())
         }
         Sweep::Range { from, to } => {
@@ -75,7 +97,7 @@ pub fn run(a: JournalArgs) -> Result<(), CliError> {
                 Spacing::Linear
             };
             let points = a.eps_x.points(a.points.unwrap_or(DEFAULT_POINTS), spacing);
-            let (r, plot) = sweep_report(&points, a.eps_z).map_err(failed)?;
+            let (r, plot) = sweep_report_with(&points, a.eps_z, a.forces).map_err(failed)?;
             output::emit_with_plot(
                 &r.render(a.output.format),
                 a.output.output.as_deref(),

@@ -82,6 +82,14 @@ pub struct JournalNumeric {
     pub load: Vec<Estimate>,
     pub force_x: Vec<Estimate>,
     pub force_z: Vec<Estimate>,
+    /// The friction torque on the journal by order, $M_k$ (against its rotation), read off the
+    /// shear stress $1/h - hp'/2$ on the grid: $h$ and $p'$ as computed, expanded in $\eta$.
+    /// Its change under doubling enters its estimate but not the stopping rule (which is the
+    /// forces', so that the forces are as before).
+    pub torque: Vec<Estimate>,
+    /// The torque on the outer cylinder about its own axis, in the journal's sense, from
+    /// $1/h + hp'/2$.
+    pub outer_torque: Vec<Estimate>,
     /// Nodes of the reported (finer) grid.
     pub nodes: usize,
 }
@@ -118,6 +126,10 @@ struct OrderValues {
     /// $C_0h_0^{-3}$ and $6h_0^{-2}$ are of size $(1-\varepsilon)^{-3}$ at the peak while $p_0'$ is
     /// far smaller): the size of what the FFT rounds.
     cancel: f64,
+    torque: f64,
+    outer_torque: f64,
+    /// $\int(|1/h|_k + |hp'|_k/2)\,d\theta$: the size of the torque integrands.
+    torque_scale: f64,
 }
 
 fn mean(f: &[f64]) -> f64 {
@@ -138,6 +150,8 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
     let mut g3s: Vec<Vec<f64>> = Vec::new();
     let mut loads: Vec<f64> = Vec::new();
     let mut ps: Vec<Vec<f64>> = Vec::new();
+    let mut dps: Vec<Vec<f64>> = Vec::new();
+    let h0: Vec<f64> = g0.iter().map(|g| 1.0 / g).collect();
     let mut out = Vec::new();
     for k in 0..=orders {
         if k > 0 {
@@ -183,6 +197,22 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
         let fx = -w * (0..n).map(|j| p[j] * theta[j].cos()).sum::<f64>();
         let fz = -w * (0..n).map(|j| p[j] * theta[j].sin()).sum::<f64>();
         let scale = w * p.iter().map(|x| x.abs()).sum::<f64>();
+        // (hp')_k = h₀p_k' + Σ_{i=1..k} p_{i−1}p_{k−i}' with h = h₀ + ηp; the shear stress on
+        // the journal is 1/h − hp'/2, on the outer cylinder (journal's sense) 1/h + hp'/2.
+        let hdp: Vec<f64> = (0..n)
+            .map(|j| {
+                h0[j] * dp[j]
+                    + (1..=k)
+                        .map(|i| ps[i - 1][j] * dps[k - i][j])
+                        .sum::<f64>()
+            })
+            .collect();
+        let torque = w * (0..n).map(|j| gs[k][j] - 0.5 * hdp[j]).sum::<f64>();
+        let outer_torque = w * (0..n).map(|j| gs[k][j] + 0.5 * hdp[j]).sum::<f64>();
+        let torque_scale = w * (0..n)
+            .map(|j| gs[k][j].abs() + 0.5 * hdp[j].abs())
+            .sum::<f64>();
+        dps.push(dp);
         out.push(OrderValues {
             load: c,
             load_scale,
@@ -190,6 +220,9 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
             fz,
             scale,
             cancel,
+            torque,
+            outer_torque,
+            torque_scale,
         });
         loads.push(c);
         ps.push(p);
@@ -232,6 +265,12 @@ pub fn solve(
             }
         }
         let worst = relative.iter().copied().fold(0.0, f64::max);
+        // The torques' changes, after the forces' (indices 3(K+1)..): in the estimates only.
+        let forces_len = changes.len();
+        for (a, b) in coarse.iter().zip(&fine) {
+            changes.push((a.torque - b.torque).abs());
+            changes.push((a.outer_torque - b.outer_torque).abs());
+        }
         // Converged to tolerance; or, near contact at high order, settled on the rounding
         // plateau: resolved (changes already small) and no longer falling geometrically.
         // On the plateau the estimate is twice the larger of the last two changes.
@@ -286,6 +325,18 @@ pub fn solve(
                     .iter()
                     .enumerate()
                     .map(|(k, b)| est(b.fz, 3 * k + 2, b.scale, b.cancel))
+                    .collect(),
+                torque: fine
+                    .iter()
+                    .enumerate()
+                    .map(|(k, b)| est(b.torque, forces_len + 2 * k, b.torque_scale, b.torque_scale))
+                    .collect(),
+                outer_torque: fine
+                    .iter()
+                    .enumerate()
+                    .map(|(k, b)| {
+                        est(b.outer_torque, forces_len + 2 * k + 1, b.torque_scale, b.torque_scale)
+                    })
                     .collect(),
                 nodes: 2 * n,
             });

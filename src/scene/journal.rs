@@ -12,8 +12,8 @@ use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
-    ClassError, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
-    SurdSum, TFunction, SOMMERFELD_T,
+    ClassError, RigidTorque, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
+    SurdSum, TFunction, TorqueOrders, SOMMERFELD_T,
 };
 use crate::study::dimensional::{Monomial, Symbol as Physical};
 use crate::study::journal::{
@@ -653,7 +653,7 @@ const EPS_Z: Symbol = Symbol::fixed(
 
 /// The model equations, from the one notation: Reynolds in θ, the gap, periodicity, zero
 /// mean pressure, and the force.
-fn model() -> Vec<(String, String)> {
+fn model(forces: bool) -> Vec<(String, String)> {
     use super::model::{self as m, sym};
     let theta = || sym(Symbol::THETA);
     let two_pi = || Expr::int(2) * Expr::Pi;
@@ -682,24 +682,49 @@ fn model() -> Vec<(String, String)> {
             ),
         )
     };
-    vec![
+    let mut lines = vec![
         model_line(&[reynolds, m::gap(rigid, sym(m::P))]),
         model_line(&[periodic, mean]),
         model_line(&[
             force("F_x", "F_x", Function::Cos),
             force("F_z", "F_z", Function::Sin),
         ]),
-    ]
+    ];
+    if forces {
+        // The shear stresses on the journal (θ-component, units μωR/h₀) and on the outer
+        // cylinder (in the journal's sense), and the torques they exert.
+        let h = || sym(m::H);
+        let hp = || Expr::quotient(h() * Expr::derivative(sym(m::P), Symbol::THETA), Expr::int(2));
+        let over_h = || Expr::quotient(Expr::one(), h());
+        let torque = |name: &'static str, latex: &'static str, integrand: Expr| {
+            Statement::new(
+                Symbol::lhs(name, latex),
+                Expr::integral(integrand, Symbol::THETA, Expr::zero(), two_pi()),
+            )
+        };
+        lines.push(model_line(&[
+            torque("M", "M", over_h() - hp()),
+            torque("M_o", "M_o", over_h() + hp()),
+        ]));
+    }
+    lines
 }
 
-fn method() -> Vec<String> {
-    vec![
+fn method(forces: bool) -> Vec<String> {
+    let mut lines = vec![
         "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
         "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are derived as rational functions of $t$: the recursion run on the shapes $N(t)\\prod_i f_i(t)^{e_i}$ bounds the degree of each cleared numerator, and Newton interpolation through one more exact value than that bound determines it (further values re-check it).".into(),
         "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; error estimate = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
-    ]
+    ];
+    if forces {
+        lines.extend([
+            "Friction torque. Across the film (distance $y$ from the journal, $v_\\theta = -1$ at $y = 0$, $0$ at $y = h$), $v_\\theta = \\tfrac12p'(y^2 - yh) - (1 - y/h)$, so the film's shear traction on the journal is $\\partial_yv_\\theta|_0 = 1/h - hp'/2$ and on the outer cylinder $-\\partial_yv_\\theta|_h = -(1/h + hp'/2)$, in units of $\\mu\\omega R/h_0$ (the lubrication scalings of §9: $p^* = \\mu\\omega R^2/h_0^2$). The pressure acts through each cylinder's axis; the shear traction times the arm $R$ over the circumference $R\\,d\\theta$ gives the torque per unit length in units of $\\mu\\omega R^3/h_0$: $M = \\int_0^{2\\pi}(1/h - hp'/2)\\,d\\theta$ on the journal, positive against its rotation, and $M_o = \\int_0^{2\\pi}(1/h + hp'/2)\\,d\\theta$ on the outer cylinder in the journal's sense. Their difference, $-\\int hp'\\,d\\theta = \\int p\\,\\partial_\\theta h\\,d\\theta = \\varepsilon_xF_z - \\varepsilon_zF_x$ ($= \\varepsilon F_t$), is the couple of the pressure force about the offset axes: the film's moment balance.".into(),
+            "With $hp' = C/h^2 - 6/h$, $M = \\int(4/h - C/(2h^2))\\,d\\theta$ and $M_o = \\int(C/(2h^2) - 2/h)\\,d\\theta$: rigid, $M_0 = 4I_1 - \\tfrac12C_0I_2 = 4\\pi(1+2\\varepsilon^2)/((2+\\varepsilon^2)\\sqrt{1-\\varepsilon^2})$ and $M_{o,0} = 4\\pi\\sqrt{1-\\varepsilon^2}/(2+\\varepsilon^2)$, the classical full-Sommerfeld torques (Petrov's $2\\pi$ at $\\varepsilon = 0$). Softly, in the Sommerfeld variable, $\\int d\\theta/h = s^{-1}\\int\\gamma\\,d\\psi$ and $\\int d\\theta/h^2 = s^{-3}\\int D\\gamma^2\\,d\\psi$ are finite sums at every order, so $M_2$ and $M_{o,2}$ are derived as $F_{t,2}$ is (rational functions of $t$, proved degree bounds, Newton interpolation); $M_1 = M_3 = 0$ since $(\\eta, p(\\theta)) \\mapsto (-\\eta, -p(-\\theta))$ leaves $\\int f(h)\\,d\\theta$ unchanged. The Fourier-spectral check reads the torques off $1/h \\mp hp'/2$ on its grid, not off these identities.".into(),
+        ]);
+    }
+    lines
 }
 
 /// The exact small-ε series printed in every report, derived once per process.
@@ -745,8 +770,202 @@ fn checked_numerics(
     }
 }
 
+/// The friction torques' closed forms: rigid in ε, order 2 in t.
+struct TorqueForms {
+    rigid: RigidTorque,
+    orders: &'static TorqueOrders,
+}
+
+/// $M_2$ and $M_{o,2}$ recovered once per process, and only for `--forces` (the recursion to
+/// order 2 at about 80 rational points).
+fn torque_orders() -> Result<&'static TorqueOrders, JournalError> {
+    static TORQUE: std::sync::OnceLock<Option<TorqueOrders>> = std::sync::OnceLock::new();
+    TORQUE
+        .get_or_init(TorqueOrders::derive)
+        .as_ref()
+        .ok_or(JournalError::Reconstruction)
+}
+
+fn torque_forms(j: &JournalBearing) -> Result<TorqueForms, JournalError> {
+    Ok(TorqueForms {
+        rigid: j.rigid_torque()?,
+        orders: torque_orders()?,
+    })
+}
+
+fn torque_name() -> Expr {
+    Symbol::lhs("M₀(ε)", "M_0(\\varepsilon)")
+}
+fn outer_torque_name() -> Expr {
+    Symbol::lhs("M_o,0(ε)", "M_{o,0}(\\varepsilon)")
+}
+fn torque2_name() -> Expr {
+    Symbol::lhs("M₂", "M_2")
+}
+fn outer_torque2_name() -> Expr {
+    Symbol::lhs("M_o,2", "M_{o,2}")
+}
+
+/// How the torques are defined (LaTeX, as the other series' definitions).
+const TORQUE_DEFINITION: &str = "M = \\int_0^{2\\pi}\\Bigl(\\frac1h - \\frac{h\\,p'}{2}\\Bigr)d\\theta = \\sum_k M_k\\eta^k\\ \\text{(on the journal, against its rotation; units } \\mu\\omega R^3/h_0 \\text{ per unit length)}";
+const OUTER_TORQUE_DEFINITION: &str = "M_o = \\int_0^{2\\pi}\\Bigl(\\frac1h + \\frac{h\\,p'}{2}\\Bigr)d\\theta = \\sum_k M_{o,k}\\eta^k\\ \\text{(on the outer cylinder about its axis, in the journal's sense)}";
+
+/// A function of $\varepsilon^2$ at the input, exactly.
+fn even_exact(f: &EccentricityFunction, u: &Rational) -> SurdSum {
+    let (q, r) = f.at_square(u).expect("the torques are even in ε");
+    SurdSum::new(f.pi_power(), [(q, r)])
+}
+
+/// The torque series at the input, and the torque balance $M_k - M_{o,k} = \varepsilon F_{t,k}$
+/// checked exactly there (orders 0 and 2; 1 and 3 vanish).
+fn torque_at(
+    t: &TorqueForms,
+    j: &JournalBearing,
+    higher: &HigherOrders,
+    u: &Rational,
+) -> Result<(Vec<Series>, String), JournalError> {
+    let one = Rational::one();
+    let m0 = even_exact(&t.rigid.journal, u);
+    let mo0 = even_exact(&t.rigid.outer, u);
+    let m2 = t_exact(&t.orders.torque2, &one, u);
+    let mo2 = t_exact(&t.orders.outer_torque2, &one, u);
+    // εF_t,k = ε²·(F_t,k/ε).
+    let ef0 = component(j.sommerfeld_force(), &one, u).scale(u);
+    let ef2 = t_exact(&higher.force_t2, &one, u).scale(u);
+    let minus = Rational::from(-1);
+    let closes = |m: &SurdSum, mo: &SurdSum, ef: &SurdSum| {
+        SurdSum::new(
+            1,
+            m.terms
+                .iter()
+                .cloned()
+                .chain(mo.scale(&minus).terms)
+                .chain(ef.scale(&minus).terms),
+        )
+        .is_zero()
+    };
+    let balance = if closes(&m0, &mo0, &ef0) && closes(&m2, &mo2, &ef2) {
+        "torque balance: M_k − M_o,k = ε F_t,k (the pressure couple: the film's moment balance about the journal's axis) holds exactly at the input for k = 0 and 2 (M₁ = M₃ = 0 by symmetry)".to_string()
+    } else {
+        "torque balance: M_k − M_o,k ≠ ε F_t,k at the input: DISAGREEMENT".to_string()
+    };
+    let entries = |m0: &SurdSum, m2: &SurdSum, f2: &TFunction| -> Result<Vec<Quantity>, JournalError> {
+        Ok(vec![
+            exact(m0)?,
+            exact_zero(),
+            closed_t(m2, t_value(f2, None, u)?),
+            exact_zero(),
+        ])
+    };
+    let series = vec![
+        Series {
+            key: "axial_torque",
+            title: "Friction torque on the journal M by order".into(),
+            symbol: "M",
+            latex_symbol: "M",
+            definition: TORQUE_DEFINITION.into(),
+            entries: entries(&m0, &m2, &t.orders.torque2)?,
+        },
+        Series {
+            key: "outer_torque",
+            title: "Torque on the outer cylinder M_o by order".into(),
+            symbol: "M_o",
+            latex_symbol: "M_o",
+            definition: OUTER_TORQUE_DEFINITION.into(),
+            entries: entries(&mo0, &mo2, &t.orders.outer_torque2)?,
+        },
+    ];
+    Ok((series, balance))
+}
+
+/// Torque per unit length: $M_{\rm dim} = M\,\mu\omega R^3/h_0$.
+const TORQUE_SCALE: &[(Physical, i64)] = &[
+    (Physical::Viscosity, 1),
+    (Physical::AngularVelocity, 1),
+    (Physical::Radius, 3),
+    (Physical::Gap, -1),
+];
+
+/// The closed forms, asymptotes and dimensional form of the torques.
+fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
+    let tv = SOMMERFELD_T;
+    let eps = || Expr::symbol(EPS);
+    let balance = Statement::new(
+        Symbol::lhs("M_k", "M_k") - Symbol::lhs("M_o,k", "M_{o,k}"),
+        eps() * Symbol::lhs("F_t,k", "F_{t,k}"),
+    )
+    .labelled("balance");
+    let forms = Fact::list(
+        "friction_torque",
+        "Friction torque on the journal M (against its rotation) and on the outer cylinder M_o, in closed form (units μωR³/h₀ per unit length)",
+        vec![
+            Statement::new(torque_name(), t.rigid.journal.to_expr(&EPS)).labelled("M_0"),
+            Statement::new(outer_torque_name(), t.rigid.outer.to_expr(&EPS)).labelled("M_o0"),
+            Statement::new(torque2_name(), t.orders.torque2.to_expr(&tv)).labelled("M_2"),
+            Statement::new(outer_torque2_name(), t.orders.outer_torque2.to_expr(&tv))
+                .labelled("M_o2"),
+            balance,
+        ],
+    )
+    .with_remark(format!(
+        "shear stress on the journal 1/h − hp′/2 (units μωR/h₀), on the outer cylinder −(1/h + hp′/2); with hp′ = C/h² − 6/h, M = ∫(4/h − C/(2h²))dθ and M_o = ∫(C/(2h²) − 2/h)dθ. M₀ and M_o,0 are the classical full-Sommerfeld friction torques (Petrov's 2π at ε = 0); M₁ = M₃ = 0 (the torques are even in η). M₂ and M_o,2: the recursion run on shapes proves cleared numerators of degree at most {} and {}; Newton interpolation through that many exact values at rational t plus one, {} more reproduced as a check; confirmed by the Fourier-spectral numerics (shear stress read off the grid) to ~1e-12 (tests). The pressure acts through each cylinder's axis; M − M_o is the couple of the pressure force about the offset axes, εF_t (exact at every order, tests)",
+        t.orders.degree_bounds[0], t.orders.degree_bounds[1], t.orders.confirmed_at
+    ));
+    // Small ε: Taylor series; contact: K(1 − ε)^x.
+    let mut laws = Vec::new();
+    for (lhs, f, label) in [
+        (torque_name(), &t.rigid.journal, "M_0"),
+        (outer_torque_name(), &t.rigid.outer, "M_o0"),
+    ] {
+        let c = f.taylor(4).expect("analytic at ε = 0");
+        laws.push(Statement::new(lhs.clone(), series_expr(&c, true)).labelled(format!("{label} (eps -> 0)")));
+        let (q, r2, x) = f.contact_asymptote();
+        laws.push(
+            Statement::asymptotic(lhs, contact_law(&q, r2, f.pi_power(), &x))
+                .labelled(format!("{label} (eps -> 1)")),
+        );
+    }
+    for (lhs, f, label) in [
+        (torque2_name(), &t.orders.torque2, "M_2"),
+        (outer_torque2_name(), &t.orders.outer_torque2, "M_o2"),
+    ] {
+        laws.push(Statement::new(lhs.clone(), series_expr(&f.taylor(4), true)).labelled(format!("{label} (eps -> 0)")));
+        let (q, r2, x) = f.contact_asymptote();
+        laws.push(
+            Statement::asymptotic(lhs, contact_law(&q, r2, f.pi_power, &x))
+                .labelled(format!("{label} (eps -> 1)")),
+        );
+    }
+    let asymptotes = Fact::list("torque_asymptotes", "Friction torques at both ends (exact)", laws)
+        .with_remark("near contact the film is locally a thin layer under a parabolic gap (1 − ε)(1 + x²), θ − π = √(2(1 − ε)) x: M_k ~ √2·2^(k/2)(I_k + Γ_k)(1 − ε)^(−1/2 − 5k/2) and M_o,k ~ √2·2^(k/2)(I_k − Γ_k)(1 − ε)^(−1/2 − 5k/2), with the thin layer's I_k = ∫dx/h and Γ_k = ∫xp (checked against the thin-layer engine in the tests)");
+    let m_dim = Expr::symbol(Symbol::fixed(
+        "M_dim",
+        "M_{\\mathrm{dim}}",
+        "M_dim",
+        "dimensional friction torque on the journal per unit length (N m/m)",
+    ));
+    let dimensional = Fact::list(
+        "dimensional_torque",
+        "Dimensional friction torque per unit length",
+        vec![Statement::new(
+            m_dim,
+            (Symbol::lhs("M₀", "M_0") + Symbol::lhs("M₂", "M_2") * Expr::powi(Expr::symbol(Symbol::ETA), 2))
+                * physical(TORQUE_SCALE),
+        )
+        .labelled("M_dim")],
+    )
+    .with_remark("+ O(η⁴); the torque the drive must supply to keep the journal turning at ω");
+    vec![forms, asymptotes, dimensional]
+}
+
 /// The report for `asym derive journal --eps-x E [--eps-z E]`.
 pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
+    report_with(eps_x, eps_z, false)
+}
+
+/// The report for `asym derive journal --eps-x E [--eps-z E] [--forces]`: with `forces`, the
+/// friction torques on the journal and the outer cylinder too.
+pub fn report_with(eps_x: f64, eps_z: f64, forces: bool) -> Result<Report, JournalError> {
     let j = JournalBearing::derive()?;
     // The input is the decimals given: the contact check and every value are exact on them.
     let u = open_gap(eps_x, eps_z)?;
@@ -825,7 +1044,15 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             .chain([at(&first.constant).to_expr()]),
     ));
 
-    let (facts, checks, mut notes) = shared_facts(&j, higher)?;
+    let (mut facts, checks, mut notes) = shared_facts(&j, higher)?;
+    let torque = forces.then(|| torque_forms(&j)).transpose()?;
+    let mut torque_series = Vec::new();
+    if let Some(t) = &torque {
+        let (series, balance) = torque_at(t, &j, higher, &u)?;
+        torque_series = series;
+        facts.extend(torque_facts(t));
+        notes.push(balance);
+    }
     let c_exact = rounded(&lift1)?;
     let mut tables = Vec::new();
     match &num {
@@ -837,13 +1064,22 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 &q * &q
             };
             // Named in words: a table cell is prose, not a formula.
-            let pairs = [
+            let mut pairs = vec![
                 ("Sommerfeld force, order 0", class_value(fs, &uc)?, &num.force_z[0]),
                 ("elastic lift, order 1", class_value(cj, &uc)?, &num.force_x[1]),
                 ("force across, order 2", t_value(t2, None, &uc)?, &num.force_z[2]),
                 ("force along, order 3", t_value(r3, None, &uc)?, &num.force_x[3]),
                 ("flux constant, order 2", t_value(&higher.load2, None, &uc)?, &num.load[2]),
             ];
+            if let Some(t) = &torque {
+                // Read off the shear stress 1/h ∓ hp'/2 on the grid, not off ∫4/h − C/(2h²).
+                pairs.extend([
+                    ("friction torque on the journal, order 0", class_value(&t.rigid.journal, &uc)?, &num.torque[0]),
+                    ("friction torque on the journal, order 2", t_value(&t.orders.torque2, None, &uc)?, &num.torque[2]),
+                    ("torque on the outer cylinder, order 0", class_value(&t.rigid.outer, &uc)?, &num.outer_torque[0]),
+                    ("torque on the outer cylinder, order 2", t_value(&t.orders.outer_torque2, None, &uc)?, &num.outer_torque[2]),
+                ]);
+            }
             let agree = pairs
                 .iter()
                 .all(|(_, x, n)| (x - n.value()).abs() <= n.error() + 1e-12 * x.abs());
@@ -947,8 +1183,8 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
             ("eps_x", serde_json::json!(eps_x)),
             ("eps_z", serde_json::json!(eps_z)),
         ],
-        model: model(),
-        method: method(),
+        model: model(forces),
+        method: method(forces),
         series: vec![
             Series::lift(
                 "F_r = \\mathbf F\\cdot\\hat{\\mathbf r} = \\sum_k F_{r,k}\\,\\eta^k,\\quad F_{r,1} = C_j(\\varepsilon)",
@@ -976,7 +1212,10 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
                 vec![exact(&c0q)?, exact_zero(), load2, exact_zero()],
             ),
             Series::pressure("p = p_0 + p_1\\eta + O(\\eta^2)", vec![p0, p1]),
-        ],
+        ]
+        .into_iter()
+        .chain(torque_series)
+        .collect(),
         facts,
         checks,
         tables,
@@ -988,7 +1227,19 @@ pub fn report(eps_x: f64, eps_z: f64) -> Result<Report, JournalError> {
 
 /// The report and plot for a sweep `--eps-x A..B` at fixed `eps_z`.
 pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), JournalError> {
+    sweep_report_with(points, eps_z, false)
+}
+
+/// The sweep; with `forces` the friction torques are columns too, and the plot draws them
+/// (with their contact asymptotes) instead of C_j.
+pub fn sweep_report_with(
+    points: &[f64],
+    eps_z: f64,
+    forces: bool,
+) -> Result<(Report, Plot), JournalError> {
     let j = JournalBearing::derive()?;
+    let torque = forces.then(|| torque_forms(&j)).transpose()?;
+    let mut torque_curves: [Vec<(f64, f64)>; 4] = Default::default();
     let higher = higher_orders()?;
     let cj = j.lift_coefficient();
     let fs = j.sommerfeld_force();
@@ -1030,6 +1281,28 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             Cell::Value(a.paper_small),
             Cell::Value(a.paper_contact),
         ]);
+        if let Some(t) = &torque {
+            let m0 = class_value(&t.rigid.journal, &u)?;
+            let m2 = t_value(&t.orders.torque2, None, &u)?;
+            let row = rows.last_mut().expect("pushed above");
+            row.extend([
+                Cell::Value(m0),
+                Cell::Value(m2),
+                Cell::Value(class_value(&t.rigid.outer, &u)?),
+                Cell::Value(t_value(&t.orders.outer_torque2, None, &u)?),
+            ]);
+            let x = if near_contact { 1.0 - ex } else { ex };
+            let d = a.gap;
+            let law = |f: (Rational, bool, Rational), pi: u32| {
+                let (q, r2, x) = f;
+                pi_multiple_f64(&q, pi, r2) * d.powf(x.to_f64())
+            };
+            // M₂ < 0 (softness lowers the friction): drawn as −M₂ on the logarithmic axis.
+            torque_curves[0].push((x, m0));
+            torque_curves[1].push((x, law(t.rigid.journal.contact_asymptote(), 1)));
+            torque_curves[2].push((x, -m2));
+            torque_curves[3].push((x, -law(t.orders.torque2.contact_asymptote(), 1)));
+        }
         // A sweep on the near-contact side is drawn against 1 − εx, where the power laws
         // are straight lines on logarithmic axes.
         let x = if near_contact { 1.0 - ex } else { ex };
@@ -1068,10 +1341,23 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
                 "paper 12.3(1−ε)^−3",
                 "12.3(1-\\varepsilon)^{-3}",
             ),
-        ],
+        ]
+        .into_iter()
+        .chain(torque.iter().flat_map(|_| {
+            [
+                col("axial_torque_0", "M₀", "M_0"),
+                col("axial_torque_2", "M₂", "M_2"),
+                col("outer_torque_0", "M_o,0", "M_{o,0}"),
+                col("outer_torque_2", "M_o,2", "M_{o,2}"),
+            ]
+        }))
+        .collect(),
         rows,
     };
-    let (facts, checks, notes) = shared_facts(&j, higher)?;
+    let (mut facts, checks, notes) = shared_facts(&j, higher)?;
+    if let Some(t) = &torque {
+        facts.extend(torque_facts(t));
+    }
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {
         scene: "journal",
@@ -1085,8 +1371,8 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
             ("eps_x", crate::export::range(points)),
             ("eps_z", serde_json::json!(eps_z)),
         ],
-        model: model(),
-        method: method(),
+        model: model(forces),
+        method: method(forces),
         series: Vec::new(),
         facts,
         checks,
@@ -1140,6 +1426,40 @@ pub fn sweep_report(points: &[f64], eps_z: f64) -> Result<(Report, Plot), Journa
                 style: CurveStyle::Dashed,
             },
         ],
+    };
+    let plot = match &torque {
+        None => plot,
+        Some(t) => {
+            let [m0, m0_contact, m2, m2_contact] = torque_curves;
+            let label = |f: (Rational, bool, Rational), pi: u32| {
+                let (q, r2, x) = f;
+                contact_law(&q, r2, pi, &x).to_text()
+            };
+            Plot {
+                title: format!(
+                    "Journal bearing: friction torque on the journal, M₀ and −M₂ (εz = {})",
+                    crate::export::number(eps_z)
+                ),
+                x_label: plot.x_label,
+                y_label: "M₀, −M₂ (units μωR³/h₀ per unit length)".into(),
+                x_log,
+                y_log: true,
+                curves: vec![
+                    Curve { label: "M₀ exact".into(), points: m0, style: CurveStyle::Line },
+                    Curve {
+                        label: format!("M₀ ~ {} (ε → 1)", label(t.rigid.journal.contact_asymptote(), 1)),
+                        points: m0_contact,
+                        style: CurveStyle::Dashed,
+                    },
+                    Curve { label: "−M₂ exact".into(), points: m2, style: CurveStyle::Line },
+                    Curve {
+                        label: format!("−M₂, with M₂ ~ {} (ε → 1)", label(t.orders.torque2.contact_asymptote(), 1)),
+                        points: m2_contact,
+                        style: CurveStyle::Dashed,
+                    },
+                ],
+            }
+        }
     };
     Ok((report, plot))
 }

@@ -58,6 +58,12 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         "derivations/journal.md",
     ),
     (
+        &[
+            "derive", "journal", "--eps-x", "0.053", "--forces", "--format", "markdown",
+        ],
+        "derivations/journal-forces.md",
+    ),
+    (
         &["reproduce", "--format", "markdown"],
         "derivations/reproduction.md",
     ),

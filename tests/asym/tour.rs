@@ -45,6 +45,7 @@ pub const TOUR: &[&[&str]] = &[
     ],
     &["derive", "journal", "--eps-x", "0.3"],
     &["derive", "journal", "--eps-x", "0.3", "--eps-z", "0.2"],
+    &["derive", "journal", "--eps-x", "0.3", "--forces"],
     &[
         "derive",
         "journal",
