@@ -200,18 +200,14 @@ fn on_grid(eps_x: f64, eps_z: f64, orders: usize, n: usize) -> Vec<OrderValues> 
         // (hp')_k = h₀p_k' + Σ_{i=1..k} p_{i−1}p_{k−i}' with h = h₀ + ηp; the shear stress on
         // the journal is 1/h − hp'/2, on the outer cylinder (journal's sense) 1/h + hp'/2.
         let hdp: Vec<f64> = (0..n)
-            .map(|j| {
-                h0[j] * dp[j]
-                    + (1..=k)
-                        .map(|i| ps[i - 1][j] * dps[k - i][j])
-                        .sum::<f64>()
-            })
+            .map(|j| h0[j] * dp[j] + (1..=k).map(|i| ps[i - 1][j] * dps[k - i][j]).sum::<f64>())
             .collect();
         let torque = w * (0..n).map(|j| gs[k][j] - 0.5 * hdp[j]).sum::<f64>();
         let outer_torque = w * (0..n).map(|j| gs[k][j] + 0.5 * hdp[j]).sum::<f64>();
-        let torque_scale = w * (0..n)
-            .map(|j| gs[k][j].abs() + 0.5 * hdp[j].abs())
-            .sum::<f64>();
+        let torque_scale = w
+            * (0..n)
+                .map(|j| gs[k][j].abs() + 0.5 * hdp[j].abs())
+                .sum::<f64>();
         dps.push(dp);
         out.push(OrderValues {
             load: c,
@@ -335,7 +331,12 @@ pub fn solve(
                     .iter()
                     .enumerate()
                     .map(|(k, b)| {
-                        est(b.outer_torque, forces_len + 2 * k + 1, b.torque_scale, b.torque_scale)
+                        est(
+                            b.outer_torque,
+                            forces_len + 2 * k + 1,
+                            b.torque_scale,
+                            b.torque_scale,
+                        )
                     })
                     .collect(),
                 nodes: 2 * n,

@@ -12,8 +12,8 @@ use crate::perturb::journal::ball::{
     self, eval_eccentricity, eval_t, rounded_at, Ball, BallError, EccentricityPoint,
 };
 use crate::perturb::journal::{
-    ClassError, RigidTorque, EccentricityFunction, HigherOrders, JournalBearing, SmallEccentricitySeries,
-    SurdSum, TFunction, TorqueOrders, SOMMERFELD_T,
+    ClassError, EccentricityFunction, HigherOrders, JournalBearing, RigidTorque,
+    SmallEccentricitySeries, SurdSum, TFunction, TorqueOrders, SOMMERFELD_T,
 };
 use crate::study::dimensional::{Monomial, Symbol as Physical};
 use crate::study::journal::{
@@ -694,7 +694,12 @@ fn model(forces: bool) -> Vec<(String, String)> {
         // The shear stresses on the journal (θ-component, units μωR/h₀) and on the outer
         // cylinder (in the journal's sense), and the torques they exert.
         let h = || sym(m::H);
-        let hp = || Expr::quotient(h() * Expr::derivative(sym(m::P), Symbol::THETA), Expr::int(2));
+        let hp = || {
+            Expr::quotient(
+                h() * Expr::derivative(sym(m::P), Symbol::THETA),
+                Expr::int(2),
+            )
+        };
         let over_h = || Expr::quotient(Expr::one(), h());
         let torque = |name: &'static str, latex: &'static str, integrand: Expr| {
             Statement::new(
@@ -849,14 +854,15 @@ fn torque_at(
     } else {
         "torque balance: M_k − M_o,k ≠ ε F_t,k at the input: DISAGREEMENT".to_string()
     };
-    let entries = |m0: &SurdSum, m2: &SurdSum, f2: &TFunction| -> Result<Vec<Quantity>, JournalError> {
-        Ok(vec![
-            exact(m0)?,
-            exact_zero(),
-            closed_t(m2, t_value(f2, None, u)?),
-            exact_zero(),
-        ])
-    };
+    let entries =
+        |m0: &SurdSum, m2: &SurdSum, f2: &TFunction| -> Result<Vec<Quantity>, JournalError> {
+            Ok(vec![
+                exact(m0)?,
+                exact_zero(),
+                closed_t(m2, t_value(f2, None, u)?),
+                exact_zero(),
+            ])
+        };
     let series = vec![
         Series {
             key: "axial_torque",
@@ -917,8 +923,11 @@ fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
         (torque_name(), &t.rigid.journal, "M_0"),
         (outer_torque_name(), &t.rigid.outer, "M_o0"),
     ] {
-        let c = f.taylor(4).expect("analytic at ε = 0");
-        laws.push(Statement::new(lhs.clone(), series_expr(&c, true)).labelled(format!("{label} (eps -> 0)")));
+        let c = f.taylor(5).expect("analytic at ε = 0");
+        laws.push(
+            Statement::new(lhs.clone(), series_expr(&c, true))
+                .labelled(format!("{label} (eps -> 0)")),
+        );
         let (q, r2, x) = f.contact_asymptote();
         laws.push(
             Statement::asymptotic(lhs, contact_law(&q, r2, f.pi_power(), &x))
@@ -929,7 +938,10 @@ fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
         (torque2_name(), &t.orders.torque2, "M_2"),
         (outer_torque2_name(), &t.orders.outer_torque2, "M_o2"),
     ] {
-        laws.push(Statement::new(lhs.clone(), series_expr(&f.taylor(4), true)).labelled(format!("{label} (eps -> 0)")));
+        laws.push(
+            Statement::new(lhs.clone(), series_expr(&f.taylor(5), true))
+                .labelled(format!("{label} (eps -> 0)")),
+        );
         let (q, r2, x) = f.contact_asymptote();
         laws.push(
             Statement::asymptotic(lhs, contact_law(&q, r2, f.pi_power, &x))
@@ -949,7 +961,8 @@ fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
         "Dimensional friction torque per unit length",
         vec![Statement::new(
             m_dim,
-            (Symbol::lhs("M₀", "M_0") + Symbol::lhs("M₂", "M_2") * Expr::powi(Expr::symbol(Symbol::ETA), 2))
+            (Symbol::lhs("M₀", "M_0")
+                + Symbol::lhs("M₂", "M_2") * Expr::powi(Expr::symbol(Symbol::ETA), 2))
                 * physical(TORQUE_SCALE),
         )
         .labelled("M_dim")],
@@ -1445,15 +1458,29 @@ pub fn sweep_report_with(
                 x_log,
                 y_log: true,
                 curves: vec![
-                    Curve { label: "M₀ exact".into(), points: m0, style: CurveStyle::Line },
                     Curve {
-                        label: format!("M₀ ~ {} (ε → 1)", label(t.rigid.journal.contact_asymptote(), 1)),
+                        label: "M₀ exact".into(),
+                        points: m0,
+                        style: CurveStyle::Line,
+                    },
+                    Curve {
+                        label: format!(
+                            "M₀ ~ {} (ε → 1)",
+                            label(t.rigid.journal.contact_asymptote(), 1)
+                        ),
                         points: m0_contact,
                         style: CurveStyle::Dashed,
                     },
-                    Curve { label: "−M₂ exact".into(), points: m2, style: CurveStyle::Line },
                     Curve {
-                        label: format!("−M₂, with M₂ ~ {} (ε → 1)", label(t.orders.torque2.contact_asymptote(), 1)),
+                        label: "−M₂ exact".into(),
+                        points: m2,
+                        style: CurveStyle::Line,
+                    },
+                    Curve {
+                        label: format!(
+                            "−M₂, with M₂ ~ {} (ε → 1)",
+                            label(t.orders.torque2.contact_asymptote(), 1)
+                        ),
                         points: m2_contact,
                         style: CurveStyle::Dashed,
                     },

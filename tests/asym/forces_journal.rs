@@ -80,7 +80,10 @@ fn torques_of_every_order_agree_with_the_recursion_and_balance_exactly() {
         assert_eq!(p.outer_torque[2], t.outer_torque2.eval(&tt), "t = {tt}");
         // Orders 1 and 3 vanish (η → −η, p(θ) → −p(−θ) leaves ∫f(h)dθ unchanged), computed.
         for k in [1, 3] {
-            assert!(p.torque[k].is_zero() && p.outer_torque[k].is_zero(), "t = {tt}, k = {k}");
+            assert!(
+                p.torque[k].is_zero() && p.outer_torque[k].is_zero(),
+                "t = {tt}, k = {k}"
+            );
         }
         // The moment balance about the journal's axis: M_k − M_o,k = ε F_t,k, from forces
         // read off p' (not off the torques' 1/h moments).
@@ -92,23 +95,25 @@ fn torques_of_every_order_agree_with_the_recursion_and_balance_exactly() {
             );
         }
     }
-    // Softness lowers the friction torque on both cylinders (at every node above).
+    // Softness lowers the friction torque on the journal and raises that on the outer
+    // cylinder (at every node above): their difference εF_t,2 is negative.
     for tt in nodes() {
         assert!(t.torque2.eval(&tt) < Rational::zero());
-        assert!(t.outer_torque2.eval(&tt) < Rational::zero());
+        assert!(t.outer_torque2.eval(&tt) > Rational::zero());
     }
 }
 
 #[test]
 fn degree_bounds_are_proved_and_used() {
     let t = torques();
-    for (f, d) in [(&t.torque2, t.degree_bounds[0]), (&t.outer_torque2, t.degree_bounds[1])] {
-        // The cleared numerator N·(1 − t)^a(1 + t)^b(1 + t²)^c(t⁴ + 4t² + 1)^d fits the bound.
-        let mut degree = f.numer.degree().unwrap();
-        for (p, m) in &f.denom {
-            degree += p.degree().unwrap() * *m as usize;
-        }
-        assert!(degree <= d, "{degree} > {d}");
+    // The bound against the shape's multiplier is tested in perturb::journal::sommerfeld
+    // (the shapes are the recursion's own); here: the reduced numerator fits it, and the
+    // interpolation used more exact values than the bound needs.
+    for (f, d) in [
+        (&t.torque2, t.degree_bounds[0]),
+        (&t.outer_torque2, t.degree_bounds[1]),
+    ] {
+        assert!(f.numer.degree().unwrap() <= d);
         assert_eq!(f.pi_power, 1);
     }
     assert!(t.confirmed_at >= 2);
@@ -134,7 +139,11 @@ fn torques_agree_with_the_spectral_numerics_to_many_digits() {
                 num.error()
             );
             // Many digits: the estimate itself is small.
-            assert!(num.error() <= 1e-9 * exact.abs(), "ε = {e}: error {}", num.error());
+            assert!(
+                num.error() <= 1e-9 * exact.abs(),
+                "ε = {e}: error {}",
+                num.error()
+            );
         }
         // The odd orders vanish in the numerics too, within their estimates.
         for k in [1, 3] {
@@ -166,7 +175,11 @@ fn torques_at_both_ends() {
     let p = RationalPoint::derive(&tiny, 2);
     let u = eps_square(&tiny);
     let ratio = (&p.torque[2] / &u).to_f64();
-    assert!((ratio / c[2].to_f64() - 1.0).abs() < 1e-10, "{ratio} vs {}", c[2]);
+    assert!(
+        (ratio / c[2].to_f64() - 1.0).abs() < 1e-10,
+        "{ratio} vs {}",
+        c[2]
+    );
     // ε → 1: M₀ ~ 2√2π(1 − ε)^(−1/2), M_o,0 ~ (4√2π/3)(1 − ε)^(1/2); orders 2 like (1 − ε)^(−11/2).
     let (q_m0, s_m0, x_m0) = r.journal.contact_asymptote();
     assert_eq!((s_m0, x_m0), (true, Rational::ratio(-1, 2)));
@@ -195,7 +208,9 @@ fn torques_at_both_ends() {
 
 #[test]
 fn cli_forces_adds_the_friction_torque_series() {
-    let v = crate::asym_json(&["derive", "journal", "--eps-x", "0.3", "--forces", "--format", "json"]);
+    let v = crate::asym_json(&[
+        "derive", "journal", "--eps-x", "0.3", "--forces", "--format", "json",
+    ]);
     let r = rigid();
     let t = torques();
     let m = v["series"]["axial_torque"]["entries"].as_array().unwrap();
@@ -210,7 +225,10 @@ fn cli_forces_adds_the_friction_torque_series() {
     assert!((mo[0]["value"].as_f64().unwrap() - r.outer.eval(0.3)).abs() < 1e-14);
     // The balance is stated, and holds.
     let notes = v["notes"].to_string();
-    assert!(notes.contains("torque balance") && !notes.contains("DISAGREEMENT"), "{notes}");
+    assert!(
+        notes.contains("torque balance") && !notes.contains("DISAGREEMENT"),
+        "{notes}"
+    );
     assert!(!v["notes"].to_string().contains("DISAGREEMENT beyond"));
     // Without --forces, no torque (and the same report otherwise).
     let plain = crate::asym_json(&["derive", "journal", "--eps-x", "0.3", "--format", "json"]);
@@ -218,7 +236,9 @@ fn cli_forces_adds_the_friction_torque_series() {
     assert_eq!(plain["series"]["lift"], v["series"]["lift"]);
     // Every output format renders the torque.
     for (format, needle) in [("text", "M₂"), ("markdown", "M₂"), ("latex", "M_{o,2}")] {
-        let out = crate::asym_ok(&["derive", "journal", "--eps-x", "0.3", "--forces", "--format", format]);
+        let out = crate::asym_ok(&[
+            "derive", "journal", "--eps-x", "0.3", "--forces", "--format", format,
+        ]);
         let s = String::from_utf8(out.stdout).unwrap();
         assert!(s.contains(needle), "{format}");
     }
@@ -229,8 +249,17 @@ fn cli_sweep_with_forces_tabulates_and_plots_the_torque() {
     let dir = tempfile::tempdir().unwrap();
     let svg = dir.path().join("torque.svg");
     let v = crate::asym_json(&[
-        "derive", "journal", "--eps-x", "0.1..0.9", "--points", "3", "--forces", "--format", "json",
-        "--plot", svg.to_str().unwrap(),
+        "derive",
+        "journal",
+        "--eps-x",
+        "0.1..0.9",
+        "--points",
+        "3",
+        "--forces",
+        "--format",
+        "json",
+        "--plot",
+        svg.to_str().unwrap(),
     ]);
     let r = rigid();
     let t = torques();
@@ -246,20 +275,34 @@ fn cli_sweep_with_forces_tabulates_and_plots_the_torque() {
     }
     let text = std::fs::read_to_string(&svg).unwrap();
     // The torque plot, not the lift's.
-    assert!(text.contains("<svg") && text.contains("friction torque") && !text.contains("paper: 12.3"));
+    assert!(
+        text.contains("<svg") && text.contains("friction torque") && !text.contains("paper: 12.3")
+    );
 }
 
 #[test]
 fn cli_refuses_omega_and_free_rotation_for_the_journal() {
     for args in [
-        &["derive", "journal", "--eps-x", "0.3", "--forces", "--omega", "0.3"][..],
+        &[
+            "derive", "journal", "--eps-x", "0.3", "--forces", "--omega", "0.3",
+        ][..],
         &["derive", "journal", "--eps-x", "0.3", "--omega", "-1"][..],
-        &["derive", "journal", "--eps-x", "0.3", "--forces", "--free-rotation"][..],
+        &[
+            "derive",
+            "journal",
+            "--eps-x",
+            "0.3",
+            "--forces",
+            "--free-rotation",
+        ][..],
     ] {
         let out = crate::asym(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains("not meaningful for the journal bearing"), "{err}");
+        assert!(
+            err.contains("not meaningful for the journal bearing"),
+            "{err}"
+        );
         assert!(!err.contains("panicked"));
     }
 }

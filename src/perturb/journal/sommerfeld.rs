@@ -753,6 +753,58 @@ mod tests {
     }
 
     #[test]
+    fn torque_closed_forms_follow_from_proved_degree_bounds() {
+        let t = TorqueOrders::derive().expect("every step of the proof holds");
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 2).unwrap();
+        let factors = t_factors();
+        let journal = |tt: &Rational| RationalPoint::derive(tt, 2).torque[2].clone();
+        let outer = |tt: &Rational| RationalPoint::derive(tt, 2).outer_torque[2].clone();
+        let mut attained = 0;
+        for (f, d, shape, values) in [
+            (
+                &t.torque2,
+                t.degree_bounds[0],
+                &shapes.torque[2],
+                &journal as &dyn Fn(&Rational) -> Rational,
+            ),
+            (
+                &t.outer_torque2,
+                t.degree_bounds[1],
+                &shapes.outer_torque[2],
+                &outer,
+            ),
+        ] {
+            let (multiplier, bound) = shape.cleared().unwrap();
+            assert_eq!(bound, d);
+            let mut degree = f.numer.degree().unwrap_or(0);
+            for (i, factor) in factors.iter().enumerate() {
+                let left = f
+                    .denom
+                    .iter()
+                    .find(|(p, _)| p == factor)
+                    .map_or(0, |(_, m)| *m);
+                assert!(left <= multiplier[i], "a denominator beyond the shape's");
+                degree += (multiplier[i] - left) as usize * factor.degree().unwrap();
+            }
+            assert!(
+                degree <= d,
+                "cleared numerator of degree {degree} > bound {d}"
+            );
+            // One degree less leaves the interpolant a node short: the extra-node check fails
+            // whenever the bound is attained (it is for M₂).
+            if degree == d {
+                attained += 1;
+                let short = Shape::form(d - 1, multiplier.map(|m| -(m as i32)));
+                assert!(TFunction::reconstruct(values, 1, &short, 1).is_none());
+            }
+        }
+        assert!(
+            attained > 0,
+            "no bound attained: the short-bound check tested nothing"
+        );
+    }
+
+    #[test]
     fn the_shape_recursion_never_divides_by_a_non_monomial() {
         let shapes = recursion(&Substitution::<Shape>::shapes(), 3).unwrap();
         assert_eq!(shapes.load.len(), 4);
