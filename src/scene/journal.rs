@@ -864,13 +864,13 @@ fn torque_at(
             ])
         };
     let series = vec![
+        // The key of every scene's axial torque; named M here, the friction torque
+        // (positive against the journal's rotation: −T in the other scenes' sense of rotation).
         Series {
-            key: "axial_torque",
             title: "Friction torque on the journal M by order".into(),
             symbol: "M",
             latex_symbol: "M",
-            definition: TORQUE_DEFINITION.into(),
-            entries: entries(&m0, &m2, &t.orders.torque2)?,
+            ..Series::axial_torque(TORQUE_DEFINITION, entries(&m0, &m2, &t.orders.torque2)?)
         },
         Series {
             key: "outer_torque",
@@ -891,6 +891,55 @@ const TORQUE_SCALE: &[(Physical, i64)] = &[
     (Physical::Radius, 3),
     (Physical::Gap, -1),
 ];
+
+/// Near contact the journal's film is the thin layer's (see [`torque_facts`]): the contact
+/// coefficients of $M_2$ and $M_{o,2}$ are $2\sqrt2\,(I_2 \pm F_2/2)$ with the thin layer's
+/// load moments, computed by its own recursion (`Questions { loads }`).
+fn torque_contact_checks(t: &TorqueForms) -> Vec<Check> {
+    use crate::perturb::recursion::{derive_with, Questions};
+    let Ok(thin) = derive_with(
+        &crate::contact::Cylinder,
+        &crate::response::Winkler,
+        2,
+        Questions { loads: true },
+        |_| {},
+    ) else {
+        return Vec::new();
+    };
+    let Some(loads) = thin.loads else {
+        return Vec::new();
+    };
+    let half = Rational::ratio(1, 2);
+    let two = Rational::from(2);
+    let (i2, f2) = (&loads.inverse_gap[2], &(&loads.form[2] * &half));
+    [
+        (
+            "M₂",
+            &t.orders.torque2,
+            &two * &(i2 + f2),
+            "2√2 (I₂ + F₂/2)",
+        ),
+        (
+            "M_o,2",
+            &t.orders.outer_torque2,
+            &two * &(i2 - f2),
+            "2√2 (I₂ − F₂/2)",
+        ),
+    ]
+    .into_iter()
+    .map(|(name, f, thin_q, scaled)| {
+        let (q, r2, x) = f.contact_asymptote();
+        Check::against(
+            Claim::exact(
+                "thin-layer engine",
+                format!("{name} ~ K (1 − ε)^({x}) near contact, K = the thin layer's {scaled}"),
+                pi_multiple_f64(&thin_q, 1, true),
+            ),
+            super::exact_value(pi_multiple_f64(&q, f.pi_power, r2)),
+        )
+    })
+    .collect()
+}
 
 /// The closed forms, asymptotes and dimensional form of the torques.
 fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
@@ -949,7 +998,7 @@ fn torque_facts(t: &TorqueForms) -> Vec<Fact> {
         );
     }
     let asymptotes = Fact::list("torque_asymptotes", "Friction torques at both ends (exact)", laws)
-        .with_remark("near contact the film is locally a thin layer under a parabolic gap (1 − ε)(1 + x²), θ − π = √(2(1 − ε)) x: M_k ~ √2·2^(k/2)(I_k + Γ_k)(1 − ε)^(−1/2 − 5k/2) and M_o,k ~ √2·2^(k/2)(I_k − Γ_k)(1 − ε)^(−1/2 − 5k/2), with the thin layer's I_k = ∫dx/h and Γ_k = ∫xp (checked against the thin-layer engine in the tests)");
+        .with_remark("near contact the film is locally a thin layer under a parabolic gap (1 − ε)(1 + x²), θ − π = √(2(1 − ε)) x: η_thin = √2η(1 − ε)^(−5/2): M_k ~ √2·2^(k/2)(I_k + F_k/2)(1 − ε)^(−1/2 − 5k/2) and M_o,k ~ √2·2^(k/2)(I_k − F_k/2)(1 − ε)^(−1/2 − 5k/2), with the thin layer's load moments I_k = [η^k]∫dx/h and F_k = ∫h₀′p_k (equal, exactly, to the thin-layer engine's at k = 0 and 2: tests)");
     let m_dim = Expr::symbol(Symbol::fixed(
         "M_dim",
         "M_{\\mathrm{dim}}",
@@ -1057,13 +1106,14 @@ pub fn report_with(eps_x: f64, eps_z: f64, forces: bool) -> Result<Report, Journ
             .chain([at(&first.constant).to_expr()]),
     ));
 
-    let (mut facts, checks, mut notes) = shared_facts(&j, higher)?;
+    let (mut facts, mut checks, mut notes) = shared_facts(&j, higher)?;
     let torque = forces.then(|| torque_forms(&j)).transpose()?;
     let mut torque_series = Vec::new();
     if let Some(t) = &torque {
         let (series, balance) = torque_at(t, &j, higher, &u)?;
         torque_series = series;
         facts.extend(torque_facts(t));
+        checks.extend(torque_contact_checks(t));
         notes.push(balance);
     }
     let c_exact = rounded(&lift1)?;
@@ -1367,9 +1417,10 @@ pub fn sweep_report_with(
         .collect(),
         rows,
     };
-    let (mut facts, checks, notes) = shared_facts(&j, higher)?;
+    let (mut facts, mut checks, notes) = shared_facts(&j, higher)?;
     if let Some(t) = &torque {
         facts.extend(torque_facts(t));
+        checks.extend(torque_contact_checks(t));
     }
     let (from, to) = (points[0], points[points.len() - 1]);
     let report = Report {

@@ -198,12 +198,30 @@ fn torques_at_both_ends() {
     let e = 1.0 - d;
     assert!((t.torque2.eval_eps(e) / law(&qm, &xm) - 1.0).abs() < 1e-2);
     assert!((r.journal.eval(e) / (2.0 * 2f64.sqrt() * PI * d.powf(-0.5)) - 1.0).abs() < 1e-3);
-    // Near contact the film is the thin layer's: M_k − M_o,k ~ 2√2·2^(k/2)·2Γ_k, i.e. the
-    // thin layer's pressure torque Γ₂ (its own engine): q_M − q_O = 4Γ₂/π.
-    let s = asym::perturb::ThinLayerSeries::derive(3, |_| {}).unwrap();
-    assert_eq!(&qm - &qo, &Rational::from(4) * &s.torque_over_pi[2]);
-    // …and at order 0 K(M₀) = √2(I₀ + Γ₀), with the thin layer's I₀ = ∫dx/(1 + x²) = π.
-    assert_eq!(q_m0, &Rational::one() + &s.torque_over_pi[0]);
+    // Near contact the film is the thin layer's under the parabolic gap (1 − ε)(1 + x²),
+    // θ − π = √(2(1 − ε)) x, η_thin = √2 η (1 − ε)^(−5/2): M_k ~ √2·2^(k/2)(I_k + F_k/2) and
+    // M_o,k ~ √2·2^(k/2)(I_k − F_k/2) times (1 − ε)^(−1/2 − 5k/2), with the thin layer's
+    // load moments I_k = [η^k]∫dx/h and F_k = ∫h₀′p_k (its own recursion, asym::forces).
+    use asym::perturb::recursion::{derive_with, Questions};
+    let thin = derive_with(
+        &asym::contact::Cylinder,
+        &asym::response::Winkler,
+        2,
+        Questions { loads: true },
+        |_| {},
+    )
+    .unwrap();
+    let loads = thin.loads.unwrap();
+    let half = Rational::ratio(1, 2);
+    let (i, f) = (&loads.inverse_gap, &loads.form);
+    // Order 0 (K = q π √2): q = I₀ + F₀/2 (2 = 1 + 1), and for the outer I₀ − F₀/2 = 0: its
+    // leading (1 − ε)^(−1/2) cancels, leaving (1 − ε)^(1/2) above.
+    assert_eq!(q_m0, &i[0] + &(&f[0] * &half));
+    assert!((&i[0] - &(&f[0] * &half)).is_zero());
+    // Order 2: √2·2 (I₂ ± F₂/2) = q√2 ⇒ q = 2(I₂ ± F₂/2), exactly.
+    let two = Rational::from(2);
+    assert_eq!(qm, &two * &(&i[2] + &(&f[2] * &half)), "M₂ at contact");
+    assert_eq!(qo, &two * &(&i[2] - &(&f[2] * &half)), "M_o,2 at contact");
 }
 
 #[test]
