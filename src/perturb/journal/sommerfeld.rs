@@ -143,7 +143,13 @@ fn sin<C: Arithmetic>(c: &C) -> TrigPoly<C> {
 
 /// Orders $0..=K$ of the recursion of the module docs, written once for both arithmetics.
 /// `None` only where the arithmetic cannot divide ($s = 0$; a non-monomial divisor of a shape).
-fn recursion<C: Arithmetic>(sub: &Substitution<C>, orders: usize) -> Option<Orders<C>> {
+/// With `torques`, also the friction torques (empty otherwise: [`HigherOrders`] does not pay
+/// for them).
+fn recursion<C: Arithmetic>(
+    sub: &Substitution<C>,
+    orders: usize,
+    torques: bool,
+) -> Option<Orders<C>> {
     let one = || C::constant(Rational::one());
     let minus_one = Rational::from(-1);
     let s = &sub.s;
@@ -200,6 +206,9 @@ fn recursion<C: Arithmetic>(sub: &Substitution<C>, orders: usize) -> Option<Orde
         );
         load.push(c);
         p.push(pk);
+        if !torques {
+            continue;
+        }
         // With hp' = C/h² − 6/h: 1/h − hp'/2 = 4/h − C/(2h²) and 1/h + hp'/2 = C/(2h²) − 2/h,
         // where ∫dθ/h = (1/s)∫γ dψ and ∫dθ/h² = (1/s³)∫Dγ² dψ: over π,
         // (2/s)·(4γ̄_k − Σᵢ Cᵢ·mean(Dγ²)_{k−i}/(2s²)) and (2/s)·(Σᵢ Cᵢ·mean(Dγ²)_{k−i}/(2s²) − 2γ̄_k).
@@ -238,14 +247,14 @@ impl RationalPoint {
     /// # Panics
     /// At $t = \pm 1$ (contact, $s = 0$), outside the domain.
     pub fn derive(t: &Rational, orders: usize) -> Self {
-        Self::derive_checked(t, orders).0
+        Self::derive_checked(t, orders, true).0
     }
 
     /// The orders and whether the closed form of $\bar w_3$ the recursion divides by equals
     /// the computed mean at this $t$.
-    fn derive_checked(t: &Rational, orders: usize) -> (Self, bool) {
+    fn derive_checked(t: &Rational, orders: usize, torques: bool) -> (Self, bool) {
         let sub = Substitution::at(t);
-        let o = recursion(&sub, orders).expect("0 < t < 1: s ≠ 0");
+        let o = recursion(&sub, orders, torques).expect("0 < t < 1: s ≠ 0");
         let identity = o.mean_w3.0 == o.mean_w3.1;
         (
             RationalPoint {
@@ -593,7 +602,7 @@ impl HigherOrders {
     /// recursion, an extra node off the interpolant, or the closed form of $\bar w_3$ differing
     /// from its computed value at a node (none is ever expected).
     pub fn derive() -> Option<Self> {
-        let shapes = recursion(&Substitution::<Shape>::shapes(), 3)?;
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false)?;
         // The identity mean(w₃) = (t⁴+4t²+1)/((1+t²)²s⁵), which the rational recursion divides
         // by, holds at every node solved; its two sides differ by a function of the shape
         // below, so agreement at more nodes than that degree bound proves it for every t.
@@ -612,7 +621,7 @@ impl HigherOrders {
                 .borrow_mut()
                 .entry(t.clone())
                 .or_insert_with(|| {
-                    let (p, ok) = RationalPoint::derive_checked(t, 3);
+                    let (p, ok) = RationalPoint::derive_checked(t, 3, false);
                     identity_ok.set(identity_ok.get() && ok);
                     p
                 })
@@ -669,7 +678,7 @@ impl TorqueOrders {
     /// [`HigherOrders::derive`].
     pub fn derive() -> Option<Self> {
         const ORDER: usize = 2;
-        let shapes = recursion(&Substitution::<Shape>::shapes(), ORDER)?;
+        let shapes = recursion(&Substitution::<Shape>::shapes(), ORDER, true)?;
         let identity_bound = shapes
             .mean_w3
             .0
@@ -684,7 +693,7 @@ impl TorqueOrders {
                 .borrow_mut()
                 .entry(t.clone())
                 .or_insert_with(|| {
-                    let (p, ok) = RationalPoint::derive_checked(t, ORDER);
+                    let (p, ok) = RationalPoint::derive_checked(t, ORDER, true);
                     identity_ok.set(identity_ok.get() && ok);
                     p
                 })
@@ -718,7 +727,7 @@ mod tests {
     #[test]
     fn closed_forms_follow_from_proved_degree_bounds() {
         let h = HigherOrders::derive().expect("every step of the proof holds");
-        let shapes = recursion(&Substitution::<Shape>::shapes(), 3).unwrap();
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false).unwrap();
         for (f, d, shape) in [
             (&h.force_t2, h.degree_bounds[0], &shapes.force_z[2]),
             (&h.load2, h.degree_bounds[1], &shapes.load[2]),
@@ -755,7 +764,7 @@ mod tests {
     #[test]
     fn torque_closed_forms_follow_from_proved_degree_bounds() {
         let t = TorqueOrders::derive().expect("every step of the proof holds");
-        let shapes = recursion(&Substitution::<Shape>::shapes(), 2).unwrap();
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 2, true).unwrap();
         let factors = t_factors();
         let journal = |tt: &Rational| RationalPoint::derive(tt, 2).torque[2].clone();
         let outer = |tt: &Rational| RationalPoint::derive(tt, 2).outer_torque[2].clone();
@@ -806,7 +815,7 @@ mod tests {
 
     #[test]
     fn the_shape_recursion_never_divides_by_a_non_monomial() {
-        let shapes = recursion(&Substitution::<Shape>::shapes(), 3).unwrap();
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false).unwrap();
         assert_eq!(shapes.load.len(), 4);
         assert!(shapes.load[0] != Shape::Zero);
     }
