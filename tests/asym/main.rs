@@ -10,6 +10,7 @@ mod extremes_solver;
 mod forces;
 mod forces_nonlinear;
 mod forces_kernels;
+mod forces_journal;
 mod gap_function;
 mod grid_series;
 mod independent;
