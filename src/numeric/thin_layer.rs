@@ -135,6 +135,15 @@ impl RigidGap {
         }
         self.rigid_pressure_amplitude() * self.rigid_inverse_gap()
     }
+    /// $J_{m,0} = \int h_0^{-m}dx = \frac1n B(a, m - a)/\Gamma(m)\cdot\Gamma(m)$, $a = \tfrac{1}{2n}$:
+    /// $\frac1n (1-a)\,\pi/\sin\pi a$ for $m = 2$, $\frac{1}{2n}(2-a)(1-a)\,\pi/\sin\pi a$ for
+    /// $m = 3$ ($\pi/2$ and $3\pi/8$ for $n = 1$).
+    fn rigid_gap_moments(&self) -> (f64, f64) {
+        let n = self.exponent as f64;
+        let a = 1.0 / (2.0 * n);
+        let base = std::f64::consts::PI / (n * (std::f64::consts::PI * a).sin());
+        (base * (1.0 - a), base * (2.0 - a) * (1.0 - a) / 2.0)
+    }
     /// $h_0(x)$.
     pub fn at(&self, x: f64) -> f64 {
         1.0 + x.powi(2 * self.exponent as i32)
@@ -976,6 +985,44 @@ impl<'a> Problem<'a> {
         }
     }
 
+    /// $\delta C = C - (1+\omega)C_0$ from solvability, $C = 6(1+\omega)J_2/J_3$ with
+    /// $J_m = \int h^{-m}dx$, each shift $J_m - J_{m,0}$ integrated with its $O(\eta)$ odd part
+    /// (zero exactly) dropped, as for $I$:
+    /// $J_2 - J_{2,0} = -\int [2\eta q/h_0^3 - \eta^2p^2(2h+h_0)/(h^2h_0^3)]\,dx$,
+    /// $J_3 - J_{3,0} = -\int [3\eta q/h_0^4 - \eta^2p^2(6h_0^2 + 8h_0 d + 3d^2)/(h^3h_0^4)]\,dx$,
+    /// $d = \eta p$: $O(\eta^2)$ term by term, so $\delta C$ keeps its relative accuracy as
+    /// $\eta \to 0$ (it differs from the collocation's $C$ by the discretisation error only).
+    fn accurate_load_shift<T: Softness>(&self, eta: T, z: &[T]) -> T {
+        let n2 = 2 * self.gap.exponent as i32;
+        let zero = T::from_real(0.0);
+        let (mut dj2, mut dj3) = (zero, zero);
+        for i in 0..self.n() {
+            let c = self.grid.cos()[i];
+            let (c2n, g0) = (self.c2n[i], self.g0[i]);
+            let p = self.pressure(z, i);
+            let q = if i == 0 { zero } else { z[i] };
+            let g = self.gap_at(eta, p, i);
+            let ig = T::from_real(1.0) / g;
+            let ig0 = 1.0 / g0;
+            let d = eta * p;
+            let (w6, w8, w10) = (c.powi(3 * n2 - 2), c.powi(4 * n2 - 2), c.powi(5 * n2 - 2));
+            dj2 += eta * q * (2.0 * w6 * ig0 * ig0 * ig0)
+                - d * d * (g * 2.0 + g0) * ig * ig * (w8 * ig0 * ig0 * ig0);
+            dj3 += eta * q * (3.0 * w8 * ig0.powi(4))
+                - d * d
+                    * (d * (8.0 * g0 * c2n) + d * d * (3.0 * c2n * c2n) + 6.0 * g0 * g0)
+                    * ig
+                    * ig
+                    * ig
+                    * (w10 * ig0.powi(4));
+        }
+        let scale = -self.mapping.scale * self.grid.weight();
+        let (dj2, dj3) = (dj2 * scale, dj3 * scale);
+        let (j2, j3) = self.gap.rigid_gap_moments();
+        // δC = 6e (ΔJ2 J3 − J2 ΔJ3) / (J3 (J3 + ΔJ3)).
+        (dj2 * j3 - dj3 * j2) * (6.0 * self.entrainment) / ((dj3 + j3) * j3)
+    }
+
     /// The unknowns of a solution on this grid (same map and gap).
     pub(crate) fn unknowns<T: Softness>(&self, s: &ThinLayerSolution<T>) -> Vec<T> {
         let mut z: Vec<T> = (0..self.n())
@@ -1230,14 +1277,19 @@ impl<'a> Problem<'a> {
     ///   $g - g_0 = \eta c^{2n} p$ so that the odd $O(\eta)$ part (again zero) is dropped and the
     ///   rest is $O(\eta^2)$ term by term;
     /// - $A = \eta\int p\,(dp/d\theta)\,d\theta$ with $dp/d\theta = f_0 + a c^{6n-2}K$.
+    ///
+    /// The torque's $\delta C = C - (1+\omega)C_0$ is not the Newton unknown (whose absolute
+    /// rounding $\sim\varepsilon\eta$, beneath $O(\eta)$ odd terms, would cap the torque's relative
+    /// accuracy at $\sim 30\varepsilon/\eta$: measured $6\times10^{-45}$ for $T_2\eta^2 = 5\times10^{-61}$ at
+    /// $\eta = 10^{-30}$) but [`Self::accurate_load_shift`].
     fn loads<T: Softness>(&self, eta: T, z: &[T], k: &[T]) -> Loads<T> {
         let n2 = 2 * self.gap.exponent as i32;
         let a = self.mapping.scale;
         let w = self.grid.weight();
         let e = self.entrainment;
         let omega = self.rotation;
-        let delta_c = z[0];
         let zero = T::from_real(0.0);
+        let delta_c = self.accurate_load_shift(eta, z);
         let (mut di, mut df, mut dt, mut asym) = (zero, zero, zero, zero);
         for (i, &ki) in k.iter().enumerate() {
             let (c2n, g0, wg, wf) = (self.c2n[i], self.g0[i], self.wg[i], self.wf[i]);

@@ -142,25 +142,33 @@ fn no_entrainment_is_pure_couette_shear() {
 }
 
 #[test]
-fn tiny_softness_torque_is_accurate_or_says_it_is_not() {
+fn tiny_softness_keeps_the_torques_relative_accuracy() {
     // At ω = 0 the torque is O(η²) (T₀ = 0) beneath O(1) terms of the shear: a quadrature of
     // τ itself would be rounding noise ~1e-16 at η = 1e-8 (relative error 1). The shifts are
-    // integrated directly, so T/η² at η = 1e-8 matches η = 1e-4 (T₄η²/T₂ ~ 1e-8 there) to
-    // 1e-6; the unknowns' absolute rounding ~εη still caps the relative accuracy at ~30ε/η,
-    // and at η = 1e-30 the estimate must say so (contain T₂η²) rather than claim digits.
+    // integrated directly, and δC by solvability with its odd part dropped (the Newton unknown
+    // C − C₀ carries an absolute rounding ~εη: with it T(1e-30) was 6e-45 against
+    // T₂η² = 5e-61), so T/η² at η = 1e-8 and 1e-30 matches η = 1e-4 (T₄η²/T₂ ~ 1e-8 there).
     let (s4, s8, s30) = (refined(1e-4, 0.0), refined(1e-8, 0.0), refined(1e-30, 0.0));
     let t2 = s4.loads.axial_torque.value() / 1e-8;
     assert!(t2 > 0.51 && t2 < 0.52, "T₂ = {t2}");
-    let t8 = &s8.loads.axial_torque;
-    eprintln!(
-        "T₂ ≈ {t2:.16e}; η = 1e-8: {t8:?}; η = 1e-30: {:?}",
-        s30.loads.axial_torque
+    for (s, eta) in [(&s8, 1e-8), (&s30, 1e-30)] {
+        let t = &s.loads.axial_torque;
+        eprintln!(
+            "T₂ ≈ {t2:.16e}; η = {eta:e}: T/η² = {:.16e}, {t:?}",
+            t.value() / (eta * eta)
+        );
+        assert!(rel(t.value() / (eta * eta), t2) < 2e-8, "η = {eta}: {t:?}");
+        assert!(t.relative_error() < 1e-10, "{t:?}");
+    }
+    // The torque-free rotation at η = 1e-30: ω* = ω₂η² = (21/256)·1e-60 to rounding.
+    let f = free_rotation(1e-30, &RefinedParams::default()).unwrap();
+    let w2 = 21.0 / 256.0;
+    assert!(
+        rel(f.rotation_rate.value() / 1e-60, w2) < 1e-10,
+        "{:?}",
+        f.rotation_rate
     );
-    assert!(rel(t8.value() / 1e-16, t2) < 1e-6, "{t8:?}");
-    assert!((t8.value() - t2 * 1e-16).abs() <= t8.error() + 1e-8 * t2 * 1e-16);
-    assert!(t8.relative_error() < 1e-4, "{t8:?}");
-    let t30 = &s30.loads.axial_torque;
-    assert!((t30.value() - t2 * 1e-60).abs() <= t30.error(), "{t30:?}");
+    assert!((f.rotation_rate.value() - w2 * 1e-60).abs() <= f.rotation_rate.error() + 1e-70);
     // The drag at rest is O(1): full accuracy at every η.
     assert!((s30.loads.drag.value() + 2.0 * PI).abs() < 1e-14);
     // Below the ladder's linear threshold (η p subnormal) the even shift is scaled by η².

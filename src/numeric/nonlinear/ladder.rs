@@ -200,13 +200,17 @@ impl RefinedLoads {
         let finest = ladder.last()?;
         let (tail, n) = (finest.spectral_tail, finest.nodes());
         let scale = rounding_scale(finest.rotation, eta);
-        let refine = |f: &dyn Fn(&crate::numeric::thin_layer::Loads<f64>) -> f64| {
+        let refine_at = |f: &dyn Fn(&crate::numeric::thin_layer::Loads<f64>) -> f64, scale| {
             let values: Vec<f64> = ladder.iter().map(|s| f(&s.loads)).collect();
             ladder_estimate(&values, tail, n, scale)
         };
+        let refine =
+            |f: &dyn Fn(&crate::numeric::thin_layer::Loads<f64>) -> f64| refine_at(f, scale);
         Some(RefinedLoads {
             drag: refine(&|l| l.drag)?,
-            axial_torque: refine(&|l| l.axial_torque)?,
+            // The torque's shift keeps its relative accuracy (thin_layer's loads): its rounding
+            // is relative to itself and to the O(η) parts of I that enter it only at ω ≠ 0.
+            axial_torque: refine_at(&|l| l.axial_torque, finest.rotation.abs() * scale)?,
             inverse_gap: refine(&|l| l.inverse_gap)?,
             form: refine(&|l| l.form)?,
             asymmetry: refine(&|l| l.asymmetry)?,

@@ -10,9 +10,8 @@
 //! nearly linear in $\omega$, so a handful of solves reach rounding. The root is then the
 //! discrete root of that grid to the secant's last step; over the grids the ladder's estimate
 //! ([`ladder_estimate`]: $d_k^2/d_{k-1}$, at least the finest grid's spectral tail and the
-//! rounding floor $N\varepsilon(1+|\omega^*|)\min(|\eta|, 1)$, the torque's rounding being
-//! relative to $\eta$ at small $\eta$), never below the secant's last step. An estimate, not a
-//! bound.
+//! rounding floor $N\varepsilon|\omega^*|$: the torque keeps its relative accuracy as
+//! $\eta \to 0$), never below the secant's last step. An estimate, not a bound.
 
 use serde::Serialize;
 
@@ -110,7 +109,8 @@ pub fn free_rotation_from(
     let last_step = levels.last().map_or(0.0, |l| l.last_step);
     let omegas: Vec<f64> = levels.iter().map(|l| l.rotation_rate).collect();
     let scale = rounding_scale(omegas.last().copied().unwrap_or(0.0), eta);
-    let rate = ladder_estimate(&omegas, tail, n, scale).expect("two grids");
+    // The torque keeps its relative accuracy as η → 0, so does its root: the floor is relative.
+    let rate = ladder_estimate(&omegas, tail, n, 0.0).expect("two grids");
     let rotation_rate = Estimate::estimate(
         rate.value(),
         rate.error().max(last_step),
