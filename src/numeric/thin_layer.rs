@@ -408,7 +408,7 @@ impl ThinLayerSolution<f64> {
     /// $T_0 = (1-\omega)I_0 - (1+\omega)F_0/2$, $D_0 = -(1+\omega)F_0 - T_0$ (shifts zero).
     pub fn rigid_loads(gap: RigidGap, omega: f64) -> Loads<f64> {
         let (i0, f0, e) = (gap.rigid_inverse_gap(), gap.rigid_form(), 1.0 + omega);
-        let t0 = (1.0 - omega) * i0 - e * f0 / 2.0;
+        let t0 = rigid_torque_at(i0, f0, omega);
         Loads {
             inverse_gap: i0,
             inverse_gap_shift: 0.0,
@@ -439,6 +439,15 @@ impl<T: Softness> ThinLayerSolution<T> {
     pub fn pressure_at(&self, x: f64) -> T {
         self.pressure_at_angle(self.mapping.theta(x))
     }
+}
+
+/// $T_0(\omega) = (1-\omega)I_0 - (1+\omega)F_0/2$, written as $(I_0 - F_0/2) - \omega(I_0 + F_0/2)$:
+/// the first form rounds $1 \pm \omega$ and cancels $O(1)$ terms to $-2\pi\omega$ for the cylinder,
+/// an absolute error $\sim\varepsilon$ that at a small torque-free $\omega^*$ (η = 10⁻³:
+/// $\omega^* = 8\times10^{-8}$) moved the root by $10^{-10}$ relative; here $I_0 - F_0/2 = \pi - \pi$
+/// is exactly zero.
+fn rigid_torque_at(i0: f64, f0: f64, omega: f64) -> f64 {
+    (i0 - f0 / 2.0) - omega * (i0 + f0 / 2.0)
 }
 
 /// The trigonometric interpolant of nodal values `v` on the odd periodic grid `theta` at
@@ -1320,7 +1329,7 @@ impl<'a> Problem<'a> {
         let axial_torque_shift = dt * (a * w);
         let asymmetry = asym * w;
         let (i0, f0) = (self.gap.rigid_inverse_gap(), self.gap.rigid_form());
-        let t0 = (1.0 - omega) * i0 - e * f0 / 2.0;
+        let t0 = rigid_torque_at(i0, f0, omega);
         let d0 = -e * f0 - t0;
         let drag_shift = -form_shift - axial_torque_shift;
         // -0 + 0 = +0 (a rigid solution's shifts print as 0).
