@@ -116,8 +116,15 @@ fn torque_from_the_shear_equals_the_moment_identity() {
             let l = &s.finest.loads;
             let identity = (1.0 - omega) * l.inverse_gap - (l.form + l.asymmetry) / 2.0;
             let scale = l.inverse_gap.abs() + l.form.abs();
+            // The torque's δC comes from solvability, the moments' from the collocation: they
+            // agree to the discretisation error, which the ladder's estimates carry.
+            let r = &s.loads;
+            let discretisation = r.axial_torque.error()
+                + (1.0 - omega).abs() * r.inverse_gap.error()
+                + r.form.error() / 2.0;
             assert!(
-                (l.axial_torque - identity).abs() < 1e-13 * scale * (s.nodes() as f64).sqrt(),
+                (l.axial_torque - identity).abs()
+                    < 1e-13 * scale * (s.nodes() as f64).sqrt() + discretisation,
                 "η = {eta}, ω = {omega}: T {} against {identity}",
                 l.axial_torque
             );
@@ -148,16 +155,21 @@ fn tiny_softness_keeps_the_torques_relative_accuracy() {
     // integrated directly, and δC by solvability with its odd part dropped (the Newton unknown
     // C − C₀ carries an absolute rounding ~εη: with it T(1e-30) was 6e-45 against
     // T₂η² = 5e-61), so T/η² at η = 1e-8 and 1e-30 matches η = 1e-4 (T₄η²/T₂ ~ 1e-8 there).
-    let (s4, s8, s30) = (refined(1e-4, 0.0), refined(1e-8, 0.0), refined(1e-30, 0.0));
-    let t2 = s4.loads.axial_torque.value() / 1e-8;
-    assert!(t2 > 0.51 && t2 < 0.52, "T₂ = {t2}");
-    for (s, eta) in [(&s8, 1e-8), (&s30, 1e-30)] {
+    let exact = exact_moments(4);
+    let torque = exact.axial_torque(&rotation(0, 1));
+    let (t2, t4) = (torque[2].to_f64() * PI, torque[4].to_f64() * PI);
+    for eta in [1e-4, 1e-8, 1e-30] {
+        let s = refined(eta, 0.0);
         let t = &s.loads.axial_torque;
+        let series = t2 * eta * eta + t4 * eta.powi(4);
         eprintln!(
-            "T₂ ≈ {t2:.16e}; η = {eta:e}: T/η² = {:.16e}, {t:?}",
+            "T₂ = {t2:.16e}; η = {eta:e}: T/η² = {:.16e}, {t:?}",
             t.value() / (eta * eta)
         );
-        assert!(rel(t.value() / (eta * eta), t2) < 2e-8, "η = {eta}: {t:?}");
+        assert!(
+            rel(t.value(), series) < 1e-13,
+            "η = {eta}: {t:?} vs {series}"
+        );
         assert!(t.relative_error() < 1e-10, "{t:?}");
     }
     // The torque-free rotation at η = 1e-30: ω* = ω₂η² = (21/256)·1e-60 to rounding.
@@ -170,7 +182,7 @@ fn tiny_softness_keeps_the_torques_relative_accuracy() {
     );
     assert!((f.rotation_rate.value() - w2 * 1e-60).abs() <= f.rotation_rate.error() + 1e-70);
     // The drag at rest is O(1): full accuracy at every η.
-    assert!((s30.loads.drag.value() + 2.0 * PI).abs() < 1e-14);
+    assert!((refined(1e-30, 0.0).loads.drag.value() + 2.0 * PI).abs() < 1e-14);
     // Below the ladder's linear threshold (η p subnormal) the even shift is scaled by η².
     let s = refined(1e-160, 0.5);
     assert!((s.loads.axial_torque.value() + PI).abs() < 1e-14);
