@@ -526,7 +526,7 @@ pub fn force_series(
         let rates = rotation_rate_estimate(m)?;
         out.push(Series::rotation_rate(
             &format!(
-                "\\omega^* = \\Omega R/V \\text{{ at }} T = 0 = \\sum_k \\omega^*_k {softness}^k"
+                "\\omega^* = \\sum_k \\omega^*_k {softness}^k\\ (\\text{{the spin }}\\Omega R/V\\text{{ at which }} T = 0)"
             ),
             first(
                 PiMultiple::rational(crate::exact::Rational::zero()),

@@ -616,3 +616,77 @@ fn a_sweep_carries_the_force_columns_of_its_points() {
         }
     }
 }
+
+#[test]
+fn the_slider_extrapolation_holds_on_the_moment_known_to_vanish() {
+    // A₂ = 0 exactly (symmetric kernel); the grid gives it with the same N⁻³ error as F₂, I₂, so
+    // the extrapolation of slider_loads2 applied to A₂ must land within its own stated error.
+    let a = |n: usize| {
+        grid_loads(
+            &DegenerateContact::cylinder(),
+            &GridKernel::HalfSpace {
+                log_y: 1000f64.ln(),
+            },
+            2,
+            n,
+        )
+        .1
+        .asymmetry[2]
+    };
+    let (x, y, z) = (a(4096), a(8192), a(16384));
+    let (fine, coarse) = (z + (z - y) / 7.0, y + (y - x) / 7.0);
+    let f2 = slider_loads2(1000f64.ln())[0].value();
+    let error = (fine - coarse).abs() + 1e-13 * (1.0 + f2.abs());
+    assert!(
+        fine.abs() <= error,
+        "A₂ extrapolated to {fine:e}, stated error {error:e}"
+    );
+    // And it removes most of the raw error (the raw A₂ at N = 16384 is ~1e-11).
+    assert!(
+        fine.abs() < 0.3 * z.abs().max(1e-14),
+        "{fine:e} against raw {z:e}"
+    );
+}
+
+#[test]
+fn snapshots_of_the_forces_in_text_and_latex() {
+    crate::masked_snapshot(
+        "viscoelastic_forces_text",
+        &[
+            "derive",
+            "viscoelastic",
+            "--de",
+            "0.5",
+            "--forces",
+            "--omega",
+            "0.3",
+            "--free-rotation",
+        ],
+    );
+    crate::masked_snapshot(
+        "poroelastic_forces_latex",
+        &[
+            "derive",
+            "poroelastic",
+            "--gamma",
+            "1",
+            "--alpha",
+            "0.3",
+            "--forces",
+            "--free-rotation",
+            "--format",
+            "latex",
+        ],
+    );
+    crate::masked_snapshot(
+        "soft_slider_forces_text",
+        &[
+            "derive",
+            "soft-slider",
+            "--forces",
+            "--omega",
+            "1",
+            "--free-rotation",
+        ],
+    );
+}
