@@ -876,7 +876,7 @@ fn torque_at(
             key: "outer_torque",
             title: "Torque on the outer cylinder M_o by order".into(),
             symbol: "M_o",
-            latex_symbol: "M_o",
+            latex_symbol: "{M_o}",
             definition: OUTER_TORQUE_DEFINITION.into(),
             entries: entries(&mo0, &mo2, &t.orders.outer_torque2)?,
         },
