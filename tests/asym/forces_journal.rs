@@ -252,14 +252,7 @@ fn cli_forces_adds_the_friction_torque_series() {
     let plain = crate::asym_json(&["derive", "journal", "--eps-x", "0.3", "--format", "json"]);
     assert!(plain["series"]["axial_torque"].is_null());
     assert_eq!(plain["series"]["lift"], v["series"]["lift"]);
-    // Every output format renders the torque.
-    for (format, needle) in [("text", "M₂"), ("markdown", "M₂"), ("latex", "M_{o,2}")] {
-        let out = crate::asym_ok(&[
-            "derive", "journal", "--eps-x", "0.3", "--forces", "--format", format,
-        ]);
-        let s = String::from_utf8(out.stdout).unwrap();
-        assert!(s.contains(needle), "{format}");
-    }
+    // Text and LaTeX are the snapshots journal_forces_*, markdown derivations/journal-forces.md.
 }
 
 #[test]
@@ -349,4 +342,49 @@ fn journal_forces_text_and_latex_snapshots() {
             journal(&["--eps-x", "0.6", "--eps-z", "-0.5", "--forces", "--format", "latex"])
         );
     });
+}
+
+/// The ends of the eccentricity range through the CLI: concentric (Petrov exactly, every soft
+/// order exactly zero, since p ≡ 0) and 1 − ε = 1e-12 (beyond the numerics: exact values,
+/// the balance, the contact law to the precision of its O(1 − ε) correction).
+#[test]
+fn cli_forces_at_both_ends_of_the_eccentricity() {
+    let v = crate::asym_json(&[
+        "derive", "journal", "--eps-x", "0", "--forces", "--format", "json",
+    ]);
+    for key in ["axial_torque", "outer_torque"] {
+        let e = v["series"][key]["entries"].as_array().unwrap();
+        assert_eq!(e[0]["exact"], "2*pi", "{key}: Petrov");
+        for k in 1..4 {
+            assert_eq!(e[k]["exact"], "0", "{key}, order {k}");
+        }
+    }
+    let d: f64 = 1e-12;
+    let v = crate::asym_json(&[
+        "derive",
+        "journal",
+        "--eps-x",
+        "0.999999999999",
+        "--forces",
+        "--format",
+        "json",
+    ]);
+    let m = v["series"]["axial_torque"]["entries"].as_array().unwrap();
+    let mo = v["series"]["outer_torque"]["entries"].as_array().unwrap();
+    let m0 = m[0]["value"].as_f64().unwrap();
+    let law = 2.0 * 2f64.sqrt() * PI / d.sqrt();
+    assert!((m0 / law - 1.0).abs() < 1e-9, "{m0} vs {law}");
+    let mo0 = mo[0]["value"].as_f64().unwrap();
+    let law_o = 4.0 * 2f64.sqrt() * PI / 3.0 * d.sqrt();
+    assert!((mo0 / law_o - 1.0).abs() < 1e-9, "{mo0} vs {law_o}");
+    let (m2, mo2) = (
+        m[2]["value"].as_f64().unwrap(),
+        mo[2]["value"].as_f64().unwrap(),
+    );
+    assert!(m2.is_finite() && m2 < 0.0 && mo2 > 0.0);
+    let (qm, _, _) = torques().torque2.contact_asymptote();
+    let law2 = qm.to_f64() * PI * 2f64.sqrt() * d.powf(-5.5);
+    assert!((m2 / law2 - 1.0).abs() < 1e-4, "{m2} vs {law2}");
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("holds exactly at the input"), "{notes}");
 }
