@@ -355,8 +355,8 @@ fn cli_forces_at_both_ends_of_the_eccentricity() {
     for key in ["axial_torque", "outer_torque"] {
         let e = v["series"][key]["entries"].as_array().unwrap();
         assert_eq!(e[0]["exact"], "2*pi", "{key}: Petrov");
-        for k in 1..4 {
-            assert_eq!(e[k]["exact"], "0", "{key}, order {k}");
+        for (k, entry) in e.iter().enumerate().skip(1) {
+            assert_eq!(entry["exact"], "0", "{key}, order {k}");
         }
     }
     let d: f64 = 1e-12;
