@@ -875,7 +875,7 @@ fn torque_at(
         Series {
             key: "outer_torque",
             title: "Torque on the outer cylinder M_o by order".into(),
-            symbol: "M_o",
+            symbol: "Mo",
             latex_symbol: "{M_o}",
             definition: OUTER_TORQUE_DEFINITION.into(),
             entries: entries(&mo0, &mo2, &t.orders.outer_torque2)?,
