@@ -38,6 +38,7 @@
 //! $\eta = \zeta/(1+\omega(\zeta))$ Lagrange's inversion gives the coefficients in $\eta$,
 //! $$ \omega^*_k = \frac1k\,[\zeta^{k-1}]\;\omega'(\zeta)\,\bigl(1+\omega(\zeta)\bigr)^k . $$
 
+use crate::exact::modular::Prime;
 use crate::exact::Rational;
 use crate::value::Estimate;
 
@@ -223,17 +224,30 @@ impl<T: Coefficient> LoadMoments<T> {
     }
 }
 
-/// The arithmetic of the free-rotation balance: a field.
-trait Field: Coefficient {
-    fn one() -> Self;
+/// The arithmetic of the free-rotation balance: a field, whose constants come from a value
+/// (a residue's constants depend on its prime).
+trait Field: Clone {
+    fn zero_like(&self) -> Self;
+    fn one_like(&self) -> Self;
+    fn add(&self, other: &Self) -> Self;
+    fn sub(&self, other: &Self) -> Self;
     fn mul(&self, other: &Self) -> Self;
     fn div(&self, other: &Self) -> Self;
     fn is_zero(&self) -> bool;
 }
 
 impl Field for Rational {
-    fn one() -> Self {
+    fn zero_like(&self) -> Self {
+        Rational::zero()
+    }
+    fn one_like(&self) -> Self {
         Rational::one()
+    }
+    fn add(&self, other: &Self) -> Self {
+        self + other
+    }
+    fn sub(&self, other: &Self) -> Self {
+        self - other
     }
     fn mul(&self, other: &Self) -> Self {
         self * other
@@ -247,8 +261,17 @@ impl Field for Rational {
 }
 
 impl Field for f64 {
-    fn one() -> Self {
+    fn zero_like(&self) -> Self {
+        0.0
+    }
+    fn one_like(&self) -> Self {
         1.0
+    }
+    fn add(&self, other: &Self) -> Self {
+        self + other
+    }
+    fn sub(&self, other: &Self) -> Self {
+        self - other
     }
     fn mul(&self, other: &Self) -> Self {
         self * other
@@ -261,90 +284,209 @@ impl Field for f64 {
     }
 }
 
-/// The coefficients $[s^m]_d$ of the powers of a series $s$ whose coefficients arrive one order
-/// at a time; each is computed once, when first asked for.
-struct Powers<T> {
-    s: Vec<T>,
-    /// `table[m - 1][d]` = $[s^m]_d$.
-    table: Vec<Vec<Option<T>>>,
+/// A residue modulo one of the word-size primes, in Montgomery form.
+#[derive(Clone, Copy)]
+struct Residue {
+    v: u64,
+    q: Prime,
 }
 
-impl<T: Field> Powers<T> {
-    // [s^m]_d = Σ_{i ≤ d} [s^{m−1}]_{d−i} s_i, needing s_0 … s_d only.
-    fn get(&mut self, m: usize, d: usize) -> T {
-        if m == 1 {
-            return self.s[d].clone();
+impl Field for Residue {
+    fn zero_like(&self) -> Self {
+        Residue { v: 0, q: self.q }
+    }
+    fn one_like(&self) -> Self {
+        Residue {
+            v: self.q.enter(1),
+            q: self.q,
         }
-        if self.table.len() < m {
-            self.table.resize(m, Vec::new());
+    }
+    fn add(&self, other: &Self) -> Self {
+        Residue {
+            v: self.q.add(self.v, other.v),
+            q: self.q,
         }
-        if self.table[m - 1].len() <= d {
-            self.table[m - 1].resize(d + 1, None);
+    }
+    fn sub(&self, other: &Self) -> Self {
+        Residue {
+            v: self.q.sub(self.v, other.v),
+            q: self.q,
         }
-        if let Some(c) = &self.table[m - 1][d] {
-            return c.clone();
+    }
+    fn mul(&self, other: &Self) -> Self {
+        Residue {
+            v: self.q.mul(self.v, other.v),
+            q: self.q,
         }
-        let mut c = T::zero();
-        for i in 0..=d {
-            let lower = self.get(m - 1, d - i);
-            c = c.add(&lower.mul(&self.s[i]));
+    }
+    fn div(&self, other: &Self) -> Self {
+        Residue {
+            v: self.q.mul(self.v, self.q.inverse(other.v)),
+            q: self.q,
         }
-        self.table[m - 1][d] = Some(c.clone());
-        c
+    }
+    fn is_zero(&self) -> bool {
+        self.v == 0
     }
 }
 
-/// $\omega^*_k$ from the moments: the spin at which the torque vanishes, order by order.
+/// $\omega^*_k$ from $I_k$ and $B_k = \tfrac12(F_k + A_k)$: the spin at which the torque
+/// vanishes, order by order.
 ///
 /// With $s = 1 + \omega(\eta)$ and $1 - \omega = 2 - s$, the balance $T = 0$ reads
 /// $\sum_j \eta^j\bigl[I_j\,s^j(2 - s) - B_j\,s^{j+1}\bigr] = 0$. At order $\eta^k$ the unknown
 /// $s_k$ enters only through $j = 0$, as $-(I_0 + B_0)\,s_k$; every $j \ge 1$ term needs
 /// $[s^m]_d$ with $d \le k - 1$. So each order is one division, and the powers' coefficients
-/// ([`Powers`]) are each computed once: $O(K^3/6)$ products in all. (Lagrange's formula in the
+/// are each computed once: $O(K^3/6)$ products in all. (Lagrange's formula in the
 /// module docs gives the same coefficients; the tests check one against the other.)
-fn rotation_rate<T: Field>(m: &LoadMoments<T>) -> Result<Vec<T>, ForcesError> {
-    let n = m.orders();
-    let b: Vec<T> = (0..=n).map(|k| m.couple(k)).collect();
-    let i = &m.inverse_gap;
+fn balance<T: Field>(i: &[T], b: &[T]) -> Result<Vec<T>, ForcesError> {
+    let n = i.len() - 1;
     let stiffness = i[0].add(&b[0]);
     if stiffness.is_zero() {
         return Err(ForcesError::NoFreeRotation);
     }
     // Order 0: I₀(2 − s₀) = B₀ s₀.
     let s0 = i[0].add(&i[0]).div(&stiffness);
-    let mut powers = Powers {
-        s: vec![s0],
-        table: Vec::new(),
-    };
+    // powers[m][d] = [s^m]_d, filled by levels m + d: an entry needs [s^{m−1}]_{d′ ≤ d} (lower
+    // levels) and s_{≤ d}. Order k uses levels k and k + 1, which need s_{≤ k−1} only, and
+    // adds one entry to every row.
+    let mut powers: Vec<Vec<T>> = vec![Vec::new(), vec![s0.clone()], vec![s0.mul(&s0)]];
     for k in 1..=n {
-        let mut sum = T::zero();
+        // Level k + 1: [s^m]_{k+1−m} for m = 2..=k+1 (row m holds k + 1 − m entries so far).
+        powers.push(Vec::new());
+        for m in 2..=k + 1 {
+            let d = k + 1 - m;
+            if powers[m].len() > d {
+                continue;
+            }
+            let c = (0..=d).fold(s0.zero_like(), |c, e| {
+                c.add(&powers[m - 1][d - e].mul(&powers[1][e]))
+            });
+            powers[m].push(c);
+        }
+        let mut sum = s0.zero_like();
         for j in 1..=k {
             let d = k - j;
-            let (sj, sj1) = (powers.get(j, d), powers.get(j + 1, d));
-            let term = i[j].mul(&sj.add(&sj).sub(&sj1)).sub(&b[j].mul(&sj1));
+            let (sj, sj1) = (&powers[j][d], &powers[j + 1][d]);
+            let term = i[j].mul(&sj.add(sj).sub(sj1)).sub(&b[j].mul(sj1));
             sum = sum.add(&term);
         }
-        powers.s.push(sum.div(&stiffness));
+        powers[1].push(sum.div(&stiffness));
     }
-    let mut rates = powers.s;
-    rates[0] = rates[0].sub(&T::one());
+    let mut rates = std::mem::take(&mut powers[1]);
+    rates[0] = rates[0].sub(&rates[0].one_like());
     Ok(rates)
+}
+
+impl<T: Coefficient> LoadMoments<T> {
+    /// $B_k = \tfrac12(F_k + A_k)$, every order.
+    fn couples(&self) -> Vec<T> {
+        (0..self.form.len()).map(|k| self.couple(k)).collect()
+    }
+}
+
+/// $\omega^*_k$ by the same balance run modulo word-size primes and rebuilt by Chinese
+/// remaindering and rational reconstruction, as the multimodular lift engine rebuilds its
+/// scalars (and with its certificate: each value is accepted only when
+/// [`crate::perturb::modular_lift::CHECK_PRIMES`] further primes, not used to find it, agree).
+/// The rationals of the direct route grow like the moments (thousands of digits at order 100),
+/// and its $O(K^3)$ products on them took minutes at $K = 150$; modulo a prime each is one word.
+fn rotation_rate_multimodular(
+    i: &[Rational],
+    b: &[Rational],
+) -> Result<Vec<Rational>, ForcesError> {
+    use crate::exact::modular::{lazy_primes, LAZY_PRIME_BITS};
+    use crate::perturb::modular_lift::{reconstruct_pending, Garner, CHECK_PRIMES};
+    let n = i.len() - 1;
+    // The direct route decides the one case the residues cannot: I₀ + B₀ = 0.
+    if (&i[0] + &b[0]).is_zero() {
+        return Err(ForcesError::NoFreeRotation);
+    }
+    let reduce = |q: &Prime, x: &Rational| -> Option<Residue> {
+        let (a, d) = (q.residue_normal(x.numer()), q.residue_normal(x.denom()));
+        (d != 0).then(|| Residue {
+            v: q.mul(q.enter(a), q.inverse(q.enter(d))),
+            q: *q,
+        })
+    };
+    // The residues of ω*_0..=K modulo q, or None when q divides a denominator or I₀ + B₀.
+    let modulo = |q: &Prime| -> Option<Vec<u64>> {
+        let ri: Option<Vec<Residue>> = i.iter().map(|x| reduce(q, x)).collect();
+        let rb: Option<Vec<Residue>> = b.iter().map(|x| reduce(q, x)).collect();
+        let rates = balance(&ri?, &rb?).ok()?;
+        Some(rates.iter().map(|r| r.v).collect())
+    };
+    // The spin's coefficients are about the size of the moments they come from (measured:
+    // ω*_150 has 27 059 digits against Γ₁₅₀'s 27 816); the reconstruction asks for more
+    // primes if they are not.
+    let input_bits = i
+        .iter()
+        .chain(b)
+        .map(|x| x.numer().bits() + x.denom().bits())
+        .max()
+        .unwrap_or(1);
+    let mut wanted = (input_bits as f64 * 1.1 / (LAZY_PRIME_BITS as f64 - 0.5)).ceil() as usize
+        + 2 * CHECK_PRIMES;
+    let (mut tried, mut primes, mut residues) = (0, Vec::new(), Vec::new());
+    let mut garner = Garner::default();
+    let mut accepted: Vec<Option<Rational>> = vec![None; n + 1];
+    loop {
+        let fresh: Vec<Prime> = lazy_primes(tried + wanted)
+            .into_iter()
+            .skip(tried)
+            .collect();
+        tried += fresh.len();
+        let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+        let chunk = fresh.len().div_ceil(threads).max(1);
+        let found: Vec<(Prime, Option<Vec<u64>>)> = std::thread::scope(|s| {
+            let handles: Vec<_> = fresh
+                .chunks(chunk)
+                .map(|qs| s.spawn(move || qs.iter().map(|q| (*q, modulo(q))).collect::<Vec<_>>()))
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().expect("a residue worker panicked"))
+                .collect()
+        });
+        for (q, r) in found {
+            if let Some(r) = r {
+                primes.push(q);
+                residues.push(vec![r]);
+            }
+        }
+        garner.extend(&primes);
+        if primes.len() > CHECK_PRIMES
+            && reconstruct_pending(&garner, &residues, 1, &mut accepted) == 0
+        {
+            return Ok(accepted
+                .into_iter()
+                .map(|x| x.expect("every value was accepted"))
+                .collect());
+        }
+        wanted = (primes.len() / 2).max(CHECK_PRIMES + 8);
+    }
 }
 
 impl LoadMoments<Rational> {
     /// $\omega^*_k$, $k = 0..=K$, the torque-free spin order by order in $\eta$, exact. For a
     /// response with $K = \pi^a A$ (the exact engine's convention: order $k$ divided by
     /// $\pi^{ka}$), the true coefficient is $\pi^{ka}\,\omega^*_k$: the π powers ride along
-    /// with $\eta$, and the moments' common factor cancels in $(I - B)/(I + B)$.
+    /// with $\eta$, and the moments' common factor cancels in $(I - B)/(I + B)$. Computed
+    /// modulo primes ([`rotation_rate_multimodular`]); [`LoadMoments::rotation_rate_direct`]
+    /// is the same balance on the rationals themselves.
     pub fn rotation_rate(&self) -> Result<Vec<Rational>, ForcesError> {
-        rotation_rate(self)
+        rotation_rate_multimodular(&self.inverse_gap, &self.couples())
+    }
+    /// The balance on the rationals themselves: slow at high order, kept as a second route.
+    pub fn rotation_rate_direct(&self) -> Result<Vec<Rational>, ForcesError> {
+        balance(&self.inverse_gap, &self.couples())
     }
 }
 
 impl LoadMoments<f64> {
     /// $\omega^*_k$ in floating point (moments from quadrature or the grid engine).
     pub fn rotation_rate(&self) -> Result<Vec<f64>, ForcesError> {
-        rotation_rate(self)
+        balance(&self.inverse_gap, &self.couples())
     }
 }
 
@@ -484,6 +626,7 @@ mod tests {
         .unwrap();
         let ours = m.rotation_rate().unwrap();
         assert_eq!(ours, lagrange(&m));
+        assert_eq!(ours, m.rotation_rate_direct().unwrap());
         // Even moments give an even spin, and ω*₂ = (I₂ − F₂/2)/(I₀ + F₀/2).
         assert!(ours.iter().skip(1).step_by(2).all(|w| w.is_zero()));
         assert_eq!(ours[2], &(&q(4, 5) - &q(-7, 6)) / &q(2, 1));

@@ -142,7 +142,7 @@ fn expected_bits(k: usize) -> f64 {
 /// from the shortest prefix of primes its expected size needs (the previous value of its
 /// series, scaled by $k^2$), and checked against the next [`CHECK_PRIMES`]. Returns how many
 /// values remain.
-fn reconstruct_pending(
+pub(crate) fn reconstruct_pending(
     garner: &Garner,
     residues: &[Residues],
     series_count: usize,
@@ -210,7 +210,7 @@ fn agrees(x: &Rational, primes: &[Prime], residues: &[u64]) -> bool {
 /// Chinese remaindering by Garner's mixed-radix form, for any prefix of the primes so far:
 /// the digits of $X \bmod p_0\cdots p_{r-1}$ depend only on the first $r$ residues.
 #[derive(Default)]
-struct Garner {
+pub(crate) struct Garner {
     primes: Vec<Prime>,
     /// `inv[i][j]` $= p_j^{-1} \bmod p_i$ (Montgomery form), $j < i$.
     inv: Vec<Vec<u64>>,
@@ -219,7 +219,7 @@ struct Garner {
 }
 
 impl Garner {
-    fn extend(&mut self, primes: &[Prime]) {
+    pub(crate) fn extend(&mut self, primes: &[Prime]) {
         if self.modulus.is_empty() {
             self.modulus.push(Integer::one());
         }

@@ -206,6 +206,8 @@ fn exact_and_modular_engines_agree_on_every_load_through_order_41() {
     }
     let (we, wm) = (e.rotation_rate().unwrap(), m.rotation_rate().unwrap());
     assert_eq!(we, wm);
+    // The multimodular balance against the same balance on the rationals themselves.
+    assert_eq!(we, e.rotation_rate_direct().unwrap());
     assert!(we.iter().skip(1).step_by(2).all(Rational::is_zero));
     // First nonzero order 2, (I₂ − Γ₂)/(2π) in the moments over π.
     assert!(we[0].is_zero() && !we[2].is_zero());
