@@ -212,7 +212,9 @@ fn large_softness_loads_are_finite_and_converged() {
 fn free_rotation_converges_under_refinement_with_an_honest_error() {
     // At η = O(1) the default ladder's ω* against a finer ladder's: the difference must lie
     // inside the default's error estimate, and T(η, ω*) must be zero on the finest grid.
-    for eta in [0.5, 2.0] {
+    // η = 1e3: the first secant step in ω is too large for Newton on the coarse grids (it
+    // failed with "continuation … stalled"); it is taken in halves.
+    for eta in [0.5, 2.0, 1e3] {
         let coarse = free_rotation(eta, &RefinedParams::default()).unwrap();
         let fine = free_rotation(
             eta,

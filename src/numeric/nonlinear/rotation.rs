@@ -158,7 +158,7 @@ fn root_on_grid(
     let mut torque_at =
         |omega: f64, from: &ThinLayerSolution<f64>| -> Result<ThinLayerSolution<f64>, SolveError> {
             solves += 1;
-            solve_from(eta, &at(omega), from)
+            continue_in_rotation(eta, from, omega, &at, 0)
         };
     let (mut w0, mut t0) = (0.0, s.loads.axial_torque);
     let mut state = s.clone();
@@ -191,6 +191,30 @@ fn root_on_grid(
     }
     let solves_done = solves;
     Ok((level_of(&state, w1, last_step, solves_done), state))
+}
+
+/// Depth of the halving of a step in $\omega$ that Newton cannot take at once.
+const MAX_ROTATION_HALVINGS: usize = 8;
+
+/// The solution at `omega` from one at another rotation, same softness and grid: Newton from
+/// `from`; if that fails (a large step at large $\eta$, where the pressure moves with the
+/// entrainment), the step is halved and taken in two, recursively (continuation in $\omega$).
+fn continue_in_rotation(
+    eta: f64,
+    from: &ThinLayerSolution<f64>,
+    omega: f64,
+    at: &dyn Fn(f64) -> SolverParams,
+    depth: usize,
+) -> Result<ThinLayerSolution<f64>, SolveError> {
+    match solve_from(eta, &at(omega), from) {
+        Ok(s) => Ok(s),
+        Err(e) if depth >= MAX_ROTATION_HALVINGS => Err(e),
+        Err(_) => {
+            let mid = 0.5 * (from.rotation + omega);
+            let half = continue_in_rotation(eta, from, mid, at, depth + 1)?;
+            continue_in_rotation(eta, &half, omega, at, depth + 1)
+        }
+    }
 }
 
 fn level_of(
