@@ -99,12 +99,28 @@ pub fn free_rotation_from(
     let eta = base.softness;
     let mut levels = Vec::with_capacity(base.ladder.len());
     let mut finest_state: Option<ThinLayerSolution<f64>> = None;
-    for s in &base.ladder {
-        let (level, state) = root_on_grid(s, params)?;
-        levels.push(level);
-        finest_state = Some(state);
+    let last = base.ladder.len().saturating_sub(1);
+    for (i, s) in base.ladder.iter().enumerate() {
+        match root_on_grid(s, params) {
+            Ok((level, state)) => {
+                levels.push(level);
+                finest_state = Some(state);
+            }
+            // A coarse grid of a large softness can be too rough for Newton to follow ω (its
+            // solution only seeded the finer ones): the estimate then rests on the finer grids.
+            Err(_) if i < last => continue,
+            Err(e) => return Err(e),
+        }
     }
-    let finest = finest_state.expect("a refined solution has at least two grids");
+    if levels.len() < 2 {
+        return Err(NonlinearError::NoEstimate {
+            softness: eta,
+            nodes: levels.last().map_or(0, |l| l.nodes),
+            max_nodes: params.max_nodes,
+            next: 2 * levels.last().map_or(0, |l| l.nodes) - 1,
+        });
+    }
+    let finest = finest_state.expect("two levels at least");
     let (tail, n) = (finest.spectral_tail, finest.nodes());
     let last_step = levels.last().map_or(0.0, |l| l.last_step);
     let omegas: Vec<f64> = levels.iter().map(|l| l.rotation_rate).collect();
