@@ -99,12 +99,28 @@ pub fn free_rotation_from(
     let eta = base.softness;
     let mut levels = Vec::with_capacity(base.ladder.len());
     let mut finest_state: Option<ThinLayerSolution<f64>> = None;
-    for s in &base.ladder {
-        let (level, state) = root_on_grid(s, params)?;
-        levels.push(level);
-        finest_state = Some(state);
+    let last = base.ladder.len().saturating_sub(1);
+    for (i, s) in base.ladder.iter().enumerate() {
+        match root_on_grid(s, params) {
+            Ok((level, state)) => {
+                levels.push(level);
+                finest_state = Some(state);
+            }
+            // A coarse grid of a large softness can be too rough for Newton to follow ω (its
+            // solution only seeded the finer ones): the estimate then rests on the finer grids.
+            Err(_) if i < last => continue,
+            Err(e) => return Err(e),
+        }
     }
-    let finest = finest_state.expect("a refined solution has at least two grids");
+    if levels.len() < 2 {
+        return Err(NonlinearError::NoEstimate {
+            softness: eta,
+            nodes: levels.last().map_or(0, |l| l.nodes),
+            max_nodes: params.max_nodes,
+            next: 2 * levels.last().map_or(0, |l| l.nodes) - 1,
+        });
+    }
+    let finest = finest_state.expect("two levels at least");
     let (tail, n) = (finest.spectral_tail, finest.nodes());
     let last_step = levels.last().map_or(0.0, |l| l.last_step);
     let omegas: Vec<f64> = levels.iter().map(|l| l.rotation_rate).collect();
@@ -158,7 +174,7 @@ fn root_on_grid(
     let mut torque_at =
         |omega: f64, from: &ThinLayerSolution<f64>| -> Result<ThinLayerSolution<f64>, SolveError> {
             solves += 1;
-            solve_from(eta, &at(omega), from)
+            continue_in_rotation(eta, from, omega, &at, 0)
         };
     let (mut w0, mut t0) = (0.0, s.loads.axial_torque);
     let mut state = s.clone();
@@ -191,6 +207,30 @@ fn root_on_grid(
     }
     let solves_done = solves;
     Ok((level_of(&state, w1, last_step, solves_done), state))
+}
+
+/// Depth of the halving of a step in $\omega$ that Newton cannot take at once.
+const MAX_ROTATION_HALVINGS: usize = 8;
+
+/// The solution at `omega` from one at another rotation, same softness and grid: Newton from
+/// `from`; if that fails (a large step at large $\eta$, where the pressure moves with the
+/// entrainment), the step is halved and taken in two, recursively (continuation in $\omega$).
+fn continue_in_rotation(
+    eta: f64,
+    from: &ThinLayerSolution<f64>,
+    omega: f64,
+    at: &dyn Fn(f64) -> SolverParams,
+    depth: usize,
+) -> Result<ThinLayerSolution<f64>, SolveError> {
+    match solve_from(eta, &at(omega), from) {
+        Ok(s) => Ok(s),
+        Err(e) if depth >= MAX_ROTATION_HALVINGS => Err(e),
+        Err(_) => {
+            let mid = 0.5 * (from.rotation + omega);
+            let half = continue_in_rotation(eta, from, mid, at, depth + 1)?;
+            continue_in_rotation(eta, &half, omega, at, depth + 1)
+        }
+    }
 }
 
 fn level_of(
