@@ -224,11 +224,11 @@ pub fn run_soft_slider(a: SoftSliderArgs) -> Result<(), CliError> {
 
 pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
     use asym::scene::incompressible::{report, sweep};
-    if a.forces.forces {
-        // Symmetric kernel: F₁ = I₁ = A₁ = 0, and the order-2 moments need the layer's action on
-        // the grid engine, which it does not have.
+    let forces = a.forces.request()?;
+    if forces.is_some() && matches!(a.zeta, Sweep::Range { .. }) {
+        // Each point costs three O(N²) grid solutions (≈ 1 s): a sweep would be slow.
         return Err(CliError::BadInput(
-            "--forces is not available for the incompressible layer: its kernel is symmetric, so drag and torque start at η², and their second-order moments need the layer's action on the grid engine, which is not implemented (the thin limit is the thin incompressible layer, the thick limit the soft slider: asym derive soft-slider --forces)".into(),
+            "--forces on the incompressible layer takes a single ζ, not a range: each value needs three grid solutions with an O(N²) convolution".into(),
         ));
     }
     let (report, plot) = match (a.zeta, points("--zeta", a.zeta, &a.sweep)?) {
@@ -236,7 +236,17 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
             let (r, plot) = sweep(&p).map_err(|e| CliError::Failed(e.into()))?;
             (r, Some(plot))
         }
-        (Sweep::Single(z), None) => (report(z).map_err(|e| CliError::Failed(e.into()))?, None),
+        (Sweep::Single(z), None) => {
+            let mut r = report(z).map_err(|e| CliError::Failed(e.into()))?;
+            if let Some(f) = &forces {
+                use asym::scene::incompressible::LayerForcesError;
+                asym::scene::incompressible::add_forces(&mut r, z, f).map_err(|e| match e {
+                    LayerForcesError::Range(e) => CliError::BadInput(e.to_string()),
+                    e => CliError::Failed(e.into()),
+                })?;
+            }
+            (r, None)
+        }
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())

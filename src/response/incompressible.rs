@@ -240,3 +240,167 @@ pub fn thin_expansion(zeta: f64, extra: usize) -> f64 {
         * PI
         * PI
 }
+
+/// The layer's action on the grid engine's nodes (`numeric::grid_series`), for the moments of
+/// order 2 and beyond.
+///
+/// $\hat K = \frac{2\pi}{|k|}\,\varphi(2\zeta|k|)$ is the half-space's symbol times
+/// $\hat M = \varphi(2\zeta|k|) = 1 - \hat G$, so $K[p] = K_{hs}[p - G * p]$ with the smoothing
+/// kernel $G(x) = g(|x|/2\zeta)/2\zeta$, $g(s) = \frac1\pi\int_0^\infty [1-\varphi(u)]\cos us\,du$.
+/// $\hat G(0) = 1$, so $p - G*p$ has zero mean and the half-space's $\log Y$ drops out (it is
+/// passed as 0). $g$ is smooth ($1 - \varphi$ decays like $u^2e^{-u}$) but not exponentially
+/// decaying: $1 - \varphi(|u|) = 1 - \sum_j c_j|u|^{2j+3}$ is not analytic at $u = 0$, and each
+/// $|u|^{2j+3}$ gives the tail term $-c_j\,\Gamma(2j+4)\cos(\pi(j+2))/(\pi s^{2j+4})$ (asymptotic;
+/// the terms shrink like $((2j)^2/(1.478 s)^2)$ to $e^{-1.478s}$ at best). So $g$ is tabulated with
+/// $g'$ on $[0, 20]$ (cubic Hermite, step 1/256, quadrature to $u = 50$) and taken from the first
+/// ten tail terms beyond. The convolution is the grid's trapezoid sum in $\theta = \arctan x$,
+/// $O(N^2)$: the engine's other operations are $O(N\log N)$, so $N \le 4096$ in practice.
+#[derive(Clone, Debug)]
+pub struct LayerOnGrid {
+    zeta: f64,
+    /// $g(j\delta)$, $g'(j\delta)$.
+    table: Vec<(f64, f64)>,
+    /// The tail: $g(s) \approx \sum_j t_j s^{-(2j+4)}$.
+    tail: Vec<f64>,
+}
+
+/// Where the tabulated $g$ ends and the tail begins, and the table's step.
+const TABLE_END: f64 = 20.0;
+const TABLE_STEP: f64 = 1.0 / 256.0;
+
+impl LayerOnGrid {
+    pub fn new(layer: &IncompressibleLayer) -> LayerOnGrid {
+        let rule = gauss_legendre_f64(20);
+        // Nodes and weights·(1 − φ)/π on panels of width 1/4 up to u = 50 (1 − φ < 6e-19 there).
+        let mut nodes: Vec<(f64, f64)> = Vec::new();
+        let panels = 200;
+        for i in 0..panels {
+            let (a, b) = (i as f64 * 0.25, (i + 1) as f64 * 0.25);
+            let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+            for &(x, w) in &rule {
+                let u = mid + half * x;
+                nodes.push((u, w * half * one_minus_phi(u) / PI));
+            }
+        }
+        let count = (TABLE_END / TABLE_STEP).round() as usize;
+        let table = (0..=count)
+            .map(|j| {
+                let s = j as f64 * TABLE_STEP;
+                nodes.iter().fold((0.0, 0.0), |(g, dg), &(u, w)| {
+                    let (sn, cs) = (u * s).sin_cos();
+                    (g + w * cs, dg - w * u * sn)
+                })
+            })
+            .collect();
+        let fact = |n: usize| (1..=n).fold(1.0f64, |a, i| a * i as f64);
+        let tail = phi_taylor(10)
+            .iter()
+            .enumerate()
+            .map(|(j, c)| {
+                // −c_j Γ(2j+4) cos(π(j+2))/π = −c_j (2j+3)! (−1)^j/π.
+                let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
+                -c.to_f64() * fact(2 * j + 3) * sign / PI
+            })
+            .collect();
+        LayerOnGrid {
+            zeta: layer.zeta(),
+            table,
+            tail,
+        }
+    }
+
+    /// $g(s)$, $s \ge 0$.
+    pub fn smoothing(&self, s: f64) -> f64 {
+        if s >= TABLE_END {
+            let v = 1.0 / (s * s);
+            self.tail.iter().rev().fold(0.0, |a, t| a * v + t) * v * v
+        } else {
+            let r = s / TABLE_STEP;
+            let j = (r.floor() as usize).min(self.table.len() - 2);
+            let u = r - j as f64;
+            let ((g0, d0), (g1, d1)) = (self.table[j], self.table[j + 1]);
+            let (u2, u3) = (u * u, u * u * u);
+            (2.0 * u3 - 3.0 * u2 + 1.0) * g0
+                + (u3 - 2.0 * u2 + u) * TABLE_STEP * d0
+                + (-2.0 * u3 + 3.0 * u2) * g1
+                + (u3 - u2) * TABLE_STEP * d1
+        }
+    }
+}
+
+impl crate::response::GridResponse for LayerOnGrid {
+    fn act_on_grid(
+        &self,
+        grid: &crate::numeric::grid_series::SpectralGrid,
+        pressure: &[f64],
+        slope: &[f64],
+    ) -> Vec<f64> {
+        let x = &grid.x;
+        let n = x.len();
+        let h = PI / n as f64;
+        let scale = 1.0 / (2.0 * self.zeta);
+        // (p − G*p)(x_i) = −∫G(x_i − y)[p(y) − p(x_i) − p′(x_i)(y − x_i)]dy, exactly, as ∫G = 1 and
+        // G is even: the sum sees only the part of p that G actually smooths, so the coarse nodes
+        // at large |x| (spacing π(1+x²)/N, wider than G's 2ζ) do not alias p itself. The same
+        // for p′ with p″ from the spectral derivative.
+        let curvature = grid.derivative(slope);
+        let (mut p, mut dp) = (vec![0.0; n], vec![0.0; n]);
+        let w: Vec<f64> = x.iter().map(|v| h * (1.0 + v * v)).collect();
+        for i in 0..n {
+            for j in i + 1..n {
+                let d = x[j] - x[i];
+                let gij = self.smoothing(d.abs() * scale) * scale;
+                p[i] -= gij * (pressure[j] - pressure[i] - slope[i] * d) * w[j];
+                dp[i] -= gij * (slope[j] - slope[i] - curvature[i] * d) * w[j];
+                p[j] -= gij * (pressure[i] - pressure[j] + slope[j] * d) * w[i];
+                dp[j] -= gij * (slope[i] - slope[j] + curvature[j] * d) * w[i];
+            }
+        }
+        grid.half_space_from_slope(&p, &dp, 0.0)
+    }
+}
+
+/// The layers whose order-2 moments the grid route reaches to its stated accuracy: below
+/// $\zeta = 0.1$ the smoothing kernel (width $2\zeta$) is narrower than the nodes at moderate
+/// $|x|$ and the refinement stalls (at $\zeta = 0.03$, $F_2$ still moves by $10^{-3}$ relatively
+/// from $N = 2048$ to 4096); above $\zeta = 10$ the nodes' reach and the $N^{-5/2}$ rate break
+/// down (at $\zeta = 300$ the values wander by 5%).
+pub const FORCES_ZETA: (f64, f64) = (0.1, 10.0);
+
+/// $\zeta$ outside [`FORCES_ZETA`] for the order-2 moments.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("--forces on the incompressible layer needs ζ in [{}, {}], not ζ = {}: its second-order drag and torque come from a grid convolution with the layer's smoothing kernel (width 2ζ), which does not converge to a stated accuracy outside that range (thinner layers approach the thin limit K = (4π/3)ζ³(−d²/dx²), whose F₂, I₂ scale as ζ⁶; thicker ones the half-space: asym derive soft-slider --forces)", crate::export::number(FORCES_ZETA.0), crate::export::number(FORCES_ZETA.1), crate::export::number(self.zeta))]
+pub struct OutsideForcesRange {
+    pub zeta: f64,
+}
+
+impl IncompressibleLayer {
+    /// The second-order load moments $F_2$, $I_2$ and (a check: zero for this symmetric kernel)
+    /// $A_2$ of the non-spinning cylinder, from the grid engine with [`LayerOnGrid`] at
+    /// $N = 1024, 2048, 4096$, extrapolated at the measured rate $N^{-5/2}$ from the two finest;
+    /// the error is the change from the extrapolation from the two coarsest, plus a rounding floor.
+    pub fn second_order_moments(&self) -> Result<[Estimate; 3], OutsideForcesRange> {
+        if !(FORCES_ZETA.0..=FORCES_ZETA.1).contains(&self.zeta) {
+            return Err(OutsideForcesRange { zeta: self.zeta });
+        }
+        use crate::contact::DegenerateContact;
+        use crate::numeric::grid_series::grid_loads;
+        let action = LayerOnGrid::new(self);
+        let at = |n: usize| {
+            let l = grid_loads(&DegenerateContact::cylinder(), &action, 2, n).1;
+            [l.form[2], l.inverse_gap[2], l.asymmetry[2]]
+        };
+        let (a, b, c) = (at(1024), at(2048), at(4096));
+        let ratio = 2f64.powf(2.5) - 1.0;
+        let one = |i: usize, name: &str| {
+            let fine = c[i] + (c[i] - b[i]) / ratio;
+            let coarse = b[i] + (b[i] - a[i]) / ratio;
+            Estimate::estimate(
+                fine,
+                (fine - coarse).abs() + 1e-12 * (c[i].abs() + b[i].abs()),
+                format!("{name} from the grid engine's second order with the layer as the half-space after a smoothing convolution, Fourier spectral in θ = arctan x, extrapolated from N = 2048 and 4096 at the measured rate N^(−5/2) (error: change from the extrapolation from N = 1024 and 2048, plus a rounding floor)"),
+            )
+        };
+        Ok([one(0, "F₂"), one(1, "I₂"), one(2, "A₂")])
+    }
+}

@@ -506,3 +506,42 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     };
     Ok((r, plot))
 }
+
+/// Why `--forces` gives no drag and torque for the layer.
+#[derive(Debug, thiserror::Error)]
+pub enum LayerForcesError {
+    #[error(transparent)]
+    Range(#[from] crate::response::incompressible::OutsideForcesRange),
+    #[error(transparent)]
+    Forces(#[from] crate::forces::ForcesError),
+}
+
+/// The layer's load moments through order 2: orders 0 (rigid) and 1 exact (the kernel is even,
+/// so $F_1 = I_1 = A_1 = 0$, and $A_2 = 0$ by the symmetric-kernel identity), $F_2$, $I_2$ by
+/// [`IncompressibleLayer::second_order_moments`].
+pub fn load_moments(
+    zeta: f64,
+) -> Result<crate::forces::LoadMoments<Estimate>, crate::response::incompressible::OutsideForcesRange>
+{
+    let layer = IncompressibleLayer::new(zeta).expect("ζ validated at the edge");
+    let [f2, i2, _a2] = layer.second_order_moments()?;
+    let zero = || Estimate::bound(0.0, 0.0, "exact: the layer's kernel is even (symmetric)");
+    Ok(crate::scene::material::with_rigid(&[
+        (zero(), zero(), zero()),
+        (f2, i2, zero()),
+    ]))
+}
+
+/// `--forces`: the drag, axial torque and (on request) torque-free spin series through order 2.
+pub fn add_forces(
+    r: &mut Report,
+    zeta: f64,
+    request: &crate::scene::material::ForcesRequest,
+) -> Result<(), LayerForcesError> {
+    use crate::scene::material::{force_series, forces_note};
+    let moments = load_moments(zeta)?;
+    r.series
+        .extend(force_series(&moments, request, "\\eta")?);
+    r.notes.push(forces_note(&moments));
+    Ok(())
+}
