@@ -540,8 +540,7 @@ pub fn add_forces(
 ) -> Result<(), LayerForcesError> {
     use crate::scene::material::{force_series, forces_note};
     let moments = load_moments(zeta)?;
-    r.series
-        .extend(force_series(&moments, request, "\\eta")?);
+    r.series.extend(force_series(&moments, request, "\\eta")?);
     r.notes.push(forces_note(&moments));
     Ok(())
 }

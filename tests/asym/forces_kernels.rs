@@ -557,8 +557,8 @@ fn forces_refuse_what_they_cannot_do_with_exit_2() {
             "--forces",
         ),
         (
-            &["derive", "incompressible", "--zeta", "1", "--forces"][..],
-            "symmetric",
+            &["derive", "incompressible", "--zeta", "0.05", "--forces"][..],
+            "[0.1, 10]",
         ),
     ] {
         let out = crate::asym(args);
@@ -689,4 +689,179 @@ fn snapshots_of_the_forces_in_text_and_latex() {
             "--free-rotation",
         ],
     );
+}
+
+// ---------------------------------------------------------------------------------------
+// The bonded incompressible layer at order 2: its action on the grid engine
+// (`LayerOnGrid`: the half-space after a smoothing convolution).
+
+use asym::response::incompressible::{IncompressibleLayer, LayerOnGrid};
+
+fn layer(zeta: f64) -> IncompressibleLayer {
+    IncompressibleLayer::new(zeta).unwrap()
+}
+
+#[test]
+fn the_layer_on_the_grid_gives_the_wavenumber_integral_lift() {
+    // L₁ = ∫p₁ from the x-space convolution against C_i(ζ), the k-space quadrature: no shared code.
+    use asym::numeric::grid_series::grid_series;
+    for zeta in [0.3, 1.0, 3.0] {
+        let l = layer(zeta);
+        let grid = grid_series(
+            &DegenerateContact::cylinder(),
+            &LayerOnGrid::new(&l),
+            1,
+            4096,
+        );
+        let c = l.lift_coefficient().value();
+        assert!(
+            (grid.lift[1] - c).abs() < 3e-9 * c,
+            "ζ = {zeta}: grid L₁ = {} against C_i = {c}",
+            grid.lift[1]
+        );
+    }
+}
+
+#[test]
+fn the_smoothing_kernel_has_unit_mass_and_its_table_meets_its_tail() {
+    let g = LayerOnGrid::new(&layer(1.0));
+    // Where the table hands over to the asymptotic tail (s = 20), both agree.
+    let (below, above) = (g.smoothing(20.0 - 1e-9), g.smoothing(20.0));
+    assert!(
+        (below - above).abs() < 1e-12,
+        "g(20⁻) = {below}, g(20) = {above}"
+    );
+    assert!(above < 0.0, "the tail −1/(2πs⁴) is negative: {above}");
+    // ∫G = Ĝ(0) = 1 − φ(0) = 1: 2∫₀^∞ g = 1, by panels to s = 4000 (tail ≈ 1/(6πs³) < 1e-12).
+    let mut edges = vec![0.0];
+    while *edges.last().unwrap() < 4000.0 {
+        let l: f64 = *edges.last().unwrap();
+        edges.push(if l < 1.0 { l + 0.125 } else { l * 1.25 });
+    }
+    let mass = 2.0 * panels(&|s| g.smoothing(s), &edges, rule());
+    assert!((mass - 1.0).abs() < 1e-9, "∫G = {mass}");
+}
+
+#[test]
+fn the_layer_second_order_asymmetry_vanishes_within_its_error() {
+    // A₂ = 0 exactly for the even kernel: the grid's extrapolated A₂ is a test of the error
+    // estimate (the true error is known), and F₂, I₂ are resolved to 3e-8 relatively.
+    for zeta in [0.3, 1.0] {
+        let [f, i, a] = layer(zeta).second_order_moments().unwrap();
+        assert!(a.value().abs() <= a.error(), "ζ = {zeta}: A₂ = {a:?}");
+        assert!(a.error() < 1e-6 * f.value().abs(), "ζ = {zeta}: A₂ = {a:?}");
+        assert!(f.error() < 3e-8 * f.value().abs(), "ζ = {zeta}: F₂ = {f:?}");
+        assert!(i.error() < 3e-8 * i.value().abs(), "ζ = {zeta}: I₂ = {i:?}");
+    }
+}
+
+#[test]
+fn the_thick_layer_second_order_follows_the_half_space_log_law() {
+    // ζ → ∞: the layer is the half-space with log Y = 2 log ζ + const, and the half-space's
+    // order 2 carries log Y only through the constant gap L₁ log Y (∫p₀ = 0): as F = F₀/√(1+c),
+    // I = π/√(1+c) for h = 1 + c + x², dF₂/dlog ζ = −2π·(3π²/8) and dI₂/dlog ζ = −(3π²/8)π.
+    let [f5, i5, _] = layer(5.0).second_order_moments().unwrap();
+    let [f10, i10, _] = layer(10.0).second_order_moments().unwrap();
+    let l1 = 3.0 * PI * PI / 8.0;
+    let df = (f10.value() - f5.value()) / 2f64.ln();
+    let di = (i10.value() - i5.value()) / 2f64.ln();
+    // The layer's own corrections are O(ζ⁻⁴ log ζ) relatively (C_i(5) is 4% below 3π²/8).
+    assert!(
+        (df / (-2.0 * PI * l1) - 1.0).abs() < 0.01,
+        "dF₂/dlog ζ = {df}"
+    );
+    assert!((di / (-PI * l1) - 1.0).abs() < 0.03, "dI₂/dlog ζ = {di}");
+}
+
+#[test]
+fn the_thin_layer_second_order_approaches_the_thin_incompressible_limit() {
+    // ζ → 0: K → (4π/3)ζ³(−d²/dx²), so F₂, I₂ → ((4π/3)ζ³)² times the exact thin-layer values.
+    let exact = derive_with(
+        &Cylinder,
+        &ThinIncompressible,
+        2,
+        Questions { loads: true },
+        |_| {},
+    )
+    .unwrap()
+    .loads
+    .unwrap();
+    let (f_thin, i_thin) = (
+        exact.form[2].to_f64() * PI,
+        exact.inverse_gap[2].to_f64() * PI,
+    );
+    let ratio = |zeta: f64| {
+        let kappa = 4.0 * PI / 3.0 * zeta.powi(3);
+        let [f, i, _] = layer(zeta).second_order_moments().unwrap();
+        (
+            f.value() / (kappa * kappa * f_thin),
+            i.value() / (kappa * kappa * i_thin),
+        )
+    };
+    let (r1, r2) = (ratio(0.1), ratio(0.2));
+    // Approaching 1 from below as ζ decreases (the layer is softer than its thin law, as C_i).
+    assert!(
+        r1.0 < 1.0 && r1.0 > r2.0 && r1.0 > 0.5,
+        "F ratios {r1:?}, {r2:?}"
+    );
+    assert!(
+        r1.1 < 1.0 && r1.1 > r2.1 && r1.1 > 0.5,
+        "I ratios {r1:?}, {r2:?}"
+    );
+}
+
+#[test]
+fn derive_incompressible_forces_reports_its_second_order_moments() {
+    // The CLI's D₂, T₂, ω*₂ at ω = 3/10 against the formulas written out here, with the
+    // library's F₂, I₂ (A₂ = 0 exactly); orders 1 are exact zeros.
+    let zeta = 1.0;
+    let [f, i, _] = layer(zeta).second_order_moments().unwrap();
+    let j = crate::asym_json(&[
+        "derive",
+        "incompressible",
+        "--zeta",
+        "1",
+        "--forces",
+        "--omega",
+        "0.3",
+        "--free-rotation",
+        "--format",
+        "json",
+    ]);
+    let omega: f64 = 0.3;
+    let b = 0.5 * f.value();
+    let z = (1.0 + omega).powi(2);
+    let torque = z * ((1.0 - omega) * i.value() - (1.0 + omega) * b);
+    let drag = -(1.0 + omega).powi(3) * f.value() - torque;
+    for (key, reference) in [("drag", drag), ("axial_torque", torque)] {
+        let (v, e) = entry(&j, key, 2);
+        assert!(
+            (v - reference).abs() <= e + 1e-12 * reference.abs(),
+            "{key}: {v} ± {e} against {reference}"
+        );
+        assert!(e < 1e-8 * reference.abs(), "{key}: error {e}");
+        assert_eq!(entry(&j, key, 1), (0.0, 0.0), "{key}₁");
+    }
+    let (w, e) = entry(&j, "rotation_rate", 2);
+    let reference = (i.value() - b) / (2.0 * PI);
+    assert!(
+        (w - reference).abs() <= e + 1e-12 * reference,
+        "ω*₂ = {w} ± {e} against {reference}"
+    );
+    // Outside the range the method reaches, and on a range of ζ: exit 2 with the reason.
+    for (args, says) in [
+        (
+            &["derive", "incompressible", "--zeta", "20", "--forces"][..],
+            "ζ = 20",
+        ),
+        (
+            &["derive", "incompressible", "--zeta", "0.5..2", "--forces"][..],
+            "single ζ",
+        ),
+    ] {
+        let out = crate::asym(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
 }
