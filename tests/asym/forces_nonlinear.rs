@@ -233,7 +233,13 @@ fn free_rotation_converges_under_refinement_with_an_honest_error() {
         assert!((c.value() - f.value()).abs() <= c.error(), "{c:?} vs {f:?}");
         assert!(c.error() < 1e-9 && c.value() > 0.0);
         let last = coarse.levels.last().unwrap();
-        assert!(last.torque.abs() < 1e-12, "T(ω*) = {}", last.torque);
+        // The secant stops at steps of a few ulps of max(ω, η) (T carries O(εη) noise), so
+        // the torque left at the root scales with η: 3e-10 at η = 1e3, where dT/dω ≈ 700.
+        assert!(
+            last.torque.abs() < 1e-12 * eta.max(1.0),
+            "T(ω*) = {}",
+            last.torque
+        );
         // The freely rotating body: solved directly at ω*, its torque vanishes.
         let at_root = refined(eta, c.value());
         assert!(at_root.loads.axial_torque.value().abs() < 1e-9);
