@@ -344,7 +344,7 @@ fn dimensional_fact() -> Fact {
             ]),
         ),
     )
-    .with_remark("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); V stands for V − ωR")
+    .with_remark("lift = p₀ l_c η C_i with p₀ l_c = 2μVR/h₀ and η = μVR/(2πG h₀²) (eq. 6.12); for a body spinning at Ω (rolling sense) V stands for V + ΩR, the sum of the surface speeds (the paper's V − ωR is a slip: derivations/forces.md)")
 }
 
 fn paper_notes() -> Vec<String> {

@@ -270,7 +270,7 @@ fn facts(alpha: f64, solid: f64) -> Vec<Fact> {
                 Expr::product([Expr::one() - Expr::symbol(Name::ALPHA), cp(), m.to_expr()]),
             ),
         )
-        .with_remark(format!("with α = {}: L = {} C_p(γ) · {}; V stands for V − ωR", alpha_text(alpha, solid), solid_text(solid), m.to_text())),
+        .with_remark(format!("with α = {}: L = {} C_p(γ) · {}; for a body spinning at Ω (rolling sense) V stands for V + ΩR, the sum of the surface speeds (the paper's V − ωR is a slip: derivations/forces.md)", alpha_text(alpha, solid), solid_text(solid), m.to_text())),
     ]
 }
 

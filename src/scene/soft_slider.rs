@@ -236,7 +236,7 @@ pub fn report(s: &SoftSlider) -> Report {
             Statement::new(Name::lhs("L", "L"), dimensional),
         )
         .with_remark(format!(
-            "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {}; V stands for V − ωR",
+            "lift = p₀ l_c η L₁ with p₀ l_c = 2μVR/h₀ and η of eq. (5.5) gives the prefactor {}; for a body spinning at Ω (rolling sense) V stands for V + ΩR, the sum of the surface speeds (the paper's V − ωR is a slip: derivations/forces.md)",
             dim_coeff.to_text(),
         )),
     ];

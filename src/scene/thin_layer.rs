@@ -238,7 +238,7 @@ fn scalar_facts(
             "Dimensional lift per unit length, leading order (Table 1, thin layer, compressible)",
             Statement::new(Name::lhs("L", "L"), dim.to_expr()),
         )
-        .with_remark("V stands for V − ωR"),
+        .with_remark("For a body spinning at Ω (rolling sense) V stands for V + ΩR, the sum of the surface speeds (the paper's V − ωR is a slip: derivations/forces.md)"),
     );
 
     // The symmetry x → −x, η → −η forces these zeros; they are computed, and checked here.
