@@ -39,11 +39,13 @@ const INCOMPRESSIBLE: &str = "asym derive incompressible --zeta 1";
 const POROELASTIC: &str = "asym derive poroelastic --gamma 1";
 const JOURNAL: &str = "asym derive journal --eps-x 0.053";
 const SWEEP: &str = "asym sweep thin-layer --eta 1..3 --points 5";
+const ROTATING: &str = "asym solve thin-layer --eta 1e-6 --omega 0.5";
 
 /// Every claim of the paper that a scene checks, in the paper's order. A check of a scene
 /// whose source is the paper but which is missing here is an error ([`reproduce`] says so),
 /// and so is an entry here that matches no check: the list and the scenes cannot drift apart.
 pub const CITATIONS: &[Citation] = &[
+    cite(ROTATING, "ω′ is scaled away", "122, 143"),
     cite(THIN_LAYER, "p₀ = 2x/(1 + x²)²", "318"),
     cite(THIN_LAYER, "p₁ = 3(3 − 5x²)/(5(1 + x²)⁵)", "318"),
     cite(THIN_LAYER, "L = (3π/8) η", "322, 1651"),
@@ -273,6 +275,14 @@ fn scene_checks(command: &'static str) -> Result<Vec<Check>, ReproduceError> {
             use crate::numeric::nonlinear::{maximize_lift, MaximumParams};
             let m = maximize_lift(1.5, 2.5, &MaximumParams::default()).map_err(|e| failed(&e))?;
             return Ok(vec![super::sweep::eta_max_check(&m.eta)]);
+        }
+        ROTATING => {
+            // Two full solves at η = 1e-6, spinning at ω = 1/2 and at rest: the lift ratio
+            // tells the paper's (1 − ω)² from the equations' (1 + ω)².
+            use crate::numeric::nonlinear::RefinedParams;
+            let check = super::solve::rotation_scaling_check(0.5, &RefinedParams::default())
+                .map_err(|e| failed(&e))?;
+            return Ok(vec![check]);
         }
         _ => unreachable!("every cited command is built here: {command}"),
     };

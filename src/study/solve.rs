@@ -60,7 +60,7 @@ pub fn rotation_scaling_check(omega: f64, params: &RefinedParams) -> Result<Chec
     );
     let paper = (1.0 - omega).powi(2);
     let claim = Claim::exact(
-        "eqs. (fscale) and (Ssystem), and 'Note that ω′ is scaled away'",
+        "§2, eqs. (fscale) and (Ssystem), and 'Note that ω′ is scaled away'",
         format!(
             "the pressure is scaled by μ(V − ωR) and ω′ is scaled away, so L(η, ω)/L(η, 0) = (1 − ω)² = {}",
             crate::export::number(paper)
