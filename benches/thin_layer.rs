@@ -8,6 +8,10 @@
 //! - `series_through/K`: the whole exact series including every pressure term p_k(x)
 //!   ([`ThinLayerSeries`]); sampled up to K = 41.
 //!
+//! - `rotation_rate/K/{multimodular,rational}`: the torque-free spin ω*_k through η^K from the
+//!   exact load moments (computed once, outside the timing), by the order-by-order torque
+//!   balance run modulo primes and rebuilt by CRT, against the same balance in rationals.
+//!
 //! Larger orders take seconds to minutes, so each is timed over `ASYM_BENCH_RUNS` single runs
 //! (default 1) and reported with the peak resident memory of the process so far:
 //! `ASYM_BENCH_LIFT` (default `81,101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
@@ -30,6 +34,29 @@ fn small_orders(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::new("series_through", k), &k, |b, &k| {
             b.iter(|| ThinLayerSeries::derive(k, |_| {}).expect("derive"))
         });
+    }
+    g.finish();
+}
+
+fn free_rotation(c: &mut Criterion) {
+    let mut g = c.benchmark_group(format!("thin_layer/{}", Integer::backend_name()));
+    g.sample_size(10);
+    g.warm_up_time(Duration::from_millis(500));
+    for k in [41usize, 81] {
+        let moments = ThinLayerLift::derive_with(k, true, |_, _| {})
+            .expect("derive")
+            .load_moments()
+            .expect("moments");
+        g.bench_with_input(
+            BenchmarkId::new(format!("rotation_rate/{k}"), "multimodular"),
+            &moments,
+            |b, m| b.iter(|| m.rotation_rate().expect("balance")),
+        );
+        g.bench_with_input(
+            BenchmarkId::new(format!("rotation_rate/{k}"), "rational"),
+            &moments,
+            |b, m| b.iter(|| m.rotation_rate_direct().expect("balance")),
+        );
     }
     g.finish();
 }
@@ -104,7 +131,7 @@ fn large_orders() {
     }
 }
 
-criterion_group!(benches, small_orders);
+criterion_group!(benches, small_orders, free_rotation);
 
 fn main() {
     benches();

@@ -236,53 +236,37 @@ trait Field: Clone {
     fn is_zero(&self) -> bool;
 }
 
-impl Field for Rational {
-    fn zero_like(&self) -> Self {
-        Rational::zero()
-    }
-    fn one_like(&self) -> Self {
-        Rational::one()
-    }
-    fn add(&self, other: &Self) -> Self {
-        self + other
-    }
-    fn sub(&self, other: &Self) -> Self {
-        self - other
-    }
-    fn mul(&self, other: &Self) -> Self {
-        self * other
-    }
-    fn div(&self, other: &Self) -> Self {
-        self / other
-    }
-    fn is_zero(&self) -> bool {
-        Rational::is_zero(self)
-    }
+/// The exact and the floating field share one implementation: their operators.
+macro_rules! field_by_operators {
+    ($t:ty, $zero:expr, $one:expr) => {
+        impl Field for $t {
+            fn zero_like(&self) -> Self {
+                $zero
+            }
+            fn one_like(&self) -> Self {
+                $one
+            }
+            fn add(&self, other: &Self) -> Self {
+                self + other
+            }
+            fn sub(&self, other: &Self) -> Self {
+                self - other
+            }
+            fn mul(&self, other: &Self) -> Self {
+                self * other
+            }
+            fn div(&self, other: &Self) -> Self {
+                self / other
+            }
+            fn is_zero(&self) -> bool {
+                *self == $zero
+            }
+        }
+    };
 }
 
-impl Field for f64 {
-    fn zero_like(&self) -> Self {
-        0.0
-    }
-    fn one_like(&self) -> Self {
-        1.0
-    }
-    fn add(&self, other: &Self) -> Self {
-        self + other
-    }
-    fn sub(&self, other: &Self) -> Self {
-        self - other
-    }
-    fn mul(&self, other: &Self) -> Self {
-        self * other
-    }
-    fn div(&self, other: &Self) -> Self {
-        self / other
-    }
-    fn is_zero(&self) -> bool {
-        *self == 0.0
-    }
-}
+field_by_operators!(Rational, Rational::zero(), Rational::one());
+field_by_operators!(f64, 0.0, 1.0);
 
 /// A residue modulo one of the word-size primes, in Montgomery form.
 #[derive(Clone, Copy)]

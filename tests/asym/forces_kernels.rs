@@ -561,11 +561,7 @@ fn forces_refuse_what_they_cannot_do_with_exit_2() {
             "[0.1, 10]",
         ),
     ] {
-        let out = crate::asym(args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(says), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        crate::asym_refuses(args, says);
     }
 }
 
@@ -859,9 +855,6 @@ fn derive_incompressible_forces_reports_its_second_order_moments() {
             "single ζ",
         ),
     ] {
-        let out = crate::asym(args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(says), "{args:?}: {err}");
+        crate::asym_refuses(args, says);
     }
 }

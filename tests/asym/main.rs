@@ -63,6 +63,16 @@ pub fn asym_ok(args: &[&str]) -> std::process::Output {
     out
 }
 
+/// Runs the `asym` binary with `args` and asserts that it refused them as bad input: exit 2,
+/// a message on stderr containing `says`, and no panic.
+pub fn asym_refuses(args: &[&str], says: &str) {
+    let out = asym(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(says), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+}
+
 /// Runs the `asym` binary with `args`, asserts that it succeeded, and parses its standard
 /// output as JSON (for the JSON contract tests of every topic).
 pub fn asym_json(args: &[&str]) -> serde_json::Value {

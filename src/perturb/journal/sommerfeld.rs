@@ -597,36 +597,62 @@ pub struct HigherOrders {
 /// Nodes beyond the degree bound at which every closed form is re-checked.
 const CONFIRM: usize = 2;
 
-impl HigherOrders {
-    /// `None` only if a step the proof relies on fails: a non-monomial division in the shape
-    /// recursion, an extra node off the interpolant, or the closed form of $\bar w_3$ differing
-    /// from its computed value at a node (none is ever expected).
-    pub fn derive() -> Option<Self> {
-        let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false)?;
-        // The identity mean(w₃) = (t⁴+4t²+1)/((1+t²)²s⁵), which the rational recursion divides
-        // by, holds at every node solved; its two sides differ by a function of the shape
-        // below, so agreement at more nodes than that degree bound proves it for every t.
+/// The exact solves at rational nodes $t$ that the reconstructions share (one solve per node
+/// serves every closed form), and the proof of the identity the rational recursion divides by:
+/// $\overline{w_3} = (t^4+4t^2+1)/((1+t^2)^2 s^5)$ holds at every node solved, and its two
+/// sides differ by a function whose cleared numerator has degree at most `identity_bound`
+/// (from the [`Shape`] recursion), so agreement at more nodes than that proves it for every t.
+struct CheckedNodes {
+    order: usize,
+    torques: bool,
+    identity_bound: usize,
+    identity_ok: std::cell::Cell<bool>,
+    cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>>,
+}
+
+impl CheckedNodes {
+    fn new(shapes: &Orders<Shape>, order: usize, torques: bool) -> Self {
         let identity_bound = shapes
             .mean_w3
             .0
             .add(&shapes.mean_w3.1.times(&Rational::from(-1)))
             .cleared()
             .map_or(0, |(_, d)| d);
-        // One exact solve per node serves all three reconstructions.
-        let identity_ok = std::cell::Cell::new(true);
-        let cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>> =
-            Default::default();
-        let at = |t: &Rational| -> RationalPoint {
-            cache
-                .borrow_mut()
-                .entry(t.clone())
-                .or_insert_with(|| {
-                    let (p, ok) = RationalPoint::derive_checked(t, 3, false);
-                    identity_ok.set(identity_ok.get() && ok);
-                    p
-                })
-                .clone()
-        };
+        CheckedNodes {
+            order,
+            torques,
+            identity_bound,
+            identity_ok: std::cell::Cell::new(true),
+            cache: Default::default(),
+        }
+    }
+
+    fn at(&self, t: &Rational) -> RationalPoint {
+        self.cache
+            .borrow_mut()
+            .entry(t.clone())
+            .or_insert_with(|| {
+                let (p, ok) = RationalPoint::derive_checked(t, self.order, self.torques);
+                self.identity_ok.set(self.identity_ok.get() && ok);
+                p
+            })
+            .clone()
+    }
+
+    /// The identity held at every node, and at more nodes than its degree bound.
+    fn proved_identity(&self) -> bool {
+        self.identity_ok.get() && self.cache.borrow().len() > self.identity_bound
+    }
+}
+
+impl HigherOrders {
+    /// `None` only if a step the proof relies on fails: a non-monomial division in the shape
+    /// recursion, an extra node off the interpolant, or the closed form of $\bar w_3$ differing
+    /// from its computed value at a node (none is ever expected).
+    pub fn derive() -> Option<Self> {
+        let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false)?;
+        let nodes = CheckedNodes::new(&shapes, 3, false);
+        let at = |t: &Rational| nodes.at(t);
         let (force_t2, d_t2) = TFunction::reconstruct(
             &|t| at(t).force_z[2].clone(),
             1,
@@ -641,8 +667,7 @@ impl HigherOrders {
             &shapes.force_x[3],
             CONFIRM,
         )?;
-        let solved = cache.borrow().len();
-        if !identity_ok.get() || solved <= identity_bound {
+        if !nodes.proved_identity() {
             return None;
         }
         Some(HigherOrders {
@@ -679,26 +704,8 @@ impl TorqueOrders {
     pub fn derive() -> Option<Self> {
         const ORDER: usize = 2;
         let shapes = recursion(&Substitution::<Shape>::shapes(), ORDER, true)?;
-        let identity_bound = shapes
-            .mean_w3
-            .0
-            .add(&shapes.mean_w3.1.times(&Rational::from(-1)))
-            .cleared()
-            .map_or(0, |(_, d)| d);
-        let identity_ok = std::cell::Cell::new(true);
-        let cache: std::cell::RefCell<std::collections::HashMap<Rational, RationalPoint>> =
-            Default::default();
-        let at = |t: &Rational| -> RationalPoint {
-            cache
-                .borrow_mut()
-                .entry(t.clone())
-                .or_insert_with(|| {
-                    let (p, ok) = RationalPoint::derive_checked(t, ORDER, true);
-                    identity_ok.set(identity_ok.get() && ok);
-                    p
-                })
-                .clone()
-        };
+        let nodes = CheckedNodes::new(&shapes, ORDER, true);
+        let at = |t: &Rational| nodes.at(t);
         let (torque2, d_m) =
             TFunction::reconstruct(&|t| at(t).torque[2].clone(), 1, &shapes.torque[2], CONFIRM)?;
         let (outer_torque2, d_o) = TFunction::reconstruct(
@@ -707,8 +714,7 @@ impl TorqueOrders {
             &shapes.outer_torque[2],
             CONFIRM,
         )?;
-        let solved = cache.borrow().len();
-        if !identity_ok.get() || solved <= identity_bound {
+        if !nodes.proved_identity() {
             return None;
         }
         Some(TorqueOrders {
