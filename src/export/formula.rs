@@ -40,11 +40,22 @@ fn terms(f: &Parts) -> Vec<Term> {
         let (Some(v), Some(m)) = (part.valuation(), part.degree()) else {
             continue;
         };
-        let one_plus_u = Poly::from_i64(&[1, 1]);
-        let mut n = Poly::constant(part.coeff(v));
-        for k in v + 1..=m {
-            n = n.mul(&one_plus_u).add(&Poly::constant(part.coeff(k)));
+        // Σ_k a_k t^k = Σ_k a_k (1 + u)^{m−k} / (1 + u)^m with u = x^{2n}: Horner in (1 + u)
+        // on the primitive integer coefficients, so that no step normalises a fraction (the
+        // rational version spent most of a large report in gcds); the content rides along
+        // and one normalisation at the end makes the result canonical.
+        let a = part.primitive();
+        let mut n: Vec<Integer> = vec![a[v].clone()];
+        for coefficient in &a[v + 1..=m] {
+            // n ← n·(1 + u) + a_k
+            n.push(Integer::zero());
+            for i in (1..n.len()).rev() {
+                let below = n[i - 1].clone();
+                n[i] += &below;
+            }
+            n[0] += coefficient;
         }
+        let n = Poly::from_integer_scaled(n, part.content().clone());
         let mut content = n.content().clone();
         let mut poly = n.primitive().to_vec();
         if poly

@@ -639,6 +639,49 @@ impl CheckedNodes {
             .clone()
     }
 
+    /// Solves the nodes $t_i = i/1024$, $i = 1..=n$, that the reconstructions of `shapes`
+    /// will ask for (and enough for the identity), split over the cores: each node is an
+    /// independent exact solve, the whole cost of a closed form.
+    fn prefetch(&self, shapes: &[&Shape]) {
+        let needed = shapes
+            .iter()
+            .filter_map(|s| s.cleared().map(|(_, bound)| bound + CONFIRM + 1))
+            .chain([self.identity_bound + 1])
+            .max()
+            .unwrap_or(0)
+            .min(NODE_DENOMINATOR as usize - 1);
+        let nodes: Vec<Rational> = (1..=needed as i64)
+            .map(|i| Rational::ratio(i, NODE_DENOMINATOR))
+            .collect();
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let chunk = nodes.len().div_ceil(threads).max(1);
+        let (order, torques) = (self.order, self.torques);
+        let solved: Vec<(Rational, RationalPoint, bool)> = std::thread::scope(|s| {
+            let handles: Vec<_> = nodes
+                .chunks(chunk)
+                .map(|ts| {
+                    s.spawn(move || {
+                        ts.iter()
+                            .map(|t| {
+                                let (p, ok) = RationalPoint::derive_checked(t, order, torques);
+                                (t.clone(), p, ok)
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().expect("an exact solve does not panic"))
+                .collect()
+        });
+        let mut cache = self.cache.borrow_mut();
+        for (t, p, ok) in solved {
+            self.identity_ok.set(self.identity_ok.get() && ok);
+            cache.insert(t, p);
+        }
+    }
+
     /// The identity held at every node, and at more nodes than its degree bound.
     fn proved_identity(&self) -> bool {
         self.identity_ok.get() && self.cache.borrow().len() > self.identity_bound
@@ -652,6 +695,7 @@ impl HigherOrders {
     pub fn derive() -> Option<Self> {
         let shapes = recursion(&Substitution::<Shape>::shapes(), 3, false)?;
         let nodes = CheckedNodes::new(&shapes, 3, false);
+        nodes.prefetch(&[&shapes.force_z[2], &shapes.load[2], &shapes.force_x[3]]);
         let at = |t: &Rational| nodes.at(t);
         let (force_t2, d_t2) = TFunction::reconstruct(
             &|t| at(t).force_z[2].clone(),
@@ -705,6 +749,7 @@ impl TorqueOrders {
         const ORDER: usize = 2;
         let shapes = recursion(&Substitution::<Shape>::shapes(), ORDER, true)?;
         let nodes = CheckedNodes::new(&shapes, ORDER, true);
+        nodes.prefetch(&[&shapes.torque[2], &shapes.outer_torque[2]]);
         let at = |t: &Rational| nodes.at(t);
         let (torque2, d_m) =
             TFunction::reconstruct(&|t| at(t).torque[2].clone(), 1, &shapes.torque[2], CONFIRM)?;
