@@ -89,14 +89,37 @@ impl Prime {
     /// Horner in base $R = 2^{64}$: $y \leftarrow yR + l$, where $yR \bmod p$ is one
     /// Montgomery product with $R^2$ and $l \bmod p$ needs no division because every prime
     /// here lies within $2^{40}$ of $2^{62}$: $l - \lfloor l/2^{62} \rfloor p < 2p$.
+    ///
+    /// The Horner chain is one dependent product per limb, so a long number waits on the
+    /// product's latency limb by limb; four limbs at a time,
+    /// $y \leftarrow yR^4 + l_3R^3 + l_2R^2 + l_1R + l_0$, leave one dependent product per
+    /// four limbs (the other three are independent and share one reduction: $3p^2 < pR$).
     pub fn residue_of_limbs(&self, negative: bool, limbs: &[u64]) -> u64 {
+        let reduced = |l: u64| {
+            let l = l - (l >> 62) * self.p;
+            self.reduce_once(l)
+        };
+        // mul(a, R^(k+1) mod p) = a R^k mod p.
+        let (c2, c3) = (self.r2, self.mul(self.r2, self.r2));
+        let (c4, c5) = (
+            self.mul(c3, self.r2),
+            self.mul(self.mul(c3, self.r2), self.r2),
+        );
+        let split = limbs.len() % 4;
         let mut y = 0u64;
-        for &l in limbs.iter().rev() {
-            let mut l = l - (l >> 62) * self.p;
-            if l >= self.p {
-                l -= self.p;
-            }
-            y = self.add(self.mul(y, self.r2), l);
+        for &l in limbs[limbs.len() - split..].iter().rev() {
+            y = self.add(self.mul(y, c2), reduced(l));
+        }
+        for chunk in limbs[..limbs.len() - split].rchunks_exact(4) {
+            let (l0, l1, l2, l3) = (
+                reduced(chunk[0]),
+                reduced(chunk[1]),
+                reduced(chunk[2]),
+                reduced(chunk[3]),
+            );
+            let low = self
+                .redc(l3 as u128 * c4 as u128 + l2 as u128 * c3 as u128 + l1 as u128 * c2 as u128);
+            y = self.add(self.add(self.mul(y, c5), low), l0);
         }
         // y is the residue in normal form; one more product puts it in Montgomery form.
         let y = self.mul(y, self.r2);
@@ -388,8 +411,15 @@ pub(crate) fn garner_digits(primes: &[Prime], inv: &[Vec<u64>], v: &[u64]) -> Ve
         let mut t = qi.leave(vi);
         // t ← (t − a_j)/p_j mod p_i. A normal-form value times a Montgomery-form one is in
         // normal form, so no conversions are needed inside the loop.
-        for (a_j, inv_j) in digits.iter().zip(inv) {
-            t = qi.mul(qi.sub(t, a_j % qi.p), *inv_j);
+        for (&a_j, inv_j) in digits.iter().zip(inv) {
+            // a_j < p_j: below 2p_i for primes of one bit size (both families here), where
+            // one conditional subtraction replaces the division; any other prime divides.
+            let a = if a_j < 2 * qi.p {
+                qi.reduce_once(a_j)
+            } else {
+                a_j % qi.p
+            };
+            t = qi.mul(qi.sub(t, a), *inv_j);
         }
         digits.push(t);
     }
@@ -417,6 +447,26 @@ pub(crate) fn mixed_radix_limbs(primes: &[Prime], digits: &[u64]) -> Vec<u64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn residues_of_long_integers_agree_with_plain_division() {
+        // Every length modulo 4 (the chunked Horner's remainder), limbs with the top bits set.
+        for q in &primes(3) {
+            for len in 0..=13usize {
+                let limbs: Vec<u64> = (0..len as u64)
+                    .map(|i| u64::MAX - i.wrapping_mul(0x9E37_79B9_7F4A_7C15))
+                    .collect();
+                for negative in [false, true] {
+                    let x = Integer::from_limbs(negative, &limbs);
+                    assert_eq!(
+                        q.leave(q.residue_of_limbs(negative, &limbs)),
+                        q.residue_normal(&x),
+                        "{len} limbs, negative {negative}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn ntt_product_and_crt_reconstruct_signed_integers() {

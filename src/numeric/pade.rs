@@ -20,6 +20,7 @@
 
 use serde::Serialize;
 
+use crate::exact::integer::ratio_to_f64;
 use crate::exact::{Integer, Rational};
 
 /// A Padé approximant $[l/m]$ of $F(w)$, exact coefficients.
@@ -53,6 +54,51 @@ impl Pade {
 
     /// $[l/m]$ (numerator degree $l$, denominator degree $m$) from $f_0..f_{l+m}$, exactly.
     pub fn new(f: &[Rational], l: usize, m: usize) -> Result<Pade, PadeError> {
+        let c = Cleared::solve(f, l, m)?;
+        let over = |n: &[Integer], d: &Integer| -> Vec<Rational> {
+            n.iter()
+                .map(|x| Rational::new(x.clone(), d.clone()))
+                .collect()
+        };
+        Ok(Pade {
+            numerator: over(&c.numerator, &c.numerator_denominator),
+            denominator: over(&c.weights, &c.det),
+        })
+    }
+
+    /// $[l/m]$ as `f64` coefficients, each the correctly rounded value of the exact one (so
+    /// equal to `Pade::new(f, l, m)?.to_f64()`), without reducing the exact fractions: the
+    /// gcds of the huge cleared numbers were most of a resummation that only plots poles.
+    pub fn new_f64(f: &[Rational], l: usize, m: usize) -> Result<PadeF64, PadeError> {
+        let c = Cleared::solve(f, l, m)?;
+        let over = |n: &[Integer], d: &Integer| -> Vec<f64> {
+            // ratio_to_f64 needs a positive denominator.
+            let (sign, d) = if d.is_negative() {
+                (-1.0, -d)
+            } else {
+                (1.0, d.clone())
+            };
+            n.iter().map(|x| sign * ratio_to_f64(x, &d)).collect()
+        };
+        Ok(PadeF64 {
+            numerator: over(&c.numerator, &c.numerator_denominator),
+            denominator: over(&c.weights, &c.det),
+        })
+    }
+}
+
+/// A Padé approximant over common denominators: $q_i = w_i/D$ ($w_0 = D$) and
+/// $p_k = n_k/(D\,d)$, with $D$ the Bareiss determinant and $d$ the lcm of the $f$'s
+/// denominators.
+struct Cleared {
+    weights: Vec<Integer>,
+    det: Integer,
+    numerator: Vec<Integer>,
+    numerator_denominator: Integer,
+}
+
+impl Cleared {
+    fn solve(f: &[Rational], l: usize, m: usize) -> Result<Cleared, PadeError> {
         if f.len() < l + m + 1 {
             return Err(PadeError::TooFewCoefficients {
                 l,
@@ -105,31 +151,47 @@ impl Pade {
             }
             previous = a[k][k].clone();
         }
-        let mut solution = vec![Rational::zero(); m];
+        // Back substitution without fractions: the last Bareiss pivot is the determinant D of
+        // the (row-permuted) matrix, and by Cramer's rule y = D·q is an integer vector, so
+        // a_ii y_i = D a_im − Σ_{j>i} a_ij y_j divides exactly. Each q_i = y_i/D and each
+        // p_k = Σ_i y_i f_{k−i}/D (with y_0 = D, and f = scaled/d) is normalised once: summing
+        // the rationals term by term cost a gcd per term, most of a resummation.
+        let det = a.last().map_or_else(Integer::one, |row| row[m - 1].clone());
+        let mut y = vec![Integer::zero(); m];
         for i in (0..m).rev() {
-            let mut acc = Rational::from(a[i][m].clone());
+            let mut acc = &det * &a[i][m];
             for j in i + 1..m {
-                acc = &acc - &(&Rational::from(a[i][j].clone()) * &solution[j]);
+                acc = &acc - &(&a[i][j] * &y[j]);
             }
-            solution[i] = &acc / &Rational::from(a[i][i].clone());
+            // Exact by Cramer's rule; a remainder would mean a broken elimination, and is
+            // reported rather than rounded away.
+            let (quotient, remainder) = acc.div_rem(&a[i][i]);
+            if !remainder.is_zero() {
+                return Err(PadeError::Singular { l, m });
+            }
+            y[i] = quotient;
         }
-        let mut q = vec![Rational::one()];
-        q.extend(solution);
-        let p = (0..=l)
+        let mut weights = vec![det.clone()];
+        weights.extend(y);
+        let numerator = (0..=l)
             .map(|k| {
-                let mut s = Rational::zero();
-                for (i, qi) in q.iter().enumerate().take(k + 1) {
-                    s = &s + &(qi * &f[k - i]);
+                let mut s = Integer::zero();
+                for (i, w) in weights.iter().enumerate().take(k + 1) {
+                    s = &s + &(w * &scaled[k - i]);
                 }
                 s
             })
             .collect();
-        Ok(Pade {
-            numerator: p,
-            denominator: q,
+        Ok(Cleared {
+            numerator,
+            numerator_denominator: &det * &d,
+            weights,
+            det,
         })
     }
+}
 
+impl Pade {
     /// $(l, m)$.
     pub fn degrees(&self) -> (usize, usize) {
         (self.numerator.len() - 1, self.denominator.len() - 1)
@@ -413,6 +475,21 @@ mod tests {
         assert!((ds.singularity_w + 0.09).abs() < 1e-6, "{ds:?}");
         assert!((ds.radius - 0.3).abs() < 1e-5);
         assert!((ds.exponent - 0.5).abs() < 1e-3, "{}", ds.exponent);
+    }
+
+    #[test]
+    fn float_table_equals_the_rounded_exact_approximants() {
+        // Coefficients with unrelated denominators and both signs (a Bareiss determinant of
+        // either sign): the unreduced route rounds to the same f64 as the reduced one.
+        let f: Vec<Rational> = (0..13i64)
+            .map(|k| Rational::ratio((k * 37 % 23) - 11, 1 + (k * k * 7) % 19))
+            .collect();
+        for (l, m) in [(0, 1), (1, 1), (2, 3), (5, 6), (6, 6), (4, 0)] {
+            let exact = Pade::new(&f, l, m).unwrap().to_f64();
+            let fast = Pade::new_f64(&f, l, m).unwrap();
+            assert_eq!(exact.numerator, fast.numerator, "[{l}/{m}]");
+            assert_eq!(exact.denominator, fast.denominator, "[{l}/{m}]");
+        }
     }
 
     #[test]

@@ -63,8 +63,9 @@ pub struct Resummation {
 
 /// Build the Padé table and the Domb–Sykes analysis from the exact $L_k/\pi$, $k = 0..K$.
 /// Highest series order `asym resum` accepts: the exact Padé table grows like $K^7$ in cost
-/// (8 s at $K = 61$, 63 s at $K = 81$ on a 2-core machine; $K = 150$ ran for more than two
-/// minutes without finishing), so beyond it the table would not be worth the wait.
+/// (2.8 s at $K = 61$, 16.5 s at $K = 81$ as whole processes on a 2-core machine, rows over
+/// both cores; $K = 150$ ran for more than two minutes without finishing before that), so
+/// beyond it the table would not be worth the wait.
 pub const MAX_RESUM_ORDER: usize = 81;
 
 /// The resummation through the lift series: Domb–Sykes, every Padé $[m/m]$ and $[m-1/m]$, and
@@ -80,19 +81,52 @@ pub fn resummation(
         name: "orders",
         reason: format!("Domb–Sykes needs at least 11 orders, got {orders}"),
     })?;
-    let mut pade = Vec::new();
+    // The rows are independent and their cost grows like m⁴ (Bareiss on m × m integers that
+    // grow with m): dealt out over the cores in turn, so that each gets large and small rows.
     let rows = (f.len() - 1) / 2;
-    for m in 1..=rows {
-        progress(m - 1, rows);
-        let (Ok(d), Ok(s)) = (Pade::new(&f, m, m), Pade::new(&f, m - 1, m)) else {
-            continue;
-        };
-        pade.push(PadeRow {
-            m,
-            diagonal: d.to_f64(),
-            subdiagonal: s.to_f64(),
-        });
-    }
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, rows.max(1));
+    let (tick, ticks) = std::sync::mpsc::channel::<()>();
+    let f = &f;
+    let mut pade: Vec<PadeRow> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|start| {
+                let tick = tick.clone();
+                s.spawn(move || {
+                    (1..=rows)
+                        .rev()
+                        .skip(start)
+                        .step_by(threads)
+                        .filter_map(|m| {
+                            let row = match (Pade::new_f64(f, m, m), Pade::new_f64(f, m - 1, m)) {
+                                (Ok(diagonal), Ok(subdiagonal)) => Some(PadeRow {
+                                    m,
+                                    diagonal,
+                                    subdiagonal,
+                                }),
+                                _ => None,
+                            };
+                            let _ = tick.send(());
+                            row
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        drop(tick);
+        let mut done = 0;
+        progress(done, rows);
+        while ticks.recv().is_ok() {
+            done += 1;
+            progress(done, rows);
+        }
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("a Padé row does not panic"))
+            .collect()
+    });
+    pade.sort_by_key(|r| r.m);
     let params = RefinedParams {
         relative_tolerance: 1e-13,
         ..RefinedParams::default()
