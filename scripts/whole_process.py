@@ -29,9 +29,12 @@ PEER = [sys.executable, os.path.join(ROOT, "scripts", "flint_thin_layer.py")]
 # (what the user runs, arguments, quick?)
 COMMANDS = [
     ("derive thin-layer --orders 81 --format json", [ASYM, "derive", "thin-layer", "--orders", "81", "--format", "json"], False),
+    ("derive thin-layer --orders 81 --format text", [ASYM, "derive", "thin-layer", "--orders", "81"], False),
     ("derive thin-layer --orders 81 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only"], True),
+    ("derive thin-layer --orders 81 --lift-only --free-rotation", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only", "--free-rotation"], True),
     ("derive thin-layer --orders 150 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "150", "--lift-only"], False),
     ("resum thin-layer --orders 41", [ASYM, "resum", "thin-layer", "--orders", "41"], True),
+    ("resum thin-layer --orders 81", [ASYM, "resum", "thin-layer", "--orders", "81"], False),
     ("derive journal --eps-x 0.5", [ASYM, "derive", "journal", "--eps-x", "0.5"], True),
     ("derive soft-slider --maximum", [ASYM, "derive", "soft-slider", "--maximum"], True),
     ("derive degenerate --n 50", [ASYM, "derive", "degenerate", "--n", "50"], True),
