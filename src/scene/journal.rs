@@ -720,7 +720,7 @@ fn method(forces: bool) -> Vec<String> {
         "Integrated once, $h^3p' = C - 6h$; periodicity fixes $C$, volume conservation the constant in $p$. The problem is rotation invariant, so it is solved at $\\varepsilon = \\sqrt{\\varepsilon_x^2+\\varepsilon_z^2}$ along the line of centres and turned by $\\varphi = \\operatorname{atan2}(\\varepsilon_z, \\varepsilon_x)$.".into(),
         "Rigid: all integrals are $I_m = \\int_0^{2\\pi}(1+\\varepsilon\\cos\\theta)^{-m}d\\theta = 2\\pi\\,Q_{m-1}(\\varepsilon^2)(1-\\varepsilon^2)^{-(2m-1)/2}$ with $Q_n(u) = s^nP_n(1/s)$, $s^2 = 1-u$ (Legendre), and $J_m = (I_{m-1}-I_m)/\\varepsilon$: $C_0 = 6I_2/I_3$, $F_{t,0} = 6J_2 - C_0J_3$.".into(),
         "First order: $p_1' = C_1h_0^{-3} + p_0(12h_0^{-3} - 3C_0h_0^{-4})$ and $\\sin\\theta\\,(12h_0^{-3} - 3C_0h_0^{-4}) = -p_0''/\\varepsilon$, so $C_j = \\int p_1'\\sin\\theta\\,d\\theta = \\frac1\\varepsilon\\int_0^{2\\pi}(p_0')^2d\\theta = (C_0^2I_6 - 12C_0I_5 + 36I_4)/\\varepsilon$.".into(),
-        "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are derived as rational functions of $t$: the recursion run on the shapes $N(t)\\prod_i f_i(t)^{e_i}$ bounds the degree of each cleared numerator, and Newton interpolation through one more exact value than that bound determines it (further values re-check it).".into(),
+        "Orders 2 and 3: with the Sommerfeld substitution $1+\\varepsilon\\cos\\theta = s^2/(1-\\varepsilon\\cos\\psi)$ every $p_k$ is a trigonometric polynomial in $\\psi$, and $\\int_0^{2\\pi}\\cos n\\psi\\,d\\psi/(1-\\varepsilon\\cos\\psi) = 2\\pi t^n/s$ with $t = \\varepsilon/(1+s)$; at rational $t$ ($\\varepsilon = 2t/(1+t^2)$, $s = (1-t^2)/(1+t^2)$) every order is an exact rational (times $\\pi$), and $F_{t,2}$, $C_2$, $F_{r,3}$ are derived as rational functions of $t$: the recursion run on the shapes $N(t)\\prod_i f_i(t)^{e_i}$ bounds the degree of each cleared numerator, and Newton interpolation through one more exact value than that bound determines it (further values re-check it). The closed forms are derived so once and stored (`src/perturb/journal/closed_forms.txt`); the tests re-derive them and fail if the stored forms differ, so a command evaluates them without re-deriving.".into(),
         "Checks: an exact double series in $\\eta$ and $\\varepsilon$ (trigonometric polynomials over $\\mathbb Q$, forces read off the pressure, no closed-form integral) equals the closed forms' Taylor coefficients; a Fourier-spectral solve in $\\theta$ (FFT, nodes doubled until the forces settle; error estimate = twice the change from half the nodes + rounding) gives orders 0–3 at any $\\varepsilon < 1$.".into(),
     ];
     if forces {
@@ -742,13 +742,12 @@ fn small_eccentricity_series() -> &'static SmallEccentricitySeries {
 /// (at 1 − ε = 1e-7 the forces still change by 1e-9 at 262144 nodes), so it is not attempted.
 const SPECTRAL_CLOSEST_GAP: f64 = 5e-7;
 
-/// The closed forms of orders 2 and 3, recovered once per process (each recovery solves the
-/// recursion exactly at about 180 rational points).
+/// The closed forms of orders 2 and 3, as derived by [`HigherOrders::derive`] (the recursion
+/// solved exactly at about 180 rational points) and stored: the tests re-derive them and
+/// require the stored file to match ([`crate::perturb::journal::stored`]).
 fn higher_orders() -> Result<&'static HigherOrders, JournalError> {
-    static HIGHER: std::sync::OnceLock<Option<HigherOrders>> = std::sync::OnceLock::new();
-    HIGHER
-        .get_or_init(HigherOrders::derive)
-        .as_ref()
+    crate::perturb::journal::stored::stored()
+        .map(|(higher, _)| higher)
         .ok_or(JournalError::Reconstruction)
 }
 
@@ -781,13 +780,11 @@ struct TorqueForms {
     orders: &'static TorqueOrders,
 }
 
-/// $M_2$ and $M_{o,2}$ recovered once per process, and only for `--forces` (the recursion to
-/// order 2 at about 80 rational points).
+/// $M_2$ and $M_{o,2}$ as derived by [`TorqueOrders::derive`] (the recursion to order 2 at
+/// about 80 rational points) and stored with the other soft orders.
 fn torque_orders() -> Result<&'static TorqueOrders, JournalError> {
-    static TORQUE: std::sync::OnceLock<Option<TorqueOrders>> = std::sync::OnceLock::new();
-    TORQUE
-        .get_or_init(TorqueOrders::derive)
-        .as_ref()
+    crate::perturb::journal::stored::stored()
+        .map(|(_, torques)| torques)
         .ok_or(JournalError::Reconstruction)
 }
 

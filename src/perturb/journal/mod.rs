@@ -35,6 +35,7 @@ pub mod eccentricity;
 pub mod series;
 pub mod shape;
 pub mod sommerfeld;
+pub mod stored;
 pub mod surd;
 pub mod trig;
 

@@ -285,7 +285,7 @@ pub struct TFunction {
 const NODE_DENOMINATOR: i64 = 1024;
 
 /// The candidate denominator factors.
-fn t_factors() -> Vec<Poly> {
+pub(super) fn t_factors() -> Vec<Poly> {
     vec![
         Poly::from_i64(&[1, -1]),
         Poly::from_i64(&[1, 1]),
