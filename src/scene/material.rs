@@ -627,12 +627,26 @@ pub fn add_sweep_forces<M: Material>(
                 .ok_or(MaterialError::NoForces(M::SCENE))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    r.tables.push(force_table(
+    push_force_table(
+        r,
         Column::new(p.key, p.symbol(), p.latex),
         points,
         &moments,
         request,
-    )?);
+    )?;
+    Ok(())
+}
+
+/// The sweep's [`force_table`] and, once, the note on how its moments were found.
+pub fn push_force_table(
+    r: &mut Report,
+    parameter: Column,
+    points: &[f64],
+    moments: &[LoadMoments<Estimate>],
+    request: &ForcesRequest,
+) -> Result<(), ForcesError> {
+    r.tables
+        .push(force_table(parameter, points, moments, request)?);
     if let Some(m) = moments.first() {
         r.notes.push(forces_note(m));
     }

@@ -507,7 +507,7 @@ pub fn add_sweep_forces(
     solid: f64,
     request: &crate::scene::material::ForcesRequest,
 ) -> Result<(), crate::forces::ForcesError> {
-    use crate::scene::material::{force_table, forces_note, with_rigid};
+    use crate::scene::material::{push_force_table, with_rigid};
     let moments: Vec<_> = points
         .iter()
         .map(|&g| {
@@ -516,14 +516,11 @@ pub fn add_sweep_forces(
             with_rigid(&[layer.first_order_loads().order()])
         })
         .collect();
-    r.tables.push(force_table(
+    push_force_table(
+        r,
         Column::new("gamma", "γ", "\\gamma"),
         points,
         &moments,
         request,
-    )?);
-    if let Some(m) = moments.first() {
-        r.notes.push(forces_note(m));
-    }
-    Ok(())
+    )
 }

@@ -775,6 +775,28 @@ impl TorqueOrders {
 mod tests {
     use super::*;
 
+    /// The degree of the cleared numerator $N\prod f_i^{m_i - \text{left}_i}$ of `f`, which
+    /// must not exceed the shape's bound `d`; returns it with the shape's multiplier.
+    fn cleared_degree(f: &TFunction, d: usize, shape: &Shape) -> (usize, [u32; 4]) {
+        let (multiplier, bound) = shape.cleared().unwrap();
+        assert_eq!(bound, d);
+        let mut degree = f.numer.degree().unwrap_or(0);
+        for (i, factor) in t_factors().iter().enumerate() {
+            let left = f
+                .denom
+                .iter()
+                .find(|(p, _)| p == factor)
+                .map_or(0, |(_, m)| *m);
+            assert!(left <= multiplier[i], "a denominator beyond the shape's");
+            degree += (multiplier[i] - left) as usize * factor.degree().unwrap();
+        }
+        assert!(
+            degree <= d,
+            "cleared numerator of degree {degree} > bound {d}"
+        );
+        (degree, multiplier)
+    }
+
     #[test]
     fn closed_forms_follow_from_proved_degree_bounds() {
         let h = HigherOrders::derive().expect("every step of the proof holds");
@@ -785,23 +807,7 @@ mod tests {
             (&h.force_r3, h.degree_bounds[2], &shapes.force_x[3]),
         ] {
             // The cleared numerator N·Πf^(m − remaining) has degree at most the bound.
-            let (multiplier, bound) = shape.cleared().unwrap();
-            assert_eq!(bound, d);
-            let factors = t_factors();
-            let mut degree = f.numer.degree().unwrap_or(0);
-            for (i, factor) in factors.iter().enumerate() {
-                let left = f
-                    .denom
-                    .iter()
-                    .find(|(p, _)| p == factor)
-                    .map_or(0, |(_, m)| *m);
-                assert!(left <= multiplier[i], "a denominator beyond the shape's");
-                degree += (multiplier[i] - left) as usize * factor.degree().unwrap();
-            }
-            assert!(
-                degree <= d,
-                "cleared numerator of degree {degree} > bound {d}"
-            );
+            cleared_degree(f, d, shape);
         }
         // One bound less would leave the interpolant one node short: the extra node check
         // must then fail for at least one form whose bound is attained.
@@ -816,7 +822,6 @@ mod tests {
     fn torque_closed_forms_follow_from_proved_degree_bounds() {
         let t = TorqueOrders::derive().expect("every step of the proof holds");
         let shapes = recursion(&Substitution::<Shape>::shapes(), 2, true).unwrap();
-        let factors = t_factors();
         let journal = |tt: &Rational| RationalPoint::derive(tt, 2).torque[2].clone();
         let outer = |tt: &Rational| RationalPoint::derive(tt, 2).outer_torque[2].clone();
         let mut attained = 0;
@@ -834,22 +839,7 @@ mod tests {
                 &outer,
             ),
         ] {
-            let (multiplier, bound) = shape.cleared().unwrap();
-            assert_eq!(bound, d);
-            let mut degree = f.numer.degree().unwrap_or(0);
-            for (i, factor) in factors.iter().enumerate() {
-                let left = f
-                    .denom
-                    .iter()
-                    .find(|(p, _)| p == factor)
-                    .map_or(0, |(_, m)| *m);
-                assert!(left <= multiplier[i], "a denominator beyond the shape's");
-                degree += (multiplier[i] - left) as usize * factor.degree().unwrap();
-            }
-            assert!(
-                degree <= d,
-                "cleared numerator of degree {degree} > bound {d}"
-            );
+            let (degree, multiplier) = cleared_degree(f, d, shape);
             // One degree less leaves the interpolant a node short: the extra-node check fails
             // whenever the bound is attained (it is for M₂).
             if degree == d {
