@@ -420,18 +420,7 @@ fn rotation_rate_multimodular(
             .skip(tried)
             .collect();
         tried += fresh.len();
-        let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
-        let chunk = fresh.len().div_ceil(threads).max(1);
-        let found: Vec<(Prime, Option<Vec<u64>>)> = std::thread::scope(|s| {
-            let handles: Vec<_> = fresh
-                .chunks(chunk)
-                .map(|qs| s.spawn(move || qs.iter().map(|q| (*q, modulo(q))).collect::<Vec<_>>()))
-                .collect();
-            handles
-                .into_iter()
-                .flat_map(|h| h.join().expect("a residue worker panicked"))
-                .collect()
-        });
+        let found = crate::parallel::map(&fresh, |q| (*q, modulo(q)));
         for (q, r) in found {
             if let Some(r) = r {
                 primes.push(q);

@@ -43,6 +43,7 @@ pub mod export;
 pub mod forces;
 pub mod notation;
 pub mod numeric;
+pub mod parallel;
 pub mod perturb;
 pub mod response;
 pub mod scene;

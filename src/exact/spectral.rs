@@ -110,30 +110,16 @@ pub fn cached_dot(terms: &[(&Poly, &SpectrumCell, &Poly, &SpectrumCell, &Rationa
         acc.truncate(out_len);
         acc
     };
-    let residues: Vec<Vec<u64>> = parallel_map(count, accumulate);
+    let residues: Vec<Vec<u64>> = crate::parallel::map_indices(count, 4, accumulate);
 
     let crt = Crt::new(&qs);
     let reconstruct = |c: usize| {
         let v: Vec<u64> = residues.iter().map(|r| r[c]).collect();
         crt.reconstruct(&v)
     };
-    let coeffs = parallel_map(out_len, reconstruct);
+    let coeffs = crate::parallel::map_indices(out_len, 4, reconstruct);
     drop(guards);
     Poly::from_integer_scaled(coeffs, Rational::new(Integer::one(), l))
-}
-
-/// `(0..n).map(f)` on two threads.
-fn parallel_map<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    if n < 4 {
-        return (0..n).map(f).collect();
-    }
-    let mid = n / 2;
-    std::thread::scope(|s| {
-        let h = s.spawn(|| (mid..n).map(&f).collect::<Vec<_>>());
-        let mut lo: Vec<T> = (0..mid).map(&f).collect();
-        lo.extend(h.join().expect("worker thread"));
-        lo
-    })
 }
 
 /// Cached spectra of both parts of a [`GapFunction`] $E(t) + x\,O(t)$.

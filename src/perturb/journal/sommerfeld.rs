@@ -653,27 +653,10 @@ impl CheckedNodes {
         let nodes: Vec<Rational> = (1..=needed as i64)
             .map(|i| Rational::ratio(i, NODE_DENOMINATOR))
             .collect();
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let chunk = nodes.len().div_ceil(threads).max(1);
         let (order, torques) = (self.order, self.torques);
-        let solved: Vec<(Rational, RationalPoint, bool)> = std::thread::scope(|s| {
-            let handles: Vec<_> = nodes
-                .chunks(chunk)
-                .map(|ts| {
-                    s.spawn(move || {
-                        ts.iter()
-                            .map(|t| {
-                                let (p, ok) = RationalPoint::derive_checked(t, order, torques);
-                                (t.clone(), p, ok)
-                            })
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            handles
-                .into_iter()
-                .flat_map(|h| h.join().expect("an exact solve does not panic"))
-                .collect()
+        let solved = crate::parallel::map(&nodes, |t| {
+            let (p, ok) = RationalPoint::derive_checked(t, order, torques);
+            (t.clone(), p, ok)
         });
         let mut cache = self.cache.borrow_mut();
         for (t, p, ok) in solved {
