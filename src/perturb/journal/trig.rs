@@ -24,10 +24,9 @@ pub trait Coefficient: Clone + PartialEq + std::fmt::Debug {
     fn trig_mul(a: &TrigPoly<Self>, b: &TrigPoly<Self>) -> TrigPoly<Self> {
         let half = Rational::ratio(1, 2);
         let (mut cos, mut sin) = (Vec::new(), Vec::new());
-        let parts = |p: &TrigPoly<Self>| [p.cos.clone(), p.sin.clone()];
         products(
-            &parts(a),
-            &parts(b),
+            a.parts(),
+            b.parts(),
             Self::is_zero,
             |x, y, to_sin, at, negative| {
                 let mut v = x.mul(y).times(&half);
@@ -81,15 +80,20 @@ impl Coefficient for Rational {
         let ((x, dx), (y, dy)) = (cleared(a), cleared(b));
         let len = a.degree() + b.degree() + 1;
         let (mut cos, mut sin) = (vec![Integer::zero(); len], vec![Integer::zero(); len]);
-        products(&x, &y, Integer::is_zero, |u, v, to_sin, at, negative| {
-            let target = if to_sin { &mut sin[at] } else { &mut cos[at] };
-            let p = u * v;
-            if negative {
-                *target -= &p;
-            } else {
-                *target += &p;
-            }
-        });
+        products(
+            [&x[0], &x[1]],
+            [&y[0], &y[1]],
+            Integer::is_zero,
+            |u, v, to_sin, at, negative| {
+                let target = if to_sin { &mut sin[at] } else { &mut cos[at] };
+                let p = u * v;
+                if negative {
+                    *target -= &p;
+                } else {
+                    *target += &p;
+                }
+            },
+        );
         // Each sum is twice the coefficient (the halves of the product formulas).
         let den = &(&dx * &dy) * &Integer::from(2);
         let back = |v: Vec<Integer>| -> Vec<Rational> {
@@ -116,16 +120,16 @@ impl Coefficient for Rational {
 /// destination. The element type is free, so that the rational product runs on cleared
 /// integers.
 fn products<E>(
-    a: &[Vec<E>; 2],
-    b: &[Vec<E>; 2],
+    a: [&[E]; 2],
+    b: [&[E]; 2],
     is_zero: impl Fn(&E) -> bool,
     mut emit: impl FnMut(&E, &E, bool, usize, bool),
 ) {
     fn nonzero<'v, E>(v: &'v [E], is_zero: &impl Fn(&E) -> bool) -> Vec<(usize, &'v E)> {
         v.iter().enumerate().filter(|(_, x)| !is_zero(x)).collect()
     }
-    let (ac, as_) = (nonzero(&a[0], &is_zero), nonzero(&a[1], &is_zero));
-    let (bc, bs) = (nonzero(&b[0], &is_zero), nonzero(&b[1], &is_zero));
+    let (ac, as_) = (nonzero(a[0], &is_zero), nonzero(a[1], &is_zero));
+    let (bc, bs) = (nonzero(b[0], &is_zero), nonzero(b[1], &is_zero));
     let mut sin_at = |x: &E, y: &E, k: i64, negative: bool| match k.signum() {
         1 => emit(x, y, true, k as usize, negative),
         -1 => emit(x, y, true, (-k) as usize, !negative),
@@ -187,6 +191,10 @@ fn add_at<C: Coefficient>(v: &mut Vec<C>, i: usize, x: &C) {
 }
 
 impl<C: Coefficient> TrigPoly<C> {
+    /// The cosine and sine coefficients, for [`products`].
+    fn parts(&self) -> [&[C]; 2] {
+        [&self.cos, &self.sin]
+    }
     pub fn zero() -> Self {
         TrigPoly::default()
     }
@@ -343,10 +351,9 @@ mod tests {
             let fast = a.mul(&b);
             let half = Rational::ratio(1, 2);
             let (mut cos, mut sin) = (Vec::new(), Vec::new());
-            let parts = |p: &TrigPoly| [p.cos.clone(), p.sin.clone()];
             products(
-                &parts(&a),
-                &parts(&b),
+                a.parts(),
+                b.parts(),
                 Rational::is_zero,
                 |x, y, to_sin, at, neg| {
                     let v = &(x * y) * &half;
