@@ -6,7 +6,9 @@
 //! - `lift_through/K`: the lift, load and torque coefficients through η^K, exact, by the
 //!   multimodular engine ([`ThinLayerLift`]); sampled by criterion up to K = 81.
 //! - `series_through/K`: the whole exact series including every pressure term p_k(x)
-//!   ([`ThinLayerSeries`]); sampled up to K = 41.
+//!   ([`ThinLayerSeries::derive`], multimodular: every coefficient rebuilt once by CRT);
+//!   `series_exact_through/K`: the same series from the exact engine on big rationals
+//!   ([`ThinLayerSeries::derive_exact`], the check); sampled up to K = 41.
 //!
 //! - `rotation_rate/K/{multimodular,rational}`: the torque-free spin ω*_k through η^K from the
 //!   exact load moments (computed once, outside the timing), by the order-by-order torque
@@ -14,7 +16,8 @@
 //!
 //! Larger orders take seconds to minutes, so each is timed over `ASYM_BENCH_RUNS` single runs
 //! (default 1) and reported with the peak resident memory of the process so far:
-//! `ASYM_BENCH_LIFT` (default `81,101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them.
+//! `ASYM_BENCH_LIFT` (default `81,101,150`) and `ASYM_BENCH_SERIES` (default `81,101`) list them;
+//! at each series order both engines run and must agree term by term, every p_k included.
 
 use asym::exact::Integer;
 use asym::perturb::{ThinLayerLift, ThinLayerSeries};
@@ -32,7 +35,10 @@ fn small_orders(c: &mut Criterion) {
     }
     for k in [11usize, 21, 41] {
         g.bench_with_input(BenchmarkId::new("series_through", k), &k, |b, &k| {
-            b.iter(|| ThinLayerSeries::derive(k, |_| {}).expect("derive"))
+            b.iter(|| ThinLayerSeries::derive(k, |_, _| {}).expect("derive"))
+        });
+        g.bench_with_input(BenchmarkId::new("series_exact_through", k), &k, |b, &k| {
+            b.iter(|| ThinLayerSeries::derive_exact(k, false, |_| {}).expect("derive"))
         });
     }
     g.finish();
@@ -109,8 +115,18 @@ fn large_orders() {
     }
     for k in orders_from("ASYM_BENCH_SERIES", &[81, 101]) {
         let series = time_single_runs("series_through", k, runs, |k| {
-            ThinLayerSeries::derive(k, |_| {}).expect("derive")
+            ThinLayerSeries::derive(k, |_, _| {}).expect("derive")
         });
+        let exact = time_single_runs("series_exact_through", k, runs, |k| {
+            ThinLayerSeries::derive_exact(k, false, |_| {}).expect("derive")
+        });
+        // The value-domain engine and the exact engine share no arithmetic beyond the
+        // integer type; the tests compare them through order 41, this at the large orders.
+        assert_eq!(series.pressure, exact.pressure, "p_k through {k}");
+        assert_eq!(series.flux_constant, exact.flux_constant);
+        assert_eq!(series.lift_over_pi, exact.lift_over_pi);
+        assert_eq!(series.torque_over_pi, exact.torque_over_pi);
+        println!("  series_through/{k} equals series_exact_through/{k} term by term, every p_k");
         // The two engines share no arithmetic beyond the integer type: where both ran, their
         // coefficients must be identical (the tests check this only through order 41).
         for l in lifts.iter().filter(|l| l.lift_over_pi.len() <= k + 1) {

@@ -32,7 +32,7 @@
 //! ```
 //! use asym::perturb::ThinLayerSeries;
 //! use asym::exact::Rational;
-//! let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+//! let s = ThinLayerSeries::derive(3, |_, _| {}).unwrap();
 //! assert_eq!(s.lift_over_pi[1], Rational::ratio(3, 8)); // L = 3π/8 η + …
 //! ```
 

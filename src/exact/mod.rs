@@ -3,6 +3,7 @@
 
 mod backend;
 pub mod class;
+pub(crate) mod crt;
 pub mod csc;
 mod fmt;
 pub mod gap_function;

@@ -12,6 +12,7 @@
 pub mod degenerate;
 pub mod journal;
 pub mod modular_lift;
+pub(crate) mod modular_series;
 pub mod recursion;
 pub mod thin_layer;
 

@@ -50,7 +50,25 @@ pub struct ThinLayerLift {
 }
 
 /// The residues of one prime, Montgomery form: `[lift, load, torque(, inverse gap)][k]`.
-type Residues = Vec<Vec<u64>>;
+pub(crate) type Residues = Vec<Vec<u64>>;
+
+/// What one prime's run of the recursion keeps.
+pub(crate) struct Expansion {
+    /// The scalars, [`Residues`].
+    pub scalars: Residues,
+    /// With [`Keep::pressure`], the coefficients of $p_k$ in $t$ (of $E$ for even $p_k$, of
+    /// $O$ in $x\,O(t)$ for odd), $3k + 4$ of them (Montgomery form); otherwise empty.
+    pub pressure: Vec<Vec<u64>>,
+}
+
+/// What a run of the recursion keeps besides the lift, load and torque.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Keep {
+    /// $I_k$, the drag's and the axial torque's moment.
+    pub forces: bool,
+    /// Every coefficient of every $p_k$.
+    pub pressure: bool,
+}
 
 impl ThinLayerLift {
     /// Computes $L_k$, $C_k$, $\Gamma_k$ for $k \le K$ = `orders`; `progress(done, expected)`
@@ -85,14 +103,25 @@ impl ThinLayerLift {
             progress(residues.len(), wanted);
             let start = primes.len();
             primes = lazy_primes(wanted);
-            let fresh = expand_in_parallel(&primes[start..], orders, forces, |n| {
+            let keep = Keep {
+                forces,
+                pressure: false,
+            };
+            let fresh = expand_in_parallel(&primes[start..], orders, keep, |n| {
                 progress(start + n, wanted)
             })?;
-            residues.extend(fresh);
+            residues.extend(fresh.into_iter().map(|e| e.scalars));
             garner.extend(&primes);
             let pending = reconstruct_pending(&garner, &residues, series, &mut accepted);
             if pending == 0 {
                 break;
+            }
+            if primes.len() > 4 * expected_primes(orders) {
+                let order = accepted.iter().position(Option::is_none).unwrap_or(0) % (orders + 1);
+                return Err(ThinLayerError::Unreconstructed {
+                    order,
+                    primes: primes.len(),
+                });
             }
             // Too few primes for the largest values: grow by the missing part of the estimate,
             // at least a quarter more.
@@ -127,7 +156,7 @@ impl ThinLayerLift {
 }
 
 /// Primes for the largest values at order $K$, with the checks.
-fn expected_primes(orders: usize) -> usize {
+pub(crate) fn expected_primes(orders: usize) -> usize {
     (expected_bits(orders) / (LAZY_PRIME_BITS as f64 - 0.5)).ceil() as usize + CHECK_PRIMES
 }
 
@@ -246,12 +275,12 @@ impl Garner {
 }
 
 /// Runs [`expand_modulo`] for each prime, split over the available cores.
-fn expand_in_parallel(
+pub(crate) fn expand_in_parallel(
     primes: &[Prime],
     orders: usize,
-    forces: bool,
+    keep: Keep,
     mut progress: impl FnMut(usize),
-) -> Result<Vec<Residues>, ThinLayerError> {
+) -> Result<Vec<Expansion>, ThinLayerError> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(primes.len().max(1));
@@ -260,7 +289,7 @@ fn expand_in_parallel(
             .iter()
             .enumerate()
             .map(|(i, q)| {
-                let r = expand_modulo(q, orders, forces);
+                let r = expand_modulo(q, orders, keep);
                 progress(i + 1);
                 r
             })
@@ -276,7 +305,7 @@ fn expand_in_parallel(
                 s.spawn(move || {
                     qs.iter()
                         .map(|q| {
-                            let r = expand_modulo(q, orders, forces);
+                            let r = expand_modulo(q, orders, keep);
                             let _ = tick.send(());
                             r
                         })
@@ -379,7 +408,8 @@ impl<'q> Points<'q> {
 /// The number of points grows with the order (a power of two above $3k + 3$), so that
 /// early orders are not paid at the size the last one needs; on growing, every stored term
 /// is carried to the new points.
-fn expand_modulo(q: &Prime, orders: usize, forces: bool) -> Result<Residues, ThinLayerError> {
+fn expand_modulo(q: &Prime, orders: usize, keep: Keep) -> Result<Expansion, ThinLayerError> {
+    let forces = keep.forces;
     let top = 3 * orders + 3; // highest t-degree of any product
     let mut points = Points::for_order(q, 0);
     let inconsistent = |order: usize, stage: &'static str| ThinLayerError::Inconsistent {
@@ -437,6 +467,7 @@ fn expand_modulo(q: &Prime, orders: usize, forces: bool) -> Result<Residues, Thi
     }
     let mut pressure: Vec<u64> = Vec::new(); // coefficients of p_{k−1}
     let mut out: Residues = vec![vec![0; orders + 1]; if forces { 4 } else { 3 }];
+    let mut kept: Vec<Vec<u64>> = Vec::new();
 
     for k in 0..=orders {
         if 3 * k + 4 > points.n {
@@ -562,6 +593,10 @@ fn expand_modulo(q: &Prime, orders: usize, forces: bool) -> Result<Residues, Thi
         out[0][k] = lift;
         out[1][k] = load;
         out[2][k] = torque;
+        if keep.pressure {
+            // p_k′ has t-degree 3k + 3 at most, p_k one less.
+            kept.push(p_k[..(3 * k + 4).min(top + 1)].to_vec());
+        }
         if forces {
             // I_0 = ∫t dx = π (weight[1] = 1); then u_k = −Σ_{j≥1} g_j u_{k−j}, of parity k,
             // and I_k = ∫ t u_k: zero for odd k, the odd integrand decaying like x t².
@@ -605,5 +640,8 @@ fn expand_modulo(q: &Prime, orders: usize, forces: bool) -> Result<Residues, Thi
         pressure = p_k;
         pressure.truncate(top);
     }
-    Ok(out)
+    Ok(Expansion {
+        scalars: out,
+        pressure: kept,
+    })
 }

@@ -66,6 +66,10 @@ pub enum ThinLayerError {
         stage: &'static str,
         prime: u64,
     },
+    /// The residues of far more primes than the values' sizes call for still do not
+    /// determine them (a bug in the engine, or a wrong estimate of the sizes).
+    #[error("the residues modulo {primes} primes do not determine the coefficients of order {order}")]
+    Unreconstructed { order: usize, primes: usize },
     #[error("at order {order}, {stage}: {source}")]
     Class {
         order: usize,
@@ -97,28 +101,39 @@ impl From<RecursionError> for ThinLayerError {
 }
 
 impl ThinLayerSeries {
-    /// Expands through order `orders`, calling `progress(k)` after each completed order.
+    /// Expands through order `orders`; `progress(done, expected)` counts primes
+    /// ([`super::modular_series`]).
     pub fn derive(
         orders: usize,
-        progress: impl FnMut(usize),
+        progress: impl FnMut(usize, usize),
     ) -> Result<ThinLayerSeries, ThinLayerError> {
         Self::derive_with(orders, false, progress)
     }
 
-    /// As [`ThinLayerSeries::derive`], and with `forces` the load moments as well, from the
-    /// recursion itself ($I_k$ through $u = 1/g$ in the class; $A_k = 0$ by the identity
-    /// $\int p'p\,dx = 0$ of the Winkler layer, which the recursion does not recompute).
+    /// As [`ThinLayerSeries::derive`], and with `forces` the load moments as well ($I_k$
+    /// through $u = 1/g$; $A_k = 0$ by the identity $\int p'p\,dx = 0$ of the Winkler layer).
+    ///
+    /// The recursion runs modulo word primes and every coefficient is rebuilt once
+    /// ([`super::modular_series`]); [`ThinLayerSeries::derive_exact`] is the same series from
+    /// the exact engine, kept as its check.
     pub fn derive_with(
+        orders: usize,
+        forces: bool,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<ThinLayerSeries, ThinLayerError> {
+        Self::check_orders(orders)?;
+        super::modular_series::derive(orders, forces, progress)
+    }
+
+    /// The same series from the one exact recursion ([`super::recursion`]) on big rationals,
+    /// calling `progress(k)` after each completed order: slower at high order, and the
+    /// independent check of [`ThinLayerSeries::derive_with`].
+    pub fn derive_exact(
         orders: usize,
         forces: bool,
         progress: impl FnMut(usize),
     ) -> Result<ThinLayerSeries, ThinLayerError> {
-        crate::perturb::ThinLayerLift::ORDERS
-            .check(orders)
-            .map_err(ThinLayerError::OrderOutOfRange)?;
-        Self::ORDERS
-            .check(orders)
-            .map_err(ThinLayerError::SeriesOrderOutOfRange)?;
+        Self::check_orders(orders)?;
         let questions = Questions { loads: forces };
         let s = recursion::derive_with(&Cylinder, &Winkler, orders, questions, progress)?;
         let loads = match s.loads {
@@ -135,6 +150,16 @@ impl ThinLayerSeries {
             lift_over_pi: s.lift,
             torque_over_pi: s.torque,
         })
+    }
+
+    fn check_orders(orders: usize) -> Result<(), ThinLayerError> {
+        crate::perturb::ThinLayerLift::ORDERS
+            .check(orders)
+            .map_err(ThinLayerError::OrderOutOfRange)?;
+        Self::ORDERS
+            .check(orders)
+            .map_err(ThinLayerError::SeriesOrderOutOfRange)?;
+        Ok(())
     }
 
     /// The highest order computed, $K$.

@@ -584,7 +584,7 @@ fn shared_facts(j: &JournalBearing, higher: &HigherOrders) -> Result<SharedFacts
 /// C₂ and L₃ scaled by 4, 2 and 4 — times √2 for the half-integer powers of 1 − ε, which
 /// come from 1 − t ~ √(2(1 − ε)) (the claim computed by the thin-layer engine).
 fn thin_layer_identity(named: &[(&str, &TFunction); 3]) -> Vec<Check> {
-    let s = crate::perturb::ThinLayerSeries::derive(3, |_| {})
+    let s = crate::perturb::ThinLayerSeries::derive(3, |_, _| {})
         .expect("the rigid series has no singular step");
     let four = Rational::from(4);
     let thin = [
@@ -1574,7 +1574,7 @@ mod tests {
     fn check_values_are_rounded_once() {
         // The thin-layer identity's constants 4√2 Γ₂ and 4√2 L₃ (as multiples of π√2): the f64
         // product 4·√2·(q as f64)·π printed −7.580669013232713 for −7.580669013232712.
-        let s = crate::perturb::ThinLayerSeries::derive(3, |_| {}).unwrap();
+        let s = crate::perturb::ThinLayerSeries::derive(3, |_, _| {}).unwrap();
         let four = Rational::from(4);
         for q in [
             &four * &s.torque_over_pi[2],

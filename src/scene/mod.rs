@@ -36,7 +36,7 @@ pub(crate) fn thin_layer_lift1() -> crate::exact::PiMultiple {
 
 /// $L_k$ of the thin compressible layer, from the exact engine.
 pub(crate) fn thin_layer_lift(k: usize) -> crate::exact::PiMultiple {
-    let s = crate::perturb::ThinLayerSeries::derive(k, |_| {})
+    let s = crate::perturb::ThinLayerSeries::derive(k, |_, _| {})
         .expect("the rigid series has no singular step");
     crate::exact::PiMultiple::new(s.lift_over_pi[k].clone(), 1)
 }

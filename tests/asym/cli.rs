@@ -185,7 +185,7 @@ fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
         assert!(err.contains(&format!("up to order {limit}")), "{err}");
         assert!(err.contains("--lift-only"), "{err}");
     }
-    let e = asym::perturb::ThinLayerSeries::derive(limit + 1, |_| {}).unwrap_err();
+    let e = asym::perturb::ThinLayerSeries::derive(limit + 1, |_, _| {}).unwrap_err();
     assert!(e.to_string().contains(&limit.to_string()), "{e}");
 }
 
@@ -377,10 +377,10 @@ fn library_errors_name_the_value_and_the_declared_range() {
     for k in [0, 151] {
         let e = ThinLayerLift::derive(k, |_, _| {}).unwrap_err().to_string();
         integer(e.clone(), &k.to_string(), ThinLayerLift::ORDERS);
-        let e = ThinLayerSeries::derive(k, |_| {}).unwrap_err().to_string();
+        let e = ThinLayerSeries::derive(k, |_, _| {}).unwrap_err().to_string();
         integer(e, &k.to_string(), ThinLayerLift::ORDERS);
     }
-    let e = ThinLayerSeries::derive(102, |_| {})
+    let e = ThinLayerSeries::derive(102, |_, _| {})
         .unwrap_err()
         .to_string();
     integer(e, "102", ThinLayerSeries::ORDERS);

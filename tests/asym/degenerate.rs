@@ -15,7 +15,7 @@ fn lift1(n: i64) -> PiCsc {
 #[test]
 fn n_equal_1_is_the_thin_layer() {
     let d = DegenerateFirstOrder::derive(1).unwrap();
-    let s = ThinLayerSeries::derive(1, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(1, |_, _| {}).unwrap();
     assert_eq!(d.flux_constant[0], s.flux_constant[0]);
     assert_eq!(d.flux_constant[1], s.flux_constant[1]);
     assert_eq!(lift1(1).to_text(), "3π/8");
@@ -299,7 +299,7 @@ fn higher_orders_numeric_match_the_exact_thin_layer_at_n_1() {
     // true error must lie inside its bound.
     let h =
         asym::numeric::degenerate::higher_orders(asym::contact::DegenerateContact::cylinder(), 128);
-    let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(3, |_, _| {}).unwrap();
     let l3 = s.lift_over_pi[3].to_f64() * PI;
     let c2 = s.flux_constant[2].to_f64();
     eprintln!("L3 {:?} exact {l3}; C2 {:?} exact {c2}", h.lift3, h.load2);

@@ -90,7 +90,7 @@ fn params(gap: RigidGap) -> RefinedParams {
 fn thin_layer_series() -> &'static Vec<f64> {
     static S: OnceLock<Vec<f64>> = OnceLock::new();
     S.get_or_init(|| {
-        ThinLayerSeries::derive(21, |_| {})
+        ThinLayerSeries::derive(21, |_, _| {})
             .unwrap()
             .lift_over_pi
             .iter()

@@ -36,7 +36,7 @@ fn modular_forces_leave_the_other_scalars_alone() {
 #[test]
 fn modular_inverse_gap_against_pointwise_quadrature() {
     const K: usize = 12;
-    let exact = ThinLayerSeries::derive(K, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive(K, |_, _| {}).unwrap();
     let modular = ThinLayerLift::derive_with(K, true, |_, _| {}).unwrap();
     let i = modular.inverse_gap_over_pi.unwrap();
     // Coefficients rounded once; Horner in t at each node.
@@ -177,8 +177,10 @@ fn spins() -> Vec<asym::forces::Rotation> {
 #[test]
 fn exact_and_modular_engines_agree_on_every_load_through_order_41() {
     const K: usize = 41;
-    let exact = ThinLayerSeries::derive_with(K, true, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive_exact(K, true, |_| {}).unwrap();
     let modular = ThinLayerLift::derive_with(K, true, |_, _| {}).unwrap();
+    let series = ThinLayerSeries::derive_with(K, true, |_, _| {}).unwrap();
+    assert_eq!(series.loads, exact.loads, "the multimodular series' loads");
     let (e, m) = (exact.loads.unwrap(), modular.load_moments().unwrap());
     assert_eq!(e.inverse_gap, m.inverse_gap);
     assert_eq!(e.form, m.form);
@@ -226,7 +228,7 @@ fn exact_and_modular_engines_agree_on_every_load_through_order_41() {
 fn drag_and_torque_from_the_tractions_in_the_class() {
     use asym::exact::GapFunction;
     const K: usize = 11;
-    let s = ThinLayerSeries::derive_with(K, true, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive_with(K, true, |_, _| {}).unwrap();
     let loads = s.loads.as_ref().unwrap();
     let t = |m: usize| GapFunction::t_power(Rational::one(), m);
     let g: Vec<GapFunction> = std::iter::once(t(0))
@@ -326,7 +328,7 @@ fn rigid_resistance_matrix_is_symmetric_and_positive() {
 #[test]
 fn report_checks_agree_at_the_ends_of_the_spin_range() {
     use asym::scene::thin_layer::{lift_report_with, report_with, Motion};
-    let series = ThinLayerSeries::derive_with(5, true, |_| {}).unwrap();
+    let series = ThinLayerSeries::derive_with(5, true, |_, _| {}).unwrap();
     let lift = ThinLayerLift::derive_with(5, true, |_, _| {}).unwrap();
     for r in spins() {
         let motion = Motion {
@@ -555,7 +557,7 @@ fn thin_layer_forces_text_and_latex_snapshots() {
 #[test]
 fn spun_lift_says_what_v_is() {
     use asym::scene::thin_layer::{report_with, Motion};
-    let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(3, |_, _| {}).unwrap();
     let motion = Motion {
         rotation: spin(3, 10),
         ..Motion::default()

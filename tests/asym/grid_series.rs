@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 /// the exact $L_k$, $C_k$ and $p_k$ of the exact engine.
 #[test]
 fn winkler_cylinder_reproduces_the_exact_thin_layer_through_order_8() {
-    let exact = ThinLayerSeries::derive(8, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive(8, |_, _| {}).unwrap();
     let s = grid_series(
         &DegenerateContact::new(1).unwrap(),
         &GridKernel::Winkler,
@@ -63,7 +63,7 @@ fn quartic_contact_first_order_lift_is_exact() {
 /// against the exact p_k at n = 1 and against a fine grid's interpolant at n = 2.
 #[test]
 fn pressures_converge_spectrally() {
-    let exact = ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive(3, |_, _| {}).unwrap();
     let n2_reference = grid_series(
         &DegenerateContact::new(2).unwrap(),
         &GridKernel::Winkler,

@@ -13,7 +13,7 @@ use std::f64::consts::PI;
 
 #[test]
 fn lift_load_and_torque_through_order_9_agree_with_cauchy_integrals_of_full_solves() {
-    let exact = ThinLayerSeries::derive(9, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive(9, |_, _| {}).unwrap();
     let circle = CauchyCircle {
         radius: 0.15,
         points: 32,
@@ -54,7 +54,7 @@ fn lift_load_and_torque_through_order_9_agree_with_cauchy_integrals_of_full_solv
 fn truncated_series_matches_full_solves_to_truncation_order() {
     // At small real η the full solve and the exact series through η^K differ by O(η^(K+2))
     // (the lift is odd): the difference must shrink by ~2^(K+2) when η halves.
-    let exact = ThinLayerSeries::derive(9, |_| {}).unwrap();
+    let exact = ThinLayerSeries::derive(9, |_, _| {}).unwrap();
     let series = |eta: f64| -> f64 {
         (0..=9)
             .map(|k| exact.lift_over_pi[k].to_f64() * PI * eta.powi(k as i32))

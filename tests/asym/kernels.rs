@@ -177,7 +177,7 @@ fn wavenumber_lift_reproduces_the_exact_thin_layer_and_slider_values() {
 fn exact_first_order_of_each_class_response() {
     // Winkler: the thin-layer p₁ = 3(3 − 5x²)/(5(1+x²)⁵) and L₁ = 3π/8.
     let w = exact_first_order(&Winkler).unwrap();
-    let series = asym::perturb::ThinLayerSeries::derive(1, |_| {}).unwrap();
+    let series = asym::perturb::ThinLayerSeries::derive(1, |_, _| {}).unwrap();
     assert_eq!(w.pressure1, series.pressure[1]);
     assert_eq!(w.lift1.coeff(), &Rational::ratio(3, 8));
     assert_eq!(w.lift1.pi_power(), 1);
@@ -506,7 +506,7 @@ use asym::numeric::slider::{
 #[test]
 fn spectral_orders_reproduce_the_exact_thin_layer_through_third_order() {
     // The same order equations with K[p] = p must give the exact thin-layer series.
-    let exact = asym::perturb::ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let exact = asym::perturb::ThinLayerSeries::derive(3, |_, _| {}).unwrap();
     let s = expansion_orders(GridKernel::Winkler, 512);
     for k in 1..=3 {
         let want = exact.lift_over_pi[k].to_f64() * PI;

@@ -21,7 +21,7 @@ fn series_lift(s: &ThinLayerSeries, eta: f64) -> f64 {
 fn tiny_softness_lift_has_full_relative_accuracy() {
     // L = 3π/8 η − 2283π/2048 η³ + …: at η = 1e-8 the cubic term is 1e-16 relative, so the
     // lift must match 3π/8 η to rounding — no cancellation between the large odd pressures.
-    let s = ThinLayerSeries::derive(3, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(3, |_, _| {}).unwrap();
     for eta in [1e-8, 1e-5, 1e-3] {
         let r = solve_refined(eta, &RefinedParams::default()).unwrap();
         let exact = series_lift(&s, eta);
@@ -49,7 +49,7 @@ fn full_solution_matches_the_exact_series_to_truncation_error() {
     // Through η^21 the series is wrong by about L_23 η^23 ~ (η/0.299)^23 · L_1-ish: at η = 0.1
     // ~1e-11, at η = 0.05 ~1e-18 relative. The difference must be below the first omitted
     // term's size and must shrink at least like η^23 when η halves.
-    let s = ThinLayerSeries::derive(23, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(23, |_, _| {}).unwrap();
     let mut prev = None;
     for eta in [0.1, 0.05] {
         let r = solve_refined(eta, &RefinedParams::default()).unwrap();
@@ -287,7 +287,7 @@ fn degenerate_large_softness_error_estimate_is_honest() {
 fn lift_is_accurate_across_eleven_decades() {
     // η = 1e-8 .. 1e3: the refined solve's estimated relative lift error is below 1e-10 and
     // the true one (against the series at small η, shooting elsewhere) below 1e-8.
-    let s = ThinLayerSeries::derive(21, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(21, |_, _| {}).unwrap();
     for eta in [1e-8, 1e-6, 1e-4, 1e-2, 0.1, 1.0, 10.0, 100.0, 1000.0] {
         let r = solve_refined(eta, &RefinedParams::default()).unwrap();
         assert!(r.lift.relative_error() < 1e-10, "η = {eta}: {:?}", r.lift);
@@ -381,7 +381,7 @@ fn maximum_of_the_lift_is_located_to_ten_digits() {
 
 #[test]
 fn pade_and_domb_sykes_of_the_exact_series() {
-    let s = ThinLayerSeries::derive(41, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(41, |_, _| {}).unwrap();
     let f = odd_lift_coefficients(&s.lift_over_pi);
     assert_eq!(f.len(), 21);
     let ds = domb_sykes(&f).unwrap();

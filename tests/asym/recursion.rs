@@ -32,7 +32,7 @@ fn over_pi(raw: &[(Rational, Rational)]) -> Rational {
 #[test]
 fn thin_layer_through_order_12_equals_two_independent_routes() {
     const K: usize = 12;
-    let s = ThinLayerSeries::derive(K, |_| {}).unwrap();
+    let s = ThinLayerSeries::derive(K, |_, _| {}).unwrap();
     let modular = ThinLayerLift::derive(K, |_, _| {}).unwrap();
     assert_eq!(s.lift_over_pi, modular.lift_over_pi);
     assert_eq!(s.flux_constant, modular.flux_constant);

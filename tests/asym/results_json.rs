@@ -197,7 +197,7 @@ fn paper_comparisons_are_checks_with_computed_verdicts() {
 fn a_perturbed_value_or_claim_differs() {
     use asym::exact::Rational;
     let exact = |k: usize| {
-        asym::perturb::ThinLayerSeries::derive(k, |_| {})
+        asym::perturb::ThinLayerSeries::derive(k, |_, _| {})
             .unwrap()
             .lift_over_pi
     };

@@ -29,7 +29,7 @@ fn thin_layer_json() {
 
 #[test]
 fn p1_latex() {
-    let s = asym::perturb::ThinLayerSeries::derive(1, |_| {}).unwrap();
+    let s = asym::perturb::ThinLayerSeries::derive(1, |_, _| {}).unwrap();
     in_snapshots!({
         insta::assert_snapshot!("p1_latex", asym::export::formula::latex(&s.pressure[1]))
     });
@@ -38,7 +38,7 @@ fn p1_latex() {
 #[test]
 fn lift_series_through_order_25_is_backend_independent() {
     // The same snapshot is checked by the default and the `gmp` builds.
-    let s = asym::perturb::ThinLayerSeries::derive(25, |_| {}).unwrap();
+    let s = asym::perturb::ThinLayerSeries::derive(25, |_, _| {}).unwrap();
     let lines: Vec<String> = s
         .lift_over_pi
         .iter()

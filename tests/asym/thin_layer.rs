@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 /// checked through it).
 fn series() -> &'static ThinLayerSeries {
     static S: OnceLock<ThinLayerSeries> = OnceLock::new();
-    S.get_or_init(|| ThinLayerSeries::derive(40, |_| {}).unwrap())
+    S.get_or_init(|| ThinLayerSeries::derive(40, |_, _| {}).unwrap())
 }
 
 #[test]
@@ -132,6 +132,6 @@ fn exact_integrals_match_quadrature_of_the_terms() {
 
 #[test]
 fn orders_outside_the_range_are_refused() {
-    assert!(ThinLayerSeries::derive(0, |_| {}).is_err());
-    assert!(ThinLayerSeries::derive(asym::perturb::MAX_ORDER + 1, |_| {}).is_err());
+    assert!(ThinLayerSeries::derive(0, |_, _| {}).is_err());
+    assert!(ThinLayerSeries::derive(asym::perturb::MAX_ORDER + 1, |_, _| {}).is_err());
 }

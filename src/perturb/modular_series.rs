@@ -1,0 +1,297 @@
+//! The whole thin-layer series, every coefficient of every $p_k(x)$, by multimodular
+//! arithmetic: the recursion of [`super::modular_lift`] run modulo word primes with each $p_k$
+//! kept, and every coefficient rebuilt once at the end.
+//!
+//! The exact engine ([`super::recursion`]) multiplies big-integer polynomials at every order:
+//! each product goes to residues, through transforms, and back by Chinese remaindering, so
+//! the conversions cost more than the arithmetic. Here nothing is converted until the end:
+//! order $k$ costs a few pointwise passes per prime, and each coefficient of each $p_k$ is
+//! reconstructed exactly once.
+//!
+//! **Denominators.** The coefficients of one $p_k$ share most of their denominator. The first
+//! nonzero one is found by rational reconstruction, which fixes a running denominator $d$;
+//! every other coefficient $c$ is then the *integer* $d\,c$, rebuilt by the CRT in the
+//! symmetric range (half the primes a fraction would need). When $d\,c$ is not an integer
+//! its reconstruction fails its certificate, and it is rebuilt as a fraction whose
+//! denominator joins $d$.
+//!
+//! **Certificate.** As for the scalars: every value is rebuilt from a prefix of the primes and
+//! accepted only if it agrees with [`CHECK_PRIMES`] further primes that played no part in
+//! finding it. When the primes run short, more are run, and only the values not yet
+//! accepted are tried again. Tests compare the result with the exact engine term by term.
+
+use super::modular_lift::{
+    expand_in_parallel, expected_primes, reconstruct_pending, Expansion, Garner, Keep,
+    Residues, CHECK_PRIMES,
+};
+use super::thin_layer::{ThinLayerError, ThinLayerSeries};
+use crate::exact::crt::MixedRadix;
+use crate::exact::modular::{lazy_primes, Prime, LAZY_PRIME_BITS};
+use crate::exact::poly::Poly;
+use crate::exact::reconstruct::rational_reconstruction;
+use crate::exact::{GapFunction, Integer, Rational};
+
+/// Bits a prime contributes, with a margin for the primes below $2^{50}$.
+const BITS_PER_PRIME: f64 = LAZY_PRIME_BITS as f64 - 0.5;
+
+/// The whole series through order `orders` ([`ThinLayerSeries::derive_with`]);
+/// `progress(done, expected)` counts primes.
+pub(crate) fn derive(
+    orders: usize,
+    forces: bool,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<ThinLayerSeries, ThinLayerError> {
+    let series = if forces { 4 } else { 3 };
+    let mut accepted: Vec<Option<Rational>> = vec![None; series * (orders + 1)];
+    let mut pressure: Vec<Option<GapFunction>> = vec![None; orders + 1];
+    let mut scalars: Vec<Residues> = Vec::new();
+    let mut kept: Vec<Vec<Vec<u64>>> = Vec::new();
+    let mut primes: Vec<Prime> = Vec::new();
+    let (mut garner, mut radix) = (Garner::default(), MixedRadix::default());
+    let mut wanted = expected_primes(orders);
+    loop {
+        progress(primes.len(), wanted);
+        let start = primes.len();
+        primes = lazy_primes(wanted);
+        let keep = Keep {
+            forces,
+            pressure: true,
+        };
+        let fresh = expand_in_parallel(&primes[start..], orders, keep, |n| {
+            progress(start + n, wanted)
+        })?;
+        for Expansion {
+            scalars: s,
+            pressure: p,
+        } in fresh
+        {
+            scalars.push(s);
+            kept.push(p);
+        }
+        let t0 = std::time::Instant::now();
+        garner.extend(&primes);
+        radix.extend(&primes);
+        let t1 = std::time::Instant::now();
+        let pending = reconstruct_pending(&garner, &scalars, series, &mut accepted);
+        let t2 = std::time::Instant::now();
+        let pending = pending + rebuild_pending(&radix, &kept, &mut pressure);
+        if std::env::var_os("ASYM_DEBUG").is_some() { eprintln!("primes {} tables {:?} scalars {:?} pressure {:?} pending {pending}", primes.len(), t1-t0, t2-t1, t2.elapsed()); }
+        if pending == 0 {
+            break;
+        }
+        if primes.len() > 4 * expected_primes(orders) {
+            let order = pressure.iter().position(Option::is_none).unwrap_or(orders);
+            return Err(ThinLayerError::Unreconstructed {
+                order,
+                primes: primes.len(),
+            });
+        }
+        wanted = primes.len() + (primes.len() / 4).max(CHECK_PRIMES + 8);
+    }
+    progress(primes.len(), primes.len());
+    let mut values = accepted
+        .into_iter()
+        .map(|v| v.expect("every value was accepted"));
+    let mut take = || (&mut values).take(orders + 1).collect::<Vec<_>>();
+    let (lift, flux, torque) = (take(), take(), take());
+    let loads = if forces {
+        let two = Rational::from(2);
+        let form = torque.iter().map(|g| g * &two).collect();
+        let asymmetry = vec![Rational::zero(); orders + 1];
+        Some(
+            crate::forces::LoadMoments::new(form, take(), asymmetry)
+                .map_err(|e| ThinLayerError::Forces(e.to_string()))?,
+        )
+    } else {
+        None
+    };
+    Ok(ThinLayerSeries {
+        pressure: pressure
+            .into_iter()
+            .map(|p| p.expect("every pressure term was accepted"))
+            .collect(),
+        flux_constant: flux,
+        lift_over_pi: lift,
+        torque_over_pi: torque,
+        loads,
+    })
+}
+
+/// Rebuilds every $p_k$ not yet accepted, in increasing order, stopping at the first that the
+/// primes so far cannot certify (the later ones are larger still). Returns how many remain.
+fn rebuild_pending(
+    radix: &MixedRadix,
+    kept: &[Vec<Vec<u64>>],
+    pressure: &mut [Option<GapFunction>],
+) -> usize {
+    let available = kept.len() - CHECK_PRIMES;
+    // Bits of the largest value of the last order rebuilt, to size the next one's prefix.
+    let mut last: Option<(usize, u64)> = None;
+    for k in 0..pressure.len() {
+        if let Some(p) = &pressure[k] {
+            last = Some((k, size_bits(p)));
+            continue;
+        }
+        let expected = match last {
+            Some((j, bits)) => {
+                let growth = ((k + 1) as f64 / (j + 1) as f64).powi(2);
+                bits as f64 * growth * 1.05 + 64.0
+            }
+            None => 64.0,
+        };
+        // The guessed denominator's excess over the true one: about lcm(1, …, 3k + 3).
+        let excess = 1.5 * (3 * k + 3) as f64 + 24.0;
+        let mut used =
+            (((expected + excess) / BITS_PER_PRIME).ceil() as usize).clamp(1, available);
+        let guess = denominator_guess(k.checked_sub(1).and_then(|j| pressure[j].as_ref()), k);
+        let rebuilt = loop {
+            let r = rebuild(radix, kept, k, used, &guess);
+            match r {
+                Some(p) => break Some(p),
+                None if used == available => break None,
+                None => used = (used + used / 4 + 1).min(available),
+            }
+        };
+        match rebuilt {
+            Some(p) => {
+                last = Some((k, size_bits(&p)));
+                pressure[k] = Some(p);
+            }
+            None => break,
+        }
+    }
+    pressure.iter().filter(|p| p.is_none()).count()
+}
+
+/// Bits of the largest numerator and the denominator of $p_k$ together: what its
+/// reconstruction needed.
+fn size_bits(p: &GapFunction) -> u64 {
+    let part = if p.even().is_zero() { p.odd() } else { p.even() };
+    let c = part.content();
+    part.max_bits() + c.numer().bits() + c.denom().bits()
+}
+
+/// $p_k$ from the first `used` primes, each coefficient certified on the next
+/// [`CHECK_PRIMES`]; `None` when they do not suffice.
+///
+/// `guess` is a multiple, hoped for, of the common denominator $D_k$ of the coefficients
+/// ([`denominator_guess`]). Each $y_m = $ `guess`$\cdot c_m$ is then an integer, rebuilt by the
+/// CRT in the symmetric range straight from the residues times `guess`, and certified on
+/// the held-out primes. A coefficient whose $y_m$ fails its certificate is rebuilt as a
+/// fraction $a/b$ of it, and $b$ joins the denominator: the guess only saves work, it is
+/// never trusted.
+fn rebuild(
+    radix: &MixedRadix,
+    kept: &[Vec<Vec<u64>>],
+    k: usize,
+    used: usize,
+    guess: &Integer,
+) -> Option<GapFunction> {
+    let all = used + CHECK_PRIMES;
+    let primes = &radix.primes()[..all];
+    let held_out = &primes[used..];
+    let modulus = radix.modulus(used);
+    let len = kept[0][k].len();
+    // d modulo every prime (Montgomery form), and the residues of d c_m.
+    let residues_of = |d: &Integer| -> Vec<u64> {
+        primes
+            .iter()
+            .map(|q| q.enter(q.residue_normal(d)))
+            .collect()
+    };
+    let scaled = |m: usize, d_mod: &[u64]| -> Vec<u64> {
+        kept[..all]
+            .iter()
+            .zip(primes)
+            .zip(d_mod)
+            .map(|((r, q), &d)| q.mul(r[k][m], d))
+            .collect()
+    };
+    let guess_mod = residues_of(guess);
+    let first: Vec<Option<Integer>> = crate::parallel::map_indices(len, 4, |m| {
+        let v = scaled(m, &guess_mod);
+        if v.iter().all(|&x| x == 0) {
+            return Some(Integer::zero());
+        }
+        let mut digits = Vec::with_capacity(used);
+        radix.digits(&v, used, &mut digits);
+        let negative = radix.upper_half(&digits);
+        radix
+            .agrees(&digits, negative, &v, used..all)
+            .then(|| radix.integer(&digits, negative))
+    });
+    // The failures in order, each a fraction whose denominator joins d; a numerator found
+    // over an earlier d is scaled by the factors that joined after it.
+    let mut d = guess.clone();
+    let mut d_mod = guess_mod;
+    let mut numerators: Vec<(Integer, usize)> = Vec::with_capacity(len);
+    let mut factors: Vec<Integer> = vec![Integer::one()];
+    for (m, found) in first.into_iter().enumerate() {
+        if let Some(y) = found {
+            numerators.push((y, 0));
+            continue;
+        }
+        let v = scaled(m, &d_mod);
+        let mut digits = Vec::with_capacity(used);
+        radix.digits(&v, used, &mut digits);
+        let negative = radix.upper_half(&digits);
+        if radix.agrees(&digits, negative, &v, used..all) {
+            numerators.push((radix.integer(&digits, negative), factors.len() - 1));
+            continue;
+        }
+        let f = rational_reconstruction(&radix.integer(&digits, false), modulus)?;
+        let (a, b) = (f.numer(), f.denom());
+        let certified = held_out.iter().zip(&v[used..]).all(|(q, &r)| {
+            let (ra, rb) = (q.residue_normal(a), q.residue_normal(b));
+            rb != 0 && q.mul(rb, r) == ra
+        });
+        if !certified {
+            return None;
+        }
+        d = &d * b;
+        let b_mod = residues_of(b);
+        for ((x, q), &bq) in d_mod.iter_mut().zip(primes).zip(&b_mod) {
+            *x = q.mul(*x, bq);
+        }
+        factors.push(b.clone());
+        numerators.push((a.clone(), factors.len() - 1));
+    }
+    let mut after: Vec<Integer> = vec![Integer::one(); factors.len()];
+    for j in (0..factors.len() - 1).rev() {
+        after[j] = &after[j + 1] * &factors[j + 1];
+    }
+    let numerators: Vec<Integer> = numerators
+        .into_iter()
+        .map(|(y, j)| if after[j].is_one() { y } else { &y * &after[j] })
+        .collect();
+    let part = Poly::from_integer_scaled(numerators, Rational::new(Integer::one(), d));
+    // p_k is even exactly when k is odd (p₀ = 2x t² is odd).
+    if k % 2 == 1 {
+        Some(GapFunction::even_part(part))
+    } else {
+        GapFunction::odd_part(part).ok()
+    }
+}
+
+/// A multiple, hoped for, of $p_k$'s common denominator $D_k$ from $D_{k-1}$: the
+/// denominators are smooth, and each order's grows by each prime up to $3k + 2$ about once
+/// (and by irregular powers of 2 and 3), from the divisions of the antiderivative and the
+/// solvability constant; so $D_{k-1}\,\mathrm{lcm}(1, \dots, 3k + 3)\,2^{16}3^4$. It costs
+/// its excess in bits (about $1.44(3k + 3) + 22$) in the size of the integers, and saves every
+/// rational reconstruction it covers.
+fn denominator_guess(previous: Option<&GapFunction>, k: usize) -> Integer {
+    let mut d = match previous {
+        Some(p) => {
+            let part = if p.even().is_zero() { p.odd() } else { p.even() };
+            part.content().denom().clone()
+        }
+        None => Integer::one(),
+    };
+    for n in 2..=(3 * k + 3) as u64 {
+        let n = Integer::from(n);
+        if !d.is_divisible_by(&n) {
+            d = d.lcm(&n);
+        }
+    }
+    &d * &Integer::from(1i64 << 16) * Integer::from(81)
+}
