@@ -1,30 +1,53 @@
 //! Independent pieces of work spread over the machine's cores.
 //!
-//! The primes of a multimodular computation and the exact solves at the nodes of an
-//! interpolation are independent of one another; this is the one place that splits such work
-//! into contiguous chunks, one thread each, and puts the results back in order.
+//! The primes of a multimodular computation, the coefficients of a reconstruction, the exact
+//! solves at the nodes of an interpolation and the formulas of a report are independent of
+//! one another; this is the one place that spreads such work over threads and puts the
+//! results back in order. The items are handed out one at a time from a shared counter, so
+//! that items of very different cost (the formula of p₈₁ against that of p₁) still keep every
+//! core busy.
 
-/// `(0..n).map(f)`, the range cut into one contiguous chunk per core (serially below `min_len`
-/// items, where threads cost more than they save). The results are in index order.
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// `(0..n).map(f)` over the cores (serially below `min_len` items, where threads cost more
+/// than they save). The results are in index order.
 pub fn map_indices<T: Send>(n: usize, min_len: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let threads = std::thread::available_parallelism().map_or(1, |t| t.get());
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |t| t.get())
+        .min(n);
     if n < min_len.max(2) || threads <= 1 {
         return (0..n).map(f).collect();
     }
-    let chunk = n.div_ceil(threads);
-    let f = &f;
-    std::thread::scope(|s| {
-        let handles: Vec<_> = (0..n)
-            .step_by(chunk)
-            .map(|start| {
-                s.spawn(move || (start..(start + chunk).min(n)).map(f).collect::<Vec<_>>())
+    let next = AtomicUsize::new(0);
+    let (f, next) = (&f, &next);
+    let done: Vec<Vec<(usize, T)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(move || {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        if i >= n {
+                            break mine;
+                        }
+                        mine.push((i, f(i)));
+                    }
+                })
             })
             .collect();
         handles
             .into_iter()
-            .flat_map(|h| h.join().expect("a worker thread panicked"))
+            .map(|h| h.join().expect("a worker thread panicked"))
             .collect()
-    })
+    });
+    let mut slots: Vec<Option<T>> = (0..n).map(|_| None).collect();
+    for (i, t) in done.into_iter().flatten() {
+        slots[i] = Some(t);
+    }
+    slots
+        .into_iter()
+        .map(|t| t.expect("every index was computed"))
+        .collect()
 }
 
 /// `items.iter().map(f)` over the cores, as [`map_indices`].

@@ -60,13 +60,12 @@ pub(super) fn value(r: &Report) -> Value {
         .series
         .iter()
         .map(|s| {
-            let entries: Vec<Value> = s
-                .entries
-                .iter()
-                .enumerate()
-                .map(|(k, q)| {
-                    // The formula is built once and rendered twice: building a class
-                    // function's formula (its parts over their denominators) is the costly part.
+            // Each formula built once and rendered twice, entries over the cores: building a
+            // class function's formula (its parts over their denominators) and writing its
+            // integers in decimal are the costly parts of a large report.
+            let entries: Vec<Value> =
+                crate::parallel::map_indices(s.entries.len(), 2, |k| {
+                    let q = &s.entries[k];
                     let formula = q.expr();
                     json!({
                         "order": k,
@@ -77,8 +76,7 @@ pub(super) fn value(r: &Report) -> Value {
                         "error_kind": q.error_kind().word(),
                         "method": q.method(),
                     })
-                })
-                .collect();
+                });
             let body = json!({
                 "title": s.title,
                 "symbol": s.latex_symbol,

@@ -61,19 +61,16 @@ pub(super) fn render(r: &Report) -> String {
     for s in &r.series {
         let _ = writeln!(o, "\\subsection*{{{}}}", text(&s.title));
         o.push_str(&display(&s.definition));
-        let entries: Vec<Vec<String>> = s
-            .entries
-            .iter()
-            .enumerate()
-            .map(|(k, q)| {
-                let lhs = if q.value().is_none() {
-                    format!("{}_{{{k}}}(x)", s.latex_symbol)
-                } else {
-                    format!("{}_{{{k}}}", s.latex_symbol)
-                };
-                display_rows(&lhs, q)
-            })
-            .collect();
+        // Each entry's rows rendered once, over the cores.
+        let entries: Vec<Vec<String>> = crate::parallel::map_indices(s.entries.len(), 2, |k| {
+            let q = &s.entries[k];
+            let lhs = if q.value().is_none() {
+                format!("{}_{{{k}}}(x)", s.latex_symbol)
+            } else {
+                format!("{}_{{{k}}}", s.latex_symbol)
+            };
+            display_rows(&lhs, q)
+        });
         for group in align_groups(entries) {
             o.push_str(&align(&group));
         }

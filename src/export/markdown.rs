@@ -27,16 +27,17 @@ pub(super) fn render(r: &Report) -> String {
         let _ = writeln!(o, "## {}\n", s.title);
         let _ = writeln!(o, "$$\n{}\n$$\n", display(&s.definition));
         let numeric = s.entries.iter().any(|q| q.value().is_some());
+        let latex = crate::parallel::map(&s.entries, super::Quantity::latex);
         if numeric {
             let _ = writeln!(o, "| $k$ | ${}_k$ | value |\n|---|---|---|", s.latex_symbol);
-            for (k, q) in s.entries.iter().enumerate() {
+            for (k, (q, l)) in s.entries.iter().zip(&latex).enumerate() {
                 let v = q.value().map(super::text::decimal).unwrap_or_default();
-                let _ = writeln!(o, "| {k} | ${}$ | {v} |", q.latex());
+                let _ = writeln!(o, "| {k} | ${l}$ | {v} |");
             }
             let _ = writeln!(o);
         } else {
-            for (k, q) in s.entries.iter().enumerate() {
-                let _ = writeln!(o, "$$\n{}_{{{k}}}(x) = {}\n$$\n", s.latex_symbol, q.latex());
+            for (k, l) in latex.iter().enumerate() {
+                let _ = writeln!(o, "$$\n{}_{{{k}}}(x) = {l}\n$$\n", s.latex_symbol);
             }
         }
     }

@@ -1,6 +1,6 @@
 //! What a person reads in a terminal.
 
-use super::Report;
+use super::{Quantity, Report};
 use std::fmt::Write;
 
 pub(super) fn render(r: &Report) -> String {
@@ -12,16 +12,16 @@ pub(super) fn render(r: &Report) -> String {
     let _ = writeln!(o, "  ({})", r.parameters_text());
     for s in &r.series {
         let _ = writeln!(o, "\n{}", s.title);
-        let width = s
-            .entries
+        // Each formula rendered once (the costly part of a large report), over the cores.
+        let texts = crate::parallel::map(&s.entries, Quantity::text);
+        let width = texts
             .iter()
-            .map(|q| q.text().chars().count())
+            .map(|t| t.chars().count())
             .filter(|&w| w <= 60)
             .max()
             .unwrap_or(0);
-        for (k, q) in s.entries.iter().enumerate() {
+        for (k, (q, t)) in s.entries.iter().zip(texts).enumerate() {
             let lhs = format!("{}_{k}", s.symbol);
-            let t = q.text();
             match q.value() {
                 Some(_) if q.estimate().is_some() => {
                     let _ = writeln!(o, "  {lhs:<5} = {t}  [{}]", q.method());

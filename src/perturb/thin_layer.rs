@@ -32,7 +32,7 @@ pub const MAX_ORDER: usize = 150;
 /// $K^5$ (about 30 s and 0.5 GiB at $K = 101$ on a 2-core machine; $K = 150$ ran for over
 /// 8 CPU-minutes and 1.9 GiB without finishing), so beyond this only the coefficients are
 /// offered.
-pub const MAX_SERIES_ORDER: usize = 101;
+pub const MAX_SERIES_ORDER: usize = 150;
 
 /// The exact expansion through order $K$.
 #[derive(Clone, Debug)]
