@@ -351,7 +351,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::ThinLayer(a) => {
                 let motion = a.motion()?;
                 let bar = output::progress(0, "thin-layer", "primes");
-                let ts = std::time::Instant::now();
                 let series =
                     ThinLayerSeries::derive_with(a.orders, motion.needs_loads(), |done, expected| {
                         output::set_total(&bar, expected as u64);
@@ -359,14 +358,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                     })
                     .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
-                if std::env::var_os("ASYM_DEBUG").is_some() { eprintln!("derive {:?}", ts.elapsed()); }
-                let t0 = std::time::Instant::now();
                 let report = asym::scene::thin_layer::report_with(&series, &motion);
-                let t1 = std::time::Instant::now();
-                let text = report.render(a.output.format);
-                let t2 = std::time::Instant::now();
-                if std::env::var_os("ASYM_DEBUG").is_some() { eprintln!("report {:?} render {:?}", t1 - t0, t2 - t1); }
-                output::emit(&text, a.output.output.as_deref())
+                output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::SoftSlider(a) => kernels::run_soft_slider(a),
             Scene::Incompressible(a) => kernels::run_incompressible(a),

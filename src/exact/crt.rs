@@ -23,6 +23,9 @@ use super::modular::{mixed_radix_limbs, Prime};
 /// $2^{100}$ and the sum must stay below $p\,2^{64} \ge 2^{113}$.
 const TERMS_PER_REDUCTION: usize = 1 << 12;
 
+/// Values whose digits [`MixedRadix::digits_of_many`] computes together.
+const BATCH: usize = 4;
+
 /// The tables of the mixed radix over a growing list of primes below $2^{50}$.
 #[derive(Default)]
 pub(crate) struct MixedRadix {
@@ -107,6 +110,58 @@ impl MixedRadix {
         }
     }
 
+    /// [`MixedRadix::digits`] of several values at once (`v[c]` the residues of value `c`):
+    /// the same digits, with each row of the table read once for [`BATCH`] values rather
+    /// than once per value. For thousands of primes the table outgrows the caches, and
+    /// reading it is what a single reconstruction waits on.
+    pub fn digits_of_many(&self, v: &[&[u64]], r: usize) -> Vec<Vec<u64>> {
+        let mut out: Vec<Vec<u64>> = v.iter().map(|_| Vec::with_capacity(r)).collect();
+        for (vs, outs) in v.chunks(BATCH).zip(out.chunks_mut(BATCH)) {
+            let [d0, d1, d2, d3] = outs else {
+                for (vc, d) in vs.iter().zip(outs.iter_mut()) {
+                    self.digits(vc, r, d);
+                }
+                continue;
+            };
+            for i in 0..r {
+                let q = &self.primes[i];
+                let row = &self.partial[i][..i];
+                let mut sums = [0u64; BATCH];
+                let mut start = 0;
+                for w in row.chunks(TERMS_PER_REDUCTION) {
+                    let end = start + w.len();
+                    let (a0, a1, a2, a3) = (
+                        &d0[start..end],
+                        &d1[start..end],
+                        &d2[start..end],
+                        &d3[start..end],
+                    );
+                    let mut acc = [0u128; BATCH];
+                    for j in 0..w.len() {
+                        let w = w[j] as u128;
+                        acc[0] += a0[j] as u128 * w;
+                        acc[1] += a1[j] as u128 * w;
+                        acc[2] += a2[j] as u128 * w;
+                        acc[3] += a3[j] as u128 * w;
+                    }
+                    for (s, a) in sums.iter_mut().zip(acc) {
+                        *s = q.add(*s, q.redc(a));
+                    }
+                    start = end;
+                }
+                for ((d, vc), s) in [&mut *d0, &mut *d1, &mut *d2, &mut *d3]
+                    .into_iter()
+                    .zip(vs)
+                    .zip(sums)
+                {
+                    let t = q.sub(q.leave(vc[i]), s);
+                    d.push(q.mul(t, self.inverse[i]));
+                }
+            }
+        }
+        out
+    }
+
     /// Whether $X \ge \lceil P_r/2 \rceil$, i.e. its symmetric representative is $X - P_r$.
     pub fn upper_half(&self, digits: &[u64]) -> bool {
         for (a, q) in digits.iter().zip(&self.primes).rev() {
@@ -164,7 +219,12 @@ mod tests {
         crt.extend(&primes);
         let big = Integer::from(7).pow(400) + Integer::from(12345);
         let mut digits = Vec::new();
-        for x in [big.clone(), Integer::zero() - &big, Integer::from(-1), Integer::zero()] {
+        for x in [
+            big.clone(),
+            Integer::zero() - &big,
+            Integer::from(-1),
+            Integer::zero(),
+        ] {
             let v: Vec<u64> = primes
                 .iter()
                 .map(|q| q.enter(q.residue_normal(&x)))
@@ -175,6 +235,21 @@ mod tests {
             assert_eq!(negative, x.is_negative(), "{x}");
             assert_eq!(crt.integer(&digits, negative), x);
             assert!(crt.agrees(&digits, negative, &v, 24..40));
+        }
+        // Several at once: the same digits.
+        let values: Vec<Vec<u64>> = (1..=6i64)
+            .map(|s| {
+                let x = &big * &Integer::from(s * 1000 - 3500);
+                primes
+                    .iter()
+                    .map(|q| q.enter(q.residue_normal(&x)))
+                    .collect()
+            })
+            .collect();
+        let columns: Vec<&[u64]> = values.iter().map(Vec::as_slice).collect();
+        for (v, many) in values.iter().zip(crt.digits_of_many(&columns, 30)) {
+            crt.digits(v, 30, &mut digits);
+            assert_eq!(many, digits);
         }
         // Too few primes: the representative is wrong, and the held-out residues say so.
         let v: Vec<u64> = primes

@@ -63,20 +63,19 @@ pub(super) fn value(r: &Report) -> Value {
             // Each formula built once and rendered twice, entries over the cores: building a
             // class function's formula (its parts over their denominators) and writing its
             // integers in decimal are the costly parts of a large report.
-            let entries: Vec<Value> =
-                crate::parallel::map_indices(s.entries.len(), 2, |k| {
-                    let q = &s.entries[k];
-                    let formula = q.expr();
-                    json!({
-                        "order": k,
-                        "exact": exact(formula.as_ref().map(|e| e.to_sympy())),
-                        "latex": formula.as_ref().map_or_else(|| q.latex(), |e| e.to_latex()),
-                        "value": q.value().map_or(Value::Null, number),
-                        "error": number(q.error()),
-                        "error_kind": q.error_kind().word(),
-                        "method": q.method(),
-                    })
-                });
+            let entries: Vec<Value> = crate::parallel::map_indices(s.entries.len(), 2, |k| {
+                let q = &s.entries[k];
+                let formula = q.expr();
+                json!({
+                    "order": k,
+                    "exact": exact(formula.as_ref().map(|e| e.to_sympy())),
+                    "latex": formula.as_ref().map_or_else(|| q.latex(), |e| e.to_latex()),
+                    "value": q.value().map_or(Value::Null, number),
+                    "error": number(q.error()),
+                    "error_kind": q.error_kind().word(),
+                    "method": q.method(),
+                })
+            });
             let body = json!({
                 "title": s.title,
                 "symbol": s.latex_symbol,

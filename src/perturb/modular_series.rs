@@ -21,8 +21,8 @@
 //! accepted are tried again. Tests compare the result with the exact engine term by term.
 
 use super::modular_lift::{
-    expand_in_parallel, expected_primes, reconstruct_pending, Expansion, Garner, Keep,
-    Residues, CHECK_PRIMES,
+    expand_in_parallel, expected_primes, reconstruct_pending, Expansion, Garner, Keep, Residues,
+    CHECK_PRIMES,
 };
 use super::thin_layer::{ThinLayerError, ThinLayerSeries};
 use crate::exact::crt::MixedRadix;
@@ -68,14 +68,10 @@ pub(crate) fn derive(
             scalars.push(s);
             kept.push(p);
         }
-        let t0 = std::time::Instant::now();
         garner.extend(&primes);
         radix.extend(&primes);
-        let t1 = std::time::Instant::now();
-        let pending = reconstruct_pending(&garner, &scalars, series, &mut accepted);
-        let t2 = std::time::Instant::now();
-        let pending = pending + rebuild_pending(&radix, &kept, &mut pressure);
-        if std::env::var_os("ASYM_DEBUG").is_some() { eprintln!("primes {} tables {:?} scalars {:?} pressure {:?} pending {pending}", primes.len(), t1-t0, t2-t1, t2.elapsed()); }
+        let pending = reconstruct_pending(&garner, &scalars, series, &mut accepted)
+            + rebuild_pending(&radix, &kept, &mut pressure);
         if pending == 0 {
             break;
         }
@@ -141,8 +137,7 @@ fn rebuild_pending(
         };
         // The guessed denominator's excess over the true one: about lcm(1, …, 3k + 3).
         let excess = 1.5 * (3 * k + 3) as f64 + 24.0;
-        let mut used =
-            (((expected + excess) / BITS_PER_PRIME).ceil() as usize).clamp(1, available);
+        let mut used = (((expected + excess) / BITS_PER_PRIME).ceil() as usize).clamp(1, available);
         let guess = denominator_guess(k.checked_sub(1).and_then(|j| pressure[j].as_ref()), k);
         let rebuilt = loop {
             let r = rebuild(radix, kept, k, used, &guess);
@@ -166,7 +161,11 @@ fn rebuild_pending(
 /// Bits of the largest numerator and the denominator of $p_k$ together: what its
 /// reconstruction needed.
 fn size_bits(p: &GapFunction) -> u64 {
-    let part = if p.even().is_zero() { p.odd() } else { p.even() };
+    let part = if p.even().is_zero() {
+        p.odd()
+    } else {
+        p.even()
+    };
     let c = part.content();
     part.max_bits() + c.numer().bits() + c.denom().bits()
 }
@@ -208,18 +207,28 @@ fn rebuild(
             .collect()
     };
     let guess_mod = residues_of(guess);
-    let first: Vec<Option<Integer>> = crate::parallel::map_indices(len, 4, |m| {
-        let v = scaled(m, &guess_mod);
-        if v.iter().all(|&x| x == 0) {
-            return Some(Integer::zero());
-        }
-        let mut digits = Vec::with_capacity(used);
-        radix.digits(&v, used, &mut digits);
-        let negative = radix.upper_half(&digits);
-        radix
-            .agrees(&digits, negative, &v, used..all)
-            .then(|| radix.integer(&digits, negative))
-    });
+    // Coefficients in groups whose digits come together (one pass over the CRT table).
+    const GROUP: usize = 8;
+    let first: Vec<Option<Integer>> = crate::parallel::map_indices(len.div_ceil(GROUP), 1, |g| {
+        let values: Vec<Vec<u64>> = (g * GROUP..(g * GROUP + GROUP).min(len))
+            .map(|m| scaled(m, &guess_mod))
+            .collect();
+        let columns: Vec<&[u64]> = values.iter().map(Vec::as_slice).collect();
+        let digits = radix.digits_of_many(&columns, used);
+        values
+            .iter()
+            .zip(digits)
+            .map(|(v, digits)| {
+                let negative = radix.upper_half(&digits);
+                radix
+                    .agrees(&digits, negative, v, used..all)
+                    .then(|| radix.integer(&digits, negative))
+            })
+            .collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect();
     // The failures in order, each a fraction whose denominator joins d; a numerator found
     // over an earlier d is scaled by the factors that joined after it.
     let mut d = guess.clone();
@@ -280,18 +289,107 @@ fn rebuild(
 /// its excess in bits (about $1.44(3k + 3) + 22$) in the size of the integers, and saves every
 /// rational reconstruction it covers.
 fn denominator_guess(previous: Option<&GapFunction>, k: usize) -> Integer {
-    let mut d = match previous {
+    let previous = match previous {
         Some(p) => {
-            let part = if p.even().is_zero() { p.odd() } else { p.even() };
+            let part = if p.even().is_zero() {
+                p.odd()
+            } else {
+                p.even()
+            };
             part.content().denom().clone()
         }
         None => Integer::one(),
     };
+    let mut lcm = Integer::one();
     for n in 2..=(3 * k + 3) as u64 {
         let n = Integer::from(n);
-        if !d.is_divisible_by(&n) {
-            d = d.lcm(&n);
+        if !lcm.is_divisible_by(&n) {
+            lcm = lcm.lcm(&n);
         }
     }
-    &d * &Integer::from(1i64 << 16) * Integer::from(81)
+    &(&previous * &lcm) * &Integer::from((1i64 << 16) * 81)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The residues of the recursion through `orders` modulo the first `count` primes, with
+    /// their tables.
+    fn residues(orders: usize, count: usize) -> (MixedRadix, Vec<Vec<Vec<u64>>>) {
+        let primes = lazy_primes(count);
+        let keep = Keep {
+            forces: false,
+            pressure: true,
+        };
+        let kept = expand_in_parallel(&primes, orders, keep, |_| {})
+            .unwrap()
+            .into_iter()
+            .map(|e| e.pressure)
+            .collect();
+        let mut radix = MixedRadix::default();
+        radix.extend(&primes);
+        (radix, kept)
+    }
+
+    /// The guess only saves work: with no guess at all (d = 1), every coefficient whose
+    /// d·c_m is not an integer takes the fraction path, the denominator is assembled from
+    /// the failures, and the result is the exact engine's p_k all the same. Too few primes
+    /// give `None`, never a wrong p_k.
+    #[test]
+    fn without_a_denominator_guess_the_fractions_rebuild_the_same_terms() {
+        const K: usize = 12;
+        let exact = ThinLayerSeries::derive_exact(K, false, |_| {}).unwrap();
+        let (radix, kept) = residues(K, 60);
+        for k in [0, 1, 5, 11, 12] {
+            let none = rebuild(&radix, &kept, k, 60 - CHECK_PRIMES, &Integer::one());
+            assert_eq!(
+                none.as_ref(),
+                Some(&exact.pressure[k]),
+                "p_{k} without a guess"
+            );
+            let guess = denominator_guess(k.checked_sub(1).map(|j| &exact.pressure[j]), k);
+            let guessed = rebuild(&radix, &kept, k, 60 - CHECK_PRIMES, &guess);
+            assert_eq!(
+                guessed.as_ref(),
+                Some(&exact.pressure[k]),
+                "p_{k} with the guess"
+            );
+        }
+        // With fewer primes, each coefficient is the exact one or the certificate refuses:
+        // never a wrong term. (A fraction needs only its own size, so a prefix too short
+        // for the integers over the guessed denominator may still rebuild p₁₂ as fractions.)
+        let guess = denominator_guess(Some(&exact.pressure[11]), 12);
+        let mut refused = 0;
+        for used in 1..=20 {
+            for g in [Integer::one(), guess.clone()] {
+                match rebuild(&radix, &kept, 12, used, &g) {
+                    Some(p) => assert_eq!(p, exact.pressure[12], "{used} primes"),
+                    None => refused += 1,
+                }
+            }
+        }
+        assert!(refused >= 10, "the short prefixes are refused ({refused})");
+    }
+
+    /// The guess covers the true common denominator at every order through 41 (so that the
+    /// fraction path is the exception): D_k divides D_{k−1}·lcm(1, …, 3k + 3)·2¹⁶3⁴.
+    #[test]
+    fn the_denominator_guess_covers_every_order_through_41() {
+        let exact = ThinLayerSeries::derive_exact(41, false, |_| {}).unwrap();
+        for k in 1..=41 {
+            let p = &exact.pressure[k];
+            let part = if p.even().is_zero() {
+                p.odd()
+            } else {
+                p.even()
+            };
+            let guess = denominator_guess(Some(&exact.pressure[k - 1]), k);
+            assert!(
+                guess.is_divisible_by(part.content().denom()),
+                "D_{k} = {} against {guess}",
+                part.content().denom()
+            );
+        }
+    }
 }

@@ -68,7 +68,9 @@ pub enum ThinLayerError {
     },
     /// The residues of far more primes than the values' sizes call for still do not
     /// determine them (a bug in the engine, or a wrong estimate of the sizes).
-    #[error("the residues modulo {primes} primes do not determine the coefficients of order {order}")]
+    #[error(
+        "the residues modulo {primes} primes do not determine the coefficients of order {order}"
+    )]
     Unreconstructed { order: usize, primes: usize },
     #[error("at order {order}, {stage}: {source}")]
     Class {

@@ -247,7 +247,8 @@ fn scene_checks(command: &'static str) -> Result<Vec<Check>, ReproduceError> {
     use crate::scene;
     let report = match command {
         THIN_LAYER => {
-            let s = crate::perturb::ThinLayerSeries::derive(5, |_, _| {}).map_err(|e| failed(&e))?;
+            let s =
+                crate::perturb::ThinLayerSeries::derive(5, |_, _| {}).map_err(|e| failed(&e))?;
             scene::thin_layer::report(&s)
         }
         DEGENERATE_2 | DEGENERATE_3 => {

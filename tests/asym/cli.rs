@@ -377,7 +377,9 @@ fn library_errors_name_the_value_and_the_declared_range() {
     for k in [0, 151] {
         let e = ThinLayerLift::derive(k, |_, _| {}).unwrap_err().to_string();
         integer(e.clone(), &k.to_string(), ThinLayerLift::ORDERS);
-        let e = ThinLayerSeries::derive(k, |_, _| {}).unwrap_err().to_string();
+        let e = ThinLayerSeries::derive(k, |_, _| {})
+            .unwrap_err()
+            .to_string();
         integer(e, &k.to_string(), ThinLayerLift::ORDERS);
     }
     let e = ThinLayerSeries::derive(102, |_, _| {})

@@ -69,16 +69,17 @@ fn lift_through_101_continues_the_branch_point_pattern() {
 fn multimodular_series_equals_the_exact_engine_through_order_41() {
     let exact = ThinLayerSeries::derive_exact(41, true, |_| {}).unwrap();
     let mut last = (0, 0);
-    let modular = ThinLayerSeries::derive_with(41, true, |done, expected| {
-        last = (done, expected)
-    })
-    .unwrap();
+    let modular =
+        ThinLayerSeries::derive_with(41, true, |done, expected| last = (done, expected)).unwrap();
     assert_eq!(modular.pressure, exact.pressure);
     assert_eq!(modular.flux_constant, exact.flux_constant);
     assert_eq!(modular.lift_over_pi, exact.lift_over_pi);
     assert_eq!(modular.torque_over_pi, exact.torque_over_pi);
     assert_eq!(modular.loads, exact.loads);
-    assert!(last.0 == last.1 && last.0 > 100, "progress ends complete: {last:?}");
+    assert!(
+        last.0 == last.1 && last.0 > 100,
+        "progress ends complete: {last:?}"
+    );
     let plain = ThinLayerSeries::derive(41, |_, _| {}).unwrap();
     assert_eq!(plain.pressure, exact.pressure);
     assert!(plain.loads.is_none());
@@ -96,7 +97,8 @@ fn multimodular_series_at_the_smallest_orders() {
     }
     // p₁ = 3(3 − 5x²)/(5(1 + x²)⁵): in t = 1/(1 + x²), x² = (1 − t)/t, that is 3(8t⁵ − 5t⁴)/5.
     let p1 = &ThinLayerSeries::derive(1, |_, _| {}).unwrap().pressure[1];
-    let t = |c: i64, m: usize| asym::exact::GapFunction::t_power(asym::exact::Rational::ratio(c, 5), m);
+    let t =
+        |c: i64, m: usize| asym::exact::GapFunction::t_power(asym::exact::Rational::ratio(c, 5), m);
     assert_eq!(*p1, t(24, 5).sub(&t(15, 4)));
     assert!(ThinLayerSeries::derive(0, |_, _| {}).is_err());
     assert!(ThinLayerSeries::derive(asym::perturb::MAX_SERIES_ORDER + 1, |_, _| {}).is_err());
