@@ -16,7 +16,7 @@
 //! | [`HalfSpace::Y`] | cylinder-length parameter $Y$ | $Y > 0$ |
 //! | [`IncompressibleLayer::ZETA`] | relative thickness $\zeta$ | $\zeta > 0$ |
 //! | [`PoroelasticLayer::GAMMA`], [`PoroelasticLayer::ALPHA`] | time ratio $\gamma$, fluid fraction $\alpha$ | $\gamma \ge 0$, $0 \le \alpha < 1$ |
-//! | [`ThinLayerLift::ORDERS`], [`ThinLayerSeries::ORDERS`] | highest order $K$ | $1..=150$, $1..=101$ |
+//! | [`ThinLayerLift::ORDERS`] | highest order $K$ (lift only, or every $p_k$) | $1..=150$ |
 //! | [`DegenerateContact::N`] (= [`DegenerateFirstOrder::N`]) | exponent $n$ of $1 + x^{2n}$ (exact) | $1..=200$ |
 //! | [`JournalContact::ECCENTRICITY`] | eccentricity of $1 + \varepsilon\cos\theta$ | $[0, 1)$ |
 //! | [`RigidGap::EXPONENT`] | exponent $n$ of $1 + x^{2n}$ (solver) | $1..=12$ |
@@ -32,7 +32,7 @@ use crate::numeric::nonlinear::{smallest_max_nodes, RefinedParams, MAX_NODES};
 use crate::numeric::RigidGap;
 use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
 use crate::perturb::journal::JournalBearing;
-use crate::perturb::{ThinLayerLift, ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
+use crate::perturb::{ThinLayerLift, MAX_ORDER};
 use crate::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer};
 use crate::study::tradeoff::{Resummation, MAX_RESUM_ORDER};
 
@@ -247,22 +247,13 @@ impl PoroelasticLayer {
 }
 
 impl ThinLayerLift {
-    /// The lift, load and torque coefficients through $\eta^K$ ([`MAX_ORDER`]).
+    /// The thin-layer expansion through $\eta^K$, the lift, load and torque coefficients
+    /// alone or the whole series with every $p_k(x)$ ([`MAX_ORDER`]).
     pub const ORDERS: IntegerDomain = IntegerDomain::new(
         "K",
-        "highest order of the lift, load and torque coefficients",
+        "highest order of the thin-layer expansion",
         1,
         MAX_ORDER as i64,
-    );
-}
-
-impl ThinLayerSeries {
-    /// The whole series with every $p_k(x)$ ([`MAX_SERIES_ORDER`], set by its cost).
-    pub const ORDERS: IntegerDomain = IntegerDomain::new(
-        "K",
-        "highest order of the whole series with every p_k(x)",
-        1,
-        MAX_SERIES_ORDER as i64,
     );
 }
 

@@ -118,10 +118,10 @@ fn parse_n(s: &str) -> Result<Exponent, String> {
 #[derive(Args, Debug)]
 pub struct ThinLayerArgs {
     #[arg(long, value_name = "K", default_value = "5", value_parser = ORDERS.parser::<usize>(), allow_hyphen_values = true,
-        help = ORDERS.help(&format!("Highest order K of the expansion in η (the lift through η^K; with the pressure terms p_k, that is without --lift-only, at most {})", ThinLayerSeries::ORDERS.upper)))]
+        help = ORDERS.help("Highest order K of the expansion in η: the lift through η^K and, without --lift-only, every pressure term p_k(x)"))]
     pub orders: usize,
-    /// Only the lift, load and torque coefficients, by the multimodular engine: much faster at
-    /// high order (the lift through η^101 in seconds), without the pressure terms p_k(x).
+    /// Only the lift, load and torque coefficients, without the pressure terms p_k(x): faster
+    /// at high order (through η^101 in seconds) and a far smaller report.
     #[arg(long)]
     pub lift_only: bool,
     /// Also the drag D_k and the torque about the body's axis T_k, exact (rationals × π), at
@@ -244,8 +244,7 @@ pub struct OutputArgs {
     pub output: Option<PathBuf>,
 }
 
-/// `--orders` of `derive thin-layer`: the lift's limit; beyond the whole series' own
-/// ([`ThinLayerSeries::ORDERS`]) `--lift-only` is needed, which [`run`] says.
+/// `--orders` of `derive thin-layer`, with or without `--lift-only`.
 const ORDERS: range::IntegerFlag = range::IntegerFlag::new("--orders", ThinLayerLift::ORDERS);
 
 /// `--format`: the library's formats by name.
@@ -342,21 +341,18 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let report = asym::scene::thin_layer::lift_report_with(&lift, &motion);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
-            Scene::ThinLayer(a) if ThinLayerSeries::ORDERS.check(a.orders).is_err() => Err(CliError::BadInput(format!(
-                "--orders {} without --lift-only: the whole series, every pressure term p_k(x) exactly, \
-                 is accepted up to order {} (about 30 s); beyond it the terms take many minutes \
-                 and gigabytes. Add --lift-only for the lift, load and torque coefficients through η^{} (seconds)",
-                a.orders, ThinLayerSeries::ORDERS.upper, a.orders
-            ))),
             Scene::ThinLayer(a) => {
                 let motion = a.motion()?;
                 let bar = output::progress(0, "thin-layer", "primes");
-                let series =
-                    ThinLayerSeries::derive_with(a.orders, motion.needs_loads(), |done, expected| {
+                let series = ThinLayerSeries::derive_with(
+                    a.orders,
+                    motion.needs_loads(),
+                    |done, expected| {
                         output::set_total(&bar, expected as u64);
                         bar.set_position(done as u64);
-                    })
-                    .map_err(|e| CliError::Failed(e.into()))?;
+                    },
+                )
+                .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
                 let report = asym::scene::thin_layer::report_with(&series, &motion);
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())

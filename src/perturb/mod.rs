@@ -17,4 +17,4 @@ pub mod recursion;
 pub mod thin_layer;
 
 pub use modular_lift::ThinLayerLift;
-pub use thin_layer::{ThinLayerSeries, MAX_ORDER, MAX_SERIES_ORDER};
+pub use thin_layer::{ThinLayerSeries, MAX_ORDER};

@@ -24,15 +24,10 @@ use crate::response::Winkler;
 
 pub use crate::exact::class::SPECTRAL_FROM;
 
-/// Highest order accepted for the lift, load and torque coefficients (the lift through
-/// $\eta^{K}$, by the multimodular engine).
+/// Highest order accepted, for the lift, load and torque coefficients alone
+/// ([`crate::perturb::ThinLayerLift`]) and for the whole series with every $p_k(x)$
+/// ([`ThinLayerSeries`]; about 70 s and 1.1 GiB at $K = 150$ on a 2-core machine).
 pub const MAX_ORDER: usize = 150;
-
-/// Highest order accepted for the whole series with every $p_k(x)$: its cost grows like
-/// $K^5$ (about 30 s and 0.5 GiB at $K = 101$ on a 2-core machine; $K = 150$ ran for over
-/// 8 CPU-minutes and 1.9 GiB without finishing), so beyond this only the coefficients are
-/// offered.
-pub const MAX_SERIES_ORDER: usize = 150;
 
 /// The exact expansion through order $K$.
 #[derive(Clone, Debug)]
@@ -56,9 +51,6 @@ pub enum ThinLayerError {
     /// Beyond [`crate::perturb::ThinLayerLift::ORDERS`].
     #[error(transparent)]
     OrderOutOfRange(crate::domain::DomainError),
-    /// Beyond [`ThinLayerSeries::ORDERS`], within the lift's.
-    #[error("{0} (beyond it, only the lift, load and torque coefficients, up to {MAX_ORDER})")]
-    SeriesOrderOutOfRange(crate::domain::DomainError),
     /// A multimodular identity failed modulo a prime ([`super::modular_lift`]): a bug.
     #[error("at order {order}, {stage} fails modulo the prime {prime}")]
     Inconsistent {
@@ -157,11 +149,8 @@ impl ThinLayerSeries {
     fn check_orders(orders: usize) -> Result<(), ThinLayerError> {
         crate::perturb::ThinLayerLift::ORDERS
             .check(orders)
-            .map_err(ThinLayerError::OrderOutOfRange)?;
-        Self::ORDERS
-            .check(orders)
-            .map_err(ThinLayerError::SeriesOrderOutOfRange)?;
-        Ok(())
+            .map(|_| ())
+            .map_err(ThinLayerError::OrderOutOfRange)
     }
 
     /// The highest order computed, $K$.

@@ -175,18 +175,20 @@ fn negative_exponent_values_get_the_range_message() {
 }
 
 #[test]
-fn the_whole_series_beyond_its_limit_is_refused_at_once_and_says_what_works() {
-    // `--orders 150` once ran for over 8 CPU-minutes and 1.9 GiB without finishing.
-    let limit = asym::perturb::MAX_SERIES_ORDER;
-    for k in [limit + 1, asym::perturb::MAX_ORDER] {
-        let out = asym(&["derive", "thin-layer", "--orders", &k.to_string()]);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{err}");
-        assert!(err.contains(&format!("up to order {limit}")), "{err}");
-        assert!(err.contains("--lift-only"), "{err}");
-    }
-    let e = asym::perturb::ThinLayerSeries::derive(limit + 1, |_, _| {}).unwrap_err();
-    assert!(e.to_string().contains(&limit.to_string()), "{e}");
+fn the_whole_series_is_accepted_up_to_the_lifts_limit_and_refused_beyond() {
+    // The whole series once had its own, lower limit (101: K = 150 ran for over 8
+    // CPU-minutes and 1.9 GiB without finishing); the value-domain engine runs it to the
+    // lift's. One past it is refused at once, with the range.
+    let top = asym::perturb::MAX_ORDER;
+    let out = asym(&["derive", "thin-layer", "--orders", &(top + 1).to_string()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!("{}", top + 1)) && err.contains(&top.to_string()),
+        "{err}"
+    );
+    let e = asym::perturb::ThinLayerSeries::derive(top + 1, |_, _| {}).unwrap_err();
+    assert!(e.to_string().contains(&top.to_string()), "{e}");
 }
 
 #[test]
@@ -262,17 +264,16 @@ fn help_of_each_command_shows_the_library_domains() {
     use asym::numeric::RigidGap;
     use asym::perturb::degenerate::DegenerateFirstOrder;
     use asym::perturb::journal::JournalBearing;
-    use asym::perturb::{ThinLayerLift, ThinLayerSeries};
+    use asym::perturb::ThinLayerLift;
     use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
     use asym::study::tradeoff::Resummation;
     let max_nodes = RefinedParams::default().max_nodes_domain();
     let real = |d: asym::domain::Domain| vec![d.accepted(), d.what.to_string()];
     let integer = |d: asym::domain::IntegerDomain| vec![d.accepted()];
-    let series_limit = format!("at most {}", ThinLayerSeries::ORDERS.upper);
     for (command, wanted) in [
         (
             &["derive", "thin-layer"][..],
-            [integer(ThinLayerLift::ORDERS), vec![series_limit]].concat(),
+            integer(ThinLayerLift::ORDERS),
         ),
         (
             &["derive", "degenerate"],
@@ -382,10 +383,6 @@ fn library_errors_name_the_value_and_the_declared_range() {
             .to_string();
         integer(e, &k.to_string(), ThinLayerLift::ORDERS);
     }
-    let e = ThinLayerSeries::derive(102, |_, _| {})
-        .unwrap_err()
-        .to_string();
-    integer(e, "102", ThinLayerSeries::ORDERS);
     let e = RigidGap::degenerate(13).unwrap_err().to_string();
     assert!(
         e.contains("13") && e.contains(&RigidGap::EXPONENT.accepted()),

@@ -101,5 +101,5 @@ fn multimodular_series_at_the_smallest_orders() {
         |c: i64, m: usize| asym::exact::GapFunction::t_power(asym::exact::Rational::ratio(c, 5), m);
     assert_eq!(*p1, t(24, 5).sub(&t(15, 4)));
     assert!(ThinLayerSeries::derive(0, |_, _| {}).is_err());
-    assert!(ThinLayerSeries::derive(asym::perturb::MAX_SERIES_ORDER + 1, |_, _| {}).is_err());
+    assert!(ThinLayerSeries::derive(asym::perturb::MAX_ORDER + 1, |_, _| {}).is_err());
 }
