@@ -9,13 +9,15 @@ checked to agree exactly with asym through K = 41 before anything is timed.
     python3 scripts/whole_process.py [--runs N] [--quick] [--out FILE.md]
 
 `--quick` leaves out the commands that take minutes. python-flint is installed from PyPI
-if it is missing.
+if it is missing. The commands that spread work over the cores are also timed on one core
+(`taskset -c 0`), and the table gives the speedup.
 """
 import argparse
 import datetime
 import json
 import os
 import platform
+import shutil
 import statistics
 import subprocess
 import sys
@@ -26,21 +28,22 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ASYM = os.path.join(ROOT, "target", "release", "asym")
 PEER = [sys.executable, os.path.join(ROOT, "scripts", "flint_thin_layer.py")]
 
-# (what the user runs, arguments, quick?)
+# (what the user runs, arguments, quick?, also on one core?)
 COMMANDS = [
-    ("derive thin-layer --orders 81 --format json", [ASYM, "derive", "thin-layer", "--orders", "81", "--format", "json"], False),
-    ("derive thin-layer --orders 81 --format text", [ASYM, "derive", "thin-layer", "--orders", "81"], False),
-    ("derive thin-layer --orders 81 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only"], True),
-    ("derive thin-layer --orders 81 --lift-only --free-rotation", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only", "--free-rotation"], True),
-    ("derive thin-layer --orders 150 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "150", "--lift-only"], False),
-    ("resum thin-layer --orders 41", [ASYM, "resum", "thin-layer", "--orders", "41"], True),
-    ("resum thin-layer --orders 81", [ASYM, "resum", "thin-layer", "--orders", "81"], False),
-    ("derive journal --eps-x 0.5", [ASYM, "derive", "journal", "--eps-x", "0.5"], True),
-    ("derive soft-slider --maximum", [ASYM, "derive", "soft-slider", "--maximum"], True),
-    ("derive degenerate --n 50", [ASYM, "derive", "degenerate", "--n", "50"], True),
-    ("solve thin-layer --eta 2", [ASYM, "solve", "thin-layer", "--eta", "2"], True),
-    ("peer: python-flint, K = 81, every p_k", PEER + ["81", "--pressure"], False),
-    ("peer: python-flint, K = 41, every p_k", PEER + ["41", "--pressure"], True),
+    ("derive thin-layer --orders 81 --format json", [ASYM, "derive", "thin-layer", "--orders", "81", "--format", "json"], False, True),
+    ("derive thin-layer --orders 81 --format text", [ASYM, "derive", "thin-layer", "--orders", "81"], False, False),
+    ("derive thin-layer --orders 150", [ASYM, "derive", "thin-layer", "--orders", "150"], False, False),
+    ("derive thin-layer --orders 81 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only"], True, True),
+    ("derive thin-layer --orders 81 --lift-only --free-rotation", [ASYM, "derive", "thin-layer", "--orders", "81", "--lift-only", "--free-rotation"], True, False),
+    ("derive thin-layer --orders 150 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "150", "--lift-only"], False, True),
+    ("resum thin-layer --orders 41", [ASYM, "resum", "thin-layer", "--orders", "41"], True, False),
+    ("resum thin-layer --orders 81", [ASYM, "resum", "thin-layer", "--orders", "81"], False, True),
+    ("derive journal --eps-x 0.5", [ASYM, "derive", "journal", "--eps-x", "0.5"], True, False),
+    ("derive soft-slider --maximum", [ASYM, "derive", "soft-slider", "--maximum"], True, False),
+    ("derive degenerate --n 50", [ASYM, "derive", "degenerate", "--n", "50"], True, False),
+    ("solve thin-layer --eta 2", [ASYM, "solve", "thin-layer", "--eta", "2"], True, False),
+    ("peer: python-flint, K = 81, every p_k", PEER + ["81", "--pressure"], False, False),
+    ("peer: python-flint, K = 41, every p_k", PEER + ["41", "--pressure"], True, False),
 ]
 
 
@@ -93,22 +96,27 @@ def main():
     ensure_flint()
     check_peer()
     rows = []
-    for name, argv, quick in COMMANDS:
+    taskset = shutil.which("taskset")
+    for name, argv, quick, one_core in COMMANDS:
         if a.quick and not quick:
             continue
         samples = [run_once(argv) for _ in range(a.runs)]
         wall = statistics.median(s[0] for s in samples)
         rss = [s[1] for s in samples if s[1] is not None]
         memory = f"{max(rss):.0f} MiB" if rss else "n/a"
-        rows.append(f"| `{name}` | {wall:.3f} s | {memory} |")
+        single, speedup = "", ""
+        if one_core and taskset and (os.cpu_count() or 1) > 1:
+            alone = statistics.median(run_once([taskset, "-c", "0"] + argv)[0] for _ in range(a.runs))
+            single, speedup = f"{alone:.3f} s", f"{alone / wall:.2f}×"
+        rows.append(f"| `{name}` | {wall:.3f} s | {memory} | {single} | {speedup} |")
         print(rows[-1], file=sys.stderr)
     import flint
     head = [
         f"Whole processes, median of {a.runs} (`python3 scripts/whole_process.py`), "
         f"{datetime.date.today()}, {platform.machine()}, {os.cpu_count()} cores, python-flint {flint.__version__}:",
         "",
-        "| what the user runs | wall time | peak memory |",
-        "|---|---|---|",
+        "| what the user runs | wall time | peak memory | one core | speedup |",
+        "|---|---|---|---|---|",
     ]
     table = "\n".join(head + rows) + "\n"
     if a.out:

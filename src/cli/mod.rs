@@ -331,10 +331,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let lift = asym::perturb::ThinLayerLift::derive_with(
                     a.orders,
                     motion.needs_loads(),
-                    |done, expected| {
-                        output::set_total(&bar, expected as u64);
-                        bar.set_position(done as u64);
-                    },
+                    output::primes_progress(&bar),
                 )
                 .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();
@@ -347,10 +344,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let series = ThinLayerSeries::derive_with(
                     a.orders,
                     motion.needs_loads(),
-                    |done, expected| {
-                        output::set_total(&bar, expected as u64);
-                        bar.set_position(done as u64);
-                    },
+                    output::primes_progress(&bar),
                 )
                 .map_err(|e| CliError::Failed(e.into()))?;
                 bar.finish_and_clear();

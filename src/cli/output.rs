@@ -42,6 +42,15 @@ pub(super) fn set_total(bar: &ProgressBar, len: u64) {
     }
 }
 
+/// A progress callback `(done, expected)` for the multimodular engines, whose estimate of
+/// the primes they need can grow as they go.
+pub(super) fn primes_progress(bar: &ProgressBar) -> impl FnMut(usize, usize) + '_ {
+    move |done, expected| {
+        set_total(bar, expected as u64);
+        bar.set_position(done as u64);
+    }
+}
+
 /// Print, or write to `path` through a temporary file and a rename so that a reader never
 /// sees half a file.
 pub(super) fn emit(content: &str, path: Option<&Path>) -> Result<(), CliError> {

@@ -91,43 +91,22 @@ impl ThinLayerLift {
             .check(orders)
             .map_err(ThinLayerError::OrderOutOfRange)?;
         let series = if forces { 4 } else { 3 };
-        let scalars = series * (orders + 1);
-        let mut accepted: Vec<Option<Rational>> = vec![None; scalars];
+        let mut accepted: Vec<Option<Rational>> = vec![None; series * (orders + 1)];
         let mut residues: Vec<Residues> = Vec::new();
-        let mut primes: Vec<Prime> = Vec::new();
         let mut garner = Garner::default();
-        // Numerator and denominator of L_k together take about 4.1 k² bits (measured
-        // through k = 150); start a little above that, and let the values say if more is needed.
-        let mut wanted = expected_primes(orders);
-        loop {
-            progress(residues.len(), wanted);
-            let start = primes.len();
-            primes = lazy_primes(wanted);
-            let keep = Keep {
-                forces,
-                pressure: false,
-            };
-            let fresh = expand_in_parallel(&primes[start..], orders, keep, |n| {
-                progress(start + n, wanted)
-            })?;
+        let keep = Keep {
+            forces,
+            pressure: false,
+        };
+        let moduli = until_reconstructed(orders, keep, &mut progress, |primes, fresh| {
             residues.extend(fresh.into_iter().map(|e| e.scalars));
-            garner.extend(&primes);
-            let pending = reconstruct_pending(&garner, &residues, series, &mut accepted);
-            if pending == 0 {
-                break;
-            }
-            if primes.len() > 4 * expected_primes(orders) {
-                let order = accepted.iter().position(Option::is_none).unwrap_or(0) % (orders + 1);
-                return Err(ThinLayerError::Unreconstructed {
-                    order,
-                    primes: primes.len(),
-                });
-            }
-            // Too few primes for the largest values: grow by the missing part of the estimate,
-            // at least a quarter more.
-            wanted = primes.len() + (primes.len() / 4).max(CHECK_PRIMES + 8);
-        }
-        progress(primes.len(), primes.len());
+            garner.extend(primes);
+            reconstruct_pending(&garner, &residues, series, &mut accepted);
+            accepted
+                .iter()
+                .position(Option::is_none)
+                .map(|i| i % (orders + 1))
+        })?;
         let mut values = accepted
             .into_iter()
             .map(|v| v.expect("every value was accepted"));
@@ -137,7 +116,7 @@ impl ThinLayerLift {
             flux_constant: take(),
             torque_over_pi: take(),
             inverse_gap_over_pi: forces.then(take),
-            moduli: primes.len(),
+            moduli,
         })
     }
 }
@@ -152,6 +131,44 @@ impl ThinLayerLift {
         let form = self.torque_over_pi.iter().map(|g| g * &two).collect();
         let asymmetry = vec![Rational::zero(); inverse_gap.len()];
         crate::forces::LoadMoments::new(form, inverse_gap, asymmetry).ok()
+    }
+}
+
+/// Runs the recursion modulo more and more primes until the values are rebuilt: `absorb`
+/// takes the primes so far and the expansions of the fresh ones, and returns the first order
+/// still pending (`None` when every value is accepted). Each round asks for the estimate
+/// ([`expected_primes`]) and then a quarter more; far beyond the estimate it gives up with
+/// [`ThinLayerError::Unreconstructed`] rather than grow without end. Returns the number of
+/// primes used.
+pub(crate) fn until_reconstructed(
+    orders: usize,
+    keep: Keep,
+    progress: &mut impl FnMut(usize, usize),
+    mut absorb: impl FnMut(&[Prime], Vec<Expansion>) -> Option<usize>,
+) -> Result<usize, ThinLayerError> {
+    let mut primes: Vec<Prime> = Vec::new();
+    // Numerator and denominator of L_k together take about 4.1 k² bits (measured through
+    // k = 150); start a little above that, and let the values say if more is needed.
+    let mut wanted = expected_primes(orders);
+    loop {
+        progress(primes.len(), wanted);
+        let start = primes.len();
+        primes = lazy_primes(wanted);
+        let fresh = expand_in_parallel(&primes[start..], orders, keep, |n| {
+            progress(start + n, wanted)
+        })?;
+        let Some(order) = absorb(&primes, fresh) else {
+            progress(primes.len(), primes.len());
+            return Ok(primes.len());
+        };
+        if primes.len() > 4 * expected_primes(orders) {
+            return Err(ThinLayerError::Unreconstructed {
+                order,
+                primes: primes.len(),
+            });
+        }
+        // Too few primes for the largest values: at least a quarter more.
+        wanted = primes.len() + (primes.len() / 4).max(CHECK_PRIMES + 8);
     }
 }
 

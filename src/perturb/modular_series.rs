@@ -21,12 +21,11 @@
 //! accepted are tried again. Tests compare the result with the exact engine term by term.
 
 use super::modular_lift::{
-    expand_in_parallel, expected_primes, reconstruct_pending, Expansion, Garner, Keep, Residues,
-    CHECK_PRIMES,
+    reconstruct_pending, until_reconstructed, Garner, Keep, Residues, CHECK_PRIMES,
 };
 use super::thin_layer::{ThinLayerError, ThinLayerSeries};
 use crate::exact::crt::MixedRadix;
-use crate::exact::modular::{lazy_primes, Prime, LAZY_PRIME_BITS};
+use crate::exact::modular::LAZY_PRIME_BITS;
 use crate::exact::poly::Poly;
 use crate::exact::reconstruct::rational_reconstruction;
 use crate::exact::{GapFunction, Integer, Rational};
@@ -46,45 +45,27 @@ pub(crate) fn derive(
     let mut pressure: Vec<Option<GapFunction>> = vec![None; orders + 1];
     let mut scalars: Vec<Residues> = Vec::new();
     let mut kept: Vec<Vec<Vec<u64>>> = Vec::new();
-    let mut primes: Vec<Prime> = Vec::new();
     let (mut garner, mut radix) = (Garner::default(), MixedRadix::default());
-    let mut wanted = expected_primes(orders);
-    loop {
-        progress(primes.len(), wanted);
-        let start = primes.len();
-        primes = lazy_primes(wanted);
-        let keep = Keep {
-            forces,
-            pressure: true,
-        };
-        let fresh = expand_in_parallel(&primes[start..], orders, keep, |n| {
-            progress(start + n, wanted)
-        })?;
-        for Expansion {
-            scalars: s,
-            pressure: p,
-        } in fresh
-        {
-            scalars.push(s);
-            kept.push(p);
+    let keep = Keep {
+        forces,
+        pressure: true,
+    };
+    until_reconstructed(orders, keep, &mut progress, |primes, fresh| {
+        for e in fresh {
+            scalars.push(e.scalars);
+            kept.push(e.pressure);
         }
-        garner.extend(&primes);
-        radix.extend(&primes);
-        let pending = reconstruct_pending(&garner, &scalars, series, &mut accepted)
-            + rebuild_pending(&radix, &kept, &mut pressure);
-        if pending == 0 {
-            break;
+        garner.extend(primes);
+        radix.extend(primes);
+        reconstruct_pending(&garner, &scalars, series, &mut accepted);
+        rebuild_pending(&radix, &kept, &mut pressure);
+        let scalar = accepted.iter().position(Option::is_none);
+        let term = pressure.iter().position(Option::is_none);
+        match (scalar.map(|i| i % (orders + 1)), term) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         }
-        if primes.len() > 4 * expected_primes(orders) {
-            let order = pressure.iter().position(Option::is_none).unwrap_or(orders);
-            return Err(ThinLayerError::Unreconstructed {
-                order,
-                primes: primes.len(),
-            });
-        }
-        wanted = primes.len() + (primes.len() / 4).max(CHECK_PRIMES + 8);
-    }
-    progress(primes.len(), primes.len());
+    })?;
     let mut values = accepted
         .into_iter()
         .map(|v| v.expect("every value was accepted"));
@@ -313,6 +294,8 @@ fn denominator_guess(previous: Option<&GapFunction>, k: usize) -> Integer {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::modular::lazy_primes;
+    use crate::perturb::modular_lift::expand_in_parallel;
 
     /// The residues of the recursion through `orders` modulo the first `count` primes, with
     /// their tables.
