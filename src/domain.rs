@@ -21,7 +21,7 @@
 //! | [`JournalContact::ECCENTRICITY`] | eccentricity of $1 + \varepsilon\cos\theta$ | $[0, 1)$ |
 //! | [`RigidGap::EXPONENT`] | exponent $n$ of $1 + x^{2n}$ (solver) | $1..=12$ |
 //! | [`RefinedParams::SOFTNESS`], [`RefinedParams::TOLERANCE`] | $\eta$, relative error of the lift | $[0, 10^4]$, $[10^{-13}, 10^{-2}]$ |
-//! | [`Resummation::ORDERS`] | orders of the resummed series | $11..=81$ |
+//! | [`Resummation::ORDERS`] | orders of the resummed series | $11..=150$ |
 //! | [`ViscoelasticLayer::DE`] | Deborah number $\mathrm{De}$ | $[0, 10^{150}]$ |
 //! | [`JournalBearing::EPS_X`], [`JournalBearing::EPS_Z`] | eccentricities | $[0, 1)$, $(-1, 1)$ |
 //! | [`Rotation::OMEGA`] | spin over sliding $\omega = \Omega R/V$ | $[-10, 10]$ |

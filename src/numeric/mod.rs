@@ -16,6 +16,7 @@ mod fft;
 pub mod journal;
 pub mod nonlinear;
 pub mod pade;
+pub mod pade_float;
 pub mod thin_layer;
 
 pub use cauchy::{

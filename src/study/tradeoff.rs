@@ -61,12 +61,11 @@ pub struct Resummation {
     pub solver_lift: [(f64, f64); 2],
 }
 
-/// Build the Padé table and the Domb–Sykes analysis from the exact $L_k/\pi$, $k = 0..K$.
-/// Highest series order `asym resum` accepts: the exact Padé table grows like $K^7$ in cost
-/// (2.8 s at $K = 61$, 16.5 s at $K = 81$ as whole processes on a 2-core machine, rows over
-/// both cores; $K = 150$ ran for more than two minutes without finishing before that), so
-/// beyond it the table would not be worth the wait.
-pub const MAX_RESUM_ORDER: usize = 81;
+/// Highest series order `asym resum` accepts, the lift's: the Padé rows are solved in
+/// floating point of growing precision ([`crate::numeric::pade_float`]); the exact
+/// elimination they replace grew like $K^7$ (16.5 s at $K = 81$, and $K = 150$ did not finish
+/// in two minutes).
+pub const MAX_RESUM_ORDER: usize = crate::perturb::MAX_ORDER;
 
 /// The resummation through the lift series: Domb–Sykes, every Padé $[m/m]$ and $[m-1/m]$, and
 /// the solver's values to compare with. `progress(done, total)` follows the Padé rows.
@@ -81,8 +80,8 @@ pub fn resummation(
         name: "orders",
         reason: format!("Domb–Sykes needs at least 11 orders, got {orders}"),
     })?;
-    // The rows are independent and their cost grows like m⁴ (Bareiss on m × m integers that
-    // grow with m): dealt out over the cores in turn, so that each gets large and small rows.
+    // The rows are independent and their cost grows with m (elimination on m × m numbers whose
+    // precision grows with m): dealt out over the cores in turn, large and small to each.
     let rows = (f.len() - 1) / 2;
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
@@ -99,7 +98,15 @@ pub fn resummation(
                         .skip(start)
                         .step_by(threads)
                         .filter_map(|m| {
-                            let row = match (Pade::new_f64(f, m, m), Pade::new_f64(f, m - 1, m)) {
+                            // Floating point at the precision where two runs agree, the
+                            // exact elimination only where none up to 2^16 bits does.
+                            let approximant =
+                                |l: usize| match crate::numeric::pade_float::pade_f64(f, l, m) {
+                                    Ok(Some(p)) => Ok(p),
+                                    Ok(None) => Pade::new_f64(f, l, m),
+                                    Err(e) => Err(e),
+                                };
+                            let row = match (approximant(m), approximant(m - 1)) {
                                 (Ok(diagonal), Ok(subdiagonal)) => Some(PadeRow {
                                     m,
                                     diagonal,
@@ -187,8 +194,11 @@ pub fn resum_report(r: &Resummation) -> Report {
     };
     rep.method = vec![
         "The lift is odd in $\\eta$, so the series is resummed in $w = \\eta^2$. Padé $[l/m]$: \
-         $P/Q$ with $Q F - P = O(w^{l+m+1})$, coefficients solved exactly over $\\mathbb{Q}$ \
-         (fraction-free elimination), rounded to `f64` once."
+         $P/Q$ with $Q F - P = O(w^{l+m+1})$ from the exact $f_j$, the linear system solved \
+         by Gaussian elimination in binary floating point at the precision where runs at $P$ \
+         and $2P$ bits agree to $2^{-60}$ in every coefficient (an estimate; through $K = 61$ \
+         the tests find every `f64` coefficient equal to the exact elimination's, correctly \
+         rounded)."
             .into(),
         "Domb–Sykes: the ratios $r_j = f_j/f_{j-1} = w_0^{-1}(1 - (1+\\nu)/j + O(j^{-2}))$ are \
          extrapolated to $1/j \\to 0$ (quadratic in $1/j$ through the last three); the error is \

@@ -192,10 +192,13 @@ fn the_whole_series_is_accepted_up_to_the_lifts_limit_and_refused_beyond() {
 }
 
 #[test]
-fn resum_refuses_orders_whose_pade_table_would_not_finish() {
-    // `resum --orders 150` ran for more than two minutes without finishing (K⁷ growth).
+fn resum_accepts_the_lifts_orders_and_refuses_beyond() {
+    // `resum --orders 150` once ran for more than two minutes without finishing (the exact
+    // Padé table's K⁷ growth), and was refused above 81; the floating rows reach the lift's
+    // limit. One past it, and below Domb–Sykes' 11, are refused with the range.
     let top = asym::study::tradeoff::MAX_RESUM_ORDER;
-    for k in [top + 1, asym::perturb::MAX_ORDER] {
+    assert_eq!(top, asym::perturb::MAX_ORDER);
+    for k in [top + 1, 10] {
         let out = asym(&["resum", "thin-layer", "--orders", &k.to_string()]);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{err}");

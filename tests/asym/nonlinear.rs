@@ -717,3 +717,34 @@ fn one_newton_one_continuation_one_maximiser_on_known_problems() {
     assert!((m.at - 1.0).abs() <= m.error.max(1e-13), "{m:?}");
     assert!((m.curvature + (-1.0f64).exp()).abs() < 1e-6, "{m:?}");
 }
+
+/// The resummation's Padé rows are solved in floating point at the precision where two runs
+/// agree (`asym::numeric::pade_float`); through K = 41 (rows up to [10/10]) every coefficient
+/// of every [m/m] and [m−1/m] equals the exact elimination's, correctly rounded, to a few
+/// ulp, and so do the rows of K = 61 the exact route still reaches in seconds.
+#[test]
+fn floating_pade_rows_equal_the_exact_ones_to_a_few_ulp() {
+    use asym::numeric::pade_float::pade_f64;
+    let lift = asym::perturb::ThinLayerLift::derive(61, |_, _| {}).unwrap();
+    let f = odd_lift_coefficients(&lift.lift_over_pi);
+    let mut worst = 0.0f64;
+    for m in 1..=(f.len() - 1) / 2 {
+        for l in [m, m - 1] {
+            let exact = Pade::new_f64(&f, l, m).unwrap();
+            let float = pade_f64(&f, l, m)
+                .unwrap()
+                .expect("a precision that agrees");
+            for (a, b) in exact
+                .numerator
+                .iter()
+                .chain(&exact.denominator)
+                .zip(float.numerator.iter().chain(&float.denominator))
+            {
+                let ulps = (a - b).abs() / (f64::EPSILON * a.abs());
+                worst = worst.max(ulps);
+                assert!(ulps <= 4.0, "[{l}/{m}]: exact {a}, floating {b}");
+            }
+        }
+    }
+    println!("worst difference {worst} ulp");
+}
