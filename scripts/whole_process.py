@@ -38,6 +38,7 @@ COMMANDS = [
     ("derive thin-layer --orders 150 --lift-only", [ASYM, "derive", "thin-layer", "--orders", "150", "--lift-only"], False, True),
     ("resum thin-layer --orders 41", [ASYM, "resum", "thin-layer", "--orders", "41"], True, False),
     ("resum thin-layer --orders 81", [ASYM, "resum", "thin-layer", "--orders", "81"], False, True),
+    ("resum thin-layer --orders 150", [ASYM, "resum", "thin-layer", "--orders", "150"], False, False),
     ("derive journal --eps-x 0.5", [ASYM, "derive", "journal", "--eps-x", "0.5"], True, False),
     ("derive soft-slider --maximum", [ASYM, "derive", "soft-slider", "--maximum"], True, False),
     ("derive degenerate --n 50", [ASYM, "derive", "degenerate", "--n", "50"], True, False),
