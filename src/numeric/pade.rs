@@ -1,5 +1,7 @@
 //! Resummation of the exact thin-layer lift series: Padé approximants built in exact
 //! arithmetic, and the radius of convergence and nearest singularity by Domb–Sykes ratios.
+//! (`asym resum` solves its rows in floating point of growing precision,
+//! [`super::pade_float`], and uses the exact elimination here as its fallback and check.)
 //!
 //! The lift is odd in $\eta$ ($p(x; -\eta) = -p(-x; \eta)$), so
 //! $$ L(\eta) = \pi\,\eta\,F(w), \qquad F(w) = \sum_{j \ge 0} f_j w^j, \quad
