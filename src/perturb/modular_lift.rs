@@ -662,3 +662,37 @@ fn expand_modulo(q: &Prime, orders: usize, keep: Keep) -> Result<Expansion, Thin
         pressure: kept,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Values that never come out (here: an `absorb` that always says an order is pending)
+    /// end in an error naming the order and the primes tried, after a bounded number of
+    /// rounds, not in a loop that grows without end.
+    #[test]
+    fn the_prime_loop_gives_up_far_beyond_its_estimate() {
+        let keep = Keep::default();
+        let mut rounds = 0;
+        let mut last = (0, 0);
+        let e = until_reconstructed(
+            2,
+            keep,
+            &mut |done, expected| last = (done, expected),
+            |_, _| {
+                rounds += 1;
+                Some(1)
+            },
+        )
+        .unwrap_err();
+        match e {
+            ThinLayerError::Unreconstructed { order, primes } => {
+                assert_eq!(order, 1);
+                assert!(primes > 4 * expected_primes(2) && primes < 8 * expected_primes(2));
+            }
+            e => panic!("{e}"),
+        }
+        assert!((2..20).contains(&rounds), "{rounds} rounds");
+        assert!(last.0 <= last.1);
+    }
+}
