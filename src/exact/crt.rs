@@ -218,6 +218,12 @@ mod tests {
         crt.extend(&primes[..10]);
         crt.extend(&primes);
         let big = Integer::from(7).pow(400) + Integer::from(12345);
+        let residues = |x: &Integer| -> Vec<u64> {
+            primes
+                .iter()
+                .map(|q| q.enter(q.residue_normal(x)))
+                .collect()
+        };
         let mut digits = Vec::new();
         for x in [
             big.clone(),
@@ -225,10 +231,7 @@ mod tests {
             Integer::from(-1),
             Integer::zero(),
         ] {
-            let v: Vec<u64> = primes
-                .iter()
-                .map(|q| q.enter(q.residue_normal(&x)))
-                .collect();
+            let v = residues(&x);
             // 7^400 has 1123 bits: 24 primes of 50 bits hold it with the sign.
             crt.digits(&v, 24, &mut digits);
             let negative = crt.upper_half(&digits);
@@ -238,13 +241,7 @@ mod tests {
         }
         // Several at once: the same digits.
         let values: Vec<Vec<u64>> = (1..=6i64)
-            .map(|s| {
-                let x = &big * &Integer::from(s * 1000 - 3500);
-                primes
-                    .iter()
-                    .map(|q| q.enter(q.residue_normal(&x)))
-                    .collect()
-            })
+            .map(|s| residues(&(&big * &Integer::from(s * 1000 - 3500))))
             .collect();
         let columns: Vec<&[u64]> = values.iter().map(Vec::as_slice).collect();
         for (v, many) in values.iter().zip(crt.digits_of_many(&columns, 30)) {
@@ -252,10 +249,7 @@ mod tests {
             assert_eq!(many, digits);
         }
         // Too few primes: the representative is wrong, and the held-out residues say so.
-        let v: Vec<u64> = primes
-            .iter()
-            .map(|q| q.enter(q.residue_normal(&big)))
-            .collect();
+        let v = residues(&big);
         crt.digits(&v, 20, &mut digits);
         let negative = crt.upper_half(&digits);
         assert!(!crt.agrees(&digits, negative, &v, 20..28));

@@ -224,8 +224,8 @@ fn round_to_f64(q: u128, qbits: u32, e: i64, sticky: bool) -> f64 {
     m * pow2(e - keep + 1)
 }
 
-fn pow2(k: i64) -> f64 {
-    // Split to stay inside the normal range for each factor.
+/// $2^k$ as `f64`, split so that each factor stays inside the normal range.
+pub(crate) fn pow2(k: i64) -> f64 {
     let mut v = 1.0f64;
     let mut k = k;
     while k > 1000 {

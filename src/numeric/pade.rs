@@ -99,43 +99,51 @@ struct Cleared {
     numerator_denominator: Integer,
 }
 
+/// The augmented Toeplitz system of $[l/m]$: rows $k = l+1 \dots l+m$ of
+/// $\sum_{i=1}^m q_i f_{k-i} = -f_k$, from `f` (with $f_j = 0$ for $j < 0$) in whatever number
+/// type the caller solves in; refused when fewer than $l + m + 1$ coefficients are given.
+pub(super) fn toeplitz_system<T: Clone>(
+    f: &[T],
+    l: usize,
+    m: usize,
+    zero: T,
+    negate: impl Fn(&T) -> T,
+) -> Result<Vec<Vec<T>>, PadeError> {
+    if f.len() < l + m + 1 {
+        return Err(PadeError::TooFewCoefficients {
+            l,
+            m,
+            needed: l + m + 1,
+            given: f.len(),
+        });
+    }
+    let entry = |k: isize| usize::try_from(k).map_or_else(|_| zero.clone(), |k| f[k].clone());
+    Ok((0..m)
+        .map(|r| {
+            let k = (l + 1 + r) as isize;
+            let mut row: Vec<T> = (1..=m).map(|i| entry(k - i as isize)).collect();
+            row.push(negate(&entry(k)));
+            row
+        })
+        .collect())
+}
+
 impl Cleared {
     fn solve(f: &[Rational], l: usize, m: usize) -> Result<Cleared, PadeError> {
-        if f.len() < l + m + 1 {
-            return Err(PadeError::TooFewCoefficients {
-                l,
-                m,
-                needed: l + m + 1,
-                given: f.len(),
-            });
-        }
         // Rows k = l+1..l+m: sum_{i=1}^m q_i f_{k-i} = -f_k, scaled by the common
         // denominator D to integers and solved by fraction-free (Bareiss) elimination: every
         // intermediate is a minor of the matrix, so the numbers stay as small as the
         // determinants (plain rational elimination is ~100 times slower at m = 15).
+        let n = (l + m + 1).min(f.len());
         let mut d = Integer::one();
-        for v in &f[..=l + m] {
+        for v in &f[..n] {
             d = d.lcm(v.denom());
         }
-        let scaled: Vec<Integer> = f[..=l + m]
+        let scaled: Vec<Integer> = f[..n]
             .iter()
             .map(|v| v.numer() * &d.div_exact(v.denom()))
             .collect();
-        let entry = |k: isize| {
-            if k < 0 {
-                Integer::zero()
-            } else {
-                scaled[k as usize].clone()
-            }
-        };
-        let mut a: Vec<Vec<Integer>> = (0..m)
-            .map(|r| {
-                let k = (l + 1 + r) as isize;
-                let mut row: Vec<Integer> = (1..=m).map(|i| entry(k - i as isize)).collect();
-                row.push(-&entry(k));
-                row
-            })
-            .collect();
+        let mut a = toeplitz_system(&scaled, l, m, Integer::zero(), |x| -x)?;
         let mut previous = Integer::one();
         for k in 0..m {
             let pivot = (k..m)

@@ -16,7 +16,8 @@
 //! difference bounds the $P$ run's error, an estimate, not a proof), and $P$ doubles
 //! otherwise. The tests compare with the exact route coefficient by coefficient.
 
-use super::pade::{PadeError, PadeF64};
+use super::pade::{toeplitz_system, PadeError, PadeF64};
+use crate::exact::integer::pow2;
 use crate::exact::{Integer, Rational};
 
 /// $m\,2^e$ with $|m| < 2^P$ (rounded toward zero on every operation).
@@ -129,39 +130,9 @@ impl Float {
     }
 }
 
-/// $2^e$ without overflow in the intermediate steps.
-fn pow2(e: i64) -> f64 {
-    let mut v = 1.0f64;
-    let mut e = e;
-    while e > 1000 {
-        v *= 2f64.powi(1000);
-        e -= 1000;
-    }
-    while e < -1000 {
-        v *= 2f64.powi(-1000);
-        e += 1000;
-    }
-    v * 2f64.powi(e as i32)
-}
-
 /// $[l/m]$ at `bits` bits of precision.
 fn solve(f: &[Float], l: usize, m: usize, bits: u64) -> Result<PadeF64, PadeError> {
-    let entry = |k: isize| -> Float {
-        if k < 0 {
-            Float::zero()
-        } else {
-            f[k as usize].clone()
-        }
-    };
-    // Rows k = l+1..l+m: Σ_{i=1}^m q_i f_{k−i} = −f_k.
-    let mut a: Vec<Vec<Float>> = (0..m)
-        .map(|r| {
-            let k = (l + 1 + r) as isize;
-            let mut row: Vec<Float> = (1..=m).map(|i| entry(k - i as isize)).collect();
-            row.push(Float::zero().sub(&entry(k), bits));
-            row
-        })
-        .collect();
+    let mut a = toeplitz_system(f, l, m, Float::zero(), |x| Float::zero().sub(x, bits))?;
     for c in 0..m {
         let pivot = (c..m)
             .max_by_key(|&r| a[r][c].magnitude())
@@ -227,14 +198,8 @@ const MAX_BITS: u64 = 1 << 16;
 /// precision at which two runs ($P$ and $2P$ bits) agree (module notes); `Ok(None)` when no
 /// precision up to $2^{16}$ bits does.
 pub fn pade_f64(f: &[Rational], l: usize, m: usize) -> Result<Option<PadeF64>, PadeError> {
-    if f.len() < l + m + 1 {
-        return Err(PadeError::TooFewCoefficients {
-            l,
-            m,
-            needed: l + m + 1,
-            given: f.len(),
-        });
-    }
+    // The system's shape (and its refusal of too short a series) before any rounding.
+    toeplitz_system(f, l, m, Rational::zero(), |x| -x)?;
     let mut bits = 128 + 16 * m as u64;
     let rounded =
         |bits: u64| -> Vec<Float> { f[..=l + m].iter().map(|x| Float::of(x, bits)).collect() };

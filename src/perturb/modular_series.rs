@@ -121,8 +121,7 @@ fn rebuild_pending(
         let mut used = (((expected + excess) / BITS_PER_PRIME).ceil() as usize).clamp(1, available);
         let guess = denominator_guess(k.checked_sub(1).and_then(|j| pressure[j].as_ref()), k);
         let rebuilt = loop {
-            let r = rebuild(radix, kept, k, used, &guess);
-            match r {
+            match rebuild(radix, kept, k, used, &guess) {
                 Some(p) => break Some(p),
                 None if used == available => break None,
                 None => used = (used + used / 4 + 1).min(available),
@@ -139,14 +138,19 @@ fn rebuild_pending(
     pressure.iter().filter(|p| p.is_none()).count()
 }
 
-/// Bits of the largest numerator and the denominator of $p_k$ together: what its
-/// reconstruction needed.
-fn size_bits(p: &GapFunction) -> u64 {
-    let part = if p.even().is_zero() {
+/// The one nonzero part of $p_k$ ($E$ or $O$: every term has one parity).
+fn single_part(p: &GapFunction) -> &Poly {
+    if p.even().is_zero() {
         p.odd()
     } else {
         p.even()
-    };
+    }
+}
+
+/// Bits of the largest numerator and the denominator of $p_k$ together: what its
+/// reconstruction needed.
+fn size_bits(p: &GapFunction) -> u64 {
+    let part = single_part(p);
     let c = part.content();
     part.max_bits() + c.numer().bits() + c.denom().bits()
 }
@@ -270,17 +274,7 @@ fn rebuild(
 /// its excess in bits (about $1.44(3k + 3) + 22$) in the size of the integers, and saves every
 /// rational reconstruction it covers.
 fn denominator_guess(previous: Option<&GapFunction>, k: usize) -> Integer {
-    let previous = match previous {
-        Some(p) => {
-            let part = if p.even().is_zero() {
-                p.odd()
-            } else {
-                p.even()
-            };
-            part.content().denom().clone()
-        }
-        None => Integer::one(),
-    };
+    let previous = previous.map_or_else(Integer::one, |p| single_part(p).content().denom().clone());
     let mut lcm = Integer::one();
     for n in 2..=(3 * k + 3) as u64 {
         let n = Integer::from(n);
@@ -361,12 +355,7 @@ mod tests {
     fn the_denominator_guess_covers_every_order_through_41() {
         let exact = ThinLayerSeries::derive_exact(41, false, |_| {}).unwrap();
         for k in 1..=41 {
-            let p = &exact.pressure[k];
-            let part = if p.even().is_zero() {
-                p.odd()
-            } else {
-                p.even()
-            };
+            let part = single_part(&exact.pressure[k]);
             let guess = denominator_guess(Some(&exact.pressure[k - 1]), k);
             assert!(
                 guess.is_divisible_by(part.content().denom()),
