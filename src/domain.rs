@@ -15,6 +15,7 @@
 //! |---|---|---|
 //! | [`HalfSpace::Y`] | cylinder-length parameter $Y$ | $Y > 0$ |
 //! | [`IncompressibleLayer::ZETA`] | relative thickness $\zeta$ | $\zeta > 0$ |
+//! | [`BondedLayer::ZETA`], [`BondedLayer::NU`] | relative thickness $\zeta$, Poisson ratio $\nu$ | $\zeta > 0$, $-1 < \nu \le 1/2$ |
 //! | [`PoroelasticLayer::GAMMA`], [`PoroelasticLayer::ALPHA`] | time ratio $\gamma$, fluid fraction $\alpha$ | $\gamma \ge 0$, $0 \le \alpha < 1$ |
 //! | [`ThinLayerLift::ORDERS`] | highest order $K$ (lift only, or every $p_k$) | $1..=150$ |
 //! | [`DegenerateContact::N`] (= [`DegenerateFirstOrder::N`]) | exponent $n$ of $1 + x^{2n}$ (exact) | $1..=200$ |
@@ -33,7 +34,9 @@ use crate::numeric::RigidGap;
 use crate::perturb::degenerate::{DegenerateFirstOrder, MAX_N};
 use crate::perturb::journal::JournalBearing;
 use crate::perturb::{ThinLayerLift, MAX_ORDER};
-use crate::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer};
+use crate::response::{
+    BondedLayer, HalfSpace, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer,
+};
 use crate::study::tradeoff::{Resummation, MAX_RESUM_ORDER};
 
 /// One end of a real parameter's domain.
@@ -223,6 +226,17 @@ impl IncompressibleLayer {
         "relative layer thickness ζ = H_l/√(2h₀R)",
         Bound::Open(0.0),
         Bound::None,
+    );
+}
+
+impl BondedLayer {
+    pub const ZETA: Domain = IncompressibleLayer::ZETA;
+    /// Stability of an isotropic solid: $-1 < \nu \le 1/2$ ($\nu = 1/2$ is incompressible).
+    pub const NU: Domain = Domain::new(
+        "ν",
+        "Poisson ratio ν of the layer",
+        Bound::Open(-1.0),
+        Bound::Closed(0.5),
     );
 }
 

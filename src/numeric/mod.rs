@@ -12,6 +12,7 @@ pub mod grid_series;
 pub mod cauchy;
 pub mod dd;
 pub mod degenerate;
+pub mod elastic_layer;
 mod fft;
 pub mod journal;
 pub mod nonlinear;

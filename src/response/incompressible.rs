@@ -184,9 +184,16 @@ pub fn thin_series(terms: usize) -> Vec<Rational> {
         .collect()
 }
 
-/// $m_n = \int_0^\infty u^n[1 - \varphi(u)]\,du$, by composite Gauss–Legendre on doubling panels
-/// up to $u = 256$ (the integrand is $O(u^{n+2}e^{-u})$), with an error bound.
+/// $m_n = \int_0^\infty u^n[1 - \varphi(u)]\,du$, with an error estimate.
 pub fn thick_moment(n: u32) -> Estimate {
+    // 1 − φ ≤ 2e^{−u}(1 + u + u²/2 + 1) ≤ 2u²e^{−u} beyond u = 256.
+    complement_moment(n, &one_minus_phi, "1 − φ(u)")
+}
+
+/// $\int_0^\infty u^n g(u)\,du$ for a kernel's complement $g = 1 - \varphi$ (named `what`), by
+/// composite Gauss–Legendre on doubling panels up to $u = 256$, with an error estimate. The tail
+/// bound beyond 256 assumes $0 \le g(u) \le 2u^2e^{-u}$ there (each caller states why).
+pub(crate) fn complement_moment(n: u32, g: &dyn Fn(f64) -> f64, what: &str) -> Estimate {
     let rule40 = gauss_legendre_f64(40);
     let rule20 = gauss_legendre_f64(20);
     let mut edges = vec![0.0, 0.5];
@@ -194,7 +201,7 @@ pub fn thick_moment(n: u32) -> Estimate {
         let l = *edges.last().unwrap();
         edges.push(2.0 * l);
     }
-    let f = |u: f64| u.powi(n as i32) * one_minus_phi(u);
+    let f = |u: f64| u.powi(n as i32) * g(u);
     let (mut fine, mut diff, mut abs) = (0.0, 0.0, 0.0);
     for w in edges.windows(2) {
         let (mid, half) = (0.5 * (w[0] + w[1]), 0.5 * (w[1] - w[0]));
@@ -205,13 +212,13 @@ pub fn thick_moment(n: u32) -> Estimate {
         abs += a.abs();
         diff += (a - b).abs();
     }
-    // Tail beyond U = 256: 1 − φ ≤ 2e^{−u}(1 + u + u²/2 + 1) and ∫_U^∞ u^{n+2}e^{−u} ≤ 2U^{n+2}e^{−U}.
+    // Tail beyond U = 256: g ≤ 2u²e^{−u} and ∫_U^∞ u^{n+2}e^{−u} ≤ 2U^{n+2}e^{−U}.
     let u = 256.0f64;
     let tail = 4.0 * u.powi(n as i32 + 2) * (-u).exp();
     Estimate::estimate(
         fine,
         diff + tail + 8.0 * f64::EPSILON * abs,
-        format!("m_{n} = ∫₀^∞ u^{n} (1 − φ(u)) du, composite Gauss–Legendre (error estimate: 40 against 20 points, plus a proved tail bound)"),
+        format!("m_{n} = ∫₀^∞ u^{n} ({what}) du, composite Gauss–Legendre (error estimate: 40 against 20 points, plus a proved tail bound)"),
     )
 }
 

@@ -30,6 +30,7 @@
 //! poroelastic one integrates out). Checks: $\hat K = 1$ gives $\frac\pi2\cdot\frac34 = 3\pi/8$
 //! (thin layer), $\hat K = 2\pi/|k|$ gives $\frac\pi2\cdot 2\pi\cdot\frac38 = 3\pi^2/8$ (slider).
 
+pub mod bonded_layer;
 pub mod first_order;
 pub mod half_space;
 pub mod incompressible;
@@ -38,6 +39,7 @@ pub mod thin_incompressible;
 pub mod viscoelastic;
 pub mod winkler;
 
+pub use bonded_layer::BondedLayer;
 pub use first_order::{exact_first_order, ClassResponse, ExactFirstOrder};
 pub use half_space::HalfSpace;
 pub use incompressible::IncompressibleLayer;

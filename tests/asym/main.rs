@@ -1,5 +1,6 @@
 //! Integration tests: one binary, one module per topic.
 
+mod bonded_layer;
 mod cli;
 mod degenerate;
 mod derivations;
