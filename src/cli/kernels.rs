@@ -1,13 +1,14 @@
-//! `asym derive soft-slider | incompressible | poroelastic`: arguments and runs.
+//! `asym derive soft-slider | incompressible | bonded-layer | poroelastic`: arguments and runs.
 
 use super::range::{Flag, Spacing, Sweep, POINTS_FLAG};
 use super::{output, CliError, OutputArgs};
-use asym::response::{HalfSpace, IncompressibleLayer, PoroelasticLayer};
+use asym::response::{BondedLayer, HalfSpace, IncompressibleLayer, PoroelasticLayer};
 use clap::Args;
 use std::path::PathBuf;
 
 const Y: Flag = Flag::new("--y", HalfSpace::Y);
 const ZETA: Flag = Flag::new("--zeta", IncompressibleLayer::ZETA);
+const NU: Flag = Flag::new("--nu", BondedLayer::NU);
 const GAMMA: Flag = Flag::new("--gamma", PoroelasticLayer::GAMMA);
 const ALPHA: Flag = Flag::new("--alpha", PoroelasticLayer::ALPHA);
 
@@ -162,6 +163,52 @@ pub struct IncompressibleArgs {
     pub output: OutputArgs,
 }
 
+/// A Poisson ratio as typed: one exact decimal (its `f64` and the rational itself, so that
+/// 1 − 2ν keeps its digits next to 1/2), or a range of `f64`s.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PoissonSweep {
+    Single(asym::exact::Rational),
+    Range(Sweep),
+}
+
+fn parse_nu(s: &str) -> Result<PoissonSweep, String> {
+    use asym::exact::Rational;
+    let t = s.trim();
+    if t.contains("..") {
+        return NU.parse_sweep(t).map(PoissonSweep::Range);
+    }
+    let Some(q) = exact_decimal(t) else {
+        // Not a plain decimal (e.g. `nan`, `1/3`): the common parser says why.
+        return NU
+            .parse_value(t)
+            .map(|v| PoissonSweep::Single(Rational::from_f64_exact(v)));
+    };
+    // −1 < ν ≤ 1/2, decided on the exact decimal (0.50000000000000001 rounds onto 1/2).
+    if q <= Rational::from(-1) || q > Rational::ratio(1, 2) {
+        return Err(format!(
+            "{t} is out of range: {} ({}) accepts {}",
+            NU.flag,
+            NU.domain.what,
+            NU.accepted()
+        ));
+    }
+    Ok(PoissonSweep::Single(q))
+}
+
+#[derive(Args, Debug)]
+pub struct BondedLayerArgs {
+    #[arg(long, value_name = "Z|A..B", value_parser = ZETA.sweep_parser(), allow_hyphen_values = true,
+        help = ZETA.help(true))]
+    pub zeta: Sweep,
+    #[arg(long, value_name = "N|A..B", value_parser = parse_nu, allow_hyphen_values = true,
+        help = format!("{} A single value is read as an exact decimal (0.3 = 3/10: the thin-layer coefficients are exact rationals, and 1 − 2ν keeps its digits next to 1/2); a range is spaced linearly.", NU.help(true)))]
+    pub nu: PoissonSweep,
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
 #[derive(Args, Debug)]
 pub struct PoroelasticArgs {
     #[arg(long, value_name = "G|A..B", value_parser = GAMMA.sweep_parser(), allow_hyphen_values = true,
@@ -191,12 +238,7 @@ pub(super) fn points(what: &str, s: Sweep, a: &SweepArgs) -> Result<Option<Vec<f
         }
         // Log spacing lands on 0.009999999999999995 for 1e-2; 12 significant digits are
         // what a reader expects and are far finer than any feature of the coefficients.
-        Sweep::Range { .. } => Ok(Some(
-            s.points(a.points.unwrap_or(25), Spacing::Log)
-                .into_iter()
-                .map(|v| format!("{v:.11e}").parse().expect("a formatted f64 parses"))
-                .collect(),
-        )),
+        Sweep::Range { .. } => Ok(Some(tidy(s.points(a.points.unwrap_or(25), Spacing::Log)))),
     }
 }
 
@@ -250,6 +292,44 @@ pub fn run_incompressible(a: IncompressibleArgs) -> Result<(), CliError> {
         (Sweep::Range { .. }, None) => unreachable!("a range always has points"),
     };
     emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())
+}
+
+pub fn run_bonded_layer(a: BondedLayerArgs) -> Result<(), CliError> {
+    use asym::scene::bonded_layer::{report, sweep};
+    let failed = |e: asym::response::bonded_layer::BelowDoubleRange| CliError::Failed(e.into());
+    let (report, plot) = match (&a.nu, a.zeta) {
+        (PoissonSweep::Single(nu), Sweep::Single(z)) => {
+            if a.sweep.points.is_some() || a.sweep.plot.is_some() {
+                return Err(CliError::BadInput(
+                    "--points and --plot need a range: give --zeta or --nu as A..B (e.g. --zeta 1e-3..1e3)".into(),
+                ));
+            }
+            let layer = BondedLayer::with_exact_ratio(z, nu)
+                .map_err(|e| CliError::BadInput(format!("--nu: {e}")))?;
+            (report(&layer, nu).map_err(failed)?, None)
+        }
+        (nu, zeta) => {
+            let n = a.sweep.points.unwrap_or(25);
+            let zetas = match zeta {
+                Sweep::Single(z) => vec![z],
+                range => tidy(range.points(n, Spacing::Log)),
+            };
+            let nus = match nu {
+                PoissonSweep::Single(q) => vec![q.to_f64()],
+                PoissonSweep::Range(range) => tidy(range.points(n, Spacing::Linear)),
+            };
+            let (r, plot) = sweep(&zetas, &nus).map_err(failed)?;
+            (r, Some(plot))
+        }
+    };
+    emit_sweep(&report, &a.output, &a.sweep, plot.as_ref())
+}
+
+/// Range points to 12 significant digits (see [`points`]).
+fn tidy(v: Vec<f64>) -> Vec<f64> {
+    v.into_iter()
+        .map(|v| format!("{v:.11e}").parse().expect("a formatted f64 parses"))
+        .collect()
 }
 
 pub fn run_poroelastic(a: PoroelasticArgs) -> Result<(), CliError> {

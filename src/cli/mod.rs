@@ -72,6 +72,8 @@ pub enum Scene {
     SoftSlider(kernels::SoftSliderArgs),
     /// Bonded incompressible layer: C_i(ζ), its limits, sweeps and plots (paper §6).
     Incompressible(kernels::IncompressibleArgs),
+    /// Bonded compressible layer of any Poisson ratio: C_b(ζ, ν) between the Winkler, incompressible and half-space limits.
+    BondedLayer(kernels::BondedLayerArgs),
     /// Thin poroelastic layer: C_p(γ), its limits, the lift with (1 − α) (paper §7).
     Poroelastic(kernels::PoroelasticArgs),
     /// Journal bearing on a thin layer, h = 1 + εx cos θ + εz sin θ + η p, periodic (paper §9).
@@ -287,6 +289,7 @@ impl Command {
                 Scene::SoftSlider(a) => (&a.output, None),
                 Scene::Incompressible(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::Poroelastic(a) => (&a.output, a.sweep.plot.as_deref()),
+                Scene::BondedLayer(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::Journal(a) => (&a.output, a.plot.as_deref()),
                 Scene::Material(a) => (&a.output, a.sweep.plot.as_deref()),
             },
@@ -354,6 +357,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::SoftSlider(a) => kernels::run_soft_slider(a),
             Scene::Incompressible(a) => kernels::run_incompressible(a),
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
+            Scene::BondedLayer(a) => kernels::run_bonded_layer(a),
             Scene::Journal(a) => journal::run(a),
             Scene::Material(a) => material::run(a),
             Scene::Degenerate(a) => {

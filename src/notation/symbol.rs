@@ -167,6 +167,9 @@ impl Symbol {
     /// The layer's shear modulus.
     pub const SHEAR_MODULUS: Symbol =
         Symbol::fixed("G", "G", "G", "shear modulus of the layer (Pa)");
+    /// The layer's Poisson ratio.
+    pub const POISSON_RATIO: Symbol =
+        Symbol::fixed("ν", "\\nu", "nu", "Poisson ratio of the layer");
     /// The layer's first Lamé parameter.
     pub const LAME: Symbol = Symbol::fixed(
         "λ",
@@ -300,6 +303,7 @@ mod tests {
             Symbol::GAP,
             Symbol::SHEAR_MODULUS,
             Symbol::LAME,
+            Symbol::POISSON_RATIO,
             Symbol::ANGULAR_VELOCITY,
         ] {
             assert!(is_safe_name(s.sympy()), "{}", s.sympy());

@@ -466,7 +466,7 @@ pub fn sweep(points: &[f64]) -> Result<(Report, Plot), BelowDoubleRange> {
     r.notes = paper_notes();
     r.notes
         .push("an asymptote is shown (—) only where its first correction is below one half".into());
-    r.notes.push(format!("each C_i carries its own error estimate (column C_i_error in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().filter(|c| c.value() > 0.0).map(|c| c.error() / c.value()).fold(0.0, f64::max)));
+    r.notes.push(format!("each C_i carries its own error estimate (the `error` of its cell in JSON); the largest relative error estimate in this sweep is {:.1e}", values.iter().filter(|c| c.value() > 0.0).map(|c| c.error() / c.value()).fold(0.0, f64::max)));
     // Asymptotes drawn where they are within a factor 2 of the curve's scale.
     let plot = Plot {
         title: "Incompressible layer: first-order lift coefficient C_i(ζ)".into(),

@@ -7,6 +7,7 @@
 //! scene turns them into a report. The nonlinear studies (`solve`, `sweep`, `resum`,
 //! `tradeoff`) and the dimensional monomials live in [`crate::study`].
 
+pub mod bonded_layer;
 pub mod degenerate;
 pub mod incompressible;
 pub mod journal;

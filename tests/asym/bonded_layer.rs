@@ -312,3 +312,166 @@ fn the_thinnest_layers_are_refused_with_the_reason() {
     let expected = PI * PI * 15.0 / 49.0 * 1e-250;
     assert!((compressible.value() / expected - 1.0).abs() < 1e-12);
 }
+
+// ---------------------------------------------------------------------------------------
+// The command, as a user runs it.
+
+#[test]
+fn derive_bonded_layer_reports_the_exact_thin_coefficients_of_the_typed_ratio() {
+    let j = crate::asym_json(&[
+        "derive",
+        "bonded-layer",
+        "--zeta",
+        "0.5",
+        "--nu",
+        "0.3",
+        "--format",
+        "json",
+    ]);
+    let lift = &j["series"]["lift"]["entries"][1];
+    let c = layer(0.5, 0.3).lift_coefficient();
+    assert_eq!(lift["value"].as_f64().unwrap(), c.value());
+    assert_eq!(lift["error_kind"], "estimate");
+    let text = String::from_utf8_lossy(
+        &crate::asym_ok(&["derive", "bonded-layer", "--zeta", "0.5", "--nu", "0.3"]).stdout,
+    )
+    .to_string();
+    // ν = 3/10 exactly: a₀ = 15/49 and a₁ = 225/1372.
+    assert!(text.contains("15π²ζ/49 + 225π²ζ³/1372"), "{text}");
+    assert_eq!(
+        thin_series(&Rational::ratio(3, 10), 2)[1],
+        Rational::ratio(225, 1372)
+    );
+}
+
+#[test]
+fn derive_bonded_layer_refuses_bad_input_with_the_range() {
+    for (v, says) in [
+        ("0.6", "0.6 is out of range: --nu (Poisson ratio ν of the layer) accepts a number in (-1, 0.5]"),
+        ("-1", "accepts a number in (-1, 0.5]"),
+        ("0.50000000000000001", "0.50000000000000001 is out of range"),
+        ("abc", "\"abc\" is not a number"),
+        ("nan", "nan is not finite"),
+        ("0.5..0.1", "is reversed"),
+    ] {
+        crate::asym_refuses(&["derive", "bonded-layer", "--zeta", "1", "--nu", v], says);
+    }
+    crate::asym_refuses(
+        &["derive", "bonded-layer", "--zeta", "0", "--nu", "0.3"],
+        "--zeta",
+    );
+    crate::asym_refuses(&["derive", "bonded-layer", "--zeta", "1"], "--nu");
+    crate::asym_refuses(
+        &[
+            "derive",
+            "bonded-layer",
+            "--zeta",
+            "1",
+            "--nu",
+            "0.3",
+            "--points",
+            "5",
+        ],
+        "--points and --plot need a range",
+    );
+    // Too thin for double precision: exit 1 with the reason, no number.
+    let out = crate::asym(&["derive", "bonded-layer", "--zeta", "1e-305", "--nu", "0.3"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("below 1e-300") && !err.contains("panicked"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_sweep_over_the_plane_tabulates_every_pair_and_plots_one_curve_per_ratio() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("b.svg");
+    let svg_arg = svg.to_str().unwrap();
+    let j = crate::asym_json(&[
+        "derive",
+        "bonded-layer",
+        "--zeta",
+        "1e-2..1e2",
+        "--nu",
+        "0..0.5",
+        "--points",
+        "3",
+        "--plot",
+        svg_arg,
+        "--format",
+        "json",
+    ]);
+    let rows = j["tables"]["sweep"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 9);
+    for row in rows {
+        let (z, nu, c) = (
+            row["zeta"].as_f64().unwrap(),
+            row["nu"].as_f64().unwrap(),
+            row["C_b"]["value"].as_f64().unwrap(),
+        );
+        assert_eq!(
+            c,
+            layer(z, nu).lift_coefficient().value(),
+            "ζ = {z}, ν = {nu}"
+        );
+        assert!(row["C_b"]["error"].as_f64().unwrap() < 1e-12 * c);
+    }
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    for label in ["ν = 0", "ν = 0.25", "ν = 0.5", "half-space"] {
+        assert!(drawn.contains(label), "{label}");
+    }
+    // ν alone: C_b against ν on linear axes.
+    let j = crate::asym_json(&[
+        "derive",
+        "bonded-layer",
+        "--zeta",
+        "1",
+        "--nu",
+        "-0.9..0.5",
+        "--points",
+        "8",
+        "--format",
+        "json",
+    ]);
+    let rows = j["tables"]["sweep"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 8);
+    // At a fixed shear modulus a more compressible layer is softer and lifts more: the lift
+    // ∝ (1 − ν)C_b falls as ν rises. C_b alone (in units of the ν-dependent softness) does
+    // not: at ζ = 1 it peaks near ν ≈ 0.1.
+    let lift: Vec<f64> = rows
+        .iter()
+        .map(|r| (1.0 - r["nu"].as_f64().unwrap()) * r["C_b"]["value"].as_f64().unwrap())
+        .collect();
+    assert!(lift.windows(2).all(|w| w[1] < w[0]), "{lift:?}");
+    let c: Vec<f64> = rows
+        .iter()
+        .map(|r| r["C_b"]["value"].as_f64().unwrap())
+        .collect();
+    assert!(c[3] > c[0] && c[3] > c[7], "{c:?}");
+}
+
+#[test]
+fn bonded_layer_text_and_sweep_markdown() {
+    crate::masked_snapshot(
+        "bonded_layer_text",
+        &["derive", "bonded-layer", "--zeta", "0.5", "--nu", "0.3"],
+    );
+    crate::masked_snapshot(
+        "bonded_layer_sweep_markdown",
+        &[
+            "derive",
+            "bonded-layer",
+            "--zeta",
+            "1e-2..1e2",
+            "--nu",
+            "0..0.5",
+            "--points",
+            "3",
+            "--format",
+            "markdown",
+        ],
+    );
+}

@@ -41,6 +41,21 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
     (
         &[
             "derive",
+            "bonded-layer",
+            "--zeta",
+            "1e-3..1e3",
+            "--nu",
+            "0..0.5",
+            "--points",
+            "7",
+            "--format",
+            "markdown",
+        ],
+        "derivations/bonded-layer.md",
+    ),
+    (
+        &[
+            "derive",
             "poroelastic",
             "--gamma",
             "1e-4..1e4",

@@ -44,6 +44,17 @@ pub const TOUR: &[&[&str]] = &[
         "--points",
         "5",
     ],
+    &["derive", "bonded-layer", "--zeta", "0.5", "--nu", "0.3"],
+    &[
+        "derive",
+        "bonded-layer",
+        "--zeta",
+        "1e-3..1e3",
+        "--nu",
+        "0..0.5",
+        "--points",
+        "3",
+    ],
     &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.3"],
     &[
         "derive",
