@@ -45,6 +45,7 @@ pub mod notation;
 pub mod numeric;
 pub mod parallel;
 pub mod perturb;
+pub mod physical;
 pub mod response;
 pub mod scene;
 pub mod study;

@@ -6,6 +6,7 @@ mod material;
 mod output;
 mod range;
 mod reproduce;
+mod scene;
 mod solve;
 
 use asym::export::Format;
@@ -60,6 +61,8 @@ pub enum Command {
     },
     /// Every number the paper states beside ours: the verdict and the command that reproduces it.
     Reproduce(reproduce::ReproduceArgs),
+    /// A physical scene (TOML, SI units): the model it requires, and the forces with units and errors.
+    Scene(scene::SceneArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -307,6 +310,7 @@ impl Command {
                 scene: solve::TradeoffScene::ThinLayer(a),
             } => (&a.output, a.plot.as_deref()),
             Command::Reproduce(a) => (&a.output, None),
+            Command::Scene(a) => (&a.output, a.plot.as_deref()),
         };
         let mut d: Vec<_> = output
             .output
@@ -327,6 +331,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Resum { scene } => solve::run_resum(scene),
         Command::Tradeoff { scene } => solve::run_tradeoff(scene),
         Command::Reproduce(a) => reproduce::run(a),
+        Command::Scene(a) => scene::run(a),
         Command::Derive { scene } => match scene {
             Scene::ThinLayer(a) if a.lift_only => {
                 let motion = a.motion()?;

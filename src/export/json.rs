@@ -145,6 +145,9 @@ pub(super) fn value(r: &Report) -> Value {
         .collect();
     root.insert("records".into(), Value::Object(records));
     root.insert("notes".into(), json!(r.notes));
+    for (k, v) in &r.extra {
+        root.insert((*k).into(), v.clone());
+    }
     Value::Object(root)
 }
 

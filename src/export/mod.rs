@@ -484,6 +484,10 @@ pub struct Report {
     /// The command that produced the report, without options (`derive`, `solve`, …), named
     /// in the header of generated files.
     pub command: &'static str,
+    /// Further top-level JSON keys of one command (`scene`: `inputs`, `groups`, `regime`, the
+    /// forces, `warnings`), each declared in the schema; people read the same content in the
+    /// report's records, tables and notes.
+    pub extra: Vec<(&'static str, serde_json::Value)>,
 }
 
 /// Output formats.
@@ -541,6 +545,7 @@ impl Report {
             records: Vec::new(),
             notes: Vec::new(),
             command: "derive",
+            extra: Vec::new(),
         }
     }
     pub fn render(&self, format: Format) -> String {

@@ -325,6 +325,7 @@ pub fn report_with(d: &DegenerateFirstOrder, forces: bool) -> Report {
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
+        extra: Vec::new(),
         notes: vec![
             "L₂, L₃ and C₂ are numeric (p₁, p₂ leave the exact class for n ≥ 2), each with an estimated absolute error (the change between two grids) and its method; `--n general` prints C₀, p₀, L₁ and Γ₀ as formulas in n".into(),
             "the zeros L₀, C₁, Γ₁ are computed (odd integrands), not assumed".into(),
@@ -433,6 +434,7 @@ pub fn general_report(g: &DegenerateGeneral) -> Report {
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
+        extra: Vec::new(),
         notes: vec!["p₁ has no closed form in the class for n ≥ 2; see `--n N` for its integral form".into()],
     }
 }

@@ -1282,6 +1282,7 @@ pub fn report_with(eps_x: f64, eps_z: f64, forces: bool) -> Result<Report, Journ
         records,
         notes,
         command: "derive",
+        extra: Vec::new(),
     })
 }
 
@@ -1441,6 +1442,7 @@ pub fn sweep_report_with(
         records: Vec::new(),
         notes,
         command: "derive",
+        extra: Vec::new(),
     };
     let x_log = near_contact || (from > 0.0 && to / from >= 100.0);
     let slope = cj.taylor(1).expect("analytic")[1].clone();

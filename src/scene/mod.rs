@@ -13,6 +13,7 @@ pub mod incompressible;
 pub mod journal;
 pub mod material;
 pub mod model;
+pub mod physical;
 pub mod poroelastic;
 pub mod soft_slider;
 pub mod thin_layer;

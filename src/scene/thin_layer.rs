@@ -368,6 +368,7 @@ pub fn report_with(unspun: &ThinLayerSeries, motion: &Motion) -> Report {
         tables: Vec::new(),
         records: Vec::new(),
         command: "derive",
+        extra: Vec::new(),
         notes,
     };
     with_motion(
