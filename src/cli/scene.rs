@@ -47,18 +47,16 @@ fn unit_of(table: &str, key: &str) -> Option<String> {
     )
 }
 
-fn parse(
-    file: &std::path::Path,
-    text: &str,
-    set: &[String],
-) -> Result<SceneFile, CliError> {
-    SceneFile::parse(text, set)
-        .map_err(|e| CliError::BadInput(format!("{}: {e}", file.display())))
+fn parse(file: &std::path::Path, text: &str, set: &[String]) -> Result<SceneFile, CliError> {
+    SceneFile::parse(text, set).map_err(|e| CliError::BadInput(format!("{}: {e}", file.display())))
 }
 
 pub fn run(a: SceneArgs) -> Result<(), CliError> {
     let text = std::fs::read_to_string(&a.file).map_err(|e| {
-        CliError::BadInput(format!("cannot read the scene file {}: {e}", a.file.display()))
+        CliError::BadInput(format!(
+            "cannot read the scene file {}: {e}",
+            a.file.display()
+        ))
     })?;
     let Some(spec) = &a.sweep else {
         if a.points.is_some() || a.plot.is_some() {
@@ -80,16 +78,31 @@ pub fn run(a: SceneArgs) -> Result<(), CliError> {
         .split_once('.')
         .ok_or_else(|| CliError::BadInput(format!("{key:?} is not table.key: {form}")))?;
     let unit = unit_of(table, name).ok_or_else(|| {
-        CliError::BadInput(format!("{key:?} is not a numeric input of the scene schema: {form}"))
+        CliError::BadInput(format!(
+            "{key:?} is not a numeric input of the scene schema: {form}"
+        ))
     })?;
     let (from, to) = range
         .split_once("..")
         .and_then(|(x, y)| Some((x.trim().parse::<f64>().ok()?, y.trim().parse::<f64>().ok()?)))
         .filter(|(x, y)| x.is_finite() && y.is_finite() && x < y)
-        .ok_or_else(|| CliError::BadInput(format!("{range:?} is not a range A..B of numbers with A < B: {form}")))?;
+        .ok_or_else(|| {
+            CliError::BadInput(format!(
+                "{range:?} is not a range A..B of numbers with A < B: {form}"
+            ))
+        })?;
     let sweep = Sweep::Range { from, to };
-    let spacing = if from > 0.0 { Spacing::Log } else { Spacing::Linear };
-    let values = sweep.points(a.points.unwrap_or(25), spacing);
+    let spacing = if from > 0.0 {
+        Spacing::Log
+    } else {
+        Spacing::Linear
+    };
+    // Twelve significant digits, as the other sweeps (log spacing lands on 0.009999999999999995).
+    let values: Vec<f64> = sweep
+        .points(a.points.unwrap_or(25), spacing)
+        .into_iter()
+        .map(|v| format!("{v:.11e}").parse().expect("a formatted f64 parses"))
+        .collect();
     // Every point's inputs are checked first (exit 2 before any computation).
     let scenes: Vec<SceneFile> = values
         .iter()

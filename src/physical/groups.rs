@@ -114,9 +114,7 @@ impl Groups {
             }),
             journal_force_unit: journal.then(|| mu * r.powi(3) * omega.abs() / (h0 * h0)),
             eta_journal: match (journal, thickness, m) {
-                (true, Some(t), Some(m)) => {
-                    Some(mu * omega.abs() * r * r * t / (m * h0.powi(3)))
-                }
+                (true, Some(t), Some(m)) => Some(mu * omega.abs() * r * r * t / (m * h0.powi(3))),
                 _ => None,
             },
             journal,
@@ -127,50 +125,159 @@ impl Groups {
     pub fn list(&self) -> Vec<Group> {
         if self.journal {
             let mut v = vec![
-                Group { key: "h0", symbol: "h₀", value: self.h0, unit: "m", meaning: "mean clearance" },
-                Group { key: "h0_over_r", symbol: "h₀/R", value: self.h0 / self.radius, unit: "", meaning: "clearance over radius (lubrication needs ≪ 1)" },
-                Group { key: "entrainment", symbol: "U", value: self.entrainment, unit: "m/s", meaning: "surface speed ΩR" },
+                Group {
+                    key: "h0",
+                    symbol: "h₀",
+                    value: self.h0,
+                    unit: "m",
+                    meaning: "mean clearance",
+                },
+                Group {
+                    key: "h0_over_r",
+                    symbol: "h₀/R",
+                    value: self.h0 / self.radius,
+                    unit: "",
+                    meaning: "clearance over radius (lubrication needs ≪ 1)",
+                },
+                Group {
+                    key: "entrainment",
+                    symbol: "U",
+                    value: self.entrainment,
+                    unit: "m/s",
+                    meaning: "surface speed ΩR",
+                },
             ];
             if let Some(f) = self.journal_force_unit {
-                v.push(Group { key: "pressure_scale", symbol: "p*", value: f / self.radius, unit: "Pa", meaning: "journal pressure scale μR²Ω/h₀²" });
+                v.push(Group {
+                    key: "pressure_scale",
+                    symbol: "p*",
+                    value: f / self.radius,
+                    unit: "Pa",
+                    meaning: "journal pressure scale μR²Ω/h₀²",
+                });
             }
             if let Some(zx) = self.crossover {
                 v.push(Group { key: "crossover", symbol: "ζ×", value: zx, unit: "", meaning: "thickness (over the pressure's scale) below which the lining acts as a Winkler layer" });
             }
             if let Some(e) = self.eta_journal {
-                v.push(Group { key: "eta_journal", symbol: "η_j", value: e, unit: "", meaning: "softness of the lined journal μΩR²H_l/((λ + 2G)h₀³)" });
+                v.push(Group {
+                    key: "eta_journal",
+                    symbol: "η_j",
+                    value: e,
+                    unit: "",
+                    meaning: "softness of the lined journal μΩR²H_l/((λ + 2G)h₀³)",
+                });
             }
             if let Some(re) = self.gap_reynolds {
-                v.push(Group { key: "gap_reynolds", symbol: "Re", value: re, unit: "", meaning: "gap Reynolds number ρUh₀²/(μR) (lubrication needs ≪ 1)" });
+                v.push(Group {
+                    key: "gap_reynolds",
+                    symbol: "Re",
+                    value: re,
+                    unit: "",
+                    meaning: "gap Reynolds number ρUh₀²/(μR) (lubrication needs ≪ 1)",
+                });
             }
             return v;
         }
         let mut v = vec![
-            Group { key: "h0", symbol: "h₀", value: self.h0, unit: "m", meaning: "gap at closest approach" },
-            Group { key: "contact_length", symbol: "ℓ", value: self.contact_length, unit: "m", meaning: "contact length √(2h₀R)" },
-            Group { key: "h0_over_r", symbol: "h₀/R", value: self.h0 / self.radius, unit: "", meaning: "gap over radius (lubrication needs ≪ 1)" },
-            Group { key: "entrainment", symbol: "U", value: self.entrainment, unit: "m/s", meaning: "entrainment speed V + ΩR (a journal: ΩR)" },
-            Group { key: "pressure_scale", symbol: "p_s", value: self.lift_unit / self.contact_length, unit: "Pa", meaning: "film pressure scale 2μUR/(h₀ℓ)" },
+            Group {
+                key: "h0",
+                symbol: "h₀",
+                value: self.h0,
+                unit: "m",
+                meaning: "gap at closest approach",
+            },
+            Group {
+                key: "contact_length",
+                symbol: "ℓ",
+                value: self.contact_length,
+                unit: "m",
+                meaning: "contact length √(2h₀R)",
+            },
+            Group {
+                key: "h0_over_r",
+                symbol: "h₀/R",
+                value: self.h0 / self.radius,
+                unit: "",
+                meaning: "gap over radius (lubrication needs ≪ 1)",
+            },
+            Group {
+                key: "entrainment",
+                symbol: "U",
+                value: self.entrainment,
+                unit: "m/s",
+                meaning: "entrainment speed V + ΩR (a journal: ΩR)",
+            },
+            Group {
+                key: "pressure_scale",
+                symbol: "p_s",
+                value: self.lift_unit / self.contact_length,
+                unit: "Pa",
+                meaning: "film pressure scale 2μUR/(h₀ℓ)",
+            },
         ];
         if let Some(z) = self.zeta {
-            v.push(Group { key: "zeta", symbol: "ζ", value: z, unit: "", meaning: "coating thickness over contact length H_l/ℓ" });
+            v.push(Group {
+                key: "zeta",
+                symbol: "ζ",
+                value: z,
+                unit: "",
+                meaning: "coating thickness over contact length H_l/ℓ",
+            });
         }
         if let Some(zx) = self.crossover {
             v.push(Group { key: "crossover", symbol: "ζ×", value: zx, unit: "", meaning: "thickness below which the coating acts as a Winkler layer (its thin series' first two terms equal)" });
         }
         if let Some(e) = self.eta_winkler {
-            v.push(Group { key: "eta_winkler", symbol: "η_W", value: e, unit: "", meaning: "softness of the thin compressible layer √2μUH_lR^(1/2)/((λ + 2G)h₀^(5/2))" });
+            v.push(Group {
+                key: "eta_winkler",
+                symbol: "η_W",
+                value: e,
+                unit: "",
+                meaning:
+                    "softness of the thin compressible layer √2μUH_lR^(1/2)/((λ + 2G)h₀^(5/2))",
+            });
         }
-        v.push(Group { key: "eta_incompressible", symbol: "η_i", value: self.eta_incompressible, unit: "", meaning: "softness of the incompressible layer μUR/(2πGh₀²)" });
-        v.push(Group { key: "eta_bonded", symbol: "η_b", value: self.eta_bonded, unit: "", meaning: "softness of the half-space and the bonded layer (1 − ν)μUR/(πGh₀²)" });
+        v.push(Group {
+            key: "eta_incompressible",
+            symbol: "η_i",
+            value: self.eta_incompressible,
+            unit: "",
+            meaning: "softness of the incompressible layer μUR/(2πGh₀²)",
+        });
+        v.push(Group {
+            key: "eta_bonded",
+            symbol: "η_b",
+            value: self.eta_bonded,
+            unit: "",
+            meaning: "softness of the half-space and the bonded layer (1 − ν)μUR/(πGh₀²)",
+        });
         if let Some(g) = self.gamma {
-            v.push(Group { key: "gamma", symbol: "γ", value: g, unit: "", meaning: "poroelastic time ratio k(λ + 2G)ℓ/(μαH_l²U)" });
+            v.push(Group {
+                key: "gamma",
+                symbol: "γ",
+                value: g,
+                unit: "",
+                meaning: "poroelastic time ratio k(λ + 2G)ℓ/(μαH_l²U)",
+            });
         }
         if let Some(d) = self.deborah {
-            v.push(Group { key: "deborah", symbol: "De", value: d, unit: "", meaning: "Deborah number τU/ℓ" });
+            v.push(Group {
+                key: "deborah",
+                symbol: "De",
+                value: d,
+                unit: "",
+                meaning: "Deborah number τU/ℓ",
+            });
         }
         if let Some(re) = self.gap_reynolds {
-            v.push(Group { key: "gap_reynolds", symbol: "Re", value: re, unit: "", meaning: "gap Reynolds number ρUh₀²/(μℓ) (lubrication needs ≪ 1)" });
+            v.push(Group {
+                key: "gap_reynolds",
+                symbol: "Re",
+                value: re,
+                unit: "",
+                meaning: "gap Reynolds number ρUh₀²/(μℓ) (lubrication needs ≪ 1)",
+            });
         }
         v
     }

@@ -71,45 +71,211 @@ pub const SCHEMA: &[(&str, &[Key])] = &[
         "body",
         &[
             key("shape", "cylinder, sphere, journal or shell", None),
-            key("radius", "radius R of the body (m)", Some(Domain::new("R", "radius R of the body (m)", Bound::Open(0.0), Bound::None))),
-            key("length", "length of the body along its axis (m)", Some(Domain::new("l", "length of the body along its axis (m)", Bound::Open(0.0), Bound::None))),
-            key("eccentricity", "eccentricity ε of a journal's gap h₀(1 + ε cos θ)", Some(Domain::new("ε", "eccentricity ε of a journal's gap h₀(1 + ε cos θ)", Bound::Closed(0.0), Bound::Open(1.0)))),
-            key("shell_thickness", "thickness of a shell's wall (m)", Some(Domain::new("h_s", "thickness of a shell's wall (m)", Bound::Open(0.0), Bound::None))),
+            key(
+                "radius",
+                "radius R of the body (m)",
+                Some(Domain::new(
+                    "R",
+                    "radius R of the body (m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "length",
+                "length of the body along its axis (m)",
+                Some(Domain::new(
+                    "l",
+                    "length of the body along its axis (m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "eccentricity",
+                "eccentricity ε of a journal's gap h₀(1 + ε cos θ)",
+                Some(Domain::new(
+                    "ε",
+                    "eccentricity ε of a journal's gap h₀(1 + ε cos θ)",
+                    Bound::Closed(0.0),
+                    Bound::Open(1.0),
+                )),
+            ),
+            key(
+                "shell_thickness",
+                "thickness of a shell's wall (m)",
+                Some(Domain::new(
+                    "h_s",
+                    "thickness of a shell's wall (m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
         ],
     ),
     (
         "motion",
         &[
-            key("speed", "sliding speed V parallel to the wall (m/s)", Some(Domain::new("V", "sliding speed V parallel to the wall (m/s)", Bound::Open(0.0), Bound::None))),
-            key("rotation", "spin Ω about the body's axis, rolling sense (rad/s)", Some(Domain::new("Ω", "spin Ω about the body's axis, rolling sense (rad/s)", Bound::None, Bound::None))),
+            key(
+                "speed",
+                "sliding speed V parallel to the wall (m/s)",
+                Some(Domain::new(
+                    "V",
+                    "sliding speed V parallel to the wall (m/s)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "rotation",
+                "spin Ω about the body's axis, rolling sense (rad/s)",
+                Some(Domain::new(
+                    "Ω",
+                    "spin Ω about the body's axis, rolling sense (rad/s)",
+                    Bound::None,
+                    Bound::None,
+                )),
+            ),
         ],
     ),
     (
         "gap",
         &[
-            key("h0", "gap h₀ at closest approach (m; a journal's mean clearance)", Some(Domain::new("h₀", "gap h₀ at closest approach (m)", Bound::Open(0.0), Bound::None))),
-            key("load", "load to carry (N; needs body.length)", Some(Domain::new("W", "load to carry (N)", Bound::Open(0.0), Bound::None))),
-            key("load_per_length", "load per unit length to carry (N/m)", Some(Domain::new("W/l", "load per unit length to carry (N/m)", Bound::Open(0.0), Bound::None))),
+            key(
+                "h0",
+                "gap h₀ at closest approach (m; a journal's mean clearance)",
+                Some(Domain::new(
+                    "h₀",
+                    "gap h₀ at closest approach (m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "load",
+                "load to carry (N; needs body.length)",
+                Some(Domain::new(
+                    "W",
+                    "load to carry (N)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "load_per_length",
+                "load per unit length to carry (N/m)",
+                Some(Domain::new(
+                    "W/l",
+                    "load per unit length to carry (N/m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
         ],
     ),
     (
         "fluid",
         &[
-            key("viscosity", "dynamic viscosity μ (Pa s)", Some(Domain::new("μ", "dynamic viscosity μ (Pa s)", Bound::Open(0.0), Bound::None))),
-            key("density", "density ρ (kg/m³)", Some(Domain::new("ρ", "density ρ (kg/m³)", Bound::Open(0.0), Bound::None))),
+            key(
+                "viscosity",
+                "dynamic viscosity μ (Pa s)",
+                Some(Domain::new(
+                    "μ",
+                    "dynamic viscosity μ (Pa s)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "density",
+                "density ρ (kg/m³)",
+                Some(Domain::new(
+                    "ρ",
+                    "density ρ (kg/m³)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
         ],
     ),
     (
         "coating",
         &[
-            key("thickness", "thickness H_l of the coating (m)", Some(Domain::new("H_l", "thickness H_l of the coating (m)", Bound::Open(0.0), Bound::None))),
-            key("youngs_modulus", "Young's modulus E (Pa)", Some(Domain::new("E", "Young's modulus E (Pa)", Bound::Open(0.0), Bound::None))),
-            key("shear_modulus", "shear modulus G (Pa)", Some(Domain::new("G", "shear modulus G (Pa)", Bound::Open(0.0), Bound::None))),
-            key("poisson_ratio", "Poisson ratio ν", Some(crate::response::BondedLayer::NU)),
-            key("lame_lambda", "first Lamé parameter λ (Pa)", Some(Domain::new("λ", "first Lamé parameter λ (Pa)", Bound::None, Bound::None))),
-            key("permeability", "permeability k of a poroelastic coating (m²)", Some(Domain::new("k", "permeability k (m²)", Bound::Open(0.0), Bound::None))),
-            key("fluid_fraction", "fluid volume fraction α of a poroelastic coating", Some(Domain::new("α", "fluid volume fraction α", Bound::Open(0.0), Bound::Open(1.0)))),
-            key("relaxation_time", "Kelvin–Voigt relaxation time τ of a viscoelastic coating (s)", Some(Domain::new("τ", "relaxation time τ (s)", Bound::Closed(0.0), Bound::None))),
+            key(
+                "thickness",
+                "thickness H_l of the coating (m)",
+                Some(Domain::new(
+                    "H_l",
+                    "thickness H_l of the coating (m)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "youngs_modulus",
+                "Young's modulus E (Pa)",
+                Some(Domain::new(
+                    "E",
+                    "Young's modulus E (Pa)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "shear_modulus",
+                "shear modulus G (Pa)",
+                Some(Domain::new(
+                    "G",
+                    "shear modulus G (Pa)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "poisson_ratio",
+                "Poisson ratio ν",
+                Some(crate::response::BondedLayer::NU),
+            ),
+            key(
+                "lame_lambda",
+                "first Lamé parameter λ (Pa)",
+                Some(Domain::new(
+                    "λ",
+                    "first Lamé parameter λ (Pa)",
+                    Bound::None,
+                    Bound::None,
+                )),
+            ),
+            key(
+                "permeability",
+                "permeability k of a poroelastic coating (m²)",
+                Some(Domain::new(
+                    "k",
+                    "permeability k (m²)",
+                    Bound::Open(0.0),
+                    Bound::None,
+                )),
+            ),
+            key(
+                "fluid_fraction",
+                "fluid volume fraction α of a poroelastic coating",
+                Some(Domain::new(
+                    "α",
+                    "fluid volume fraction α",
+                    Bound::Open(0.0),
+                    Bound::Open(1.0),
+                )),
+            ),
+            key(
+                "relaxation_time",
+                "Kelvin–Voigt relaxation time τ of a viscoelastic coating (s)",
+                Some(Domain::new(
+                    "τ",
+                    "relaxation time τ (s)",
+                    Bound::Closed(0.0),
+                    Bound::None,
+                )),
+            ),
         ],
     ),
 ];
@@ -357,7 +523,11 @@ fn number(layers: &Layers, table: &str, name: &str) -> Result<Option<Number>, Sc
                 table,
                 name,
                 found.origin,
-                format!("{text} is out of range: {} accepts {}", spec.what, d.accepted()),
+                format!(
+                    "{text} is out of range: {} accepts {}",
+                    spec.what,
+                    d.accepted()
+                ),
             ));
         }
     }
@@ -368,14 +538,12 @@ fn number(layers: &Layers, table: &str, name: &str) -> Result<Option<Number>, Sc
     }))
 }
 
-fn required(
-    layers: &Layers,
-    table: &str,
-    name: &str,
-    why: &str,
-) -> Result<Number, SceneError> {
+fn required(layers: &Layers, table: &str, name: &str, why: &str) -> Result<Number, SceneError> {
     number(layers, table, name)?.ok_or_else(|| {
-        let spec = schema_keys(table).iter().find(|k| k.name == name).expect("a key");
+        let spec = schema_keys(table)
+            .iter()
+            .find(|k| k.name == name)
+            .expect("a key");
         let origin = layers.table(table).map_or(Origin::Missing, |(_, o)| o);
         refuse(
             table,
@@ -444,7 +612,10 @@ impl SceneFile {
                 return Err(SceneError {
                     key: name.into(),
                     origin,
-                    message: format!("expected a table [{name}], found a {}", v.get_ref().type_str()),
+                    message: format!(
+                        "expected a table [{name}], found a {}",
+                        v.get_ref().type_str()
+                    ),
                 });
             };
             let keys: Vec<&str> = schema_keys(name).iter().map(|k| k.name).collect();
@@ -488,11 +659,17 @@ impl SceneFile {
             if !keys.contains(&name) {
                 return Err(bad(unknown(name, &keys, "key")));
             }
-            let parsed = DeValue::parse(value.trim())
-                .map_err(|e| bad(format!("`{}` is not a TOML value: {}", value.trim(), e.message())))?;
-            layers
-                .overrides
-                .insert((table.into(), name.into()), (parsed.into_inner(), set.clone()));
+            let parsed = DeValue::parse(value.trim()).map_err(|e| {
+                bad(format!(
+                    "`{}` is not a TOML value: {}",
+                    value.trim(),
+                    e.message()
+                ))
+            })?;
+            layers.overrides.insert(
+                (table.into(), name.into()),
+                (parsed.into_inner(), set.clone()),
+            );
         }
         Self::read(&layers)
     }
@@ -501,7 +678,12 @@ impl SceneFile {
         let shape = match l.get("body", "shape") {
             None => {
                 let origin = l.table("body").map_or(Origin::Missing, |(_, o)| o);
-                return Err(refuse("body", "shape", origin, "missing: the body's shape is required (cylinder, sphere, journal or shell)"));
+                return Err(refuse(
+                    "body",
+                    "shape",
+                    origin,
+                    "missing: the body's shape is required (cylinder, sphere, journal or shell)",
+                ));
             }
             Some(f) => match f.value.as_str() {
                 Some("cylinder") => Shape::Cylinder,
@@ -521,7 +703,10 @@ impl SceneFile {
                         "body",
                         "shape",
                         f.origin,
-                        format!("expected a string (cylinder, sphere, journal or shell), found a {}", f.value.type_str()),
+                        format!(
+                            "expected a string (cylinder, sphere, journal or shell), found a {}",
+                            f.value.type_str()
+                        ),
                     ))
                 }
             },
@@ -542,23 +727,48 @@ impl SceneFile {
                     || l.table("motion").map_or(Origin::Missing, |(_, o)| o),
                     |r| r.origin.clone(),
                 );
-                return Err(refuse("motion", "rotation", origin, "a journal needs a nonzero spin Ω (rad/s)"));
+                return Err(refuse(
+                    "motion",
+                    "rotation",
+                    origin,
+                    "a journal needs a nonzero spin Ω (rad/s)",
+                ));
             }
             if eccentricity.is_none() {
                 let origin = l.table("body").map_or(Origin::Missing, |(_, o)| o);
-                return Err(refuse("body", "eccentricity", origin, "missing: a journal needs its eccentricity ε in [0, 1)"));
+                return Err(refuse(
+                    "body",
+                    "eccentricity",
+                    origin,
+                    "missing: a journal needs its eccentricity ε in [0, 1)",
+                ));
             }
         } else {
             if speed.is_none() {
                 let origin = l.table("motion").map_or(Origin::Missing, |(_, o)| o);
-                return Err(refuse("motion", "speed", origin, "missing: the sliding speed V (m/s) is required"));
+                return Err(refuse(
+                    "motion",
+                    "speed",
+                    origin,
+                    "missing: the sliding speed V (m/s) is required",
+                ));
             }
             if let Some(e) = &eccentricity {
-                return Err(refuse("body", "eccentricity", e.origin.clone(), format!("only a journal has an eccentricity, not a {}", shape.word())));
+                return Err(refuse(
+                    "body",
+                    "eccentricity",
+                    e.origin.clone(),
+                    format!("only a journal has an eccentricity, not a {}", shape.word()),
+                ));
             }
         }
         if let (Some(s), false) = (&shell_thickness, shape == Shape::Shell) {
-            return Err(refuse("body", "shell_thickness", s.origin.clone(), format!("only a shell has a wall thickness, not a {}", shape.word())));
+            return Err(refuse(
+                "body",
+                "shell_thickness",
+                s.origin.clone(),
+                format!("only a shell has a wall thickness, not a {}", shape.word()),
+            ));
         }
         let given: Vec<(&str, Number)> = ["h0", "load", "load_per_length"]
             .into_iter()
@@ -585,12 +795,41 @@ impl SceneFile {
                 _ => GapSpec::LoadPerLength(n.clone()),
             },
             [_, (k, n), ..] => {
-                return Err(refuse("gap", k, n.origin.clone(), format!("give one of h0, load and load_per_length, not {}", given.iter().map(|(k, _)| *k).collect::<Vec<_>>().join(" and "))));
+                return Err(refuse(
+                    "gap",
+                    k,
+                    n.origin.clone(),
+                    format!(
+                        "give one of h0, load and load_per_length, not {}",
+                        given
+                            .iter()
+                            .map(|(k, _)| *k)
+                            .collect::<Vec<_>>()
+                            .join(" and ")
+                    ),
+                ));
             }
         };
         let viscosity = required(l, "fluid", "viscosity", "")?;
         let density = number(l, "fluid", "density")?;
         let coating = Self::coating(l)?;
+        // The journal, poroelastic and Kelvin–Voigt models are thin compressible layers: the
+        // file that asks for one with ν = 1/2 asks for a model that does not exist.
+        let needs = if journal {
+            Some("the lined journal (§9)")
+        } else if coating.permeability.is_some() {
+            Some("the poroelastic layer (§7)")
+        } else if coating.relaxation_time.is_some() {
+            Some("the Kelvin–Voigt layer")
+        } else {
+            None
+        };
+        if let (Some(what), true) = (needs, coating.compressibility() <= 0.0) {
+            let at = l
+                .get("coating", "poisson_ratio")
+                .map_or(Origin::Missing, |f| f.origin);
+            return Err(refuse("coating", "poisson_ratio", at, format!("ν = 1/2 is out of range for {what}, a thin compressible layer with no local response at ν = 1/2: it accepts −1 < ν < 1/2")));
+        }
         Ok(SceneFile {
             shape,
             radius,
@@ -617,40 +856,83 @@ impl SceneFile {
             (Some(e), None, Some(n), None) => {
                 let q = n.exact();
                 // G = E/(2(1 + ν)).
-                (e.value / (2.0 * (1.0 + q.to_f64())), q, "youngs_modulus and poisson_ratio")
+                (
+                    e.value / (2.0 * (1.0 + q.to_f64())),
+                    q,
+                    "youngs_modulus and poisson_ratio",
+                )
             }
-            (None, Some(g), Some(n), None) => (g.value, n.exact(), "shear_modulus and poisson_ratio"),
+            (None, Some(g), Some(n), None) => {
+                (g.value, n.exact(), "shear_modulus and poisson_ratio")
+            }
             (None, Some(g), None, Some(lam)) => {
                 // ν = λ/(2(λ + G)); −1 < ν ≤ 1/2 ⇔ λ > −2G/3.
                 if lam.value <= -2.0 * g.value / 3.0 {
                     return Err(refuse("coating", "lame_lambda", lam.origin.clone(), format!("{} Pa is out of range: with G = {} Pa, λ must exceed −2G/3 = {} Pa (Poisson ratio above −1)", lam.text, g.text, crate::export::number(-2.0 * g.value / 3.0))));
                 }
                 let nu = lam.value / (2.0 * (lam.value + g.value));
-                (g.value, Rational::from_f64_exact(nu), "shear_modulus and lame_lambda")
+                (
+                    g.value,
+                    Rational::from_f64_exact(nu),
+                    "shear_modulus and lame_lambda",
+                )
             }
             (None, None, None, None) => {
-                return Err(SceneError { key: "coating".into(), origin, message: format!("missing: the coating's elastic constants; {pair}") })
+                return Err(SceneError {
+                    key: "coating".into(),
+                    origin,
+                    message: format!("missing: the coating's elastic constants; {pair}"),
+                })
             }
             _ => {
-                let typed: Vec<&str> = [("youngs_modulus", &e), ("shear_modulus", &g), ("poisson_ratio", &nu), ("lame_lambda", &lambda)]
+                let typed: Vec<&str> = [
+                    ("youngs_modulus", &e),
+                    ("shear_modulus", &g),
+                    ("poisson_ratio", &nu),
+                    ("lame_lambda", &lambda),
+                ]
+                .iter()
+                .filter(|(_, v)| v.is_some())
+                .map(|(k, _)| *k)
+                .collect();
+                let at = [&e, &g, &nu, &lambda]
                     .iter()
-                    .filter(|(_, v)| v.is_some())
-                    .map(|(k, _)| *k)
-                    .collect();
-                let at = [&e, &g, &nu, &lambda].iter().find_map(|v| v.as_ref().map(|n| n.origin.clone())).unwrap_or(origin);
-                return Err(SceneError { key: "coating".into(), origin: at, message: format!("{pair}; found {}", typed.join(", ")) });
+                    .find_map(|v| v.as_ref().map(|n| n.origin.clone()))
+                    .unwrap_or(origin);
+                return Err(SceneError {
+                    key: "coating".into(),
+                    origin: at,
+                    message: format!("{pair}; found {}", typed.join(", ")),
+                });
             }
         };
         let permeability = number(l, "coating", "permeability")?;
         let fluid_fraction = number(l, "coating", "fluid_fraction")?;
         match (&permeability, &fluid_fraction) {
-            (Some(p), None) => return Err(refuse("coating", "fluid_fraction", p.origin.clone(), "a poroelastic coating (permeability given) needs its fluid_fraction α in (0, 1)")),
-            (None, Some(f)) => return Err(refuse("coating", "permeability", f.origin.clone(), "a poroelastic coating (fluid_fraction given) needs its permeability k (m²)")),
+            (Some(p), None) => return Err(refuse(
+                "coating",
+                "fluid_fraction",
+                p.origin.clone(),
+                "a poroelastic coating (permeability given) needs its fluid_fraction α in (0, 1)",
+            )),
+            (None, Some(f)) => {
+                return Err(refuse(
+                    "coating",
+                    "permeability",
+                    f.origin.clone(),
+                    "a poroelastic coating (fluid_fraction given) needs its permeability k (m²)",
+                ))
+            }
             _ => {}
         }
         let relaxation_time = number(l, "coating", "relaxation_time")?;
         if let (Some(t), Some(_)) = (&relaxation_time, &permeability) {
-            return Err(refuse("coating", "relaxation_time", t.origin.clone(), "a coating is poroelastic or viscoelastic here, not both"));
+            return Err(refuse(
+                "coating",
+                "relaxation_time",
+                t.origin.clone(),
+                "a coating is poroelastic or viscoelastic here, not both",
+            ));
         }
         Ok(Coating {
             thickness: number(l, "coating", "thickness")?,

@@ -99,7 +99,11 @@ pub fn at_gap(s: &SceneFile, h0: f64) -> Result<Outcome, SceneFailure> {
                     "lift_per_length" => ("lift", "lift on the whole body", "N"),
                     "drag_per_length" => ("drag", "drag on the whole body", "N"),
                     "torque_per_length" => ("torque", "torque about the body's axis", "N m"),
-                    "sommerfeld_force_per_length" => ("sommerfeld_force", "rigid (Sommerfeld) load on the whole journal", "N"),
+                    "sommerfeld_force_per_length" => (
+                        "sommerfeld_force",
+                        "rigid (Sommerfeld) load on the whole journal",
+                        "N",
+                    ),
                     _ => return None,
                 };
                 Some(Force {
@@ -131,7 +135,10 @@ fn general_warnings(g: &Groups, eccentricity: Option<f64>, w: &mut Vec<String>) 
         w.push(format!("h₀/R = {}: lubrication theory assumes h₀ ≪ R; expect relative corrections of order h₀/R", crate::export::number(ratio)));
     }
     if let Some(re) = g.gap_reynolds.filter(|&re| re > 0.1) {
-        w.push(format!("the gap Reynolds number {} is not small: the film's inertia, neglected here, matters", crate::export::number(re)));
+        w.push(format!(
+            "the gap Reynolds number {} is not small: the film's inertia, neglected here, matters",
+            crate::export::number(re)
+        ));
     }
     // The rigid pressure 2x/(1 + x²)² dips to −3√3/8 of the scale at x = −1/√3; the journal's
     // full-film (Sommerfeld) pressure 6ε sin θ(2 + ε cos θ)/((2 + ε²)(1 + ε cos θ)²) in units p*
@@ -167,7 +174,11 @@ fn thin_layer(
         return Err(SceneFailure::Beyond(format!("the spin ΩR/V = {} is outside the thin-layer solver's range [−10, 10]: the sliding speed is no longer the natural scale", crate::export::number(spin))));
     }
     // The solver scales with the sliding speed V and takes the spin ω = ΩR/V separately.
-    let eta = g.eta_winkler.expect("a thin layer has a thickness and ν < 1/2") * v / g.entrainment;
+    let eta = g
+        .eta_winkler
+        .expect("a thin layer has a thickness and ν < 1/2")
+        * v
+        / g.entrainment;
     if !RefinedParams::SOFTNESS.contains(eta) {
         return Err(SceneFailure::Beyond(format!("the softness η = {} is beyond the full solver's range (η ≤ 10⁴): the coating is too soft for this gap and speed", crate::export::number(eta))));
     }
@@ -175,17 +186,46 @@ fn thin_layer(
         rotation: spin,
         ..RefinedParams::default()
     };
-    let sol = solve_refined(eta, &params).map_err(|e| SceneFailure::Beyond(format!("the full thin-layer solution at η = {} failed: {e}", crate::export::number(eta))))?;
+    let sol = solve_refined(eta, &params).map_err(|e| {
+        SceneFailure::Beyond(format!(
+            "the full thin-layer solution at η = {} failed: {e}",
+            crate::export::number(eta)
+        ))
+    })?;
     if eta > 0.2991 {
         warnings.push(format!("η = {} is beyond the radius of the small-η series (0.2991, the branch points ±0.2991i): the forces are from the full nonlinear solution", crate::export::number(eta)));
     }
     let unit = 2.0 * g.viscosity * v * g.radius / g.h0;
     let shear = g.viscosity * v * (2.0 * g.radius / g.h0).sqrt();
     let forces = vec![
-        estimate_force("lift_per_length", "lift per unit length", &sol.lift, unit, "N/m"),
-        estimate_force("drag_per_length", "drag per unit length (against the motion when negative)", &sol.loads.drag, shear, "N/m"),
-        estimate_force("torque_per_length", "torque per unit length about the body's axis, rolling sense", &sol.loads.axial_torque, shear * g.radius, "N"),
-        estimate_force("minimum_gap", "smallest gap of the deformed film", &sol.minimum_gap, g.h0, "m"),
+        estimate_force(
+            "lift_per_length",
+            "lift per unit length",
+            &sol.lift,
+            unit,
+            "N/m",
+        ),
+        estimate_force(
+            "drag_per_length",
+            "drag per unit length (against the motion when negative)",
+            &sol.loads.drag,
+            shear,
+            "N/m",
+        ),
+        estimate_force(
+            "torque_per_length",
+            "torque per unit length about the body's axis, rolling sense",
+            &sol.loads.axial_torque,
+            shear * g.radius,
+            "N",
+        ),
+        estimate_force(
+            "minimum_gap",
+            "smallest gap of the deformed film",
+            &sol.minimum_gap,
+            g.h0,
+            "m",
+        ),
     ];
     Ok(((eta, "η_W"), sol.lift.clone(), forces))
 }
@@ -212,7 +252,15 @@ fn first_order(
         ),
         Model::SoftSlider => {
             let l1 = crate::scene::half_space_lift1();
-            (g.eta_bonded, "η_b", Estimate::bound(l1.to_f64(), 0.5 * f64::EPSILON * l1.to_f64(), format!("exact: L₁ = {} (the half-space, §5)", l1.to_text())))
+            (
+                g.eta_bonded,
+                "η_b",
+                Estimate::bound(
+                    l1.to_f64(),
+                    0.5 * f64::EPSILON * l1.to_f64(),
+                    format!("exact: L₁ = {} (the half-space, §5)", l1.to_text()),
+                ),
+            )
         }
         Model::BondedLayer => (
             g.eta_bonded,
@@ -225,20 +273,34 @@ fn first_order(
         Model::Poroelastic => {
             let gamma = g.gamma.expect("a poroelastic coating has γ");
             let alpha = s.coating.fluid_fraction.as_ref().expect("validated").value;
-            let layer = PoroelasticLayer::new(gamma, alpha).map_err(|e| below(format!("the poroelastic layer: {e}")))?;
-            (g.eta_winkler.expect("thin compressible"), "η_W", layer.lift())
+            let layer = PoroelasticLayer::new(gamma, alpha)
+                .map_err(|e| below(format!("the poroelastic layer: {e}")))?;
+            (
+                g.eta_winkler.expect("thin compressible"),
+                "η_W",
+                layer.lift(),
+            )
         }
         Model::Viscoelastic => {
             let de = g.deborah.expect("a viscoelastic coating has De");
-            let layer = <ViscoelasticLayer as Material>::at(de).map_err(|e| below(format!("the viscoelastic layer: {e}")))?;
-            (g.eta_winkler.expect("thin compressible"), "η_W", layer.lift())
+            let layer = <ViscoelasticLayer as Material>::at(de)
+                .map_err(|e| below(format!("the viscoelastic layer: {e}")))?;
+            (
+                g.eta_winkler.expect("thin compressible"),
+                "η_W",
+                layer.lift(),
+            )
         }
         Model::ThinLayer | Model::Journal => unreachable!("solved by their own routes"),
     };
     if eta > FIRST_ORDER_REACH {
         return Err(SceneFailure::Beyond(format!("the softness {name} = {} is beyond the reach of the first-order {} model (η ≤ {}): no value is given, since its higher orders are not computed and the lift is no longer linear in η (the thin compressible layer's series already fails at η ≈ 0.3). A stiffer coating, a larger gap or a lower speed brings it back", crate::export::number(eta), model.command(), FIRST_ORDER_REACH)));
     }
-    let truncation = if model.is_symmetric() { 3.0 * eta * eta } else { 3.0 * eta };
+    let truncation = if model.is_symmetric() {
+        3.0 * eta * eta
+    } else {
+        3.0 * eta
+    };
     let why = if model.is_symmetric() {
         "relatively 3η² (the kernel is even, so the lift is odd in η; 3 bounds the Winkler layer's |L₃/L₁| = 2.97)"
     } else {
@@ -250,9 +312,20 @@ fn first_order(
     let lift = Estimate::estimate(
         c.value() * eta,
         (c.error() + c.value().abs() * truncation) * eta,
-        format!("first order L = C₁η with C₁ = {} ± {:.1e} ({}), truncation estimated {why}", c.value(), c.error(), c.method()),
+        format!(
+            "first order L = C₁η with C₁ = {} ± {:.1e} ({}), truncation estimated {why}",
+            c.value(),
+            c.error(),
+            c.method()
+        ),
     );
-    let forces = vec![estimate_force("lift_per_length", "lift per unit length", &lift, g.lift_unit, "N/m")];
+    let forces = vec![estimate_force(
+        "lift_per_length",
+        "lift per unit length",
+        &lift,
+        g.lift_unit,
+        "N/m",
+    )];
     warnings.push(format!("the {} model gives the lift only; drag, torque and the minimum gap (h₀(1 + O(η²)) at first order) come from the thin compressible layer's full solution", model.command()));
     Ok(((eta, name), lift, forces))
 }
@@ -267,9 +340,18 @@ fn journal(
     let eps = s.eccentricity.as_ref().expect("validated").value;
     let eta = g.eta_journal.expect("a thin compressible lining");
     if eta > FIRST_ORDER_REACH {
-        return Err(SceneFailure::Beyond(format!("the softness η_j = {} is beyond the reach of the first-order journal model (η ≤ {})", crate::export::number(eta), FIRST_ORDER_REACH)));
+        return Err(SceneFailure::Beyond(format!(
+            "the softness η_j = {} is beyond the reach of the first-order journal model (η ≤ {})",
+            crate::export::number(eta),
+            FIRST_ORDER_REACH
+        )));
     }
-    let report = crate::scene::journal::report(eps, 0.0).map_err(|e| SceneFailure::Beyond(format!("the journal at ε = {}: {e}", crate::export::number(eps))))?;
+    let report = crate::scene::journal::report(eps, 0.0).map_err(|e| {
+        SceneFailure::Beyond(format!(
+            "the journal at ε = {}: {e}",
+            crate::export::number(eps)
+        ))
+    })?;
     let entry = |series: &str, k: usize| {
         report
             .series(series)
@@ -285,10 +367,26 @@ fn journal(
     }
     let unit = g.journal_force_unit.expect("a journal");
     let lift = Estimate::estimate(cj * eta, (cj_err + cj.abs() * truncation) * eta, format!("first order F_r = C_j(ε)η_j with C_j = {cj} exact (correctly rounded), truncation estimated relatively 3η²"));
-    let rigid = Estimate::estimate(fz, fz_err + fz.abs() * truncation, "rigid Sommerfeld load F_t,0(ε), exact (correctly rounded); its first correction is O(η²)");
+    let rigid = Estimate::estimate(
+        fz,
+        fz_err + fz.abs() * truncation,
+        "rigid Sommerfeld load F_t,0(ε), exact (correctly rounded); its first correction is O(η²)",
+    );
     let forces = vec![
-        estimate_force("lift_per_length", "elastic lift per unit length along the line of centres", &lift, unit, "N/m"),
-        estimate_force("sommerfeld_force_per_length", "rigid (Sommerfeld) load per unit length across the line of centres", &rigid, unit, "N/m"),
+        estimate_force(
+            "lift_per_length",
+            "elastic lift per unit length along the line of centres",
+            &lift,
+            unit,
+            "N/m",
+        ),
+        estimate_force(
+            "sommerfeld_force_per_length",
+            "rigid (Sommerfeld) load per unit length across the line of centres",
+            &rigid,
+            unit,
+            "N/m",
+        ),
     ];
     Ok(((eta, "η_j"), lift, forces))
 }
@@ -299,7 +397,12 @@ fn journal(
 fn carried(s: &SceneFile, load: f64) -> Result<Outcome, SceneFailure> {
     let lift = |h: f64| -> Result<(Outcome, f64), SceneFailure> {
         let o = at_gap(s, h)?;
-        let f = o.forces.iter().find(|f| f.key == "lift_per_length").expect("every model gives the lift").value;
+        let f = o
+            .forces
+            .iter()
+            .find(|f| f.key == "lift_per_length")
+            .expect("every model gives the lift")
+            .value;
         Ok((o, f))
     };
     let mut hi = s.radius.value / 10.0;
@@ -341,7 +444,11 @@ fn carried(s: &SceneFile, load: f64) -> Result<Outcome, SceneFailure> {
     let (mut o, f) = lift(h0)?;
     let (_, f2) = lift(h0 * (1.0 + 1e-4))?;
     let slope = (f2 / f).ln() / (1.0 + 1e-4f64).ln();
-    let rel = o.forces.iter().find(|f| f.key == "lift_per_length").map_or(0.0, |f| f.error / f.value.abs());
+    let rel = o
+        .forces
+        .iter()
+        .find(|f| f.key == "lift_per_length")
+        .map_or(0.0, |f| f.error / f.value.abs());
     let gap_error = h0 * (rel / slope.abs() + (hi / lo - 1.0));
     o.forces.insert(
         0,

@@ -81,9 +81,8 @@ struct Elastic {
 
 fn elastic(g: &Groups, zeta: f64) -> Elastic {
     let nu = g.nu.to_f64();
-    let layer = BondedLayer::with_exact_ratio(zeta, &g.nu).unwrap_or_else(|_| {
-        BondedLayer::new(zeta, nu).expect("ν and ζ validated on input")
-    });
+    let layer = BondedLayer::with_exact_ratio(zeta, &g.nu)
+        .unwrap_or_else(|_| BondedLayer::new(zeta, nu).expect("ν and ζ validated on input"));
     let bonded = g.eta_bonded * layer.lift_coefficient().value();
     Elastic {
         bonded,
@@ -107,14 +106,23 @@ fn thin_compressible(g: &Groups) -> Result<String, String> {
         return Err("it needs a coating thickness".into());
     };
     if g.compressibility <= 0.0 {
-        return Err("ν = 1/2: an incompressible layer has no local (Winkler) response, λ + 2G is infinite".into());
+        return Err(
+            "ν = 1/2: an incompressible layer has no local (Winkler) response, λ + 2G is infinite"
+                .into(),
+        );
     }
     let e = elastic(g, zeta);
     let w = e.winkler.expect("ν < 1/2 and a thickness");
     let d = against(w, e.bonded);
-    let zx = g.crossover.map_or(String::new(), |z| format!(", ζ× = {}", crate::export::number(z)));
+    let zx = g.crossover.map_or(String::new(), |z| {
+        format!(", ζ× = {}", crate::export::number(z))
+    });
     if d <= MODEL_TOLERANCE {
-        Ok(format!("its first-order lift is within {} of the bonded layer's at ζ = {}{zx}", percent(d), crate::export::number(zeta)))
+        Ok(format!(
+            "its first-order lift is within {} of the bonded layer's at ζ = {}{zx}",
+            percent(d),
+            crate::export::number(zeta)
+        ))
     } else {
         Err(format!("its first-order lift differs from the bonded layer's by {} at ζ = {}{zx} (the coating is not thin against the contact)", percent(d), crate::export::number(zeta)))
     }
@@ -177,7 +185,11 @@ pub fn choose(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
         Err(why) => rejected.push((Model::ThinLayer, why)),
     }
     let candidates = [
-        (Model::Incompressible, e.incompressible, "the incompressible layer (§6)"),
+        (
+            Model::Incompressible,
+            e.incompressible,
+            "the incompressible layer (§6)",
+        ),
         (Model::SoftSlider, Some(e.half_space), "the half-space (§5)"),
     ];
     for (model, lift, what) in candidates {
@@ -206,10 +218,15 @@ pub fn choose(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
 fn journal(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
     let c = &s.coating;
     if c.permeability.is_some() || c.relaxation_time.is_some() {
-        return Err(RegimeError::NoModel("the journal bearing (§9) is modelled with an elastic thin compressible lining only".into()));
+        return Err(RegimeError::NoModel(
+            "the journal bearing (§9) is modelled with an elastic thin compressible lining only"
+                .into(),
+        ));
     }
     let Some(h) = g.thickness else {
-        return Err(RegimeError::NoModel("the journal bearing (§9) needs the lining's thickness (coating.thickness)".into()));
+        return Err(RegimeError::NoModel(
+            "the journal bearing (§9) needs the lining's thickness (coating.thickness)".into(),
+        ));
     };
     if g.compressibility <= 0.0 {
         return Err(RegimeError::NoModel("the journal's model is a thin compressible lining; at ν = 1/2 it has no local response".into()));
@@ -218,7 +235,9 @@ fn journal(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
     let k = 1.0 / (g.radius * (1.0 - eps).sqrt());
     let nu = g.nu.to_f64();
     let winkler = h * g.compressibility / (2.0 * g.shear_modulus * (1.0 - nu));
-    let bonded = (1.0 - nu) * crate::response::bonded_layer::compliance_ratio(2.0 * k * h, g.compressibility) / (g.shear_modulus * k);
+    let bonded = (1.0 - nu)
+        * crate::response::bonded_layer::compliance_ratio(2.0 * k * h, g.compressibility)
+        / (g.shear_modulus * k);
     let d = against(winkler, bonded);
     if d <= MODEL_TOLERANCE {
         Ok(Regime {

@@ -69,36 +69,50 @@ pub fn report(s: &SceneFile, o: &Outcome) -> Report {
     let model = o.regime.model.command();
     let mut r = Report::new(
         "scene",
-        format!("Scene: a {} on a soft coating — model {model}", s.shape.word()),
+        format!(
+            "Scene: a {} on a soft coating — model {model}",
+            s.shape.word()
+        ),
     );
     r.command = "scene";
     let given = inputs(s);
-    r.parameters = given
-        .iter()
-        .map(|(k, n, _)| (*k, json!(n.value)))
-        .collect();
+    r.parameters = given.iter().map(|(k, n, _)| (*k, json!(n.value))).collect();
     r.parameters.push(("body.shape", json!(s.shape.word())));
-    r.parameters.push((
-        "coating.elastic",
-        json!(format!(
-            "G = {} Pa, ν = {} (from {})",
-            crate::export::number(s.coating.shear_modulus),
-            s.coating.poisson_ratio,
-            s.coating.given_as
-        )),
-    ));
+    let elastic = format!(
+        "G = {} Pa, ν = {} (from {})",
+        crate::export::number(s.coating.shear_modulus),
+        s.coating.poisson_ratio,
+        s.coating.given_as
+    );
     r.records = vec![
         Record {
             key: "regime",
             title: "The model this scene requires".into(),
             fields: vec![
-                (Column::new("model", "model", "\\text{model}"), Cell::Text(model.into())),
-                (Column::new("reason", "why", "\\text{why}"), Cell::Text(o.regime.reason.clone())),
                 (
-                    Column::new("softness", format!("softness {}", o.softness.1), format!("\\text{{softness }}{}", softness_latex(o.softness.1))),
+                    Column::new("model", "model", "\\text{model}"),
+                    Cell::Text(model.into()),
+                ),
+                (
+                    Column::new("reason", "why", "\\text{why}"),
+                    Cell::Text(o.regime.reason.clone()),
+                ),
+                (
+                    Column::new("elastic", "coating", "\\text{coating}"),
+                    Cell::Text(elastic),
+                ),
+                (
+                    Column::new(
+                        "softness",
+                        format!("softness {}", o.softness.1),
+                        format!("\\text{{softness }}{}", softness_latex(o.softness.1)),
+                    ),
                     Cell::Value(o.softness.0),
                 ),
-                (Column::new("lift", "dimensionless lift L", "L"), Cell::Estimate(o.lift.clone())),
+                (
+                    Column::new("lift", "dimensionless lift L", "L"),
+                    Cell::Estimate(o.lift.clone()),
+                ),
             ],
         },
         Record {
@@ -107,7 +121,12 @@ pub fn report(s: &SceneFile, o: &Outcome) -> Report {
             fields: o
                 .forces
                 .iter()
-                .map(|f| (Column::new(f.key, heading(f), format!("\\text{{{}}}", heading(f))), Cell::Estimate(force_estimate(f))))
+                .map(|f| {
+                    (
+                        Column::new(f.key, heading(f), format!("\\text{{{}}}", heading(f))),
+                        Cell::Estimate(force_estimate(f)),
+                    )
+                })
                 .collect(),
         },
     ];
@@ -139,7 +158,14 @@ pub fn report(s: &SceneFile, o: &Outcome) -> Report {
                 .groups
                 .list()
                 .into_iter()
-                .map(|g| vec![Cell::Text(g.symbol.into()), Cell::Value(g.value), Cell::Text(g.unit.into()), Cell::Text(g.meaning.into())])
+                .map(|g| {
+                    vec![
+                        Cell::Text(g.symbol.into()),
+                        Cell::Value(g.value),
+                        Cell::Text(g.unit.into()),
+                        Cell::Text(g.meaning.into()),
+                    ]
+                })
                 .collect(),
         },
     ];
@@ -155,7 +181,12 @@ pub fn report(s: &SceneFile, o: &Outcome) -> Report {
         .groups
         .list()
         .into_iter()
-        .map(|g| (g.key.to_string(), json!({"value": g.value, "unit": g.unit, "symbol": g.symbol, "meaning": g.meaning})))
+        .map(|g| {
+            (
+                g.key.to_string(),
+                json!({"value": g.value, "unit": g.unit, "symbol": g.symbol, "meaning": g.meaning}),
+            )
+        })
         .collect();
     r.extra = vec![
         ("inputs", Value::Object(inputs_json)),
@@ -195,20 +226,28 @@ pub fn sweep(key: &str, unit: &str, points: &[SweepPoint]) -> (Report, Plot) {
     let mut r = Report::new("scene", format!("Scene sweep: the forces against {key}"));
     r.command = "scene";
     let from = points.first().map_or(0.0, |p| p.0);
-    let to = points.last().map_or(0.0, |p| p.0);
-    r.parameters = vec![(
-        "sweep",
-        json!({"key": key, "from": from, "to": to, "points": points.len()}),
-    )];
+    let values: Vec<f64> = points.iter().map(|p| p.0).collect();
+    r.parameters = vec![
+        ("swept", json!(key)),
+        ("sweep", crate::export::range(&values)),
+    ];
     let lift = |o: &Outcome, k: &str| o.forces.iter().find(|f| f.key == k).map(force_estimate);
     let has_total = points
         .iter()
         .any(|(_, o)| o.as_ref().is_ok_and(|o| lift(o, "lift").is_some()));
     let mut columns = vec![
-        Column::new("value", format!("{key} ({unit})"), format!("\\text{{{key}}}")),
+        Column::new(
+            "value",
+            format!("{key} ({unit})"),
+            format!("\\text{{{key}}}"),
+        ),
         Column::new("model", "model", "\\text{model}"),
         Column::new("softness", "softness η", "\\eta"),
-        Column::new("lift_per_length", "lift per length (N/m)", "\\text{lift per length (N/m)}"),
+        Column::new(
+            "lift_per_length",
+            "lift per length (N/m)",
+            "\\text{lift per length (N/m)}",
+        ),
     ];
     if has_total {
         columns.push(Column::new("lift", "lift (N)", "\\text{lift (N)}"));
@@ -246,7 +285,10 @@ pub fn sweep(key: &str, unit: &str, points: &[SweepPoint]) -> (Report, Plot) {
     }];
     let failed = points.iter().filter(|(_, o)| o.is_err()).count();
     if failed > 0 {
-        r.notes.push(format!("{failed} of {} points give no value; each row says why", points.len()));
+        r.notes.push(format!(
+            "{failed} of {} points give no value; each row says why",
+            points.len()
+        ));
     }
     let positive = from > 0.0;
     let plot = Plot {
@@ -259,7 +301,12 @@ pub fn sweep(key: &str, unit: &str, points: &[SweepPoint]) -> (Report, Plot) {
             label: "lift per length".into(),
             points: points
                 .iter()
-                .filter_map(|(v, o)| o.as_ref().ok().and_then(|o| lift(o, "lift_per_length")).map(|e| (*v, e.value())))
+                .filter_map(|(v, o)| {
+                    o.as_ref()
+                        .ok()
+                        .and_then(|o| lift(o, "lift_per_length"))
+                        .map(|e| (*v, e.value()))
+                })
                 .collect(),
             style: CurveStyle::Line,
         }],

@@ -46,6 +46,22 @@ const TOP_LEVEL: [&str; 12] = [
     "notes",
 ];
 
+/// The further top-level keys of `asym scene`, after [`TOP_LEVEL`]; the forces among them are
+/// `{value, error, error_kind, unit, meaning, method}`.
+const SCENE_EXTRA: [&str; 4] = ["inputs", "groups", "regime", "warnings"];
+const SCENE_FORCES: [&str; 10] = [
+    "lift_per_length",
+    "lift",
+    "drag_per_length",
+    "drag",
+    "torque_per_length",
+    "torque",
+    "minimum_gap",
+    "gap",
+    "sommerfeld_force_per_length",
+    "sommerfeld_force",
+];
+
 /// Keys whose values are numbers (or `null`) wherever they occur: never a string such as
 /// `"≤1e-13"`, `"none"` or `"0.01..0.9"`.
 const NUMERIC_KEYS: [&str; 9] = [
@@ -164,8 +180,34 @@ fn violations(v: &Value) -> Vec<String> {
         .as_object()
         .map(|o| o.keys().map(String::as_str).collect())
         .unwrap_or_default();
-    if keys != TOP_LEVEL {
+    let (fixed, extra) = keys.split_at(keys.len().min(TOP_LEVEL.len()));
+    if fixed != TOP_LEVEL {
         found.push(format!("top level: keys {keys:?}, not {TOP_LEVEL:?}"));
+    }
+    for k in extra {
+        let scene = v["command"] == "scene";
+        if !scene || !(SCENE_EXTRA.contains(k) || SCENE_FORCES.contains(k)) {
+            found.push(format!("top level: key {k:?} beyond {TOP_LEVEL:?} (only `asym scene` adds {SCENE_EXTRA:?} and its forces)"));
+        } else if SCENE_FORCES.contains(k) {
+            let f = &v[*k];
+            let shaped = f.as_object().is_some_and(|o| {
+                o.keys().map(String::as_str).eq([
+                    "value",
+                    "error",
+                    "error_kind",
+                    "unit",
+                    "meaning",
+                    "method",
+                ])
+            }) && f["value"].is_number()
+                && f["error"].as_f64().is_some_and(|e| e >= 0.0)
+                && f["unit"].as_str().is_some_and(|u| !u.is_empty());
+            if !shaped {
+                found.push(format!(
+                    "{k}: a force is {{value, error, error_kind, unit, meaning, method}}, not {f}"
+                ));
+            }
+        }
     }
     if v["schema"] != asym::export::SCHEMA {
         found.push(format!("schema: {}", v["schema"]));
@@ -173,8 +215,11 @@ fn violations(v: &Value) -> Vec<String> {
     walk(v, "", &mut found);
     // A parameter is a number, a flag, a word (`n = general`) or a range object.
     for (key, p) in v["parameters"].as_object().into_iter().flatten() {
+        // A word, or a scene's dotted key (`motion.speed`): a letter first.
         let word = p.as_str().is_some_and(|s| {
-            !s.is_empty() && s.chars().all(|c| c.is_ascii_lowercase() || c == '_')
+            s.starts_with(|c: char| c.is_ascii_lowercase())
+                && s.chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_' || c == '.')
         });
         let range = p.as_object().is_some_and(|o| {
             o.keys()

@@ -45,6 +45,17 @@ pub const TOUR: &[&[&str]] = &[
         "5",
     ],
     &["derive", "bonded-layer", "--zeta", "0.5", "--nu", "0.3"],
+    &["scene", "scenes/hydrogel-cylinder.toml"],
+    &["scene", "scenes/cartilage.toml"],
+    &["scene", "scenes/lined-journal.toml"],
+    &[
+        "scene",
+        "scenes/pdms-coating.toml",
+        "--sweep",
+        "motion.speed=1e-3..1e-2",
+        "--points",
+        "3",
+    ],
     &[
         "derive",
         "bonded-layer",
