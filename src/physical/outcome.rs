@@ -45,6 +45,14 @@ pub struct Outcome {
     pub warnings: Vec<String>,
 }
 
+/// One model's answer: the softness it ran at (value and name), the dimensionless lift and
+/// the forces.
+struct Evaluated {
+    softness: (f64, &'static str),
+    lift: Estimate,
+    forces: Vec<Force>,
+}
+
 /// Why a scene gives no forces (exit 1: the input is valid, the computation cannot answer).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SceneFailure {
@@ -86,7 +94,11 @@ pub fn at_gap(s: &SceneFile, h0: f64) -> Result<Outcome, SceneFailure> {
     let g = Groups::new(s, h0);
     let regime = choose(s, &g)?;
     let mut warnings = Vec::new();
-    let (softness, lift, mut forces) = match regime.model {
+    let Evaluated {
+        softness,
+        lift,
+        mut forces,
+    } = match regime.model {
         Model::ThinLayer => thin_layer(s, &g, &mut warnings)?,
         Model::Journal => journal(s, &g, &mut warnings)?,
         model => first_order(s, &g, model, &mut warnings)?,
@@ -166,7 +178,7 @@ fn thin_layer(
     s: &SceneFile,
     g: &Groups,
     warnings: &mut Vec<String>,
-) -> Result<((f64, &'static str), Estimate, Vec<Force>), SceneFailure> {
+) -> Result<Evaluated, SceneFailure> {
     use crate::numeric::nonlinear::{solve_refined, RefinedParams};
     let v = s.speed.as_ref().map_or(0.0, |v| v.value);
     let spin = s.rotation.as_ref().map_or(0.0, |o| o.value) * g.radius / v;
@@ -227,7 +239,11 @@ fn thin_layer(
             "m",
         ),
     ];
-    Ok(((eta, "η_W"), sol.lift.clone(), forces))
+    Ok(Evaluated {
+        softness: (eta, "η_W"),
+        lift: sol.lift.clone(),
+        forces,
+    })
 }
 
 /// A first-order model: $L = C_1\eta$ with the coefficient's error and the truncation estimate.
@@ -236,7 +252,7 @@ fn first_order(
     g: &Groups,
     model: Model,
     warnings: &mut Vec<String>,
-) -> Result<((f64, &'static str), Estimate, Vec<Force>), SceneFailure> {
+) -> Result<Evaluated, SceneFailure> {
     use crate::response::{BondedLayer, IncompressibleLayer, PoroelasticLayer, ViscoelasticLayer};
     use crate::scene::material::Material;
     let below = |e: String| SceneFailure::Beyond(e);
@@ -327,7 +343,11 @@ fn first_order(
         "N/m",
     )];
     warnings.push(format!("the {} model gives the lift only; drag, torque and the minimum gap (h₀(1 + O(η²)) at first order) come from the thin compressible layer's full solution", model.command()));
-    Ok(((eta, name), lift, forces))
+    Ok(Evaluated {
+        softness: (eta, name),
+        lift,
+        forces,
+    })
 }
 
 /// The lined journal (§9) at its eccentricity: the elastic lift along the line of centres and
@@ -336,7 +356,7 @@ fn journal(
     s: &SceneFile,
     g: &Groups,
     warnings: &mut Vec<String>,
-) -> Result<((f64, &'static str), Estimate, Vec<Force>), SceneFailure> {
+) -> Result<Evaluated, SceneFailure> {
     let eps = s.eccentricity.as_ref().expect("validated").value;
     let eta = g.eta_journal.expect("a thin compressible lining");
     if eta > FIRST_ORDER_REACH {
@@ -388,7 +408,11 @@ fn journal(
             "N/m",
         ),
     ];
-    Ok(((eta, "η_j"), lift, forces))
+    Ok(Evaluated {
+        softness: (eta, "η_j"),
+        lift,
+        forces,
+    })
 }
 
 /// The gap that carries `load` per unit length: from $h_0 = R/10$ down by halves until the lift

@@ -449,7 +449,7 @@ fn the_json_has_the_scene_keys() {
         );
         assert_eq!(f["error_kind"], "estimate");
     }
-    assert!(j["warnings"].as_array().unwrap().len() >= 1);
+    assert!(!j["warnings"].as_array().unwrap().is_empty());
 }
 
 #[test]
