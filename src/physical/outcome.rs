@@ -2,7 +2,8 @@
 //! scene's softness, or at the gap that carries the given load.
 //!
 //! - The thin compressible layer is solved in full ([`crate::numeric::nonlinear::solve_refined`]):
-//!   lift, drag, axial torque and the minimum gap at any softness, each with its error.
+//!   lift, drag, axial torque, the minimum gap and (for a body not driven to spin) the
+//!   torque-free spin rate at any softness, each with its error.
 //! - Every other model gives its first order, $L = C_1\eta$, with the coefficient's error and a
 //!   stated estimate of the truncation: relatively $3\eta^2$ for an even kernel (the lift is odd
 //!   in $\eta$; 3 is the Winkler layer's $|L_3/L_1| = 2283/768$ rounded up) and $3\eta$ for the
@@ -239,6 +240,24 @@ fn thin_layer(
             "m",
         ),
     ];
+    let mut forces = forces;
+    if s.rotation.is_none() {
+        // A body not driven to spin: the rate at which it would turn if free to (zero torque).
+        use crate::numeric::nonlinear::free_rotation_from;
+        let free = free_rotation_from(&sol, &params).map_err(|e| {
+            SceneFailure::Beyond(format!(
+                "the torque-free spin at η = {}: {e}",
+                crate::export::number(eta)
+            ))
+        })?;
+        forces.push(estimate_force(
+            "free_rotation_rate",
+            "spin Ω* at which a body free to rotate feels no torque, rolling sense",
+            &free.rotation_rate,
+            v / g.radius,
+            "rad/s",
+        ));
+    }
     Ok(Evaluated {
         softness: (eta, "η_W"),
         lift: sol.lift.clone(),

@@ -49,7 +49,7 @@ const TOP_LEVEL: [&str; 12] = [
 /// The further top-level keys of `asym scene`, after [`TOP_LEVEL`]; the forces among them are
 /// `{value, error, error_kind, unit, meaning, method}`.
 const SCENE_EXTRA: [&str; 4] = ["inputs", "groups", "regime", "warnings"];
-const SCENE_FORCES: [&str; 10] = [
+const SCENE_FORCES: [&str; 11] = [
     "lift_per_length",
     "lift",
     "drag_per_length",
@@ -60,6 +60,7 @@ const SCENE_FORCES: [&str; 10] = [
     "gap",
     "sommerfeld_force_per_length",
     "sommerfeld_force",
+    "free_rotation_rate",
 ];
 
 /// Keys whose values are numbers (or `null`) wherever they occur: never a string such as

@@ -72,6 +72,25 @@ fn the_hydrogel_cylinder_is_a_thin_compressible_layer_solved_in_full() {
         l * 2.0 * mu * v * r / h0,
         "lift per length",
     );
+    // Free to turn (no motion.rotation given), it spins at Ω* = ω*V/R with ω* from
+    // `asym solve thin-layer --eta η --free-rotation`.
+    let free = crate::asym_json(&[
+        "solve",
+        "thin-layer",
+        "--eta",
+        &format!("{eta:e}"),
+        "--free-rotation",
+        "--format",
+        "json",
+    ]);
+    let w = free["records"]["free_rotation"]["values"]["rotation_rate"]["value"]
+        .as_f64()
+        .unwrap();
+    agrees(
+        force(&o, "free_rotation_rate"),
+        w * v / r,
+        "torque-free spin",
+    );
     // Slowly (η → 0) it is Table 1's first-order row, (3√2π/4)μ²V²H_lR^(3/2)/((2G + λ)h₀^(7/2)).
     let slow = outcome("hydrogel-cylinder.toml", &["motion.speed=1e-5"]);
     let v = 1e-5;
@@ -341,6 +360,7 @@ fn consistent_changes_of_units_change_no_group_and_scale_every_force() {
                 "N" => 1e3,
                 "N m" => 1e6,
                 "m" => 1e3,
+                "rad/s" => 1.0,
                 u => panic!("unit {u}"),
             };
             assert!(
