@@ -45,35 +45,9 @@ fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
     })
 }
 
-/// A decimal `[±]digits[.digits][e±n]` as an exact rational (`None` for anything else, or
-/// exponents beyond ±400, where `f64` parsing is already exact enough for 1 − α).
+/// A decimal as the exact rational it denotes ([`asym::exact::Rational::from_decimal`]).
 fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
-    use asym::exact::{Integer, Rational};
-    let (mantissa, exponent) = match t.find(['e', 'E']) {
-        Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
-        None => (t, 0),
-    };
-    let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
-    let (int, frac) = body.split_once('.').unwrap_or((body, ""));
-    let digits = format!("{int}{frac}");
-    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
-        return None;
-    }
-    let shift = frac.len() as i64 - exponent;
-    if shift.abs() > 400 {
-        return None;
-    }
-    let mut n: Integer = digits.parse().ok()?;
-    if mantissa.starts_with('-') {
-        n = -n;
-    }
-    let ten = Rational::from(10);
-    let n = Rational::from_integer(n);
-    Some(if shift >= 0 {
-        &n / &ten.pow(shift as u32)
-    } else {
-        &n * &ten.pow((-shift) as u32)
-    })
+    asym::exact::Rational::from_decimal(t)
 }
 
 /// `--forces [--omega W] [--free-rotation]` on the kernel scenes.

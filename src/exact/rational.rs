@@ -99,6 +99,36 @@ impl Rational {
     pub fn pow(&self, e: u32) -> Self {
         Rational::from_canonical(self.num.pow(e), self.den.pow(e))
     }
+    /// A decimal `[±]digits[.digits][e±n]` as the exact rational it denotes (`0.3` is 3/10);
+    /// `None` for anything else, or exponents beyond ±400 (there `f64` parsing already keeps
+    /// every digit a physical input has).
+    pub fn from_decimal(t: &str) -> Option<Self> {
+        let (mantissa, exponent) = match t.find(['e', 'E']) {
+            Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
+            None => (t, 0),
+        };
+        let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
+        let (int, frac) = body.split_once('.').unwrap_or((body, ""));
+        let digits = format!("{int}{frac}");
+        if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
+            return None;
+        }
+        let shift = frac.len() as i64 - exponent;
+        if shift.abs() > 400 {
+            return None;
+        }
+        let mut n: Integer = digits.parse().ok()?;
+        if mantissa.starts_with('-') {
+            n = -n;
+        }
+        let ten = Rational::from(10);
+        let n = Rational::from_integer(n);
+        Some(if shift >= 0 {
+            &n / &ten.pow(shift as u32)
+        } else {
+            &n * &ten.pow((-shift) as u32)
+        })
+    }
     /// The rational equal to a finite `f64`, exactly (every `f64` is a dyadic rational).
     ///
     /// # Panics

@@ -291,7 +291,7 @@ pub struct Number {
 impl Number {
     /// The exact rational of the decimal as typed (`0.3` is 3/10), else of the `f64`.
     pub fn exact(&self) -> Rational {
-        exact_decimal(&self.text).unwrap_or_else(|| Rational::from_f64_exact(self.value))
+        Rational::from_decimal(&self.text).unwrap_or_else(|| Rational::from_f64_exact(self.value))
     }
 }
 
@@ -551,36 +551,6 @@ fn required(layers: &Layers, table: &str, name: &str, why: &str) -> Result<Numbe
             origin,
             format!("missing: {} is required{why}", spec.what),
         )
-    })
-}
-
-/// A decimal `[±]digits[.digits][e±n]` as an exact rational.
-pub fn exact_decimal(t: &str) -> Option<Rational> {
-    use crate::exact::Integer;
-    let (mantissa, exponent) = match t.find(['e', 'E']) {
-        Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
-        None => (t, 0),
-    };
-    let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
-    let (int, frac) = body.split_once('.').unwrap_or((body, ""));
-    let digits = format!("{int}{frac}");
-    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
-        return None;
-    }
-    let shift = frac.len() as i64 - exponent;
-    if shift.abs() > 400 {
-        return None;
-    }
-    let mut n: Integer = digits.parse().ok()?;
-    if mantissa.starts_with('-') {
-        n = -n;
-    }
-    let ten = Rational::from(10);
-    let n = Rational::from_integer(n);
-    Some(if shift >= 0 {
-        &n / &ten.pow(shift as u32)
-    } else {
-        &n * &ten.pow((-shift) as u32)
     })
 }
 

@@ -147,7 +147,7 @@ pub struct BelowDoubleRange {
 
 /// $\sinh s - s$ for $0 \le s < 2$ by its series $s^3\sum_n s^{2n}/(2n+3)!$ (16 terms reach
 /// $2^{32}/35! \approx 4\cdot10^{-31}$ relative).
-fn sinh_minus_identity(s: f64) -> f64 {
+pub(crate) fn sinh_minus_identity(s: f64) -> f64 {
     let v = s * s;
     let (mut term, mut sum) = (1.0 / 6.0, 0.0);
     for n in 0..16 {

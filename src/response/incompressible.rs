@@ -95,14 +95,8 @@ fn thin_law_text(zeta: f64) -> String {
 /// $n \ge 2$: $\frac{1}{(2n+1)!} \le \frac{1}{12\,(2n-2)!}$ as $(2n+1)(2n)(2n-1) \ge 60$).
 pub fn phi(u: f64) -> f64 {
     if u < 2.0 {
-        // sinh u − u = u³ Σ u^{2n}/(2n+3)!: no cancellation; 16 terms reach 2^32/35! ≈ 4e-31.
-        let v = u * u;
-        let (mut term, mut sum) = (1.0 / 6.0, 0.0);
-        for n in 0..16 {
-            sum += term;
-            term *= v / (((2 * n + 4) * (2 * n + 5)) as f64);
-        }
-        u * v * sum / (1.0 + 0.5 * v + u.cosh())
+        // sinh u − u by its series: no cancellation.
+        super::bonded_layer::sinh_minus_identity(u) / (1.0 + 0.5 * u * u + u.cosh())
     } else if u < 750.0 {
         let e = (-u).exp();
         (1.0 - e * e - 2.0 * u * e) / (1.0 + e * e + (2.0 + u * u) * e)

@@ -4,9 +4,7 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{
-    model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table,
-};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
 use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::bonded_layer::{crossover, thick_moment, thin_series, BelowDoubleRange};
 use crate::response::{BondedLayer, IncompressibleLayer};
@@ -16,10 +14,7 @@ use std::f64::consts::PI;
 /// The most curves a plot over $\nu$ draws (one per Poisson ratio); more are thinned evenly.
 const MAX_CURVES: usize = 10;
 
-/// The $\zeta \to \infty$ limit: the half-space $L_1$ from the exact engine.
-fn half_space() -> f64 {
-    super::half_space_lift1().to_f64()
-}
+use super::half_space_lift1_value as half_space;
 
 /// The exact Poisson ratio of a point: as typed for a single value, the `f64` itself (a dyadic
 /// rational) for the points of a range.
@@ -98,12 +93,6 @@ fn model() -> Vec<(String, String)> {
         "K_zeta_nu_p_hat",
         "its Fourier transform",
     );
-    let p_hat = Name::fixed(
-        "p̂(k)",
-        "\\hat p(k)",
-        "p_hat",
-        "the pressure's Fourier transform",
-    );
     let symbol = Expr::product([
         Expr::int(2),
         Expr::Pi,
@@ -119,40 +108,24 @@ fn model() -> Vec<(String, String)> {
                 + Expr::ratio(1, 2) * (Expr::one() + Expr::powi(kappa(), 2)),
             -1,
         ),
-        sym(p_hat),
+        sym(m::P_HAT),
     ]);
     let n = |x: Name| sym(x);
-    vec![
-        model_line(&[
-            m::gap(m::rigid_gap(Expr::one()), sym(kernel)),
-            Statement::new(sym(kernel_hat), symbol),
-            Statement::new(kappa(), Expr::int(3) - Expr::int(4) * nu()),
+    m::layer(
+        kernel,
+        kernel_hat,
+        symbol,
+        vec![Statement::new(kappa(), Expr::int(3) - Expr::int(4) * nu())],
+        Expr::product([
+            Expr::one() - nu(),
+            n(Name::VISCOSITY),
+            n(Name::SPEED),
+            n(Name::RADIUS),
+            Expr::powi(Expr::Pi, -1),
+            Expr::powi(n(Name::SHEAR_MODULUS), -1),
+            Expr::powi(n(Name::GAP), -2),
         ]),
-        model_line(&[
-            m::reynolds(),
-            m::far_field(),
-            Statement::new(
-                zeta(),
-                n(Name::LAYER_THICKNESS)
-                    * Expr::powi(
-                        Expr::sqrt(Expr::product([Expr::int(2), n(Name::GAP), n(Name::RADIUS)])),
-                        -1,
-                    ),
-            ),
-            Statement::new(
-                sym(Name::ETA),
-                Expr::product([
-                    Expr::one() - nu(),
-                    n(Name::VISCOSITY),
-                    n(Name::SPEED),
-                    n(Name::RADIUS),
-                    Expr::powi(Expr::Pi, -1),
-                    Expr::powi(n(Name::SHEAR_MODULUS), -1),
-                    Expr::powi(n(Name::GAP), -2),
-                ]),
-            ),
-        ]),
-    ]
+    )
 }
 
 fn method() -> Vec<String> {

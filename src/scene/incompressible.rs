@@ -2,19 +2,14 @@
 
 use crate::exact::{PiMultiple, Rational};
 use crate::export::plot::{Curve, CurveStyle, Plot};
-use crate::export::{
-    model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table,
-};
+use crate::export::{Cell, Column, Fact, Quantity, Record, Report, Series, Statement, Table};
 use crate::notation::{Expr, Function, Symbol as Name};
 use crate::response::incompressible::{thick_moment, thin_series, BelowDoubleRange};
 use crate::response::IncompressibleLayer;
 use crate::value::{Check, Claim, Estimate};
 use std::f64::consts::PI;
 
-/// The $\zeta \to \infty$ limit: the half-space $L_1$ from the exact engine.
-fn half_space() -> f64 {
-    super::half_space_lift1().to_f64()
-}
+use super::half_space_lift1_value as half_space;
 
 /// The limits that every report prints: exact thin coefficients and the thick coefficient.
 struct Limits {
@@ -93,12 +88,6 @@ fn model() -> Vec<(String, String)> {
         "K_zeta_p_hat",
         "its Fourier transform",
     );
-    let p_hat = Name::fixed(
-        "p̂(k)",
-        "\\hat p(k)",
-        "p_hat",
-        "the pressure's Fourier transform",
-    );
     let symbol = Expr::product([
         Expr::int(2),
         Expr::Pi,
@@ -114,39 +103,24 @@ fn model() -> Vec<(String, String)> {
                 + Expr::call(Function::Cosh, two_zeta_k()),
             -1,
         ),
-        sym(p_hat),
+        sym(m::P_HAT),
     ]);
     let s = |n: Name| sym(n);
-    vec![
-        model_line(&[
-            m::gap(m::rigid_gap(Expr::one()), sym(kernel)),
-            Statement::new(sym(kernel_hat), symbol),
+    m::layer(
+        kernel,
+        kernel_hat,
+        symbol,
+        vec![],
+        Expr::product([
+            s(Name::VISCOSITY),
+            s(Name::SPEED),
+            s(Name::RADIUS),
+            Expr::ratio(1, 2),
+            Expr::powi(Expr::Pi, -1),
+            Expr::powi(s(Name::SHEAR_MODULUS), -1),
+            Expr::powi(s(Name::GAP), -2),
         ]),
-        model_line(&[
-            m::reynolds(),
-            m::far_field(),
-            Statement::new(
-                zeta(),
-                s(Name::LAYER_THICKNESS)
-                    * Expr::powi(
-                        Expr::sqrt(Expr::product([Expr::int(2), s(Name::GAP), s(Name::RADIUS)])),
-                        -1,
-                    ),
-            ),
-            Statement::new(
-                sym(Name::ETA),
-                Expr::product([
-                    s(Name::VISCOSITY),
-                    s(Name::SPEED),
-                    s(Name::RADIUS),
-                    Expr::ratio(1, 2),
-                    Expr::powi(Expr::Pi, -1),
-                    Expr::powi(s(Name::SHEAR_MODULUS), -1),
-                    Expr::powi(s(Name::GAP), -2),
-                ]),
-            ),
-        ]),
-    ]
+    )
 }
 
 fn method() -> Vec<String> {

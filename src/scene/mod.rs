@@ -51,3 +51,8 @@ pub(crate) fn half_space_lift1() -> crate::exact::PiMultiple {
         .expect("the half-space first order is in the class")
         .lift1
 }
+
+/// The half-space $L_1 = 3\pi^2/8$ as an `f64`: the $\zeta \to \infty$ limit of the bonded layers.
+pub(crate) fn half_space_lift1_value() -> f64 {
+    half_space_lift1().to_f64()
+}

@@ -65,3 +65,49 @@ pub fn expansion(name: Symbol, term: Symbol) -> Statement {
 pub fn winkler(rigid: Expr) -> Vec<(String, String)> {
     vec![model_line(&[integrated(), gap(rigid, sym(P)), far_field()])]
 }
+
+/// $\hat p(k)$, the pressure's Fourier transform, in a layer's symbol.
+pub const P_HAT: Symbol = Symbol::fixed(
+    "p̂(k)",
+    "\\hat p(k)",
+    "p_hat",
+    "the pressure's Fourier transform",
+);
+
+/// A bonded layer's model: the gap with its kernel $K[p]$ and the kernel's symbol
+/// $\widehat{K[p]} = $ `symbol` (extra statements after it, e.g. $\kappa = 3 - 4\nu$), then
+/// Reynolds, the far field, $\zeta = H_l/\sqrt{2h_0R}$ and the layer's softness `eta`.
+pub fn layer(
+    kernel: Symbol,
+    kernel_hat: Symbol,
+    symbol: Expr,
+    extra: Vec<Statement>,
+    eta: Expr,
+) -> Vec<(String, String)> {
+    let n = sym;
+    let mut first = vec![
+        gap(rigid_gap(Expr::one()), sym(kernel)),
+        Statement::new(sym(kernel_hat), symbol),
+    ];
+    first.extend(extra);
+    vec![
+        model_line(&first),
+        model_line(&[
+            reynolds(),
+            far_field(),
+            Statement::new(
+                sym(Symbol::ZETA),
+                n(Symbol::LAYER_THICKNESS)
+                    * Expr::powi(
+                        Expr::sqrt(Expr::product([
+                            Expr::int(2),
+                            n(Symbol::GAP),
+                            n(Symbol::RADIUS),
+                        ])),
+                        -1,
+                    ),
+            ),
+            Statement::new(sym(Symbol::ETA), eta),
+        ]),
+    ]
+}
