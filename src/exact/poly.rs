@@ -289,3 +289,18 @@ impl std::fmt::Debug for Poly {
         write!(f, "Poly{:?}", self.coeffs())
     }
 }
+
+/// The first `num.len()` coefficients of the power series $N(v)/D(v)$, from the coefficients of
+/// $N$ and $D$ (as many of $D$ as of $N$; $D(0) \ne 0$): $q_n = (N_n - \sum_{j<n} q_jD_{n-j})/D_0$.
+pub fn series_quotient(num: &[Rational], den: &[Rational]) -> Vec<Rational> {
+    assert!(!den[0].is_zero(), "the series quotient needs D(0) ≠ 0");
+    let mut q: Vec<Rational> = Vec::with_capacity(num.len());
+    for n in 0..num.len() {
+        let mut s = num[n].clone();
+        for j in 0..n {
+            s = &s - &(&q[j] * &den[n - j]);
+        }
+        q.push(&s / &den[0]);
+    }
+    q
+}

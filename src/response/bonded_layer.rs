@@ -241,15 +241,7 @@ pub fn compliance_taylor(nu: &Rational, terms: usize) -> Vec<Rational> {
             _ => &kappa / &fact(2 * n),
         })
         .collect();
-    let mut f: Vec<Rational> = Vec::with_capacity(terms);
-    for n in 0..terms {
-        let mut s = num[n].clone();
-        for j in 0..n {
-            s = &s - &(&f[j] * &den[n - j]);
-        }
-        f.push(&s / &den[0]);
-    }
-    f
+    crate::exact::poly::series_quotient(&num, &den)
 }
 
 /// The thin-layer series $C_b \sim \pi^2\sum_j a_j\zeta^{2j+1}$: the rationals $a_j = f_j(2j+4)!/16$.
@@ -276,16 +268,7 @@ pub fn thick_moment(n: u32, compressibility: f64) -> Estimate {
 
 /// The thick-layer expansion through $\zeta^{-(4+J)}$, $J$ = `extra`.
 pub fn thick_expansion(zeta: f64, compressibility: f64, extra: u32) -> f64 {
-    let mut s = 0.0;
-    let mut fact = 1.0;
-    for j in 0..=extra {
-        if j > 0 {
-            fact *= j as f64;
-        }
-        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-        s += sign * thick_moment(3 + j, compressibility).value() / (fact * zeta.powi(4 + j as i32));
-    }
-    3.0 * PI * PI / 8.0 - PI * PI / 16.0 * s
+    super::incompressible::thick_law(zeta, extra, &|n| thick_moment(n, compressibility).value())
 }
 
 /// The crossover thickness $\zeta_\times = (a_0/|a_j|)^{1/2j}$ where the Winkler term $a_0\zeta$ of

@@ -157,15 +157,7 @@ pub fn phi_taylor(terms: usize) -> Vec<Rational> {
             _ => fact(2 * n).recip(),
         })
         .collect();
-    let mut c: Vec<Rational> = Vec::with_capacity(terms);
-    for n in 0..terms {
-        let mut s = num[n].clone();
-        for j in 0..n {
-            s = &s - &(&c[j] * &den[n - j]);
-        }
-        c.push(&s / &den[0]);
-    }
-    c
+    crate::exact::poly::series_quotient(&num, &den)
 }
 
 /// The thin-layer series $C_i \sim \pi^2\sum_j a_j\zeta^{2j+3}$: the rationals $a_j = c_j (2j+6)!/16$.
@@ -219,6 +211,12 @@ pub(crate) fn complement_moment(n: u32, g: &dyn Fn(f64) -> f64, what: &str) -> E
 /// The thick-layer expansion through $\zeta^{-(4+J)}$, $J$ = `extra`:
 /// $C_i \approx \frac{3\pi^2}{8} - \frac{\pi^2}{16}\sum_{j=0}^{J}\frac{(-1)^j m_{3+j}}{j!\,\zeta^{4+j}}$.
 pub fn thick_expansion(zeta: f64, extra: u32) -> f64 {
+    thick_law(zeta, extra, &|n| thick_moment(n).value())
+}
+
+/// $\frac{3\pi^2}{8} - \frac{\pi^2}{16}\sum_{j=0}^{J}\frac{(-1)^j m_{3+j}}{j!\,\zeta^{4+j}}$ for the
+/// moments $m_n$ of a kernel's complement (`moment(n)`), $J$ = `extra`.
+pub(crate) fn thick_law(zeta: f64, extra: u32, moment: &dyn Fn(u32) -> f64) -> f64 {
     let mut s = 0.0;
     let mut fact = 1.0;
     for j in 0..=extra {
@@ -226,7 +224,7 @@ pub fn thick_expansion(zeta: f64, extra: u32) -> f64 {
             fact *= j as f64;
         }
         let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-        s += sign * thick_moment(3 + j).value() / (fact * zeta.powi(4 + j as i32));
+        s += sign * moment(3 + j) / (fact * zeta.powi(4 + j as i32));
     }
     3.0 * PI * PI / 8.0 - PI * PI / 16.0 * s
 }
