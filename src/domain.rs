@@ -26,6 +26,7 @@
 //! | [`ViscoelasticLayer::DE`] | Deborah number $\mathrm{De}$ | $[0, 10^{150}]$ |
 //! | [`JournalBearing::EPS_X`], [`JournalBearing::EPS_Z`] | eccentricities | $[0, 1)$, $(-1, 1)$ |
 //! | [`Rotation::OMEGA`] | spin over sliding $\omega = \Omega R/V$ | $[-10, 10]$ |
+//! | [`crate::physical::input::SCHEMA`] | every key of a scene file (radius, speed, h₀, …) | each key's own range, declared with the key |
 
 use crate::contact::{DegenerateContact, JournalContact};
 use crate::forces::Rotation;
