@@ -79,10 +79,25 @@ pub enum Scene {
     BondedLayer(kernels::BondedLayerArgs),
     /// Thin poroelastic layer: C_p(γ), its limits, the lift with (1 − α) (paper §7).
     Poroelastic(kernels::PoroelasticArgs),
+    /// Sphere on a thin compressible layer, h = 1 + r^(2n) + η p in three dimensions: p0 and the exact L1 for every n (paper §10, Table 2 rows A and B).
+    Sphere(SphereArgs),
     /// Journal bearing on a thin layer, h = 1 + εx cos θ + εz sin θ + η p, periodic (paper §9).
     Journal(journal::JournalArgs),
     #[command(flatten)]
     Material(material::MaterialArgs),
+}
+
+/// `--n` of `derive sphere`.
+const SPHERE_N: range::IntegerFlag =
+    range::IntegerFlag::new("--n", asym::perturb::sphere::SphereFirstOrder::N);
+
+#[derive(Args, Debug)]
+pub struct SphereArgs {
+    #[arg(long = "n", value_name = "N", default_value = "1", value_parser = SPHERE_N.parser::<u32>(), allow_hyphen_values = true,
+        help = SPHERE_N.help("The exponent n of the axisymmetric gap 1 + r^(2n) (n = 1: the sphere)"))]
+    pub n: u32,
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 #[derive(Args, Debug)]
@@ -293,6 +308,7 @@ impl Command {
                 Scene::Incompressible(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::Poroelastic(a) => (&a.output, a.sweep.plot.as_deref()),
                 Scene::BondedLayer(a) => (&a.output, a.sweep.plot.as_deref()),
+                Scene::Sphere(a) => (&a.output, None),
                 Scene::Journal(a) => (&a.output, a.plot.as_deref()),
                 Scene::Material(a) => (&a.output, a.sweep.plot.as_deref()),
             },
@@ -363,6 +379,12 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::Incompressible(a) => kernels::run_incompressible(a),
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
             Scene::BondedLayer(a) => kernels::run_bonded_layer(a),
+            Scene::Sphere(a) => {
+                let s = asym::perturb::sphere::SphereFirstOrder::derive(a.n)
+                    .map_err(|e| CliError::BadInput(format!("--n: {e}")))?;
+                let report = asym::scene::sphere::report(&s);
+                output::emit(&report.render(a.output.format), a.output.output.as_deref())
+            }
             Scene::Journal(a) => journal::run(a),
             Scene::Material(a) => material::run(a),
             Scene::Degenerate(a) => {

@@ -1,4 +1,5 @@
-//! Exact constants $q\,\pi \csc(r\pi)$: the first-order results of degenerate contacts.
+//! Exact constants $q\,\pi^a \csc(r\pi)$: the first-order results of degenerate contacts
+//! ($a = 1$) and of the sphere ($a = 2$).
 //!
 //! $\int_{\mathbb{R}} x^{2j} (1+x^{2n})^{-m} dx = \frac1n B(a, m-a)$ with $a = \frac{2j+1}{2n}$,
 //! and $B(a, m-a) = \frac{\prod_{i=1}^{m-1}(i-a)}{(m-1)!}\,\pi\csc(\pi a)$ by the reflection
@@ -16,6 +17,9 @@ use crate::perturb::journal::ball::Ball;
 pub struct PiCsc {
     coeff: Rational,
     surd: Surd,
+    /// The power $a \ge 1$ of $\pi$ in $q\,\pi^a\csc(r\pi)$: 1 for the line contacts' integrals,
+    /// 2 where a further angular integral adds one (the sphere's lift).
+    pi_power: u32,
 }
 
 /// $\csc(r\pi)$ for canonical $r$: a radical where one is simple, else kept as a cosecant.
@@ -73,13 +77,26 @@ impl PiCsc {
         };
         let coeff = &q * &factor;
         let surd = if coeff.is_zero() { Surd::One } else { surd };
-        PiCsc { coeff, surd }
+        PiCsc {
+            coeff,
+            surd,
+            pi_power: 1,
+        }
+    }
+    /// $q\,\pi^a\csc(r\pi)$ for $a \ge 1$ (see [`PiCsc::new`]).
+    pub fn with_pi_power(q: Rational, r: &Rational, a: u32) -> Self {
+        assert!(a >= 1, "π^{a}: the power is at least 1");
+        PiCsc {
+            pi_power: a,
+            ..PiCsc::new(q, r)
+        }
     }
     /// $0$.
     pub fn zero() -> Self {
         PiCsc {
             coeff: Rational::zero(),
             surd: Surd::One,
+            pi_power: 1,
         }
     }
     /// $\lambda \cdot$ self.
@@ -90,11 +107,18 @@ impl PiCsc {
         } else {
             self.surd.clone()
         };
-        PiCsc { coeff, surd }
+        PiCsc {
+            coeff,
+            surd,
+            pi_power: self.pi_power,
+        }
     }
     /// Whether `self` and `other` are rational multiples of the same constant (both nonzero).
     pub fn same_constant(&self, other: &PiCsc) -> bool {
-        !self.is_zero() && !other.is_zero() && self.surd == other.surd
+        !self.is_zero()
+            && !other.is_zero()
+            && self.surd == other.surd
+            && self.pi_power == other.pi_power
     }
     /// `self + other` when both are multiples of one constant (or either is zero).
     pub fn plus(&self, other: &PiCsc) -> Option<PiCsc> {
@@ -104,7 +128,7 @@ impl PiCsc {
         if self.is_zero() {
             return Some(other.clone());
         }
-        if self.surd != other.surd {
+        if self.surd != other.surd || self.pi_power != other.pi_power {
             return None;
         }
         let coeff = &self.coeff + &other.coeff;
@@ -113,7 +137,11 @@ impl PiCsc {
         } else {
             self.surd.clone()
         };
-        Some(PiCsc { coeff, surd })
+        Some(PiCsc {
+            coeff,
+            surd,
+            pi_power: self.pi_power,
+        })
     }
     pub fn coeff(&self) -> &Rational {
         &self.coeff
@@ -183,15 +211,20 @@ impl PiCsc {
             // Canonical r lies in (0, 1/2]: rπ ≤ π/2, where the series converges fast.
             Surd::Csc(r) => one.div(&pi.scale(r).sin())?,
         };
-        Ok(Ball::rational(&self.coeff, prec).mul(&pi).mul(&surd))
+        let pi_power = (0..self.pi_power).fold(Ball::integer(1, prec), |a, _| a.mul(&pi));
+        Ok(Ball::rational(&self.coeff, prec).mul(&pi_power).mul(&surd))
     }
     /// The constant as a formula: $q \cdot \text{radical} \cdot \pi$, or $q\,\pi\csc(r\pi)$.
     pub fn to_expr(&self) -> Expr {
         let q = Expr::rational(&self.coeff);
+        let pi = || match self.pi_power {
+            1 => Expr::Pi,
+            a => Expr::powi(Expr::Pi, i64::from(a)),
+        };
         let root = |k: i64| Expr::sqrt(Expr::int(k));
         let factors = match &self.surd {
-            Surd::One => vec![q, Expr::Pi],
-            Surd::Root(k) => vec![q, root(i64::from(*k)), Expr::Pi],
+            Surd::One => vec![q, pi()],
+            Surd::Root(k) => vec![q, root(i64::from(*k)), pi()],
             Surd::Nested { plus } => {
                 let r = Expr::int(2) * root(2);
                 let inner = if *plus {
@@ -199,7 +232,7 @@ impl PiCsc {
                 } else {
                     Expr::int(4) - r
                 };
-                vec![q, Expr::sqrt(inner), Expr::Pi]
+                vec![q, Expr::sqrt(inner), pi()]
             }
             Surd::SumOfRoots { plus } => {
                 let sum = if *plus {
@@ -207,11 +240,11 @@ impl PiCsc {
                 } else {
                     root(6) - root(2)
                 };
-                vec![q, sum, Expr::Pi]
+                vec![q, sum, pi()]
             }
             Surd::Csc(r) => vec![
                 q,
-                Expr::Pi,
+                pi(),
                 Expr::call(Function::Csc, Expr::rational(r) * Expr::Pi),
             ],
         };

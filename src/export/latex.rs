@@ -88,7 +88,27 @@ pub(super) fn render(r: &Report) -> String {
     }
     for rec in &r.records {
         let _ = writeln!(o, "\\subsection*{{{}}}", text(&rec.title));
-        o.push_str("\\begin{longtable}{@{}ll@{}}\n");
+        // Headings and values side by side; a value too long for the rest of the line (a
+        // scene's reasons) wraps in a paragraph column. Widths at 10pt: about 5pt a unit.
+        let heading_pt = rec
+            .fields
+            .iter()
+            .map(|(c, _)| width(&c.latex) * 5.0 + 12.0)
+            .fold(0.0, f64::max);
+        let value_pt = rec
+            .fields
+            .iter()
+            .map(|(_, cell)| width(&cell_latex(cell)) * 5.0)
+            .fold(0.0, f64::max);
+        if heading_pt + value_pt > TEXT_WIDTH_PT {
+            let _ = writeln!(
+                o,
+                "\\begin{{longtable}}{{@{{}}lp{{{:.0}pt}}@{{}}}}",
+                (TEXT_WIDTH_PT - heading_pt).max(TEXT_WIDTH_PT / 2.0)
+            );
+        } else {
+            o.push_str("\\begin{longtable}{@{}ll@{}}\n");
+        }
         for (c, cell) in &rec.fields {
             let _ = writeln!(o, "${}$ & {} \\\\", c.latex, cell_latex(cell));
         }

@@ -80,6 +80,20 @@ impl Symbol {
         "x",
         "position along the wall, in units of the contact length",
     );
+    /// The position across the motion (the sphere's second coordinate).
+    pub const ACROSS: Symbol = Symbol::fixed(
+        "y",
+        "y",
+        "y",
+        "position across the motion, in units of the contact length",
+    );
+    /// The distance from the sphere's axis.
+    pub const RADIAL: Symbol = Symbol::fixed(
+        "r",
+        "r",
+        "r",
+        "distance from the axis, r^2 = x^2 + y^2, in units of the contact length",
+    );
     /// $t = 1/(1 + x^2)$, the variable of the class functions.
     pub const T: Symbol = Symbol::fixed("t", "t", "t", "t = 1/(1 + x^2)");
     /// The softness.
@@ -283,6 +297,8 @@ mod tests {
     fn the_fixed_symbols_have_safe_sympy_names() {
         for s in [
             Symbol::X,
+            Symbol::ACROSS,
+            Symbol::RADIAL,
             Symbol::T,
             Symbol::ETA,
             Symbol::N,

@@ -14,6 +14,7 @@ pub mod journal;
 pub mod modular_lift;
 pub(crate) mod modular_series;
 pub mod recursion;
+pub mod sphere;
 pub mod thin_layer;
 
 pub use modular_lift::ThinLayerLift;

@@ -16,6 +16,7 @@ pub mod model;
 pub mod physical;
 pub mod poroelastic;
 pub mod soft_slider;
+pub mod sphere;
 pub mod thin_layer;
 
 use crate::value::Estimate;

@@ -53,6 +53,12 @@ fn heading(f: &Force) -> String {
     format!("{} ({})", f.meaning, f.unit)
 }
 
+/// The force's heading in LaTeX: its key in words (ASCII, so that `\text{…}` needs no Unicode)
+/// and its unit.
+fn heading_latex(f: &Force) -> String {
+    format!("\\text{{{} ({})}}", f.key.replace('_', " "), f.unit)
+}
+
 fn force_json(f: &Force) -> Value {
     json!({
         "value": f.value,
@@ -123,7 +129,7 @@ pub fn report(s: &SceneFile, o: &Outcome) -> Report {
                 .iter()
                 .map(|f| {
                     (
-                        Column::new(f.key, heading(f), format!("\\text{{{}}}", heading(f))),
+                        Column::new(f.key, heading(f), heading_latex(f)),
                         Cell::Estimate(force_estimate(f)),
                     )
                 })

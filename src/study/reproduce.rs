@@ -3,7 +3,7 @@
 //! Nothing here computes a value of its own: each scene's report is built through the library,
 //! as its command builds it, and its checks against the paper ([`Check`]) are collected with
 //! the command that reproduces them and the line of the paper's source that states the claim.
-//! The claims no model of this crate can reach (the cylindrical shell, the spheres of
+//! The claims no model of this crate can reach (the cylindrical shell, most spheres of
 //! Table 2) are listed as not reproduced, with the reason, rather than left out.
 
 use crate::export::{Cell, Column, Report, Table};
@@ -112,7 +112,8 @@ pub struct Unreached {
 
 const NO_SHELL: &str =
     "not reproduced: no cylindrical-shell model (the clamped elastica of §8 is not implemented)";
-const NO_SPHERE: &str = "not reproduced: no sphere model (issue 14)";
+const NO_SPHERE: &str =
+    "not reproduced: the sphere has only its thin compressible layer at first order (issue 14)";
 
 /// The claims listed as not reproduced, in the paper's order.
 pub const UNREACHED: &[Unreached] = &[
@@ -138,13 +139,13 @@ pub const UNREACHED: &[Unreached] = &[
         source: "Table 2, thin layer",
         lines: "1955",
         statement: "L_s ~ μ²V²H_l R²/(h₀³(2G + λ))",
-        reason: NO_SPHERE,
+        reason: "no number to compare (the paper writes ~): `asym derive sphere` derives these powers with their prefactor, F = 4L₁μ²V²H_lR²/((2G + λ)h₀³) with L₁ = 12π/125 exactly",
     },
     Unreached {
         source: "Table 2, degenerate contact",
         lines: "1960",
         statement: "L_s ~ μ²V²H_l R^(4 − 2/n) h₀^(−5 + 2/n)/(2G + λ)",
-        reason: NO_SPHERE,
+        reason: "no number to compare (the paper writes ~): `asym derive sphere --n N` derives these powers with their prefactor L₁(n), a rational times π²csc(2π/n), exactly for every n",
     },
     Unreached {
         source: "Table 2, soft slider",
@@ -162,7 +163,7 @@ pub const UNREACHED: &[Unreached] = &[
         source: "Table 2, incompressible, thickness ≪ √(Rh₀)",
         lines: "1974",
         statement: "L_s ~ (μ²V²/G) H_l R^(3/2)/h₀^(5/2)",
-        reason: "not reproduced: no sphere model (issue 14); note that §10, eq. (10.18) (line 1482) gives (μ²V²/G) H_l³R/h₀⁴ for the same case",
+        reason: "not reproduced: no incompressible sphere model (issue 14); note that §10, eq. (10.18) (line 1482) gives (μ²V²/G) H_l³R/h₀⁴ for the same case",
     },
     Unreached {
         source: "Table 2, poroelastic",

@@ -79,6 +79,10 @@ pub const DERIVATIONS: &[(&[&str], &str)] = &[
         "derivations/journal-forces.md",
     ),
     (
+        &["derive", "sphere", "--format", "markdown"],
+        "derivations/sphere.md",
+    ),
+    (
         &["reproduce", "--format", "markdown"],
         "derivations/reproduction.md",
     ),

@@ -28,6 +28,7 @@ mod reproduce;
 mod results_json;
 mod scenes;
 mod snapshots;
+mod sphere;
 mod thin_layer;
 mod tour;
 mod viscoelastic;

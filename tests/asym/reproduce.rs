@@ -118,9 +118,17 @@ fn every_listed_claim_appears_with_a_verdict_and_a_command() {
         .filter(|m| m["source"].as_str().unwrap().starts_with("Table 2"))
         .collect();
     assert_eq!(table2.len(), 9, "Table 2 has nine rows");
-    assert!(table2
-        .iter()
-        .all(|m| m["reason"].as_str().unwrap().contains("no sphere model")));
+    // Rows A and B (thin layer, degenerate contact) are derived by `asym derive sphere`, with
+    // their prefactors; the paper gives no number there to compare. The others have no model.
+    for m in &table2 {
+        let reason = m["reason"].as_str().unwrap();
+        let source = m["source"].as_str().unwrap();
+        if source == "Table 2, thin layer" || source == "Table 2, degenerate contact" {
+            assert!(reason.contains("asym derive sphere"), "{source}: {reason}");
+        } else {
+            assert!(reason.starts_with("not reproduced"), "{source}: {reason}");
+        }
+    }
     assert!(missing
         .iter()
         .any(|m| m["source"] == "Table 1, cylindrical shell"));

@@ -23,6 +23,7 @@ const COMMANDS: &[&[&str]] = &[
         "3",
     ],
     &["derive", "bonded-layer", "--zeta", "1", "--nu", "0.3"],
+    &["derive", "sphere", "--n", "2"],
     &["derive", "bonded-layer", "--zeta", "0.1..10", "--nu", "0.5"],
     &["derive", "poroelastic", "--gamma", "1", "--alpha", "0.3"],
     &["derive", "poroelastic", "--gamma", "1e-7", "--alpha", "0.3"],

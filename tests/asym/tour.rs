@@ -45,6 +45,8 @@ pub const TOUR: &[&[&str]] = &[
         "5",
     ],
     &["derive", "bonded-layer", "--zeta", "0.5", "--nu", "0.3"],
+    &["derive", "sphere"],
+    &["derive", "sphere", "--n", "3"],
     &["scene", "scenes/hydrogel-cylinder.toml"],
     &["scene", "scenes/cartilage.toml"],
     &["scene", "scenes/lined-journal.toml"],
