@@ -13,8 +13,8 @@
 //! the three-dimensional twin of the paper's line-contact $6x/((4n-1)(1+x^{2n})^2)$ (at $n = 1$,
 //! $p_0 = 6x/(5(1+r^2)^2)$). $L_0 = 0$ by symmetry.
 //!
-//! **Order 1, by an adjoint.** $p_1$ solves $\nabla\cdot(h_0^3\nabla p_1) = -\nabla\cdot(3h_0^2h_1\nabla p_0)
-//! - 6\partial_xh_1$ with $h_1 = H[p_0]$. Let $q(r)$ solve $\nabla\cdot(h_0^3\nabla q) = 1$, i.e.
+//! **Order 1, by an adjoint.** $p_1$ solves
+//! $\nabla\cdot(h_0^3\nabla p_1) = -\nabla\cdot(3h_0^2h_1\nabla p_0) - 6\partial_xh_1$ with $h_1 = H[p_0]$. Let $q(r)$ solve $\nabla\cdot(h_0^3\nabla q) = 1$, i.e.
 //! $q' = r/(2h_0^3)$; two integrations by parts (the boundary terms vanish as $p_1$ decays) give
 //! $$ L_1 = \iint W\,h_1\,dA,\qquad W = 3h_0^2\nabla q\cdot\nabla p_0 + 6\,\partial_xq
 //!   = \frac{12\,x\,[(n+1) + (1-2n)r^{2n}]}{(4n+1)(1+r^{2n})^4} , $$
