@@ -732,6 +732,14 @@ impl SceneFile {
                 ));
             }
         }
+        if let (Some(l), Shape::Sphere) = (&length, shape) {
+            return Err(refuse(
+                "body",
+                "length",
+                l.origin.clone(),
+                "a sphere has no length along an axis: its forces are totals (N)",
+            ));
+        }
         if let (Some(s), false) = (&shell_thickness, shape == Shape::Shell) {
             return Err(refuse(
                 "body",
@@ -762,7 +770,17 @@ impl SceneFile {
                     }
                     GapSpec::Load(n.clone())
                 }
-                _ => GapSpec::LoadPerLength(n.clone()),
+                _ => {
+                    if shape == Shape::Sphere {
+                        return Err(refuse(
+                            "gap",
+                            "load_per_length",
+                            n.origin.clone(),
+                            "a sphere carries a load in N: give gap.load",
+                        ));
+                    }
+                    GapSpec::LoadPerLength(n.clone())
+                }
             },
             [_, (k, n), ..] => {
                 return Err(refuse(

@@ -85,6 +85,8 @@ fn estimate_force(
 pub fn evaluate(s: &SceneFile) -> Result<Outcome, SceneFailure> {
     match &s.gap {
         GapSpec::Gap(h) => at_gap(s, h.value),
+        // A sphere's load is a force; a line contact's is shared along its length.
+        GapSpec::Load(w) if s.shape == super::input::Shape::Sphere => carried(s, w.value),
         GapSpec::Load(w) => carried(s, w.value / s.length.as_ref().map_or(1.0, |l| l.value)),
         GapSpec::LoadPerLength(w) => carried(s, w.value),
     }
@@ -102,6 +104,7 @@ pub fn at_gap(s: &SceneFile, h0: f64) -> Result<Outcome, SceneFailure> {
     } = match regime.model {
         Model::ThinLayer => thin_layer(s, &g, &mut warnings)?,
         Model::Journal => journal(s, &g, &mut warnings)?,
+        Model::Sphere => sphere(&g, &mut warnings)?,
         model => first_order(s, &g, model, &mut warnings)?,
     };
     if let Some(l) = &s.length {
@@ -326,7 +329,9 @@ fn first_order(
                 layer.lift(),
             )
         }
-        Model::ThinLayer | Model::Journal => unreachable!("solved by their own routes"),
+        Model::ThinLayer | Model::Journal | Model::Sphere => {
+            unreachable!("solved by their own routes")
+        }
     };
     if eta > FIRST_ORDER_REACH {
         return Err(SceneFailure::Beyond(format!("the softness {name} = {} is beyond the reach of the first-order {} model (η ≤ {}): no value is given, since its higher orders are not computed and the lift is no longer linear in η (the thin compressible layer's series already fails at η ≈ 0.3). A stiffer coating, a larger gap or a lower speed brings it back", crate::export::number(eta), model.command(), FIRST_ORDER_REACH)));
@@ -443,7 +448,7 @@ fn carried(s: &SceneFile, load: f64) -> Result<Outcome, SceneFailure> {
         let f = o
             .forces
             .iter()
-            .find(|f| f.key == "lift_per_length")
+            .find(|f| f.key == lift_key(s))
             .expect("every model gives the lift")
             .value;
         Ok((o, f))
@@ -490,7 +495,7 @@ fn carried(s: &SceneFile, load: f64) -> Result<Outcome, SceneFailure> {
     let rel = o
         .forces
         .iter()
-        .find(|f| f.key == "lift_per_length")
+        .find(|f| f.key == lift_key(s))
         .map_or(0.0, |f| f.error / f.value.abs());
     let gap_error = h0 * (rel / slope.abs() + (hi / lo - 1.0));
     o.forces.insert(
@@ -506,4 +511,53 @@ fn carried(s: &SceneFile, load: f64) -> Result<Outcome, SceneFailure> {
         },
     );
     Ok(o)
+}
+
+/// The lift the load is compared with: the force on a sphere, the force per length on a line.
+fn lift_key(s: &SceneFile) -> &'static str {
+    if s.shape == super::input::Shape::Sphere {
+        "lift"
+    } else {
+        "lift_per_length"
+    }
+}
+
+/// The sphere on a thin compressible layer at first order: $F = p_s\ell^2L_1\eta_W$ with the
+/// exact $L_1 = 12\pi/125$ and the truncation estimated as for the even line-contact kernels.
+fn sphere(g: &Groups, warnings: &mut Vec<String>) -> Result<Evaluated, SceneFailure> {
+    let eta = g.eta_winkler.expect("a thin compressible coating");
+    if eta > FIRST_ORDER_REACH {
+        return Err(SceneFailure::Beyond(format!("the softness η_W = {} is beyond the reach of the first-order sphere model (η ≤ {}): its higher orders and the full 3-D solution are not built yet", crate::export::number(eta), FIRST_ORDER_REACH)));
+    }
+    let l1 = crate::perturb::sphere::SphereFirstOrder::derive(1)
+        .expect("n = 1 is in range")
+        .lift1;
+    let c = l1.to_f64();
+    let truncation = 3.0 * eta * eta;
+    if truncation > 1e-3 {
+        warnings.push(format!("first order in η_W = {}: the neglected higher orders are estimated at {truncation:.1e} of the lift (relatively 3η², by analogy with the line contact: the lift is odd in η); they are included in the error", crate::export::number(eta)));
+    }
+    warnings
+        .push("the sphere model gives the lift only (no drag, torque or minimum gap yet)".into());
+    let lift = Estimate::estimate(
+        c * eta,
+        c * truncation * eta,
+        format!(
+            "first order L = L₁η with L₁ = {} exact, truncation estimated relatively 3η²",
+            l1.to_text()
+        ),
+    );
+    // p_s ℓ² = (2μUR/h₀)·ℓ.
+    let forces = vec![estimate_force(
+        "lift",
+        "lift on the sphere",
+        &lift,
+        g.lift_unit * g.contact_length,
+        "N",
+    )];
+    Ok(Evaluated {
+        softness: (eta, "η_W"),
+        lift,
+        forces,
+    })
 }

@@ -26,6 +26,7 @@ pub enum Model {
     Poroelastic,
     Viscoelastic,
     Journal,
+    Sphere,
 }
 
 impl Model {
@@ -39,6 +40,7 @@ impl Model {
             Model::Poroelastic => "poroelastic",
             Model::Viscoelastic => "viscoelastic",
             Model::Journal => "journal",
+            Model::Sphere => "sphere",
         }
     }
     /// Whether the response is even in $k$ (lift odd in $\eta$, so the first-order truncation is
@@ -131,12 +133,7 @@ fn thin_compressible(g: &Groups) -> Result<String, String> {
 /// The simplest valid model of the scene.
 pub fn choose(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
     match s.shape {
-        Shape::Sphere => {
-            return Err(RegimeError::NotAvailable {
-                shape: "sphere",
-                why: "the three-dimensional contact (paper §10, Table 2) has no model in the toolkit yet; for a line contact use shape = \"cylinder\"".into(),
-            })
-        }
+        Shape::Sphere => return sphere(s, g),
         Shape::Shell => {
             return Err(RegimeError::NotAvailable {
                 shape: "shell",
@@ -247,5 +244,31 @@ fn journal(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
         })
     } else {
         Err(RegimeError::NoModel(format!("the journal's lining is not thin against the pressure's scale R√(1 − ε) = {} m: its local compliance differs from the bonded layer's by {} (no journal model of a thick lining yet)", crate::export::number(1.0 / k), percent(d))))
+    }
+}
+
+/// A sphere: so far only its thin compressible (Winkler) layer at first order
+/// ([`crate::perturb::sphere`]). Whether the coating is thin is judged by the line contact's
+/// comparison with the bonded layer at the same $\zeta$ (an isotropic layer's response to
+/// $e^{i\mathbf k\cdot\mathbf x}$ depends on $|\mathbf k|$ alone and is the plane-strain one; the
+/// three-dimensional wavenumber weight that would make the judgement exact is not built yet).
+fn sphere(s: &SceneFile, g: &Groups) -> Result<Regime, RegimeError> {
+    let c = &s.coating;
+    if c.permeability.is_some() || c.relaxation_time.is_some() {
+        return Err(RegimeError::NotAvailable {
+            shape: "sphere",
+            why: "only the elastic thin compressible layer has a sphere model so far (paper §10 rows C–G are scalings here too)".into(),
+        });
+    }
+    match thin_compressible(g) {
+        Ok(why) => Ok(Regime {
+            model: Model::Sphere,
+            reason: format!("the sphere on a thin compressible layer (Table 2 row A, with its prefactor): {why} (the line contact's criterion)"),
+            rejected: vec![],
+        }),
+        Err(why) => Err(RegimeError::NotAvailable {
+            shape: "sphere",
+            why: format!("only the thin compressible layer has a sphere model so far, and this coating is not one: {why}"),
+        }),
     }
 }

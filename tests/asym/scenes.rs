@@ -232,12 +232,59 @@ fn the_viscoelastic_coating_is_the_kelvin_voigt_layer() {
 }
 
 #[test]
-fn the_sphere_is_not_available_yet_and_says_so() {
-    let out = crate::asym(&["scene", &path("sphere-coating.toml")]);
+fn the_sphere_on_a_thin_coating_is_table_2_row_a_with_its_prefactor() {
+    let (r, v, h0, mu, hl, e, nu): (f64, f64, f64, f64, f64, f64, f64) =
+        (0.005, 0.01, 2e-6, 1e-3, 1e-5, 1e5, 0.3);
+    let g = e / (2.0 * (1.0 + nu));
+    let m = 2.0 * g * (1.0 - nu) / (1.0 - 2.0 * nu);
+    let o = outcome("sphere-coating.toml", &[]);
+    assert_eq!(o.regime.model, Model::Sphere);
+    // F = 4L₁μ²V²H_lR²/((2G + λ)h₀³) with L₁ = 12π/125 (`asym derive sphere`).
+    let by_hand = 48.0 * PI / 125.0 * mu * mu * v * v * hl * r * r / (m * h0.powi(3));
+    agrees(force(&o, "lift"), by_hand, "sphere lift");
+    assert!(o.forces.iter().all(|f| f.key != "lift_per_length"));
+    // A load in N fixes the gap; a load per length or a length is refused for a sphere.
+    let (f, _) = force(&o, "lift");
+    let text = read("sphere-coating.toml");
+    let loaded = text.replace("h0 = 2e-6", &format!("load = {f:e}"));
+    let carried = evaluate(&SceneFile::parse(&loaded, &[]).unwrap()).unwrap();
+    let (h, err) = force(&carried, "gap");
+    assert!(
+        (h - h0).abs() <= err && err < 0.01 * h0,
+        "{h} ± {err} vs {h0}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("s.toml");
+    std::fs::write(&bad, text.replace("h0 = 2e-6", "load_per_length = 1")).unwrap();
+    crate::asym_refuses(
+        &["scene", bad.to_str().unwrap()],
+        "a sphere carries a load in N",
+    );
+    std::fs::write(
+        &bad,
+        text.replace("radius = 0.005", "radius = 0.005\nlength = 0.01"),
+    )
+    .unwrap();
+    crate::asym_refuses(&["scene", bad.to_str().unwrap()], "a sphere has no length");
+    // A thick coating on a sphere has no model yet: exit 1, saying so.
+    let out = crate::asym(&[
+        "scene",
+        &path("sphere-coating.toml"),
+        "--set",
+        "coating.thickness=1e-3",
+    ]);
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("a sphere is not available yet"), "{err}");
-    assert!(out.stdout.is_empty());
+    assert!(
+        err.contains("a sphere is not available yet") && err.contains("not one"),
+        "{err}"
+    );
+    // The shell has no model at all yet.
+    let shell = text.replace("shape = \"sphere\"", "shape = \"shell\"");
+    std::fs::write(&bad, shell).unwrap();
+    let out = crate::asym(&["scene", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("a shell is not available yet"));
 }
 
 #[test]

@@ -50,6 +50,7 @@ pub const TOUR: &[&[&str]] = &[
     &["scene", "scenes/hydrogel-cylinder.toml"],
     &["scene", "scenes/cartilage.toml"],
     &["scene", "scenes/lined-journal.toml"],
+    &["scene", "scenes/sphere-coating.toml"],
     &[
         "scene",
         "scenes/pdms-coating.toml",
