@@ -7,7 +7,7 @@ use clap::Args;
 use std::path::PathBuf;
 
 const Y: Flag = Flag::new("--y", HalfSpace::Y);
-const ZETA: Flag = Flag::new("--zeta", IncompressibleLayer::ZETA);
+pub(super) const ZETA: Flag = Flag::new("--zeta", IncompressibleLayer::ZETA);
 const NU: Flag = Flag::new("--nu", BondedLayer::NU);
 const GAMMA: Flag = Flag::new("--gamma", PoroelasticLayer::GAMMA);
 const ALPHA: Flag = Flag::new("--alpha", PoroelasticLayer::ALPHA);
@@ -167,6 +167,14 @@ fn parse_nu(s: &str) -> Result<PoissonSweep, String> {
         ));
     }
     Ok(PoissonSweep::Single(q))
+}
+
+/// `--nu N` as a single exact decimal (for `derive sphere --response bonded-layer`).
+pub(super) fn parse_exact_nu(s: &str) -> Result<asym::exact::Rational, String> {
+    match parse_nu(s)? {
+        PoissonSweep::Single(q) => Ok(q),
+        PoissonSweep::Range(_) => Err(format!("{s:?}: --nu takes one value here, not a range")),
+    }
 }
 
 #[derive(Args, Debug)]

@@ -94,10 +94,85 @@ const SPHERE_N: range::IntegerFlag =
 #[derive(Args, Debug)]
 pub struct SphereArgs {
     #[arg(long = "n", value_name = "N", default_value = "1", value_parser = SPHERE_N.parser::<u32>(), allow_hyphen_values = true,
-        help = SPHERE_N.help("The exponent n of the axisymmetric gap 1 + r^(2n) (n = 1: the sphere)"))]
+        help = SPHERE_N.help("The exponent n of the axisymmetric gap 1 + r^(2n) (n = 1: the sphere; other responses than winkler need n = 1)"))]
     pub n: u32,
+    /// The layer's response (default winkler: every n, exact; the others by the
+    /// three-dimensional wavenumber integral, exact where it is a Gamma-function product).
+    #[arg(long, value_enum)]
+    pub response: Option<SphereResponseArg>,
+    /// The relative thickness ζ = H_l/√(2h₀R) of an incompressible or bonded layer.
+    #[arg(long, value_name = "Z", value_parser = kernels::ZETA.value_parser(), allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// The Poisson ratio of a bonded layer, −1 < ν ≤ 1/2, read as an exact decimal.
+    #[arg(long, value_name = "N", value_parser = kernels::parse_exact_nu, allow_hyphen_values = true)]
+    pub nu: Option<asym::exact::Rational>,
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// `--response` of `derive sphere`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SphereResponseArg {
+    Winkler,
+    ThinIncompressible,
+    HalfSpace,
+    Incompressible,
+    BondedLayer,
+}
+
+impl SphereArgs {
+    /// The response asked for, or why the flags do not fit it (exit 2).
+    fn response(&self) -> Result<Option<asym::perturb::sphere::SphereResponse>, CliError> {
+        use asym::perturb::sphere::SphereResponse as R;
+        use SphereResponseArg as A;
+        let bad = |m: &str| Err(CliError::BadInput(m.into()));
+        let Some(kind) = self.response else {
+            if self.zeta.is_some() || self.nu.is_some() {
+                return bad("--zeta and --nu need --response incompressible or bonded-layer");
+            }
+            return Ok(None);
+        };
+        if kind != A::Winkler && self.n != 1 {
+            use clap::ValueEnum;
+            let word = kind
+                .to_possible_value()
+                .map_or(String::new(), |v| v.get_name().to_string());
+            return bad(&format!("--n {} with --response {word}: only the Winkler layer is derived for every n; the three-dimensional wavenumber weight of the other responses is derived for the sphere (n = 1)", self.n));
+        }
+        let needs_zeta = matches!(kind, A::Incompressible | A::BondedLayer);
+        match (needs_zeta, self.zeta, kind == A::BondedLayer, &self.nu) {
+            (true, None, _, _) => {
+                return bad(
+                    "--response incompressible and bonded-layer need --zeta Z (ζ = H_l/√(2h₀R))",
+                )
+            }
+            (false, Some(_), _, _) => {
+                return bad("--zeta belongs to --response incompressible or bonded-layer")
+            }
+            (_, _, true, None) => {
+                return bad("--response bonded-layer needs --nu N (−1 < ν ≤ 1/2)")
+            }
+            (_, _, false, Some(_)) => return bad("--nu belongs to --response bonded-layer"),
+            _ => {}
+        }
+        let layer_error = |e: asym::domain::DomainError| CliError::BadInput(e.to_string());
+        Ok(Some(match kind {
+            A::Winkler => R::Winkler,
+            A::ThinIncompressible => R::ThinIncompressible,
+            A::HalfSpace => R::HalfSpace,
+            A::Incompressible => R::Incompressible(
+                asym::response::IncompressibleLayer::new(self.zeta.expect("checked"))
+                    .map_err(layer_error)?,
+            ),
+            A::BondedLayer => R::Bonded(
+                asym::response::BondedLayer::with_exact_ratio(
+                    self.zeta.expect("checked"),
+                    self.nu.as_ref().expect("checked"),
+                )
+                .map_err(layer_error)?,
+            ),
+        }))
+    }
 }
 
 #[derive(Args, Debug)]
@@ -380,9 +455,18 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             Scene::Poroelastic(a) => kernels::run_poroelastic(a),
             Scene::BondedLayer(a) => kernels::run_bonded_layer(a),
             Scene::Sphere(a) => {
-                let s = asym::perturb::sphere::SphereFirstOrder::derive(a.n)
-                    .map_err(|e| CliError::BadInput(format!("--n: {e}")))?;
-                let report = asym::scene::sphere::report(&s);
+                use asym::perturb::sphere::SphereResponse;
+                let report = match a.response()? {
+                    Some(r) if r != SphereResponse::Winkler => {
+                        asym::scene::sphere::response_report(&r)
+                    }
+                    // The Winkler layer (the default) has its exact report for every n.
+                    _ => {
+                        let s = asym::perturb::sphere::SphereFirstOrder::derive(a.n)
+                            .map_err(|e| CliError::BadInput(format!("--n: {e}")))?;
+                        asym::scene::sphere::report(&s)
+                    }
+                };
                 output::emit(&report.render(a.output.format), a.output.output.as_deref())
             }
             Scene::Journal(a) => journal::run(a),

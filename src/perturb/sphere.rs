@@ -190,3 +190,216 @@ mod tests {
         assert!(SphereFirstOrder::derive(201).is_err());
     }
 }
+
+/// $K_0(t)$ for $t > 0$ by the trapezoidal rule on $K_0(t) = \int_0^\infty e^{-t\cosh u}\,du$: the
+/// integrand is entire and decays in the strip $|\mathrm{Im}\,u| < \pi/2$, so a step $1/8$ leaves
+/// $e^{-4\pi^2} \approx 10^{-17}$; for large $t$ it is a peak of width $1/\sqrt t$, which a step
+/// $0.5/\sqrt t$ resolves to $e^{-2\pi^2/0.25} \approx 10^{-34}$. Summed until the terms underflow;
+/// all terms are positive, no cancellation.
+pub fn bessel_k0(t: f64) -> f64 {
+    assert!(t > 0.0, "K₀({t}) needs t > 0");
+    let h = 0.125f64.min(0.5 / t.sqrt());
+    let mut sum = 0.5 * (-t).exp();
+    let mut j = 1.0;
+    loop {
+        let e = t * (j * h).cosh();
+        if e > 745.0 {
+            break;
+        }
+        sum += (-e).exp();
+        j += 1.0;
+    }
+    h * sum
+}
+
+/// The sphere's first-order lift for any radial symbol $\hat K(|\mathbf k|)$ of $h_1 = K[p_0]$
+/// ($n = 1$): with the two-dimensional transforms of $p_0 = \frac65 x(1+r^2)^{-2}$ and of $W$,
+/// $\hat f = -2\pi i\cos\theta_k\int_0^\infty \phi(r)r^2J_1(kr)\,dr$ for $f = x\,\phi(r)$ and
+/// $\int_0^\infty r^2J_1(kr)(1+r^2)^{-m}dr = k^{m-1}K_{2-m}(k)/(2^{m-1}(m-1)!)$, Parseval gives
+/// $\pi\int_0^\infty \hat K\,\Phi_W\Phi_p\,k\,dk$ with $\Phi_p = \frac35kK_0$ and
+/// $\Phi_W = \frac{12}{5}(k^3K_2/16 - k^2K_1/8) = \frac{3}{20}k^3K_0$ ($K_2 = K_0 + 2K_1/k$), so
+/// $$ L_1 = \frac{9\pi}{100}\int_0^\infty k^5K_0(k)^2\,\hat K(k)\,dk , $$
+/// the three-dimensional twin of the line contact's $\frac\pi2\int_0^\infty k^4e^{-2k}\hat K\,dk$.
+/// $\hat K = 1$ gives $\frac{9\pi}{100}\cdot\frac{16}{15} = \frac{12\pi}{125}$, the adjoint's value.
+/// Composite Gauss–Legendre on the line contacts' panels; the tail beyond $k = 40$ is bounded by
+/// $K_0(k) \le \sqrt{\pi/2k}\,e^{-k}$, i.e. by $\frac\pi2$ times `tail_2d`, a bound of
+/// $\int_{40}^\infty k^4e^{-2k}|\hat K|\,dk$. An estimate (the rule difference is not a proof).
+pub fn wavenumber_lift(
+    symbol: &dyn Fn(f64) -> f64,
+    scales: &[f64],
+    tail_2d: f64,
+    what: &str,
+) -> crate::value::Estimate {
+    use std::f64::consts::PI;
+    let (v, e) = crate::numeric::wavenumber::panel_integral(
+        &|k: f64| {
+            let k0 = bessel_k0(k);
+            k.powi(5) * k0 * k0 * symbol(k)
+        },
+        scales,
+        0.5 * PI * tail_2d,
+    );
+    let c = 9.0 * PI / 100.0;
+    crate::value::Estimate::estimate(
+        c * v,
+        c * e + 2.0 * f64::EPSILON * (c * v).abs(),
+        format!("three-dimensional wavenumber integral L₁ = (9π/100)∫₀^∞ k⁵K₀(k)² K̂(k) dk ({what}), composite Gauss–Legendre (40 points per panel; error estimate: change from 20 points, plus the proved tail bound beyond k = 40)"),
+    )
+}
+
+/// A linear response of the sphere's layer, by its radial symbol: $h_1 = K[p]$ with $\hat K$ a
+/// function of $|\mathbf k|$ (the same per-mode response as the plane-strain layer).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SphereResponse {
+    /// $\hat K = 1$ (thin compressible layer).
+    Winkler,
+    /// $\hat K = k^2$, $H = -\nabla^2 p$ (the thin incompressible limit).
+    ThinIncompressible,
+    /// $\hat K = 2/k$, $H = \frac1\pi\iint p/|\mathbf r - \mathbf r'|\,dA'$ (Boussinesq).
+    HalfSpace,
+    /// $\hat K = \frac2k\varphi(2\zeta k)$.
+    Incompressible(crate::response::IncompressibleLayer),
+    /// $\hat K = \frac2kF(2\zeta k;\nu)$.
+    Bonded(crate::response::BondedLayer),
+}
+
+impl SphereResponse {
+    pub fn name(&self) -> String {
+        match self {
+            SphereResponse::Winkler => "Winkler layer, K̂ = 1".into(),
+            SphereResponse::ThinIncompressible => "thin incompressible layer, K̂ = k²".into(),
+            SphereResponse::HalfSpace => "half-space, K̂ = 2/k".into(),
+            SphereResponse::Incompressible(l) => format!(
+                "incompressible layer ζ = {}, K̂ = 2φ(2ζk)/k",
+                crate::export::number(l.zeta())
+            ),
+            SphereResponse::Bonded(l) => format!(
+                "bonded layer ζ = {}, ν = {}, K̂ = 2F(2ζk)/k",
+                crate::export::number(l.zeta()),
+                crate::export::number(l.nu())
+            ),
+        }
+    }
+    /// $L_1$ by the wavenumber integral.
+    pub fn lift(&self) -> crate::value::Estimate {
+        use crate::numeric::wavenumber::{moment4_tail, moment6_tail, K_MAX};
+        use crate::response::Response;
+        use std::f64::consts::PI;
+        let what = self.name();
+        match self {
+            SphereResponse::Winkler => wavenumber_lift(&|_| 1.0, &[], moment4_tail(K_MAX), &what),
+            SphereResponse::ThinIncompressible => {
+                wavenumber_lift(&|k| k * k, &[], moment6_tail(K_MAX), &what)
+            }
+            SphereResponse::HalfSpace => {
+                wavenumber_lift(&|k| 2.0 / k, &[], 2.0 / K_MAX * moment4_tail(K_MAX), &what)
+            }
+            // The line contact's symbols are 2π/k times the same ratio: divide by π.
+            SphereResponse::Incompressible(l) => wavenumber_lift(
+                &|k| l.symbol(k) / PI,
+                &l.scales(),
+                l.tail_bound() / PI,
+                &what,
+            ),
+            SphereResponse::Bonded(l) => wavenumber_lift(
+                &|k| l.symbol(k) / PI,
+                &l.scales(),
+                l.tail_bound() / PI,
+                &what,
+            ),
+        }
+    }
+    /// $L_1$ exactly where the integral is a Gamma-function product:
+    /// $\int_0^\infty t^{\lambda-1}K_0(t)^2dt = 2^{\lambda-3}\Gamma(\lambda/2)^4/\Gamma(\lambda)$ gives
+    /// $12\pi/125$ ($\lambda = 6$), $648\pi/875$ ($\lambda = 8$) and, with
+    /// $\Gamma(5/2)^4 = 81\pi^2/256$, $243\pi^3/25600$ for the half-space ($\lambda = 5$).
+    pub fn exact_lift(&self) -> Option<crate::exact::PiMultiple> {
+        use crate::exact::PiMultiple;
+        match self {
+            SphereResponse::Winkler => Some(PiMultiple::new(Rational::ratio(12, 125), 1)),
+            SphereResponse::ThinIncompressible => {
+                Some(PiMultiple::new(Rational::ratio(648, 875), 1))
+            }
+            SphereResponse::HalfSpace => Some(PiMultiple::new(Rational::ratio(243, 25600), 3)),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod wavenumber_tests {
+    use super::*;
+    use crate::response::{BondedLayer, IncompressibleLayer};
+
+    #[test]
+    fn bessel_k0_matches_reference_values() {
+        // Reference values (mpmath besselk at 25 digits, rounded to 17).
+        for (t, k0) in [
+            (1e-6, 13.931442073626419),
+            (0.1, 2.4270690247020166),
+            (1.0, 0.42102443824070833),
+            (10.0, 1.7780062316167652e-5),
+            (100.0, 4.6566282291759020e-45),
+        ] {
+            let v = bessel_k0(t);
+            // A few ulps: the sum of up to thousands of positive terms.
+            assert!((v / k0 - 1.0).abs() < 2e-15, "K₀({t}) = {v} vs {k0}");
+        }
+    }
+
+    #[test]
+    fn the_wavenumber_lift_is_the_exact_one_for_every_closed_form() {
+        for r in [
+            SphereResponse::Winkler,
+            SphereResponse::ThinIncompressible,
+            SphereResponse::HalfSpace,
+        ] {
+            let exact = r.exact_lift().unwrap().to_f64();
+            let w = r.lift();
+            assert!(
+                (w.value() - exact).abs() <= w.error() + 1e-15 * exact,
+                "{}: {exact} vs {w:?}",
+                r.name()
+            );
+            assert!(
+                (w.value() / exact - 1.0).abs() < 1e-13,
+                "{}: {exact} vs {w:?}",
+                r.name()
+            );
+        }
+        // And the adjoint's closed form for the Winkler sphere.
+        let adjoint = SphereFirstOrder::derive(1).unwrap().lift1.to_f64();
+        assert!((SphereResponse::Winkler.lift().value() / adjoint - 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn the_layers_reach_their_limits() {
+        let hs = SphereResponse::HalfSpace.exact_lift().unwrap().to_f64();
+        let thin = SphereResponse::ThinIncompressible
+            .exact_lift()
+            .unwrap()
+            .to_f64();
+        let winkler = SphereResponse::Winkler.exact_lift().unwrap().to_f64();
+        let inc = |z: f64| {
+            SphereResponse::Incompressible(IncompressibleLayer::new(z).unwrap())
+                .lift()
+                .value()
+        };
+        // Thick: the half-space; thin: (2/k)(2ζk)³/12 = (4/3)ζ³k², the thin limit times (4/3)ζ³.
+        assert!((inc(1e4) / hs - 1.0).abs() < 1e-10);
+        let z = 1e-4;
+        assert!((inc(z) / (4.0 / 3.0 * z.powi(3) * thin) - 1.0).abs() < 1e-6);
+        // The bonded layer: the incompressible one at ν = 1/2; Winkler 4cζ/(1 + c)² for thin ones.
+        let bonded = |z: f64, nu: f64| {
+            SphereResponse::Bonded(BondedLayer::new(z, nu).unwrap())
+                .lift()
+                .value()
+        };
+        assert!((bonded(0.7, 0.5) / inc(0.7) - 1.0).abs() < 1e-13);
+        let c = 1.0 - 2.0 * 0.3;
+        assert!(
+            (bonded(z, 0.3) / (4.0 * c * z / ((1.0 + c) * (1.0 + c)) * winkler) - 1.0).abs() < 1e-6
+        );
+        assert!((bonded(1e4, 0.3) / hs - 1.0).abs() < 1e-10);
+    }
+}

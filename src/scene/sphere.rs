@@ -203,3 +203,130 @@ pub fn report(s: &SphereFirstOrder) -> Report {
     ];
     r
 }
+
+use crate::perturb::sphere::SphereResponse;
+
+/// The dimensional force of a sphere ($n = 1$) for each response, $F = p_s\ell^2L_1\eta$ with
+/// $p_s\ell^2 = 2\mu VR\ell/h_0$ and the response's softness $\eta$.
+fn response_dimensional(r: &SphereResponse, l1: Expr) -> Fact {
+    let s = sym;
+    let half = Rational::ratio(5, 2);
+    let (rhs, remark) = match r {
+        SphereResponse::Winkler => (
+            Expr::product([Expr::int(4), l1, Expr::powi(s(Name::VISCOSITY), 2), Expr::powi(s(Name::SPEED), 2), s(Name::LAYER_THICKNESS), Expr::powi(s(Name::RADIUS), 2), Expr::powi(Expr::int(2) * s(Name::SHEAR_MODULUS) + s(Name::LAME), -1), Expr::powi(s(Name::GAP), -3)]),
+            "η = √2μVH_lR^(1/2)/((2G + λ)h₀^(5/2)); Table 2 row A's powers",
+        ),
+        SphereResponse::ThinIncompressible => (
+            Expr::product([Expr::ratio(2, 3), l1, Expr::powi(s(Name::VISCOSITY), 2), Expr::powi(s(Name::SPEED), 2), Expr::powi(s(Name::LAYER_THICKNESS), 3), s(Name::RADIUS), Expr::powi(s(Name::SHEAR_MODULUS), -1), Expr::powi(s(Name::GAP), -4)]),
+            "a thin incompressible layer deflects by (H_l³/3G)∇²P, i.e. η = (2/3)ζ³μVR/(Gh₀²) for H = −∇²p; the powers of §10 eq. (10.18) (line 1482), where Table 2's row for thickness ≪ √(Rh₀) prints μ²V²H_lR^(3/2)/(Gh₀^(5/2)) (line 1974)",
+        ),
+        SphereResponse::Incompressible(_) => (
+            Expr::product([Expr::sqrt(Expr::int(2)), l1, Expr::powi(s(Name::VISCOSITY), 2), Expr::powi(s(Name::SPEED), 2), Expr::powq(s(Name::RADIUS), &half), Expr::powi(s(Name::SHEAR_MODULUS), -1), Expr::powq(s(Name::GAP), &(-&half))]),
+            "η = μVR/(2Gh₀²), the half-space's (1 − ν)μVR/(Gh₀²) at ν = 1/2; Table 2's row for thickness ≳ √(Rh₀) gives these powers",
+        ),
+        _ => (
+            Expr::product([Expr::int(2), Expr::sqrt(Expr::int(2)), Expr::one() - s(Name::POISSON_RATIO), l1, Expr::powi(s(Name::VISCOSITY), 2), Expr::powi(s(Name::SPEED), 2), Expr::powq(s(Name::RADIUS), &half), Expr::powi(s(Name::SHEAR_MODULUS), -1), Expr::powq(s(Name::GAP), &(-&half))]),
+            "H = (1/π)∬p/|r − r′|dA′ has symbol 2/k; the paper's kernel (λ + 2G)/(4πG(λ + G))∬P/|ρ − ρ′| (eq. gfcn) is η H with η = (1 − ν)μVR/(Gh₀²), 2(1 − ν) = (λ + 2G)/(λ + G), the soft slider's row of Table 2 gives these powers",
+        ),
+    };
+    Fact::new(
+        "dimensional_lift",
+        "Dimensional lift on the sphere, leading order",
+        Statement::new(Name::lhs("F", "F"), rhs),
+    )
+    .with_remark(remark)
+}
+
+/// The report of `asym derive sphere --response R` ($n = 1$).
+pub fn response_report(r: &SphereResponse) -> Report {
+    let mut rep = Report::new(
+        "sphere",
+        format!(
+            "Sphere (three dimensions) on a {}: first-order lift",
+            r.name()
+        ),
+    );
+    let word = match r {
+        SphereResponse::Winkler => "winkler",
+        SphereResponse::ThinIncompressible => "thin-incompressible",
+        SphereResponse::HalfSpace => "half-space",
+        SphereResponse::Incompressible(_) => "incompressible",
+        SphereResponse::Bonded(_) => "bonded-layer",
+    };
+    rep.parameters = vec![
+        ("n", serde_json::json!(1)),
+        ("response", serde_json::json!(word)),
+    ];
+    match r {
+        SphereResponse::Incompressible(l) => {
+            rep.parameters.push(("zeta", serde_json::json!(l.zeta())))
+        }
+        SphereResponse::Bonded(l) => {
+            rep.parameters.push(("zeta", serde_json::json!(l.zeta())));
+            rep.parameters.push(("nu", serde_json::json!(l.nu())));
+        }
+        _ => {}
+    }
+    let kernel = Name::fixed(
+        "K[p]",
+        "K[p]",
+        "K_p",
+        "the layer's response to the pressure",
+    );
+    rep.model = vec![
+        model_line(&[
+            super::model::gap(rigid(Expr::int(2)), Expr::symbol(kernel)),
+            Statement::new(
+                Expr::powi(sym(Name::RADIAL), 2),
+                Expr::powi(sym(Name::X), 2) + Expr::powi(sym(Name::ACROSS), 2),
+            ),
+        ]),
+        model_line(&[super::model::far_field()]),
+    ];
+    rep.method = vec![
+        "Three-dimensional Reynolds equation $\\nabla\\cdot(h^3\\nabla p) = -6\\,\\partial_xh$ with $h = 1 + r^2 + \\eta K[p]$; the adjoint weight $W = \\frac{12}{5}x(2 - r^2)(1+r^2)^{-4}$ gives $L_1 = \\iint W\\,K[p_0]\\,dA$ for any linear response (see `asym derive sphere`).".into(),
+        "With the transforms of $p_0 = \\frac65x(1+r^2)^{-2}$ and $W$ (order-one Hankel transforms, $\\int_0^\\infty r^2J_1(kr)(1+r^2)^{-m}dr = k^{m-1}K_{2-m}(k)/(2^{m-1}(m-1)!)$), Parseval gives $L_1 = \\frac{9\\pi}{100}\\int_0^\\infty k^5K_0(k)^2\\hat K(k)\\,dk$: $\\hat K = 1$ reproduces the adjoint's $12\\pi/125$. Integrated by composite Gauss–Legendre with $K_0$ by the trapezoidal rule on $\\int_0^\\infty e^{-k\\cosh u}du$; the error is the 40- against 20-point change plus a proved tail ($K_0(k) \\le \\sqrt{\\pi/2k}\\,e^{-k}$). Where $\\hat K$ is a power of $k$, $\\int_0^\\infty t^{\\lambda-1}K_0^2dt = 2^{\\lambda-3}\\Gamma(\\lambda/2)^4/\\Gamma(\\lambda)$ gives $L_1$ exactly.".into(),
+    ];
+    let w = r.lift();
+    let exact = r.exact_lift();
+    let entry = match &exact {
+        Some(e) => Quantity::Number(e.clone()),
+        None => Quantity::Estimate(w.clone()),
+    };
+    rep.series = vec![Series::lift(
+        "L = \\iint p\\,dA = L_1\\,\\eta + O(\\eta^2)",
+        vec![Quantity::Csc(PiCsc::zero()), entry],
+    )];
+    let l1 = match &exact {
+        Some(e) => e.to_expr(),
+        None => lift_name(),
+    };
+    rep.facts = vec![response_dimensional(r, l1)];
+    let mut fields = vec![(
+        Column::new("wavenumber", "wavenumber integral", "\\text{wavenumber}"),
+        Cell::Estimate(w.clone()),
+    )];
+    if let Some(e) = &exact {
+        fields.insert(
+            0,
+            (
+                Column::new("closed_form", "closed form L₁", "L_1"),
+                Cell::Value(e.to_f64()),
+            ),
+        );
+        fields.push((
+            Column::new("difference", "difference", "\\text{difference}"),
+            Cell::Value((w.value() - e.to_f64()).abs()),
+        ));
+    }
+    rep.records = vec![Record {
+        key: "check",
+        title: "L₁ by the wavenumber integral".into(),
+        fields,
+    }];
+    rep.notes = vec![
+        "the paper's §10 gives these lifts by scaling only (Table 2: \"∼\"); the prefactors here are new".into(),
+        "first order only; the full three-dimensional solve is not built yet".into(),
+    ];
+    rep
+}

@@ -113,7 +113,7 @@ pub struct Unreached {
 const NO_SHELL: &str =
     "not reproduced: no cylindrical-shell model (the clamped elastica of §8 is not implemented)";
 const NO_SPHERE: &str =
-    "not reproduced: the sphere has only its thin compressible layer at first order (issue 14)";
+    "not reproduced: no sphere model for this row yet (issue 14; `asym derive sphere` has the elastic rows)";
 
 /// The claims listed as not reproduced, in the paper's order.
 pub const UNREACHED: &[Unreached] = &[
@@ -151,19 +151,19 @@ pub const UNREACHED: &[Unreached] = &[
         source: "Table 2, soft slider",
         lines: "1965",
         statement: "L_s ~ (μ²V²/G) R^(5/2)/h₀^(5/2)",
-        reason: NO_SPHERE,
+        reason: "no number to compare (the paper writes ~): `asym derive sphere --response half-space` derives these powers with their prefactor, F = 2√2(1 − ν)L₁μ²V²R^(5/2)/(Gh₀^(5/2)) with L₁ = 243π³/25600 exactly",
     },
     Unreached {
         source: "Table 2, incompressible, thickness ≳ √(Rh₀)",
         lines: "1969",
         statement: "L_s ~ (μ²V²/G) R^(5/2)/h₀^(5/2)",
-        reason: NO_SPHERE,
+        reason: "no number to compare (the paper writes ~): `asym derive sphere --response incompressible --zeta Z` gives F = √2 L₁(ζ)μ²V²R^(5/2)/(Gh₀^(5/2)) with L₁(ζ) numeric (→ 243π³/25600 as ζ → ∞)",
     },
     Unreached {
         source: "Table 2, incompressible, thickness ≪ √(Rh₀)",
         lines: "1974",
         statement: "L_s ~ (μ²V²/G) H_l R^(3/2)/h₀^(5/2)",
-        reason: "not reproduced: no incompressible sphere model (issue 14); note that §10, eq. (10.18) (line 1482) gives (μ²V²/G) H_l³R/h₀⁴ for the same case",
+        reason: "Table 2 prints μ²V²H_lR^(3/2)/(Gh₀^(5/2)), but §10, eq. (10.18) (line 1482) gives (μ²V²/G)H_l³R/h₀⁴ for the same case, and `asym derive sphere --response thin-incompressible` derives the latter with its prefactor, F = (432π/875)μ²V²H_l³R/(Gh₀⁴): the table row is a slip",
     },
     Unreached {
         source: "Table 2, poroelastic",

@@ -219,8 +219,9 @@ fn violations(v: &Value) -> Vec<String> {
         // A word, or a scene's dotted key (`motion.speed`): a letter first.
         let word = p.as_str().is_some_and(|s| {
             s.starts_with(|c: char| c.is_ascii_lowercase())
-                && s.chars()
-                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_' || c == '.')
+                && s.chars().all(|c| {
+                    c.is_ascii_lowercase() || c.is_ascii_digit() || matches!(c, '_' | '.' | '-')
+                })
         });
         let range = p.as_object().is_some_and(|o| {
             o.keys()

@@ -118,12 +118,20 @@ fn every_listed_claim_appears_with_a_verdict_and_a_command() {
         .filter(|m| m["source"].as_str().unwrap().starts_with("Table 2"))
         .collect();
     assert_eq!(table2.len(), 9, "Table 2 has nine rows");
-    // Rows A and B (thin layer, degenerate contact) are derived by `asym derive sphere`, with
-    // their prefactors; the paper gives no number there to compare. The others have no model.
+    // Rows A–D are derived by `asym derive sphere` with their prefactors (the paper gives no
+    // number there to compare); the others have no model yet.
     for m in &table2 {
         let reason = m["reason"].as_str().unwrap();
         let source = m["source"].as_str().unwrap();
-        if source == "Table 2, thin layer" || source == "Table 2, degenerate contact" {
+        if [
+            "Table 2, thin layer",
+            "Table 2, degenerate contact",
+            "Table 2, soft slider",
+            "Table 2, incompressible, thickness ≳ √(Rh₀)",
+            "Table 2, incompressible, thickness ≪ √(Rh₀)",
+        ]
+        .contains(&source)
+        {
             assert!(reason.contains("asym derive sphere"), "{source}: {reason}");
         } else {
             assert!(reason.starts_with("not reproduced"), "{source}: {reason}");

@@ -156,3 +156,85 @@ fn derive_sphere_as_a_user_runs_it() {
     crate::asym_refuses(&["derive", "sphere", "--n", "x"], "\"x\" is not an integer");
     crate::masked_snapshot("sphere_text", &["derive", "sphere"]);
 }
+
+#[test]
+fn every_response_as_a_user_runs_it() {
+    // Exact where the wavenumber integral is a Gamma-function product, with the check beside.
+    for (r, exact, value) in [
+        ("thin-incompressible", "648*pi/875", 648.0 * PI / 875.0),
+        (
+            "half-space",
+            "243*pi**3/25600",
+            243.0 * PI.powi(3) / 25600.0,
+        ),
+        ("winkler", "12*pi/125", 12.0 * PI / 125.0),
+    ] {
+        let j = crate::asym_json(&["derive", "sphere", "--response", r, "--format", "json"]);
+        let l1 = &j["series"]["lift"]["entries"][1];
+        assert_eq!(l1["exact"], exact, "{r}");
+        assert!(
+            (l1["value"].as_f64().unwrap() / value - 1.0).abs() < 1e-15,
+            "{r}"
+        );
+    }
+    // Numeric for the layers, with its error; the bonded layer at ν = 1/2 is the incompressible one.
+    let lift = |args: &[&str]| {
+        let j = crate::asym_json(&[&["derive", "sphere", "--format", "json"], args].concat());
+        let e = &j["series"]["lift"]["entries"][1];
+        (e["value"].as_f64().unwrap(), e["error"].as_f64().unwrap())
+    };
+    let (inc, err) = lift(&["--response", "incompressible", "--zeta", "1"]);
+    assert!(err > 0.0 && err < 1e-13 * inc);
+    let (bonded, _) = lift(&["--response", "bonded-layer", "--zeta", "1", "--nu", "0.5"]);
+    assert!((bonded / inc - 1.0).abs() < 1e-13);
+    crate::asym_refuses(
+        &["derive", "sphere", "--response", "half-space", "--n", "2"],
+        "derived for the sphere (n = 1)",
+    );
+    crate::asym_refuses(
+        &["derive", "sphere", "--response", "incompressible"],
+        "need --zeta",
+    );
+    crate::asym_refuses(
+        &[
+            "derive",
+            "sphere",
+            "--response",
+            "bonded-layer",
+            "--zeta",
+            "1",
+        ],
+        "needs --nu",
+    );
+    crate::asym_refuses(
+        &["derive", "sphere", "--response", "winkler", "--zeta", "1"],
+        "--zeta belongs to",
+    );
+    crate::asym_refuses(&["derive", "sphere", "--zeta", "1"], "need --response");
+    crate::asym_refuses(
+        &[
+            "derive",
+            "sphere",
+            "--response",
+            "bonded-layer",
+            "--zeta",
+            "1",
+            "--nu",
+            "0.6",
+        ],
+        "accepts a number in (-1, 0.5]",
+    );
+    crate::asym_refuses(
+        &[
+            "derive",
+            "sphere",
+            "--response",
+            "bonded-layer",
+            "--zeta",
+            "1",
+            "--nu",
+            "0..0.5",
+        ],
+        "one value here",
+    );
+}
