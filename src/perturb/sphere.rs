@@ -332,6 +332,8 @@ mod wavenumber_tests {
     use crate::response::{BondedLayer, IncompressibleLayer};
 
     #[test]
+    // The references are quoted to the digits they were computed with.
+    #[allow(clippy::excessive_precision)]
     fn bessel_k0_matches_reference_values() {
         // Reference values (mpmath besselk at 25 digits, rounded to 17).
         for (t, k0) in [
