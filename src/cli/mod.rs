@@ -459,6 +459,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
                 let report = match a.response()? {
                     Some(r) if r != SphereResponse::Winkler => {
                         asym::scene::sphere::response_report(&r)
+                            .map_err(|e| CliError::Failed(e.into()))?
                     }
                     // The Winkler layer (the default) has its exact report for every n.
                     _ => {

@@ -247,6 +247,14 @@ pub fn wavenumber_lift(
     )
 }
 
+/// A sphere's $L_1$ too small for `f64` arithmetic (a layer thinner than about $10^{-100}$).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("the sphere's L₁ for the {response} is {value:.1e}, below 1e-300: the quadrature's values underflow toward subnormal numbers and digits would be lost, so no value with an error estimate is given (thin layers follow L₁ ≈ (4/3)ζ³·648π/875 when incompressible, 4cζ/(1 + c)²·12π/125 when compressible, c = 1 − 2ν). Give a thicker layer")]
+pub struct BelowDoubleRange {
+    pub response: String,
+    pub value: f64,
+}
+
 /// A linear response of the sphere's layer, by its radial symbol: $h_1 = K[p]$ with $\hat K$ a
 /// function of $|\mathbf k|$ (the same per-mode response as the plane-strain layer).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -307,6 +315,19 @@ impl SphereResponse {
                 l.tail_bound() / PI,
                 &what,
             ),
+        }
+    }
+    /// $L_1$ where it is safely a normal `f64` (at least
+    /// [`crate::response::bonded_layer::MIN_LIFT`], as for the line contacts); below, the reason.
+    pub fn checked_lift(&self) -> Result<crate::value::Estimate, BelowDoubleRange> {
+        let l = self.lift();
+        if l.value().abs() >= crate::response::bonded_layer::MIN_LIFT {
+            Ok(l)
+        } else {
+            Err(BelowDoubleRange {
+                response: self.name(),
+                value: l.value(),
+            })
         }
     }
     /// $L_1$ exactly where the integral is a Gamma-function product:

@@ -18,6 +18,10 @@ use crate::value::{ErrorKind, Estimate};
 /// The largest softness at which a first-order model's value is given.
 pub const FIRST_ORDER_REACH: f64 = 0.1;
 
+/// The smallest lift given a value: $2^{-968} \approx 4\cdot10^{-292}$, 2⁵⁴ above the smallest
+/// normal `f64`, so that the products behind it kept their digits.
+pub const MIN_FORCE: f64 = 4e-292;
+
 /// One atmosphere (Pa): the suction the film may sustain before a liquid cavitates.
 pub const ATMOSPHERE: f64 = 1.013_25e5;
 
@@ -107,6 +111,17 @@ pub fn at_gap(s: &SceneFile, h0: f64) -> Result<Outcome, SceneFailure> {
         Model::Sphere => sphere(&g, &mut warnings)?,
         model => first_order(s, &g, model, &mut warnings)?,
     };
+    // Forces of absurdly small scenes leave the f64 range: a 0 or a subnormal would be read as
+    // an answer, so they are refused with the reason.
+    if let Some(f) = forces
+        .iter()
+        .find(|f| f.key.starts_with("lift") && !(f.value.abs() >= MIN_FORCE))
+    {
+        return Err(SceneFailure::Beyond(format!(
+            "the {} is {:e} {}, below the range where double precision keeps its digits ({:e}): the scene's scales are too small to give a value with an error",
+            f.meaning, f.value, f.unit, MIN_FORCE
+        )));
+    }
     if let Some(l) = &s.length {
         let totals: Vec<Force> = forces
             .iter()

@@ -238,7 +238,9 @@ fn response_dimensional(r: &SphereResponse, l1: Expr) -> Fact {
 }
 
 /// The report of `asym derive sphere --response R` ($n = 1$).
-pub fn response_report(r: &SphereResponse) -> Report {
+pub fn response_report(
+    r: &SphereResponse,
+) -> Result<Report, crate::perturb::sphere::BelowDoubleRange> {
     let mut rep = Report::new(
         "sphere",
         format!(
@@ -287,7 +289,7 @@ pub fn response_report(r: &SphereResponse) -> Report {
         "Three-dimensional Reynolds equation $\\nabla\\cdot(h^3\\nabla p) = -6\\,\\partial_xh$ with $h = 1 + r^2 + \\eta K[p]$; the adjoint weight $W = \\frac{12}{5}x(2 - r^2)(1+r^2)^{-4}$ gives $L_1 = \\iint W\\,K[p_0]\\,dA$ for any linear response (see `asym derive sphere`).".into(),
         "With the transforms of $p_0 = \\frac65x(1+r^2)^{-2}$ and $W$ (order-one Hankel transforms, $\\int_0^\\infty r^2J_1(kr)(1+r^2)^{-m}dr = k^{m-1}K_{2-m}(k)/(2^{m-1}(m-1)!)$), Parseval gives $L_1 = \\frac{9\\pi}{100}\\int_0^\\infty k^5K_0(k)^2\\hat K(k)\\,dk$: $\\hat K = 1$ reproduces the adjoint's $12\\pi/125$. Integrated by composite Gauss–Legendre with $K_0$ by the trapezoidal rule on $\\int_0^\\infty e^{-k\\cosh u}du$; the error is the 40- against 20-point change plus a proved tail ($K_0(k) \\le \\sqrt{\\pi/2k}\\,e^{-k}$). Where $\\hat K$ is a power of $k$, $\\int_0^\\infty t^{\\lambda-1}K_0^2dt = 2^{\\lambda-3}\\Gamma(\\lambda/2)^4/\\Gamma(\\lambda)$ gives $L_1$ exactly.".into(),
     ];
-    let w = r.lift();
+    let w = r.checked_lift()?;
     let exact = r.exact_lift();
     let entry = match &exact {
         Some(e) => Quantity::Number(e.clone()),
@@ -328,5 +330,5 @@ pub fn response_report(r: &SphereResponse) -> Report {
         "the paper's §10 gives these lifts by scaling only (Table 2: \"∼\"); the prefactors here are new".into(),
         "first order only; the full three-dimensional solve is not built yet".into(),
     ];
-    rep
+    Ok(rep)
 }

@@ -564,3 +564,45 @@ fn scene_text_snapshot() {
         &["scene", "scenes/hydrogel-cylinder.toml"],
     );
 }
+
+#[test]
+fn absurd_scales_give_a_value_or_the_reason_never_a_panic_or_a_zero() {
+    let hydrogel = path("hydrogel-cylinder.toml");
+    for set in [
+        "body.radius=1e300",
+        "gap.h0=1e-300",
+        "fluid.viscosity=1e300",
+        "coating.youngs_modulus=1e-300",
+        "coating.youngs_modulus=1e300",
+        "coating.thickness=1e-300",
+        "coating.thickness=1e300",
+        "motion.speed=1e-300",
+        "motion.speed=1e300",
+        "coating.poisson_ratio=-0.9999999999",
+        "coating.poisson_ratio=0.4999999999999",
+        "motion.rotation=-1e300",
+        "fluid.density=1e300",
+    ] {
+        let out = crate::asym(&["scene", &hydrogel, "--set", set, "--format", "json"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{set}: {err}");
+        match out.status.code() {
+            Some(0) => {
+                let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+                let f = &j["lift_per_length"];
+                let (v, e) = (f["value"].as_f64().unwrap(), f["error"].as_f64().unwrap());
+                assert!(
+                    v.is_finite() && v > 0.0 && e.is_finite() && e < v,
+                    "{set}: {f}"
+                );
+            }
+            Some(1) => assert!(!err.trim().is_empty(), "{set}: exit 1 without a reason"),
+            c => panic!("{set}: exit {c:?}: {err}"),
+        }
+    }
+    // The lift of a crawling body underflows f64: refused, not printed as 0 ± 0.
+    let out = crate::asym(&["scene", &hydrogel, "--set", "motion.speed=1e-300"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr)
+        .contains("below the range where double precision keeps its digits"));
+}
