@@ -115,7 +115,7 @@ pub fn at_gap(s: &SceneFile, h0: f64) -> Result<Outcome, SceneFailure> {
     // an answer, so they are refused with the reason.
     if let Some(f) = forces
         .iter()
-        .find(|f| f.key.starts_with("lift") && !(f.value.abs() >= MIN_FORCE))
+        .find(|f| f.key.starts_with("lift") && (f.value.is_nan() || f.value.abs() < MIN_FORCE))
     {
         return Err(SceneFailure::Beyond(format!(
             "the {} is {:e} {}, below the range where double precision keeps its digits ({:e}): the scene's scales are too small to give a value with an error",
