@@ -475,3 +475,44 @@ fn bonded_layer_text_and_sweep_markdown() {
         ],
     );
 }
+
+// ---------------------------------------------------------------------------------------
+// The whole domain, at random: every accepted (ζ, ν) gives a value right to its estimate or
+// the refusal with its reason.
+
+proptest::proptest! {
+    #![proptest_config(crate::proptest_config(64))]
+
+    #[test]
+    fn every_accepted_layer_is_bounded_and_honest_or_refused(
+        zeta in crate::log_uniform(5e-324, f64::MAX),
+        nu in -0.999_999f64..=0.5,
+    ) {
+        let l = layer(zeta, nu);
+        match l.checked_lift_coefficient() {
+            Ok(c) => {
+                // 0 < C_b ≤ 3π²/8, its error small and relative.
+                proptest::prop_assert!(c.value() > 0.0 && c.value() <= HALF_SPACE * (1.0 + 4.0 * f64::EPSILON), "ζ = {zeta}, ν = {nu}: {c:?}");
+                proptest::prop_assert!(c.relative_error() < 1e-12, "ζ = {zeta}, ν = {nu}: {c:?}");
+                // Between its thin law (two positive-or-not terms, within their next term) and
+                // the half-space: for thin layers the series, for thick ones the thick law.
+                let nu_q = Rational::from_f64_exact(nu);
+                let a = thin_series(&nu_q, 3);
+                let series = PI * PI * (a[0].to_f64() * zeta + a[1].to_f64() * zeta.powi(3));
+                if zeta < 1e-3 && series.is_normal() {
+                    let next = PI * PI * a[2].to_f64().abs() * zeta.powi(5);
+                    proptest::prop_assert!((c.value() - series).abs() <= 2.0 * next + 1e-13 * c.value(), "ζ = {zeta}, ν = {nu}: {c:?} vs {series}");
+                }
+                if zeta > 1e3 {
+                    let law = thick_expansion(zeta, 1.0 - 2.0 * nu, 2);
+                    proptest::prop_assert!((c.value() - law).abs() < 1e-12 + 1e-3 * (HALF_SPACE - law), "ζ = {zeta}, ν = {nu}: {c:?} vs {law}");
+                }
+            }
+            Err(e) => {
+                // Refused only where the value is below 1e-300, and saying so.
+                proptest::prop_assert!(e.value < 1e-300, "ζ = {zeta}, ν = {nu}: {e}");
+                proptest::prop_assert!(e.to_string().contains("below 1e-300"));
+            }
+        }
+    }
+}
