@@ -24,7 +24,7 @@ pub struct FluidFraction {
 fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
     use asym::exact::Rational;
     let t = s.trim();
-    let Some(q) = exact_decimal(t) else {
+    let Some(q) = asym::exact::Rational::from_decimal(t) else {
         return ALPHA.parse_value(t).map(|alpha| FluidFraction {
             alpha,
             solid: 1.0 - alpha,
@@ -43,11 +43,6 @@ fn parse_alpha(s: &str) -> Result<FluidFraction, String> {
         alpha: q.to_f64(),
         solid: solid.to_f64(),
     })
-}
-
-/// A decimal as the exact rational it denotes ([`asym::exact::Rational::from_decimal`]).
-fn exact_decimal(t: &str) -> Option<asym::exact::Rational> {
-    asym::exact::Rational::from_decimal(t)
 }
 
 /// `--forces [--omega W] [--free-rotation]` on the kernel scenes.
@@ -81,7 +76,7 @@ impl ForcesArgs {
         let rotation = match &self.omega {
             None => Rotation::none(),
             Some(w) => {
-                let q = exact_decimal(w.trim()).ok_or_else(|| {
+                let q = asym::exact::Rational::from_decimal(w.trim()).ok_or_else(|| {
                     CliError::BadInput(format!(
                         "--omega {w}: not a decimal number; ω ({}) accepts {}",
                         Rotation::OMEGA.what,
@@ -151,7 +146,7 @@ fn parse_nu(s: &str) -> Result<PoissonSweep, String> {
     if t.contains("..") {
         return NU.parse_sweep(t).map(PoissonSweep::Range);
     }
-    let Some(q) = exact_decimal(t) else {
+    let Some(q) = asym::exact::Rational::from_decimal(t) else {
         // Not a plain decimal (e.g. `nan`, `1/3`): the common parser says why.
         return NU
             .parse_value(t)

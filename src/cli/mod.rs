@@ -298,35 +298,16 @@ fn exact_decimal(t: &str) -> Result<asym::exact::Rational, &'static str> {
 
 /// [`exact_decimal`]'s parsing: `None` when `t` is not a number at all.
 fn exact_decimal_digits(t: &str) -> Option<Result<asym::exact::Rational, &'static str>> {
-    use asym::exact::{Integer, Rational};
     if t.contains('/') {
         return t.parse().ok().map(Ok);
     }
-    let (mantissa, exponent) = match t.find(['e', 'E']) {
-        Some(i) => (&t[..i], t[i + 1..].parse::<i32>().ok()?),
-        None => (t, 0),
-    };
-    if exponent.unsigned_abs() > 400 {
-        return Some(Err("has an exponent beyond ±400"));
+    // The exponent's own refusal, before the decimal (which would only say "not a number").
+    if let Some(i) = t.find(['e', 'E']) {
+        if t[i + 1..].parse::<i32>().ok()?.unsigned_abs() > 400 {
+            return Some(Err("has an exponent beyond ±400"));
+        }
     }
-    let (negative, body) = match mantissa.strip_prefix('-') {
-        Some(b) => (true, b),
-        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
-    };
-    let (whole, fraction) = body.split_once('.').unwrap_or((body, ""));
-    let digits = format!("{whole}{fraction}");
-    if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
-        return None;
-    }
-    let n: Integer = digits.parse().ok()?;
-    let scale = exponent - fraction.len() as i32;
-    let ten = Rational::from(10).pow(scale.unsigned_abs());
-    let q = if scale >= 0 {
-        &Rational::from_integer(n) * &ten
-    } else {
-        &Rational::from_integer(n) / &ten
-    };
-    Some(Ok(if negative { -q } else { q }))
+    asym::exact::Rational::from_decimal(t).map(Ok)
 }
 
 #[derive(Args, Debug)]

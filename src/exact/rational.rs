@@ -100,8 +100,8 @@ impl Rational {
         Rational::from_canonical(self.num.pow(e), self.den.pow(e))
     }
     /// A decimal `[±]digits[.digits][e±n]` as the exact rational it denotes (`0.3` is 3/10);
-    /// `None` for anything else, or exponents beyond ±400 (there `f64` parsing already keeps
-    /// every digit a physical input has).
+    /// `None` for anything else, or exponents beyond ±400 (no input in any accepted range
+    /// needs them, and 10^n is built exactly).
     pub fn from_decimal(t: &str) -> Option<Self> {
         let (mantissa, exponent) = match t.find(['e', 'E']) {
             Some(i) => (&t[..i], t[i + 1..].parse::<i64>().ok()?),
@@ -113,10 +113,10 @@ impl Rational {
         if digits.is_empty() || !digits.bytes().all(|c| c.is_ascii_digit()) {
             return None;
         }
-        let shift = frac.len() as i64 - exponent;
-        if shift.abs() > 400 {
+        if exponent.abs() > 400 {
             return None;
         }
+        let shift = frac.len() as i64 - exponent;
         let mut n: Integer = digits.parse().ok()?;
         if mantissa.starts_with('-') {
             n = -n;

@@ -272,6 +272,16 @@ pub enum SphereResponse {
 }
 
 impl SphereResponse {
+    /// The response's word on the command line (`--response half-space`).
+    pub fn word(&self) -> &'static str {
+        match self {
+            SphereResponse::Winkler => "winkler",
+            SphereResponse::ThinIncompressible => "thin-incompressible",
+            SphereResponse::HalfSpace => "half-space",
+            SphereResponse::Incompressible(_) => "incompressible",
+            SphereResponse::Bonded(_) => "bonded-layer",
+        }
+    }
     pub fn name(&self) -> String {
         match self {
             SphereResponse::Winkler => "Winkler layer, K̂ = 1".into(),

@@ -6,11 +6,9 @@ use crate::exact::csc::PiCsc;
 use crate::exact::Rational;
 use crate::export::{model_line, Cell, Column, Fact, Quantity, Record, Report, Series, Statement};
 use crate::notation::{Expr, Function, Symbol as Name};
-use crate::perturb::sphere::SphereFirstOrder;
+use crate::perturb::sphere::{SphereFirstOrder, SphereResponse};
 
-fn sym(s: Name) -> Expr {
-    Expr::symbol(s)
-}
+use super::model::sym;
 
 /// $1 + r^{2n}$ for the exponent `two_n` (an integer, or the symbol $2n$).
 fn rigid(two_n: Expr) -> Expr {
@@ -204,8 +202,6 @@ pub fn report(s: &SphereFirstOrder) -> Report {
     r
 }
 
-use crate::perturb::sphere::SphereResponse;
-
 /// The dimensional force of a sphere ($n = 1$) for each response, $F = p_s\ell^2L_1\eta$ with
 /// $p_s\ell^2 = 2\mu VR\ell/h_0$ and the response's softness $\eta$.
 fn response_dimensional(r: &SphereResponse, l1: Expr) -> Fact {
@@ -248,16 +244,9 @@ pub fn response_report(
             r.name()
         ),
     );
-    let word = match r {
-        SphereResponse::Winkler => "winkler",
-        SphereResponse::ThinIncompressible => "thin-incompressible",
-        SphereResponse::HalfSpace => "half-space",
-        SphereResponse::Incompressible(_) => "incompressible",
-        SphereResponse::Bonded(_) => "bonded-layer",
-    };
     rep.parameters = vec![
         ("n", serde_json::json!(1)),
-        ("response", serde_json::json!(word)),
+        ("response", serde_json::json!(r.word())),
     ];
     match r {
         SphereResponse::Incompressible(l) => {
